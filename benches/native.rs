@@ -1,0 +1,62 @@
+//! Native benchmark: our sampler against the `fast_poisson` crate, same size, r and k.
+//! `cargo bench --bench native` (plain harness: median of several runs, no criterion).
+use poisson_tree::{Options, Scheme};
+use std::time::Instant;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn rho(n: usize, w: f64, h: f64, r: f64) -> f64 {
+    (n as f64 * r * r * 3f64.sqrt() / (2.0 * w * h)).sqrt()
+}
+
+fn run(name: &str, runs: usize, w: f64, h: f64, r: f64, mut f: impl FnMut() -> usize) -> f64 {
+    let mut times = Vec::new();
+    let mut n = 0;
+    for _ in 0..runs {
+        let t = Instant::now();
+        n = std::hint::black_box(f());
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let ms = median(times);
+    let pps = n as f64 / ms * 1e3;
+    println!(
+        "{name:<28} {n:>9} pts {ms:>9.1} ms {:>8.2} Mpts/s  rho {:.4}",
+        pps / 1e6,
+        rho(n, w, h, r)
+    );
+    pps
+}
+
+fn main() {
+    let (r, k) = (2.0, 30);
+    let runs: usize = std::env::var("RUNS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(7);
+    for &(w, h) in &[(1000.0, 1000.0), (4000.0, 4000.0)] {
+        println!("native, {w}x{h}, r = {r}, k = {k}, median of {runs} runs");
+        let ours = run("poisson-tree classic", runs, w, h, r, || {
+            let mut s = Options::new(w, h, r).tries(k).build().unwrap();
+            s.fill() as usize
+        });
+        run("poisson-tree dense", runs, w, h, r, || {
+            let mut s = Options::new(w, h, r)
+                .tries(k)
+                .scheme(Scheme::Dense)
+                .build()
+                .unwrap();
+            s.fill() as usize
+        });
+        let peer = run("fast_poisson 1.0", runs, w, h, r, || {
+            fast_poisson::Poisson2D::new()
+                .with_dimensions([w, h], r)
+                .with_samples(k)
+                .iter()
+                .count()
+        });
+        println!("ratio classic / fast_poisson: {:.2}x\n", ours / peer);
+    }
+}

@@ -1,0 +1,94 @@
+//! The one error type construction can return.
+
+use core::fmt;
+
+/// Why a [`Sampler`](crate::Sampler) could not be built.
+///
+/// Options are checked once, in [`Options::build`](crate::Options::build); the step loop never
+/// validates again. [`Error::message`] is a fixed sentence that names the bad option (the wasm
+/// binding uses it, so no float formatting is linked into the `.wasm`); `Display` adds the value.
+///
+/// ```
+/// use poisson_tree::{Error, Options};
+/// let err = Options::new(100.0, 100.0, -1.0).build().unwrap_err();
+/// assert_eq!(err, Error::Radius(-1.0));
+/// assert!(err.to_string().contains("radius"));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Error {
+    /// `width` is not a finite number > 0.
+    Width(f64),
+    /// `height` is not a finite number > 0.
+    Height(f64),
+    /// `radius` is not a finite number in [`MIN_RADIUS`](crate::MIN_RADIUS), [`MAX_RADIUS`](crate::MAX_RADIUS).
+    Radius(f64),
+    /// `tries` is not in `1..=`[`MAX_TRIES`](crate::MAX_TRIES).
+    Tries(u32),
+    /// The background grid would need more than [`MAX_CELLS`](crate::MAX_CELLS) cells: the
+    /// radius is too small for the area. Holds the number of cells asked for.
+    TooManyCells(f64),
+}
+
+impl Error {
+    /// A fixed sentence naming the option and the rule it broke.
+    ///
+    /// ```
+    /// # use poisson_tree::Error;
+    /// assert_eq!(Error::Tries(0).message(), "tries must be an integer from 1 to 10000");
+    /// ```
+    #[must_use]
+    pub fn message(&self) -> &'static str {
+        match self {
+            Error::Width(_) => "width must be a finite number > 0",
+            Error::Height(_) => "height must be a finite number > 0",
+            Error::Radius(_) => "radius must be a finite number from 1e-100 to 1e100",
+            Error::Tries(_) => "tries must be an integer from 1 to 10000",
+            Error::TooManyCells(_) => {
+                "radius too small for this width and height: the grid would exceed 16777216 cells (cells = ceil(width/(radius/sqrt 2)) * ceil(height/(radius/sqrt 2)))"
+            }
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Width(v) | Error::Height(v) | Error::Radius(v) | Error::TooManyCells(v) => {
+                write!(f, "{} (got {v})", self.message())
+            }
+            Error::Tries(v) => write!(f, "{} (got {v})", self.message()),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Why [`Sampler::add_seed`](crate::Sampler::add_seed) did not place a seed. Nothing changes
+/// when a seed is refused.
+///
+/// ```
+/// use poisson_tree::{Options, SeedError};
+/// let mut s = Options::new(10.0, 10.0, 1.0).seed(1).build().unwrap();
+/// assert_eq!(s.add_seed(5.0, 5.0, 0), Ok(0));
+/// assert_eq!(s.add_seed(5.5, 5.0, 0), Err(SeedError::TooClose(0)));
+/// assert_eq!(s.add_seed(-1.0, 5.0, 0), Err(SeedError::OutOfBounds));
+/// assert_eq!(s.add_seed(f64::NAN, 5.0, 0), Err(SeedError::OutOfBounds));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SeedError {
+    /// Outside `[0, width) × [0, height)`, or not a number.
+    OutOfBounds,
+    /// Closer than `radius` to the point with this index.
+    TooClose(u32),
+}
+
+impl fmt::Display for SeedError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SeedError::OutOfBounds => f.write_str("seed is outside [0, width) x [0, height)"),
+            SeedError::TooClose(j) => write!(f, "seed is closer than radius to point {j}"),
+        }
+    }
+}
+
+impl std::error::Error for SeedError {}

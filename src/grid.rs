@@ -1,0 +1,325 @@
+//! The background grid: square cells `r/√2` wide, so a cell's diagonal is `r` and a cell can hold
+//! at most one point. Each cell stores the index of its point, or [`EMPTY`].
+//!
+//! A candidate in cell `C` can only conflict with points in the 5×5 block around `C`: a point
+//! three cells away is at least `2·r/√2 = 1.41r` away. The corners (`·`) are only just `r`
+//! away, so they are checked too rather than trusting rounding.
+//!
+//! ```text
+//!   · 2 2 2 ·      inner: C and its 8 neighbours, checked first (most conflicts are here)
+//!   2 1 1 1 2      outer: the remaining 16, only if the inner 9 are clear
+//!   2 1 C 1 2
+//!   2 1 1 1 2      each cell also stores its point's coordinates, +∞ when empty, so the
+//!   · 2 2 2 ·      check is branch-free arithmetic: (∞ - x)² is never < r²
+//! ```
+//!
+//! The grid is padded by 2 empty cells on each side, so the window needs no bounds checks. The
+//! cell is shrunk by a relative 1e-12, so two points in one cell are always closer than `r` and
+//! the distance test alone keeps "one point per cell" true.
+
+use crate::Error;
+
+/// Marks an empty cell (and, in the parent array, "no parent").
+pub const EMPTY: u32 = u32::MAX;
+
+/// The most grid cells (`ceil(w/cell) × ceil(h/cell)`, before padding) a sampler may allocate.
+/// A cell is 20 bytes (its point's `f64` coordinates and index), so the grid is at most
+/// 160 MiB; points cost 28 bytes each, at most one per cell (in practice 0.31 per cell
+/// classic, 0.44 dense). A 3840×2160 canvas at `r = 2` needs 4.2 M cells.
+pub const MAX_CELLS: u64 = 1 << 23;
+
+const PAD: usize = 2;
+
+/// The most cells a [`Grid::gather`] window holds (11 × 11), plus the one slot the branch-free
+/// append writes past the end.
+pub(crate) const NEAR_CAP: usize = 11 * 11 + 1;
+
+/// The points near one active point, structure-of-arrays so the test vectorises.
+#[derive(Clone)]
+pub(crate) struct Near {
+    xs: [f64; NEAR_CAP],
+    ys: [f64; NEAR_CAP],
+    len: usize,
+}
+
+impl core::fmt::Debug for Near {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "Near({} points)", self.len)
+    }
+}
+
+impl Near {
+    pub(crate) fn new() -> Near {
+        Near {
+            xs: [0.0; NEAR_CAP],
+            ys: [0.0; NEAR_CAP],
+            len: 0,
+        }
+    }
+
+    /// Whether any gathered point is closer than `sqrt(r2)` to `(x, y)`. `hint` is the point
+    /// that blocked the previous candidate: the dense scheme walks round the circle, and one
+    /// neighbour blocks an arc spanning several candidates, so it is tried first. The answer
+    /// is the same either way; only the work differs.
+    #[inline]
+    pub(crate) fn blocked(&self, x: f64, y: f64, r2: f64, hint: &mut usize) -> bool {
+        let close = |i: usize| {
+            let (dx, dy) = (self.xs[i] - x, self.ys[i] - y);
+            dx * dx + dy * dy < r2
+        };
+        if *hint < self.len && close(*hint) {
+            return true;
+        }
+        match (0..self.len).find(|&i| close(i)) {
+            Some(i) => {
+                *hint = i;
+                true
+            }
+            None => false,
+        }
+    }
+}
+
+/// Coordinates of an empty cell: every distance to it is infinite.
+const FAR: [f64; 2] = [f64::INFINITY, f64::INFINITY];
+
+#[derive(Debug, Clone)]
+pub(crate) struct Grid {
+    /// Point index per cell, `EMPTY` if none.
+    cells: Vec<u32>,
+    /// Point coordinates per cell, `FAR` if none: what the hot check reads.
+    xy: Vec<[f64; 2]>,
+    stride: usize,
+    cols: usize,
+    rows: usize,
+    inv_cell: f64,
+    cell: f64,
+}
+
+impl Grid {
+    pub(crate) fn new(width: f64, height: f64, radius: f64) -> Result<Grid, Error> {
+        let cell = radius / core::f64::consts::SQRT_2 * (1.0 - 1e-12);
+        let cols = (width / cell).ceil().max(1.0);
+        let rows = (height / cell).ceil().max(1.0);
+        let total = cols * rows;
+        if total > MAX_CELLS as f64 {
+            return Err(Error::TooManyCells(total));
+        }
+        let (cols, rows) = (cols as usize, rows as usize);
+        let stride = cols + 2 * PAD;
+        Ok(Grid {
+            cells: vec![EMPTY; stride * (rows + 2 * PAD)],
+            xy: vec![FAR; stride * (rows + 2 * PAD)],
+            stride,
+            cols,
+            rows,
+            inv_cell: 1.0 / cell,
+            cell,
+        })
+    }
+
+    /// Column and row of an in-bounds position.
+    #[inline]
+    pub(crate) fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
+        // `as` saturates, and `min` guards x*inv_cell rounding up to `cols` when x is just below w.
+        let i = ((x * self.inv_cell) as usize).min(self.cols - 1);
+        let j = ((y * self.inv_cell) as usize).min(self.rows - 1);
+        (i, j)
+    }
+
+    #[inline]
+    fn slot(&self, x: f64, y: f64) -> usize {
+        let (i, j) = self.cell_of(x, y);
+        (j + PAD) * self.stride + i + PAD
+    }
+
+    #[inline]
+    pub(crate) fn insert(&mut self, x: f64, y: f64, index: u32) {
+        let s = self.slot(x, y);
+        self.cells[s] = index;
+        self.xy[s] = [x, y];
+    }
+
+    pub(crate) fn clear(&mut self) {
+        self.cells.fill(EMPTY);
+        self.xy.fill(FAR);
+    }
+
+    /// Copy into `near` every point within `sqrt(max_d2)` of `(x, y)` among the cells at most
+    /// `reach` away. One pass per step; the candidates then test only this short list.
+    #[inline]
+    pub(crate) fn gather(&self, x: f64, y: f64, reach: usize, max_d2: f64, near: &mut Near) {
+        let (i, j) = self.cell_of(x, y);
+        let (i0, i1) = (i.saturating_sub(reach), (i + reach).min(self.cols - 1));
+        let (j0, j1) = (j.saturating_sub(reach), (j + reach).min(self.rows - 1));
+        assert!(reach <= 5, "the gather window is at most 11 x 11 cells");
+        let mut len = 0;
+        for row in j0..=j1 {
+            let base = (row + PAD) * self.stride + PAD;
+            for c in &self.xy[base + i0..=base + i1] {
+                let (dx, dy) = (c[0] - x, c[1] - y);
+                // Branch-free append: always write, advance only when it is in range.
+                // SAFETY: the window has at most 11 × 11 = NEAR_CAP - 1 cells (asserted above),
+                // so `len` < NEAR_CAP here.
+                unsafe {
+                    *near.xs.get_unchecked_mut(len) = c[0];
+                    *near.ys.get_unchecked_mut(len) = c[1];
+                }
+                len += usize::from(dx * dx + dy * dy < max_d2);
+            }
+        }
+        near.len = len;
+    }
+
+    /// Whether a point closer than `sqrt(r2)` is stored near `(x, y)` (in bounds): the classic
+    /// scheme's hot path. An occupied centre cell always blocks (its diagonal is under `r`);
+    /// then the 8 neighbours and the outer 16, each group branch-free.
+    #[inline]
+    pub(crate) fn blocked(&self, x: f64, y: f64, r2: f64) -> bool {
+        let s = self.slot(x, y);
+        let st = self.stride;
+        // The window is s ± (2·stride + 2); the padding of 2 cells on every side keeps all of it
+        // inside the arrays for any in-bounds (x, y). Checked once here, not per cell.
+        assert!(
+            s >= 2 * st + 2 && s + 2 * st + 2 < self.xy.len() && self.cells.len() == self.xy.len()
+        );
+        // SAFETY: every index below lies in [s - 2·st - 2, s + 2·st + 2], asserted in range.
+        unsafe {
+            if *self.cells.get_unchecked(s) != EMPTY {
+                return true;
+            }
+            let any = |from: usize, len: usize| {
+                self.xy
+                    .get_unchecked(from..from + len)
+                    .iter()
+                    .fold(false, |hit, c| {
+                        let (dx, dy) = (c[0] - x, c[1] - y);
+                        hit | (dx * dx + dy * dy < r2)
+                    })
+            };
+            if any(s - st - 1, 3) | any(s - 1, 3) | any(s + st - 1, 3) {
+                return true;
+            }
+            any(s - 2 * st - 2, 5)
+                | any(s + 2 * st - 2, 5)
+                | any(s - st - 2, 1)
+                | any(s - st + 2, 1)
+                | any(s - 2, 1)
+                | any(s + 2, 1)
+                | any(s + st - 2, 1)
+                | any(s + st + 2, 1)
+        }
+    }
+
+    /// The point closer than `sqrt(r2)` to `(x, y)` (in bounds), if any: the lowest index
+    /// among them. The cold path, for reports ([`Outcome::TooClose`](crate::Outcome), seeds).
+    pub(crate) fn conflict(&self, x: f64, y: f64, r2: f64, positions: &[f64]) -> Option<u32> {
+        let mut found = None;
+        self.find_near(x, y, 2, |j| {
+            let (dx, dy) = (
+                positions[2 * j as usize] - x,
+                positions[2 * j as usize + 1] - y,
+            );
+            if dx * dx + dy * dy < r2 && found.is_none_or(|f| j < f) {
+                found = Some(j);
+            }
+            false
+        });
+        found
+    }
+
+    /// The first point index stored within `reach` cells of the cell of `(x, y)` for which `f`
+    /// says yes. Bounds-checked: it is for the rare path (the edge-crossing test).
+    pub(crate) fn find_near(
+        &self,
+        x: f64,
+        y: f64,
+        reach: usize,
+        mut f: impl FnMut(u32) -> bool,
+    ) -> Option<u32> {
+        let (i, j) = self.cell_of(x, y);
+        let (i0, i1) = (i.saturating_sub(reach), (i + reach).min(self.cols - 1));
+        let (j0, j1) = (j.saturating_sub(reach), (j + reach).min(self.rows - 1));
+        for row in j0..=j1 {
+            let base = (row + PAD) * self.stride + PAD;
+            for &p in &self.cells[base + i0..=base + i1] {
+                if p != EMPTY && f(p) {
+                    return Some(p);
+                }
+            }
+        }
+        None
+    }
+
+    /// The stored point nearest to `(x, y)`, any position (ties: lower index). Searches square
+    /// rings of cells outward from the query's (clamped) cell; a point in ring `d` is at least
+    /// `(d - 1)·cell` away, so the search stops once the best distance is within `d·cell`.
+    pub(crate) fn nearest(&self, x: f64, y: f64, positions: &[f64]) -> Option<u32> {
+        if positions.is_empty() {
+            return None;
+        }
+        let clamp = |v: f64, n: usize| {
+            if v.is_nan() {
+                0
+            } else {
+                ((v * self.inv_cell).max(0.0) as usize).min(n - 1)
+            }
+        };
+        let (ci, cj) = (clamp(x, self.cols) as isize, clamp(y, self.rows) as isize);
+        let mut best: Option<(f64, u32)> = None;
+        let consider = |i: isize, j: isize, best: &mut Option<(f64, u32)>| {
+            if i < 0 || j < 0 || i >= self.cols as isize || j >= self.rows as isize {
+                return;
+            }
+            let p = self.cells[(j as usize + PAD) * self.stride + i as usize + PAD];
+            if p == EMPTY {
+                return;
+            }
+            let dx = positions[2 * p as usize] - x;
+            let dy = positions[2 * p as usize + 1] - y;
+            let d2 = dx * dx + dy * dy;
+            if best.is_none_or(|(b, bi)| d2 < b || (d2 == b && p < bi)) {
+                *best = Some((d2, p));
+            }
+        };
+        let last = self.cols.max(self.rows) as isize;
+        for d in 0..=last {
+            if d == 0 {
+                consider(ci, cj, &mut best);
+            } else {
+                for k in -d..=d {
+                    consider(ci + k, cj - d, &mut best);
+                    consider(ci + k, cj + d, &mut best);
+                }
+                for k in 1 - d..d {
+                    consider(ci - d, cj + k, &mut best);
+                    consider(ci + d, cj + k, &mut best);
+                }
+            }
+            if let Some((b, _)) = best {
+                let reach = d as f64 * self.cell;
+                if b <= reach * reach {
+                    break;
+                }
+            }
+        }
+        best.map(|(_, i)| i)
+    }
+
+    pub(crate) fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
+    pub(crate) fn cols(&self) -> usize {
+        self.cols
+    }
+
+    pub(crate) fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Bytes held by the cell array.
+    pub(crate) fn bytes(&self) -> usize {
+        self.cells.len() * 4
+    }
+}

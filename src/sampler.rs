@@ -1,0 +1,615 @@
+//! The sampler: options, the step, the batch helpers built on it, seeds and groups.
+
+use rand::SeedableRng;
+use rand::rngs::Xoshiro128PlusPlus;
+
+use crate::candidates::{self, DENSE_EPSILON, Rotation, Scheme};
+use crate::grid::{EMPTY, Grid, Near};
+use crate::trace::{NoTrace, Outcome, Tracer};
+use crate::{Error, SeedError};
+
+/// The largest `tries` (`k`) accepted. One step tries at most this many candidates, so a single
+/// call can never stall a frame.
+pub const MAX_TRIES: u32 = 10_000;
+/// The smallest radius accepted (`r²` must stay a normal float).
+pub const MIN_RADIUS: f64 = 1e-100;
+/// The largest radius accepted (`4r²` must stay finite).
+pub const MAX_RADIUS: f64 = 1e100;
+
+/// How to build a [`Sampler`]: the domain `[0, width) × [0, height)`, the minimum distance
+/// `radius`, and the optional settings. Chain the setters, then [`build`](Options::build).
+///
+/// ```
+/// use poisson_tree::{Options, Scheme};
+/// let mut s = Options::new(200.0, 100.0, 5.0)
+///     .tries(30)
+///     .seed(42)
+///     .scheme(Scheme::Classic)
+///     .non_crossing(true)
+///     .build()?;
+/// assert!(s.fill() > 100);
+/// # Ok::<(), poisson_tree::Error>(())
+/// ```
+#[must_use]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    width: f64,
+    height: f64,
+    radius: f64,
+    tries: u32,
+    seed: Option<u64>,
+    scheme: Scheme,
+    non_crossing: bool,
+}
+
+impl Options {
+    /// Domain size and minimum distance; `tries = 30`, classic scheme, edges may cross, and
+    /// entropy from the operating system (or `crypto.getRandomValues` in wasm).
+    pub fn new(width: f64, height: f64, radius: f64) -> Options {
+        Options {
+            width,
+            height,
+            radius,
+            tries: 30,
+            seed: None,
+            scheme: Scheme::Classic,
+            non_crossing: false,
+        }
+    }
+
+    /// `k`: candidates tried around an active point before it retires (1 to [`MAX_TRIES`]).
+    pub fn tries(mut self, tries: u32) -> Options {
+        self.tries = tries;
+        self
+    }
+
+    /// Seed the generator: the same seed gives the same points, natively and in wasm.
+    pub fn seed(mut self, seed: u64) -> Options {
+        self.seed = Some(seed);
+        self
+    }
+
+    /// The candidate scheme; [`Scheme::Classic`] by default.
+    pub fn scheme(mut self, scheme: Scheme) -> Options {
+        self.scheme = scheme;
+        self
+    }
+
+    /// Reject a classic candidate whose edge to its parent would properly cross an existing
+    /// edge, so the forest is planar. The dense scheme never crosses and ignores this.
+    pub fn non_crossing(mut self, on: bool) -> Options {
+        self.non_crossing = on;
+        self
+    }
+
+    /// Check the options (once: the step never validates again) and allocate the grid.
+    ///
+    /// ```
+    /// use poisson_tree::{Error, Options};
+    /// assert!(matches!(Options::new(f64::NAN, 1.0, 1.0).build(), Err(Error::Width(w)) if w.is_nan()));
+    /// assert!(matches!(Options::new(1e6, 1e6, 0.01).build(), Err(Error::TooManyCells(_))));
+    /// assert!(matches!(Options::new(10.0, 10.0, 1.0).tries(0).build(), Err(Error::Tries(0))));
+    /// ```
+    pub fn build(self) -> Result<Sampler, Error> {
+        let positive = |v: f64| v.is_finite() && v > 0.0;
+        if !positive(self.width) {
+            return Err(Error::Width(self.width));
+        }
+        if !positive(self.height) {
+            return Err(Error::Height(self.height));
+        }
+        if !(self.radius >= MIN_RADIUS && self.radius <= MAX_RADIUS) {
+            return Err(Error::Radius(self.radius));
+        }
+        if self.tries == 0 || self.tries > MAX_TRIES {
+            return Err(Error::Tries(self.tries));
+        }
+        let grid = Grid::new(self.width, self.height, self.radius)?;
+        // No seed: 64 bits of entropy. Should the platform have none, fall back to a fixed seed
+        // rather than fail: the points are still valid, only repeatable.
+        let seed = self
+            .seed
+            .unwrap_or_else(|| getrandom::u64().unwrap_or(0x9e37_79b9_7f4a_7c15));
+        Ok(Sampler {
+            width: self.width,
+            height: self.height,
+            radius: self.radius,
+            r2: self.radius * self.radius,
+            tries: self.tries,
+            scheme: self.scheme,
+            non_crossing: self.non_crossing && self.scheme == Scheme::Classic,
+            rotation: Rotation::new(self.tries),
+            grid,
+            positions: Vec::new(),
+            parents: Vec::new(),
+            groups: Vec::new(),
+            active: Vec::new(),
+            iterations: 0,
+            rng: Xoshiro128PlusPlus::seed_from_u64(seed),
+            near: Box::new(Near::new()),
+        })
+    }
+}
+
+/// A point the sampler placed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// Its index in [`Sampler::positions`] (`x` at `2·index`, `y` at `2·index + 1`).
+    pub index: u32,
+    /// Position.
+    pub x: f64,
+    /// Position.
+    pub y: f64,
+    /// The active point it grew from; `None` for a seed.
+    pub parent: Option<u32>,
+    /// Inherited from the parent; a seed's group is the one it was added with.
+    pub group: u32,
+}
+
+/// What one call of [`Sampler::step`] did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Step {
+    /// A point was placed: a candidate around an active point, or the automatic first seed.
+    Accepted(Point),
+    /// The active point with this index failed `k` times and left the active list.
+    Retired(u32),
+    /// The active list is empty: nothing more fits (until a seed is added).
+    Done,
+}
+
+/// An incremental Bridson sampler over `[0, width) × [0, height)`.
+///
+/// State lives in flat arrays, indexed by point:
+///
+/// ```
+/// use poisson_tree::Options;
+/// let mut s = Options::new(100.0, 100.0, 4.0).seed(1).build().unwrap();
+/// s.fill();
+/// let (pos, parents, groups) = (s.positions(), s.parents(), s.groups());
+/// for i in 0..s.len() {
+///     let (x, y) = (pos[2 * i], pos[2 * i + 1]);
+///     let parent = parents[i]; // poisson_tree::NO_PARENT (u32::MAX; -1 in JS's Int32Array) for seeds
+///     assert!(x < 100.0 && y < 100.0 && groups[i] == 0);
+///     assert!(parent == poisson_tree::NO_PARENT || (parent as usize) < i);
+/// }
+/// ```
+#[derive(Debug, Clone)]
+pub struct Sampler {
+    width: f64,
+    height: f64,
+    radius: f64,
+    r2: f64,
+    tries: u32,
+    scheme: Scheme,
+    non_crossing: bool,
+    rotation: Rotation,
+    grid: Grid,
+    positions: Vec<f64>,
+    parents: Vec<u32>,
+    groups: Vec<u32>,
+    active: Vec<u32>,
+    iterations: u64,
+    rng: Xoshiro128PlusPlus,
+    /// Scratch for the step: the points near the active point (boxed: 2 KiB, reused).
+    near: Box<Near>,
+}
+
+/// The parent of a seed in [`Sampler::parents`].
+pub const NO_PARENT: u32 = EMPTY;
+
+impl Sampler {
+    /// One iteration of Bridson's step 2: pick a uniformly random active point, try up to `k`
+    /// candidates around it, and accept the first that fits or retire the point. With no points
+    /// at all, the first call places a seed uniformly at random instead (group 0).
+    ///
+    /// ```
+    /// use poisson_tree::{Options, Step};
+    /// let mut s = Options::new(10.0, 10.0, 1.0).seed(5).build().unwrap();
+    /// assert!(matches!(s.step(), Step::Accepted(p) if p.parent.is_none()));
+    /// while s.step() != Step::Done {}
+    /// assert!(s.is_done() && s.active().is_empty());
+    /// ```
+    #[inline]
+    pub fn step(&mut self) -> Step {
+        self.step_traced(&mut NoTrace)
+    }
+
+    /// [`step`](Sampler::step), reporting the active point and every candidate to `tracer`.
+    pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        if self.active.is_empty() {
+            if !self.positions.is_empty() {
+                return Step::Done;
+            }
+            tracer.begin(None);
+            let x = candidates::unit(&mut self.rng) * self.width;
+            let y = candidates::unit(&mut self.rng) * self.height;
+            tracer.tried(x, y, Outcome::Accepted);
+            self.iterations += 1;
+            return Step::Accepted(self.push(x, y, NO_PARENT, 0));
+        }
+        self.iterations += 1;
+        let slot = candidates::below(&mut self.rng, self.active.len() as u32) as usize;
+        let parent = self.active[slot];
+        tracer.begin(Some(parent));
+        let (px, py) = self.xy(parent);
+        // Dense: every candidate lies r(1+ε) from p, so a point that can reject one lies within
+        // r(2+ε) of p, at most 3 cells away (a cell is r/√2). Gather those (~10) once; each
+        // candidate then tests that list, not 25 cells. The 1e-9 margin keeps it conservative.
+        if self.scheme == Scheme::Dense {
+            let reach = 2.0 + DENSE_EPSILON;
+            let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
+            self.grid.gather(px, py, 3, max_d2, &mut self.near);
+        }
+        let mut hint = 0;
+        let mut dir = match self.scheme {
+            Scheme::Classic => (0.0, 0.0),
+            Scheme::Dense => {
+                let (ux, uy) = candidates::direction(&mut self.rng);
+                let d = self.radius * (1.0 + DENSE_EPSILON);
+                (ux * d, uy * d)
+            }
+        };
+        for _ in 0..self.tries {
+            let (dx, dy) = match self.scheme {
+                Scheme::Classic => candidates::annulus(&mut self.rng, self.radius, self.r2),
+                Scheme::Dense => {
+                    let d = dir;
+                    dir = self.rotation.apply(dir);
+                    d
+                }
+            };
+            let (x, y) = (px + dx, py + dy);
+            if !self.in_bounds(x, y) {
+                tracer.tried(x, y, Outcome::OutOfBounds);
+                continue;
+            }
+            let blocked = match self.scheme {
+                Scheme::Classic => self.grid.blocked(x, y, self.r2),
+                Scheme::Dense => self.near.blocked(x, y, self.r2, &mut hint),
+            };
+            if blocked {
+                if T::DETAIL {
+                    // Cold: only traced steps ask which point it was.
+                    let j = self.grid.conflict(x, y, self.r2, &self.positions);
+                    tracer.tried(x, y, Outcome::TooClose(j.unwrap_or(NO_PARENT)));
+                }
+                continue;
+            }
+            if self.non_crossing {
+                if let Some(b) = self.crossing(px, py, x, y) {
+                    tracer.tried(x, y, Outcome::Crosses(b));
+                    continue;
+                }
+            }
+            tracer.tried(x, y, Outcome::Accepted);
+            let group = self.groups[parent as usize];
+            return Step::Accepted(self.push(x, y, parent, group));
+        }
+        self.active.swap_remove(slot);
+        Step::Retired(parent)
+    }
+
+    /// Step until `n` more points were accepted or the sampler is done; returns how many were.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// assert_eq!(s.step_points(50), 50);
+    /// assert_eq!(s.len(), 50);
+    /// ```
+    pub fn step_points(&mut self, n: u32) -> u32 {
+        let mut accepted = 0;
+        while accepted < n {
+            match self.step() {
+                Step::Accepted(_) => accepted += 1,
+                Step::Retired(_) => {}
+                Step::Done => break,
+            }
+        }
+        accepted
+    }
+
+    /// Run up to `n` iterations (steps that accept or retire); returns how many points were
+    /// accepted. Stops early when done.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// let accepted = s.step_iterations(100);
+    /// assert_eq!(s.iterations(), 100);
+    /// assert!(accepted > 0 && accepted <= 100);
+    /// ```
+    pub fn step_iterations(&mut self, n: u32) -> u32 {
+        let mut accepted = 0;
+        for _ in 0..n {
+            match self.step() {
+                Step::Accepted(_) => accepted += 1,
+                Step::Retired(_) => {}
+                Step::Done => break,
+            }
+        }
+        accepted
+    }
+
+    /// Step until done; returns how many points were accepted.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// let n = s.fill();
+    /// assert_eq!(n as usize, s.len());
+    /// assert!(s.is_done());
+    /// ```
+    pub fn fill(&mut self) -> u32 {
+        self.step_points(u32::MAX)
+    }
+
+    /// Place a seed at `(x, y)` in `group`, unless it is out of bounds or closer than `radius`
+    /// to a point. Works at any time: before the first step, mid-run, or after saturation
+    /// (the seed becomes active, so stepping resumes). Returns the new point's index.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// s.fill();
+    /// assert!(s.add_seed(50.0, 50.0, 7).is_err()); // saturated: every spot is within r of a point
+    /// ```
+    pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> Result<u32, SeedError> {
+        if !self.in_bounds(x, y) {
+            return Err(SeedError::OutOfBounds);
+        }
+        if let Some(j) = self.grid.conflict(x, y, self.r2, &self.positions) {
+            return Err(SeedError::TooClose(j));
+        }
+        Ok(self.push(x, y, NO_PARENT, group).index)
+    }
+
+    /// Forget every point and start over with the same options. The generator is not reseeded,
+    /// so the next run differs; the arrays keep their capacity, so a looping animation reuses
+    /// its memory instead of growing.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// s.fill();
+    /// s.reset();
+    /// assert!(s.is_empty() && !s.is_done() && s.iterations() == 0);
+    /// ```
+    pub fn reset(&mut self) {
+        self.grid.clear();
+        self.positions.clear();
+        self.parents.clear();
+        self.groups.clear();
+        self.active.clear();
+        self.iterations = 0;
+    }
+
+    /// Positions, flat: `[x0, y0, x1, y1, …]`.
+    #[must_use]
+    pub fn positions(&self) -> &[f64] {
+        &self.positions
+    }
+
+    /// Parent index of each point; [`NO_PARENT`] for seeds. A parent's index is always
+    /// smaller than its child's, so the edges form a forest.
+    #[must_use]
+    pub fn parents(&self) -> &[u32] {
+        &self.parents
+    }
+
+    /// Group of each point (a seed's, inherited by its descendants).
+    #[must_use]
+    pub fn groups(&self) -> &[u32] {
+        &self.groups
+    }
+
+    /// The active list, in its internal order (retiring swaps the last entry into the gap).
+    #[must_use]
+    pub fn active(&self) -> &[u32] {
+        &self.active
+    }
+
+    /// Point `i`, or `None` past the end.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// s.add_seed(1.0, 2.0, 9).unwrap();
+    /// let p = s.point(0).unwrap();
+    /// assert_eq!((p.x, p.y, p.parent, p.group), (1.0, 2.0, None, 9));
+    /// assert!(s.point(1).is_none());
+    /// ```
+    #[must_use]
+    pub fn point(&self, i: usize) -> Option<Point> {
+        let parent = *self.parents.get(i)?;
+        Some(Point {
+            index: i as u32,
+            x: self.positions[2 * i],
+            y: self.positions[2 * i + 1],
+            parent: (parent != NO_PARENT).then_some(parent),
+            group: self.groups[i],
+        })
+    }
+
+    /// Number of points.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.parents.len()
+    }
+
+    /// No points yet.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.parents.is_empty()
+    }
+
+    /// Nothing is active and there are points: [`step`](Sampler::step) returns [`Step::Done`].
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        self.active.is_empty() && !self.positions.is_empty()
+    }
+
+    /// Steps that accepted or retired since construction or [`reset`](Sampler::reset).
+    #[must_use]
+    pub fn iterations(&self) -> u64 {
+        self.iterations
+    }
+
+    /// Domain width.
+    #[must_use]
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// Domain height.
+    #[must_use]
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// Minimum distance between points.
+    #[must_use]
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Candidates per active point (`k`).
+    #[must_use]
+    pub fn tries(&self) -> u32 {
+        self.tries
+    }
+
+    /// The candidate scheme.
+    #[must_use]
+    pub fn scheme(&self) -> Scheme {
+        self.scheme
+    }
+
+    /// Whether crossing edges are rejected (always `false` for the dense scheme, which cannot
+    /// cross).
+    #[must_use]
+    pub fn non_crossing(&self) -> bool {
+        self.non_crossing
+    }
+
+    /// Side of a grid cell: `radius / √2`, shrunk by a relative 1e-12 so that two points in one
+    /// cell are always closer than `radius`.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 50.0, 2.0).seed(1).build().unwrap();
+    /// assert!((s.cell_size() - 2.0 / 2f64.sqrt()).abs() < 1e-9);
+    /// assert_eq!(s.grid_size(), (71, 36));
+    /// ```
+    #[must_use]
+    pub fn cell_size(&self) -> f64 {
+        self.grid.cell_size()
+    }
+
+    /// Grid columns and rows (without padding).
+    #[must_use]
+    pub fn grid_size(&self) -> (usize, usize) {
+        (self.grid.cols(), self.grid.rows())
+    }
+
+    /// Column and row of the grid cell holding `(x, y)`, or `None` out of bounds.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 50.0, 2.0).seed(1).build().unwrap();
+    /// assert_eq!(s.cell_of(0.0, 0.0), Some((0, 0)));
+    /// assert_eq!(s.cell_of(100.0, 0.0), None);
+    /// ```
+    #[must_use]
+    pub fn cell_of(&self, x: f64, y: f64) -> Option<(usize, usize)> {
+        self.in_bounds(x, y).then(|| self.grid.cell_of(x, y))
+    }
+
+    /// The point nearest to `(x, y)` (any position; ties go to the lower index), found through
+    /// the grid by searching rings of cells outward. `None` when there are no points.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// assert_eq!(s.nearest(5.0, 5.0), None);
+    /// s.add_seed(10.0, 10.0, 0).unwrap();
+    /// s.add_seed(90.0, 90.0, 0).unwrap();
+    /// assert_eq!(s.nearest(20.0, 30.0), Some(0));
+    /// assert_eq!(s.nearest(1e9, 1e9), Some(1));
+    /// ```
+    #[must_use]
+    pub fn nearest(&self, x: f64, y: f64) -> Option<u32> {
+        self.grid.nearest(x, y, &self.positions)
+    }
+
+    /// Bytes held by the grid and the point arrays (their capacity), the memory that scales with
+    /// the canvas. Bounded by the grid cap: see [`MAX_CELLS`](crate::MAX_CELLS).
+    #[must_use]
+    pub fn memory_bytes(&self) -> usize {
+        self.grid.bytes()
+            + self.positions.capacity() * 8
+            + (self.parents.capacity() + self.groups.capacity() + self.active.capacity()) * 4
+    }
+
+    #[inline]
+    fn in_bounds(&self, x: f64, y: f64) -> bool {
+        // Written so that NaN fails every comparison and lands out of bounds.
+        x >= 0.0 && x < self.width && y >= 0.0 && y < self.height
+    }
+
+    #[inline]
+    fn xy(&self, i: u32) -> (f64, f64) {
+        (
+            self.positions[2 * i as usize],
+            self.positions[2 * i as usize + 1],
+        )
+    }
+
+    fn push(&mut self, x: f64, y: f64, parent: u32, group: u32) -> Point {
+        let index = self.parents.len() as u32;
+        self.positions.extend_from_slice(&[x, y]);
+        self.parents.push(parent);
+        self.groups.push(group);
+        self.grid.insert(x, y, index);
+        self.active.push(index);
+        Point {
+            index,
+            x,
+            y,
+            parent: (parent != NO_PARENT).then_some(parent),
+            group,
+        }
+    }
+
+    /// The child end of an existing edge that the edge `p → c` would properly cross.
+    ///
+    /// A crossing point X lies on `p → c`, within `|pc|/2 < r` of its midpoint m, and within
+    /// `|ab| < 2r` of the child b of the crossed edge `a → b`; so b is within `3r` of m, at most
+    /// 5 cells (`3r / (r/√2) = 4.24`, plus the cell m sits in) from m's cell.
+    fn crossing(&self, px: f64, py: f64, cx: f64, cy: f64) -> Option<u32> {
+        let (mx, my) = ((px + cx) * 0.5, (py + cy) * 0.5);
+        self.grid.find_near(mx, my, 5, |b| {
+            let a = self.parents[b as usize];
+            if a == NO_PARENT {
+                return false;
+            }
+            let (ax, ay) = self.xy(a);
+            let (bx, by) = self.xy(b);
+            crate::geometry::segments_cross((px, py), (cx, cy), (ax, ay), (bx, by))
+        })
+    }
+}
+
+/// Yields each accepted point, stepping as needed; ends when the sampler is done.
+///
+/// ```
+/// use poisson_tree::Options;
+/// let s = Options::new(50.0, 50.0, 3.0).seed(2).build().unwrap();
+/// let points: Vec<_> = s.take(10).collect();
+/// assert_eq!(points.len(), 10);
+/// assert!(points.iter().all(|p| p.index < 10));
+/// ```
+impl Iterator for Sampler {
+    type Item = Point;
+
+    fn next(&mut self) -> Option<Point> {
+        loop {
+            match self.step() {
+                Step::Accepted(p) => return Some(p),
+                Step::Retired(_) => {}
+                Step::Done => return None,
+            }
+        }
+    }
+}

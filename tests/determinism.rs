@@ -1,0 +1,86 @@
+//! Same seed, same points; step by step equals fill equals the iterator; the golden hash that
+//! the wasm build must reproduce (tests/web.rs).
+mod common;
+use common::{GOLDEN, GOLDEN_HASH, hash, validate};
+use poisson_tree::{Options, Sampler, Scheme, Step};
+
+fn build(seed: u64, scheme: Scheme) -> Sampler {
+    Options::new(250.0, 180.0, 4.0)
+        .seed(seed)
+        .scheme(scheme)
+        .build()
+        .unwrap()
+}
+
+fn digest(s: &Sampler) -> u64 {
+    hash(s.positions(), s.parents(), s.groups())
+}
+
+#[test]
+fn same_seed_same_points_different_seed_different_points() {
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        let (mut a, mut b, mut c) = (build(1, scheme), build(1, scheme), build(2, scheme));
+        a.fill();
+        b.fill();
+        c.fill();
+        assert_eq!(digest(&a), digest(&b));
+        assert_ne!(digest(&a), digest(&c));
+    }
+}
+
+#[test]
+fn stepping_one_by_one_equals_fill_and_the_iterator() {
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        let mut a = build(7, scheme);
+        let mut steps = 0;
+        while a.step() != Step::Done {
+            steps += 1;
+        }
+        let mut b = build(7, scheme);
+        let n = b.fill();
+        let c = build(7, scheme);
+        let points: Vec<_> = c.collect();
+        assert_eq!(digest(&a), digest(&b));
+        assert_eq!(points.len(), n as usize);
+        assert_eq!(a.iterations(), steps);
+        for (i, p) in points.iter().enumerate() {
+            assert_eq!(Some(*p), b.point(i));
+        }
+        let mut d = build(7, scheme);
+        while d.step_iterations(37) > 0 || !d.is_done() {}
+        assert_eq!(digest(&d), digest(&b));
+        validate(&b);
+    }
+}
+
+#[test]
+fn golden_hash_matches_the_wasm_build() {
+    let (w, h, r, seed) = GOLDEN;
+    let mut s = Options::new(w, h, r).seed(seed).build().unwrap();
+    s.add_seed(w / 2.0, h / 2.0, 4).unwrap();
+    s.fill();
+    let mut d = Options::new(w, h, r)
+        .seed(seed)
+        .scheme(Scheme::Dense)
+        .build()
+        .unwrap();
+    d.fill();
+    let got = digest(&s) ^ digest(&d).rotate_left(1);
+    assert_eq!(got, GOLDEN_HASH, "got {got:#x}");
+}
+
+#[test]
+fn reset_starts_over_with_fresh_randomness_and_no_growth() {
+    let mut s = build(3, Scheme::Classic);
+    s.fill();
+    let (first, mem) = (digest(&s), s.memory_bytes());
+    s.reset();
+    assert!(s.is_empty() && s.active().is_empty());
+    s.fill();
+    validate(&s);
+    assert_ne!(digest(&s), first);
+    assert!(
+        s.memory_bytes() <= mem * 11 / 10,
+        "memory grew across reset"
+    );
+}
