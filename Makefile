@@ -57,5 +57,5 @@ bench: pkg setup-browser
 size: pkg
 	@node tools/size.mjs
 
-picture: setup
-	cargo run --release --example picture -- docs/tree.png
+picture: pkg setup-browser
+	node tools/screenshot.mjs docs/hero.png

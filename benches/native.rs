@@ -36,8 +36,11 @@ fn main() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(7);
-    for &(w, h) in &[(1000.0, 1000.0), (4000.0, 4000.0)] {
-        println!("native, {w}x{h}, r = {r}, k = {k}, median of {runs} runs");
+    // fast_poisson takes about a minute at 4000 x 4000, so there it runs once.
+    for &(w, h, peer_runs) in &[(1000.0, 1000.0, runs), (4000.0, 4000.0, 1)] {
+        println!(
+            "native, {w}x{h}, r = {r}, k = {k}, median of {runs} runs (fast_poisson: {peer_runs})"
+        );
         let ours = run("poisson-tree classic", runs, w, h, r, || {
             let mut s = Options::new(w, h, r).tries(k).build().unwrap();
             s.fill() as usize
@@ -50,7 +53,7 @@ fn main() {
                 .unwrap();
             s.fill() as usize
         });
-        let peer = run("fast_poisson 1.0", runs, w, h, r, || {
+        let peer = run("fast_poisson 1.0", peer_runs, w, h, r, || {
             fast_poisson::Poisson2D::new()
                 .with_dimensions([w, h], r)
                 .with_samples(k)

@@ -2,20 +2,25 @@
 //! at most one point. Each cell stores the index of its point, or [`EMPTY`].
 //!
 //! A candidate in cell `C` can only conflict with points in the 5×5 block around `C`: a point
-//! three cells away is at least `2·r/√2 = 1.41r` away. The corners (`·`) are only just `r`
-//! away, so they are checked too rather than trusting rounding.
+//! three cells away is at least `2·r/√2 = 1.41r` away. Which half of `C` the candidate is in
+//! trims that to 4×4: left of `C`'s middle, column +2 is at least `1.5·r/√2 = 1.06r` away;
+//! right of it, column −2 is. Rows likewise. So the check reads 16 cells, never 25.
 //!
 //! ```text
-//!   · 2 2 2 ·      inner: C and its 8 neighbours, checked first (most conflicts are here)
-//!   2 1 1 1 2      outer: the remaining 16, only if the inner 9 are clear
-//!   2 1 C 1 2
-//!   2 1 1 1 2      each cell also stores its point's coordinates, +∞ when empty, so the
-//!   · 2 2 2 ·      check is branch-free arithmetic: (∞ - x)² is never < r²
+//!   candidate in the lower-right quarter of C:
+//!       -2  -1   0  +1  +2
+//!   -2   .   .   .   .   .        # : checked (4 rows of 4 contiguous cells)
+//!   -1   .   #   #   #   #        . : at least 1.06r away, skipped
+//!    0   .   #   C*  #   #        C : occupied => blocked at once (a cell's diagonal is < r)
+//!   +1   .   #   #   #   #
+//!   +2   .   #   #   #   #
 //! ```
 //!
-//! The grid is padded by 2 empty cells on each side, so the window needs no bounds checks. The
-//! cell is shrunk by a relative 1e-12, so two points in one cell are always closer than `r` and
-//! the distance test alone keeps "one point per cell" true.
+//! Each cell stores its point's coordinates (+∞ when empty), in separate x and y arrays, so the
+//! check is branch-free arithmetic on contiguous memory: `(∞ - x)²` is never `< r²`. The grid
+//! is padded by 2 empty cells on each side, so the window needs no bounds checks. The cell is
+//! shrunk by a relative 1e-12, so two points in one cell are always closer than `r` and the
+//! distance test alone keeps "one point per cell" true.
 
 use crate::Error;
 
@@ -80,15 +85,16 @@ impl Near {
     }
 }
 
-/// Coordinates of an empty cell: every distance to it is infinite.
-const FAR: [f64; 2] = [f64::INFINITY, f64::INFINITY];
+/// Coordinate of an empty cell: every distance to it is infinite.
+const FAR: f64 = f64::INFINITY;
 
 #[derive(Debug, Clone)]
 pub(crate) struct Grid {
     /// Point index per cell, `EMPTY` if none.
     cells: Vec<u32>,
     /// Point coordinates per cell, `FAR` if none: what the hot check reads.
-    xy: Vec<[f64; 2]>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
     stride: usize,
     cols: usize,
     rows: usize,
@@ -109,7 +115,8 @@ impl Grid {
         let stride = cols + 2 * PAD;
         Ok(Grid {
             cells: vec![EMPTY; stride * (rows + 2 * PAD)],
-            xy: vec![FAR; stride * (rows + 2 * PAD)],
+            xs: vec![FAR; stride * (rows + 2 * PAD)],
+            ys: vec![FAR; stride * (rows + 2 * PAD)],
             stride,
             cols,
             rows,
@@ -137,12 +144,14 @@ impl Grid {
     pub(crate) fn insert(&mut self, x: f64, y: f64, index: u32) {
         let s = self.slot(x, y);
         self.cells[s] = index;
-        self.xy[s] = [x, y];
+        self.xs[s] = x;
+        self.ys[s] = y;
     }
 
     pub(crate) fn clear(&mut self) {
         self.cells.fill(EMPTY);
-        self.xy.fill(FAR);
+        self.xs.fill(FAR);
+        self.ys.fill(FAR);
     }
 
     /// Copy into `near` every point within `sqrt(max_d2)` of `(x, y)` among the cells at most
@@ -156,14 +165,16 @@ impl Grid {
         let mut len = 0;
         for row in j0..=j1 {
             let base = (row + PAD) * self.stride + PAD;
-            for c in &self.xy[base + i0..=base + i1] {
-                let (dx, dy) = (c[0] - x, c[1] - y);
+            let row_x = &self.xs[base + i0..=base + i1];
+            let row_y = &self.ys[base + i0..=base + i1];
+            for (&cx, &cy) in row_x.iter().zip(row_y) {
+                let (dx, dy) = (cx - x, cy - y);
                 // Branch-free append: always write, advance only when it is in range.
                 // SAFETY: the window has at most 11 × 11 = NEAR_CAP - 1 cells (asserted above),
                 // so `len` < NEAR_CAP here.
                 unsafe {
-                    *near.xs.get_unchecked_mut(len) = c[0];
-                    *near.ys.get_unchecked_mut(len) = c[1];
+                    *near.xs.get_unchecked_mut(len) = cx;
+                    *near.ys.get_unchecked_mut(len) = cy;
                 }
                 len += usize::from(dx * dx + dy * dy < max_d2);
             }
@@ -172,43 +183,47 @@ impl Grid {
     }
 
     /// Whether a point closer than `sqrt(r2)` is stored near `(x, y)` (in bounds): the classic
-    /// scheme's hot path. An occupied centre cell always blocks (its diagonal is under `r`);
-    /// then the 8 neighbours and the outer 16, each group branch-free.
+    /// scheme's hot path. An occupied centre cell blocks at once; then the 4×4 window that the
+    /// candidate's half-cell selects (module docs), middle rows first, each row branch-free.
     #[inline]
     pub(crate) fn blocked(&self, x: f64, y: f64, r2: f64) -> bool {
-        let s = self.slot(x, y);
+        let (fx, fy) = (x * self.inv_cell, y * self.inv_cell);
+        let i = (fx as usize).min(self.cols - 1);
+        let j = (fy as usize).min(self.rows - 1);
         let st = self.stride;
-        // The window is s ± (2·stride + 2); the padding of 2 cells on every side keeps all of it
-        // inside the arrays for any in-bounds (x, y). Checked once here, not per cell.
+        let centre = (j + PAD) * st + i + PAD;
+        // Window origin: 2 cells up-left of C, or 1 when the candidate is in C's far half.
+        let i0 = i + PAD - 2 + usize::from(fx - i as f64 >= 0.5);
+        let j0 = j + PAD - 2 + usize::from(fy - j as f64 >= 0.5);
+        let origin = j0 * st + i0;
+        // Rows j0..j0+4 and columns i0..i0+4 lie inside the padding for any in-bounds point;
+        // checked once here, not per cell.
         assert!(
-            s >= 2 * st + 2 && s + 2 * st + 2 < self.xy.len() && self.cells.len() == self.xy.len()
+            origin + 3 * st + 4 <= self.xs.len()
+                && self.ys.len() == self.xs.len()
+                && centre < self.cells.len()
         );
-        // SAFETY: every index below lies in [s - 2·st - 2, s + 2·st + 2], asserted in range.
-        unsafe {
-            if *self.cells.get_unchecked(s) != EMPTY {
-                return true;
-            }
-            let any = |from: usize, len: usize| {
-                self.xy
-                    .get_unchecked(from..from + len)
-                    .iter()
-                    .fold(false, |hit, c| {
-                        let (dx, dy) = (c[0] - x, c[1] - y);
-                        hit | (dx * dx + dy * dy < r2)
-                    })
-            };
-            if any(s - st - 1, 3) | any(s - 1, 3) | any(s + st - 1, 3) {
-                return true;
-            }
-            any(s - 2 * st - 2, 5)
-                | any(s + 2 * st - 2, 5)
-                | any(s - st - 2, 1)
-                | any(s - st + 2, 1)
-                | any(s - 2, 1)
-                | any(s + 2, 1)
-                | any(s + st - 2, 1)
-                | any(s + st + 2, 1)
+        let (xs, ys) = (&self.xs, &self.ys);
+        // SAFETY: every row read is [origin + k·st, origin + k·st + 4) for k ≤ 3, asserted in range.
+        let row = |k: usize| unsafe {
+            let from = origin + k * st;
+            let (rx, ry) = (
+                xs.get_unchecked(from..from + 4),
+                ys.get_unchecked(from..from + 4),
+            );
+            rx.iter().zip(ry).fold(false, |hit, (&cx, &cy)| {
+                let (dx, dy) = (cx - x, cy - y);
+                hit | (dx * dx + dy * dy < r2)
+            })
+        };
+        // SAFETY: `centre` asserted in range.
+        if unsafe { *self.cells.get_unchecked(centre) } != EMPTY {
+            return true;
         }
+        if row(1) | row(2) {
+            return true;
+        }
+        row(0) | row(3)
     }
 
     /// The point closer than `sqrt(r2)` to `(x, y)` (in bounds), if any: the lowest index

@@ -1,0 +1,40 @@
+// Shared by the browser tests: serve the widgets on 127.0.0.1, drive Debian's Chromium with
+// playwright-core, and record console errors and any request that leaves the origin.
+import { chromium } from 'playwright-core';
+import { serve } from '../../tools/serve.mjs';
+
+export const FLAGS = [
+  '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--no-first-run', '--disable-quic', '--headless=new',
+];
+
+export async function start() {
+  const { server, url } = await serve({ port: 0 });
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
+  return {
+    url,
+    browser,
+    async close() {
+      await browser.close();
+      await new Promise((ok) => server.close(ok));
+    },
+  };
+}
+
+/** A new page that records problems: console errors, page errors, requests to other origins. */
+export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 } } = {}) {
+  const context = await env.browser.newContext({ viewport, reducedMotion, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const problems = [];
+  const origin = new URL(env.url).origin;
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('request', (r) => {
+    const u = r.url();
+    if (!u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:')) problems.push(`external request: ${u}`);
+  });
+  await page.goto(env.url + path);
+  return { page, context, problems };
+}

@@ -1,0 +1,204 @@
+// <poisson-tree> in headless Chromium, on pages served from 127.0.0.1 under the strict CSP
+// (script-src 'self' 'wasm-unsafe-eval'), which tools/serve.mjs sends with every page.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open } from './helpers.mjs';
+
+let env;
+before(async () => (env = await start()));
+after(async () => env?.close());
+
+const hero = (page, fn, arg) => page.evaluate(([src, a]) => new Function('el', 'a', src)(document.querySelector('poisson-tree'), a), [fn, arg]);
+const ready = (page) => page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler?.length > 0);
+const saturated = (page, timeout = 30000) => page.waitForFunction(() => document.querySelector('poisson-tree').state === 'saturated', null, { timeout });
+
+/** Pixels of the element's canvas that differ from its background. */
+const drawnPixels = (page) =>
+  hero(page, `
+    const c = el.shadowRoot.querySelector('canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 13) + Math.abs(d[i + 1] - 17) + Math.abs(d[i + 2] - 23) > 30) n++;
+    return n;`);
+
+/** Count, near (x, y), pixels whose colour is (closest to) each palette entry. */
+const coloursNear = (page, x, y, half) =>
+  hero(page, `
+    const [x, y, half] = a;
+    const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
+    const pal = el.palette.map(hex);
+    const c = el.shadowRoot.querySelector('canvas');
+    const d = c.getContext('2d').getImageData(x - half, y - half, 2 * half, 2 * half).data;
+    const counts = pal.map(() => 0);
+    for (let i = 0; i < d.length; i += 4) {
+      // Only near-solid line pixels: each channel within 24 of a palette colour.
+      pal.forEach((p, k) => { if (p.every((v, j) => Math.abs(v - d[i + j]) < 24)) counts[k]++; });
+    }
+    return counts;`, [x, y, half]);
+
+/** No two parent->child edges cross: brute force over a hash grid, from the sampler's state. */
+const crossings = (page) =>
+  hero(page, `
+    const s = el.sampler, P = s.positions, par = s.parents, n = s.length, cell = 4 * s.radius;
+    const key = (i) => Math.floor(P[2 * i] / cell) + ',' + Math.floor(P[2 * i + 1] / cell);
+    const grid = new Map();
+    for (let i = 0; i < n; i++) { const k = key(i); if (!grid.has(k)) grid.set(k, []); grid.get(k).push(i); }
+    const o = (a, b, c) => (P[2*b] - P[2*a]) * (P[2*c+1] - P[2*a+1]) - (P[2*b+1] - P[2*a+1]) * (P[2*c] - P[2*a]);
+    const cross = (a, b, c, d) => { const d1 = o(a, b, c), d2 = o(a, b, d), d3 = o(c, d, a), d4 = o(c, d, b);
+      return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)); };
+    let found = 0, edges = 0;
+    for (let i = 0; i < n; i++) {
+      if (par[i] < 0) continue;
+      edges++;
+      const cx = Math.floor(P[2 * i] / cell), cy = Math.floor(P[2 * i + 1] / cell);
+      for (let dx = -1; dx <= 1; dx++) for (let dy = -1; dy <= 1; dy++)
+        for (const j of grid.get((cx + dx) + ',' + (cy + dy)) ?? [])
+          if (j > i && par[j] >= 0 && cross(par[i], i, par[j], j)) found++;
+    }
+    return { found, edges };`);
+
+test('the hero loads cleanly, grows frame over frame and saturates', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await ready(page);
+  const a = await drawnPixels(page);
+  await page.waitForTimeout(400);
+  const b = await drawnPixels(page);
+  await page.waitForTimeout(400);
+  const c = await drawnPixels(page);
+  assert.ok(a < b && b < c, `drawn pixels should grow: ${a}, ${b}, ${c}`);
+  await hero(page, `el.setAttribute('speed', '50000')`);
+  await saturated(page);
+  const s = await hero(page, `return { n: el.sampler.length, done: el.sampler.isDone, w: el.sampler.width }`);
+  assert.ok(s.done && s.n > 3000, JSON.stringify(s));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('clicks plant their own colours, side by side, and no edges cross', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await ready(page);
+  await hero(page, `el.setAttribute('line-width', '3')`);
+  const clicks = [[150, 130], [800, 420]];
+  for (const [x, y] of clicks) await page.mouse.click(x, y);
+  await page.waitForTimeout(500); // a few frames
+  const near = [];
+  for (const [x, y] of clicks) near.push(await coloursNear(page, x, y, 12));
+  // Click k is group k + 1: its colour is palette[k + 1], and the other click's is absent.
+  assert.ok(near[0][1] > 5 && near[0][2] === 0, `first click: ${near[0]}`);
+  assert.ok(near[1][2] > 5 && near[1][1] === 0, `second click: ${near[1]}`);
+  await hero(page, `el.setAttribute('speed', '50000')`);
+  await saturated(page);
+  const groups = await hero(page, `const g = {}; for (const v of el.sampler.groups) g[v] = (g[v] ?? 0) + 1; return g;`);
+  assert.ok(groups[1] > 100 && groups[2] > 100, JSON.stringify(groups));
+  // Every drawn pixel is a blend of the background and a palette colour (antialiasing), and the
+  // colours used are exactly those of the groups present.
+  const seen = await hero(page, `
+    const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
+    const pal = el.palette.map(hex), bg = [13, 17, 23];
+    const c = el.shadowRoot.querySelector('canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const used = pal.map(() => 0); let drawn = 0, unexplained = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      const p = [d[i], d[i + 1], d[i + 2]];
+      if (p.reduce((s, v, j) => s + Math.abs(v - bg[j]), 0) < 40) continue;
+      drawn++;
+      let best = Infinity, bestK = -1;
+      pal.forEach((q, k) => {
+        const dir = q.map((v, j) => v - bg[j]), len2 = dir.reduce((s, v) => s + v * v, 0);
+        const t = Math.max(0, Math.min(1, dir.reduce((s, v, j) => s + v * (p[j] - bg[j]), 0) / len2));
+        const res = Math.hypot(...p.map((v, j) => v - (bg[j] + t * dir[j])));
+        if (res < best) { best = res; bestK = k; }
+      });
+      if (best < 14) used[bestK]++; else unexplained++;
+    }
+    return { drawn, unexplained, used };`);
+  assert.ok(seen.unexplained / seen.drawn < 0.01, JSON.stringify(seen));
+  const usedGroups = seen.used.map((n, k) => [k, n]).filter(([, n]) => n > seen.drawn * 0.005).map(([k]) => String(k));
+  assert.deepEqual(usedGroups.sort(), Object.keys(groups).sort(), JSON.stringify(seen));
+  const { found, edges } = await crossings(page);
+  assert.ok(edges > 3000);
+  assert.equal(found, 0, `${found} crossing pairs among ${edges} edges`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('reduced motion draws the finished tree at once', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { reducedMotion: 'reduce' });
+  await ready(page);
+  const s = await hero(page, `return { state: el.state, done: el.sampler.isDone, n: el.sampler.length }`);
+  assert.equal(s.state, 'saturated');
+  assert.ok(s.done && s.n > 3000);
+  assert.ok((await drawnPixels(page)) > 50000);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('resizing re-lays the canvas to the new size, sharp at devicePixelRatio', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await ready(page);
+  await page.setViewportSize({ width: 640, height: 400 });
+  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler.width === 640);
+  const s = await hero(page, `const c = el.shadowRoot.querySelector('canvas');
+    return { w: el.sampler.width, h: el.sampler.height, cw: c.width, ch: c.height, dpr: devicePixelRatio }`);
+  assert.deepEqual([s.w, s.h], [640, 400]);
+  assert.deepEqual([s.cw, s.ch], [640 * s.dpr, 400 * s.dpr]);
+  await page.waitForTimeout(300);
+  assert.ok((await hero(page, `return el.sampler.length`)) > 1, 'it keeps growing');
+  assert.deepEqual(problems, []);
+  await context.close();
+  const hi = await env.browser.newContext({ viewport: { width: 400, height: 300 }, deviceScaleFactor: 2 });
+  const p2 = await hi.newPage();
+  await p2.goto(env.url + 'index.html');
+  await ready(p2);
+  const c = await hero(p2, `const c = el.shadowRoot.querySelector('canvas'); return [c.width, c.height, el.sampler.width]`);
+  assert.deepEqual(c, [800, 600, 400]);
+  await hi.close();
+});
+
+test('bad attributes fall back to defaults with a warning, never an error', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  const warnings = [];
+  page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
+  await ready(page);
+  for (const [k, v] of [['radius', 'abc'], ['radius', '-3'], ['tries', '2.5'], ['speed', 'NaN'], ['seed', '-1'],
+    ['palette', 'notacolour red'], ['background', 'javascript:alert(1)'], ['line-width', '1e9'], ['scheme', '<b>']]) {
+    await hero(page, `el.setAttribute(a[0], a[1])`, [k, v]);
+  }
+  await page.waitForTimeout(200);
+  assert.ok(warnings.length >= 9, warnings.join('\n'));
+  assert.ok(warnings.some((w) => w.includes('radius="abc"')));
+  const s = await hero(page, `return { r: el.sampler.radius, k: el.sampler.tries, n: el.sampler.length }`);
+  assert.deepEqual([s.r, s.k], [8, 30]);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('pause and play, and the JS API', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await ready(page);
+  await hero(page, `el.pause()`);
+  const a = await hero(page, `return el.sampler.length`);
+  await page.waitForTimeout(300);
+  assert.equal(await hero(page, `return el.sampler.length`), a, 'paused: no growth');
+  await hero(page, `el.play()`);
+  await page.waitForTimeout(300);
+  assert.ok((await hero(page, `return el.sampler.length`)) > a, 'playing again');
+  const placed = await hero(page, `el.reset(); return el.addSeeds(300, 200)`);
+  assert.equal(placed, 5);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('soak: 10 loop cycles with flat wasm memory and a clean console', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 } });
+  await ready(page);
+  await hero(page, `el.setAttribute('speed', '200000'); el.setAttribute('hold', '0'); el.setAttribute('loop', '')`);
+  const memory = () => page.evaluate(async () => (await import('/js/load.js')).wasmMemoryBytes());
+  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 1, null, { timeout: 20000 });
+  const first = await memory();
+  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 10, null, { timeout: 60000, polling: 200 });
+  const last = await memory();
+  assert.equal(last, first, `wasm memory grew from ${first} to ${last}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

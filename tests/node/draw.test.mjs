@@ -1,0 +1,50 @@
+// The drawing module with a fake 2D context: it draws exactly the new edges, batched by colour.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { drawEdges, drawPoints, paint, colourOf } from '../../www/js/draw.js';
+
+function fakeContext() {
+  const calls = [];
+  const ctx = new Proxy({ calls }, {
+    get: (t, k) => (k in t ? t[k] : (...a) => calls.push([k, ...a])),
+    set: (t, k, v) => { calls.push([`=${String(k)}`, v]); return true; },
+  });
+  return ctx;
+}
+
+// Points 0 and 3 are seeds (groups 0 and 1); 1, 2 grow from 0; 4 from 3.
+const positions = new Float64Array([0, 0, 10, 0, 0, 10, 50, 50, 60, 50]);
+const parents = new Int32Array([-1, 0, 0, -1, 3]);
+const groups = new Uint32Array([0, 0, 0, 1, 1]);
+const palette = ['#f00', '#0f0'];
+
+test('draws one segment per new non-seed point, one stroke per colour, a dot per seed', () => {
+  const ctx = fakeContext();
+  drawEdges(ctx, positions, parents, groups, 0, 5, palette, 2);
+  const lines = ctx.calls.filter(([k]) => k === 'lineTo');
+  assert.deepEqual(lines.map((c) => c.slice(1)), [[10, 0], [0, 10], [60, 50]]);
+  const strokes = ctx.calls.filter(([k]) => k === '=strokeStyle').map(([, v]) => v);
+  assert.deepEqual(strokes, ['#f00', '#0f0']);
+  assert.equal(ctx.calls.filter(([k]) => k === 'stroke').length, 2);
+  assert.equal(ctx.calls.filter(([k]) => k === 'arc').length, 2);
+});
+
+test('draws only the new slice, and nothing for an empty one', () => {
+  const ctx = fakeContext();
+  drawEdges(ctx, positions, parents, groups, 4, 5, palette, 1);
+  assert.deepEqual(ctx.calls.filter(([k]) => k === 'moveTo').map((c) => c.slice(1)), [[50, 50]]);
+  const empty = fakeContext();
+  drawEdges(empty, positions, parents, groups, 5, 5, palette, 1);
+  assert.equal(empty.calls.length, 0);
+});
+
+test('colours cycle, points and paint use the context only', () => {
+  assert.equal(colourOf(palette, 3), '#0f0');
+  const ctx = fakeContext();
+  drawPoints(ctx, positions, 0, 5, '#fff', 1);
+  assert.equal(ctx.calls.filter(([k]) => k === 'arc').length, 5);
+  const bg = fakeContext();
+  paint(bg, 100, 50, '#123', 0.5);
+  assert.deepEqual(bg.calls.find(([k]) => k === 'fillRect').slice(1), [0, 0, 100, 50]);
+  assert.ok(bg.calls.some(([k, v]) => k === '=globalAlpha' && v === 0.5));
+});

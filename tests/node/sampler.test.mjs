@@ -1,0 +1,142 @@
+// The wasm package from JavaScript, in node 20: what `import { Sampler, initSync }` users get.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { initSync, Sampler, StepKind } from '../../pkg/poisson_tree.js';
+
+const wasm = initSync({ module: readFileSync(new URL('../../pkg/poisson_tree_bg.wasm', import.meta.url)) });
+const ok = { width: 300, height: 200, radius: 6, seed: 1 };
+
+/** The same invariants as tests/common/mod.rs, from the typed arrays. */
+function validate(s) {
+  const P = s.positions, par = s.parents, g = s.groups, n = s.length, r = s.radius;
+  assert.equal(P.length, 2 * n);
+  for (let i = 0; i < n; i++) {
+    assert.ok(P[2 * i] >= 0 && P[2 * i] < s.width && P[2 * i + 1] >= 0 && P[2 * i + 1] < s.height);
+    const p = par[i];
+    if (p >= 0) {
+      assert.ok(p < i);
+      const d = Math.hypot(P[2 * i] - P[2 * p], P[2 * i + 1] - P[2 * p + 1]);
+      assert.ok(d >= r && d < 2 * r, `edge ${p}->${i} is ${d}`);
+      assert.equal(g[i], g[p]);
+    }
+    for (let j = i + 1; j < n; j++) {
+      const d2 = (P[2 * i] - P[2 * j]) ** 2 + (P[2 * i + 1] - P[2 * j + 1]) ** 2;
+      if (d2 < r * r) assert.fail(`points ${i} and ${j} closer than r`);
+    }
+  }
+}
+
+test('fill, step and seeds through the JS API', () => {
+  const s = new Sampler({ ...ok, nonCrossing: true });
+  assert.equal(s.addSeed(150, 100, 2).placed, true);
+  assert.deepEqual({ ...s.addSeed(151, 100, 2) }, { placed: false, reason: 'tooClose', conflict: 0 });
+  assert.equal(s.step(), StepKind.Accepted);
+  assert.equal(s.parents[s.lastIndex], 0);
+  const n = s.fill();
+  assert.equal(s.length, n + 2);
+  assert.ok(s.isDone && s.step() === StepKind.Done);
+  assert.ok([...s.groups].every((g) => g === 2));
+  validate(s);
+  s.free();
+});
+
+test('a view is valid until the next allocating call; a fresh read is always right', () => {
+  const s = new Sampler({ width: 2000, height: 2000, radius: 2, seed: 2 });
+  s.stepPoints(10);
+  const old = s.positions;
+  const before = wasm.memory.buffer.byteLength;
+  s.stepPoints(200000); // enough to grow wasm memory
+  assert.ok(wasm.memory.buffer.byteLength > before, 'memory grew');
+  assert.equal(old.length, 0, 'the old view is detached, as documented');
+  assert.equal(s.positions.length, 2 * s.length);
+  s.free();
+});
+
+test('same seed, same points; BigInt seeds accepted', () => {
+  const run = (seed) => { const s = new Sampler({ ...ok, seed }); s.fill(); const p = [...s.positions]; s.free(); return p; };
+  assert.deepEqual(run(7), run(7n));
+  assert.notDeepEqual(run(7), run(8));
+});
+
+// The bad-input matrix: every option and argument, every kind of bad value. Each throws an
+// Error naming the argument (never a RuntimeError), and the sampler stays usable afterwards.
+const BAD_NUMBERS = [NaN, Infinity, -Infinity, 0, -1, -0, 1e300, '5', undefined, null, {}, [], 5n, true];
+
+function throwsNaming(f, name) {
+  let err;
+  try { f(); } catch (e) { err = e; }
+  assert.ok(err instanceof Error, `expected an Error naming ${name}`);
+  assert.ok(!(err instanceof WebAssembly.RuntimeError), `a wasm trap: ${err}`);
+  assert.match(err.message, new RegExp(name), `message "${err.message}" should name ${name}`);
+}
+
+test('bad constructor options throw readable Errors', () => {
+  for (const v of [undefined, null, 5, 'x']) throwsNaming(() => new Sampler(v), 'options');
+  for (const key of ['width', 'height', 'radius']) {
+    for (const v of BAD_NUMBERS) {
+      if (v === 1e300 && key !== 'radius') continue; // a huge side is valid; the grid cap decides
+      throwsNaming(() => new Sampler({ ...ok, [key]: v }), key === 'radius' && v === 1e300 ? 'radius' : key);
+    }
+  }
+  throwsNaming(() => new Sampler({ ...ok, width: 1e300 }), 'radius too small');
+  for (const v of [NaN, Infinity, 0, -1, 2.5, 1e300, '30', null, {}, 30n]) throwsNaming(() => new Sampler({ ...ok, tries: v }), 'tries');
+  for (const v of [NaN, Infinity, -1, 1.5, 2 ** 60, '1', {}, -1n, 2n ** 64n]) throwsNaming(() => new Sampler({ ...ok, seed: v }), 'seed');
+  for (const v of ['fast', 1, null, {}]) throwsNaming(() => new Sampler({ ...ok, scheme: v }), 'scheme');
+  for (const v of [1, 'yes', null]) throwsNaming(() => new Sampler({ ...ok, nonCrossing: v }), 'nonCrossing');
+  // Accepted edge values: -0 and null seed mean "entropy"; 2^53 and 2^64-1 are valid seeds.
+  for (const seed of [null, undefined, 0, -0, 2 ** 53, 2n ** 64n - 1n]) new Sampler({ ...ok, seed }).free();
+});
+
+test('bad method arguments throw, change nothing, and the sampler keeps working', () => {
+  const s = new Sampler(ok);
+  for (const v of [NaN, -Infinity, -1, 1.5, '3', undefined, null, {}, 3n]) {
+    throwsNaming(() => s.stepPoints(v), 'n');
+    throwsNaming(() => s.stepIterations(v), 'n');
+  }
+  for (const v of ['1', undefined, null, {}, 1n]) {
+    throwsNaming(() => s.addSeed(v, 10), 'x');
+    throwsNaming(() => s.addSeed(10, v), 'y');
+    throwsNaming(() => s.nearest(v, 10), 'x');
+  }
+  for (const v of [-1, 1.5, 2 ** 32, NaN, '1', null, 1n]) throwsNaming(() => s.addSeed(10, 10, v), 'group');
+  for (const v of [1, 'true', null]) throwsNaming(() => s.setTracing(v), 'on');
+  assert.equal(s.length, 0);
+  // Documented as accepted: NaN/Infinity/huge positions are "out of bounds"; Infinity/1e300 counts mean "no limit".
+  for (const [x, y] of [[NaN, 1], [Infinity, 1], [-0, -1], [1e300, 5]]) assert.equal(s.addSeed(x, y).reason, 'outOfBounds');
+  assert.equal(s.addSeed(-0, 0).placed, true);
+  s.reset();
+  assert.ok(s.stepPoints(1e300) > 100 && s.isDone);
+  s.reset();
+  assert.ok(s.stepIterations(Infinity) > 100 && s.isDone);
+  validate(s);
+  s.free();
+});
+
+test('the cell cap gives the documented error, and a smaller request still works after it', () => {
+  throwsNaming(() => new Sampler({ width: 7680, height: 4320, radius: 2 }), 'radius too small');
+  const s = new Sampler({ width: 3840, height: 2160, radius: 2, seed: 1 });
+  assert.ok(s.memoryBytes > 4e6);
+  s.stepPoints(1000);
+  assert.equal(s.length, 1000);
+  s.free();
+});
+
+test('nearestMap matches a brute-force nearest point on sampled pixels', () => {
+  const s = new Sampler({ ...ok, radius: 15 });
+  s.fill();
+  const cols = 60, rows = 40, out = new Uint32Array(cols * rows);
+  s.nearestMap(cols, rows, out);
+  const P = s.positions;
+  for (let k = 0; k < out.length; k += 7) {
+    const x = ((k % cols) + 0.5) * (300 / cols), y = (Math.floor(k / cols) + 0.5) * (200 / rows);
+    let best = -1, bd = Infinity;
+    for (let i = 0; i < s.length; i++) {
+      const d = (P[2 * i] - x) ** 2 + (P[2 * i + 1] - y) ** 2;
+      if (d < bd) { bd = d; best = i; }
+    }
+    assert.equal(out[k], best, `pixel ${k}`);
+  }
+  throwsNaming(() => s.nearestMap(10, 10, new Uint32Array(5)), 'out');
+  s.free();
+});

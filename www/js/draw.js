@@ -1,0 +1,70 @@
+// Drawing for the widgets. Every function takes a 2D context and the sampler's flat arrays and
+// owns nothing (d3-delaunay's render(context) pattern), so it can be tested with a fake context.
+//
+// The arrays: positions [x0, y0, x1, y1, ...], parents (Int32Array, -1 for seeds), groups.
+//   const x = positions[2 * i], y = positions[2 * i + 1], p = parents[i];
+
+/** Colour of a group: the palette, cycled. */
+export function colourOf(palette, group) {
+  return palette[group % palette.length];
+}
+
+/**
+ * Draw the parent -> child edges of points [from, to), one path per colour, and a dot for each
+ * seed. Cost is proportional to the new points only: the canvas keeps what was drawn before.
+ */
+export function drawEdges(ctx, positions, parents, groups, from, to, palette, lineWidth) {
+  if (to <= from) return;
+  ctx.lineWidth = lineWidth;
+  ctx.lineCap = 'round';
+  for (let k = 0; k < palette.length; k++) {
+    let any = false;
+    for (let i = from; i < to; i++) {
+      const p = parents[i];
+      if (p < 0 || groups[i] % palette.length !== k) continue;
+      if (!any) {
+        ctx.beginPath();
+        any = true;
+      }
+      ctx.moveTo(positions[2 * p], positions[2 * p + 1]);
+      ctx.lineTo(positions[2 * i], positions[2 * i + 1]);
+    }
+    if (any) {
+      ctx.strokeStyle = palette[k];
+      ctx.stroke();
+    }
+  }
+  for (let i = from; i < to; i++) {
+    if (parents[i] >= 0) continue;
+    ctx.fillStyle = colourOf(palette, groups[i]);
+    ctx.beginPath();
+    ctx.arc(positions[2 * i], positions[2 * i + 1], lineWidth * 1.5, 0, Math.PI * 2);
+    ctx.fill();
+  }
+}
+
+/** Dots for points [from, to), in one colour. */
+export function drawPoints(ctx, positions, from, to, colour, size) {
+  ctx.fillStyle = colour;
+  ctx.beginPath();
+  for (let i = from; i < to; i++) {
+    const x = positions[2 * i], y = positions[2 * i + 1];
+    ctx.moveTo(x + size, y);
+    ctx.arc(x, y, size, 0, Math.PI * 2);
+  }
+  ctx.fill();
+}
+
+/** Fill the whole canvas with `background` at `alpha` (1 clears; less fades what is there). */
+export function paint(ctx, width, height, background, alpha = 1) {
+  ctx.save();
+  ctx.globalAlpha = alpha;
+  if (background === 'transparent') {
+    ctx.globalCompositeOperation = 'destination-out';
+    ctx.fillStyle = '#000';
+  } else {
+    ctx.fillStyle = background;
+  }
+  ctx.fillRect(0, 0, width, height);
+  ctx.restore();
+}

@@ -1,0 +1,315 @@
+// <poisson-tree>: Bridson's sampler growing a visible spanning tree on a canvas.
+//
+//   <script type="module" src="/js/poisson-tree.js"></script>
+//   <poisson-tree radius="8" loop></poisson-tree>
+//
+// Attributes: radius (1-500, 8), tries (1-100, 30), speed (points per second; default: saturate
+// in about 14 s), seed (integer), palette (CSS colours), background (CSS colour), line-width
+// (0.1-20, 1.25), scheme ("classic", non-crossing, or "dense"), loop (boolean), hold (seconds a
+// saturated canvas holds before a loop fades it, 0-60, 2.5).
+// API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
+import { load } from './load.js';
+import { drawEdges, paint } from './draw.js';
+import * as attr from './attributes.js';
+
+const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
+const BACKGROUND = '#0d1117';
+const FADE_MS = 900;
+const FRAME_BUDGET_MS = 6; // stepping stops within a frame after this much time
+const SATURATE_S = 14; // the default pace fills the canvas in about this long
+
+export class PoissonTreeElement extends HTMLElement {
+  static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold'];
+
+  #canvas;
+  #ctx;
+  #Sampler = null;
+  #sampler = null;
+  #config = null;
+  #size = { w: 0, h: 0, dpr: 1 };
+  #drawn = 0;
+  #group = 0;
+  #state = 'idle'; // growing | saturated | fading
+  #stateSince = 0;
+  #cycles = 0;
+  #carry = 0;
+  #last = 0;
+  #raf = 0;
+  #visible = true;
+  #paused = false;
+  #observers = [];
+  #motion = null;
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: 'open' });
+    this.#canvas = document.createElement('canvas');
+    this.#canvas.setAttribute('part', 'canvas');
+    // Styles through the CSSOM: allowed under a strict style-src, unlike inline <style>.
+    Object.assign(this.#canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'manipulation' });
+    root.append(this.#canvas);
+    this.#ctx = this.#canvas.getContext('2d');
+    this.#canvas.addEventListener('pointerdown', (e) => {
+      const rect = this.#canvas.getBoundingClientRect();
+      this.addSeeds(e.clientX - rect.left, e.clientY - rect.top);
+    });
+  }
+
+  connectedCallback() {
+    if (!this.style.display && getComputedStyle(this).display === 'inline') this.style.display = 'block';
+    this.#config = this.#readConfig();
+    const resize = new ResizeObserver(() => this.#layout());
+    resize.observe(this);
+    const seen = new IntersectionObserver(([e]) => {
+      this.#visible = e.isIntersecting;
+      this.#schedule();
+    });
+    seen.observe(this);
+    const onVisibility = () => this.#schedule();
+    document.addEventListener('visibilitychange', onVisibility);
+    this.#motion = matchMedia('(prefers-reduced-motion: reduce)');
+    const onMotion = () => this.reset();
+    this.#motion.addEventListener('change', onMotion);
+    this.#observers = [
+      () => resize.disconnect(),
+      () => seen.disconnect(),
+      () => document.removeEventListener('visibilitychange', onVisibility),
+      () => this.#motion.removeEventListener('change', onMotion),
+    ];
+    load().then((Sampler) => {
+      this.#Sampler = Sampler;
+      if (this.isConnected) this.#layout(true);
+    }, (e) => console.error('<poisson-tree>: could not load the sampler', e));
+  }
+
+  disconnectedCallback() {
+    cancelAnimationFrame(this.#raf);
+    this.#raf = 0;
+    this.#observers.forEach((off) => off());
+    this.#observers = [];
+    this.#sampler?.free();
+    this.#sampler = null;
+    this.#size = { w: 0, h: 0, dpr: 1 };
+  }
+
+  attributeChangedCallback(name, old, value) {
+    if (old === value || !this.#config) return;
+    const before = this.#config;
+    this.#config = this.#readConfig();
+    const c = this.#config;
+    if (['radius', 'tries', 'seed', 'scheme'].includes(name) && before[name] !== c[name]) this.#layout(true);
+    else if (name === 'background' || name === 'palette' || name === 'line-width') this.#redraw();
+    else if (name === 'loop' || name === 'hold') this.#schedule();
+  }
+
+  /** The live wasm Sampler (read its arrays; do not free it). Null before the module loads. */
+  get sampler() {
+    return this.#sampler;
+  }
+
+  /** The colours in use, indexed by group modulo length. */
+  get palette() {
+    return [...this.#config.palette];
+  }
+
+  /** "growing", "saturated", "fading" (or "idle" before the first layout). */
+  get state() {
+    return this.#state;
+  }
+
+  /** How many times the canvas saturated since it was attached. */
+  get cycles() {
+    return this.#cycles;
+  }
+
+  /** Clear the canvas and grow a new tree from a random seed. */
+  reset() {
+    if (!this.#sampler) return;
+    this.#sampler.reset();
+    this.#group = 0;
+    this.#begin();
+  }
+
+  pause() {
+    this.#paused = true;
+    this.#schedule();
+  }
+
+  play() {
+    this.#paused = false;
+    this.#schedule();
+  }
+
+  /**
+   * Five seeds in a small cross at (x, y) (CSS pixels), one new colour; children inherit it.
+   * Seeds closer than `radius` to a point are skipped. On a saturated canvas the click starts a
+   * fresh canvas from that spot. Returns how many seeds were placed.
+   */
+  addSeeds(x, y) {
+    const s = this.#sampler;
+    if (!s || !Number.isFinite(x) || !Number.isFinite(y)) return 0;
+    if (this.#state !== 'growing') {
+      s.reset();
+      this.#begin(false);
+    }
+    const group = ++this.#group;
+    const arm = this.#config.radius * 1.2; // arms 1.2r from the centre, 1.7r from each other
+    let placed = 0;
+    for (const [dx, dy] of [[0, 0], [arm, 0], [-arm, 0], [0, arm], [0, -arm]]) {
+      if (s.addSeed(x + dx, y + dy, group).placed) placed++;
+    }
+    if (this.#reduced()) this.#finishNow();
+    else this.#schedule();
+    return placed;
+  }
+
+  #readConfig() {
+    return {
+      radius: attr.number(this, 'radius', 8, 1, 500),
+      tries: attr.number(this, 'tries', 30, 1, 100, true),
+      speed: attr.number(this, 'speed', 0, 1, 1e7),
+      seed: attr.number(this, 'seed', undefined, 0, Number.MAX_SAFE_INTEGER, true),
+      palette: attr.palette(this, 'palette', PALETTE),
+      background: attr.colour(this, 'background', BACKGROUND),
+      lineWidth: attr.number(this, 'line-width', 1.25, 0.1, 20),
+      scheme: attr.choice(this, 'scheme', ['classic', 'dense']),
+      hold: attr.number(this, 'hold', 2.5, 0, 60),
+    };
+  }
+
+  #reduced() {
+    return this.#motion?.matches ?? false;
+  }
+
+  /** Size the canvas to the element (CSS px x devicePixelRatio) and start a sampler for it. */
+  #layout(force = false) {
+    if (!this.#Sampler) return;
+    const rect = this.getBoundingClientRect();
+    const w = Math.max(1, Math.round(rect.width));
+    const h = Math.max(1, Math.round(rect.height));
+    const dpr = Math.min(window.devicePixelRatio || 1, 3);
+    if (!force && w === this.#size.w && h === this.#size.h && dpr === this.#size.dpr) return;
+    this.#size = { w, h, dpr };
+    this.#canvas.width = Math.round(w * dpr);
+    this.#canvas.height = Math.round(h * dpr);
+    const c = this.#config;
+    const old = this.#sampler;
+    try {
+      this.#sampler = new this.#Sampler({
+        width: w,
+        height: h,
+        radius: c.radius,
+        tries: c.tries,
+        seed: c.seed,
+        scheme: c.scheme,
+        nonCrossing: true,
+      });
+    } catch (e) {
+      // Only a canvas too large for the radius gets here (the grid cap); keep the old one.
+      console.warn(`<poisson-tree>: ${e.message}`);
+      return;
+    }
+    old?.free();
+    this.#group = 0;
+    this.#begin();
+  }
+
+  /** Start a cycle on the current sampler: clear, then grow (from a random seed if `seed`). */
+  #begin(seed = true) {
+    const { w, h, dpr } = this.#size;
+    this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    paint(this.#ctx, w, h, this.#config.background);
+    this.#drawn = 0;
+    this.#carry = 0;
+    this.#setState('growing');
+    if (seed) this.#sampler.step(); // the first step places the random seed
+    if (this.#reduced()) this.#finishNow();
+    else this.#schedule();
+  }
+
+  #finishNow() {
+    this.#sampler.fill();
+    this.#drawNew();
+    this.#saturated();
+  }
+
+  #redraw() {
+    if (!this.#sampler) return;
+    paint(this.#ctx, this.#size.w, this.#size.h, this.#config.background);
+    this.#drawn = 0;
+    this.#drawNew();
+  }
+
+  #drawNew() {
+    const s = this.#sampler;
+    const n = s.length;
+    if (n > this.#drawn) {
+      // Views are rebuilt on every read: a step may have grown wasm memory.
+      drawEdges(this.#ctx, s.positions, s.parents, s.groups, this.#drawn, n, this.#config.palette, this.#config.lineWidth);
+      this.#drawn = n;
+    }
+  }
+
+  #setState(state) {
+    this.#state = state;
+    this.#stateSince = performance.now();
+  }
+
+  #saturated() {
+    this.#setState('saturated');
+    this.#cycles++;
+    this.dispatchEvent(new Event('saturated'));
+  }
+
+  /** Points per second: the attribute, or enough to saturate in about SATURATE_S seconds. */
+  #pace() {
+    if (this.#config.speed > 0) return this.#config.speed;
+    const { w, h } = this.#size;
+    const expected = (0.6 * w * h) / (this.#config.radius * this.#config.radius);
+    return Math.max(60, expected / SATURATE_S);
+  }
+
+  #running() {
+    return this.#sampler && this.#visible && !this.#paused && document.visibilityState !== 'hidden';
+  }
+
+  #schedule() {
+    if (this.#running() && !this.#raf) {
+      this.#last = performance.now();
+      this.#raf = requestAnimationFrame((t) => this.#frame(t));
+    } else if (!this.#running() && this.#raf) {
+      cancelAnimationFrame(this.#raf);
+      this.#raf = 0;
+    }
+  }
+
+  #frame(now) {
+    this.#raf = 0;
+    if (!this.#running()) return;
+    const dt = Math.min(100, Math.max(0, now - this.#last));
+    this.#last = now;
+    const s = this.#sampler;
+    if (this.#state === 'growing') {
+      this.#carry += (this.#pace() * dt) / 1000;
+      const start = performance.now();
+      // Step in chunks so the time budget holds whatever the pace.
+      while (this.#carry >= 1 && !s.isDone && performance.now() - start < FRAME_BUDGET_MS) {
+        const want = Math.min(Math.floor(this.#carry), 512);
+        this.#carry -= want;
+        s.stepPoints(want);
+      }
+      if (performance.now() - start >= FRAME_BUDGET_MS) this.#carry = Math.min(this.#carry, this.#pace());
+      this.#drawNew();
+      if (s.isDone) this.#saturated();
+    } else if (this.#state === 'saturated') {
+      if (!this.hasAttribute('loop')) return; // hold: no more frames until a click or reset
+      if (now - this.#stateSince > this.#config.hold * 1000) this.#setState('fading');
+    } else if (this.#state === 'fading') {
+      paint(this.#ctx, this.#size.w, this.#size.h, this.#config.background, 0.12);
+      if (now - this.#stateSince > FADE_MS) this.reset();
+    }
+    this.#schedule();
+  }
+}
+
+if (!customElements.get('poisson-tree')) customElements.define('poisson-tree', PoissonTreeElement);
