@@ -36,8 +36,13 @@ fn main() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(7);
-    // fast_poisson takes about a minute at 4000 x 4000, so there it runs once.
-    for &(w, h, peer_runs) in &[(1000.0, 1000.0, runs), (4000.0, 4000.0, 1)] {
+    // fast_poisson scales worse than linearly: at 4000 x 4000 one run did not finish in 4.5
+    // minutes here, so it runs there only with PEER_LARGE=1 (once).
+    let peer_large = std::env::var_os("PEER_LARGE").is_some();
+    for &(w, h, peer_runs) in &[
+        (1000.0, 1000.0, runs),
+        (4000.0, 4000.0, usize::from(peer_large)),
+    ] {
         println!(
             "native, {w}x{h}, r = {r}, k = {k}, median of {runs} runs (fast_poisson: {peer_runs})"
         );
@@ -53,6 +58,10 @@ fn main() {
                 .unwrap();
             s.fill() as usize
         });
+        if peer_runs == 0 {
+            println!("fast_poisson 1.0: skipped at this size (PEER_LARGE=1 runs it)\n");
+            continue;
+        }
         let peer = run("fast_poisson 1.0", peer_runs, w, h, r, || {
             fast_poisson::Poisson2D::new()
                 .with_dimensions([w, h], r)
@@ -60,6 +69,9 @@ fn main() {
                 .iter()
                 .count()
         });
-        println!("ratio classic / fast_poisson: {:.2}x\n", ours / peer);
+        println!(
+            "ratio classic / fast_poisson: {:.2}x (target 3x)\n",
+            ours / peer
+        );
     }
 }

@@ -39,6 +39,13 @@ pub enum Scheme {
 }
 
 /// The ε of the dense scheme: candidates sit at `r·(1 + DENSE_EPSILON)`.
+///
+/// ```
+/// use poisson_tree::{DENSE_EPSILON, Options, Scheme};
+/// let mut s = Options::new(50.0, 50.0, 2.0).scheme(Scheme::Dense).seed(4).build().unwrap();
+/// let (a, b) = (s.next().unwrap(), s.next().unwrap());
+/// assert!(((b.x - a.x).hypot(b.y - a.y) - 2.0 * (1.0 + DENSE_EPSILON)).abs() < 1e-9);
+/// ```
 pub const DENSE_EPSILON: f64 = 1e-7;
 
 /// A uniform float in `[0, 1)` from 32 random bits (the resolution is `1/2³²` of the range,

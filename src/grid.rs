@@ -31,6 +31,12 @@ pub const EMPTY: u32 = u32::MAX;
 /// A cell is 20 bytes (its point's `f64` coordinates and index), so the grid is at most
 /// 160 MiB; points cost 28 bytes each, at most one per cell (in practice 0.31 per cell
 /// classic, 0.44 dense). A 3840×2160 canvas at `r = 2` needs 4.2 M cells.
+///
+/// ```
+/// use poisson_tree::{Error, MAX_CELLS, Options};
+/// assert_eq!(MAX_CELLS, 8_388_608);
+/// assert!(matches!(Options::new(7680.0, 4320.0, 2.0).build(), Err(Error::TooManyCells(c)) if c > MAX_CELLS as f64));
+/// ```
 pub const MAX_CELLS: u64 = 1 << 23;
 
 const PAD: usize = 2;

@@ -29,6 +29,8 @@
 //! step did, for the explainer), `geometry`, `error`; `wasm` (wasm32 only) is the one module
 //! that knows about JavaScript.
 
+#![warn(missing_docs)]
+
 mod candidates;
 mod error;
 mod geometry;

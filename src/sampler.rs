@@ -10,10 +10,28 @@ use crate::{Error, SeedError};
 
 /// The largest `tries` (`k`) accepted. One step tries at most this many candidates, so a single
 /// call can never stall a frame.
+///
+/// ```
+/// use poisson_tree::{Options, MAX_TRIES};
+/// assert!(Options::new(9.0, 9.0, 1.0).tries(MAX_TRIES).build().is_ok());
+/// assert!(Options::new(9.0, 9.0, 1.0).tries(MAX_TRIES + 1).build().is_err());
+/// ```
 pub const MAX_TRIES: u32 = 10_000;
 /// The smallest radius accepted (`r²` must stay a normal float).
+///
+/// ```
+/// use poisson_tree::{Options, MIN_RADIUS};
+/// assert!(Options::new(1e-99, 1e-99, MIN_RADIUS).build().is_ok());
+/// assert!(Options::new(1.0, 1.0, MIN_RADIUS / 2.0).build().is_err());
+/// ```
 pub const MIN_RADIUS: f64 = 1e-100;
 /// The largest radius accepted (`4r²` must stay finite).
+///
+/// ```
+/// use poisson_tree::{Options, MAX_RADIUS};
+/// assert!(Options::new(1.0, 1.0, MAX_RADIUS).build().is_ok());
+/// assert!(Options::new(1.0, 1.0, MAX_RADIUS * 2.0).build().is_err());
+/// ```
 pub const MAX_RADIUS: f64 = 1e100;
 
 /// How to build a [`Sampler`]: the domain `[0, width) × [0, height)`, the minimum distance
@@ -45,6 +63,11 @@ pub struct Options {
 impl Options {
     /// Domain size and minimum distance; `tries = 30`, classic scheme, edges may cross, and
     /// entropy from the operating system (or `crypto.getRandomValues` in wasm).
+    ///
+    /// ```
+    /// let s = poisson_tree::Options::new(64.0, 32.0, 2.0).build().unwrap();
+    /// assert_eq!((s.width(), s.height(), s.radius(), s.tries()), (64.0, 32.0, 2.0, 30));
+    /// ```
     pub fn new(width: f64, height: f64, radius: f64) -> Options {
         Options {
             width,
@@ -58,18 +81,37 @@ impl Options {
     }
 
     /// `k`: candidates tried around an active point before it retires (1 to [`MAX_TRIES`]).
+    ///
+    /// ```
+    /// let s = poisson_tree::Options::new(9.0, 9.0, 1.0).tries(5).build().unwrap();
+    /// assert_eq!(s.tries(), 5);
+    /// ```
     pub fn tries(mut self, tries: u32) -> Options {
         self.tries = tries;
         self
     }
 
     /// Seed the generator: the same seed gives the same points, natively and in wasm.
+    ///
+    /// ```
+    /// use poisson_tree::Options;
+    /// let (mut a, mut b) = (Options::new(50.0, 50.0, 2.0).seed(9).build().unwrap(), Options::new(50.0, 50.0, 2.0).seed(9).build().unwrap());
+    /// a.fill();
+    /// b.fill();
+    /// assert_eq!(a.positions(), b.positions());
+    /// ```
     pub fn seed(mut self, seed: u64) -> Options {
         self.seed = Some(seed);
         self
     }
 
     /// The candidate scheme; [`Scheme::Classic`] by default.
+    ///
+    /// ```
+    /// use poisson_tree::{Options, Scheme};
+    /// let s = Options::new(9.0, 9.0, 1.0).scheme(Scheme::Dense).build().unwrap();
+    /// assert_eq!(s.scheme(), Scheme::Dense);
+    /// ```
     pub fn scheme(mut self, scheme: Scheme) -> Options {
         self.scheme = scheme;
         self
@@ -77,6 +119,12 @@ impl Options {
 
     /// Reject a classic candidate whose edge to its parent would properly cross an existing
     /// edge, so the forest is planar. The dense scheme never crosses and ignores this.
+    ///
+    /// ```
+    /// use poisson_tree::{Options, Scheme};
+    /// assert!(Options::new(9.0, 9.0, 1.0).non_crossing(true).build().unwrap().non_crossing());
+    /// assert!(!Options::new(9.0, 9.0, 1.0).non_crossing(true).scheme(Scheme::Dense).build().unwrap().non_crossing());
+    /// ```
     pub fn non_crossing(mut self, on: bool) -> Options {
         self.non_crossing = on;
         self
@@ -132,6 +180,13 @@ impl Options {
 }
 
 /// A point the sampler placed.
+///
+/// ```
+/// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+/// let p = s.next().unwrap();
+/// assert_eq!((p.index, p.parent), (0, None));
+/// assert_eq!(s.point(0), Some(p));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Point {
     /// Its index in [`Sampler::positions`] (`x` at `2·index`, `y` at `2·index + 1`).
@@ -147,6 +202,20 @@ pub struct Point {
 }
 
 /// What one call of [`Sampler::step`] did.
+///
+/// ```
+/// use poisson_tree::{Options, Step};
+/// let mut s = Options::new(10.0, 10.0, 4.0).seed(2).build().unwrap();
+/// let mut kinds = (0, 0);
+/// loop {
+///     match s.step() {
+///         Step::Accepted(_) => kinds.0 += 1,
+///         Step::Retired(_) => kinds.1 += 1,
+///         Step::Done => break,
+///     }
+/// }
+/// assert_eq!(kinds, (s.len(), s.len()));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Step {
     /// A point was placed: a candidate around an active point, or the automatic first seed.
@@ -195,6 +264,12 @@ pub struct Sampler {
 }
 
 /// The parent of a seed in [`Sampler::parents`].
+///
+/// ```
+/// let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+/// s.add_seed(50.0, 50.0, 0).unwrap();
+/// assert_eq!(s.parents()[0], poisson_tree::NO_PARENT);
+/// ```
 pub const NO_PARENT: u32 = EMPTY;
 
 impl Sampler {
@@ -215,6 +290,13 @@ impl Sampler {
     }
 
     /// [`step`](Sampler::step), reporting the active point and every candidate to `tracer`.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// let mut t = poisson_tree::Trace::default();
+    /// s.step_traced(&mut t); // the automatic first seed
+    /// assert_eq!((t.active, t.tried.len()), (None, 1));
+    /// ```
     pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
         if self.active.is_empty() {
             if !self.positions.is_empty() {
@@ -268,11 +350,13 @@ impl Sampler {
                 Scheme::Dense => self.near.blocked(x, y, self.r2, &mut hint),
             };
             if blocked {
-                if T::DETAIL {
-                    // Cold: only traced steps ask which point it was.
-                    let j = self.grid.conflict(x, y, self.r2, &self.positions);
-                    tracer.tried(x, y, Outcome::TooClose(j.unwrap_or(NO_PARENT)));
-                }
+                // Which point it was takes a second look at the grid: only for tracers that ask.
+                let j = if T::DETAIL {
+                    self.grid.conflict(x, y, self.r2, &self.positions)
+                } else {
+                    None
+                };
+                tracer.tried(x, y, Outcome::TooClose(j.unwrap_or(NO_PARENT)));
                 continue;
             }
             if self.non_crossing {
@@ -380,6 +464,12 @@ impl Sampler {
     }
 
     /// Positions, flat: `[x0, y0, x1, y1, …]`.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.add_seed(3.0, 4.0, 0).unwrap();
+    /// assert_eq!(s.positions(), &[3.0, 4.0]);
+    /// ```
     #[must_use]
     pub fn positions(&self) -> &[f64] {
         &self.positions
@@ -387,18 +477,40 @@ impl Sampler {
 
     /// Parent index of each point; [`NO_PARENT`] for seeds. A parent's index is always
     /// smaller than its child's, so the edges form a forest.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.step_points(3);
+    /// assert_eq!(s.parents()[0], poisson_tree::NO_PARENT);
+    /// assert!(s.parents()[1..].iter().all(|&p| p < 3));
+    /// ```
     #[must_use]
     pub fn parents(&self) -> &[u32] {
         &self.parents
     }
 
     /// Group of each point (a seed's, inherited by its descendants).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.add_seed(50.0, 50.0, 6).unwrap();
+    /// s.step_points(10);
+    /// assert!(s.groups().iter().all(|&g| g == 6));
+    /// ```
     #[must_use]
     pub fn groups(&self) -> &[u32] {
         &self.groups
     }
 
     /// The active list, in its internal order (retiring swaps the last entry into the gap).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.add_seed(50.0, 50.0, 0).unwrap();
+    /// assert_eq!(s.active(), &[0]);
+    /// s.fill();
+    /// assert!(s.active().is_empty());
+    /// ```
     #[must_use]
     pub fn active(&self) -> &[u32] {
         &self.active
@@ -426,54 +538,107 @@ impl Sampler {
     }
 
     /// Number of points.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// assert_eq!(s.len(), 0);
+    /// s.step_points(4);
+    /// assert_eq!(s.len(), 4);
+    /// ```
     #[must_use]
     pub fn len(&self) -> usize {
         self.parents.len()
     }
 
     /// No points yet.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// assert!(s.is_empty());
+    /// s.step();
+    /// assert!(!s.is_empty());
+    /// ```
     #[must_use]
     pub fn is_empty(&self) -> bool {
         self.parents.is_empty()
     }
 
     /// Nothing is active and there are points: [`step`](Sampler::step) returns [`Step::Done`].
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// assert!(!s.is_done()); // empty: the first step seeds
+    /// s.fill();
+    /// assert!(s.is_done());
+    /// ```
     #[must_use]
     pub fn is_done(&self) -> bool {
         self.active.is_empty() && !self.positions.is_empty()
     }
 
     /// Steps that accepted or retired since construction or [`reset`](Sampler::reset).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.add_seed(50.0, 50.0, 0).unwrap();
+    /// s.fill();
+    /// assert_eq!(s.iterations(), 2 * s.len() as u64 - 1);
+    /// ```
     #[must_use]
     pub fn iterations(&self) -> u64 {
         self.iterations
     }
 
     /// Domain width.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
+    /// assert_eq!(s.width(), 100.0);
+    /// ```
     #[must_use]
     pub fn width(&self) -> f64 {
         self.width
     }
 
     /// Domain height.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
+    /// assert_eq!(s.height(), 60.0);
+    /// ```
     #[must_use]
     pub fn height(&self) -> f64 {
         self.height
     }
 
     /// Minimum distance between points.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
+    /// assert_eq!(s.radius(), 5.0);
+    /// ```
     #[must_use]
     pub fn radius(&self) -> f64 {
         self.radius
     }
 
     /// Candidates per active point (`k`).
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).tries(12).build().unwrap();
+    /// assert_eq!(s.tries(), 12);
+    /// ```
     #[must_use]
     pub fn tries(&self) -> u32 {
         self.tries
     }
 
     /// The candidate scheme.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
+    /// assert_eq!(s.scheme(), poisson_tree::Scheme::Classic);
+    /// ```
     #[must_use]
     pub fn scheme(&self) -> Scheme {
         self.scheme
@@ -481,6 +646,11 @@ impl Sampler {
 
     /// Whether crossing edges are rejected (always `false` for the dense scheme, which cannot
     /// cross).
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
+    /// assert!(!s.non_crossing());
+    /// ```
     #[must_use]
     pub fn non_crossing(&self) -> bool {
         self.non_crossing
@@ -535,6 +705,13 @@ impl Sampler {
 
     /// Bytes held by the grid and the point arrays (their capacity), the memory that scales with
     /// the canvas. Bounded by the grid cap: see [`MAX_CELLS`](crate::MAX_CELLS).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// let empty = s.memory_bytes();
+    /// s.fill();
+    /// assert!(s.memory_bytes() > empty);
+    /// ```
     #[must_use]
     pub fn memory_bytes(&self) -> usize {
         self.grid.bytes()

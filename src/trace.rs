@@ -5,6 +5,15 @@
 //! so tracing costs nothing when unused.
 
 /// What happened to one candidate.
+///
+/// ```
+/// use poisson_tree::{Options, Outcome, Trace};
+/// let mut s = Options::new(100.0, 100.0, 5.0).seed(3).build().unwrap();
+/// s.add_seed(50.0, 50.0, 0).unwrap();
+/// let mut t = Trace::default();
+/// s.step_traced(&mut t);
+/// assert!(t.tried.iter().all(|c| matches!(c.outcome, Outcome::Accepted | Outcome::OutOfBounds | Outcome::TooClose(_))));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Outcome {
     /// It fit and became a point.
@@ -19,6 +28,16 @@ pub enum Outcome {
 }
 
 /// One candidate tried during a step.
+///
+/// ```
+/// use poisson_tree::{Options, Trace};
+/// let mut s = Options::new(100.0, 100.0, 5.0).seed(3).build().unwrap();
+/// s.add_seed(50.0, 50.0, 0).unwrap();
+/// let mut t = Trace::default();
+/// s.step_traced(&mut t);
+/// let c = t.tried[0];
+/// assert!(((c.x - 50.0).hypot(c.y - 50.0) - 7.5).abs() <= 2.5);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tried {
     /// Candidate position.
@@ -30,9 +49,24 @@ pub struct Tried {
 }
 
 /// Receives the details of a step as it runs.
+///
+/// ```
+/// use poisson_tree::{Options, Outcome, Tracer};
+/// struct Count(usize);
+/// impl Tracer for Count {
+///     const DETAIL: bool = false; // skip the look-up of which point rejected a candidate
+///     fn begin(&mut self, _: Option<u32>) {}
+///     fn tried(&mut self, _: f64, _: f64, _: Outcome) { self.0 += 1; }
+/// }
+/// let mut s = Options::new(50.0, 50.0, 5.0).seed(1).build().unwrap();
+/// let mut c = Count(0);
+/// while s.step_traced(&mut c) != poisson_tree::Step::Done {}
+/// assert!(c.0 >= s.len() * 30);
+/// ```
 pub trait Tracer {
     /// Whether this tracer wants the index of the point that rejected a candidate. Finding it
-    /// takes a second, slower look at the grid, so the no-op tracer says no.
+    /// takes a second, slower look at the grid, so the no-op tracer says no; a tracer that says
+    /// no still sees every candidate, with `Outcome::TooClose(NO_PARENT)`.
     const DETAIL: bool = true;
     /// A step starts; `active` is the active point it picked (`None` when it places the
     /// automatic first seed).
@@ -42,6 +76,15 @@ pub trait Tracer {
 }
 
 /// The tracer that records nothing.
+///
+/// ```
+/// use poisson_tree::{NoTrace, Options};
+/// let mut a = Options::new(50.0, 50.0, 5.0).seed(1).build().unwrap();
+/// let mut b = a.clone();
+/// for _ in 0..20 {
+///     assert_eq!(a.step_traced(&mut NoTrace), b.step()); // `step` is exactly this
+/// }
+/// ```
 #[derive(Debug, Clone, Copy, Default)]
 pub struct NoTrace;
 

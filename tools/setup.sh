@@ -14,6 +14,13 @@ for c in rustfmt clippy; do
   rustup component list --installed | grep -q "^$c" || rustup component add "$c"
 done
 
+# Smaller release wasm: nightly can rebuild std with panic=immediate-abort (no panic formatting
+# machinery, about 4 KB gzipped less). Optional: without nightly, `make pkg` uses stable.
+if rustup toolchain list | grep -q '^nightly' && ! rustup +nightly component list --installed | grep -q '^rust-src'; then
+  say "adding rust-src to nightly (for the size-optimised wasm build)"
+  rustup component add rust-src --toolchain nightly || say "no rust-src: make pkg will use stable"
+fi
+
 # The CLI must equal the wasm-bindgen crate in Cargo.lock (its schema version is checked).
 want=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
 have=$(wasm-bindgen --version 2>/dev/null | awk '{ print $2 }' || true)

@@ -40,6 +40,9 @@ export class PoissonTreeElement extends HTMLElement {
   #observers = [];
   #motion = null;
 
+  /** Set to an array to collect { sample, draw, points } (ms) per growing frame; for benches. */
+  frameStats = null;
+
   constructor() {
     super();
     const root = this.attachShadow({ mode: 'open' });
@@ -298,8 +301,10 @@ export class PoissonTreeElement extends HTMLElement {
         this.#carry -= want;
         s.stepPoints(want);
       }
-      if (performance.now() - start >= FRAME_BUDGET_MS) this.#carry = Math.min(this.#carry, this.#pace());
+      const sampled = performance.now();
+      if (sampled - start >= FRAME_BUDGET_MS) this.#carry = Math.min(this.#carry, this.#pace());
       this.#drawNew();
+      this.frameStats?.push({ sample: sampled - start, draw: performance.now() - sampled, points: s.length });
       if (s.isDone) this.#saturated();
     } else if (this.#state === 'saturated') {
       if (!this.hasAttribute('loop')) return; // hold: no more frames until a click or reset

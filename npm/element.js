@@ -1,0 +1,2 @@
+// poisson-tree/element: registers <poisson-tree> (importing this module has that side effect).
+export { PoissonTreeElement } from './js/poisson-tree.js';

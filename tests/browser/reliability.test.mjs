@@ -1,0 +1,138 @@
+// Long-running and hostile use of <poisson-tree>: the soak, many instances, create/remove churn,
+// attributes as data, and a request past the grid cap, all in headless Chromium.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open } from './helpers.mjs';
+
+let env;
+before(async () => (env = await start()));
+after(async () => env?.close());
+
+/** wasm linear memory and the JS heap after a forced garbage collection, in bytes. */
+async function memory(page) {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('HeapProfiler.collectGarbage');
+  const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+  await cdp.detach();
+  const wasm = await page.evaluate(async () => (await import('/js/load.js')).wasmMemoryBytes());
+  return { wasm, heap: usedSize };
+}
+
+const within = (a, b, pct) => b <= a * (1 + pct / 100);
+
+test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after warm-up', { timeout: 240000 }, async () => {
+  const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 } });
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
+  await page.evaluate(() => {
+    const el = document.querySelector('poisson-tree');
+    el.setAttribute('speed', '500000');
+    el.setAttribute('hold', '0');
+    el.setAttribute('loop', '');
+  });
+  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 3, null, { timeout: 30000 });
+  const warm = await memory(page);
+  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 50, null, { timeout: 120000, polling: 250 });
+  // 200 resizes: the element re-lays its canvas and sampler each time.
+  for (let i = 0; i < 200; i++) {
+    await page.evaluate((i) => {
+      const el = document.querySelector('poisson-tree');
+      el.style.position = 'fixed';
+      el.style.width = `${400 + ((i * 37) % 400)}px`;
+      el.style.height = `${250 + ((i * 53) % 200)}px`;
+    }, i);
+    if (i % 20 === 0) await page.waitForTimeout(30);
+  }
+  await page.waitForTimeout(200);
+  // 1000 clicks at random places, through the real pointer path.
+  let seed = 12345;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+  for (let i = 0; i < 1000; i++) await page.mouse.click(5 + rnd() * 390, 5 + rnd() * 240);
+  await page.evaluate(() => { const el = document.querySelector('poisson-tree'); el.style.width = '800px'; el.style.height = '450px'; });
+  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 55, null, { timeout: 60000, polling: 250 });
+  const end = await memory(page);
+  assert.ok(within(warm.wasm, end.wasm, 5), `wasm memory ${warm.wasm} -> ${end.wasm}`);
+  assert.ok(within(warm.heap, end.heap, 5), `JS heap ${warm.heap} -> ${end.heap}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('several instances share a page and grow independently', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await page.evaluate(() => {
+    for (let i = 0; i < 4; i++) {
+      const el = document.createElement('poisson-tree');
+      el.setAttribute('radius', String(5 + i));
+      el.style.cssText = 'display:block;width:200px;height:120px';
+      el.className = 'extra';
+      document.body.append(el);
+    }
+  });
+  await page.waitForFunction(() => [...document.querySelectorAll('poisson-tree.extra')].every((e) => e.sampler?.length > 10));
+  const radii = await page.evaluate(() => [...document.querySelectorAll('poisson-tree.extra')].map((e) => e.sampler.radius));
+  assert.deepEqual(radii, [5, 6, 7, 8]);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('creating and removing 200 elements leaves memory flat; a removed element stops and frees', { timeout: 120000 }, async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
+  const churn = (n) => page.evaluate(async (n) => {
+    for (let i = 0; i < n; i++) {
+      const el = document.createElement('poisson-tree');
+      el.style.cssText = 'display:block;width:300px;height:200px';
+      document.body.append(el);
+      await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+      el.remove();
+    }
+  }, n);
+  await churn(20);
+  const warm = await memory(page);
+  await churn(200);
+  const end = await memory(page);
+  assert.ok(within(warm.wasm, end.wasm, 5), `wasm memory ${warm.wasm} -> ${end.wasm}`);
+  assert.ok(within(warm.heap, end.heap, 5), `JS heap ${warm.heap} -> ${end.heap}`);
+  const stopped = await page.evaluate(async () => {
+    const el = document.createElement('poisson-tree');
+    el.style.cssText = 'display:block;width:300px;height:200px';
+    document.body.append(el);
+    await new Promise((ok) => setTimeout(ok, 300));
+    el.frameStats = [];
+    el.remove();
+    await new Promise((ok) => setTimeout(ok, 300));
+    return { frames: el.frameStats.length, sampler: el.sampler };
+  });
+  assert.deepEqual(stopped, { frames: 0, sampler: null });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('attributes are data: markup and script in values change nothing but a warning', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
+  const result = await page.evaluate(async () => {
+    window.__pwned = false;
+    const el = document.querySelector('poisson-tree');
+    const evil = ['<img src=x onerror="window.__pwned=true">', '"><script>window.__pwned=true</script>', 'javascript:window.__pwned=true', '${window.__pwned=true}'];
+    for (const v of evil) for (const a of ['palette', 'background', 'radius', 'scheme', 'seed']) el.setAttribute(a, v);
+    await new Promise((ok) => setTimeout(ok, 200));
+    return { pwned: window.__pwned, children: el.shadowRoot.children.length, tag: el.shadowRoot.firstElementChild.localName };
+  });
+  assert.deepEqual(result, { pwned: false, children: 1, tag: 'canvas' });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a canvas too large for the radius gets the documented error and the page stays alive', async () => {
+  const { page, problems, context } = await open(env, 'index.html');
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
+  const msg = await page.evaluate(async () => {
+    const Sampler = await (await import('/js/load.js')).load();
+    try { new Sampler({ width: 7680, height: 4320, radius: 2 }); return 'no error'; } catch (e) { return `${e.constructor.name}: ${e.message}`; }
+  });
+  assert.match(msg, /^Error: radius too small/);
+  const alive = await page.evaluate(() => document.querySelector('poisson-tree').sampler.length > 0);
+  assert.ok(alive);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -1,0 +1,24 @@
+// A typed consumer: `tsc --noEmit` must accept it against the installed package's types.
+import { init, Sampler, StepKind, snapshot, forEachEdge, type SamplerOptions, type Snapshot } from 'poisson-tree';
+import { PoissonTreeElement, type PoissonTreeAttributes } from 'poisson-tree/element';
+
+const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
+export async function run(): Promise<number> {
+  await init();
+  const s = new Sampler(options);
+  const kind: StepKind = s.step();
+  const xs: Float64Array = s.positions;
+  const parents: Int32Array = s.parents;
+  const copy: Snapshot = snapshot(s);
+  let edges = 0;
+  forEachEdge(s, (x0, y0, x1, y1, group) => { edges += x0 + y0 + x1 + y1 + group > -1 ? 1 : 0; });
+  const n: number = s.fill();
+  s.free();
+  return n + kind + xs.length + parents.length + copy.positions.length + edges;
+}
+
+const el: PoissonTreeElement = document.createElement('poisson-tree');
+el.addEventListener('saturated', (e: Event) => el.reset());
+const placed: number = el.addSeeds(10, 20);
+const attrs: PoissonTreeAttributes = { radius: 8, loop: true, scheme: 'classic' };
+export { placed, attrs };
