@@ -75,14 +75,14 @@ test-crate: setup
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 	cargo publish --dry-run --allow-dirty
 
-test: lint test-native test-wasm test-node test-browser test-package test-crate
+test: lint test-native test-wasm test-node test-browser test-package test-crate fuzz-smoke
 
 bench: pkg setup-browser
 	node bench/node.mjs
 	cargo bench --bench native
 	node bench/hero.mjs
 
-size: pkg
+size: package
 	@node tools/size.mjs
 
 picture: pkg setup-browser

@@ -444,6 +444,28 @@ impl Sampler {
         Ok(self.push(x, y, NO_PARENT, group).index)
     }
 
+    /// Reserve room for `additional` more points (capped at the grid's cell count, which bounds
+    /// the number of points), so stepping does not reallocate. A long-running page that knows it
+    /// will saturate reserves once instead of doubling a dozen times, which keeps wasm memory
+    /// from fragmenting when other allocations interleave.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.reserve(1000);
+    /// let reserved = s.memory_bytes();
+    /// s.fill();
+    /// assert_eq!(s.memory_bytes(), reserved, "no reallocation while filling");
+    /// s.reserve(usize::MAX); // capped: at most one point per cell
+    /// ```
+    pub fn reserve(&mut self, additional: usize) {
+        let (cols, rows) = self.grid_size();
+        let n = additional.min((cols * rows).saturating_sub(self.len()));
+        self.positions.reserve_exact(2 * n);
+        self.parents.reserve_exact(n);
+        self.groups.reserve_exact(n);
+        self.active.reserve_exact(n);
+    }
+
     /// Forget every point and start over with the same options. The generator is not reseeded,
     /// so the next run differs; the arrays keep their capacity, so a looping animation reuses
     /// its memory instead of growing.

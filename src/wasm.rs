@@ -10,6 +10,7 @@
 //! after each call instead of keeping the view.
 
 use js_sys::{Float64Array, Int32Array, Object, Reflect, Uint32Array};
+use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
 use crate::{
@@ -191,6 +192,13 @@ impl JsSampler {
         Ok(self.inner.step_iterations(count(&n, "n")?))
     }
 
+    /// Reserve room for `n` more points (capped at the grid's cell count), so stepping does not
+    /// reallocate: one allocation instead of repeated doubling in long-running pages.
+    pub fn reserve(&mut self, n: JsValue) -> Result<(), JsError> {
+        self.inner.reserve(count(&n, "n")? as usize);
+        Ok(())
+    }
+
     /// Step until done; returns how many points were accepted.
     pub fn fill(&mut self) -> u32 {
         self.inner.fill()
@@ -243,13 +251,12 @@ impl JsSampler {
     /// the nearest point, row by row: a Voronoi map. Fills and returns `out` (a `Uint32Array`
     /// of `cols * rows`); `0xFFFFFFFF` where there are no points.
     #[wasm_bindgen(js_name = nearestMap)]
-    pub fn nearest_map(
-        &self,
-        cols: JsValue,
-        rows: JsValue,
-        out: &Uint32Array,
-    ) -> Result<(), JsError> {
+    pub fn nearest_map(&self, cols: JsValue, rows: JsValue, out: JsValue) -> Result<(), JsError> {
         let (c, r) = (count(&cols, "cols")?, count(&rows, "rows")?);
+        // Checked here: wasm-bindgen does not check the JS type of a typed-array argument.
+        let out: Uint32Array = out
+            .dyn_into()
+            .map_err(|_| err("out", "must be a Uint32Array of cols * rows"))?;
         if c == 0 || r == 0 || u64::from(c) * u64::from(r) != u64::from(out.length()) {
             return Err(err(
                 "out",

@@ -8,6 +8,10 @@ rmSync('dist', { recursive: true, force: true });
 mkdirSync('dist/pkg', { recursive: true });
 for (const f of ['poisson_tree.js', 'poisson_tree.d.ts', 'poisson_tree_bg.wasm', 'poisson_tree_bg.wasm.d.ts']) cpSync(`pkg/${f}`, `dist/pkg/${f}`);
 cpSync('www/js', 'dist/js', { recursive: true });
+// Ship the element modules minified (the readable source is in the repository's www/js).
+for (const f of readdirSync('dist/js')) {
+  execFileSync(process.execPath, ['node_modules/terser/bin/terser', `dist/js/${f}`, '--module', '--compress', '--mangle', '-o', `dist/js/${f}`]);
+}
 for (const f of readdirSync('npm')) cpSync(`npm/${f}`, `dist/${f}`);
 cpSync('LICENSE', 'dist/LICENSE');
 const pkg = {
@@ -26,8 +30,8 @@ const pkg = {
     './poisson_tree_bg.wasm': './pkg/poisson_tree_bg.wasm',
     './package.json': './package.json',
   },
-  // Importing the element entry registers the custom element; nothing else has side effects.
-  sideEffects: ['./element.js', './js/poisson-tree.js'],
+  // Importing the element entry registers the custom elements; nothing else has side effects.
+  sideEffects: ['./element.js', './js/poisson-tree.js', './js/explain.js'],
   files: ['index.js', 'index.d.ts', 'element.js', 'element.d.ts', 'js/', 'pkg/poisson_tree.js', 'pkg/poisson_tree.d.ts', 'pkg/poisson_tree_bg.wasm', 'pkg/poisson_tree_bg.wasm.d.ts'],
 };
 writeFileSync('dist/package.json', JSON.stringify(pkg, null, 2) + '\n');

@@ -1,20 +1,37 @@
-// `make picture`: docs/hero.png, the README picture: the hero element grown from seed 7 with four
-// coloured clicks, rendered by headless Chromium from the served page.
+// `make picture`: the README's pictures, rendered by headless Chromium from the served pages.
+//   docs/hero.png           the hero grown from seed 7 with four coloured clicks
+//   docs/explain-<name>.png each explainer element
 import { start, open } from '../tests/browser/helpers.mjs';
 
-const out = process.argv[2] ?? 'docs/hero.png';
 const env = await start();
 try {
-  const { page, problems } = await open(env, 'index.html?picture', { viewport: { width: 1200, height: 675 } });
+  const { page, problems } = await open(env, 'index.html', { viewport: { width: 1200, height: 675 } });
   await page.evaluate(() => document.querySelector('.hero-text')?.remove());
   await page.evaluate(() => document.querySelector('poisson-tree').setAttribute('seed', '7'));
   await page.waitForFunction(() => document.querySelector('poisson-tree').sampler?.length > 10);
   for (const [x, y] of [[250, 250], [950, 450], [650, 120], [1000, 150]]) await page.mouse.click(x, y);
   await page.evaluate(() => document.querySelector('poisson-tree').setAttribute('speed', '20000'));
   await page.waitForFunction(() => document.querySelector('poisson-tree').state === 'saturated', null, { timeout: 30000 });
-  await page.screenshot({ path: out });
-  if (problems.length) throw new Error(problems.join('\n'));
-  console.log(`wrote ${out}`);
+  await page.screenshot({ path: 'docs/hero.png' });
+
+  const ex = await open(env, 'explain.html', { viewport: { width: 1000, height: 900 } });
+  for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum']) {
+    const el = ex.page.locator(name);
+    await el.scrollIntoViewIfNeeded();
+    await ex.page.waitForFunction((n) => document.querySelector(n)?.size.w > 0 && document.querySelector(n).Sampler, name);
+    if (name === 'pt-bridson-steps') for (let i = 0; i < 60; i++) await el.locator('button', { hasText: 'Step' }).click();
+    if (name === 'pt-five-seeds') {
+      const b = await el.boundingBox();
+      await ex.page.mouse.click(b.x + 220, b.y + 150);
+      await ex.page.mouse.click(b.x + 640, b.y + 180);
+      await ex.page.waitForFunction(() => document.querySelector('pt-five-seeds').sampler.isDone, null, { timeout: 20000 });
+    }
+    await ex.page.waitForTimeout(name === 'pt-dart-throwing' ? 2500 : 600);
+    await el.screenshot({ path: `docs/explain-${name.slice(3)}.png` });
+  }
+  const all = [...problems, ...ex.problems];
+  if (all.length) throw new Error(all.join('\n'));
+  console.log('wrote docs/hero.png and docs/explain-*.png');
 } finally {
   await env.close();
 }

@@ -17,7 +17,7 @@ const TYPES = {
   '.ts': 'text/plain; charset=utf-8',
 };
 // The strict policy the hero promises to run under; every page gets it.
-const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:";
+export const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:";
 
 /** Map a URL path to a file: /pkg/* from pkg/, anything else from www/ (or `dirs` given). */
 function locate(urlPath, dirs) {

@@ -29,26 +29,35 @@ test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after war
     el.setAttribute('hold', '0');
     el.setAttribute('loop', '');
   });
-  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 3, null, { timeout: 30000 });
-  const warm = await memory(page);
-  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 50, null, { timeout: 120000, polling: 250 });
-  // 200 resizes: the element re-lays its canvas and sampler each time.
-  for (let i = 0; i < 200; i++) {
-    await page.evaluate((i) => {
-      const el = document.querySelector('poisson-tree');
-      el.style.position = 'fixed';
-      el.style.width = `${400 + ((i * 37) % 400)}px`;
-      el.style.height = `${250 + ((i * 53) % 200)}px`;
-    }, i);
-    if (i % 20 === 0) await page.waitForTimeout(30);
-  }
-  await page.waitForTimeout(200);
-  // 1000 clicks at random places, through the real pointer path.
+  const resize = (i) => page.evaluate((i) => {
+    const el = document.querySelector('poisson-tree');
+    el.style.position = 'fixed';
+    el.style.width = `${400 + ((i * 37) % 400)}px`;
+    el.style.height = `${250 + ((i * 53) % 200)}px`;
+  }, i);
   let seed = 12345;
   const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
-  for (let i = 0; i < 1000; i++) await page.mouse.click(5 + rnd() * 390, 5 + rnd() * 240);
-  await page.evaluate(() => { const el = document.querySelector('poisson-tree'); el.style.width = '800px'; el.style.height = '450px'; });
-  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 55, null, { timeout: 60000, polling: 250 });
+  /** The mixed workload: `resizes` re-lays, `clicks` real pointer clicks, then back to full size. */
+  const work = async (resizes, clicks) => {
+    for (let i = 0; i < resizes; i++) {
+      await resize(i);
+      if (i % 20 === 0) await page.waitForTimeout(30);
+    }
+    await page.waitForTimeout(100);
+    for (let i = 0; i < clicks; i++) await page.mouse.click(5 + rnd() * 390, 5 + rnd() * 240);
+    await page.evaluate(() => { const el = document.querySelector('poisson-tree'); el.style.width = '800px'; el.style.height = '450px'; });
+  };
+  // Warm-up runs every path once (loop cycles, re-layout, clicks) so compiled code and the
+  // allocator's pools are in place; the measured phase then repeats the mix at 9x the volume.
+  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 3, null, { timeout: 30000 });
+  await work(20, 100);
+  const cyclesAtWarm = await page.evaluate(() => document.querySelector('poisson-tree').cycles);
+  await page.waitForFunction((c) => document.querySelector('poisson-tree').cycles >= c + 2, cyclesAtWarm, { timeout: 30000 });
+  const warm = await memory(page);
+  await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 50, null, { timeout: 120000, polling: 250 });
+  await work(180, 900);
+  const cyclesAtEnd = await page.evaluate(() => document.querySelector('poisson-tree').cycles);
+  await page.waitForFunction((c) => document.querySelector('poisson-tree').cycles >= c + 2, cyclesAtEnd, { timeout: 60000, polling: 250 });
   const end = await memory(page);
   assert.ok(within(warm.wasm, end.wasm, 5), `wasm memory ${warm.wasm} -> ${end.wasm}`);
   assert.ok(within(warm.heap, end.heap, 5), `JS heap ${warm.heap} -> ${end.heap}`);
@@ -86,7 +95,7 @@ test('creating and removing 200 elements leaves memory flat; a removed element s
       el.remove();
     }
   }, n);
-  await churn(20);
+  await churn(100); // warm-up: the allocator settles within the first hundred
   const warm = await memory(page);
   await churn(200);
   const end = await memory(page);

@@ -21,4 +21,6 @@ const el: PoissonTreeElement = document.createElement('poisson-tree');
 el.addEventListener('saturated', (e: Event) => el.reset());
 const placed: number = el.addSeeds(10, 20);
 const attrs: PoissonTreeAttributes = { radius: 8, loop: true, scheme: 'classic' };
-export { placed, attrs };
+const steps = document.createElement('pt-bridson-steps');
+const kind2: number = steps.step();
+export { placed, attrs, kind2 };

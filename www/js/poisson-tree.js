@@ -196,7 +196,9 @@ export class PoissonTreeElement extends HTMLElement {
     this.#canvas.width = Math.round(w * dpr);
     this.#canvas.height = Math.round(h * dpr);
     const c = this.#config;
-    const old = this.#sampler;
+    // Free the old sampler first: two alive at once would raise wasm memory's high-water mark.
+    this.#sampler?.free();
+    this.#sampler = null;
     try {
       this.#sampler = new this.#Sampler({
         width: w,
@@ -208,11 +210,13 @@ export class PoissonTreeElement extends HTMLElement {
         nonCrossing: true,
       });
     } catch (e) {
-      // Only a canvas too large for the radius gets here (the grid cap); keep the old one.
+      // Only a canvas too large for the radius gets here (the grid cap): stay blank until resized.
       console.warn(`<poisson-tree>: ${e.message}`);
       return;
     }
-    old?.free();
+    // It will saturate: reserve the expected count once (classic 0.62, dense 0.87 points per r²,
+    // with a margin), so the arrays are not reallocated while growing.
+    this.#sampler.reserve(Math.ceil(((c.scheme === 'dense' ? 0.95 : 0.7) * w * h) / (c.radius * c.radius)));
     this.#group = 0;
     this.#begin();
   }

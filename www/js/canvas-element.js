@@ -1,0 +1,132 @@
+// The shared base of the explainer elements: a canvas sized by CSS and sharp at
+// devicePixelRatio, controls built with createElement (never innerHTML), a frame loop that
+// pauses off-screen and in hidden tabs, and prefers-reduced-motion (no autoplay).
+import { load } from './load.js';
+
+export class CanvasElement extends HTMLElement {
+  /** Set by subclasses that animate: frame(dt) is called while true, visible and not paused. */
+  animating = false;
+  ctx = null;
+  size = { w: 0, h: 0 };
+  Sampler = null;
+  #raf = 0;
+  #last = 0;
+  #visible = true;
+  #offs = [];
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: 'open' });
+    this.canvas = document.createElement('canvas');
+    Object.assign(this.canvas.style, { display: 'block', width: '100%', flex: '1 1 auto', minHeight: '0' });
+    this.controls = document.createElement('div');
+    this.controls.setAttribute('part', 'controls');
+    Object.assign(this.controls.style, { display: 'flex', flexWrap: 'wrap', gap: '0.5rem', alignItems: 'center', padding: '0.4rem 0', font: '14px system-ui, sans-serif' });
+    this.status = document.createElement('output');
+    this.status.setAttribute('part', 'status');
+    this.status.setAttribute('aria-live', 'polite');
+    Object.assign(this.status.style, { font: '13px ui-monospace, monospace', minHeight: '1.2em', display: 'block' });
+    const box = document.createElement('div');
+    Object.assign(box.style, { display: 'flex', flexDirection: 'column', height: '100%' });
+    box.append(this.canvas, this.controls, this.status);
+    root.append(box);
+    this.ctx = this.canvas.getContext('2d');
+  }
+
+  get reduced() {
+    return matchMedia('(prefers-reduced-motion: reduce)').matches;
+  }
+
+  connectedCallback() {
+    if (getComputedStyle(this).display === 'inline') this.style.display = 'block';
+    const resize = new ResizeObserver(() => this.#resize());
+    resize.observe(this.canvas);
+    const seen = new IntersectionObserver(([e]) => { this.#visible = e.isIntersecting; this.schedule(); });
+    seen.observe(this);
+    const vis = () => this.schedule();
+    document.addEventListener('visibilitychange', vis);
+    this.#offs = [() => resize.disconnect(), () => seen.disconnect(), () => document.removeEventListener('visibilitychange', vis)];
+    load().then((Sampler) => {
+      this.Sampler = Sampler;
+      if (this.isConnected) this.#resize(true);
+    });
+  }
+
+  disconnectedCallback() {
+    cancelAnimationFrame(this.#raf);
+    this.#raf = 0;
+    this.#offs.forEach((f) => f());
+    this.dispose?.();
+  }
+
+  #resize(force = false) {
+    if (!this.Sampler) return;
+    const r = this.canvas.getBoundingClientRect();
+    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
+    if (!force && w === this.size.w && h === this.size.h) return;
+    const dpr = Math.min(devicePixelRatio || 1, 3);
+    this.canvas.width = Math.round(w * dpr);
+    this.canvas.height = Math.round(h * dpr);
+    this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    this.size = { w, h };
+    this.layout();
+    this.schedule();
+  }
+
+  /** (Re)build for the current size: subclasses override. */
+  layout() {}
+
+  schedule() {
+    const run = this.animating && this.#visible && document.visibilityState !== 'hidden';
+    if (run && !this.#raf) {
+      this.#last = performance.now();
+      this.#raf = requestAnimationFrame((t) => this.#frame(t));
+    }
+  }
+
+  #frame(t) {
+    this.#raf = 0;
+    const dt = Math.min(100, t - this.#last);
+    this.#last = t;
+    if (!this.animating || !this.#visible || document.visibilityState === 'hidden') return;
+    this.frame(dt);
+    this.schedule();
+  }
+
+  /** One animation frame: subclasses override. */
+  frame() {}
+
+  /** A labelled button. */
+  button(label, onClick) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = label;
+    b.addEventListener('click', onClick);
+    this.controls.append(b);
+    return b;
+  }
+
+  /** A labelled range input; `onInput(value)`. */
+  slider(label, min, max, step, value, onInput) {
+    const l = document.createElement('label');
+    const text = document.createElement('span');
+    const input = document.createElement('input');
+    Object.assign(input, { type: 'range', min, max, step, value });
+    const shown = document.createElement('span');
+    shown.textContent = String(value);
+    input.addEventListener('input', () => { shown.textContent = input.value; onInput(Number(input.value)); });
+    text.textContent = `${label} `;
+    l.append(text, input, shown);
+    this.controls.append(l);
+    return input;
+  }
+
+  /** Clear to the page background. */
+  clear(colour = '#0d1117') {
+    this.ctx.save();
+    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.ctx.fillStyle = colour;
+    this.ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    this.ctx.restore();
+  }
+}
