@@ -1,7 +1,7 @@
 // The drawing module with a fake 2D context: it draws exactly the new edges, batched by colour.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { drawEdges, drawPoints, paint, colourOf } from '../../www/js/draw.js';
+import { drawEdges, drawGrid, drawPoints, paint, colourOf } from '../../www/js/draw.js';
 
 function fakeContext() {
   const calls = [];
@@ -47,4 +47,19 @@ test('colours cycle, points and paint use the context only', () => {
   paint(bg, 100, 50, '#123', 0.5);
   assert.deepEqual(bg.calls.find(([k]) => k === 'fillRect').slice(1), [0, 0, 100, 50]);
   assert.ok(bg.calls.some(([k, v]) => k === '=globalAlpha' && v === 0.5));
+});
+
+test('drawGrid draws one line per cell boundary', () => {
+  const ctx = fakeContext();
+  drawGrid(ctx, 10, 30, 20, '#333');
+  assert.equal(ctx.calls.filter(([k]) => k === 'moveTo').length, 4 + 3);
+  assert.equal(ctx.calls.filter(([k]) => k === 'stroke').length, 1);
+});
+
+test('plantCross places five seeds 1.2r apart from the centre, in one group, skipping conflicts', async () => {
+  const { plantCross } = await import('../../www/js/seeds.js');
+  const seeds = [];
+  const fake = { radius: 10, addSeed: (x, y, g) => { const ok = seeds.length !== 2; seeds.push([x, y, g]); return { placed: ok }; } };
+  assert.equal(plantCross(fake, 100, 50, 3), 4);
+  assert.deepEqual(seeds, [[100, 50, 3], [112, 50, 3], [88, 50, 3], [100, 62, 3], [100, 38, 3]]);
 });

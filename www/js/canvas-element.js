@@ -2,6 +2,7 @@
 // devicePixelRatio, controls built with createElement (never innerHTML), a frame loop that
 // pauses off-screen and in hidden tabs, and prefers-reduced-motion (no autoplay).
 import { load } from './load.js';
+import { paint } from './draw.js';
 
 export class CanvasElement extends HTMLElement {
   /** Set by subclasses that animate: frame(dt) is called while true, visible and not paused. */
@@ -123,10 +124,6 @@ export class CanvasElement extends HTMLElement {
 
   /** Clear to the page background. */
   clear(colour = '#0d1117') {
-    this.ctx.save();
-    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
-    this.ctx.fillStyle = colour;
-    this.ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
-    this.ctx.restore();
+    paint(this.ctx, this.size.w, this.size.h, colour);
   }
 }

@@ -55,6 +55,16 @@ export function drawPoints(ctx, positions, from, to, colour, size) {
   ctx.fill();
 }
 
+/** Lines of a grid of `cell`-sized squares over width × height. */
+export function drawGrid(ctx, cell, width, height, colour) {
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (let x = 0; x <= width; x += cell) { ctx.moveTo(x, 0); ctx.lineTo(x, height); }
+  for (let y = 0; y <= height; y += cell) { ctx.moveTo(0, y); ctx.lineTo(width, y); }
+  ctx.stroke();
+}
+
 /** Fill the whole canvas with `background` at `alpha` (1 clears; less fades what is there). */
 export function paint(ctx, width, height, background, alpha = 1) {
   ctx.save();

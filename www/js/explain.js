@@ -2,7 +2,8 @@
 // this one module script; each reads the sampler's own state and step reports.
 //   <pt-random-vs-poisson> <pt-dart-throwing> <pt-bridson-steps> <pt-five-seeds> <pt-voronoi> <pt-spectrum>
 import { CanvasElement } from './canvas-element.js';
-import { drawEdges, drawPoints } from './draw.js';
+import { drawEdges, drawGrid, drawPoints } from './draw.js';
+import { plantCross } from './seeds.js';
 
 const BG = '#0d1117', INK = '#e6edf3', DIM = '#30363d', ACTIVE = '#feca57', OK = '#1dd1a1', BAD = '#ff6b6b';
 const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
@@ -171,12 +172,7 @@ class BridsonSteps extends CanvasElement {
   draw() {
     const s = this.sampler, ctx = this.ctx, { w, h } = this.size, c = s.cellSize;
     this.clear();
-    ctx.strokeStyle = DIM;
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    for (let i = 0; i <= s.gridCols; i++) { ctx.moveTo(i * c, 0); ctx.lineTo(i * c, h); }
-    for (let j = 0; j <= s.gridRows; j++) { ctx.moveTo(0, j * c); ctx.lineTo(w, j * c); }
-    ctx.stroke();
+    drawGrid(ctx, c, w, h, DIM);
     const P = s.positions, n = s.length;
     drawEdges(ctx, P, s.parents, s.groups, 0, n, ['#57606a'], 1);
     drawPoints(ctx, P, 0, n, '#8b949e', 3);
@@ -238,20 +234,13 @@ class FiveSeeds extends CanvasElement {
     this.#group = 0;
     this.#drawn = 0;
     this.clear();
-    const c = this.sampler.cellSize, ctx = this.ctx;
-    ctx.strokeStyle = DIM;
-    ctx.beginPath();
-    for (let x = 0; x <= this.size.w; x += c) { ctx.moveTo(x, 0); ctx.lineTo(x, this.size.h); }
-    for (let y = 0; y <= this.size.h; y += c) { ctx.moveTo(0, y); ctx.lineTo(this.size.w, y); }
-    ctx.stroke();
-    label(ctx, 'click to plant five seeds', 8, 16, '#8b949e');
+    drawGrid(this.ctx, this.sampler.cellSize, this.size.w, this.size.h, DIM);
+    label(this.ctx, 'click to plant five seeds', 8, 16, '#8b949e');
     this.status.textContent = 'points 0 · colours 0';
   }
   /** Five seeds in a cross at (x, y), one new colour. Returns how many were placed. */
   plant(x, y) {
-    const s = this.sampler, g = ++this.#group, arm = 1.2 * s.radius;
-    let placed = 0;
-    for (const [dx, dy] of [[0, 0], [arm, 0], [-arm, 0], [0, arm], [0, -arm]]) if (s.addSeed(x + dx, y + dy, g).placed) placed++;
+    const s = this.sampler, placed = plantCross(s, x, y, ++this.#group);
     if (this.reduced) { s.fill(); this.#draw(); } else { this.animating = true; this.schedule(); }
     return placed;
   }

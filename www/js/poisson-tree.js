@@ -10,6 +10,7 @@
 // API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
 import { load } from './load.js';
 import { drawEdges, paint } from './draw.js';
+import { plantCross } from './seeds.js';
 import * as attr from './attributes.js';
 
 const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
@@ -155,12 +156,7 @@ export class PoissonTreeElement extends HTMLElement {
       s.reset();
       this.#begin(false);
     }
-    const group = ++this.#group;
-    const arm = this.#config.radius * 1.2; // arms 1.2r from the centre, 1.7r from each other
-    let placed = 0;
-    for (const [dx, dy] of [[0, 0], [arm, 0], [-arm, 0], [0, arm], [0, -arm]]) {
-      if (s.addSeed(x + dx, y + dy, group).placed) placed++;
-    }
+    const placed = plantCross(s, x, y, ++this.#group);
     if (this.#reduced()) this.#finishNow();
     else this.#schedule();
     return placed;
