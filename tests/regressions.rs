@@ -39,3 +39,30 @@ fn tracer_without_detail_still_sees_rejected_candidates() {
     assert!(c.too_close > 0);
     common::validate(&s);
 }
+
+/// The fuzzer's two "slow units" (19 s each under ASan): a 116 × 244 domain at r = 0.5 stepped
+/// by 5 × 31097 points, dense. The time was the harness's validate() over ~100 k points after
+/// every operation, not the sampler: this is the same input without the per-step validation,
+/// and it must finish quickly (checked once at the end).
+#[test]
+fn fuzz_slow_unit_is_fast_without_per_op_validation() {
+    let mut s = Options::new(116.0, 244.0, 0.5)
+        .tries(48)
+        .seed(11)
+        .scheme(poisson_tree::Scheme::Dense)
+        .non_crossing(true)
+        .build()
+        .unwrap();
+    let t = std::time::Instant::now();
+    for _ in 0..5 {
+        s.step_points(31097);
+    }
+    s.step_points(2000);
+    assert!(s.add_seed(3.24e178, 1.41e277, 2_038_004_089).is_err());
+    let elapsed = t.elapsed();
+    common::validate(&s);
+    assert!(s.is_done() && s.len() > 90_000, "{} points", s.len());
+    // Generous bound (a debug build on a loaded 2-core machine): seconds, not a hang.
+    assert!(elapsed.as_secs() < 20, "sampling took {elapsed:?}");
+    eprintln!("{} points in {elapsed:?}", s.len());
+}

@@ -10,6 +10,10 @@ if ! rustup toolchain list | grep -q '^nightly'; then
 fi
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz
 mkdir -p fuzz/corpus/ops
-cargo +nightly fuzz run ops fuzz/corpus/ops -- -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=4096 2>&1 |
-  tee target/fuzz-last.log | grep -E "^#[0-9]+.*(DONE|pulse|NEW)|Done|ERROR|panicked" | tail -n 5
-grep -q "Done [0-9]* runs" target/fuzz-last.log
+log="target/fuzz-${seconds}s-$$.log"
+mkdir -p target
+cargo +nightly fuzz run ops fuzz/corpus/ops -- -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=4096 >"$log" 2>&1 || true
+grep -aE "^#[0-9]+.*(DONE|pulse)|Done [0-9]+ runs|ERROR|panicked|Slowest unit" "$log" | tail -n 5
+echo "fuzz: full log in $log"
+# A crash (panic, sanitizer report) fails the run; so does a run that never finished.
+! grep -aqE "panicked|ERROR: (libFuzzer|AddressSanitizer)" "$log" && grep -aq "Done [0-9]* runs" "$log"

@@ -44,12 +44,23 @@ fuzz_target!(|input: Input| {
     let (w, h, r, tries) = match input.dims {
         Dims::Raw { w, h, r, tries } => (w, h, r, tries),
         Dims::Sane { w, h, r, tries } => (
-            1.0 + f64::from(w % 400),
-            1.0 + f64::from(h % 400),
-            0.5 + f64::from(r) / 8.0,
+            1.0 + f64::from(w % 120),
+            1.0 + f64::from(h % 120),
+            // Small grids (under 13 k cells) keep validate() after every op cheap: the first
+            // 30-minute run (65,567 execs, 36/s) spent its time there, and its only findings
+            // were two 19 s "slow units" that were validate() over 100 k points, not the
+            // sampler (tests/regressions.rs).
+            1.5 + f64::from(r) / 8.0,
             1 + u32::from(tries % 60),
         ),
     };
+    // Valid grids of millions of cells cost an allocation of up to 160 MiB per input (slow under
+    // ASan) and exercise no other code than small ones; the refusal past MAX_CELLS still runs.
+    let cell = r / std::f64::consts::SQRT_2;
+    let cells = (w / cell).ceil() * (h / cell).ceil();
+    if cells > 1e6 && cells <= poisson_tree::MAX_CELLS as f64 {
+        return;
+    }
     let scheme = if input.dense { Scheme::Dense } else { Scheme::Classic };
     let built = Options::new(w, h, r)
         .tries(tries)
@@ -62,6 +73,9 @@ fuzz_target!(|input: Input| {
     let (cols, rows) = s.grid_size();
     let small = cols * rows <= 40_000;
     for op in input.ops.into_iter().take(64) {
+        // Raw sizes can admit a million cells; past 10 k points only seeds and resets run, so
+        // one input cannot spend seconds in validate().
+        let big = s.len() > 10_000;
         match op {
             Op::Seed { x, y, group } => {
                 let before = s.len();
@@ -74,24 +88,25 @@ fuzz_target!(|input: Input| {
                 let (x, y) = (f64::from(fx) / 65536.0 * w, f64::from(fy) / 65536.0 * h);
                 let _ = s.add_seed(x, y, u32::from(group));
             }
-            Op::Step(n) => {
+            Op::Step(n) if !big => {
                 for _ in 0..n {
                     s.step();
                 }
             }
-            Op::StepPoints(n) => {
+            Op::StepPoints(n) if !big => {
                 s.step_points(u32::from(n));
             }
-            Op::StepIterations(n) => {
+            Op::StepIterations(n) if !big => {
                 s.step_iterations(u32::from(n));
             }
             Op::Fill if small => {
                 s.fill();
                 assert!(s.is_done());
             }
-            Op::Fill => {
+            Op::Fill if !big => {
                 s.step_points(2000);
             }
+            Op::Step(_) | Op::StepPoints(_) | Op::StepIterations(_) | Op::Fill => {}
             Op::Reset => {
                 s.reset();
                 assert!(s.is_empty());
