@@ -284,6 +284,13 @@ class Voronoi extends CanvasElement {
       grid: new this.Sampler({ width: pw, height: ph, radius: k ? 1 : r * 0.6 }),
       cols: Math.ceil(pw / 3), rows: Math.ceil(ph / 3), map: null, pw, ph,
     }));
+    // Per-frame buffers, made once per layout: the frame loop allocates nothing of its own.
+    for (const p of this.panels) {
+      p.map = new Uint32Array(p.cols * p.rows);
+      p.tmp = new OffscreenCanvas(p.cols, p.rows);
+      p.img = p.tmp.getContext('2d').createImageData(p.cols, p.rows);
+      p.area = new Uint32Array(p.base.length / 2);
+    }
     this.animating = !this.reduced;
     this.playButton.textContent = this.animating ? 'Pause' : 'Play';
     this.#render();
@@ -304,19 +311,17 @@ class Voronoi extends CanvasElement {
         const res = g.addSeed(Math.min(p.pw - 1e-6, Math.max(0, x)), Math.min(p.ph - 1e-6, Math.max(0, y)), i);
         if (res.placed) p.index[i] = res.index;
       }
-      p.map ??= new Uint32Array(p.cols * p.rows);
       g.nearestMap(p.cols, p.rows, p.map);
-      const img = ctx.createImageData(p.cols, p.rows), area = new Uint32Array(g.length);
+      const img = p.img, area = p.area.subarray(0, g.length);
+      area.fill(0);
       for (let k = 0; k < p.map.length; k++) {
         const o = p.map[k], hue = (o * 2654435761) >>> 0;
         area[o]++;
         img.data[4 * k] = 60 + (hue & 127); img.data[4 * k + 1] = 60 + ((hue >> 8) & 127); img.data[4 * k + 2] = 90 + ((hue >> 16) & 127); img.data[4 * k + 3] = 255;
       }
-      p.area = area;
-      const tmp = new OffscreenCanvas(p.cols, p.rows);
-      tmp.getContext('2d').putImageData(img, 0, 0);
+      p.tmp.getContext('2d').putImageData(img, 0, 0);
       ctx.imageSmoothingEnabled = false;
-      ctx.drawImage(tmp, p.x0, 0, p.pw, p.ph);
+      ctx.drawImage(p.tmp, p.x0, 0, p.pw, p.ph);
       ctx.save();
       ctx.translate(p.x0, 0);
       drawPoints(ctx, g.positions, 0, g.length, '#0d1117', 1.8);
