@@ -3,6 +3,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open } from './helpers.mjs';
+import { CSP } from '../../tools/serve.mjs';
 
 let env;
 before(async () => (env = await start()));
@@ -199,6 +200,56 @@ test('soak: 10 loop cycles with flat wasm memory and a clean console', async () 
   await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 10, null, { timeout: 60000, polling: 200 });
   const last = await memory();
   assert.equal(last, first, `wasm memory grew from ${first} to ${last}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the hero pauses when scrolled off-screen or when the tab is hidden, and resumes', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 800, height: 500 } });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  page.on('pageerror', (e) => problems.push(e.message));
+  // A page where the element sits in the flow, above a tall spacer (sized by the served stylesheet).
+  await page.route('**/flow.html', (route) => route.fulfill({
+    contentType: 'text/html',
+    headers: { 'content-security-policy': CSP },
+    body: `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="/style.css">
+      <script type="module" src="/js/poisson-tree.js"></script>
+      <body class="explain"><main><poisson-tree radius="4" speed="300"></poisson-tree><pt-spacer></pt-spacer></main></body>`,
+  }));
+  await page.goto(env.url + 'flow.html');
+  await page.evaluate(() => {
+    document.querySelector('poisson-tree').style.height = '300px';
+    const spacer = document.querySelector('pt-spacer');
+    spacer.style.display = 'block';
+    spacer.style.height = '3000px';
+  });
+  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler?.length > 5);
+  const count = () => page.evaluate(() => document.querySelector('poisson-tree').sampler.length);
+  await page.evaluate(() => window.scrollTo(0, 2500));
+  await page.waitForTimeout(300);
+  const a = await count();
+  await page.waitForTimeout(500);
+  assert.equal(await count(), a, 'no growth while off-screen');
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.waitForTimeout(500);
+  const b = await count();
+  assert.ok(b > a, 'grows again when back on screen');
+  await page.evaluate(() => {
+    Object.defineProperty(document, 'visibilityState', { value: 'hidden', configurable: true });
+    document.dispatchEvent(new Event('visibilitychange'));
+  });
+  await page.waitForTimeout(200);
+  const c = await count();
+  await page.waitForTimeout(500);
+  assert.equal(await count(), c, 'no growth while the tab is hidden');
+  await page.evaluate(() => {
+    Object.defineProperty(document, 'visibilityState', { value: 'visible', configurable: true });
+    document.dispatchEvent(new Event('visibilitychange'));
+  });
+  await page.waitForTimeout(500);
+  assert.ok((await count()) > c, 'resumes when the tab is visible');
   assert.deepEqual(problems, []);
   await context.close();
 });
