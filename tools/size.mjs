@@ -14,3 +14,6 @@ console.log(`glue (JS)       ${kb(glue)} gzipped`);
 console.log(`sampler entry   ${kb(wasm + glue)} gzipped (target <= 12 KB)`);
 console.log(`element modules ${kb(element)} gzipped (${js.join(', ')})`);
 console.log(`element entry   ${kb(element + wasm + glue)} gzipped: the modules plus the sampler entry (target <= 20 KB)`);
+// What a page with only the hero downloads: poisson-tree.js and the modules it imports.
+const heroModules = ['poisson-tree.js', 'load.js', 'draw.js', 'attributes.js', 'seeds.js'].reduce((s, f) => s + gz(`dist/js/${f}`), 0);
+console.log(`hero page       ${kb(heroModules + wasm + glue)} gzipped (${kb(heroModules)} of hero modules plus the sampler entry)`);

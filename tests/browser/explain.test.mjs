@@ -3,7 +3,6 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open } from './helpers.mjs';
-import { CSP } from '../../tools/serve.mjs';
 
 let env;
 before(async () => (env = await start()));
@@ -126,17 +125,10 @@ test('five-seed clicks plant colours; reduced motion means no autoplay; off-scre
 
 test('each element works alone in a page with one module script', async () => {
   for (const name of NAMES) {
-    const context = await env.browser.newContext({ viewport: { width: 700, height: 500 } });
-    const page = await context.newPage();
-    const problems = [];
-    page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
-    page.on('pageerror', (e) => problems.push(e.message));
-    await page.route('**/alone.html', (route) => route.fulfill({
-      contentType: 'text/html',
-      headers: { 'content-security-policy': CSP },
+    const { page, problems, context } = await open(env, 'alone.html', {
+      viewport: { width: 700, height: 500 },
       body: `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="/style.css"><body class="explain"><script type="module" src="/js/explain.js"></script><${name}></${name}></body>`,
-    }));
-    await page.goto(env.url + 'alone.html');
+    });
     await ready(page, name);
     await page.waitForTimeout(200);
     assert.ok((await inked(page, name)) > 200, `${name} alone drew nothing`);

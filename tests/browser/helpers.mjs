@@ -1,7 +1,7 @@
 // Shared by the browser tests: serve the widgets on 127.0.0.1, drive Debian's Chromium with
 // playwright-core, and record console errors and any request that leaves the origin.
 import { chromium } from 'playwright-core';
-import { serve } from '../../tools/serve.mjs';
+import { serve, CSP } from '../../tools/serve.mjs';
 
 export const FLAGS = [
   '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
@@ -21,10 +21,17 @@ export async function start() {
   };
 }
 
-/** A new page that records problems: console errors, page errors, requests to other origins. */
-export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 } } = {}) {
+/**
+ * A new page that records problems: console errors, page errors, requests to other origins.
+ * With `body`, `path` is served as that HTML (under the server's CSP) instead of a file of www/.
+ */
+export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 }, body } = {}) {
   const context = await env.browser.newContext({ viewport, reducedMotion, deviceScaleFactor: 1 });
   const page = await context.newPage();
+  if (body !== undefined) {
+    await page.route(`**/${path}`, (route) =>
+      route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body }));
+  }
   const problems = [];
   const origin = new URL(env.url).origin;
   page.on('console', (m) => {

@@ -3,7 +3,6 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open } from './helpers.mjs';
-import { CSP } from '../../tools/serve.mjs';
 
 let env;
 before(async () => (env = await start()));
@@ -205,20 +204,13 @@ test('soak: 10 loop cycles with flat wasm memory and a clean console', async () 
 });
 
 test('the hero pauses when scrolled off-screen or when the tab is hidden, and resumes', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 800, height: 500 } });
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
-  page.on('pageerror', (e) => problems.push(e.message));
-  // A page where the element sits in the flow, above a tall spacer (sized by the served stylesheet).
-  await page.route('**/flow.html', (route) => route.fulfill({
-    contentType: 'text/html',
-    headers: { 'content-security-policy': CSP },
+  // A page where the element sits in the flow, above a tall spacer.
+  const { page, problems, context } = await open(env, 'flow.html', {
+    viewport: { width: 800, height: 500 },
     body: `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="/style.css">
       <script type="module" src="/js/poisson-tree.js"></script>
       <body class="explain"><main><poisson-tree radius="4" speed="300"></poisson-tree><pt-spacer></pt-spacer></main></body>`,
-  }));
-  await page.goto(env.url + 'flow.html');
+  });
   await page.evaluate(() => {
     document.querySelector('poisson-tree').style.height = '300px';
     const spacer = document.querySelector('pt-spacer');
