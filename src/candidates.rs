@@ -1,26 +1,31 @@
 //! Where the candidates around an active point come from, and the random numbers behind them.
 //!
-//! Classic Bridson draws each candidate uniformly by *area* in the annulus `r ≤ d < 2r`.
-//! Instead of `sqrt`, `sin` and `cos` we draw from the bounding square and keep what falls in
-//! the ring (it keeps 3π/16 ≈ 59 % of the draws):
+//! Classic Bridson draws each candidate uniformly by *area* in the annulus `r ≤ d < 2r`. One
+//! 64-bit draw gives both coordinates, with no rejection loop (whose 41 % misses were branch
+//! mispredictions) and no libm (`sin`/`cos` may differ by an ulp between native and wasm):
 //!
 //! ```text
-//!   +-----------------+   (dx, dy) uniform in [-2r, 2r)²
-//!   |    .-------.    |   keep if r² ≤ dx² + dy² < 4r²
-//!   |  /  .-----.  \  |   mean kept distance: 14r/9
-//!   | |  |   p   |  | |   rejected draws are not "tries":
-//!   |  \  '-----'  /  |   a try is one candidate in the ring
-//!   |    '-------'    |
-//!   +-----------------+
+//!          .-~~~~~~~-.
+//!       .'   .-~~~-.   '.      inner circle r, outer 2r
+//!      /   .'       '.   \
+//!     |   |     p-----|--* |   * = p + d·(cos a, sin a), d = r·sqrt(1 + 3u), u in [0, 1):
+//!      \   '.       .'   /     d² is uniform in [r², 4r²), i.e. uniform by area (mean 14r/9)
+//!       '.   '-~~~-'   .'      a: the top 8 bits pick one of 256 table directions, the
+//!          '-~~~~~~~-'         low 24 bits turn it by θ < 2π/256 (a short series)
 //! ```
 //!
-//! The dense scheme (Martin Roberts, 2019) puts the `k` candidates at evenly spaced angles from a
-//! random start, all at distance `r(1 + ε)`: they hug the disc of the active point, so sets pack
-//! denser (ρ ≈ 0.87 against 0.73 classic) and, since every edge is shorter than `√2·r`, no two
-//! parent→child edges can cross.
+//! The dense scheme (Martin Roberts, 2019) puts candidates at distance `r(1 + ε)`, stepping round
+//! at `2π/k`, with fast-2d-poisson-disk-sampling's stateful angle: each active point keeps its
+//! heading and tries spent across picks (see [`Scheme::Dense`]). They hug the disc of the active
+//! point, so sets pack denser (ρ ≈ 0.87 against 0.73 classic) and, since every edge is shorter
+//! than `√2·r`, no two parent→child edges can cross.
 
 use rand::Rng;
-use rand::rngs::Xoshiro128PlusPlus;
+use rand::rngs::Xoshiro256PlusPlus;
+
+/// The generator: named and portable (`SmallRng` may change between platforms and versions),
+/// and 64 bits per call of plain 64-bit arithmetic, which wasm has natively.
+pub(crate) type Gen = Xoshiro256PlusPlus;
 
 /// How candidates around an active point are drawn.
 ///
@@ -34,7 +39,12 @@ pub enum Scheme {
     /// Bridson 2007: `k` candidates uniform by area in `[r, 2r)`. The default.
     #[default]
     Classic,
-    /// Roberts 2019: `k` candidates at evenly spaced angles at distance `r(1 + ε)`.
+    /// Roberts 2019: candidates at distance `r(1 + ε)`, `2π/k` apart, with the stateful angle
+    /// of fast-2d-poisson-disk-sampling. An active point's first pick starts within ±120° of
+    /// the direction it grew in (random for a seed); each success moves its heading on by 60°
+    /// plus up to one step and costs `k/6 + 1` tries (the child blocks that arc); it retires
+    /// once `k` tries are spent, over all its picks. About 25 candidates per point, against 40
+    /// with a fresh random start and `k` tries at every pick, at the same density.
     Dense,
 }
 
@@ -49,16 +59,16 @@ pub enum Scheme {
 pub const DENSE_EPSILON: f64 = 1e-7;
 
 /// A uniform float in `[0, 1)` from 32 random bits (the resolution is `1/2³²` of the range,
-/// far below a pixel; one `u32` keeps the wasm build free of 64-bit generator work).
+/// far below a pixel). For the random first seed.
 #[inline]
-pub(crate) fn unit(rng: &mut Xoshiro128PlusPlus) -> f64 {
+pub(crate) fn unit(rng: &mut Gen) -> f64 {
     f64::from(rng.next_u32()) * (1.0 / 4_294_967_296.0)
 }
 
 /// A uniform integer in `0..n` (`n > 0`), exactly uniform: Lemire's multiply-shift with
 /// rejection of the short tail.
 #[inline]
-pub(crate) fn below(rng: &mut Xoshiro128PlusPlus, n: u32) -> u32 {
+pub(crate) fn below(rng: &mut Gen, n: u32) -> u32 {
     let mut m = u64::from(rng.next_u32()) * u64::from(n);
     if (m as u32) < n {
         let floor = n.wrapping_neg() % n;
@@ -69,30 +79,67 @@ pub(crate) fn below(rng: &mut Xoshiro128PlusPlus, n: u32) -> u32 {
     (m >> 32) as u32
 }
 
-/// An offset uniform by area in the annulus `r ≤ d < 2r`, with `r2 = r²`.
-#[inline]
-pub(crate) fn annulus(rng: &mut Xoshiro128PlusPlus, r: f64, r2: f64) -> (f64, f64) {
-    loop {
-        let dx = r * (4.0 * unit(rng) - 2.0);
-        let dy = r * (4.0 * unit(rng) - 2.0);
-        let d2 = dx * dx + dy * dy;
-        if d2 >= r2 && d2 < 4.0 * r2 {
-            return (dx, dy);
-        }
+/// Directions for candidates: the unit vectors at `i·2π/256`, and a short series for the rest
+/// of a 32-bit angle. No rejection loop, so no unpredictable branch per candidate.
+#[derive(Clone)]
+pub(crate) struct Compass {
+    /// `(cos, sin)` of `i·2π/256`.
+    table: Box<[[f64; 2]; 256]>,
+}
+
+impl core::fmt::Debug for Compass {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("Compass")
     }
 }
 
-/// A uniformly random direction, as a unit vector (rejection from the unit disc, then scaled).
-#[inline]
-pub(crate) fn direction(rng: &mut Xoshiro128PlusPlus) -> (f64, f64) {
-    loop {
-        let x = 2.0 * unit(rng) - 1.0;
-        let y = 2.0 * unit(rng) - 1.0;
-        let d2 = x * x + y * y;
-        if d2 > 1e-6 && d2 <= 1.0 {
-            let inv = 1.0 / d2.sqrt();
-            return (x * inv, y * inv);
+impl Compass {
+    /// The first quadrant by repeated rotation (error ~64 ulp), the others by exact symmetry.
+    pub(crate) fn new() -> Compass {
+        let mut table = Box::new([[0.0; 2]; 256]);
+        let step = Rotation::new(256);
+        let mut v = (1.0, 0.0);
+        for i in 0..64 {
+            let (c, s) = v;
+            table[i] = [c, s];
+            table[i + 64] = [-s, c];
+            table[i + 128] = [-c, -s];
+            table[i + 192] = [s, -c];
+            v = step.apply(v);
         }
+        Compass { table }
+    }
+
+    /// The unit vector at angle `a · 2π/2³²`: a table entry for the top 8 bits, rotated by the
+    /// low 24 bits' angle θ < 2π/256, with the series to θ⁴ and θ⁵ (error below 3e-13: far
+    /// under the 2⁻³² resolution of the radius draw).
+    #[inline]
+    pub(crate) fn unit_vector(&self, a: u32) -> (f64, f64) {
+        let [c0, s0] = self.table[(a >> 24) as usize];
+        let t = f64::from(a & 0x00ff_ffff) * (core::f64::consts::TAU / 4_294_967_296.0);
+        let t2 = t * t;
+        // Horner with reciprocal constants: a division costs ~15 cycles, a product ~4.
+        let c1 = 1.0 + t2 * (-1.0 / 2.0 + t2 * (1.0 / 24.0));
+        let s1 = t * (1.0 + t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0)));
+        (c0 * c1 - s0 * s1, s0 * c1 + c0 * s1)
+    }
+
+    /// An offset uniform by area in the annulus `r ≤ d < 2r`: a uniform angle, and the radius
+    /// `r·sqrt(1 + 3u)` that makes `d²` uniform in `[r², 4r²)`. One `u64` per candidate.
+    #[inline]
+    pub(crate) fn annulus(&self, rng: &mut Gen, r: f64) -> (f64, f64) {
+        // One draw: the high half is the angle, the low half the radius.
+        let bits = rng.next_u64();
+        let (ux, uy) = self.unit_vector((bits >> 32) as u32);
+        let u = f64::from(bits as u32) * (1.0 / 4_294_967_296.0);
+        let d = r * (1.0 + 3.0 * u).sqrt();
+        (ux * d, uy * d)
+    }
+
+    /// A uniformly random direction, as a unit vector.
+    #[inline]
+    pub(crate) fn direction(&self, rng: &mut Gen) -> (f64, f64) {
+        self.unit_vector(rng.next_u32())
     }
 }
 

@@ -16,11 +16,16 @@
 //!   +2   .   #   #   #   #
 //! ```
 //!
-//! Each cell stores its point's coordinates (+∞ when empty), in separate x and y arrays, so the
-//! check is branch-free arithmetic on contiguous memory: `(∞ - x)²` is never `< r²`. The grid
-//! is padded by 2 empty cells on each side, so the window needs no bounds checks. The cell is
-//! shrunk by a relative 1e-12, so two points in one cell are always closer than `r` and the
-//! distance test alone keeps "one point per cell" true.
+//! Each cell stores its point's offset inside the cell, in cell units, as two `f32` (+∞ when
+//! empty), in separate x and y arrays: a row of the window is one 4-lane SIMD load per axis,
+//! and the check is branch-free arithmetic on contiguous memory (`(∞ - x)²` is never small).
+//! `f32` is good to ~2e-6 relative here, so the fast test answers "surely closer than r" below
+//! `(r/cell)²(1 − 1e-5)` and "surely not" above `(r/cell)²(1 + 1e-5)`; only in between (rare)
+//! does the exact `f64` test on the stored positions decide, so answers are exactly those of
+//! an all-`f64` grid at 12 bytes a cell instead of 20. The grid is padded by 3 empty cells on
+//! each side, so no window needs bounds checks. The cell is shrunk by a relative 1e-12, so two
+//! points in one cell are always closer than `r` and the distance test alone keeps "one point
+//! per cell" true.
 
 use crate::Error;
 
@@ -28,8 +33,8 @@ use crate::Error;
 pub const EMPTY: u32 = u32::MAX;
 
 /// The most grid cells (`ceil(w/cell) × ceil(h/cell)`, before padding) a sampler may allocate.
-/// A cell is 20 bytes (its point's `f64` coordinates and index), so the grid is at most
-/// 160 MiB; points cost 28 bytes each, at most one per cell (in practice 0.31 per cell
+/// A cell is 12 bytes (its point's index and `f32` offsets), so the grid is at most 96 MiB
+/// (plus padding); points cost 28 bytes each, at most one per cell (in practice 0.31 per cell
 /// classic, 0.44 dense). A 3840×2160 canvas at `r = 2` needs 4.2 M cells.
 ///
 /// ```
@@ -39,17 +44,34 @@ pub const EMPTY: u32 = u32::MAX;
 /// ```
 pub const MAX_CELLS: u64 = 1 << 23;
 
-const PAD: usize = 2;
+/// Empty cells around the grid: 3, the dense gather's reach, so no window needs clamping.
+const PAD: usize = 3;
 
-/// The most cells a [`Grid::gather`] window holds (11 × 11), plus the one slot the branch-free
+/// The most cells a [`Grid::gather7`] window holds (7 × 7), plus the one slot the branch-free
 /// append writes past the end.
-pub(crate) const NEAR_CAP: usize = 11 * 11 + 1;
+pub(crate) const NEAR_CAP: usize = 7 * 7 + 1;
 
-/// The points near one active point, structure-of-arrays so the test vectorises.
+/// Relative margin of the f32 test: `f32` distances in cell units are good to ~2e-6 relative,
+/// so below `(r/cell)²·(1 − 1e-5)` a pair is surely closer than `r`, at or above
+/// `(r/cell)²·(1 + 1e-5)` surely not; in between (rare), the exact `f64` test decides.
+const MARGIN: f64 = 1e-5;
+
+/// What the fast `f32` test says about a candidate.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    Clear,
+    Blocked,
+    /// Some point is within the margin of distance `r`: ask the exact test.
+    Unsure,
+}
+
+/// The points near one active point, as `f32` offsets from it in cell units (with their
+/// indices, for the exact test), structure-of-arrays so the test vectorises.
 #[derive(Clone)]
 pub(crate) struct Near {
-    xs: [f64; NEAR_CAP],
-    ys: [f64; NEAR_CAP],
+    xs: [f32; NEAR_CAP],
+    ys: [f32; NEAR_CAP],
+    ids: [u32; NEAR_CAP],
     len: usize,
 }
 
@@ -64,48 +86,74 @@ impl Near {
         Near {
             xs: [0.0; NEAR_CAP],
             ys: [0.0; NEAR_CAP],
+            ids: [EMPTY; NEAR_CAP],
             len: 0,
         }
     }
 
-    /// Whether any gathered point is closer than `sqrt(r2)` to `(x, y)`. `hint` is the point
-    /// that blocked the previous candidate: the dense scheme walks round the circle, and one
-    /// neighbour blocks an arc spanning several candidates, so it is tried first. The answer
-    /// is the same either way; only the work differs.
+    /// Whether a gathered point is closer than `r` to the candidate at offset `(ox, oy)` from the
+    /// active point (`(x, y)` absolute). `hint` is the point that blocked the previous candidate:
+    /// the dense scheme walks round the circle, and one neighbour blocks an arc spanning several
+    /// candidates, so it is tried first. The answer is the same either way.
     #[inline]
-    pub(crate) fn blocked(&self, x: f64, y: f64, r2: f64, hint: &mut usize) -> bool {
-        let close = |i: usize| {
-            let (dx, dy) = (self.xs[i] - x, self.ys[i] - y);
-            dx * dx + dy * dy < r2
+    pub(crate) fn blocked(
+        &self,
+        grid: &Grid,
+        (ox, oy): (f64, f64),
+        (x, y): (f64, f64),
+        positions: &[f64],
+        hint: &mut usize,
+    ) -> bool {
+        let (cx, cy) = ((ox * grid.inv_cell) as f32, (oy * grid.inv_cell) as f32);
+        let d2 = |i: usize| {
+            let (dx, dy) = (self.xs[i] - cx, self.ys[i] - cy);
+            dx * dx + dy * dy
         };
-        if *hint < self.len && close(*hint) {
+        if *hint < self.len && d2(*hint) < grid.lo {
             return true;
         }
-        match (0..self.len).find(|&i| close(i)) {
-            Some(i) => {
+        let mut unsure = false;
+        for i in 0..self.len {
+            let d = d2(i);
+            if d < grid.lo {
                 *hint = i;
-                true
+                return true;
             }
-            None => false,
+            unsure |= d < grid.hi;
         }
+        unsure
+            && self.ids[..self.len].iter().any(|&j| {
+                let (dx, dy) = (
+                    positions[2 * j as usize] - x,
+                    positions[2 * j as usize + 1] - y,
+                );
+                dx * dx + dy * dy < grid.r2
+            })
     }
 }
 
-/// Coordinate of an empty cell: every distance to it is infinite.
-const FAR: f64 = f64::INFINITY;
+/// Local coordinate of an empty cell: every distance to it is infinite.
+const FAR: f32 = f32::INFINITY;
 
 #[derive(Debug, Clone)]
 pub(crate) struct Grid {
     /// Point index per cell, `EMPTY` if none.
     cells: Vec<u32>,
-    /// Point coordinates per cell, `FAR` if none: what the hot check reads.
-    xs: Vec<f64>,
-    ys: Vec<f64>,
+    /// Each point's offset inside its cell, in cell units (`[0, 1]`), `FAR` if none: what the
+    /// hot check reads. `f32`, so a cell costs 8 bytes there and a SIMD op tests 4 cells.
+    lx: Vec<f32>,
+    ly: Vec<f32>,
     stride: usize,
     cols: usize,
     rows: usize,
     inv_cell: f64,
+    /// `2 / cell`: half-cell units, for the window choice.
+    inv_half: f64,
     cell: f64,
+    r2: f64,
+    /// `(r/cell)²·(1 ∓ MARGIN)`: the f32 test's sure-blocked and sure-clear bounds.
+    lo: f32,
+    hi: f32,
 }
 
 impl Grid {
@@ -119,15 +167,21 @@ impl Grid {
         }
         let (cols, rows) = (cols as usize, rows as usize);
         let stride = cols + 2 * PAD;
+        let n = stride * (rows + 2 * PAD);
+        let rc2 = (radius / cell) * (radius / cell);
         Ok(Grid {
-            cells: vec![EMPTY; stride * (rows + 2 * PAD)],
-            xs: vec![FAR; stride * (rows + 2 * PAD)],
-            ys: vec![FAR; stride * (rows + 2 * PAD)],
+            cells: vec![EMPTY; n],
+            lx: vec![FAR; n],
+            ly: vec![FAR; n],
             stride,
             cols,
             rows,
             inv_cell: 1.0 / cell,
+            inv_half: 2.0 / cell,
             cell,
+            r2: radius * radius,
+            lo: (rc2 * (1.0 - MARGIN)) as f32,
+            hi: (rc2 * (1.0 + MARGIN)) as f32,
         })
     }
 
@@ -140,96 +194,166 @@ impl Grid {
         (i, j)
     }
 
+    /// Offset of `(x, y)` inside cell `(i, j)`, in cell units.
     #[inline]
-    fn slot(&self, x: f64, y: f64) -> usize {
-        let (i, j) = self.cell_of(x, y);
-        (j + PAD) * self.stride + i + PAD
+    fn local(&self, x: f64, y: f64, i: usize, j: usize) -> (f32, f32) {
+        (
+            (x * self.inv_cell - i as f64) as f32,
+            (y * self.inv_cell - j as f64) as f32,
+        )
     }
 
     #[inline]
     pub(crate) fn insert(&mut self, x: f64, y: f64, index: u32) {
-        let s = self.slot(x, y);
+        let (i, j) = self.cell_of(x, y);
+        let s = (j + PAD) * self.stride + i + PAD;
+        let (fx, fy) = self.local(x, y, i, j);
         self.cells[s] = index;
-        self.xs[s] = x;
-        self.ys[s] = y;
+        self.lx[s] = fx;
+        self.ly[s] = fy;
     }
 
     pub(crate) fn clear(&mut self) {
         self.cells.fill(EMPTY);
-        self.xs.fill(FAR);
-        self.ys.fill(FAR);
+        self.lx.fill(FAR);
+        self.ly.fill(FAR);
     }
 
-    /// Copy into `near` every point within `sqrt(max_d2)` of `(x, y)` among the cells at most
-    /// `reach` away. One pass per step; the candidates then test only this short list.
+    /// Copy into `near` every point other than the one at `(x, y)` (in bounds) that lies
+    /// within `sqrt(max_d2)` of it, from the 7×7 cells around its cell. One pass per step; the
+    /// candidates then test only this list.
     #[inline]
-    pub(crate) fn gather(&self, x: f64, y: f64, reach: usize, max_d2: f64, near: &mut Near) {
+    pub(crate) fn gather7(&self, x: f64, y: f64, max_d2: f64, near: &mut Near) {
+        const W: usize = 7;
         let (i, j) = self.cell_of(x, y);
-        let (i0, i1) = (i.saturating_sub(reach), (i + reach).min(self.cols - 1));
-        let (j0, j1) = (j.saturating_sub(reach), (j + reach).min(self.rows - 1));
-        assert!(reach <= 5, "the gather window is at most 11 x 11 cells");
+        let (px, py) = self.local(x, y, i, j);
+        let max = (max_d2 * self.inv_cell * self.inv_cell * (1.0 + MARGIN)) as f32;
+        let st = self.stride;
+        // The window's top-left cell: 3 up and 3 left of (i, j), inside the padding.
+        let origin = (j + PAD - 3) * st + i + PAD - 3;
+        let centre = origin + 3 * st + 3;
+        assert!(
+            origin + (W - 1) * st + W <= self.lx.len()
+                && self.ly.len() == self.lx.len()
+                && self.cells.len() == self.lx.len()
+        );
+        let cols: [f32; W] = core::array::from_fn(|k| k as f32 - 3.0 - px);
         let mut len = 0;
-        for row in j0..=j1 {
-            let base = (row + PAD) * self.stride + PAD;
-            let row_x = &self.xs[base + i0..=base + i1];
-            let row_y = &self.ys[base + i0..=base + i1];
-            for (&cx, &cy) in row_x.iter().zip(row_y) {
-                let (dx, dy) = (cx - x, cy - y);
-                // Branch-free append: always write, advance only when it is in range.
-                // SAFETY: the window has at most 11 × 11 = NEAR_CAP - 1 cells (asserted above),
-                // so `len` < NEAR_CAP here.
+        for row in 0..W {
+            let from = origin + row * st;
+            // SAFETY: asserted above: every row of the window is inside the arrays.
+            let (rx, ry, ids) = unsafe {
+                (
+                    &*(self.lx.as_ptr().add(from) as *const [f32; W]),
+                    &*(self.ly.as_ptr().add(from) as *const [f32; W]),
+                    &*(self.cells.as_ptr().add(from) as *const [u32; W]),
+                )
+            };
+            let dyb = row as f32 - 3.0 - py;
+            // Two passes: the fixed-width distances vectorise; the append is branch-free.
+            let (mut keep, mut ox, mut oy) = ([false; W], [0.0; W], [0.0; W]);
+            for k in 0..W {
+                (ox[k], oy[k]) = (rx[k] + cols[k], ry[k] + dyb);
+                keep[k] = ox[k] * ox[k] + oy[k] * oy[k] < max && from + k != centre;
+            }
+            for k in 0..W {
+                // Always write, advance only when kept.
+                // SAFETY: at most 48 cells are kept before the last write, and NEAR_CAP = 50.
                 unsafe {
-                    *near.xs.get_unchecked_mut(len) = cx;
-                    *near.ys.get_unchecked_mut(len) = cy;
+                    *near.xs.get_unchecked_mut(len) = ox[k];
+                    *near.ys.get_unchecked_mut(len) = oy[k];
+                    *near.ids.get_unchecked_mut(len) = ids[k];
                 }
-                len += usize::from(dx * dx + dy * dy < max_d2);
+                len += usize::from(keep[k]);
             }
         }
         near.len = len;
     }
 
+    /// Read one value from each cache line of the 7×7 cells around `(x, y)` (in bounds), and
+    /// return their sum: a step calls this for the next step's active point, so those lines
+    /// arrive while the current step computes (wasm has no prefetch instruction).
+    #[inline]
+    pub(crate) fn touch(&self, x: f64, y: f64) -> f32 {
+        let (i, j) = self.cell_of(x, y);
+        let origin = (j + PAD - 3) * self.stride + i + PAD - 3;
+        let mut sum = 0.0;
+        for row in 0..7 {
+            let from = origin + row * self.stride;
+            // Columns -3 and +3: 28 bytes apart, so every line of the row's 7 cells.
+            sum += self.lx[from] + self.lx[from + 6] + self.ly[from] + self.ly[from + 6];
+        }
+        sum
+    }
+
     /// Whether a point closer than `sqrt(r2)` is stored near `(x, y)` (in bounds): the classic
     /// scheme's hot path. An occupied centre cell blocks at once; then the 4×4 window that the
-    /// candidate's half-cell selects (module docs), middle rows first, each row branch-free.
+    /// candidate's half-cell selects (module docs), middle rows first, 4 cells per `f32` op.
+    /// Only when some point is within the margin of `r` does the exact `f64` test run.
     #[inline]
-    pub(crate) fn blocked(&self, x: f64, y: f64, r2: f64) -> bool {
-        let (fx, fy) = (x * self.inv_cell, y * self.inv_cell);
-        let i = (fx as usize).min(self.cols - 1);
-        let j = (fy as usize).min(self.rows - 1);
+    pub(crate) fn blocked(&self, x: f64, y: f64, positions: &[f64]) -> bool {
+        // Half-cell coordinates: one float-to-int conversion gives the cell (>> 1) and which
+        // half of it (& 1). The `min` guards rounding up at the far edge.
+        // SAFETY: (x, y) is in bounds, so 0 <= x * 2/cell < 2·cols + 1 < 2³² (cells are capped).
+        let (hx, hy) = unsafe {
+            (
+                (x * self.inv_half).to_int_unchecked::<u32>() as usize,
+                (y * self.inv_half).to_int_unchecked::<u32>() as usize,
+            )
+        };
+        let (hx, hy) = (hx.min(2 * self.cols - 1), hy.min(2 * self.rows - 1));
+        let (i, j) = (hx >> 1, hy >> 1);
         let st = self.stride;
         let centre = (j + PAD) * st + i + PAD;
         // Window origin: 2 cells up-left of C, or 1 when the candidate is in C's far half.
-        let i0 = i + PAD - 2 + usize::from(fx - i as f64 >= 0.5);
-        let j0 = j + PAD - 2 + usize::from(fy - j as f64 >= 0.5);
-        let origin = j0 * st + i0;
-        // Rows j0..j0+4 and columns i0..i0+4 lie inside the padding for any in-bounds point;
-        // checked once here, not per cell.
-        assert!(
-            origin + 3 * st + 4 <= self.xs.len()
-                && self.ys.len() == self.xs.len()
-                && centre < self.cells.len()
+        let (si, sj) = (hx & 1, hy & 1);
+        let origin = (j + PAD - 2 + sj) * st + i + PAD - 2 + si;
+        // Rows j0..j0+4 and columns i0..i0+4 lie inside the 3-cell padding for any in-bounds
+        // point (i < cols, j < rows), and the arrays never change size after `new`.
+        debug_assert!(
+            origin + 3 * st + 4 <= self.lx.len()
+                && self.ly.len() == self.lx.len()
+                && centre < self.lx.len()
         );
-        let (xs, ys) = (&self.xs, &self.ys);
-        // SAFETY: every row read is [origin + k·st, origin + k·st + 4) for k ≤ 3, asserted in range.
+        // SAFETY: `centre` is in range (above).
+        if unsafe { *self.lx.get_unchecked(centre) } != FAR {
+            return true;
+        }
+        let (fx, fy) = self.local(x, y, i, j);
+        // Column offsets of the window from C, minus the candidate's own offset.
+        let c0 = si as f32 - 2.0 - fx;
+        let cols = [c0, c0 + 1.0, c0 + 2.0, c0 + 3.0];
+        let r0 = sj as f32 - 2.0 - fy;
+        let (lx, ly) = (&self.lx, &self.ly);
+        // (sure, unsure) for row k of the window.
+        // SAFETY: every row read is [origin + k·st, origin + k·st + 4) for k ≤ 3, in range (above).
         let row = |k: usize| unsafe {
             let from = origin + k * st;
             let (rx, ry) = (
-                xs.get_unchecked(from..from + 4),
-                ys.get_unchecked(from..from + 4),
+                &*(lx.as_ptr().add(from) as *const [f32; 4]),
+                &*(ly.as_ptr().add(from) as *const [f32; 4]),
             );
-            rx.iter().zip(ry).fold(false, |hit, (&cx, &cy)| {
-                let (dx, dy) = (cx - x, cy - y);
-                hit | (dx * dx + dy * dy < r2)
-            })
+            let dy = r0 + k as f32;
+            let mut d2 = [0.0f32; 4];
+            for c in 0..4 {
+                let (ex, ey) = (rx[c] + cols[c], ry[c] + dy);
+                d2[c] = ex * ex + ey * ey;
+            }
+            (
+                d2.iter().fold(false, |h, &d| h | (d < self.lo)),
+                d2.iter().fold(false, |h, &d| h | (d < self.hi)),
+            )
         };
-        // SAFETY: `centre` asserted in range.
-        if unsafe { *self.cells.get_unchecked(centre) } != EMPTY {
+        let (a, b) = (row(1), row(2));
+        if a.0 | b.0 {
             return true;
         }
-        if row(1) | row(2) {
-            return true;
+        let (c, d) = (row(0), row(3));
+        match verdict(c.0 | d.0, a.1 | b.1 | c.1 | d.1) {
+            Verdict::Blocked => true,
+            Verdict::Clear => false,
+            Verdict::Unsure => self.conflict(x, y, self.r2, positions).is_some(),
         }
-        row(0) | row(3)
     }
 
     /// The point closer than `sqrt(r2)` to `(x, y)` (in bounds), if any: the lowest index
@@ -339,8 +463,19 @@ impl Grid {
         self.rows
     }
 
-    /// Bytes held by the cell array.
+    /// Bytes held by the grid: 12 per cell (index and two `f32` offsets), padding included.
     pub(crate) fn bytes(&self) -> usize {
-        self.cells.len() * 4
+        (self.cells.len() + self.lx.len() + self.ly.len()) * 4
+    }
+}
+
+#[inline]
+fn verdict(sure: bool, unsure: bool) -> Verdict {
+    if sure {
+        Verdict::Blocked
+    } else if unsure {
+        Verdict::Unsure
+    } else {
+        Verdict::Clear
     }
 }

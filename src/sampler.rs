@@ -1,9 +1,8 @@
 //! The sampler: options, the step, the batch helpers built on it, seeds and groups.
 
-use rand::SeedableRng;
-use rand::rngs::Xoshiro128PlusPlus;
+use rand::{Rng, SeedableRng};
 
-use crate::candidates::{self, DENSE_EPSILON, Rotation, Scheme};
+use crate::candidates::{self, Compass, DENSE_EPSILON, Rotation, Scheme};
 use crate::grid::{EMPTY, Grid, Near};
 use crate::trace::{NoTrace, Outcome, Tracer};
 use crate::{Error, SeedError};
@@ -153,6 +152,8 @@ impl Options {
             return Err(Error::Tries(self.tries));
         }
         let grid = Grid::new(self.width, self.height, self.radius)?;
+        let look_ahead =
+            self.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
         // No seed: 64 bits of entropy. Should the platform have none, fall back to a fixed seed
         // rather than fail: the points are still valid, only repeatable.
         let seed = self
@@ -167,13 +168,18 @@ impl Options {
             scheme: self.scheme,
             non_crossing: self.non_crossing && self.scheme == Scheme::Classic,
             rotation: Rotation::new(self.tries),
+            compass: Compass::new(),
             grid,
             positions: Vec::new(),
             parents: Vec::new(),
             groups: Vec::new(),
             active: Vec::new(),
+            headings: Vec::new(),
+            look_ahead,
+            ahead: NO_AHEAD,
+            sink: 0.0,
             iterations: 0,
-            rng: Xoshiro128PlusPlus::seed_from_u64(seed),
+            rng: candidates::Gen::seed_from_u64(seed),
             near: Box::new(Near::new()),
         })
     }
@@ -252,15 +258,52 @@ pub struct Sampler {
     scheme: Scheme,
     non_crossing: bool,
     rotation: Rotation,
+    /// Direction table for candidates (4 KiB).
+    compass: Compass,
     grid: Grid,
     positions: Vec<f64>,
     parents: Vec<u32>,
     groups: Vec<u32>,
     active: Vec<u32>,
+    /// Whether steps draw the next step's pick early: classic on grids past [`LOOK_AHEAD_CELLS`].
+    look_ahead: bool,
+    /// The slot of `active` the next step picks, drawn one step early ([`NO_AHEAD`]: draw then).
+    ahead: u32,
+    /// Where the early look at the next pick's neighbourhood goes, so it is not optimised away.
+    sink: f32,
+    /// Dense scheme only: per entry of `active`, its heading and tries spent.
+    headings: Vec<Heading>,
     iterations: u64,
-    rng: Xoshiro128PlusPlus,
-    /// Scratch for the step: the points near the active point (boxed: 2 KiB, reused).
+    rng: candidates::Gen,
+    /// Scratch for the step: the points near the active point (boxed: 800 bytes, reused).
     near: Box<Near>,
+}
+
+/// The dense scheme's per-active-point state.
+#[derive(Debug, Clone, Copy)]
+struct Heading {
+    /// Unit direction of the next candidate; `(0, 0)` for a seed not yet picked.
+    u: (f64, f64),
+    /// Tries used so far, out of `k`.
+    spent: u32,
+}
+
+/// Grids above this many cells (12 MiB) outgrow the caches, and a classic step is long
+/// enough to hide fetching the next one's neighbourhood: measured in wasm at 4000×4000, r = 2,
+/// 9.5% faster; at 1000×1000 (125 K cells) it was 3% slower, and the dense scheme's shorter
+/// steps were slower at both sizes, so they don't.
+const LOOK_AHEAD_CELLS: usize = 1 << 20;
+
+/// No early pick: the next step draws its active point itself.
+const NO_AHEAD: u32 = u32::MAX;
+
+/// `(cos 60°, sin 60°)`.
+const SIXTY_DEGREES: (f64, f64) = (0.5, 0.866_025_403_784_438_6);
+
+/// Complex product: `v` turned by the angle of the unit vector `by`.
+#[inline]
+fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
+    (x * c - y * s, x * s + y * c)
 }
 
 /// The parent of a seed in [`Sampler::parents`].
@@ -307,69 +350,166 @@ impl Sampler {
             let y = candidates::unit(&mut self.rng) * self.height;
             tracer.tried(x, y, Outcome::Accepted);
             self.iterations += 1;
-            return Step::Accepted(self.push(x, y, NO_PARENT, 0));
+            return Step::Accepted(self.push(x, y, NO_PARENT, 0, (0.0, 0.0)));
         }
         self.iterations += 1;
-        let slot = candidates::below(&mut self.rng, self.active.len() as u32) as usize;
+        let n = self.active.len() as u32;
+        let slot = if self.ahead < n {
+            self.ahead
+        } else {
+            candidates::below(&mut self.rng, n)
+        } as usize;
+        // On large grids (classic), the next step's pick is drawn now, so that its neighbourhood
+        // is fetched from memory while this step runs: uniform over this list plus slot `n`, the child this step may add.
+        // If this step retires instead, an `ahead` of `n` or of `slot` is discarded and the next
+        // step draws afresh; the others stay uniform over what remains. So every pick is
+        // exactly uniform over the active list of its own step.
+        let ahead = if self.look_ahead {
+            candidates::below(&mut self.rng, n + 1)
+        } else {
+            NO_AHEAD
+        };
+        if ahead < n {
+            let (qx, qy) = self.xy(self.active[ahead as usize]);
+            self.sink = self.grid.touch(qx, qy);
+        }
         let parent = self.active[slot];
         tracer.begin(Some(parent));
         let (px, py) = self.xy(parent);
-        // Dense: every candidate lies r(1+ε) from p, so a point that can reject one lies within
-        // r(2+ε) of p, at most 3 cells away (a cell is r/√2). Gather those (~10) once; each
-        // candidate then tests that list, not 25 cells. The 1e-9 margin keeps it conservative.
-        if self.scheme == Scheme::Dense {
-            let reach = 2.0 + DENSE_EPSILON;
-            let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
-            self.grid.gather(px, py, 3, max_d2, &mut self.near);
-        }
-        let mut hint = 0;
-        let mut dir = match self.scheme {
-            Scheme::Classic => (0.0, 0.0),
-            Scheme::Dense => {
-                let (ux, uy) = candidates::direction(&mut self.rng);
-                let d = self.radius * (1.0 + DENSE_EPSILON);
-                (ux * d, uy * d)
-            }
+        // Candidates lie under 2r(1+ε) from p; with p 2.5r inside every edge, so do they, and
+        // the step skips the per-candidate bounds test (most steps, on any sizeable domain).
+        let margin = 2.5 * self.radius;
+        let interior =
+            px >= margin && px < self.width - margin && py >= margin && py < self.height - margin;
+        let step = match self.scheme {
+            Scheme::Classic => self.step_classic(tracer, slot, parent, px, py, interior),
+            Scheme::Dense => self.step_dense(tracer, slot, parent, px, py, interior),
         };
+        self.ahead = match step {
+            Step::Retired(_) if ahead == n || ahead as usize == slot => NO_AHEAD,
+            // swap_remove moved the last entry into the retired one's slot.
+            Step::Retired(_) if ahead == n - 1 => slot as u32,
+            _ => ahead,
+        };
+        step
+    }
+
+    /// Whether `(x, y)` is a valid place for a child of the point at `(px, py)`; reports the
+    /// outcome to `tracer`. `blocked` is the scheme's fast closeness test.
+    #[inline(always)]
+    fn admit<T: Tracer>(
+        &self,
+        tracer: &mut T,
+        (px, py): (f64, f64),
+        (x, y): (f64, f64),
+        interior: bool,
+        blocked: impl FnOnce(&Self) -> bool,
+    ) -> bool {
+        if !interior && !self.in_bounds(x, y) {
+            tracer.tried(x, y, Outcome::OutOfBounds);
+            return false;
+        }
+        if blocked(self) {
+            // Which point it was takes a second look at the grid: only for tracers that ask.
+            let j = if T::DETAIL {
+                self.grid.conflict(x, y, self.r2, &self.positions)
+            } else {
+                None
+            };
+            tracer.tried(x, y, Outcome::TooClose(j.unwrap_or(NO_PARENT)));
+            return false;
+        }
+        if self.non_crossing {
+            if let Some(b) = self.crossing(px, py, x, y) {
+                tracer.tried(x, y, Outcome::Crosses(b));
+                return false;
+            }
+        }
+        tracer.tried(x, y, Outcome::Accepted);
+        true
+    }
+
+    /// Classic Bridson: up to `k` candidates uniform by area in the annulus, then retire.
+    #[inline(always)]
+    fn step_classic<T: Tracer>(
+        &mut self,
+        tracer: &mut T,
+        slot: usize,
+        parent: u32,
+        px: f64,
+        py: f64,
+        interior: bool,
+    ) -> Step {
         for _ in 0..self.tries {
-            let (dx, dy) = match self.scheme {
-                Scheme::Classic => candidates::annulus(&mut self.rng, self.radius, self.r2),
-                Scheme::Dense => {
-                    let d = dir;
-                    dir = self.rotation.apply(dir);
-                    d
-                }
-            };
+            let (dx, dy) = self.compass.annulus(&mut self.rng, self.radius);
             let (x, y) = (px + dx, py + dy);
-            if !self.in_bounds(x, y) {
-                tracer.tried(x, y, Outcome::OutOfBounds);
-                continue;
+            if self.admit(tracer, (px, py), (x, y), interior, |s| {
+                s.grid.blocked(x, y, &s.positions)
+            }) {
+                let group = self.groups[parent as usize];
+                return Step::Accepted(self.push(x, y, parent, group, (0.0, 0.0)));
             }
-            let blocked = match self.scheme {
-                Scheme::Classic => self.grid.blocked(x, y, self.r2),
-                Scheme::Dense => self.near.blocked(x, y, self.r2, &mut hint),
-            };
-            if blocked {
-                // Which point it was takes a second look at the grid: only for tracers that ask.
-                let j = if T::DETAIL {
-                    self.grid.conflict(x, y, self.r2, &self.positions)
-                } else {
-                    None
-                };
-                tracer.tried(x, y, Outcome::TooClose(j.unwrap_or(NO_PARENT)));
-                continue;
-            }
-            if self.non_crossing {
-                if let Some(b) = self.crossing(px, py, x, y) {
-                    tracer.tried(x, y, Outcome::Crosses(b));
-                    continue;
-                }
-            }
-            tracer.tried(x, y, Outcome::Accepted);
-            let group = self.groups[parent as usize];
-            return Step::Accepted(self.push(x, y, parent, group));
         }
         self.active.swap_remove(slot);
+        Step::Retired(parent)
+    }
+
+    /// Dense (Roberts, with fast-2d-poisson-disk-sampling's stateful angle): each active point
+    /// keeps a heading and a count of tries spent. Its first pick turns the heading (the
+    /// direction from its parent, or a random one for a seed) by up to ±120°; candidates then
+    /// walk round at `2π/k` steps. A success moves the heading on by 60° plus up to one step
+    /// and charges `k/6 + 1` tries (that arc is now the child's); `k` tries in all retire it.
+    #[inline(always)]
+    fn step_dense<T: Tracer>(
+        &mut self,
+        tracer: &mut T,
+        slot: usize,
+        parent: u32,
+        px: f64,
+        py: f64,
+        interior: bool,
+    ) -> Step {
+        let Heading { mut u, mut spent } = self.headings[slot];
+        if spent < self.tries {
+            // A point that can reject a candidate (r(1+ε) from p) lies within r(2+ε) of p, at
+            // most 3 cells away. Gather those (~10) once; each candidate then tests that list,
+            // not 25 cells. The 1e-9 margin keeps it conservative.
+            let reach = 2.0 + DENSE_EPSILON;
+            let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
+            self.grid.gather7(px, py, max_d2, &mut self.near);
+        }
+        if spent == 0 {
+            u = if u == (0.0, 0.0) {
+                self.compass.direction(&mut self.rng)
+            } else {
+                // ±120°: a third of the circle each side of the outward direction.
+                let a = ((u64::from(self.rng.next_u32()) * 2_863_311_531) >> 32) as u32;
+                rotate(u, self.compass.unit_vector(a.wrapping_sub(1_431_655_765)))
+            };
+        }
+        let d = self.radius * (1.0 + DENSE_EPSILON);
+        let mut hint = 0;
+        while spent < self.tries {
+            let (ox, oy) = (u.0 * d, u.1 * d);
+            let (x, y) = (px + ox, py + oy);
+            let near = &self.near;
+            if self.admit(tracer, (px, py), (x, y), interior, |s| {
+                near.blocked(&s.grid, (ox, oy), (x, y), &s.positions, &mut hint)
+            }) {
+                let group = self.groups[parent as usize];
+                let child = self.push(x, y, parent, group, u);
+                let jitter = self.compass.unit_vector(self.rng.next_u32() / self.tries);
+                self.headings[slot] = Heading {
+                    u: rotate(rotate(u, SIXTY_DEGREES), jitter),
+                    spent: spent + self.tries / 6 + 1,
+                };
+                return Step::Accepted(child);
+            }
+            u = self.rotation.apply(u);
+            spent += 1;
+        }
+        self.active.swap_remove(slot);
+        self.headings.swap_remove(slot);
         Step::Retired(parent)
     }
 
@@ -441,7 +581,9 @@ impl Sampler {
         if let Some(j) = self.grid.conflict(x, y, self.r2, &self.positions) {
             return Err(SeedError::TooClose(j));
         }
-        Ok(self.push(x, y, NO_PARENT, group).index)
+        // The early pick was uniform over the list without this seed.
+        self.ahead = NO_AHEAD;
+        Ok(self.push(x, y, NO_PARENT, group, (0.0, 0.0)).index)
     }
 
     /// Reserve room for `additional` more points (capped at the grid's cell count, which bounds
@@ -464,6 +606,9 @@ impl Sampler {
         self.parents.reserve_exact(n);
         self.groups.reserve_exact(n);
         self.active.reserve_exact(n);
+        if self.scheme == Scheme::Dense {
+            self.headings.reserve_exact(n);
+        }
     }
 
     /// Forget every point and start over with the same options. The generator is not reseeded,
@@ -482,6 +627,8 @@ impl Sampler {
         self.parents.clear();
         self.groups.clear();
         self.active.clear();
+        self.headings.clear();
+        self.ahead = NO_AHEAD;
         self.iterations = 0;
     }
 
@@ -739,6 +886,7 @@ impl Sampler {
         self.grid.bytes()
             + self.positions.capacity() * 8
             + (self.parents.capacity() + self.groups.capacity() + self.active.capacity()) * 4
+            + self.headings.capacity() * core::mem::size_of::<Heading>()
     }
 
     #[inline]
@@ -755,8 +903,16 @@ impl Sampler {
         )
     }
 
-    fn push(&mut self, x: f64, y: f64, parent: u32, group: u32) -> Point {
+    /// Append a point and make it active; `heading` is the dense scheme's start direction
+    /// (`(0, 0)`: a random one at its first pick).
+    fn push(&mut self, x: f64, y: f64, parent: u32, group: u32, heading: (f64, f64)) -> Point {
         let index = self.parents.len() as u32;
+        if self.scheme == Scheme::Dense {
+            self.headings.push(Heading {
+                u: heading,
+                spent: 0,
+            });
+        }
         self.positions.extend_from_slice(&[x, y]);
         self.parents.push(parent);
         self.groups.push(group);

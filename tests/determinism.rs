@@ -1,7 +1,7 @@
 //! Same seed, same points; step by step equals fill equals the iterator; the golden hash that
 //! the wasm build must reproduce (tests/web.rs).
 mod common;
-use common::{GOLDEN, GOLDEN_HASH, hash, validate};
+use common::{GOLDEN, GOLDEN_HASH, GOLDEN_LARGE, GOLDEN_LARGE_HASH, hash, validate};
 use poisson_tree::{Options, Sampler, Scheme, Step};
 
 fn build(seed: u64, scheme: Scheme) -> Sampler {
@@ -67,6 +67,16 @@ fn golden_hash_matches_the_wasm_build() {
     d.fill();
     let got = digest(&s) ^ digest(&d).rotate_left(1);
     assert_eq!(got, GOLDEN_HASH, "got {got:#x}");
+}
+
+#[test]
+fn golden_hash_of_a_large_grid_matches_the_wasm_build() {
+    let (w, h, r, seed, n) = GOLDEN_LARGE;
+    let mut s = Options::new(w, h, r).seed(seed).build().unwrap();
+    assert_eq!(s.step_points(n), n);
+    validate(&s);
+    let got = digest(&s);
+    assert_eq!(got, GOLDEN_LARGE_HASH, "got {got:#x}");
 }
 
 #[test]

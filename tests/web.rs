@@ -209,10 +209,7 @@ fn determinism_hash_equals_the_native_one() {
         ]))
         .unwrap()
     };
-    let digest = |s: &Sampler| {
-        let parents: Vec<u32> = s.parents().to_vec().into_iter().map(|p| p as u32).collect();
-        common::hash(&s.positions().to_vec(), &parents, &s.groups().to_vec())
-    };
+    let digest = |s: &Sampler| snapshot_hash(s);
     let mut s = make("classic");
     s.add_seed((w / 2.0).into(), (h / 2.0).into(), 4.into())
         .unwrap();
@@ -220,4 +217,31 @@ fn determinism_hash_equals_the_native_one() {
     let mut d = make("dense");
     d.fill();
     assert_eq!(digest(&s) ^ digest(&d).rotate_left(1), common::GOLDEN_HASH);
+}
+
+#[wasm_bindgen_test]
+fn determinism_hash_of_a_large_grid_equals_the_native_one() {
+    let (w, h, r, seed, n) = common::GOLDEN_LARGE;
+    let mut s = Sampler::new(opts(&[
+        ("width", w.into()),
+        ("height", h.into()),
+        ("radius", r.into()),
+        ("seed", BigInt::from(seed).into()),
+    ]))
+    .unwrap();
+    assert_eq!(s.step_points(n.into()).unwrap(), n);
+    assert_eq!(snapshot_hash(&s), common::GOLDEN_LARGE_HASH);
+}
+
+/// The state's hash. The Rust buffers are allocated before each view is made: `to_vec()` on a
+/// view allocates after it, and when that grows wasm memory the view is detached (the rule
+/// the typed-array getters document; this test first tripped on it with 20,000 points).
+fn snapshot_hash(s: &Sampler) -> u64 {
+    let n = s.length() as usize;
+    let (mut pos, mut par, mut grp) = (vec![0.0; 2 * n], vec![0i32; n], vec![0u32; n]);
+    s.positions().copy_to(&mut pos);
+    s.parents().copy_to(&mut par);
+    s.groups().copy_to(&mut grp);
+    let par: Vec<u32> = par.into_iter().map(|p| p as u32).collect();
+    common::hash(&pos, &par, &grp)
 }

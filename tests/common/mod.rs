@@ -8,7 +8,12 @@ use std::collections::HashMap;
 /// The determinism fixture: both the native test and the wasm test (in node) must produce
 /// `GOLDEN_HASH` from it. Change the algorithm on purpose, and this value changes with it.
 pub const GOLDEN: (f64, f64, f64, u64) = (300.0, 200.0, 7.0, 20261213);
-pub const GOLDEN_HASH: u64 = 0x5fc4_fc88_c785_9b58;
+pub const GOLDEN_HASH: u64 = 0x8803_6d1f_be1d_5105;
+
+/// A grid past the look-ahead threshold (2 M cells), run for its first `.4` points: the
+/// classic scheme's early-pick path, which the small fixture does not take.
+pub const GOLDEN_LARGE: (f64, f64, f64, u64, u32) = (2000.0, 2000.0, 2.0, 7, 20_000);
+pub const GOLDEN_LARGE_HASH: u64 = 0xb71c_5e1b_b447_fd61;
 
 /// FNV-1a over the positions' bits, the parents and the groups.
 pub fn hash(positions: &[f64], parents: &[u32], groups: &[u32]) -> u64 {
