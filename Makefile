@@ -27,20 +27,28 @@ pkg: setup
 	@if rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src'; then \
 	  echo "pkg: nightly build-std (panic=immediate-abort)"; \
 	  RUSTFLAGS="-C target-feature=+simd128 -Zunstable-options -Cpanic=immediate-abort" \
-	    cargo +nightly build --release --target wasm32-unknown-unknown --lib \
+	    cargo +nightly build --release --target wasm32-unknown-unknown --lib --features small-alloc \
 	    -Zbuild-std=std,panic_abort --target-dir target/nightly; \
 	  cp target/nightly/wasm32-unknown-unknown/release/poisson_tree.wasm target/pkg.wasm; \
 	else \
 	  echo "pkg: stable build"; \
-	  cargo build --release --target wasm32-unknown-unknown --lib; \
+	  cargo build --release --target wasm32-unknown-unknown --lib --features small-alloc; \
 	  cp $(WASM) target/pkg.wasm; \
 	fi
-	wasm-bindgen --target web --out-dir pkg --out-name poisson_tree target/pkg.wasm
+	rm -rf pkg
+	wasm-bindgen --target web --out-dir pkg --out-name poisson_tree_raw target/pkg.wasm
+	# One name for the .wasm (the glue's default URL follows), none for its internal typings.
+	mv pkg/poisson_tree_raw_bg.wasm pkg/poisson_tree_bg.wasm
+	sed -i 's/poisson_tree_raw_bg\.wasm/poisson_tree_bg.wasm/' pkg/poisson_tree_raw.js
+	rm -f pkg/poisson_tree_raw_bg.wasm.d.ts
 	node $(WASM_OPT) -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
 	  --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
-	  pkg/poisson_tree_bg.wasm -o pkg/poisson_tree_bg.wasm
-	# Minify the glue (the docs stay in poisson_tree.d.ts): about 5.2 -> 2.5 KB gzipped.
-	node node_modules/terser/bin/terser pkg/poisson_tree.js --module --compress --mangle -o pkg/poisson_tree.js
+	  --strip-producers --strip-target-features pkg/poisson_tree_bg.wasm -o pkg/poisson_tree_bg.wasm
+	# The public module (argument checks, typed-array views) beside the wasm-bindgen glue, both
+	# minified; the docs stay in poisson_tree.d.ts.
+	node node_modules/terser/bin/terser pkg/poisson_tree_raw.js --module --compress --mangle -o pkg/poisson_tree_raw.js
+	node node_modules/terser/bin/terser src/js/poisson_tree.js --module --compress --mangle -o pkg/poisson_tree.js
+	cp src/js/poisson_tree.d.ts pkg/poisson_tree.d.ts
 
 # The npm package: dist/ staged, then npm pack -> poisson-tree-<version>.tgz.
 package: pkg
@@ -53,13 +61,13 @@ demo: pkg
 lint: setup
 	cargo fmt --check
 	cargo clippy --all-targets -- -D warnings
-	cargo clippy --target wasm32-unknown-unknown --lib --test web -- -D warnings
+	cargo clippy --target wasm32-unknown-unknown --lib --test web --features small-alloc -- -D warnings
 
 test-native: setup
 	cargo test --release
 
 test-wasm: setup
-	cargo test --target wasm32-unknown-unknown --test web
+	cargo test --target wasm32-unknown-unknown --test web --features small-alloc
 
 test-node: pkg
 	node --test tests/node/

@@ -44,7 +44,7 @@ impl Error {
             Error::Radius(_) => "radius must be a finite number from 1e-100 to 1e100",
             Error::Tries(_) => "tries must be an integer from 1 to 10000",
             Error::TooManyCells(_) => {
-                "radius too small for this width and height: the grid would exceed 16777216 cells (cells = ceil(width/(radius/sqrt 2)) * ceil(height/(radius/sqrt 2)))"
+                "radius too small for this width and height: the grid would exceed 8388608 cells of radius/sqrt(2)"
             }
         }
     }

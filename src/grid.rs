@@ -132,8 +132,10 @@ impl Near {
     }
 }
 
-/// Local coordinate of an empty cell: every distance to it is infinite.
-const FAR: f32 = f32::INFINITY;
+/// Local coordinate of an empty cell: every distance to it is infinite, in `f32`.
+/// (Not ∞ but the largest f32 whose 4 bytes are equal, so filling the arrays is a `memset`:
+/// offsets this large square to +∞ all the same.)
+const FAR: f32 = f32::from_bits(0x7f7f_7f7f);
 
 #[derive(Debug, Clone)]
 pub(crate) struct Grid {
@@ -157,7 +159,8 @@ pub(crate) struct Grid {
 }
 
 impl Grid {
-    pub(crate) fn new(width: f64, height: f64, radius: f64) -> Result<Grid, Error> {
+    /// Cell side, columns and rows for a domain, or the cap's error; allocates nothing.
+    pub(crate) fn shape(width: f64, height: f64, radius: f64) -> Result<(f64, f64, f64), Error> {
         let cell = radius / core::f64::consts::SQRT_2 * (1.0 - 1e-12);
         let cols = (width / cell).ceil().max(1.0);
         let rows = (height / cell).ceil().max(1.0);
@@ -165,6 +168,11 @@ impl Grid {
         if total > MAX_CELLS as f64 {
             return Err(Error::TooManyCells(total));
         }
+        Ok((cell, cols, rows))
+    }
+
+    pub(crate) fn new(width: f64, height: f64, radius: f64) -> Result<Grid, Error> {
+        let (cell, cols, rows) = Grid::shape(width, height, radius)?;
         let (cols, rows) = (cols as usize, rows as usize);
         let stride = cols + 2 * PAD;
         let n = stride * (rows + 2 * PAD);
@@ -429,16 +437,16 @@ impl Grid {
         };
         let last = self.cols.max(self.rows) as isize;
         for d in 0..=last {
-            if d == 0 {
-                consider(ci, cj, &mut best);
-            } else {
-                for k in -d..=d {
-                    consider(ci + k, cj - d, &mut best);
-                    consider(ci + k, cj + d, &mut best);
-                }
-                for k in 1 - d..d {
-                    consider(ci - d, cj + k, &mut best);
-                    consider(ci + d, cj + k, &mut best);
+            // Walk ring d clockwise from its top-left corner, turning every 2d cells: one call
+            // site, so the check is compiled once.
+            let (mut i, mut j, mut di, mut dj) = (ci - d, cj - d, 1, 0);
+            let mut left = 2 * d;
+            for _ in 0..(8 * d).max(1) {
+                consider(i, j, &mut best);
+                (i, j) = (i + di, j + dj);
+                left -= 1;
+                if left == 0 {
+                    (di, dj, left) = (-dj, di, 2 * d);
                 }
             }
             if let Some((b, _)) = best {

@@ -4,7 +4,7 @@ use rand::{Rng, SeedableRng};
 
 use crate::candidates::{self, Compass, DENSE_EPSILON, Rotation, Scheme};
 use crate::grid::{EMPTY, Grid, Near};
-use crate::trace::{NoTrace, Outcome, Tracer};
+use crate::trace::{Outcome, Tracer};
 use crate::{Error, SeedError};
 
 /// The largest `tries` (`k`) accepted. One step tries at most this many candidates, so a single
@@ -129,15 +129,14 @@ impl Options {
         self
     }
 
-    /// Check the options (once: the step never validates again) and allocate the grid.
+    /// What [`build`](Options::build) would say about these options, without allocating.
     ///
     /// ```
     /// use poisson_tree::{Error, Options};
-    /// assert!(matches!(Options::new(f64::NAN, 1.0, 1.0).build(), Err(Error::Width(w)) if w.is_nan()));
-    /// assert!(matches!(Options::new(1e6, 1e6, 0.01).build(), Err(Error::TooManyCells(_))));
-    /// assert!(matches!(Options::new(10.0, 10.0, 1.0).tries(0).build(), Err(Error::Tries(0))));
+    /// assert_eq!(Options::new(100.0, 100.0, 2.0).check(), Ok(()));
+    /// assert!(matches!(Options::new(7680.0, 4320.0, 2.0).check(), Err(Error::TooManyCells(_))));
     /// ```
-    pub fn build(self) -> Result<Sampler, Error> {
+    pub fn check(&self) -> Result<(), Error> {
         let positive = |v: f64| v.is_finite() && v > 0.0;
         if !positive(self.width) {
             return Err(Error::Width(self.width));
@@ -151,14 +150,33 @@ impl Options {
         if self.tries == 0 || self.tries > MAX_TRIES {
             return Err(Error::Tries(self.tries));
         }
-        let grid = Grid::new(self.width, self.height, self.radius)?;
-        let look_ahead =
-            self.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
+        Grid::shape(self.width, self.height, self.radius).map(|_| ())
+    }
+
+    /// Check the options (once: the step never validates again) and allocate the grid.
+    ///
+    /// ```
+    /// use poisson_tree::{Error, Options};
+    /// assert!(matches!(Options::new(f64::NAN, 1.0, 1.0).build(), Err(Error::Width(w)) if w.is_nan()));
+    /// assert!(matches!(Options::new(1e6, 1e6, 0.01).build(), Err(Error::TooManyCells(_))));
+    /// assert!(matches!(Options::new(10.0, 10.0, 1.0).tries(0).build(), Err(Error::Tries(0))));
+    /// ```
+    pub fn build(self) -> Result<Sampler, Error> {
         // No seed: 64 bits of entropy. Should the platform have none, fall back to a fixed seed
         // rather than fail: the points are still valid, only repeatable.
         let seed = self
             .seed
             .unwrap_or_else(|| getrandom::u64().unwrap_or(0x9e37_79b9_7f4a_7c15));
+        self.build_seeded(seed)
+    }
+
+    /// [`build`](Options::build) with the generator's seed given (the wasm binding draws it in
+    /// JS, so the `.wasm` links no entropy source).
+    pub(crate) fn build_seeded(self, seed: u64) -> Result<Sampler, Error> {
+        self.check()?;
+        let grid = Grid::new(self.width, self.height, self.radius)?;
+        let look_ahead =
+            self.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
         Ok(Sampler {
             width: self.width,
             height: self.height,
@@ -294,6 +312,13 @@ struct Heading {
 /// steps were slower at both sizes, so they don't.
 const LOOK_AHEAD_CELLS: usize = 1 << 20;
 
+/// Where a step's candidates begin, saved for [`Sampler::replay`].
+struct Start {
+    rng: candidates::Gen,
+    parent: u32,
+    heading: Heading,
+}
+
 /// No early pick: the next step draws its active point itself.
 const NO_AHEAD: u32 = u32::MAX;
 
@@ -329,10 +354,15 @@ impl Sampler {
     /// ```
     #[inline]
     pub fn step(&mut self) -> Step {
-        self.step_traced(&mut NoTrace)
+        self.step_with(None)
     }
 
     /// [`step`](Sampler::step), reporting the active point and every candidate to `tracer`.
+    ///
+    /// The step itself runs untraced; the trace is then replayed from the generator state and
+    /// heading saved when the candidates began: the same candidates, in order, with outcomes
+    /// from the exact test. So there is one stepping routine, and tracing costs the hot loop
+    /// nothing (the wasm build carries one copy of it).
     ///
     /// ```
     /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
@@ -341,14 +371,28 @@ impl Sampler {
     /// assert_eq!((t.active, t.tried.len()), (None, 1));
     /// ```
     pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        let mut start = Start {
+            rng: self.rng.clone(),
+            parent: NO_PARENT,
+            heading: Heading {
+                u: (0.0, 0.0),
+                spent: 0,
+            },
+        };
+        let step = self.step_with(Some(&mut start));
+        self.replay(&start, step, tracer);
+        step
+    }
+
+    /// The step. `start`, when given, receives the state the candidates begin from.
+    #[inline(never)]
+    fn step_with(&mut self, start: Option<&mut Start>) -> Step {
         if self.active.is_empty() {
             if !self.positions.is_empty() {
                 return Step::Done;
             }
-            tracer.begin(None);
             let x = candidates::unit(&mut self.rng) * self.width;
             let y = candidates::unit(&mut self.rng) * self.height;
-            tracer.tried(x, y, Outcome::Accepted);
             self.iterations += 1;
             return Step::Accepted(self.push(x, y, NO_PARENT, 0, (0.0, 0.0)));
         }
@@ -360,10 +404,10 @@ impl Sampler {
             candidates::below(&mut self.rng, n)
         } as usize;
         // On large grids (classic), the next step's pick is drawn now, so that its neighbourhood
-        // is fetched from memory while this step runs: uniform over this list plus slot `n`, the child this step may add.
-        // If this step retires instead, an `ahead` of `n` or of `slot` is discarded and the next
-        // step draws afresh; the others stay uniform over what remains. So every pick is
-        // exactly uniform over the active list of its own step.
+        // is fetched from memory while this step runs: uniform over this list plus slot `n`, the
+        // child this step may add. If this step retires instead, an `ahead` of `n` or of `slot`
+        // is discarded and the next step draws afresh; the others stay uniform over what
+        // remains. So every pick is exactly uniform over the active list of its own step.
         let ahead = if self.look_ahead {
             candidates::below(&mut self.rng, n + 1)
         } else {
@@ -374,7 +418,13 @@ impl Sampler {
             self.sink = self.grid.touch(qx, qy);
         }
         let parent = self.active[slot];
-        tracer.begin(Some(parent));
+        if let Some(start) = start {
+            start.rng = self.rng.clone();
+            start.parent = parent;
+            if self.scheme == Scheme::Dense {
+                start.heading = self.headings[slot];
+            }
+        }
         let (px, py) = self.xy(parent);
         // Candidates lie under 2r(1+ε) from p; with p 2.5r inside every edge, so do they, and
         // the step skips the per-candidate bounds test (most steps, on any sizeable domain).
@@ -382,8 +432,8 @@ impl Sampler {
         let interior =
             px >= margin && px < self.width - margin && py >= margin && py < self.height - margin;
         let step = match self.scheme {
-            Scheme::Classic => self.step_classic(tracer, slot, parent, px, py, interior),
-            Scheme::Dense => self.step_dense(tracer, slot, parent, px, py, interior),
+            Scheme::Classic => self.step_classic(slot, parent, px, py, interior),
+            Scheme::Dense => self.step_dense(slot, parent, px, py, interior),
         };
         self.ahead = match step {
             Step::Retired(_) if ahead == n || ahead as usize == slot => NO_AHEAD,
@@ -394,56 +444,29 @@ impl Sampler {
         step
     }
 
-    /// Whether `(x, y)` is a valid place for a child of the point at `(px, py)`; reports the
-    /// outcome to `tracer`. `blocked` is the scheme's fast closeness test.
+    /// Whether `(x, y)`, a candidate around `(px, py)`, may be placed: in bounds (known when
+    /// the step is `interior`), clear by the scheme's fast test `blocked`, and, when asked,
+    /// crossing no edge.
     #[inline(always)]
-    fn admit<T: Tracer>(
+    fn fits(
         &self,
-        tracer: &mut T,
         (px, py): (f64, f64),
         (x, y): (f64, f64),
         interior: bool,
         blocked: impl FnOnce(&Self) -> bool,
     ) -> bool {
-        if !interior && !self.in_bounds(x, y) {
-            tracer.tried(x, y, Outcome::OutOfBounds);
-            return false;
-        }
-        if blocked(self) {
-            // Which point it was takes a second look at the grid: only for tracers that ask.
-            let j = if T::DETAIL {
-                self.grid.conflict(x, y, self.r2, &self.positions)
-            } else {
-                None
-            };
-            tracer.tried(x, y, Outcome::TooClose(j.unwrap_or(NO_PARENT)));
-            return false;
-        }
-        if self.non_crossing {
-            if let Some(b) = self.crossing(px, py, x, y) {
-                tracer.tried(x, y, Outcome::Crosses(b));
-                return false;
-            }
-        }
-        tracer.tried(x, y, Outcome::Accepted);
-        true
+        (interior || self.in_bounds(x, y))
+            && !blocked(self)
+            && !(self.non_crossing && self.crossing(px, py, x, y).is_some())
     }
 
     /// Classic Bridson: up to `k` candidates uniform by area in the annulus, then retire.
     #[inline(always)]
-    fn step_classic<T: Tracer>(
-        &mut self,
-        tracer: &mut T,
-        slot: usize,
-        parent: u32,
-        px: f64,
-        py: f64,
-        interior: bool,
-    ) -> Step {
+    fn step_classic(&mut self, slot: usize, parent: u32, px: f64, py: f64, interior: bool) -> Step {
         for _ in 0..self.tries {
             let (dx, dy) = self.compass.annulus(&mut self.rng, self.radius);
             let (x, y) = (px + dx, py + dy);
-            if self.admit(tracer, (px, py), (x, y), interior, |s| {
+            if self.fits((px, py), (x, y), interior, |s| {
                 s.grid.blocked(x, y, &s.positions)
             }) {
                 let group = self.groups[parent as usize];
@@ -454,22 +477,27 @@ impl Sampler {
         Step::Retired(parent)
     }
 
-    /// Dense (Roberts, with fast-2d-poisson-disk-sampling's stateful angle): each active point
-    /// keeps a heading and a count of tries spent. Its first pick turns the heading (the
-    /// direction from its parent, or a random one for a seed) by up to ±120°; candidates then
-    /// walk round at `2π/k` steps. A success moves the heading on by 60° plus up to one step
-    /// and charges `k/6 + 1` tries (that arc is now the child's); `k` tries in all retire it.
+    /// The dense scheme's first heading of a pick: a point picked for the first time turns the
+    /// direction it grew in by up to ±120° (a third of the circle each side), or, for a seed,
+    /// takes a random one.
     #[inline(always)]
-    fn step_dense<T: Tracer>(
-        &mut self,
-        tracer: &mut T,
-        slot: usize,
-        parent: u32,
-        px: f64,
-        py: f64,
-        interior: bool,
-    ) -> Step {
-        let Heading { mut u, mut spent } = self.headings[slot];
+    fn first_heading(compass: &Compass, rng: &mut candidates::Gen, h: Heading) -> (f64, f64) {
+        if h.spent != 0 {
+            h.u
+        } else if h.u == (0.0, 0.0) {
+            compass.direction(rng)
+        } else {
+            let a = ((u64::from(rng.next_u32()) * 2_863_311_531) >> 32) as u32;
+            rotate(h.u, compass.unit_vector(a.wrapping_sub(1_431_655_765)))
+        }
+    }
+
+    /// Dense (Roberts, with fast-2d-poisson-disk-sampling's stateful angle): each active point
+    /// keeps a heading and a count of tries spent; see [`Scheme::Dense`].
+    #[inline(always)]
+    fn step_dense(&mut self, slot: usize, parent: u32, px: f64, py: f64, interior: bool) -> Step {
+        let h = self.headings[slot];
+        let mut spent = h.spent;
         if spent < self.tries {
             // A point that can reject a candidate (r(1+ε) from p) lies within r(2+ε) of p, at
             // most 3 cells away. Gather those (~10) once; each candidate then tests that list,
@@ -478,22 +506,14 @@ impl Sampler {
             let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
             self.grid.gather7(px, py, max_d2, &mut self.near);
         }
-        if spent == 0 {
-            u = if u == (0.0, 0.0) {
-                self.compass.direction(&mut self.rng)
-            } else {
-                // ±120°: a third of the circle each side of the outward direction.
-                let a = ((u64::from(self.rng.next_u32()) * 2_863_311_531) >> 32) as u32;
-                rotate(u, self.compass.unit_vector(a.wrapping_sub(1_431_655_765)))
-            };
-        }
+        let mut u = Self::first_heading(&self.compass, &mut self.rng, h);
         let d = self.radius * (1.0 + DENSE_EPSILON);
         let mut hint = 0;
         while spent < self.tries {
             let (ox, oy) = (u.0 * d, u.1 * d);
             let (x, y) = (px + ox, py + oy);
             let near = &self.near;
-            if self.admit(tracer, (px, py), (x, y), interior, |s| {
+            if self.fits((px, py), (x, y), interior, |s| {
                 near.blocked(&s.grid, (ox, oy), (x, y), &s.positions, &mut hint)
             }) {
                 let group = self.groups[parent as usize];
@@ -511,6 +531,71 @@ impl Sampler {
         self.active.swap_remove(slot);
         self.headings.swap_remove(slot);
         Step::Retired(parent)
+    }
+
+    /// Report the step just taken to `tracer`: regenerate its candidates from `start` and give
+    /// each the outcome of the exact test. The state is the one after the step, which differs
+    /// only by the accepted point: the replay stops at it (same arithmetic, same position), and
+    /// it cannot be the lowest-index conflict of an earlier candidate, nor properly cross an
+    /// edge that shares its parent.
+    fn replay<T: Tracer>(&self, start: &Start, step: Step, tracer: &mut T) {
+        let accepted = match step {
+            Step::Done => return,
+            Step::Accepted(p) if p.parent.is_none() => {
+                tracer.begin(None);
+                tracer.tried(p.x, p.y, Outcome::Accepted);
+                return;
+            }
+            Step::Accepted(p) => Some((p.x, p.y)),
+            Step::Retired(_) => None,
+        };
+        tracer.begin(Some(start.parent));
+        let (px, py) = self.xy(start.parent);
+        let mut rng = start.rng.clone();
+        let mut report = |x: f64, y: f64| {
+            if accepted == Some((x, y)) {
+                tracer.tried(x, y, Outcome::Accepted);
+                return true;
+            }
+            let outcome = if !self.in_bounds(x, y) {
+                Outcome::OutOfBounds
+            } else if let Some(j) = self.grid.conflict(x, y, self.r2, &self.positions) {
+                Outcome::TooClose(if T::DETAIL { j } else { NO_PARENT })
+            } else if let Some(b) = self
+                .non_crossing
+                .then(|| self.crossing(px, py, x, y))
+                .flatten()
+            {
+                Outcome::Crosses(b)
+            } else {
+                // Unreachable: the step accepts the first candidate that fits.
+                Outcome::Accepted
+            };
+            tracer.tried(x, y, outcome);
+            false
+        };
+        match self.scheme {
+            Scheme::Classic => {
+                for _ in 0..self.tries {
+                    let (dx, dy) = self.compass.annulus(&mut rng, self.radius);
+                    if report(px + dx, py + dy) {
+                        return;
+                    }
+                }
+            }
+            Scheme::Dense => {
+                let mut spent = start.heading.spent;
+                let mut u = Self::first_heading(&self.compass, &mut rng, start.heading);
+                let d = self.radius * (1.0 + DENSE_EPSILON);
+                while spent < self.tries {
+                    if report(px + u.0 * d, py + u.1 * d) {
+                        return;
+                    }
+                    u = self.rotation.apply(u);
+                    spent += 1;
+                }
+            }
+        }
     }
 
     /// Step until `n` more points were accepted or the sampler is done; returns how many were.

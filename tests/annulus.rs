@@ -86,3 +86,72 @@ fn trace_reports_what_rejected_each_candidate() {
     }
     assert!(close > 1000 && out > 10);
 }
+
+/// The trace is a replay of the untraced step (`step_traced` runs `step`, then regenerates its
+/// candidates): traced and untraced runs must be the same run, and every trace must end where
+/// its step did. For both schemes, and with the edge-crossing rule.
+#[test]
+fn the_replayed_trace_is_the_step_that_ran() {
+    for (scheme, non_crossing) in [
+        (Scheme::Classic, false),
+        (Scheme::Classic, true),
+        (Scheme::Dense, false),
+    ] {
+        let build = || {
+            Options::new(160.0, 120.0, 4.0)
+                .seed(33)
+                .scheme(scheme)
+                .non_crossing(non_crossing)
+                .build()
+                .unwrap()
+        };
+        let (mut a, mut b) = (build(), build());
+        a.add_seed(80.0, 60.0, 2).unwrap();
+        b.add_seed(80.0, 60.0, 2).unwrap();
+        let mut t = Trace::default();
+        let mut crossings = 0;
+        loop {
+            let step = a.step_traced(&mut t);
+            assert_eq!(
+                step,
+                b.step(),
+                "{scheme:?}: traced and untraced runs diverged"
+            );
+            let accepted = t
+                .tried
+                .iter()
+                .filter(|c| c.outcome == Outcome::Accepted)
+                .count();
+            match step {
+                Step::Done => break,
+                Step::Accepted(p) => {
+                    let last = t.tried.last().unwrap();
+                    assert_eq!(
+                        (last.x, last.y, last.outcome),
+                        (p.x, p.y, Outcome::Accepted)
+                    );
+                    assert_eq!(accepted, 1);
+                    assert_eq!(t.active, p.parent);
+                    assert!(t.tried.len() <= 30);
+                }
+                Step::Retired(i) => {
+                    assert_eq!((accepted, t.active), (0, Some(i)));
+                    if scheme == Scheme::Classic {
+                        assert_eq!(t.tried.len(), 30);
+                    }
+                }
+            }
+            crossings += t
+                .tried
+                .iter()
+                .filter(|c| matches!(c.outcome, Outcome::Crosses(_)))
+                .count();
+        }
+        assert_eq!(a.positions(), b.positions());
+        assert_eq!(
+            non_crossing,
+            crossings > 0,
+            "{scheme:?}: {crossings} crossings"
+        );
+    }
+}

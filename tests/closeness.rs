@@ -86,3 +86,37 @@ fn saturated_set_leaves_no_large_holes() {
     }
     assert!(worst < 2.0 * 4.0 * 1.2, "a hole of radius {worst}");
 }
+
+/// `nearest` walks rings of cells outward; compared with a scan of every point, for queries
+/// inside, on the edge of and far outside the domain (a ring-walk rewrite once skipped cells,
+/// which `seeds.rs` caught indirectly).
+#[test]
+fn nearest_matches_brute_force_inside_and_outside_the_domain() {
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        let mut s = Options::new(120.0, 80.0, 3.0)
+            .seed(12)
+            .scheme(scheme)
+            .build()
+            .unwrap();
+        s.step_points(400);
+        let p = s.positions().to_vec();
+        let mut q = 0x2545_f491_u64;
+        for k in 0..2000 {
+            q = q
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let u = |shift: u32| ((q >> shift) & 0xffff) as f64 / 65536.0;
+            let (x, y) = match k % 4 {
+                0 | 1 => (u(16) * 120.0, u(40) * 80.0),
+                2 => (u(16) * 400.0 - 140.0, u(40) * 300.0 - 110.0),
+                _ => (if k % 8 == 3 { 0.0 } else { 120.0 }, u(40) * 80.0),
+            };
+            let d2 = |i: usize| (p[2 * i] - x).powi(2) + (p[2 * i + 1] - y).powi(2);
+            let best = (0..s.len())
+                .min_by(|&a, &b| d2(a).total_cmp(&d2(b)))
+                .unwrap();
+            let got = s.nearest(x, y).unwrap() as usize;
+            assert_eq!(d2(got), d2(best), "{scheme:?} query ({x}, {y})");
+        }
+    }
+}

@@ -60,3 +60,28 @@ fn the_cell_cap_admits_its_limit_and_refuses_past_it() {
     assert!(Options::new(2048.0 * c, 4096.0 * c, 1.0).build().is_ok());
     assert!(Options::new(2049.0 * c, 4096.0 * c, 1.0).build().is_err());
 }
+
+/// The JS `Sampler` throws the core's message for each code `RawSampler.check` returns; its
+/// copies of the texts (src/js/poisson_tree.js `MESSAGES`) must stay the core's, in code order.
+#[test]
+fn the_js_module_carries_the_core_messages_in_code_order() {
+    let js = include_str!("../src/js/poisson_tree.js");
+    let mut at = js
+        .find("const MESSAGES = [")
+        .expect("MESSAGES in poisson_tree.js");
+    for e in [
+        Error::Width(0.0),
+        Error::Height(0.0),
+        Error::Radius(0.0),
+        Error::Tries(0),
+        Error::TooManyCells(0.0),
+    ] {
+        let quoted = format!("'{}'", e.message());
+        let found = js[at..].find(&quoted);
+        assert!(
+            found.is_some(),
+            "{quoted} missing (or out of order) in MESSAGES"
+        );
+        at += found.unwrap() + quoted.len();
+    }
+}

@@ -1,247 +1,155 @@
-//! wasm-bindgen tests, run in node: the exported `Sampler` exactly as JavaScript sees it.
+//! wasm-bindgen tests, run in node: the raw binding (`src/wasm.rs`) that the JS `Sampler`
+//! (`src/js/poisson_tree.js`) drives, and the determinism hashes against the native build.
+//! What the JS module adds (argument checks, views, messages) is tested from JS in
+//! `tests/node/`.
 #![cfg(target_arch = "wasm32")]
 mod common;
 
-use js_sys::{Array, BigInt, Error, Object, Reflect};
-use poisson_tree::wasm::{JsSampler as Sampler, StepKind};
-use wasm_bindgen::{JsCast, JsValue};
+use poisson_tree::wasm::JsSampler as Raw;
 use wasm_bindgen_test::wasm_bindgen_test;
 
-fn opts(pairs: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in pairs {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
+const CLASSIC: u32 = 0;
+const DENSE: u32 = 1;
+
+fn raw(w: f64, h: f64, r: f64, seed: u64, scheme: u32) -> Raw {
+    assert_eq!(Raw::check(w, h, r, 30), 0);
+    Raw::new(w, h, r, 30, seed, scheme, false)
 }
 
-fn base(extra: &[(&str, JsValue)]) -> JsValue {
-    let mut all = vec![
-        ("width", 200.0.into()),
-        ("height", 150.0.into()),
-        ("radius", 5.0.into()),
-        ("seed", 1.0.into()),
-    ];
-    all.extend(extra.iter().cloned());
-    opts(&all)
+/// The state block, copied (`state()` returns its address in this same memory).
+fn state(s: &mut Raw) -> Vec<f64> {
+    let at = s.state();
+    // SAFETY: `state()` returns the address of a live [f64; 23] inside `s`.
+    unsafe { core::slice::from_raw_parts(at as *const f64, 23) }.to_vec()
 }
 
-/// The thrown value: a real `Error` whose message names `needle`.
-fn throws<T>(r: Result<T, wasm_bindgen::JsError>, needle: &str) {
-    let e: JsValue = match r {
-        Ok(_) => panic!("expected an Error naming {needle}"),
-        Err(e) => e.into(),
-    };
-    assert!(e.is_instance_of::<Error>(), "not an Error");
-    let msg: String = e.unchecked_into::<Error>().message().into();
-    assert!(
-        msg.contains(needle),
-        "message {msg:?} does not name {needle}"
-    );
+/// A copy of `n` values of `T` at `at` in wasm memory.
+fn read<T: Copy>(at: f64, n: f64) -> Vec<T> {
+    // SAFETY: the addresses and lengths come from the state block of a live sampler.
+    unsafe { core::slice::from_raw_parts(at as usize as *const T, n as usize) }.to_vec()
 }
 
-fn get(v: &JsValue, k: &str) -> JsValue {
-    Reflect::get(v, &JsValue::from_str(k)).unwrap()
+fn snapshot(s: &mut Raw) -> (Vec<f64>, Vec<u32>, Vec<u32>) {
+    let st = state(s);
+    (
+        read(st[4], 2.0 * st[0]),
+        read(st[5], st[0]),
+        read(st[6], st[0]),
+    )
 }
 
 #[wasm_bindgen_test]
 fn constructs_steps_and_fills() {
-    let mut s = Sampler::new(base(&[])).unwrap();
+    let mut s = raw(200.0, 150.0, 5.0, 1, CLASSIC);
+    let st = state(&mut s);
+    assert_eq!((st[14], st[15], st[16], st[17]), (200.0, 150.0, 5.0, 30.0));
+    assert_eq!(s.step(), 1);
     assert_eq!(
-        (s.width(), s.height(), s.radius(), s.tries()),
-        (200.0, 150.0, 5.0, 30)
+        state(&mut s)[..2],
+        [1.0, 0.0],
+        "one point, the last index 0"
     );
-    assert_eq!(s.step(), StepKind::Accepted);
-    assert_eq!(s.last_index(), 0);
-    assert_eq!(s.length(), 1);
     let n = s.fill();
-    assert_eq!(s.length(), n + 1);
-    assert!(s.is_done());
-    assert_eq!(s.step(), StepKind::Done);
-    assert_eq!(s.last_index(), -1);
-    assert_eq!(s.iterations() as u32, 2 * s.length());
+    let st = state(&mut s);
+    assert_eq!(st[0], f64::from(n + 1));
+    assert_eq!(st[2], 1.0, "done");
+    assert_eq!(s.step(), 0);
+    assert_eq!(state(&mut s)[1], -1.0);
+    assert_eq!(st[3], 2.0 * st[0], "2N iterations with the automatic seed");
 }
 
 #[wasm_bindgen_test]
-fn views_match_the_state_and_are_rebuilt_after_growth() {
-    let mut s = Sampler::new(base(&[])).unwrap();
-    s.step_points(JsValue::from(10)).unwrap();
-    let early = s.positions();
-    assert_eq!(early.length(), 20);
+fn arrays_hold_a_valid_forest() {
+    let mut s = raw(200.0, 150.0, 5.0, 2, DENSE);
     s.fill();
-    let (pos, par, grp) = (s.positions(), s.parents(), s.groups());
-    let n = s.length();
-    assert_eq!((pos.length(), par.length(), grp.length()), (2 * n, n, n));
-    assert_eq!(par.get_index(0), -1);
-    for i in 1..n {
-        let p = par.get_index(i);
-        assert!(p >= 0 && (p as u32) < i);
-        let (dx, dy) = (
-            pos.get_index(2 * i) - pos.get_index(2 * p as u32),
-            pos.get_index(2 * i + 1) - pos.get_index(2 * p as u32 + 1),
-        );
-        let d = dx.hypot(dy);
+    let (pos, par, _) = snapshot(&mut s);
+    assert_eq!(par[0], u32::MAX);
+    for i in 1..par.len() {
+        let p = par[i] as usize;
+        assert!(p < i);
+        let d = (pos[2 * i] - pos[2 * p]).hypot(pos[2 * i + 1] - pos[2 * p + 1]);
         assert!((5.0..10.0).contains(&d));
     }
-    assert_eq!(s.active().length(), 0);
-    // A fresh read sees every point, whatever happened to the memory since the first view.
-    assert_eq!(s.positions().length(), 2 * n);
+    assert_eq!(state(&mut s)[8], 0.0, "nothing active");
 }
 
 #[wasm_bindgen_test]
 fn seeds_and_groups() {
-    let mut s = Sampler::new(base(&[])).unwrap();
-    let placed = s.add_seed(50.0.into(), 50.0.into(), 3.into()).unwrap();
-    assert_eq!(get(&placed, "placed"), JsValue::TRUE);
-    assert_eq!(get(&placed, "index"), JsValue::from(0));
-    let close = s.add_seed(51.0.into(), 50.0.into(), 3.into()).unwrap();
-    assert_eq!(get(&close, "reason"), JsValue::from_str("tooClose"));
-    assert_eq!(get(&close, "conflict"), JsValue::from(0));
-    let out = s
-        .add_seed(f64::NAN.into(), 5.0.into(), JsValue::UNDEFINED)
-        .unwrap();
-    assert_eq!(get(&out, "reason"), JsValue::from_str("outOfBounds"));
-    s.add_seed(150.0.into(), 100.0.into(), 7.into()).unwrap();
+    let mut s = raw(200.0, 150.0, 5.0, 1, CLASSIC);
+    assert_eq!(s.add_seed(50.0, 50.0, 3), 0.0);
+    assert_eq!(s.add_seed(51.0, 50.0, 3), -2.0, "too close to point 0");
+    assert_eq!(s.add_seed(f64::NAN, 5.0, 0), -1.0, "out of bounds");
+    assert_eq!(s.add_seed(150.0, 100.0, 7), 1.0);
     s.fill();
-    let groups = s.groups().to_vec();
+    let (_, _, groups) = snapshot(&mut s);
     assert!(groups.iter().all(|&g| g == 3 || g == 7));
     assert!(groups.iter().filter(|&&g| g == 7).count() > 50);
 }
 
 #[wasm_bindgen_test]
 fn trace_reports_candidates() {
-    let mut s = Sampler::new(base(&[])).unwrap();
-    s.add_seed(100.0.into(), 75.0.into(), JsValue::UNDEFINED)
-        .unwrap();
-    s.set_tracing(JsValue::TRUE).unwrap();
-    assert_eq!(s.step(), StepKind::Accepted);
-    assert_eq!(s.trace_active(), 0);
-    let t = s.trace_candidates().to_vec();
+    let mut s = raw(200.0, 150.0, 5.0, 1, CLASSIC);
+    s.add_seed(100.0, 75.0, 0);
+    s.set_tracing(true);
+    assert_eq!(s.step(), 1);
+    let st = state(&mut s);
+    assert_eq!((st[11], st[12]), (0.0, 1.0), "active point 0, tracing on");
+    let t: Vec<f64> = read(st[9], st[10]);
     assert_eq!(t.len() % 4, 0);
     assert_eq!(t[t.len() - 2], 0.0, "last candidate accepted");
-    let (x, y) = (t[t.len() - 4], t[t.len() - 3]);
-    let p = s.positions();
-    assert_eq!((x, y), (p.get_index(2), p.get_index(3)));
+    let (pos, _, _) = snapshot(&mut s);
+    assert_eq!((t[t.len() - 4], t[t.len() - 3]), (pos[2], pos[3]));
 }
 
 #[wasm_bindgen_test]
-fn bad_options_throw_errors_naming_them() {
-    throws(Sampler::new(JsValue::UNDEFINED), "options");
-    throws(Sampler::new(JsValue::from(5)), "options");
-    for (k, v) in [
-        ("width", JsValue::from(f64::NAN)),
-        ("width", JsValue::from(0)),
-        ("width", JsValue::from(-1)),
-        ("width", JsValue::from_str("100")),
-        ("width", JsValue::NULL),
-        ("height", JsValue::from(f64::INFINITY)),
-        ("height", BigInt::from(5).into()),
-        ("radius", JsValue::from(-0.0)),
-        ("radius", JsValue::UNDEFINED),
-        ("radius", Object::new().into()),
-        ("tries", JsValue::from(0)),
-        ("tries", JsValue::from(2.5)),
-        ("tries", JsValue::from(1e300)),
-        ("tries", JsValue::from_str("30")),
-        ("seed", JsValue::from(-1)),
-        ("seed", JsValue::from(1.5)),
-        ("seed", JsValue::from_str("1")),
-        ("seed", BigInt::from(-1).into()),
-        ("scheme", JsValue::from_str("fast")),
-        ("nonCrossing", JsValue::from(1)),
-    ] {
-        throws(Sampler::new(base(&[(k, v)])), k);
-    }
-    throws(
-        Sampler::new(opts(&[
-            ("width", 1e6.into()),
-            ("height", 1e6.into()),
-            ("radius", 0.01.into()),
-        ])),
-        "radius too small",
-    );
-    assert!(Sampler::new(base(&[("seed", BigInt::from(u64::MAX).into())])).is_ok());
+fn check_gives_each_error_its_code() {
+    assert_eq!(Raw::check(f64::NAN, 1.0, 1.0, 30), 1);
+    assert_eq!(Raw::check(1.0, 0.0, 1.0, 30), 2);
+    assert_eq!(Raw::check(1.0, 1.0, 1e300, 30), 3);
+    assert_eq!(Raw::check(1.0, 1.0, 1.0, 0), 4);
+    assert_eq!(Raw::check(7680.0, 4320.0, 2.0, 30), 5);
+    assert_eq!(Raw::check(3840.0, 2160.0, 2.0, 30), 0);
 }
 
 #[wasm_bindgen_test]
-fn bad_arguments_throw_and_leave_the_sampler_usable() {
-    let mut s = Sampler::new(base(&[])).unwrap();
-    for v in [
-        JsValue::from(f64::NAN),
-        JsValue::from(-1),
-        JsValue::from(1.5),
-        JsValue::from_str("3"),
-        JsValue::NULL,
-        BigInt::from(3).into(),
-    ] {
-        throws(s.step_points(v.clone()), "n");
-        throws(s.step_iterations(v.clone()), "n");
+fn nearest_rows_form_the_voronoi_map() {
+    let mut s = raw(90.0, 60.0, 10.0, 3, CLASSIC);
+    s.fill();
+    let (pos, _, _) = snapshot(&mut s);
+    for j in 0..6 {
+        let row: Vec<u32> = read(s.nearest_row(j, 9, 6) as f64, 9.0);
+        for (i, &k) in row.iter().enumerate() {
+            let (x, y) = (i as f64 * 10.0 + 5.0, f64::from(j) * 10.0 + 5.0);
+            let d2 = |p: usize| (pos[2 * p] - x).powi(2) + (pos[2 * p + 1] - y).powi(2);
+            let best = (0..pos.len() / 2).map(d2).fold(f64::INFINITY, f64::min);
+            assert_eq!(d2(k as usize), best);
+        }
     }
-    throws(
-        s.add_seed(JsValue::from_str("1"), 1.0.into(), JsValue::UNDEFINED),
-        "x",
-    );
-    throws(
-        s.add_seed(1.0.into(), JsValue::NULL, JsValue::UNDEFINED),
-        "y",
-    );
-    throws(s.add_seed(1.0.into(), 1.0.into(), (-1).into()), "group");
-    throws(s.set_tracing(JsValue::from(1)), "on");
-    throws(s.nearest(Array::new().into(), 1.0.into()), "x");
-    assert_eq!(s.length(), 0, "rejected calls changed nothing");
-    assert_eq!(
-        s.step_points(JsValue::from(f64::INFINITY)).unwrap() + 1,
-        s.length() + 1
-    );
-    assert!(s.is_done());
 }
 
 #[wasm_bindgen_test]
 fn determinism_hash_equals_the_native_one() {
     let (w, h, r, seed) = common::GOLDEN;
-    let make = |scheme: &str| {
-        Sampler::new(opts(&[
-            ("width", w.into()),
-            ("height", h.into()),
-            ("radius", r.into()),
-            ("seed", BigInt::from(seed).into()),
-            ("scheme", scheme.into()),
-        ]))
-        .unwrap()
-    };
-    let digest = |s: &Sampler| snapshot_hash(s);
-    let mut s = make("classic");
-    s.add_seed((w / 2.0).into(), (h / 2.0).into(), 4.into())
-        .unwrap();
+    let mut s = raw(w, h, r, seed, CLASSIC);
+    assert!(s.add_seed(w / 2.0, h / 2.0, 4) >= 0.0);
     s.fill();
-    let mut d = make("dense");
+    let mut d = raw(w, h, r, seed, DENSE);
     d.fill();
-    assert_eq!(digest(&s) ^ digest(&d).rotate_left(1), common::GOLDEN_HASH);
+    let digest = |s: &mut Raw| {
+        let (p, q, g) = snapshot(s);
+        common::hash(&p, &q, &g)
+    };
+    assert_eq!(
+        digest(&mut s) ^ digest(&mut d).rotate_left(1),
+        common::GOLDEN_HASH
+    );
 }
 
 #[wasm_bindgen_test]
 fn determinism_hash_of_a_large_grid_equals_the_native_one() {
     let (w, h, r, seed, n) = common::GOLDEN_LARGE;
-    let mut s = Sampler::new(opts(&[
-        ("width", w.into()),
-        ("height", h.into()),
-        ("radius", r.into()),
-        ("seed", BigInt::from(seed).into()),
-    ]))
-    .unwrap();
-    assert_eq!(s.step_points(n.into()).unwrap(), n);
-    assert_eq!(snapshot_hash(&s), common::GOLDEN_LARGE_HASH);
-}
-
-/// The state's hash. The Rust buffers are allocated before each view is made: `to_vec()` on a
-/// view allocates after it, and when that grows wasm memory the view is detached (the rule
-/// the typed-array getters document; this test first tripped on it with 20,000 points).
-fn snapshot_hash(s: &Sampler) -> u64 {
-    let n = s.length() as usize;
-    let (mut pos, mut par, mut grp) = (vec![0.0; 2 * n], vec![0i32; n], vec![0u32; n]);
-    s.positions().copy_to(&mut pos);
-    s.parents().copy_to(&mut par);
-    s.groups().copy_to(&mut grp);
-    let par: Vec<u32> = par.into_iter().map(|p| p as u32).collect();
-    common::hash(&pos, &par, &grp)
+    let mut s = raw(w, h, r, seed, CLASSIC);
+    assert_eq!(s.step_points(n), n);
+    let (p, q, g) = snapshot(&mut s);
+    assert_eq!(common::hash(&p, &q, &g), common::GOLDEN_LARGE_HASH);
 }

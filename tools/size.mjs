@@ -1,19 +1,24 @@
 // `make size`: gzipped sizes of what a page downloads, from the npm package as built in dist/.
-// Sampler entry = wasm + glue; element entry = the element modules plus the sampler entry.
-// gzip -9 via node's zlib.
-import { readFileSync, readdirSync } from 'node:fs';
+// Sampler entry = wasm + glue (wasm-bindgen's and the public module); element entry = the
+// bundled element module plus the sampler entry. gzip -9 via node's zlib, file by file, as
+// a server sends them.
+import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-const gz = (f) => gzipSync(readFileSync(f), { level: 9 }).length;
+import { minify } from 'terser';
+const gz = (bytes) => gzipSync(bytes, { level: 9 }).length;
+const file = (f) => gz(readFileSync(f));
 const kb = (n) => (n / 1024).toFixed(1) + ' KB';
-const wasm = gz('dist/pkg/poisson_tree_bg.wasm');
-const glue = gz('dist/pkg/poisson_tree.js');
-const js = readdirSync('dist/js').filter((f) => f.endsWith('.js'));
-const element = js.reduce((s, f) => s + gz(`dist/js/${f}`), 0) + gz('dist/element.js');
-console.log(`wasm            ${kb(wasm)} gzipped`);
-console.log(`glue (JS)       ${kb(glue)} gzipped`);
-console.log(`sampler entry   ${kb(wasm + glue)} gzipped (target <= 12 KB)`);
-console.log(`element modules ${kb(element)} gzipped (${js.join(', ')})`);
-console.log(`element entry   ${kb(element + wasm + glue)} gzipped: the modules plus the sampler entry (target <= 20 KB)`);
-// What a page with only the hero downloads: poisson-tree.js and the modules it imports.
-const heroModules = ['poisson-tree.js', 'load.js', 'draw.js', 'attributes.js', 'seeds.js'].reduce((s, f) => s + gz(`dist/js/${f}`), 0);
-console.log(`hero page       ${kb(heroModules + wasm + glue)} gzipped (${kb(heroModules)} of hero modules plus the sampler entry)`);
+const wasm = file('dist/pkg/poisson_tree_bg.wasm');
+const glue = file('dist/pkg/poisson_tree_raw.js') + file('dist/pkg/poisson_tree.js');
+const element = file('dist/element.js');
+console.log(`wasm            ${kb(wasm)} gzipped (${wasm} B)`);
+console.log(`glue (JS)       ${kb(glue)} gzipped (${glue} B: poisson_tree_raw.js, poisson_tree.js)`);
+console.log(`sampler entry   ${kb(wasm + glue)} gzipped (${wasm + glue} B; target <= 12 KB)`);
+console.log(`element module  ${kb(element)} gzipped (element.js: the hero and explainer elements, bundled)`);
+console.log(`element entry   ${kb(element + wasm + glue)} gzipped (${element + wasm + glue} B): element.js plus the sampler entry (target <= 20 KB)`);
+// The demo's hero page (www/index.html) loads only the hero's modules from www/js.
+let hero = 0;
+for (const f of ['poisson-tree.js', 'load.js', 'draw.js', 'attributes.js', 'seeds.js']) {
+  hero += gz((await minify(readFileSync(`www/js/${f}`, 'utf8'), { module: true })).code);
+}
+console.log(`hero page       ${kb(hero + wasm + glue)} gzipped (${kb(hero)} of hero modules, minified, plus the sampler entry)`);

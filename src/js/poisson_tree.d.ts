@@ -1,0 +1,118 @@
+// Types of pkg/poisson_tree.js (src/js/poisson_tree.js): the sampler's public JS API.
+import type { InitInput, InitOutput, SyncInitInput } from './poisson_tree_raw.js';
+export type { InitInput, InitOutput, SyncInitInput };
+
+/** Loads `poisson_tree_bg.wasm` beside this file (or `input`); resolves to the wasm exports. */
+export default function init(input?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>): Promise<InitOutput>;
+
+/** Instantiates the module from bytes or a `WebAssembly.Module`: `initSync({ module: bytes })`. */
+export function initSync(input: { module: SyncInitInput } | SyncInitInput): InitOutput;
+
+/** What `step()` did: `0` done, `1` a point accepted, `2` an active point retired. */
+export enum StepKind {
+  /** Nothing is active: saturated until a seed is added. */
+  Done = 0,
+  /** A point was accepted; its index is `lastIndex`. */
+  Accepted = 1,
+  /** An active point retired; its index is `lastIndex`. */
+  Retired = 2,
+}
+
+/**
+ * An incremental Bridson sampler over `[0, width) × [0, height)`, in wasm memory: call `free()`
+ * when done (or `using s = new Sampler(...)`).
+ *
+ * The typed-array getters return a fresh view over wasm memory on every read, valid until the
+ * next call that may allocate (any step, `addSeed`, `fill`, `reserve`). Read them again after
+ * each call: `positions[2i], positions[2i+1]` is point i; `parents[i]` is -1 for seeds.
+ */
+export class Sampler {
+  /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`. */
+  constructor(options: {
+    width: number;
+    height: number;
+    radius: number;
+    tries?: number;
+    seed?: number | bigint | null;
+    scheme?: 'classic' | 'dense';
+    nonCrossing?: boolean;
+  });
+  free(): void;
+  [Symbol.dispose](): void;
+  /** One iteration; see `lastIndex` for the point it accepted or retired. */
+  step(): StepKind;
+  /** Step until `n` more points were accepted (or done); returns how many were. `Infinity`: no limit. */
+  stepPoints(n: number): number;
+  /** Run up to `n` iterations (or until done); returns how many points were accepted. */
+  stepIterations(n: number): number;
+  /** Step until done; returns how many points were accepted. */
+  fill(): number;
+  /** Room for `n` more points (capped at one per cell), so stepping does not reallocate. */
+  reserve(n: number): void;
+  /** Forget every point; same options, the generator continues. */
+  reset(): void;
+  /**
+   * Place a seed: `{ placed: true, index }`, or `{ placed: false, reason: "outOfBounds" }`, or
+   * `{ placed: false, reason: "tooClose", conflict }`. `NaN` counts as out of bounds.
+   */
+  addSeed(x: number, y: number, group?: number):
+    | { placed: true; index: number }
+    | { placed: false; reason: 'outOfBounds' }
+    | { placed: false; reason: 'tooClose'; conflict: number };
+  /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
+  nearest(x: number, y: number): number;
+  /**
+   * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the
+   * nearest point, row by row, into `out` (`cols * rows` long); `0xFFFFFFFF` where there are
+   * no points: a Voronoi map.
+   */
+  nearestMap(cols: number, rows: number, out: Uint32Array): void;
+  /** Turn the trace of `step()` on or off (off by default; costs nothing when off). */
+  setTracing(on: boolean): void;
+  /** Positions `[x0, y0, x1, y1, …]`: a fresh view. */
+  readonly positions: Float64Array;
+  /** Parent of each point, -1 for seeds: a fresh view. */
+  readonly parents: Int32Array;
+  /** Group of each point: a fresh view. */
+  readonly groups: Uint32Array;
+  /** The active list (point indices): a fresh view. */
+  readonly active: Uint32Array;
+  /**
+   * The candidates of the last traced `step()`, 4 numbers each: `x, y, outcome, other`, with
+   * outcome 0 accepted, 1 out of bounds, 2 too close (other = that point), 3 crosses (other =
+   * the child end of the crossed edge); other is -1 when unused. A fresh view.
+   */
+  readonly traceCandidates: Float64Array;
+  /** Number of points. */
+  readonly length: number;
+  /** The point the last `step()` accepted or retired; -1 after `Done` or before any step. */
+  readonly lastIndex: number;
+  /** True when nothing is active and there are points. */
+  readonly isDone: boolean;
+  /** Iterations (accepting or retiring steps) since construction or `reset()`. */
+  readonly iterations: number;
+  /** Domain width. */
+  readonly width: number;
+  /** Domain height. */
+  readonly height: number;
+  /** Minimum distance. */
+  readonly radius: number;
+  /** Candidates per active point. */
+  readonly tries: number;
+  /** `"classic"` or `"dense"`. */
+  readonly scheme: 'classic' | 'dense';
+  /** Whether crossing edges are rejected. */
+  readonly nonCrossing: boolean;
+  /** Grid cell side, `radius / √2`. */
+  readonly cellSize: number;
+  /** Grid columns. */
+  readonly gridCols: number;
+  /** Grid rows. */
+  readonly gridRows: number;
+  /** Bytes held by the grid and point arrays. */
+  readonly memoryBytes: number;
+  /** Whether `step()` records a trace. */
+  readonly tracing: boolean;
+  /** The active point the last traced `step()` picked; -1 for none (or the automatic seed). */
+  readonly traceActive: number;
+}

@@ -1,0 +1,172 @@
+// The public JS face of the wasm sampler: `init()` / `initSync()` and `Sampler`.
+//
+// Every argument is checked here, once, so a string, BigInt, null or object where a number
+// belongs throws an Error naming the argument (never a coercion, never a wasm trap); the core
+// checks what only it can (ranges, the cell cap) and its errors are thrown as Errors too.
+// The wasm side (`RawSampler`, src/wasm.rs) takes plain numbers and returns addresses, so the
+// .wasm carries no conversion machinery. `make pkg` ships this file minified as
+// pkg/poisson_tree.js beside the wasm-bindgen glue, pkg/poisson_tree_raw.js.
+//
+// Typed-array getters (positions, parents, groups, active, traceCandidates) build a fresh view
+// over wasm memory on every read: a view is valid until the next call that may allocate (any
+// step, addSeed, fill, reserve), because memory growth detaches it.
+import rawInit, { initSync as rawInitSync, RawSampler } from './poisson_tree_raw.js';
+
+let memory = null;
+
+/** Browsers (and anything with fetch): loads `poisson_tree_bg.wasm` beside this file. */
+export default async function init(input) {
+  const wasm = await rawInit(input);
+  memory = wasm.memory;
+  return wasm;
+}
+
+/** Node and workers: `initSync({ module: bytes })`. */
+export function initSync(input) {
+  const wasm = rawInitSync(input);
+  memory = wasm.memory;
+  return wasm;
+}
+
+/** What `step()` did. */
+export const StepKind = Object.freeze({ Done: 0, Accepted: 1, Retired: 2, 0: 'Done', 1: 'Accepted', 2: 'Retired' });
+
+const U32_MAX = 4294967295;
+const fail = (name, rule) => { throw new Error(`${name} ${rule}`); };
+const number = (v, name) => (typeof v === 'number' ? v : fail(name, 'must be a number'));
+/** A count: a whole number >= 0; Infinity and anything past 2^32-1 mean "no limit". */
+const count = (v, name) => {
+  const n = number(v, name);
+  if (!(n >= 0) || (Number.isFinite(n) && !Number.isInteger(n))) fail(name, 'must be a whole number >= 0 (or Infinity)');
+  return n > U32_MAX ? U32_MAX : n;
+};
+const group = (v) => {
+  if (v === undefined) return 0;
+  if (typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= U32_MAX) return v;
+  return fail('group', 'must be a whole number from 0 to 4294967295');
+};
+const bool = (v, name) => (typeof v === 'boolean' ? v : fail(name, 'must be true or false'));
+const SEED_RULE = 'must be a whole number from 0 to 2^53, or a BigInt from 0 to 2^64-1';
+const seed = (v) => {
+  if (v === undefined || v === null) return undefined;
+  if (typeof v === 'bigint') return v >= 0n && v < 2n ** 64n ? v : fail('seed', SEED_RULE);
+  if (typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= 2 ** 53) return BigInt(v);
+  return fail('seed', SEED_RULE);
+};
+const field = (options, name) => {
+  try {
+    return options[name];
+  } catch {
+    return fail('options', 'unreadable');
+  }
+};
+const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
+/** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
+const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
+// src/error.rs `Error::message()`, by `RawSampler.check` code (tests/errors.rs keeps them equal).
+const MESSAGES = [
+  'width must be a finite number > 0',
+  'height must be a finite number > 0',
+  'radius must be a finite number from 1e-100 to 1e100',
+  'tries must be an integer from 1 to 10000',
+  'radius too small for this width and height: the grid would exceed 8388608 cells of radius/sqrt(2)',
+];
+
+/**
+ * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`.
+ * Call `free()` when done with it (or use `using`): its memory lives in the wasm module.
+ */
+export class Sampler {
+  #raw;
+
+  constructor(options) {
+    if (options === null || typeof options !== 'object') fail('options', 'must be an object like { width, height, radius }');
+    const width = number(field(options, 'width'), 'width');
+    const height = number(field(options, 'height'), 'height');
+    const radius = number(field(options, 'radius'), 'radius');
+    let tries = field(options, 'tries');
+    if (tries === undefined) tries = 30;
+    else if (!(typeof tries === 'number' && Number.isInteger(tries) && tries >= 1 && tries <= 10000)) fail('tries', 'must be an integer from 1 to 10000');
+    const s = seed(field(options, 'seed'));
+    let scheme = field(options, 'scheme');
+    if (scheme === undefined) scheme = 'classic';
+    if (scheme !== 'classic' && scheme !== 'dense') fail('scheme', 'must be "classic" or "dense"');
+    let nonCrossing = field(options, 'nonCrossing');
+    nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
+    const code = RawSampler.check(width, height, radius, tries);
+    if (code) throw new Error(MESSAGES[code - 1]);
+    this.#raw = new RawSampler(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing);
+  }
+
+  /** One iteration; see `lastIndex` for the point it accepted or retired. */
+  step() { return this.#raw.step(); }
+  /** Step until `n` more points were accepted (or done); returns how many were. */
+  stepPoints(n) { return this.#raw.stepPoints(count(n, 'n')); }
+  /** Run up to `n` iterations (or until done); returns how many points were accepted. */
+  stepIterations(n) { return this.#raw.stepIterations(count(n, 'n')); }
+  /** Step until done; returns how many points were accepted. */
+  fill() { return this.#raw.fill(); }
+  /** Room for `n` more points (capped at one per cell), so stepping does not reallocate. */
+  reserve(n) { this.#raw.reserve(count(n, 'n')); }
+  /** Forget every point; same options, the generator continues. */
+  reset() { this.#raw.reset(); }
+
+  /**
+   * Place a seed: `{ placed: true, index }`, `{ placed: false, reason: "outOfBounds" }` or
+   * `{ placed: false, reason: "tooClose", conflict }`. NaN counts as out of bounds.
+   */
+  addSeed(x, y, g) {
+    const code = this.#raw.addSeed(number(x, 'x'), number(y, 'y'), group(g));
+    if (code >= 0) return { placed: true, index: code };
+    if (code === -1) return { placed: false, reason: 'outOfBounds' };
+    return { placed: false, reason: 'tooClose', conflict: -2 - code };
+  }
+
+  /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
+  nearest(x, y) { return this.#raw.nearest(number(x, 'x'), number(y, 'y')); }
+
+  /**
+   * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the
+   * nearest point, row by row: a Voronoi map, written into `out` (a Uint32Array of
+   * `cols * rows`); 0xFFFFFFFF where there are no points.
+   */
+  nearestMap(cols, rows, out) {
+    const c = count(cols, 'cols'), r = count(rows, 'rows');
+    if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', 'must be a Uint32Array of cols * rows (both >= 1)');
+    for (let j = 0; j < r; j++) out.set(view(Uint32Array, this.#raw.nearestRow(j, c, r), c), j * c);
+  }
+
+  /** Turn the trace of `step()` on or off. */
+  setTracing(on) { this.#raw.setTracing(bool(on, 'on')); }
+
+  // The getters are documented in poisson_tree.d.ts; each reads the state block.
+  get positions() { const s = this.#state(); return view(Float64Array, s[4], 2 * s[0]); }
+  // -1 (NO_PARENT, 0xFFFFFFFF) for seeds, through an Int32Array.
+  get parents() { const s = this.#state(); return view(Int32Array, s[5], s[0]); }
+  get groups() { const s = this.#state(); return view(Uint32Array, s[6], s[0]); }
+  get active() { const s = this.#state(); return view(Uint32Array, s[7], s[8]); }
+  get traceCandidates() { const s = this.#state(); return view(Float64Array, s[9], s[10]); }
+  get length() { return this.#state()[0]; }
+  get lastIndex() { return this.#state()[1]; }
+  get isDone() { return this.#state()[2] === 1; }
+  get iterations() { return this.#state()[3]; }
+  get traceActive() { return this.#state()[11]; }
+  get tracing() { return this.#state()[12] === 1; }
+  get memoryBytes() { return this.#state()[13]; }
+  get width() { return this.#state()[14]; }
+  get height() { return this.#state()[15]; }
+  get radius() { return this.#state()[16]; }
+  get tries() { return this.#state()[17]; }
+  get scheme() { return this.#state()[18] === 1 ? 'dense' : 'classic'; }
+  get nonCrossing() { return this.#state()[19] === 1; }
+  get cellSize() { return this.#state()[20]; }
+  get gridCols() { return this.#state()[21]; }
+  get gridRows() { return this.#state()[22]; }
+
+  /** The state block (src/wasm.rs `state()`), refreshed: one wasm call per read. */
+  #state() { return view(Float64Array, this.#raw.state(), 23); }
+
+  /** Release the sampler's wasm memory. The object is unusable afterwards. */
+  free() { this.#raw.free(); }
+}
+if (Symbol.dispose) Sampler.prototype[Symbol.dispose] = Sampler.prototype.free;
