@@ -8,6 +8,27 @@ export default function init(input?: { module_or_path: InitInput | Promise<InitI
 /** Instantiates the module from bytes or a `WebAssembly.Module`: `initSync({ module: bytes })`. */
 export function initSync(input: { module: SyncInitInput } | SyncInitInput): InitOutput;
 
+/** Options accepted by `new Sampler(options)`. */
+export interface SamplerOptions {
+  width: number;
+  height: number;
+  radius: number;
+  /** Candidates per active point, 1 to 10000. Default 30. */
+  tries?: number;
+  /** Integer up to 2^53, or a BigInt up to 2^64 - 1. Default: crypto.getRandomValues. */
+  seed?: number | bigint | null;
+  /** "classic" (Bridson, area-uniform annulus) or "dense" (Roberts, stateful angle). Default "classic". */
+  scheme?: 'classic' | 'dense';
+  /** Reject classic candidates whose edge to the parent would cross an existing edge. */
+  nonCrossing?: boolean;
+}
+
+/** What `addSeed` returns. */
+export type SeedResult =
+  | { placed: true; index: number }
+  | { placed: false; reason: 'outOfBounds' }
+  | { placed: false; reason: 'tooClose'; conflict: number };
+
 /** What `step()` did: `0` done, `1` a point accepted, `2` an active point retired. */
 export enum StepKind {
   /** Nothing is active: saturated until a seed is added. */
@@ -28,15 +49,7 @@ export enum StepKind {
  */
 export class Sampler {
   /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`. */
-  constructor(options: {
-    width: number;
-    height: number;
-    radius: number;
-    tries?: number;
-    seed?: number | bigint | null;
-    scheme?: 'classic' | 'dense';
-    nonCrossing?: boolean;
-  });
+  constructor(options: SamplerOptions);
   free(): void;
   [Symbol.dispose](): void;
   /** One iteration; see `lastIndex` for the point it accepted or retired. */
@@ -55,10 +68,7 @@ export class Sampler {
    * Place a seed: `{ placed: true, index }`, or `{ placed: false, reason: "outOfBounds" }`, or
    * `{ placed: false, reason: "tooClose", conflict }`. `NaN` counts as out of bounds.
    */
-  addSeed(x: number, y: number, group?: number):
-    | { placed: true; index: number }
-    | { placed: false; reason: 'outOfBounds' }
-    | { placed: false; reason: 'tooClose'; conflict: number };
+  addSeed(x: number, y: number, group?: number): SeedResult;
   /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
   nearest(x: number, y: number): number;
   /**
