@@ -56,15 +56,6 @@ pub(crate) const NEAR_CAP: usize = 7 * 7 + 1;
 /// `(r/cell)²·(1 + 1e-5)` surely not; in between (rare), the exact `f64` test decides.
 const MARGIN: f64 = 1e-5;
 
-/// What the fast `f32` test says about a candidate.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Verdict {
-    Clear,
-    Blocked,
-    /// Some point is within the margin of distance `r`: ask the exact test.
-    Unsure,
-}
-
 /// The points near one active point, as `f32` offsets from it in cell units (with their
 /// indices, for the exact test), structure-of-arrays so the test vectorises.
 #[derive(Clone)]
@@ -121,6 +112,8 @@ impl Near {
             }
             unsure |= d < grid.hi;
         }
+        // The exact test over this list, not the grid's 5×5 block: the list is in cache, and
+        // the grid's version measured 5 % slower for the dense scheme (same answers).
         unsure
             && self.ids[..self.len].iter().any(|&j| {
                 let (dx, dy) = (
@@ -202,6 +195,12 @@ impl Grid {
         (i, j)
     }
 
+    /// Index of cell `(i, j)` (in the grid) in the padded arrays.
+    #[inline]
+    fn slot(&self, i: usize, j: usize) -> usize {
+        (j + PAD) * self.stride + i + PAD
+    }
+
     /// Offset of `(x, y)` inside cell `(i, j)`, in cell units.
     #[inline]
     fn local(&self, x: f64, y: f64, i: usize, j: usize) -> (f32, f32) {
@@ -214,7 +213,7 @@ impl Grid {
     #[inline]
     pub(crate) fn insert(&mut self, x: f64, y: f64, index: u32) {
         let (i, j) = self.cell_of(x, y);
-        let s = (j + PAD) * self.stride + i + PAD;
+        let s = self.slot(i, j);
         let (fx, fy) = self.local(x, y, i, j);
         self.cells[s] = index;
         self.lx[s] = fx;
@@ -238,7 +237,7 @@ impl Grid {
         let max = (max_d2 * self.inv_cell * self.inv_cell * (1.0 + MARGIN)) as f32;
         let st = self.stride;
         // The window's top-left cell: 3 up and 3 left of (i, j), inside the padding.
-        let origin = (j + PAD - 3) * st + i + PAD - 3;
+        let origin = self.slot(i, j) - 3 * st - 3;
         let centre = origin + 3 * st + 3;
         assert!(
             origin + (W - 1) * st + W <= self.lx.len()
@@ -284,7 +283,7 @@ impl Grid {
     #[inline]
     pub(crate) fn touch(&self, x: f64, y: f64) -> f32 {
         let (i, j) = self.cell_of(x, y);
-        let origin = (j + PAD - 3) * self.stride + i + PAD - 3;
+        let origin = self.slot(i, j) - 3 * self.stride - 3;
         let mut sum = 0.0;
         for row in 0..7 {
             let from = origin + row * self.stride;
@@ -312,10 +311,10 @@ impl Grid {
         let (hx, hy) = (hx.min(2 * self.cols - 1), hy.min(2 * self.rows - 1));
         let (i, j) = (hx >> 1, hy >> 1);
         let st = self.stride;
-        let centre = (j + PAD) * st + i + PAD;
+        let centre = self.slot(i, j);
         // Window origin: 2 cells up-left of C, or 1 when the candidate is in C's far half.
         let (si, sj) = (hx & 1, hy & 1);
-        let origin = (j + PAD - 2 + sj) * st + i + PAD - 2 + si;
+        let origin = centre - (2 - sj) * st - (2 - si);
         // Rows j0..j0+4 and columns i0..i0+4 lie inside the 3-cell padding for any in-bounds
         // point (i < cols, j < rows), and the arrays never change size after `new`.
         debug_assert!(
@@ -357,11 +356,14 @@ impl Grid {
             return true;
         }
         let (c, d) = (row(0), row(3));
-        match verdict(c.0 | d.0, a.1 | b.1 | c.1 | d.1) {
-            Verdict::Blocked => true,
-            Verdict::Clear => false,
-            Verdict::Unsure => self.conflict(x, y, self.r2, positions).is_some(),
-        }
+        c.0 | d.0 || (a.1 | b.1 | c.1 | d.1 && self.exact(x, y, positions))
+    }
+
+    /// The exact `f64` test, for pairs the `f32` test could not settle: is a point closer than
+    /// `r` to `(x, y)` (in bounds)?
+    #[cold]
+    fn exact(&self, x: f64, y: f64, positions: &[f64]) -> bool {
+        self.conflict(x, y, self.r2, positions).is_some()
     }
 
     /// The point closer than `sqrt(r2)` to `(x, y)` (in bounds), if any: the lowest index
@@ -424,7 +426,7 @@ impl Grid {
             if i < 0 || j < 0 || i >= self.cols as isize || j >= self.rows as isize {
                 return;
             }
-            let p = self.cells[(j as usize + PAD) * self.stride + i as usize + PAD];
+            let p = self.cells[self.slot(i as usize, j as usize)];
             if p == EMPTY {
                 return;
             }
@@ -474,16 +476,5 @@ impl Grid {
     /// Bytes held by the grid: 12 per cell (index and two `f32` offsets), padding included.
     pub(crate) fn bytes(&self) -> usize {
         (self.cells.len() + self.lx.len() + self.ly.len()) * 4
-    }
-}
-
-#[inline]
-fn verdict(sure: bool, unsure: bool) -> Verdict {
-    if sure {
-        Verdict::Blocked
-    } else if unsure {
-        Verdict::Unsure
-    } else {
-        Verdict::Clear
     }
 }

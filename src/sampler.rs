@@ -293,7 +293,7 @@ pub struct Sampler {
     headings: Vec<Heading>,
     iterations: u64,
     rng: candidates::Gen,
-    /// Scratch for the step: the points near the active point (boxed: 800 bytes, reused).
+    /// Scratch for the step: the points near the active point (boxed: 600 bytes, reused).
     near: Box<Near>,
 }
 
