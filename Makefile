@@ -7,12 +7,12 @@ WASM_OPT := node_modules/binaryen/bin/wasm-opt
 PORT ?= 8080
 FUZZ_SECONDS ?= 1800
 
-.PHONY: help setup setup-browser pkg package demo test test-native test-wasm test-node test-browser test-package test-crate lint bench size picture
+.PHONY: help setup setup-browser pkg package demo test test-native test-wasm test-node test-browser test-package test-crate lint bench size picture mutants
 
 help:
 	@echo "make demo   build the wasm package and serve the widgets on http://127.0.0.1:$(PORT)/"
 	@echo "make test   every test: fmt, clippy, native, wasm (node), node and browser tests"
-	@echo "make pkg | package | bench | size | picture"
+	@echo "make pkg | package | bench | size | picture | mutants"
 
 setup:
 	@tools/setup.sh
@@ -95,6 +95,11 @@ size: package
 
 picture: pkg setup-browser
 	node tools/screenshot.mjs docs/hero.png
+
+# Planted bugs: how many the native suite catches, and by which test (about a minute each; not
+# part of `make test`). Writes docs/mutants.md.
+mutants: setup
+	node tools/mutants.mjs
 
 # Fuzzing (nightly): `make fuzz FUZZ_SECONDS=1800`; make test runs a 60 s smoke of it.
 fuzz: setup

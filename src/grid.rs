@@ -29,6 +29,9 @@
 
 use crate::Error;
 
+#[cfg(test)]
+mod exactness;
+
 /// Marks an empty cell (and, in the parent array, "no parent").
 pub const EMPTY: u32 = u32::MAX;
 

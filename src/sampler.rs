@@ -7,6 +7,9 @@ use crate::grid::{EMPTY, Grid, Near};
 use crate::trace::{Outcome, Tracer};
 use crate::{Error, SeedError};
 
+#[cfg(test)]
+mod tests;
+
 /// The largest `tries` (`k`) accepted. One step tries at most this many candidates, so a single
 /// call can never stall a frame.
 ///

@@ -1,7 +1,10 @@
 //! Same seed, same points; step by step equals fill equals the iterator; the golden hash that
 //! the wasm build must reproduce (tests/web.rs).
 mod common;
-use common::{GOLDEN, GOLDEN_HASH, GOLDEN_LARGE, GOLDEN_LARGE_HASH, hash, validate};
+use common::{
+    GOLDEN, GOLDEN_HASH, GOLDEN_LARGE, GOLDEN_LARGE_HASH, GOLDEN_NON_CROSSING,
+    GOLDEN_NON_CROSSING_HASH, GOLDEN_NON_CROSSING_SEEDS, hash, validate,
+};
 use poisson_tree::{Options, Sampler, Scheme, Step};
 
 fn build(seed: u64, scheme: Scheme) -> Sampler {
@@ -77,6 +80,25 @@ fn golden_hash_of_a_large_grid_matches_the_wasm_build() {
     validate(&s);
     let got = digest(&s);
     assert_eq!(got, GOLDEN_LARGE_HASH, "got {got:#x}");
+}
+
+/// The non-crossing path (the element's default) pinned too: its output must not drift, and the
+/// wasm build must reproduce it (`tests/web.rs`).
+#[test]
+fn golden_hash_of_the_non_crossing_path_matches_the_wasm_build() {
+    let (w, h, r, seed) = GOLDEN_NON_CROSSING;
+    let mut s = Options::new(w, h, r)
+        .seed(seed)
+        .non_crossing(true)
+        .build()
+        .unwrap();
+    for (x, y, g) in GOLDEN_NON_CROSSING_SEEDS {
+        s.add_seed(x, y, g).unwrap();
+    }
+    s.fill();
+    validate(&s);
+    let got = digest(&s);
+    assert_eq!(got, GOLDEN_NON_CROSSING_HASH, "got {got:#x}");
 }
 
 #[test]

@@ -153,3 +153,16 @@ fn determinism_hash_of_a_large_grid_equals_the_native_one() {
     let (p, q, g) = snapshot(&mut s);
     assert_eq!(common::hash(&p, &q, &g), common::GOLDEN_LARGE_HASH);
 }
+
+#[wasm_bindgen_test]
+fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
+    let (w, h, r, seed) = common::GOLDEN_NON_CROSSING;
+    assert_eq!(Raw::check(w, h, r, 30), 0);
+    let mut s = Raw::new(w, h, r, 30, seed, CLASSIC, true);
+    for (x, y, g) in common::GOLDEN_NON_CROSSING_SEEDS {
+        assert!(s.add_seed(x, y, g) >= 0.0);
+    }
+    s.fill();
+    let (p, q, g) = snapshot(&mut s);
+    assert_eq!(common::hash(&p, &q, &g), common::GOLDEN_NON_CROSSING_HASH);
+}

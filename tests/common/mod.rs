@@ -1,14 +1,21 @@
-//! The invariants every test checks, written independently of the crate's grid so they can
-//! catch its bugs (the closeness check uses its own cell-`r` hash grid, or brute force).
+//! The invariants every test checks, written independently of the crate so they can catch its
+//! bugs: the closeness check uses its own cell-`r` hash grid (or brute force), and the crossing
+//! check its own exact orientation predicate, not the crate's `segments_cross`.
 #![allow(dead_code)]
 
-use poisson_tree::{NO_PARENT, Sampler, Scheme, segments_cross};
+use poisson_tree::{NO_PARENT, Sampler, Scheme};
 use std::collections::HashMap;
 
 /// The determinism fixture: both the native test and the wasm test (in node) must produce
 /// `GOLDEN_HASH` from it. Change the algorithm on purpose, and this value changes with it.
 pub const GOLDEN: (f64, f64, f64, u64) = (300.0, 200.0, 7.0, 20261213);
 pub const GOLDEN_HASH: u64 = 0x8803_6d1f_be1d_5105;
+
+/// The non-crossing path (classic with `non_crossing(true)`), three seeds in three groups, filled.
+pub const GOLDEN_NON_CROSSING: (f64, f64, f64, u64) = (240.0, 160.0, 4.0, 20261216);
+pub const GOLDEN_NON_CROSSING_SEEDS: [(f64, f64, u32); 3] =
+    [(60.0, 50.0, 1), (180.0, 40.0, 2), (120.0, 120.0, 3)];
+pub const GOLDEN_NON_CROSSING_HASH: u64 = 0xe453_2290_cfec_3e53;
 
 /// A grid past the look-ahead threshold (2 M cells), run for its first `.4` points: the
 /// classic scheme's early-pick path, which the small fixture does not take.
@@ -140,11 +147,99 @@ pub fn crossing_edges(pos: &[f64], parents: &[u32], max_edge: f64) -> Option<(us
         if pi == NO_PARENT || pj == NO_PARENT {
             continue;
         }
-        if segments_cross(xy(pi as usize), xy(i), xy(pj as usize), xy(j)) {
+        if cross_exact(xy(pi as usize), xy(i), xy(pj as usize), xy(j)) {
             return Some((i, j));
         }
     }
     None
+}
+
+/// The sign of the orientation determinant `(b − a) × (c − a)`: 1 when `c` is left of `a → b`,
+/// −1 right of it, 0 on the line. Exact: a float filter (Shewchuk's bound) settles most calls;
+/// the rest sum the six exact products `x·y` (each a two-term expansion via `mul_add`) with
+/// Shewchuk's grow-expansion, whose largest component carries the sign. Exact as long as no
+/// product under- or overflows (coordinates between about 1e-140 and 1e140 in magnitude, or 0).
+pub fn orient_exact(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> i8 {
+    let left = (b.0 - a.0) * (c.1 - a.1);
+    let right = (b.1 - a.1) * (c.0 - a.0);
+    let det = left - right;
+    let bound = 3.330_669_073_875_471_6e-16 * (left.abs() + right.abs());
+    if det > bound {
+        return 1;
+    }
+    if -det > bound {
+        return -1;
+    }
+    // (bx−ax)(cy−ay) − (by−ay)(cx−ax), expanded; the ax·ay terms cancel.
+    let terms = [
+        (b.0, c.1),
+        (-b.0, a.1),
+        (-a.0, c.1),
+        (-b.1, c.0),
+        (b.1, a.0),
+        (a.1, c.0),
+    ];
+    let mut e: Vec<f64> = Vec::with_capacity(16);
+    for (x, y) in terms {
+        let p = x * y;
+        grow(&mut e, x.mul_add(y, -p));
+        grow(&mut e, p);
+    }
+    match e.last() {
+        Some(&v) if v > 0.0 => 1,
+        Some(&v) if v < 0.0 => -1,
+        _ => 0,
+    }
+}
+
+/// Knuth's two-sum: `a + b = s + err` exactly.
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bv = s - a;
+    (s, (a - (s - bv)) + (b - bv))
+}
+
+/// Add `b` to the non-overlapping expansion `e` (increasing magnitude, zeros dropped).
+fn grow(e: &mut Vec<f64>, b: f64) {
+    let mut q = b;
+    let mut out = Vec::with_capacity(e.len() + 1);
+    for &h in e.iter() {
+        let (s, err) = two_sum(q, h);
+        if err != 0.0 {
+            out.push(err);
+        }
+        q = s;
+    }
+    if q != 0.0 {
+        out.push(q);
+    }
+    *e = out;
+}
+
+/// Whether segments `p–q` and `a–b` cross properly (at one point interior to both), exactly:
+/// each segment's endpoints lie strictly on opposite sides of the other's line. Touching,
+/// collinear overlap and shared endpoints are not crossings.
+pub fn cross_exact(p: (f64, f64), q: (f64, f64), a: (f64, f64), b: (f64, f64)) -> bool {
+    orient_exact(p, q, a) * orient_exact(p, q, b) < 0
+        && orient_exact(a, b, p) * orient_exact(a, b, q) < 0
+}
+
+/// A small deterministic generator (splitmix64) for tests, independent of the crate's.
+pub struct TestRng(pub u64);
+
+impl TestRng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[0, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
+    }
 }
 
 /// ρ = sqrt(N·r²·√3 / (2·W·H)): 1 is the hexagonal packing.

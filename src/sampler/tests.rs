@@ -1,0 +1,136 @@
+//! White-box tests of the step's private machinery: the look-ahead's early pick and the reach of
+//! the edge-crossing search.
+
+use super::*;
+use crate::Trace;
+use crate::candidates::{Gen, unit};
+use crate::geometry::segments_cross;
+
+/// The early pick survives a retirement: when step `t` retires a point, the point its early
+/// pick named is the one step `t + 1` picks, including when `swap_remove` moved that point into
+/// the retired slot. Unless the early pick named the retired point itself or the child that was
+/// never made, which are discarded.
+///
+/// The test re-derives each step's two draws from the generator state before it (the slot,
+/// unless an early pick is pending, then the next early pick, both with `below`), so it knows
+/// which point the early pick named before the list changed.
+#[test]
+fn after_a_retirement_the_early_pick_is_the_point_used_next() {
+    let mut s = Options::new(1500.0, 1500.0, 2.0).seed(6).build().unwrap();
+    assert!(s.look_ahead);
+    let mut t = Trace::default();
+    let (mut kept, mut moved, mut steps) = (0, 0, 0);
+    let mut expect: Option<u32> = None;
+    while steps < 60_000 {
+        // Not a clone of the sampler: that would copy its 13 MB grid every step.
+        let (rng0, ahead0, active0) = (s.rng.clone(), s.ahead, s.active.clone());
+        let n = active0.len() as u32;
+        let step = s.step_traced(&mut t);
+        if step == Step::Done {
+            break;
+        }
+        if let (Some(want), Some(got)) = (expect.take(), t.active) {
+            assert_eq!(got, want, "step {steps}: the early pick was not used");
+        }
+        steps += 1;
+        if active0.is_empty() {
+            continue;
+        }
+        let mut rng = rng0;
+        let slot = if ahead0 < n {
+            ahead0
+        } else {
+            candidates::below(&mut rng, n)
+        };
+        let ahead = candidates::below(&mut rng, n + 1);
+        assert_eq!(
+            t.active,
+            Some(active0[slot as usize]),
+            "the re-derived slot"
+        );
+        if matches!(step, Step::Retired(_)) && ahead < n && ahead != slot {
+            expect = Some(active0[ahead as usize]);
+            kept += 1;
+            moved += usize::from(ahead == n - 1);
+        }
+    }
+    assert!(
+        kept > 10_000 && moved > 20,
+        "{kept} kept, {moved} of them moved"
+    );
+}
+
+/// Every crossing the spacing rules allow is found: random edges `a → b` and candidate edges
+/// `p → c` (lengths in `[r, 2r)`, the four points pairwise at least `r` apart) built to cross
+/// at a random point, placed at a random spot of the grid. The search must name `b` every time.
+/// The construction favours the far cases (crossing near `p` or `c` and near `a`), where `b` is
+/// farthest from the candidate edge's midpoint, which the search starts from.
+///
+/// How far that is: a hill-climbed random search over such configurations finds `|mb|` up to
+/// 1.998r and never 2r, that is 2.83 cells, so `b`'s cell is at most 3 from the midpoint's,
+/// and the cases at 3 do occur (this test requires them: a reach of 2 misses crossings). The
+/// search reaches 5, from the looser bound `|mb| < 3r` that needs no spacing argument.
+#[test]
+fn the_crossing_search_reaches_every_edge_the_spacing_rules_allow() {
+    let r = 1.0;
+    let mut s = Options::new(16.0, 16.0, r)
+        .seed(1)
+        .non_crossing(true)
+        .build()
+        .unwrap();
+    let mut rng = Gen::seed_from_u64(5);
+    let cell = s.cell_size();
+    let (mut found, mut farthest) = (0, 0usize);
+    let dir = |rng: &mut Gen| {
+        let a = unit(rng) * core::f64::consts::TAU;
+        (a.cos(), a.sin())
+    };
+    let d = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1);
+    while found < 20_000 {
+        let x = (5.0 + 6.0 * unit(&mut rng), 5.0 + 6.0 * unit(&mut rng));
+        // Fractions along each edge, skewed towards the ends.
+        let skew = |u: f64| {
+            if u < 0.5 {
+                2.0 * u * u
+            } else {
+                1.0 - 2.0 * (1.0 - u) * (1.0 - u)
+            }
+        };
+        let (u1, u2) = (dir(&mut rng), dir(&mut rng));
+        let (l1, l2) = (r * (1.0 + unit(&mut rng)), r * (1.0 + unit(&mut rng)));
+        let (t1, t2) = (skew(unit(&mut rng)), skew(unit(&mut rng)));
+        let p = (x.0 - t1 * l1 * u1.0, x.1 - t1 * l1 * u1.1);
+        let c = (p.0 + l1 * u1.0, p.1 + l1 * u1.1);
+        let a = (x.0 - t2 * l2 * u2.0, x.1 - t2 * l2 * u2.1);
+        let b = (a.0 + l2 * u2.0, a.1 + l2 * u2.1);
+        let spaced = [(p, a), (p, b), (c, a), (c, b)]
+            .iter()
+            .all(|&(u, v)| d(u, v) >= r)
+            && d(p, c) < 2.0 * r
+            && d(a, b) < 2.0 * r;
+        if !spaced || !segments_cross(p, c, a, b) {
+            continue;
+        }
+        s.reset();
+        s.push(a.0, a.1, NO_PARENT, 0, (0.0, 0.0));
+        s.push(b.0, b.1, 0, 0, (0.0, 0.0));
+        s.push(p.0, p.1, NO_PARENT, 0, (0.0, 0.0));
+        assert_eq!(
+            s.crossing(p.0, p.1, c.0, c.1),
+            Some(1),
+            "p {p:?} c {c:?} does not find a {a:?} b {b:?}"
+        );
+        // How far, in cells, b's cell is from the midpoint's: what the reach must cover.
+        let m = ((p.0 + c.0) / 2.0, (p.1 + c.1) / 2.0);
+        let cells = |v: f64| (v / cell) as isize;
+        let off = (cells(m.0) - cells(b.0))
+            .unsigned_abs()
+            .max((cells(m.1) - cells(b.1)).unsigned_abs());
+        farthest = farthest.max(off);
+        found += 1;
+    }
+    assert!(
+        farthest >= 3,
+        "the probes never reached 3 cells ({farthest})"
+    );
+}

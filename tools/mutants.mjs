@@ -1,0 +1,181 @@
+// Plants each bug in MUTANTS into the core, one at a time, runs the native suite
+// (`cargo test --release --tests`: unit and integration tests; doc-tests are left out for
+// time), and reports which tests caught it. A bug caught only by the golden hashes counts as
+// missed: those hashes fail on any change of output and are re-recorded whenever the stream
+// changes on purpose. Writes docs/mutants.md; exits 1 if a bug is missed.
+//
+//   node tools/mutants.mjs            every mutant (about a minute each on 2 cores)
+//   node tools/mutants.mjs 3 5        only mutants 3 and 5 (numbers as in the table)
+//
+// Each edit must match its file exactly as often as it says, so a stale entry fails loudly
+// instead of testing nothing. The source files are restored after every run, and on a signal.
+import { spawnSync } from 'node:child_process';
+import { readFileSync, writeFileSync } from 'node:fs';
+
+const MUTANTS = [
+  {
+    what: 'the active point is picked with `below(n - 1)` (the last slot is never picked)',
+    file: 'src/sampler.rs',
+    edits: [['candidates::below(&mut self.rng, n)\n', 'candidates::below(&mut self.rng, n - 1)\n']],
+  },
+  {
+    what: 'the look-ahead forgets that `swap_remove` moved the last active point',
+    file: 'src/sampler.rs',
+    edits: [['            Step::Retired(_) if ahead == n - 1 => slot as u32,\n', '']],
+  },
+  {
+    what: 'dense retires after k − 1 tries, in both step and replay',
+    file: 'src/sampler.rs',
+    edits: [['while spent < self.tries {', 'while spent + 1 < self.tries {', 2]],
+  },
+  {
+    what: 'the f32 "unsure" band narrowed from 1e-5 to 1e-8',
+    file: 'src/grid.rs',
+    edits: [['const MARGIN: f64 = 1e-5;', 'const MARGIN: f64 = 1e-8;']],
+  },
+  {
+    what: 'the f32 "unsure" band removed (0)',
+    file: 'src/grid.rs',
+    edits: [['const MARGIN: f64 = 1e-5;', 'const MARGIN: f64 = 0.0;']],
+  },
+  {
+    what: "the classic window's outer rows lose their \"unsure\" flags",
+    file: 'src/grid.rs',
+    edits: [['(a.1 | b.1 | c.1 | d.1 && self.exact(', '(a.1 | b.1 && self.exact(']],
+  },
+  {
+    what: 'the crossing search reach cut from 5 cells to 2',
+    file: 'src/sampler.rs',
+    edits: [['self.grid.find_near(mx, my, 5, |b| {', 'self.grid.find_near(mx, my, 2, |b| {']],
+  },
+  {
+    what: 'the crossing search reach cut from 5 cells to 3 (expected to survive: 3 suffices, see docs/mutants.md)',
+    file: 'src/sampler.rs',
+    edits: [['self.grid.find_near(mx, my, 5, |b| {', 'self.grid.find_near(mx, my, 3, |b| {']],
+    equivalent: true,
+  },
+  {
+    what: '`segments_cross` checks one orientation only',
+    file: 'src/geometry.rs',
+    edits: [['\n        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))', '']],
+  },
+  {
+    what: "the step's interior margin is 1.5r instead of 2.5r",
+    file: 'src/sampler.rs',
+    edits: [['let margin = 2.5 * self.radius;', 'let margin = 1.5 * self.radius;']],
+  },
+  {
+    what: 'the interior test forgets the margin at the far edge (`py < height`)',
+    file: 'src/sampler.rs',
+    edits: [['py < self.height - margin;', 'py < self.height;']],
+  },
+  {
+    what: 'the bounds test admits `x == width`',
+    file: 'src/sampler.rs',
+    edits: [['x >= 0.0 && x < self.width && y >= 0.0', 'x >= 0.0 && x <= self.width && y >= 0.0']],
+  },
+];
+
+const GOLDEN = /golden_hash/;
+const env = {
+  ...process.env,
+  CARGO_TARGET_DIR: 'target/mutants',
+  // Same optimisation level as the suite, faster to build: the mutants only need the answers.
+  CARGO_PROFILE_RELEASE_LTO: 'off',
+  CARGO_PROFILE_RELEASE_CODEGEN_UNITS: '16',
+};
+
+function runSuite() {
+  const t0 = Date.now();
+  // One stream, in order: cargo's "Running <binary>" lines go to stderr, the results to stdout.
+  const r = spawnSync('sh', ['-c', 'cargo test --release --tests --no-fail-fast 2>&1'], {
+    env, encoding: 'utf8', timeout: 20 * 60 * 1000, maxBuffer: 1 << 28,
+  });
+  const out = r.stdout ?? '';
+  const failed = [];
+  let binary = '?';
+  for (const line of out.split('\n')) {
+    const run = line.match(/Running (?:unittests )?(\S+)/);
+    if (run) binary = run[1].replace(/^tests\//, '').replace(/\.rs$/, '').replace(/^src\/lib$/, 'lib');
+    const f = line.match(/^test (\S+) \.\.\. FAILED$/);
+    if (f) failed.push(`${binary}::${f[1]}`);
+  }
+  const built = !/error(\[E\d+\])?: could not compile|error: aborting/.test(out);
+  return { failed, built, timedOut: r.error?.code === 'ETIMEDOUT', seconds: (Date.now() - t0) / 1000, out };
+}
+
+const originals = new Map();
+const restore = () => { for (const [f, text] of originals) writeFileSync(f, text); };
+for (const sig of ['SIGINT', 'SIGTERM', 'SIGHUP']) process.on(sig, () => { restore(); process.exit(130); });
+
+function plant(m) {
+  const text = originals.get(m.file) ?? readFileSync(m.file, 'utf8');
+  originals.set(m.file, text);
+  let mutated = text;
+  for (const [from, to, count = 1] of m.edits) {
+    const n = mutated.split(from).length - 1;
+    if (n !== count) throw new Error(`${m.file}: expected ${count} of ${JSON.stringify(from)}, found ${n}`);
+    mutated = mutated.split(from).join(to);
+  }
+  writeFileSync(m.file, mutated);
+}
+
+const pick = process.argv.slice(2).map(Number);
+const chosen = MUTANTS.map((m, i) => ({ ...m, n: i + 1 })).filter((m) => !pick.length || pick.includes(m.n));
+
+console.log('mutants: the unmutated suite first');
+const base = runSuite();
+if (!base.built || base.failed.length) {
+  console.error(base.out.slice(-4000));
+  throw new Error(`the unmutated suite must pass first (failed: ${base.failed.join(', ') || 'build'})`);
+}
+console.log(`mutants: baseline passes in ${base.seconds.toFixed(0)} s`);
+
+const rows = [];
+for (const m of chosen) {
+  try {
+    plant(m);
+    const r = runSuite();
+    const other = r.failed.filter((t) => !GOLDEN.test(t));
+    const golden = r.failed.filter((t) => GOLDEN.test(t));
+    const verdict = !r.built ? 'did not build' : r.timedOut ? 'caught (suite timed out)'
+      : other.length ? 'caught' : golden.length ? 'golden hashes only' : 'not caught';
+    rows.push({ ...m, verdict, other, golden, seconds: r.seconds });
+    console.log(`mutants: ${m.n}. ${verdict} (${r.seconds.toFixed(0)} s): ${other.join(', ') || '-'}`);
+  } finally {
+    restore();
+  }
+}
+
+const real = rows.filter((r) => !r.equivalent);
+const caught = real.filter((r) => r.verdict.startsWith('caught')).length;
+const table = rows.map((r) => `| ${r.n} | ${r.what} | \`${r.file}\` | ${r.verdict} | ${r.other.map((t) => `\`${t}\``).join('<br>') || '—'} | ${r.golden.length} |`).join('\n');
+const md = `# Planted bugs (\`make mutants\`)
+
+\`tools/mutants.mjs\` plants each bug below into the core, one at a time, runs the native suite
+(\`cargo test --release --tests\`, unit and integration tests, no doc-tests), and lists the tests
+that failed. A bug that only the golden hashes catch counts as missed: they fail on any change
+of output and are re-recorded whenever the stream changes on purpose.
+
+Last run: ${new Date().toISOString().slice(0, 10)}, ${caught} of ${real.length} planted bugs caught by a test other than the golden hashes${rows.length < MUTANTS.length ? ` (a partial run: ${rows.map((r) => r.n).join(', ')})` : ''}. The unmutated suite took ${base.seconds.toFixed(0)} s (build included).
+
+| # | planted bug | file | verdict | caught by (not golden) | golden tests failing |
+| --- | --- | --- | --- | --- | --- |
+${table}
+
+## The reach of the crossing search
+
+The search for an edge that a candidate edge \`p → c\` would cross starts from the midpoint \`m\`
+of \`p → c\` and looks at the cells within a reach of \`m\`'s cell. The code uses 5, from the
+bound \`|mb| < |pc|/2 + |ab| < 3r\` (\`b\` the crossed edge's child), which needs no spacing
+argument. With the spacing rules (all four points at least \`r\` apart, edges shorter than \`2r\`),
+\`|mb|\` stays below \`2r\`: a hill-climbed random search over crossing configurations finds at most
+1.998r. That is 2.83 cells, so \`b\`'s cell is at most 3 cells from \`m\`'s, and mutant 8 (reach 3)
+changes no answer: it is equivalent, not a bug, and surviving it is correct. Reach 2 is a bug,
+and \`sampler::tests::the_crossing_search_reaches_every_edge_the_spacing_rules_allow\` catches it:
+it builds 20,000 crossing configurations favouring the far cases, and requires some at 3 cells.
+The code keeps 5 because that bound is proven.
+`;
+writeFileSync('docs/mutants.md', md);
+console.log(`mutants: ${caught} of ${real.length} caught by a test other than the golden hashes; docs/mutants.md written`);
+process.exit(caught === real.length ? 0 : 1);
