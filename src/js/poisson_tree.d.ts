@@ -41,7 +41,8 @@ export enum StepKind {
 
 /**
  * An incremental Bridson sampler over `[0, width) × [0, height)`, in wasm memory: call `free()`
- * when done (or `using s = new Sampler(...)`).
+ * when done (or `using s = new Sampler(...)`). Only the options' own properties are read, and an
+ * unknown option name throws.
  *
  * The typed-array getters return a fresh view over wasm memory on every read, valid until the
  * next call that may allocate (any step, `addSeed`, `fill`, `reserve`). Read them again after
@@ -50,6 +51,7 @@ export enum StepKind {
 export class Sampler {
   /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`. */
   constructor(options: SamplerOptions);
+  /** Release the wasm memory; idempotent. Any other use afterwards throws `Sampler was freed`. */
   free(): void;
   [Symbol.dispose](): void;
   /** One iteration; see `lastIndex` for the point it accepted or retired. */

@@ -53,12 +53,21 @@ const seed = (v) => {
   if (typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= 2 ** 53) return BigInt(v);
   return fail('seed', SEED_RULE);
 };
-const field = (options, name) => {
+const OPTIONS = ['width', 'height', 'radius', 'tries', 'seed', 'scheme', 'nonCrossing'];
+/**
+ * The options as data: a null-prototype copy of the object's own enumerable properties, so an
+ * inherited `tries` (a polluted Object.prototype) is not the caller's word, a getter runs once,
+ * and a misspelt name (`radious`) throws instead of falling back to a default.
+ */
+const read = (options) => {
+  const o = Object.create(null);
   try {
-    return options[name];
+    for (const k of Object.keys(options)) o[k] = options[k];
   } catch {
-    return fail('options', 'unreadable');
+    fail('options', 'unreadable');
   }
+  for (const k in o) if (!OPTIONS.includes(k)) fail('options', `has no option "${k}"; the options are ${OPTIONS.join(', ')}`);
+  return o;
 };
 const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
@@ -80,18 +89,20 @@ export class Sampler {
   #raw;
 
   constructor(options) {
+    if (!memory) fail('poisson-tree', 'is not loaded yet: await init() first (in node: initSync({ module: bytes }))');
     if (options === null || typeof options !== 'object') fail('options', 'must be an object like { width, height, radius }');
-    const width = number(field(options, 'width'), 'width');
-    const height = number(field(options, 'height'), 'height');
-    const radius = number(field(options, 'radius'), 'radius');
-    let tries = field(options, 'tries');
+    const o = read(options);
+    const width = number(o.width, 'width');
+    const height = number(o.height, 'height');
+    const radius = number(o.radius, 'radius');
+    let tries = o.tries;
     if (tries === undefined) tries = 30;
     else if (!(typeof tries === 'number' && Number.isInteger(tries) && tries >= 1 && tries <= 10000)) fail('tries', 'must be an integer from 1 to 10000');
-    const s = seed(field(options, 'seed'));
-    let scheme = field(options, 'scheme');
+    const s = seed(o.seed);
+    let scheme = o.scheme;
     if (scheme === undefined) scheme = 'classic';
     if (scheme !== 'classic' && scheme !== 'dense') fail('scheme', 'must be "classic" or "dense"');
-    let nonCrossing = field(options, 'nonCrossing');
+    let nonCrossing = o.nonCrossing;
     nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
     const code = RawSampler.check(width, height, radius, tries);
     if (code) throw new Error(MESSAGES[code - 1]);
@@ -99,31 +110,31 @@ export class Sampler {
   }
 
   /** One iteration; see `lastIndex` for the point it accepted or retired. */
-  step() { return this.#raw.step(); }
+  step() { return this.#live().step(); }
   /** Step until `n` more points were accepted (or done); returns how many were. */
-  stepPoints(n) { return this.#raw.stepPoints(count(n, 'n')); }
+  stepPoints(n) { return this.#live().stepPoints(count(n, 'n')); }
   /** Run up to `n` iterations (or until done); returns how many points were accepted. */
-  stepIterations(n) { return this.#raw.stepIterations(count(n, 'n')); }
+  stepIterations(n) { return this.#live().stepIterations(count(n, 'n')); }
   /** Step until done; returns how many points were accepted. */
-  fill() { return this.#raw.fill(); }
+  fill() { return this.#live().fill(); }
   /** Room for `n` more points (capped at one per cell), so stepping does not reallocate. */
-  reserve(n) { this.#raw.reserve(count(n, 'n')); }
+  reserve(n) { this.#live().reserve(count(n, 'n')); }
   /** Forget every point; same options, the generator continues. */
-  reset() { this.#raw.reset(); }
+  reset() { this.#live().reset(); }
 
   /**
    * Place a seed: `{ placed: true, index }`, `{ placed: false, reason: "outOfBounds" }` or
    * `{ placed: false, reason: "tooClose", conflict }`. NaN counts as out of bounds.
    */
   addSeed(x, y, g) {
-    const code = this.#raw.addSeed(number(x, 'x'), number(y, 'y'), group(g));
+    const code = this.#live().addSeed(number(x, 'x'), number(y, 'y'), group(g));
     if (code >= 0) return { placed: true, index: code };
     if (code === -1) return { placed: false, reason: 'outOfBounds' };
     return { placed: false, reason: 'tooClose', conflict: -2 - code };
   }
 
   /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
-  nearest(x, y) { return this.#raw.nearest(number(x, 'x'), number(y, 'y')); }
+  nearest(x, y) { return this.#live().nearest(number(x, 'x'), number(y, 'y')); }
 
   /**
    * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the
@@ -133,11 +144,11 @@ export class Sampler {
   nearestMap(cols, rows, out) {
     const c = count(cols, 'cols'), r = count(rows, 'rows');
     if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', 'must be a Uint32Array of cols * rows (both >= 1)');
-    for (let j = 0; j < r; j++) out.set(view(Uint32Array, this.#raw.nearestRow(j, c, r), c), j * c);
+    for (let j = 0; j < r; j++) out.set(view(Uint32Array, this.#live().nearestRow(j, c, r), c), j * c);
   }
 
   /** Turn the trace of `step()` on or off. */
-  setTracing(on) { this.#raw.setTracing(bool(on, 'on')); }
+  setTracing(on) { this.#live().setTracing(bool(on, 'on')); }
 
   // The getters are documented in poisson_tree.d.ts; each reads the state block.
   get positions() { const s = this.#state(); return view(Float64Array, s[4], 2 * s[0]); }
@@ -164,9 +175,16 @@ export class Sampler {
   get gridRows() { return this.#state()[22]; }
 
   /** The state block (src/wasm.rs `state()`), refreshed: one wasm call per read. */
-  #state() { return view(Float64Array, this.#raw.state(), 23); }
+  #state() { return view(Float64Array, this.#live().state(), 23); }
 
-  /** Release the sampler's wasm memory. The object is unusable afterwards. */
-  free() { this.#raw.free(); }
+  /** The wasm object, or a clear error once `free()` has run (not wasm-bindgen's null pointer). */
+  #live() { return this.#raw ?? fail('Sampler', 'was freed (free() was called): make a new Sampler'); }
+
+  /** Release the sampler's wasm memory. Idempotent; any other use afterwards throws. */
+  free() {
+    const raw = this.#raw;
+    this.#raw = null;
+    raw?.free();
+  }
 }
 if (Symbol.dispose) Sampler.prototype[Symbol.dispose] = Sampler.prototype.free;

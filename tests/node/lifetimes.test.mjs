@@ -1,0 +1,85 @@
+// Lifetimes and option names: each test is named after what a user hit (issues 10 and 13).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
+import { initSync, Sampler } from '../../pkg/poisson_tree.js';
+
+const bytes = readFileSync(new URL('../../pkg/poisson_tree_bg.wasm', import.meta.url));
+const ok = { width: 300, height: 200, radius: 6, seed: 1 };
+
+test('new Sampler before the wasm is loaded says what to call (was: reading rawsampler_check of undefined)', async () => {
+  // A fresh instance of the module, never initialised.
+  const fresh = await import('../../pkg/poisson_tree.js?never-initialised');
+  assert.throws(() => new fresh.Sampler(ok), { name: 'Error', message: /not loaded yet: await init\(\) first .*initSync/ });
+});
+
+const wasm = initSync({ module: bytes });
+
+test('a misspelt option throws and names it (was: silently ignored)', () => {
+  for (const bad of ['radious', 'mode', 'nonCrosing', 'Width', 'k']) {
+    assert.throws(() => new Sampler({ ...ok, [bad]: 1 }), { name: 'Error', message: new RegExp(`has no option "${bad}"; the options are width, height, radius, tries, seed, scheme, nonCrossing`) });
+  }
+  // Every known option together is fine.
+  new Sampler({ ...ok, tries: 5, scheme: 'dense', nonCrossing: false }).free();
+});
+
+test('inherited properties are not options (was: Object.prototype.tries was used)', () => {
+  try {
+    Object.prototype.tries = 1;
+    Object.prototype.scheme = 'dense';
+    const s = new Sampler(ok);
+    assert.equal(s.tries, 30);
+    assert.equal(s.scheme, 'classic');
+    s.free();
+    // An options object with a prototype of its own: only its own properties count.
+    const s2 = new Sampler(Object.assign(Object.create({ radius: 99 }), { width: 10, height: 10, radius: 1 }));
+    assert.equal(s2.radius, 1);
+    s2.free();
+  } finally {
+    delete Object.prototype.tries;
+    delete Object.prototype.scheme;
+  }
+});
+
+test('a second free() is a no-op and any use after free() says it was freed (was: null pointer passed to rust)', () => {
+  const s = new Sampler(ok);
+  s.fill();
+  s.free();
+  s.free();
+  s[Symbol.dispose]?.();
+  const freed = { name: 'Error', message: 'Sampler was freed (free() was called): make a new Sampler' };
+  const calls = {
+    step: () => s.step(), stepPoints: () => s.stepPoints(1), stepIterations: () => s.stepIterations(1), fill: () => s.fill(),
+    reserve: () => s.reserve(1), reset: () => s.reset(), addSeed: () => s.addSeed(1, 1), nearest: () => s.nearest(1, 1),
+    nearestMap: () => s.nearestMap(1, 1, new Uint32Array(1)), setTracing: () => s.setTracing(true),
+  };
+  for (const [name, call] of Object.entries(calls)) assert.throws(call, freed, name);
+  for (const g of ['positions', 'parents', 'groups', 'active', 'traceCandidates', 'length', 'isDone', 'width', 'radius', 'scheme', 'gridCols']) {
+    assert.throws(() => s[g], freed, g);
+  }
+});
+
+test('using: Symbol.dispose frees the sampler', { skip: !Symbol.dispose && 'no Symbol.dispose in this node' }, () => {
+  const s = new Sampler(ok);
+  s[Symbol.dispose]();
+  assert.throws(() => s.length, /was freed/);
+});
+
+test('a sampler the program forgets is freed by the garbage collector', async () => {
+  setFlagsFromString('--expose-gc');
+  const gc = runInNewContext('gc');
+  // 24 MB of grid each; 40 of them kept would need about 1 GB of wasm memory.
+  const big = { width: 2000, height: 2000, radius: 2, seed: 1 };
+  const one = new Sampler(big);
+  const each = one.memoryBytes;
+  one.free();
+  for (let i = 0; i < 40; i++) {
+    new Sampler(big).stepPoints(10);
+    gc();
+    await new Promise((r) => setImmediate(r));
+  }
+  const held = wasm.memory.buffer.byteLength;
+  assert.ok(held < 8 * each, `wasm memory ${held >> 20} MiB after 40 forgotten samplers of ${each >> 20} MiB`);
+});
