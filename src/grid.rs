@@ -372,8 +372,24 @@ impl Grid {
     /// The point closer than `sqrt(r2)` to `(x, y)` (in bounds), if any: the lowest index
     /// among them. The cold path, for reports ([`Outcome::TooClose`](crate::Outcome), seeds).
     pub(crate) fn conflict(&self, x: f64, y: f64, r2: f64, positions: &[f64]) -> Option<u32> {
+        self.conflict_before(x, y, r2, positions, EMPTY)
+    }
+
+    /// [`conflict`](Grid::conflict) among the points with an index below `end` only: what the
+    /// state held before a step added point `end` (for the trace's replay).
+    pub(crate) fn conflict_before(
+        &self,
+        x: f64,
+        y: f64,
+        r2: f64,
+        positions: &[f64],
+        end: u32,
+    ) -> Option<u32> {
         let mut found = None;
         self.find_near(x, y, 2, |j| {
+            if j >= end {
+                return false;
+            }
             let (dx, dy) = (
                 positions[2 * j as usize] - x,
                 positions[2 * j as usize + 1] - y,

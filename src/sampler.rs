@@ -328,6 +328,18 @@ const NO_AHEAD: u32 = u32::MAX;
 /// `(cos 60°, sin 60°)`.
 const SIXTY_DEGREES: (f64, f64) = (0.5, 0.866_025_403_784_438_6);
 
+/// `v` if it is below `edge` (> 0), else the float just below `edge`. `u · edge` with `u < 1`
+/// rounds below `edge` for every normal `edge` (`u ≤ 1 − 2⁻³²`, far more than an ulp), but for a
+/// subnormal one it can round up to `edge` itself, outside `[0, edge)`.
+#[inline]
+fn below(v: f64, edge: f64) -> f64 {
+    if v < edge {
+        v
+    } else {
+        f64::from_bits(edge.to_bits() - 1)
+    }
+}
+
 /// Complex product: `v` turned by the angle of the unit vector `by`.
 #[inline]
 fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
@@ -394,8 +406,8 @@ impl Sampler {
             if !self.positions.is_empty() {
                 return Step::Done;
             }
-            let x = candidates::unit(&mut self.rng) * self.width;
-            let y = candidates::unit(&mut self.rng) * self.height;
+            let x = below(candidates::unit(&mut self.rng) * self.width, self.width);
+            let y = below(candidates::unit(&mut self.rng) * self.height, self.height);
             self.iterations += 1;
             return Step::Accepted(self.push(x, y, NO_PARENT, 0, (0.0, 0.0)));
         }
@@ -538,9 +550,10 @@ impl Sampler {
 
     /// Report the step just taken to `tracer`: regenerate its candidates from `start` and give
     /// each the outcome of the exact test. The state is the one after the step, which differs
-    /// only by the accepted point: the replay stops at it (same arithmetic, same position), and
-    /// it cannot be the lowest-index conflict of an earlier candidate, nor properly cross an
-    /// edge that shares its parent.
+    /// only by the accepted point: the replay stops at it (same arithmetic, same position), its
+    /// edge shares the parent with every candidate's so none properly crosses it, and the
+    /// closeness test leaves it out. An earlier candidate may well be within `r` of it, but was
+    /// rejected for another reason (a crossing), which is the one to report.
     fn replay<T: Tracer>(&self, start: &Start, step: Step, tracer: &mut T) {
         let accepted = match step {
             Step::Done => return,
@@ -554,6 +567,11 @@ impl Sampler {
         };
         tracer.begin(Some(start.parent));
         let (px, py) = self.xy(start.parent);
+        // The points the candidates were tested against: all but the one this step accepted.
+        let before = match step {
+            Step::Accepted(p) => p.index,
+            _ => self.len() as u32,
+        };
         let mut rng = start.rng.clone();
         let mut report = |x: f64, y: f64| {
             if accepted == Some((x, y)) {
@@ -562,7 +580,10 @@ impl Sampler {
             }
             let outcome = if !self.in_bounds(x, y) {
                 Outcome::OutOfBounds
-            } else if let Some(j) = self.grid.conflict(x, y, self.r2, &self.positions) {
+            } else if let Some(j) =
+                self.grid
+                    .conflict_before(x, y, self.r2, &self.positions, before)
+            {
                 Outcome::TooClose(if T::DETAIL { j } else { NO_PARENT })
             } else if let Some(b) = self
                 .non_crossing

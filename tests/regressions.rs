@@ -66,3 +66,33 @@ fn fuzz_slow_unit_is_fast_without_per_op_validation() {
     assert!(elapsed.as_secs() < 20, "sampling took {elapsed:?}");
     eprintln!("{} points in {elapsed:?}", s.len());
 }
+
+/// A subnormal width put the automatic first seed at `x == width` in 1068 of 2000 seeds:
+/// `u · width` with `u < 1` rounds up to `width` when `width` has few significant bits.
+#[test]
+fn the_first_seed_is_inside_a_subnormal_domain() {
+    let tiny = [
+        5e-324,
+        1e-323,
+        2.5e-322,
+        4.9e-310,
+        f64::MIN_POSITIVE,
+        1e-300,
+    ];
+    for (k, &w) in tiny.iter().enumerate() {
+        let h = tiny[(k + 2) % tiny.len()];
+        for seed in 0..2000 {
+            let mut s = Options::new(w, h, 1.0).seed(seed).build().unwrap();
+            let Step::Accepted(p) = s.step() else {
+                panic!("no first seed")
+            };
+            assert!(
+                p.x >= 0.0 && p.x < w && p.y >= 0.0 && p.y < h,
+                "seed {seed}: ({:e}, {:e}) outside [0, {w:e}) x [0, {h:e})",
+                p.x,
+                p.y
+            );
+            common::validate(&s);
+        }
+    }
+}
