@@ -27,12 +27,12 @@ pkg: setup
 	@if rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src'; then \
 	  echo "pkg: nightly build-std (panic=immediate-abort)"; \
 	  RUSTFLAGS="-C target-feature=+simd128 -Zunstable-options -Cpanic=immediate-abort" \
-	    cargo +nightly build --release --target wasm32-unknown-unknown --lib --features small-alloc \
+	    cargo +nightly rustc --release --target wasm32-unknown-unknown --lib --crate-type cdylib --features small-alloc \
 	    -Zbuild-std=std,panic_abort --target-dir target/nightly; \
 	  cp target/nightly/wasm32-unknown-unknown/release/poisson_tree.wasm target/pkg.wasm; \
 	else \
 	  echo "pkg: stable build"; \
-	  cargo build --release --target wasm32-unknown-unknown --lib --features small-alloc; \
+	  cargo rustc --release --target wasm32-unknown-unknown --lib --crate-type cdylib --features small-alloc; \
 	  cp $(WASM) target/pkg.wasm; \
 	fi
 	rm -rf pkg

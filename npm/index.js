@@ -1,6 +1,6 @@
 // poisson-tree: the sampler. `init()` (browsers; finds the .wasm beside this file) or
 // `initSync({ module: bytes })` (node), then `new Sampler({ width, height, radius })`.
-export { default as init, initSync, Sampler, StepKind } from './pkg/poisson_tree.js';
+export { default as init, initSync, poissonDisc, Sampler, StepKind } from './pkg/poisson_tree.js';
 
 /**
  * Copies of the sampler's flat arrays, safe to keep across calls (the getters return views that

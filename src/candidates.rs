@@ -35,6 +35,7 @@ pub(crate) type Gen = Xoshiro256PlusPlus;
 /// assert_eq!(s.scheme(), Scheme::Dense);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub enum Scheme {
     /// Bridson 2007: `k` candidates uniform by area in `[r, 2r)`. The default.
     #[default]

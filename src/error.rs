@@ -15,6 +15,7 @@ use core::fmt;
 /// assert!(err.to_string().contains("radius"));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum Error {
     /// `width` is not a finite number > 0.
     Width(f64),
@@ -75,6 +76,7 @@ impl std::error::Error for Error {}
 /// assert_eq!(s.add_seed(f64::NAN, 5.0, 0), Err(SeedError::OutOfBounds));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum SeedError {
     /// Outside `[0, width) × [0, height)`, or not a number.
     OutOfBounds,

@@ -14,6 +14,7 @@
 //!         Step::Accepted(p) => assert_eq!(p.group, 1), // draw parent → p here
 //!         Step::Retired(_) => {}                      // an active point gave up
 //!         Step::Done => break,                        // saturated
+//!         _ => {}                                     // Step may grow (non_exhaustive)
 //!     }
 //! }
 //! assert!(sampler.len() > 1000);
@@ -24,7 +25,7 @@
 //! [`Sampler::fill`] and the [`Iterator`] impl wrap it. State is exposed as flat arrays
 //! ([`Sampler::positions`], [`Sampler::parents`], [`Sampler::groups`], [`Sampler::active`]).
 //!
-//! Layout: `sampler` (options, step, seeds), `grid` (the `r/√2` background grid),
+//! Layout: `options` (the builder and its checks), `sampler` (step, seeds), `grid` (the `r/√2` background grid),
 //! `candidates` (classic annulus and dense Roberts schemes, the random numbers), `trace` (what a
 //! step did, for the explainer), `geometry`, `error`; `wasm` (wasm32 only) is the one module
 //! that knows about JavaScript.
@@ -35,6 +36,7 @@ mod candidates;
 mod error;
 mod geometry;
 mod grid;
+mod options;
 mod sampler;
 mod trace;
 #[cfg(target_arch = "wasm32")]
@@ -44,7 +46,8 @@ pub use candidates::{DENSE_EPSILON, Scheme};
 pub use error::{Error, SeedError};
 pub use geometry::segments_cross;
 pub use grid::MAX_CELLS;
-pub use sampler::{MAX_RADIUS, MAX_TRIES, MIN_RADIUS, NO_PARENT, Options, Point, Sampler, Step};
+pub use options::{MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
+pub use sampler::{NO_PARENT, Point, Sampler, Step};
 pub use trace::{NoTrace, Outcome, Trace, Tracer, Tried};
 
 /// The README's Rust examples, compiled and run as doc-tests.

@@ -1,210 +1,15 @@
-//! The sampler: options, the step, the batch helpers built on it, seeds and groups.
+//! The sampler: the step, the batch helpers built on it, seeds and groups. Its options are in
+//! `options.rs`.
 
 use rand::{Rng, SeedableRng};
 
 use crate::candidates::{self, Compass, DENSE_EPSILON, Rotation, Scheme};
 use crate::grid::{EMPTY, Grid, Near};
 use crate::trace::{Outcome, Tracer};
-use crate::{Error, SeedError};
+use crate::{Error, Options, SeedError};
 
 #[cfg(test)]
 mod tests;
-
-/// The largest `tries` (`k`) accepted. One step tries at most this many candidates, so a single
-/// call can never stall a frame.
-///
-/// ```
-/// use poisson_tree::{Options, MAX_TRIES};
-/// assert!(Options::new(9.0, 9.0, 1.0).tries(MAX_TRIES).build().is_ok());
-/// assert!(Options::new(9.0, 9.0, 1.0).tries(MAX_TRIES + 1).build().is_err());
-/// ```
-pub const MAX_TRIES: u32 = 10_000;
-/// The smallest radius accepted (`r²` must stay a normal float).
-///
-/// ```
-/// use poisson_tree::{Options, MIN_RADIUS};
-/// assert!(Options::new(1e-99, 1e-99, MIN_RADIUS).build().is_ok());
-/// assert!(Options::new(1.0, 1.0, MIN_RADIUS / 2.0).build().is_err());
-/// ```
-pub const MIN_RADIUS: f64 = 1e-100;
-/// The largest radius accepted (`4r²` must stay finite).
-///
-/// ```
-/// use poisson_tree::{Options, MAX_RADIUS};
-/// assert!(Options::new(1.0, 1.0, MAX_RADIUS).build().is_ok());
-/// assert!(Options::new(1.0, 1.0, MAX_RADIUS * 2.0).build().is_err());
-/// ```
-pub const MAX_RADIUS: f64 = 1e100;
-
-/// How to build a [`Sampler`]: the domain `[0, width) × [0, height)`, the minimum distance
-/// `radius`, and the optional settings. Chain the setters, then [`build`](Options::build).
-///
-/// ```
-/// use poisson_tree::{Options, Scheme};
-/// let mut s = Options::new(200.0, 100.0, 5.0)
-///     .tries(30)
-///     .seed(42)
-///     .scheme(Scheme::Classic)
-///     .non_crossing(true)
-///     .build()?;
-/// assert!(s.fill() > 100);
-/// # Ok::<(), poisson_tree::Error>(())
-/// ```
-#[must_use]
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Options {
-    width: f64,
-    height: f64,
-    radius: f64,
-    tries: u32,
-    seed: Option<u64>,
-    scheme: Scheme,
-    non_crossing: bool,
-}
-
-impl Options {
-    /// Domain size and minimum distance; `tries = 30`, classic scheme, edges may cross, and
-    /// entropy from the operating system (or `crypto.getRandomValues` in wasm).
-    ///
-    /// ```
-    /// let s = poisson_tree::Options::new(64.0, 32.0, 2.0).build().unwrap();
-    /// assert_eq!((s.width(), s.height(), s.radius(), s.tries()), (64.0, 32.0, 2.0, 30));
-    /// ```
-    pub fn new(width: f64, height: f64, radius: f64) -> Options {
-        Options {
-            width,
-            height,
-            radius,
-            tries: 30,
-            seed: None,
-            scheme: Scheme::Classic,
-            non_crossing: false,
-        }
-    }
-
-    /// `k`: candidates tried around an active point before it retires (1 to [`MAX_TRIES`]).
-    ///
-    /// ```
-    /// let s = poisson_tree::Options::new(9.0, 9.0, 1.0).tries(5).build().unwrap();
-    /// assert_eq!(s.tries(), 5);
-    /// ```
-    pub fn tries(mut self, tries: u32) -> Options {
-        self.tries = tries;
-        self
-    }
-
-    /// Seed the generator: the same seed gives the same points, natively and in wasm.
-    ///
-    /// ```
-    /// use poisson_tree::Options;
-    /// let (mut a, mut b) = (Options::new(50.0, 50.0, 2.0).seed(9).build().unwrap(), Options::new(50.0, 50.0, 2.0).seed(9).build().unwrap());
-    /// a.fill();
-    /// b.fill();
-    /// assert_eq!(a.positions(), b.positions());
-    /// ```
-    pub fn seed(mut self, seed: u64) -> Options {
-        self.seed = Some(seed);
-        self
-    }
-
-    /// The candidate scheme; [`Scheme::Classic`] by default.
-    ///
-    /// ```
-    /// use poisson_tree::{Options, Scheme};
-    /// let s = Options::new(9.0, 9.0, 1.0).scheme(Scheme::Dense).build().unwrap();
-    /// assert_eq!(s.scheme(), Scheme::Dense);
-    /// ```
-    pub fn scheme(mut self, scheme: Scheme) -> Options {
-        self.scheme = scheme;
-        self
-    }
-
-    /// Reject a classic candidate whose edge to its parent would properly cross an existing
-    /// edge, so the forest is planar. The dense scheme never crosses and ignores this.
-    ///
-    /// ```
-    /// use poisson_tree::{Options, Scheme};
-    /// assert!(Options::new(9.0, 9.0, 1.0).non_crossing(true).build().unwrap().non_crossing());
-    /// assert!(!Options::new(9.0, 9.0, 1.0).non_crossing(true).scheme(Scheme::Dense).build().unwrap().non_crossing());
-    /// ```
-    pub fn non_crossing(mut self, on: bool) -> Options {
-        self.non_crossing = on;
-        self
-    }
-
-    /// What [`build`](Options::build) would say about these options, without allocating.
-    ///
-    /// ```
-    /// use poisson_tree::{Error, Options};
-    /// assert_eq!(Options::new(100.0, 100.0, 2.0).check(), Ok(()));
-    /// assert!(matches!(Options::new(7680.0, 4320.0, 2.0).check(), Err(Error::TooManyCells(_))));
-    /// ```
-    pub fn check(&self) -> Result<(), Error> {
-        let positive = |v: f64| v.is_finite() && v > 0.0;
-        if !positive(self.width) {
-            return Err(Error::Width(self.width));
-        }
-        if !positive(self.height) {
-            return Err(Error::Height(self.height));
-        }
-        if !(self.radius >= MIN_RADIUS && self.radius <= MAX_RADIUS) {
-            return Err(Error::Radius(self.radius));
-        }
-        if self.tries == 0 || self.tries > MAX_TRIES {
-            return Err(Error::Tries(self.tries));
-        }
-        Grid::shape(self.width, self.height, self.radius).map(|_| ())
-    }
-
-    /// Check the options (once: the step never validates again) and allocate the grid.
-    ///
-    /// ```
-    /// use poisson_tree::{Error, Options};
-    /// assert!(matches!(Options::new(f64::NAN, 1.0, 1.0).build(), Err(Error::Width(w)) if w.is_nan()));
-    /// assert!(matches!(Options::new(1e6, 1e6, 0.01).build(), Err(Error::TooManyCells(_))));
-    /// assert!(matches!(Options::new(10.0, 10.0, 1.0).tries(0).build(), Err(Error::Tries(0))));
-    /// ```
-    pub fn build(self) -> Result<Sampler, Error> {
-        // No seed: 64 bits of entropy. Should the platform have none, fall back to a fixed seed
-        // rather than fail: the points are still valid, only repeatable.
-        let seed = self
-            .seed
-            .unwrap_or_else(|| getrandom::u64().unwrap_or(0x9e37_79b9_7f4a_7c15));
-        self.build_seeded(seed)
-    }
-
-    /// [`build`](Options::build) with the generator's seed given (the wasm binding draws it in
-    /// JS, so the `.wasm` links no entropy source).
-    pub(crate) fn build_seeded(self, seed: u64) -> Result<Sampler, Error> {
-        self.check()?;
-        let grid = Grid::new(self.width, self.height, self.radius)?;
-        let look_ahead =
-            self.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
-        Ok(Sampler {
-            width: self.width,
-            height: self.height,
-            radius: self.radius,
-            r2: self.radius * self.radius,
-            tries: self.tries,
-            scheme: self.scheme,
-            non_crossing: self.non_crossing && self.scheme == Scheme::Classic,
-            rotation: Rotation::new(self.tries),
-            compass: Compass::new(),
-            grid,
-            positions: Vec::new(),
-            parents: Vec::new(),
-            groups: Vec::new(),
-            active: Vec::new(),
-            headings: Vec::new(),
-            look_ahead,
-            ahead: NO_AHEAD,
-            sink: 0.0,
-            iterations: 0,
-            rng: candidates::Gen::seed_from_u64(seed),
-            near: Box::new(Near::new()),
-        })
-    }
-}
 
 /// A point the sampler placed.
 ///
@@ -228,6 +33,27 @@ pub struct Point {
     pub group: u32,
 }
 
+/// A point's position as `[x, y]`.
+///
+/// ```
+/// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+/// let p = s.next().unwrap();
+/// let [x, y]: [f64; 2] = p.into();
+/// assert_eq!((x, y), (p.x, p.y));
+/// ```
+impl From<Point> for [f64; 2] {
+    fn from(p: Point) -> [f64; 2] {
+        [p.x, p.y]
+    }
+}
+
+/// A point's position as `(x, y)`.
+impl From<Point> for (f64, f64) {
+    fn from(p: Point) -> (f64, f64) {
+        (p.x, p.y)
+    }
+}
+
 /// What one call of [`Sampler::step`] did.
 ///
 /// ```
@@ -239,11 +65,13 @@ pub struct Point {
 ///         Step::Accepted(_) => kinds.0 += 1,
 ///         Step::Retired(_) => kinds.1 += 1,
 ///         Step::Done => break,
+///         _ => unreachable!(), // `Step` is `#[non_exhaustive]`: later versions may add kinds
 ///     }
 /// }
 /// assert_eq!(kinds, (s.len(), s.len()));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum Step {
     /// A point was placed: a candidate around an active point, or the automatic first seed.
     Accepted(Point),
@@ -356,6 +184,36 @@ fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
 pub const NO_PARENT: u32 = EMPTY;
 
 impl Sampler {
+    /// The sampler for checked options `o` (see [`Options::build`]), its generator seeded with `seed`.
+    pub(crate) fn new(o: &Options, seed: u64) -> Result<Sampler, Error> {
+        let grid = Grid::new(o.width, o.height, o.radius)?;
+        let look_ahead =
+            o.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
+        Ok(Sampler {
+            width: o.width,
+            height: o.height,
+            radius: o.radius,
+            r2: o.radius * o.radius,
+            tries: o.tries,
+            scheme: o.scheme,
+            non_crossing: o.non_crossing && o.scheme == Scheme::Classic,
+            rotation: Rotation::new(o.tries),
+            compass: Compass::new(),
+            grid,
+            positions: Vec::new(),
+            parents: Vec::new(),
+            groups: Vec::new(),
+            active: Vec::new(),
+            headings: Vec::new(),
+            look_ahead,
+            ahead: NO_AHEAD,
+            sink: 0.0,
+            iterations: 0,
+            rng: candidates::Gen::seed_from_u64(seed),
+            near: Box::new(Near::new()),
+        })
+    }
+
     /// One iteration of Bridson's step 2: pick a uniformly random active point, try up to `k`
     /// candidates around it, and accept the first that fits or retire the point. With no points
     /// at all, the first call places a seed uniformly at random instead (group 0).

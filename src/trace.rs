@@ -15,6 +15,7 @@
 /// assert!(t.tried.iter().all(|c| matches!(c.outcome, Outcome::Accepted | Outcome::OutOfBounds | Outcome::TooClose(_))));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Outcome {
     /// It fit and became a point.
     Accepted,
@@ -109,7 +110,7 @@ impl Tracer for NoTrace {
 /// match step {
 ///     Step::Accepted(p) => assert_eq!(t.tried.last().unwrap().outcome, Outcome::Accepted),
 ///     Step::Retired(_) => assert_eq!(t.tried.len(), 30),
-///     Step::Done => unreachable!(),
+///     _ => unreachable!(),
 /// }
 /// ```
 #[derive(Debug, Clone, Default, PartialEq)]

@@ -81,6 +81,7 @@ fn trace_reports_what_rejected_each_candidate() {
                 }
                 Outcome::Accepted => {}
                 Outcome::Crosses(_) => panic!("crossing check is off"),
+                other => unreachable!("a new outcome: {other:?}"),
             }
         }
     }
@@ -140,6 +141,7 @@ fn the_replayed_trace_is_the_step_that_ran() {
                         assert_eq!(t.tried.len(), 30);
                     }
                 }
+                other => unreachable!("a new step kind: {other:?}"),
             }
             crossings += t
                 .tried

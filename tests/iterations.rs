@@ -22,6 +22,7 @@ fn one_seed_takes_exactly_2n_minus_1_iterations() {
                 Step::Accepted(_) => accepted += 1,
                 Step::Retired(_) => retired += 1,
                 Step::Done => break,
+                other => unreachable!("a new step kind: {other:?}"),
             }
             iterations += 1;
         }

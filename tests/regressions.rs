@@ -29,6 +29,7 @@ fn tracer_without_detail_still_sees_rejected_candidates() {
             Step::Retired(_) => retired += 1,
             Step::Accepted(_) => {}
             Step::Done => break,
+            other => unreachable!("a new step kind: {other:?}"),
         }
     }
     assert!(

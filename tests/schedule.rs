@@ -179,7 +179,7 @@ fn check_quota(mut s: Sampler) -> (usize, usize, usize) {
                     _ => assert_eq!(accepted, 1),
                 }
             }
-            (Step::Done, _) => unreachable!(),
+            (other, _) => unreachable!("{other:?}"),
         }
     }
     validate(&s);

@@ -126,6 +126,7 @@ fn recheck(scheme: Scheme, nc: bool, seed: u64) -> usize {
                     Outcome::OutOfBounds => 1,
                     Outcome::TooClose(_) => 2,
                     Outcome::Crosses(_) => 3,
+                    other => unreachable!("a new outcome: {other:?}"),
                 }] += 1;
             }
         }

@@ -23,6 +23,12 @@ export interface SamplerOptions {
   nonCrossing?: boolean;
 }
 
+/**
+ * The whole set in one call: `poissonDisc({ width, height, radius, seed })` fills a sampler
+ * and returns its positions `[x0, y0, x1, y1, …]` as a fresh array the caller owns (no `free`).
+ */
+export function poissonDisc(options: SamplerOptions): Float64Array;
+
 /** What `addSeed` returns. */
 export type SeedResult =
   | { placed: true; index: number }

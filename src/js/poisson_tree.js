@@ -188,3 +188,17 @@ export class Sampler {
   }
 }
 if (Symbol.dispose) Sampler.prototype[Symbol.dispose] = Sampler.prototype.free;
+
+/**
+ * The whole set in one call: the same options as `Sampler`, filled, returned as a fresh
+ * `Float64Array` `[x0, y0, x1, y1, …]` that the caller owns (a copy: no `free()`, no views).
+ */
+export function poissonDisc(options) {
+  const s = new Sampler(options);
+  try {
+    s.fill();
+    return s.positions.slice();
+  } finally {
+    s.free();
+  }
+}

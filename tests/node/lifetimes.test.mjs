@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
-import { initSync, Sampler } from '../../pkg/poisson_tree.js';
+import { initSync, poissonDisc, Sampler } from '../../pkg/poisson_tree.js';
 
 const bytes = readFileSync(new URL('../../pkg/poisson_tree_bg.wasm', import.meta.url));
 const ok = { width: 300, height: 200, radius: 6, seed: 1 };
@@ -82,4 +82,19 @@ test('a sampler the program forgets is freed by the garbage collector', async ()
   }
   const held = wasm.memory.buffer.byteLength;
   assert.ok(held < 8 * each, `wasm memory ${held >> 20} MiB after 40 forgotten samplers of ${each >> 20} MiB`);
+});
+
+test('poissonDisc returns the whole set as an array the caller owns (was: fill() returned a count)', () => {
+  const xy = poissonDisc(ok);
+  const s = new Sampler(ok);
+  s.fill();
+  assert.deepEqual([...xy], [...s.positions], 'the same points as a Sampler with the same seed');
+  s.free();
+  assert.ok(xy.length > 200 && xy.buffer !== wasm.memory.buffer, 'a copy, not a view into wasm memory');
+  // It stays right after wasm memory grows and other samplers reuse the memory.
+  const before = [...xy];
+  poissonDisc({ width: 2000, height: 2000, radius: 2, seed: 2 });
+  assert.deepEqual([...xy], before);
+  assert.throws(() => poissonDisc({ ...ok, radious: 3 }), /has no option "radious"/);
+  assert.throws(() => poissonDisc({ width: 1, height: 1, radius: -1 }), /radius must be/);
 });

@@ -1,5 +1,5 @@
 // A typed consumer: `tsc --noEmit` must accept it against the installed package's types.
-import { init, Sampler, StepKind, snapshot, forEachEdge, type SamplerOptions, type Snapshot } from 'poisson-tree';
+import { init, poissonDisc, Sampler, StepKind, snapshot, forEachEdge, type SamplerOptions, type Snapshot } from 'poisson-tree';
 import { PoissonTreeElement, type PoissonTreeAttributes } from 'poisson-tree/element';
 
 const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
@@ -14,7 +14,8 @@ export async function run(): Promise<number> {
   forEachEdge(s, (x0, y0, x1, y1, group) => { edges += x0 + y0 + x1 + y1 + group > -1 ? 1 : 0; });
   const n: number = s.fill();
   s.free();
-  return n + kind + xs.length + parents.length + copy.positions.length + edges;
+  const all: Float64Array = poissonDisc(options);
+  return all.length + n + kind + xs.length + parents.length + copy.positions.length + edges;
 }
 
 const el: PoissonTreeElement = document.createElement('poisson-tree');

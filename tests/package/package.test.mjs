@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { cpSync, mkdtempSync, readdirSync, rmSync, writeFileSync, mkdirSync } from 'node:fs';
+import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync, mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -53,6 +53,22 @@ async function renders(root, path) {
     await new Promise((ok) => server.close(ok));
   }
 }
+
+/** The ```js blocks of a Markdown file under `heading` (a `## ` section), in order. */
+function jsBlocks(file, heading) {
+  const md = readFileSync(join(repo, file), 'utf8');
+  const section = md.split(/^## /m).find((p) => p.startsWith(heading + '\n'));
+  assert.ok(section, `${file} has no "## ${heading}"`);
+  return [...section.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
+}
+
+test('the README\'s JavaScript example runs as pasted, against the installed tarball', () => {
+  const [block] = jsBlocks('README.md', 'From JavaScript');
+  writeFileSync(join(dir, 'readme.mjs'), block);
+  const out = execFileSync(process.execPath, ['readme.mjs'], { cwd: dir, encoding: 'utf8' });
+  const [points, tree] = out.match(/\d+/g).map(Number);
+  assert.ok(points > 1000 && tree > 1000, out);
+});
 
 test('node 20: import { Sampler, initSync } from "poisson-tree"', () => {
   writeFileSync(join(dir, 'node.mjs'), `
