@@ -13,9 +13,31 @@ export declare class PoissonTreeElement extends HTMLElement {
   static readonly observedAttributes: string[];
   /** The live sampler: read its arrays, do not free it. Null before the wasm module loads. */
   readonly sampler: Sampler | null;
-  /** The colours in use; group g is drawn in palette[g % palette.length]. */
-  readonly palette: string[];
-  readonly state: 'idle' | 'growing' | 'saturated' | 'fading';
+  /** The colours in use; group g is drawn in palette[g % palette.length]. Settable. */
+  get palette(): string[];
+  set palette(v: string[] | string);
+  /** "error": the wasm module failed to load (an `error` event carried the cause). */
+  readonly state: 'idle' | 'growing' | 'saturated' | 'fading' | 'error';
+  // The attributes, reflected: reading gives the value in use (the default when the attribute is
+  // missing or bad); setting writes the attribute; null or undefined removes it.
+  get radius(): number;
+  set radius(v: number | string | null | undefined);
+  get tries(): number;
+  set tries(v: number | string | null | undefined);
+  /** 0: the default pace. */
+  get speed(): number;
+  set speed(v: number | string | null | undefined);
+  get seed(): number | undefined;
+  set seed(v: number | string | null | undefined);
+  get background(): string;
+  set background(v: string | null | undefined);
+  get lineWidth(): number;
+  set lineWidth(v: number | string | null | undefined);
+  get scheme(): 'classic' | 'dense';
+  set scheme(v: 'classic' | 'dense' | null | undefined);
+  get hold(): number;
+  set hold(v: number | string | null | undefined);
+  loop: boolean;
   /** Times the canvas saturated since it was attached. */
   readonly cycles: number;
   /** Set to an array to collect per-frame timings (ms). */
@@ -35,9 +57,15 @@ export declare class PoissonTreeElement extends HTMLElement {
 }
 
 export interface PoissonTreeElementEventMap extends HTMLElementEventMap {
-  /** The canvas is full: nothing more fits. */
+  /** The canvas is full: nothing more fits. Bubbles, and is composed. */
   saturated: Event;
+  /** The wasm module failed to load; `error` is the cause. */
+  error: ErrorEvent;
 }
+
+/** Register every element not yet registered. Importing this module in a browser already does;
+ * on a server (no DOM) importing registers nothing and throws nothing. */
+export function define(): void;
 
 /** The attributes, as an object (for frameworks and typed templates). */
 export interface PoissonTreeAttributes {
@@ -88,7 +116,26 @@ export declare class Spectrum extends ExplainerElement {
   readonly curves: { poisson: number[]; white: number[]; n: number } | null;
 }
 
+/** What JSX accepts on `<poisson-tree>`: its attributes, and any other attribute as usual. */
+export type PoissonTreeJSX = PoissonTreeAttributes & Record<string, unknown>;
+
 declare global {
+  interface HTMLElementEventMap {
+    /** From `<poisson-tree>`: the canvas is full. */
+    saturated: Event;
+  }
+  // JSX (React's global JSX namespace, Preact, Solid and others that read it).
+  namespace JSX {
+    interface IntrinsicElements {
+      'poisson-tree': PoissonTreeJSX;
+      'pt-random-vs-poisson': Record<string, unknown>;
+      'pt-dart-throwing': Record<string, unknown>;
+      'pt-bridson-steps': Record<string, unknown>;
+      'pt-five-seeds': Record<string, unknown>;
+      'pt-voronoi': Record<string, unknown>;
+      'pt-spectrum': Record<string, unknown>;
+    }
+  }
   interface HTMLElementTagNameMap {
     'poisson-tree': PoissonTreeElement;
     'pt-random-vs-poisson': RandomVsPoisson;

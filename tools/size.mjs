@@ -18,7 +18,7 @@ console.log(`element module  ${kb(element)} gzipped (element.js: the hero and ex
 console.log(`element entry   ${kb(element + wasm + glue)} gzipped (${element + wasm + glue} B): element.js plus the sampler entry (target <= 20 KB)`);
 // The demo's hero page (www/index.html) loads only the hero's modules from www/js.
 let hero = 0;
-for (const f of ['poisson-tree.js', 'load.js', 'draw.js', 'attributes.js', 'seeds.js']) {
+for (const f of ['poisson-tree.js', 'load.js', 'draw.js', 'attributes.js', 'seeds.js', 'base.js']) {
   hero += gz((await minify(readFileSync(`www/js/${f}`, 'utf8'), { module: true })).code);
 }
 console.log(`hero page       ${kb(hero + wasm + glue)} gzipped (${kb(hero)} of hero modules, minified, plus the sampler entry)`);

@@ -1,6 +1,6 @@
 // A typed consumer: `tsc --noEmit` must accept it against the installed package's types.
 import { init, poissonDisc, Sampler, StepKind, snapshot, forEachEdge, type SamplerOptions, type Snapshot } from 'poisson-tree';
-import { PoissonTreeElement, type PoissonTreeAttributes } from 'poisson-tree/element';
+import { define, PoissonTreeElement, type PoissonTreeAttributes } from 'poisson-tree/element';
 
 const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
 export async function run(): Promise<number> {
@@ -20,8 +20,16 @@ export async function run(): Promise<number> {
 
 const el: PoissonTreeElement = document.createElement('poisson-tree');
 el.addEventListener('saturated', (e: Event) => el.reset());
+el.addEventListener('error', (e: ErrorEvent) => console.log(e.error));
+document.body.addEventListener('saturated', (e: Event) => e.target);
+el.radius = 6;
+el.loop = true;
+el.palette = ['red', 'blue'];
+const r: number = el.radius + el.tries + el.lineWidth;
+const sch: 'classic' | 'dense' = el.scheme;
+define();
 const placed: number = el.addSeeds(10, 20);
 const attrs: PoissonTreeAttributes = { radius: 8, loop: true, scheme: 'classic' };
 const steps = document.createElement('pt-bridson-steps');
 const kind2: number = steps.step();
-export { placed, attrs, kind2 };
+export { placed, attrs, kind2, r, sch };

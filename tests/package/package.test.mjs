@@ -70,6 +70,18 @@ test('the README\'s JavaScript example runs as pasted, against the installed tar
   assert.ok(points > 1000 && tree > 1000, out);
 });
 
+test('server-side import: "poisson-tree/element" and "poisson-tree" load in node with no DOM (was: HTMLElement is not defined)', () => {
+  // What Next.js, Astro and SvelteKit do when they render a page that imports the element.
+  writeFileSync(join(dir, 'ssr.mjs'), `
+    const el = await import('poisson-tree/element');
+    const core = await import('poisson-tree');
+    el.define(); // registers nothing here, and does not throw
+    console.log([typeof el.PoissonTreeElement, typeof el.BridsonSteps, typeof core.Sampler, typeof globalThis.customElements].join(' '));
+  `);
+  const out = execFileSync(process.execPath, ['ssr.mjs'], { cwd: dir, encoding: 'utf8' });
+  assert.equal(out.trim(), 'function function function undefined');
+});
+
 test('node 20: import { Sampler, initSync } from "poisson-tree"', () => {
   writeFileSync(join(dir, 'node.mjs'), `
     import { readFileSync } from 'node:fs';

@@ -3,8 +3,9 @@
 // pauses off-screen and in hidden tabs, and prefers-reduced-motion (no autoplay).
 import { load } from './load.js';
 import { paint } from './draw.js';
+import { Base } from './base.js';
 
-export class CanvasElement extends HTMLElement {
+export class CanvasElement extends Base {
   /** Set by subclasses that animate: frame(dt) is called while true, visible and not paused. */
   animating = false;
   ctx = null;
@@ -50,6 +51,10 @@ export class CanvasElement extends HTMLElement {
     load().then((Sampler) => {
       this.Sampler = Sampler;
       if (this.isConnected) this.#resize(true);
+    }, (e) => {
+      console.error(`<${this.localName}>: could not load the sampler`, e);
+      this.status.textContent = 'The sampler could not be loaded.';
+      this.dispatchEvent(new ErrorEvent('error', { error: e, message: `could not load the sampler: ${e?.message ?? e}` }));
     });
   }
 

@@ -2,6 +2,7 @@
 // this one module script; each reads the sampler's own state and step reports.
 //   <pt-random-vs-poisson> <pt-dart-throwing> <pt-bridson-steps> <pt-five-seeds> <pt-voronoi> <pt-spectrum>
 import { CanvasElement } from './canvas-element.js';
+import { define } from './base.js';
 import { drawEdges, drawGrid, drawPoints } from './draw.js';
 import { plantCross } from './seeds.js';
 
@@ -408,8 +409,8 @@ class Spectrum extends CanvasElement {
   }
 }
 
-for (const [name, cls] of [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-bridson-steps', BridsonSteps],
-  ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum]]) {
-  if (!customElements.get(name)) customElements.define(name, cls);
-}
+/** The explainer's tags and classes. */
+export const EXPLAINERS = [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-bridson-steps', BridsonSteps],
+  ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum]];
+for (const [name, cls] of EXPLAINERS) define(name, cls);
 export { RandomVsPoisson, DartThrowing, BridsonSteps, FiveSeeds, Voronoi, Spectrum };

@@ -12,6 +12,7 @@ import { load } from './load.js';
 import { drawEdges, paint } from './draw.js';
 import { plantCross } from './seeds.js';
 import * as attr from './attributes.js';
+import { Base, define } from './base.js';
 
 const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
 const BACKGROUND = '#0d1117';
@@ -19,7 +20,7 @@ const FADE_MS = 900;
 const FRAME_BUDGET_MS = 6; // stepping stops within a frame after this much time
 const SATURATE_S = 14; // the default pace fills the canvas in about this long
 
-export class PoissonTreeElement extends HTMLElement {
+export class PoissonTreeElement extends Base {
   static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold'];
 
   #canvas;
@@ -83,7 +84,11 @@ export class PoissonTreeElement extends HTMLElement {
     load().then((Sampler) => {
       this.#Sampler = Sampler;
       if (this.isConnected) this.#layout(true);
-    }, (e) => console.error('<poisson-tree>: could not load the sampler', e));
+    }, (e) => {
+      console.error('<poisson-tree>: could not load the sampler', e);
+      this.#setState('error');
+      this.dispatchEvent(new ErrorEvent('error', { error: e, message: `could not load the sampler: ${e?.message ?? e}` }));
+    });
   }
 
   disconnectedCallback() {
@@ -111,12 +116,32 @@ export class PoissonTreeElement extends HTMLElement {
     return this.#sampler;
   }
 
-  /** The colours in use, indexed by group modulo length. */
+  /** The colours in use, indexed by group modulo length; set an array (or a string) to change them. */
   get palette() {
-    return [...this.#config.palette];
+    return [...(this.#config ?? this.#readConfig()).palette];
   }
 
-  /** "growing", "saturated", "fading" (or "idle" before the first layout). */
+  set palette(v) {
+    this.setAttribute('palette', Array.isArray(v) ? v.join(' ') : String(v));
+  }
+
+  // Attributes reflected as properties: `el.radius = 6` sets the attribute, `el.radius` reads the
+  // value in use (the default when the attribute is missing or bad); null or undefined removes it.
+  static {
+    const props = { radius: 'radius', tries: 'tries', speed: 'speed', seed: 'seed', background: 'background', lineWidth: 'line-width', scheme: 'scheme', hold: 'hold' };
+    for (const [prop, name] of Object.entries(props)) {
+      Object.defineProperty(this.prototype, prop, {
+        get() { return (this.#config ?? this.#readConfig())[prop]; },
+        set(v) { v == null ? this.removeAttribute(name) : this.setAttribute(name, String(v)); },
+      });
+    }
+    Object.defineProperty(this.prototype, 'loop', {
+      get() { return this.hasAttribute('loop'); },
+      set(v) { this.toggleAttribute('loop', Boolean(v)); },
+    });
+  }
+
+  /** "growing", "saturated", "fading"; "idle" before the first layout, "error" if the wasm failed to load. */
   get state() {
     return this.#state;
   }
@@ -261,7 +286,8 @@ export class PoissonTreeElement extends HTMLElement {
   #saturated() {
     this.#setState('saturated');
     this.#cycles++;
-    this.dispatchEvent(new Event('saturated'));
+    // Bubbling and composed: a listener on any ancestor hears it, across shadow roots too.
+    this.dispatchEvent(new Event('saturated', { bubbles: true, composed: true }));
   }
 
   /** Points per second: the attribute, or enough to saturate in about SATURATE_S seconds. */
@@ -317,4 +343,4 @@ export class PoissonTreeElement extends HTMLElement {
   }
 }
 
-if (!customElements.get('poisson-tree')) customElements.define('poisson-tree', PoissonTreeElement);
+define('poisson-tree', PoissonTreeElement);
