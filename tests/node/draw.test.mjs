@@ -63,3 +63,29 @@ test('plantCross places five seeds 1.2r apart from the centre, in one group, ski
   assert.equal(plantCross(fake, 100, 50, 3), 4);
   assert.deepEqual(seeds, [[100, 50, 3], [112, 50, 3], [88, 50, 3], [100, 62, 3], [100, 38, 3]]);
 });
+
+test('drawing costs the same whatever the palette length (was: one pass over the points per colour)', () => {
+  // 3000 points in 3 groups, one chain each; a palette of 3 colours, then of 10,000.
+  const n = 3000, positions = new Float64Array(2 * n), parents = new Int32Array(n), groups = new Uint32Array(n);
+  for (let i = 0; i < n; i++) {
+    positions[2 * i] = i;
+    positions[2 * i + 1] = i % 7;
+    groups[i] = i % 3;
+    parents[i] = i < 3 ? -1 : i - 3;
+  }
+  // The work: context calls, and reads of the group array (the old code read it once per point
+  // per colour: 30 M reads for this palette of 10,000).
+  const cost = (palette) => {
+    const ctx = fakeContext();
+    let reads = 0;
+    const counted = new Proxy(groups, { get: (t, k) => (typeof k === 'string' && /^\d+$/.test(k) && reads++, t[k]) });
+    drawEdges(ctx, positions, parents, counted, 0, n, palette, 1);
+    return { calls: ctx.calls.length, reads };
+  };
+  const small = cost(['#f00', '#0f0', '#00f']);
+  const huge = cost(Array.from({ length: 10000 }, (_, k) => `#${(k % 4096).toString(16).padStart(3, '0')}`));
+  assert.deepEqual(huge, small);
+  assert.ok(small.reads <= 2 * n, `${small.reads} reads of groups for ${n} points`);
+  // One moveTo and lineTo per edge, and a handful of calls per colour and per seed.
+  assert.ok(small.calls < 2 * n + 40, `${small.calls} calls`);
+});

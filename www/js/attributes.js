@@ -1,9 +1,16 @@
 // Attribute parsing shared by the elements. Attributes are data: a bad value falls back to the
-// default with one console warning, never a broken page.
+// default with one console warning (once per element, attribute and value, however often the
+// attributes are read again), never a broken page. Parsing cost is bounded: a value longer than
+// MAX_LENGTH characters, or a palette of more than MAX_COLOURS, is refused before it is parsed.
+
+/** The longest attribute value read, in characters. */
+export const MAX_LENGTH = 4096;
+/** The most colours a palette may have. */
+export const MAX_COLOURS = 256;
 
 /** A number in [min, max] (integer if asked), or the fallback. */
 export function number(el, name, fallback, min, max, integer = false) {
-  const raw = el.getAttribute(name);
+  const raw = read(el, name, fallback);
   if (raw === null || raw.trim() === '') return fallback;
   const v = Number(raw);
   if (Number.isFinite(v) && v >= min && v <= max && (!integer || Number.isInteger(v))) return v;
@@ -13,7 +20,7 @@ export function number(el, name, fallback, min, max, integer = false) {
 
 /** A CSS colour, or the fallback. */
 export function colour(el, name, fallback) {
-  const raw = el.getAttribute(name);
+  const raw = read(el, name, fallback);
   if (raw === null || raw.trim() === '') return fallback;
   if (raw.trim() === 'transparent' || CSS.supports('color', raw.trim())) return raw.trim();
   warn(el, name, raw, 'a CSS colour', fallback);
@@ -22,22 +29,40 @@ export function colour(el, name, fallback) {
 
 /** A list of CSS colours separated by spaces or commas outside parentheses, or the fallback. */
 export function palette(el, name, fallback) {
-  const raw = el.getAttribute(name);
+  const raw = read(el, name, fallback.join(' '));
   if (raw === null || raw.trim() === '') return fallback;
   const parts = raw.match(/[^\s,()]+(\([^)]*\))?/g) ?? [];
-  if (parts.length > 0 && parts.every((c) => CSS.supports('color', c))) return parts;
-  warn(el, name, raw, 'CSS colours separated by spaces', fallback.join(' '));
+  if (parts.length > 0 && parts.length <= MAX_COLOURS && parts.every((c) => CSS.supports('color', c))) return parts;
+  warn(el, name, raw, `up to ${MAX_COLOURS} CSS colours separated by spaces`, fallback.join(' '));
   return fallback;
 }
 
 /** One of `choices`, or the first. */
 export function choice(el, name, choices) {
-  const raw = el.getAttribute(name);
+  const raw = read(el, name, choices[0]);
   if (raw === null || choices.includes(raw)) return raw ?? choices[0];
   warn(el, name, raw, choices.map((c) => `"${c}"`).join(' or '), choices[0]);
   return choices[0];
 }
 
+/** The attribute, or null (with a warning) when it is too long to parse. */
+function read(el, name, fallback) {
+  const raw = el.getAttribute(name);
+  if (raw === null || raw.length <= MAX_LENGTH) return raw;
+  warn(el, name, raw, `at most ${MAX_LENGTH} characters`, fallback);
+  return null;
+}
+
+/** What each element was already warned about: `name=value` keys. */
+const warned = new WeakMap();
+
 function warn(el, name, raw, expected, fallback) {
-  console.warn(`<${el.localName}>: ignoring ${name}="${raw}" (expected ${expected}); using ${fallback}`);
+  let seen = warned.get(el);
+  // Bounded: a page cycling through endless bad values keeps at most 64 short keys an element.
+  if (!seen || seen.size >= 64) warned.set(el, (seen = new Set()));
+  const key = `${name}=${raw.length > 200 ? `${raw.slice(0, 200)}…${raw.length}` : raw}`;
+  if (seen.has(key)) return;
+  seen.add(key);
+  const shown = raw.length > 80 ? `${raw.slice(0, 60)}… (${raw.length} characters)` : raw;
+  console.warn(`<${el.localName}>: ignoring ${name}="${shown}" (expected ${expected}); using ${fallback}`);
 }

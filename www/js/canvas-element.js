@@ -3,7 +3,7 @@
 // pauses off-screen and in hidden tabs, and prefers-reduced-motion (no autoplay).
 import { load } from './load.js';
 import { paint } from './draw.js';
-import { Base } from './base.js';
+import { Base, hostStyles } from './base.js';
 
 export class CanvasElement extends Base {
   /** Set by subclasses that animate: frame(dt) is called while true, visible and not paused. */
@@ -19,6 +19,7 @@ export class CanvasElement extends Base {
   constructor() {
     super();
     const root = this.attachShadow({ mode: 'open' });
+    hostStyles(root);
     this.canvas = document.createElement('canvas');
     Object.assign(this.canvas.style, { display: 'block', width: '100%', flex: '1 1 auto', minHeight: '0' });
     this.controls = document.createElement('div');
@@ -40,7 +41,6 @@ export class CanvasElement extends Base {
   }
 
   connectedCallback() {
-    if (getComputedStyle(this).display === 'inline') this.style.display = 'block';
     const resize = new ResizeObserver(() => this.#resize());
     resize.observe(this.canvas);
     const seen = new IntersectionObserver(([e]) => { this.#visible = e.isIntersecting; this.schedule(); });

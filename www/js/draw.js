@@ -10,29 +10,32 @@ export function colourOf(palette, group) {
 }
 
 /**
- * Draw the parent -> child edges of points [from, to), one path per colour, and a dot for each
- * seed. Cost is proportional to the new points only: the canvas keeps what was drawn before.
+ * Draw the parent -> child edges of points [from, to), one path per colour (in palette order),
+ * and a dot for each seed. Cost is proportional to the new points only, whatever the palette's
+ * length: the edges are bucketed by colour in one pass, and only colours in use are stroked.
+ * The canvas keeps what was drawn before.
  */
 export function drawEdges(ctx, positions, parents, groups, from, to, palette, lineWidth) {
   if (to <= from) return;
   ctx.lineWidth = lineWidth;
   ctx.lineCap = 'round';
-  for (let k = 0; k < palette.length; k++) {
-    let any = false;
-    for (let i = from; i < to; i++) {
+  const buckets = new Map();
+  for (let i = from; i < to; i++) {
+    if (parents[i] < 0) continue;
+    const k = groups[i] % palette.length;
+    const b = buckets.get(k);
+    if (b) b.push(i);
+    else buckets.set(k, [i]);
+  }
+  for (const k of [...buckets.keys()].sort((a, b) => a - b)) {
+    ctx.beginPath();
+    for (const i of buckets.get(k)) {
       const p = parents[i];
-      if (p < 0 || groups[i] % palette.length !== k) continue;
-      if (!any) {
-        ctx.beginPath();
-        any = true;
-      }
       ctx.moveTo(positions[2 * p], positions[2 * p + 1]);
       ctx.lineTo(positions[2 * i], positions[2 * i + 1]);
     }
-    if (any) {
-      ctx.strokeStyle = palette[k];
-      ctx.stroke();
-    }
+    ctx.strokeStyle = palette[k];
+    ctx.stroke();
   }
   for (let i = from; i < to; i++) {
     if (parents[i] >= 0) continue;

@@ -12,7 +12,7 @@ import { load } from './load.js';
 import { drawEdges, paint } from './draw.js';
 import { plantCross } from './seeds.js';
 import * as attr from './attributes.js';
-import { Base, define } from './base.js';
+import { Base, define, hostStyles } from './base.js';
 
 const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
 const BACKGROUND = '#0d1117';
@@ -48,6 +48,7 @@ export class PoissonTreeElement extends Base {
   constructor() {
     super();
     const root = this.attachShadow({ mode: 'open' });
+    hostStyles(root);
     this.#canvas = document.createElement('canvas');
     this.#canvas.setAttribute('part', 'canvas');
     // Styles through the CSSOM: allowed under a strict style-src, unlike inline <style>.
@@ -61,7 +62,6 @@ export class PoissonTreeElement extends Base {
   }
 
   connectedCallback() {
-    if (!this.style.display && getComputedStyle(this).display === 'inline') this.style.display = 'block';
     this.#config = this.#readConfig();
     const resize = new ResizeObserver(() => this.#layout());
     resize.observe(this);
@@ -70,15 +70,22 @@ export class PoissonTreeElement extends Base {
       this.#schedule();
     });
     seen.observe(this);
+    // The element's own document and window (not the module's: it may have been moved into an
+    // iframe). When that document goes away (the iframe removed), stop and free the sampler.
+    const doc = this.ownerDocument, win = doc.defaultView;
     const onVisibility = () => this.#schedule();
-    document.addEventListener('visibilitychange', onVisibility);
+    doc.addEventListener('visibilitychange', onVisibility);
+    // Not for a page kept in the back-forward cache (persisted): it comes back as it was.
+    const onGone = (e) => e.persisted || this.#teardown();
+    win?.addEventListener('pagehide', onGone);
     this.#motion = matchMedia('(prefers-reduced-motion: reduce)');
     const onMotion = () => this.reset();
     this.#motion.addEventListener('change', onMotion);
     this.#observers = [
       () => resize.disconnect(),
       () => seen.disconnect(),
-      () => document.removeEventListener('visibilitychange', onVisibility),
+      () => doc.removeEventListener('visibilitychange', onVisibility),
+      () => win?.removeEventListener('pagehide', onGone),
       () => this.#motion.removeEventListener('change', onMotion),
     ];
     load().then((Sampler) => {
@@ -92,6 +99,11 @@ export class PoissonTreeElement extends Base {
   }
 
   disconnectedCallback() {
+    this.#teardown();
+  }
+
+  /** Stop the loop, drop the observers and free the sampler (removed, or its document gone). */
+  #teardown() {
     cancelAnimationFrame(this.#raf);
     this.#raf = 0;
     this.#observers.forEach((off) => off());
@@ -209,6 +221,9 @@ export class PoissonTreeElement extends Base {
   #layout(force = false) {
     if (!this.#Sampler) return;
     const rect = this.getBoundingClientRect();
+    // Not rendered (hidden, display: none, or collapsed to nothing): keep the tree as it is; the
+    // loop is paused (off-screen) and the next real size decides.
+    if (rect.width === 0 || rect.height === 0) return;
     const w = Math.max(1, Math.round(rect.width));
     const h = Math.max(1, Math.round(rect.height));
     const dpr = Math.min(window.devicePixelRatio || 1, 3);
@@ -299,7 +314,7 @@ export class PoissonTreeElement extends Base {
   }
 
   #running() {
-    return this.#sampler && this.#visible && !this.#paused && document.visibilityState !== 'hidden';
+    return this.#sampler && this.#visible && !this.#paused && this.ownerDocument.visibilityState !== 'hidden';
   }
 
   #schedule() {
@@ -314,6 +329,7 @@ export class PoissonTreeElement extends Base {
 
   #frame(now) {
     this.#raf = 0;
+    if (!this.ownerDocument.defaultView) return this.#teardown();
     if (!this.#running()) return;
     const dt = Math.min(100, Math.max(0, now - this.#last));
     this.#last = now;
