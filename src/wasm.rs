@@ -55,7 +55,8 @@ pub struct JsSampler {
     trace: Option<Trace>,
     /// The last trace as `[x, y, outcome, other]` per candidate, for `traceCandidates`.
     trace_flat: Vec<f64>,
-    /// One row of `nearestMap`, which the wrapper copies out row by row.
+    /// One span of `nearestMap` (at most [`SPAN`] pixels), which the wrapper copies out span by
+    /// span: so the buffer stays at 16 KB whatever the raster, and is never held large.
     row: Vec<u32>,
     /// What `state()` fills.
     state: [f64; STATE],
@@ -63,6 +64,9 @@ pub struct JsSampler {
 
 /// Length of the state block.
 const STATE: usize = 23;
+
+/// The most pixels one `nearestSpan` call computes.
+pub const SPAN: u32 = 4096;
 
 #[wasm_bindgen(js_class = RawSampler)]
 impl JsSampler {
@@ -183,17 +187,18 @@ impl JsSampler {
         self.inner.nearest(x, y).map_or(-1, |i| i as i32)
     }
 
-    /// Row `j` of a `cols × rows` nearest-point raster (pixel centres); returns the address
-    /// of the `cols` indices (`0xFFFFFFFF`: no points), valid until the next call.
-    #[wasm_bindgen(js_name = nearestRow)]
-    pub fn nearest_row(&mut self, j: u32, cols: u32, rows: u32) -> usize {
+    /// Pixels `i0 .. i0 + n` (`n` at most [`SPAN`]) of row `j` of a `cols × rows`
+    /// nearest-point raster (pixel centres); returns the address of the `n` indices
+    /// (`0xFFFFFFFF`: no points), valid until the next call.
+    #[wasm_bindgen(js_name = nearestSpan)]
+    pub fn nearest_span(&mut self, j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize {
         let (sx, sy) = (
             self.inner.width() / f64::from(cols),
             self.inner.height() / f64::from(rows),
         );
         let y = (f64::from(j) + 0.5) * sy;
         self.row.clear();
-        for i in 0..cols {
+        for i in i0..i0.saturating_add(n.min(SPAN)) {
             let x = (f64::from(i) + 0.5) * sx;
             self.row.push(self.inner.nearest(x, y).unwrap_or(NO_PARENT));
         }
@@ -253,5 +258,13 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
             Outcome::Crosses(j) => (3.0, f64::from(j)),
         };
         out.extend_from_slice(&[c.x, c.y, code, other]);
+    }
+}
+
+/// Not exported to JS: for the wasm tests.
+impl JsSampler {
+    /// Capacity of the `nearestSpan` buffer, in pixels.
+    pub fn row_capacity(&self) -> usize {
+        self.row.capacity()
     }
 }

@@ -112,12 +112,14 @@ fn check_gives_each_error_its_code() {
 }
 
 #[wasm_bindgen_test]
-fn nearest_rows_form_the_voronoi_map() {
+fn nearest_spans_form_the_voronoi_map() {
     let mut s = raw(90.0, 60.0, 10.0, 3, CLASSIC);
     s.fill();
     let (pos, _, _) = snapshot(&mut s);
     for j in 0..6 {
-        let row: Vec<u32> = read(s.nearest_row(j, 9, 6) as f64, 9.0);
+        // Each row in two spans, 4 and 5 pixels.
+        let mut row: Vec<u32> = read(s.nearest_span(j, 0, 4, 9, 6) as f64, 4.0);
+        row.extend(read::<u32>(s.nearest_span(j, 4, 5, 9, 6) as f64, 5.0));
         for (i, &k) in row.iter().enumerate() {
             let (x, y) = (i as f64 * 10.0 + 5.0, f64::from(j) * 10.0 + 5.0);
             let d2 = |p: usize| (pos[2 * p] - x).powi(2) + (pos[2 * p + 1] - y).powi(2);
@@ -125,6 +127,16 @@ fn nearest_rows_form_the_voronoi_map() {
             assert_eq!(d2(k as usize), best);
         }
     }
+    // A span never computes more than SPAN pixels, whatever it is asked; the JS wrapper copies
+    // 4096 a call.
+    assert_eq!(
+        poisson_tree::wasm::SPAN,
+        4096,
+        "src/js/poisson_tree.js reads 4096 pixels a span"
+    );
+    let wide = poisson_tree::wasm::SPAN + 100;
+    let _ = s.nearest_span(0, 0, wide, wide, 1);
+    assert!(s.row_capacity() <= poisson_tree::wasm::SPAN as usize);
 }
 
 #[wasm_bindgen_test]

@@ -84,6 +84,7 @@ export class Sampler {
    * nearest point, row by row, into `out` (`cols * rows` long); `0xFFFFFFFF` where there are
    * no points: a Voronoi map.
    */
+  /** At most 4096 × 4096 pixels a call; `out` must be the caller's own array, not a view of wasm memory. */
   nearestMap(cols: number, rows: number, out: Uint32Array): void;
   /** Turn the trace of `step()` on or off (off by default; costs nothing when off). */
   setTracing(on: boolean): void;

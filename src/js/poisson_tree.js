@@ -144,7 +144,13 @@ export class Sampler {
   nearestMap(cols, rows, out) {
     const c = count(cols, 'cols'), r = count(rows, 'rows');
     if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', 'must be a Uint32Array of cols * rows (both >= 1)');
-    for (let j = 0; j < r; j++) out.set(view(Uint32Array, this.#live().nearestRow(j, c, r), c), j * c);
+    // Bounded work (about a second at the cap), and a buffer of the caller's: one in wasm memory
+    // may be the sampler's own array, which the map would overwrite.
+    if (c * r > 16777216) fail('nearestMap', 'maps at most 4096 x 4096 pixels a call: map tiles');
+    if (out.buffer === memory.buffer) fail('out', 'must not be a view of wasm memory: pass a new Uint32Array');
+    const raw = this.#live();
+    // 4096 pixels a call (src/wasm.rs SPAN): the wasm side never holds more.
+    for (let j = 0; j < r; j++) for (let i = 0; i < c; i += 4096) out.set(view(Uint32Array, raw.nearestSpan(j, i, Math.min(4096, c - i), c, r), Math.min(4096, c - i)), j * c + i);
   }
 
   /** Turn the trace of `step()` on or off. */

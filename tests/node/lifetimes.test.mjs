@@ -98,3 +98,26 @@ test('poissonDisc returns the whole set as an array the caller owns (was: fill()
   assert.throws(() => poissonDisc({ ...ok, radious: 3 }), /has no option "radious"/);
   assert.throws(() => poissonDisc({ width: 1, height: 1, radius: -1 }), /radius must be/);
 });
+
+test('nearestMap is bounded: a huge raster is refused, not a trap, and no memory is kept (was: RuntimeError: unreachable, 513 MiB kept)', () => {
+  const s = new Sampler(ok);
+  s.fill();
+  const before = wasm.memory.buffer.byteLength;
+  // Passes every argument check of old: a Uint32Array of exactly cols * rows.
+  assert.throws(() => s.nearestMap(2 ** 30, 1, new Uint32Array(2 ** 30)), { name: 'Error', message: /maps at most 4096 x 4096 pixels a call: map tiles/ });
+  // The sampler is fine afterwards, and a wide raster runs in spans of bounded memory.
+  const wide = new Uint32Array(2 ** 20);
+  s.nearestMap(2 ** 20, 1, wide);
+  assert.ok(wide.every((k) => k < s.length));
+  assert.equal(wasm.memory.buffer.byteLength, before, 'no wasm memory grown for the map');
+  s.free();
+});
+
+test('nearestMap refuses an out that lives in wasm memory (was: the active list overwritten)', () => {
+  const s = new Sampler(ok);
+  s.stepPoints(50);
+  const active = [...s.active];
+  assert.throws(() => s.nearestMap(s.active.length, 1, s.active), { name: 'Error', message: /out must not be a view of wasm memory/ });
+  assert.deepEqual([...s.active], active, 'unchanged');
+  s.free();
+});
