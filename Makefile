@@ -64,7 +64,7 @@ lint: setup
 	cargo clippy --target wasm32-unknown-unknown --lib --test web --features small-alloc -- -D warnings
 
 test-native: setup
-	cargo test --release
+	cargo test --profile test-native
 
 test-wasm: setup
 	cargo test --target wasm32-unknown-unknown --test web --features small-alloc

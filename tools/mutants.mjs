@@ -1,6 +1,6 @@
 // Plants each bug in MUTANTS into the core, one at a time, runs the native suite
-// (`cargo test --release --tests`: unit and integration tests; doc-tests are left out for
-// time), and reports which tests caught it. A bug caught only by the golden hashes counts as
+// (`cargo test --profile test-native --tests`: unit and integration tests; doc-tests are left
+// out for time), and reports which tests caught it. A bug caught only by the golden hashes counts as
 // missed: those hashes fail on any change of output and are re-recorded whenever the stream
 // changes on purpose. Writes docs/mutants.md; exits 1 if a bug is missed.
 //
@@ -77,18 +77,13 @@ const MUTANTS = [
 ];
 
 const GOLDEN = /golden_hash/;
-const env = {
-  ...process.env,
-  CARGO_TARGET_DIR: 'target/mutants',
-  // Same optimisation level as the suite, faster to build: the mutants only need the answers.
-  CARGO_PROFILE_RELEASE_LTO: 'off',
-  CARGO_PROFILE_RELEASE_CODEGEN_UNITS: '16',
-};
+// A target directory of its own, so the mutated builds never mix with the real ones.
+const env = { ...process.env, CARGO_TARGET_DIR: 'target/mutants' };
 
 function runSuite() {
   const t0 = Date.now();
   // One stream, in order: cargo's "Running <binary>" lines go to stderr, the results to stdout.
-  const r = spawnSync('sh', ['-c', 'cargo test --release --tests --no-fail-fast 2>&1'], {
+  const r = spawnSync('sh', ['-c', 'cargo test --profile test-native --tests --no-fail-fast 2>&1'], {
     env, encoding: 'utf8', timeout: 20 * 60 * 1000, maxBuffer: 1 << 28,
   });
   const out = r.stdout ?? '';
@@ -153,7 +148,8 @@ const table = rows.map((r) => `| ${r.n} | ${r.what} | \`${r.file}\` | ${r.verdic
 const md = `# Planted bugs (\`make mutants\`)
 
 \`tools/mutants.mjs\` plants each bug below into the core, one at a time, runs the native suite
-(\`cargo test --release --tests\`, unit and integration tests, no doc-tests), and lists the tests
+(\`cargo test --profile test-native --tests\`: release optimisation without LTO; unit and
+integration tests, no doc-tests), and lists the tests
 that failed. A bug that only the golden hashes catch counts as missed: they fail on any change
 of output and are re-recorded whenever the stream changes on purpose.
 

@@ -124,3 +124,32 @@ test('no size at all degrades quietly, and a later size starts the tree', async 
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('every element renders or degrades quietly at any size, past the canvas limits too (was: uncaught errors, blank figures)', async () => {
+  const { page, context, problems } = await open(env, 'misuse-sizes.html', {
+    body: `<!doctype html><meta charset="utf-8"><body>
+<script type="module" src="/js/poisson-tree.js"></script><script type="module" src="/js/explain.js"></script>`,
+  });
+  const tags = ['poisson-tree', 'pt-random-vs-poisson', 'pt-dart-throwing', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum'];
+  const sizes = [[0, 0], [1, 1], [8, 400], [400, 60], [4000, 3000], [70000, 50]];
+  const seen = await page.evaluate(async ({ tags, sizes }) => {
+    const out = [];
+    for (const tag of tags) {
+      for (const [w, h] of sizes) {
+        const el = document.createElement(tag);
+        Object.assign(el.style, { width: `${w}px`, height: `${h}px` });
+        document.body.append(el);
+        await new Promise((r) => setTimeout(r, 250));
+        const c = el.shadowRoot.querySelector('canvas');
+        out.push({ tag, w, h, cw: c.width, ch: c.height });
+        el.remove();
+      }
+    }
+    return out;
+  }, { tags, sizes });
+  for (const s of seen) {
+    assert.ok(s.cw <= 16384 && s.ch <= 16384 && s.cw * s.ch <= 2 ** 25, `${s.tag} at ${s.w}x${s.h}: a ${s.cw}x${s.ch} canvas`);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -26,3 +26,24 @@ export function hostStyles(root) {
   }
   root.adoptedStyleSheets = [sheet];
 }
+
+/** Browsers refuse canvases past about 32767 px a side or 268 M px (Chromium), and each backing
+ * pixel costs 4 bytes: the backing store stays within these, sharpness giving way first. */
+export const MAX_SIDE = 16384;
+export const MAX_AREA = 2 ** 25;
+
+const capped = new WeakSet();
+
+/**
+ * The backing-store scale for a `w`×`h` CSS-px canvas: devicePixelRatio (at most 3), lowered so
+ * the canvas stays within MAX_SIDE and MAX_AREA. Warns once per element when it had to lower it.
+ */
+export function backingScale(el, w, h, dpr) {
+  const want = Math.min(dpr || 1, 3);
+  const fit = Math.min(want, MAX_SIDE / w, MAX_SIDE / h, Math.sqrt(MAX_AREA / (w * h)));
+  if (fit < want && !capped.has(el)) {
+    capped.add(el);
+    console.warn(`<${el.localName}>: a ${w}x${h} canvas at ${want}x would pass the browser's canvas limits; drawing it at ${fit.toFixed(3)}x`);
+  }
+  return fit;
+}

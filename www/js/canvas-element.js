@@ -3,7 +3,7 @@
 // pauses off-screen and in hidden tabs, and prefers-reduced-motion (no autoplay).
 import { load } from './load.js';
 import { paint } from './draw.js';
-import { Base, hostStyles } from './base.js';
+import { Base, backingScale, hostStyles } from './base.js';
 
 export class CanvasElement extends Base {
   /** Set by subclasses that animate: frame(dt) is called while true, visible and not paused. */
@@ -15,6 +15,8 @@ export class CanvasElement extends Base {
   #last = 0;
   #visible = true;
   #offs = [];
+  /** The message of the error that stopped the figure, if one did. */
+  #broken = null;
 
   constructor() {
     super();
@@ -68,15 +70,35 @@ export class CanvasElement extends Base {
   #resize(force = false) {
     if (!this.Sampler) return;
     const r = this.canvas.getBoundingClientRect();
+    // Not rendered (hidden, or no room at all): keep the figure as it is until there is a size.
+    if (r.width === 0 || r.height === 0) return;
     const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
     if (!force && w === this.size.w && h === this.size.h) return;
-    const dpr = Math.min(devicePixelRatio || 1, 3);
+    const dpr = backingScale(this, w, h, devicePixelRatio);
     this.canvas.width = Math.round(w * dpr);
     this.canvas.height = Math.round(h * dpr);
     this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     this.size = { w, h };
-    this.layout();
+    this.#guard(() => this.layout());
     this.schedule();
+  }
+
+  /**
+   * Run a subclass's `layout` or `frame`. A figure given a size it cannot use (a few pixels, or
+   * one that needs more grid cells than the sampler allows) stops and says so, once, instead of
+   * throwing on every frame; the next size tries again.
+   */
+  #guard(f) {
+    try {
+      f();
+      this.#broken = null;
+    } catch (e) {
+      this.animating = false;
+      this.clear();
+      this.status.textContent = `This figure cannot be drawn at ${this.size.w}×${this.size.h} px.`;
+      if (this.#broken !== e.message) console.warn(`<${this.localName}>: ${e.message}`);
+      this.#broken = e.message;
+    }
   }
 
   /** (Re)build for the current size: subclasses override. */
@@ -95,7 +117,7 @@ export class CanvasElement extends Base {
     const dt = Math.min(100, t - this.#last);
     this.#last = t;
     if (!this.animating || !this.#visible || document.visibilityState === 'hidden') return;
-    this.frame(dt);
+    this.#guard(() => this.frame(dt));
     this.schedule();
   }
 

@@ -12,7 +12,7 @@ import { load } from './load.js';
 import { drawEdges, paint } from './draw.js';
 import { plantCross } from './seeds.js';
 import * as attr from './attributes.js';
-import { Base, define, hostStyles } from './base.js';
+import { Base, backingScale, define, hostStyles } from './base.js';
 
 const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
 const BACKGROUND = '#0d1117';
@@ -226,7 +226,7 @@ export class PoissonTreeElement extends Base {
     if (rect.width === 0 || rect.height === 0) return;
     const w = Math.max(1, Math.round(rect.width));
     const h = Math.max(1, Math.round(rect.height));
-    const dpr = Math.min(window.devicePixelRatio || 1, 3);
+    const dpr = backingScale(this, w, h, devicePixelRatio);
     if (!force && w === this.#size.w && h === this.#size.h && dpr === this.#size.dpr) return;
     this.#size = { w, h, dpr };
     this.#canvas.width = Math.round(w * dpr);
