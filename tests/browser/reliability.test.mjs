@@ -125,9 +125,11 @@ test('attributes are data: markup and script in values change nothing but a warn
     const evil = ['<img src=x onerror="window.__pwned=true">', '"><script>window.__pwned=true</script>', 'javascript:window.__pwned=true', '${window.__pwned=true}'];
     for (const v of evil) for (const a of ['palette', 'background', 'radius', 'scheme', 'seed']) el.setAttribute(a, v);
     await new Promise((ok) => setTimeout(ok, 200));
-    return { pwned: window.__pwned, children: el.shadowRoot.children.length, tag: el.shadowRoot.firstElementChild.localName };
+    // The shadow tree is still exactly the element's own: a layer holding the canvas, nothing more.
+    const all = [...el.shadowRoot.querySelectorAll('*')].map((e) => e.localName);
+    return { pwned: window.__pwned, all };
   });
-  assert.deepEqual(result, { pwned: false, children: 1, tag: 'canvas' });
+  assert.deepEqual(result, { pwned: false, all: ['div', 'canvas'] });
   assert.deepEqual(problems, []);
   await context.close();
 });

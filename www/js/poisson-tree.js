@@ -9,7 +9,7 @@
 // saturated canvas holds before a loop fades it, 0-60, 2.5).
 // API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
 import { load } from './load.js';
-import { drawEdges, paint } from './draw.js';
+import { colourOf, drawEdges, paint } from './draw.js';
 import { plantCross } from './seeds.js';
 import * as attr from './attributes.js';
 import { Base, backingScale, define, hostStyles } from './base.js';
@@ -25,6 +25,8 @@ export class PoissonTreeElement extends Base {
 
   #canvas;
   #ctx;
+  /** Holds the canvas and, above it, the brief rings of clicks that found no room. */
+  #layer;
   #Sampler = null;
   #sampler = null;
   #config = null;
@@ -53,7 +55,10 @@ export class PoissonTreeElement extends Base {
     this.#canvas.setAttribute('part', 'canvas');
     // Styles through the CSSOM: allowed under a strict style-src, unlike inline <style>.
     Object.assign(this.#canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'manipulation' });
-    root.append(this.#canvas);
+    this.#layer = document.createElement('div');
+    Object.assign(this.#layer.style, { position: 'relative', width: '100%', height: '100%', overflow: 'hidden' });
+    this.#layer.append(this.#canvas);
+    root.append(this.#layer);
     this.#ctx = this.#canvas.getContext('2d');
     this.#canvas.addEventListener('pointerdown', (e) => {
       const rect = this.#canvas.getBoundingClientRect();
@@ -182,9 +187,11 @@ export class PoissonTreeElement extends Base {
   }
 
   /**
-   * Five seeds in a small cross at (x, y) (CSS pixels), one new colour; children inherit it.
-   * Seeds closer than `radius` to a point are skipped. On a saturated canvas the click starts a
-   * fresh canvas from that spot. Returns how many seeds were placed.
+   * Five seeds in a small cross at (x, y) (CSS pixels), in a new colour that no point near the
+   * spot has; children inherit it. Seeds closer than `radius` to a point are skipped; where none
+   * fits (grown canvas), a ring in that colour shows the click and fades, and no colour is used
+   * up. On a saturated canvas the click starts a fresh canvas from that spot. Returns how many
+   * seeds were placed.
    */
   addSeeds(x, y) {
     const s = this.#sampler;
@@ -193,10 +200,44 @@ export class PoissonTreeElement extends Base {
       s.reset();
       this.#begin(false);
     }
-    const placed = plantCross(s, x, y, ++this.#group);
+    const group = this.#newGroup(x, y);
+    const placed = plantCross(s, x, y, group);
+    if (placed === 0) {
+      this.#ring(x, y, group);
+      return 0;
+    }
+    this.#group = group;
     if (this.#reduced()) this.#finishNow();
     else this.#schedule();
     return placed;
+  }
+
+  /**
+   * The next group whose colour no point within 8r of (x, y) has, so that a new region does not
+   * grow into one of its own colour (the palette cycles). One pass over the points: a click's
+   * cost, not a frame's.
+   */
+  #newGroup(x, y) {
+    const s = this.#sampler, n = this.#config.palette.length;
+    const P = s.positions, g = s.groups, reach2 = (8 * s.radius) ** 2;
+    const near = new Set();
+    for (let i = 0; i < s.length; i++) if ((P[2 * i] - x) ** 2 + (P[2 * i + 1] - y) ** 2 < reach2) near.add(g[i] % n);
+    for (let k = this.#group + 1; k <= this.#group + n; k++) if (!near.has(k % n)) return k;
+    return this.#group + 1;
+  }
+
+  /** A ring at (x, y) that grows and fades (only fades, with reduced motion): "no room here". */
+  #ring(x, y, group) {
+    const d = 6 * this.#config.radius;
+    const ring = document.createElement('div');
+    ring.setAttribute('part', 'ring');
+    Object.assign(ring.style, {
+      position: 'absolute', left: `${x - d / 2}px`, top: `${y - d / 2}px`, width: `${d}px`, height: `${d}px`,
+      boxSizing: 'border-box', borderRadius: '50%', border: `2px solid ${colourOf(this.#config.palette, group)}`, pointerEvents: 'none',
+    });
+    this.#layer.append(ring);
+    const keys = this.#reduced() ? [{ opacity: 1 }, { opacity: 0 }] : [{ transform: 'scale(0.25)', opacity: 1 }, { transform: 'scale(1)', opacity: 0 }];
+    ring.animate(keys, { duration: 700, easing: 'ease-out' }).onfinish = () => ring.remove();
   }
 
   #readConfig() {
@@ -257,7 +298,11 @@ export class PoissonTreeElement extends Base {
     this.#begin();
   }
 
-  /** Start a cycle on the current sampler: clear, then grow (from a random seed if `seed`). */
+  /**
+   * Start a cycle on the current sampler: clear, then grow from a random seed; or, without
+   * `seed`, wait for the caller's seeds (a click), which then grow (or, with reduced motion,
+   * finish) from there. Filling now would put a random seed first and leave the click no room.
+   */
   #begin(seed = true) {
     const { w, h, dpr } = this.#size;
     this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -265,7 +310,8 @@ export class PoissonTreeElement extends Base {
     this.#drawn = 0;
     this.#carry = 0;
     this.#setState('growing');
-    if (seed) this.#sampler.step(); // the first step places the random seed
+    if (!seed) return;
+    this.#sampler.step(); // the first step places the random seed
     if (this.#reduced()) this.#finishNow();
     else this.#schedule();
   }

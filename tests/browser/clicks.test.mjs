@@ -1,0 +1,92 @@
+// The hero's clicks (issue 11): each is seen, none silently does nothing.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+const BODY = `<!doctype html><meta charset="utf-8"><body><script type="module" src="/js/poisson-tree.js"></script>`;
+
+async function hero(name, attrs, options = {}) {
+  const o = await open(env, name, { body: BODY, ...options });
+  await o.page.evaluate((attrs) => {
+    const el = document.createElement('poisson-tree');
+    Object.assign(el.style, { width: '600px', height: '360px' });
+    for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+    document.body.style.margin = '0';
+    document.body.append(el);
+    window.el = el;
+  }, attrs);
+  await o.page.waitForFunction(() => el.sampler?.length > 0, null, { timeout: 15000 });
+  return o;
+}
+
+test('reduced motion: a click plants the clicked colour (was: regrown in the first colour, the cross rejected)', async () => {
+  const { page, context, problems } = await hero('clicks-reduced.html', { seed: '2' }, { reducedMotion: 'reduce' });
+  assert.equal(await page.evaluate(() => el.state), 'saturated');
+  await page.mouse.click(300, 180);
+  const got = await page.evaluate(() => {
+    const g = [...el.sampler.groups];
+    return { state: el.state, n: g.length, groups: [...new Set(g)], seedsAt0: el.sampler.parents[0] };
+  });
+  assert.equal(got.state, 'saturated', 'finished at once');
+  assert.ok(got.n > 500);
+  assert.equal(got.groups.length, 1, 'one region: the click');
+  assert.ok(got.groups[0] >= 1, `the click's group, not the automatic seed's 0 (${got.groups})`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a click on grown canvas shows a ring and uses no colour (was: nothing happened)', async () => {
+  const { page, context, problems } = await hero('clicks-grown.html', { seed: '5', speed: '20000' });
+  await page.waitForFunction(() => el.sampler.length > 800, null, { timeout: 15000 });
+  const got = await page.evaluate(() => {
+    el.pause();
+    // The first seed's spot: long since packed.
+    const [x, y] = el.sampler.positions;
+    const placed = el.addSeeds(x, y);
+    const ring = el.shadowRoot.querySelector('[part=ring]');
+    const next = el.addSeeds(598, 2) > 0 ? el.sampler.groups[el.sampler.length - 1] : null;
+    return { placed, ring: !!ring, animating: ring?.getAnimations().length, colour: ring && getComputedStyle(ring).borderTopColor, next };
+  });
+  assert.equal(got.placed, 0);
+  assert.ok(got.ring && got.animating === 1, 'a ring, animating');
+  assert.match(got.colour, /^rgb/);
+  // The failed click took no group: the next one that lands is group 1 or the next free colour.
+  if (got.next !== null) assert.ok(got.next >= 1 && got.next <= 7, `next group ${got.next}`);
+  await page.waitForTimeout(900);
+  assert.equal(await page.evaluate(() => el.shadowRoot.querySelectorAll('[part=ring]').length), 0, 'the ring is gone');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a new colour differs from the colours near the click (was: the palette cycled, neighbours could match)', async () => {
+  // Three colours: plain cycling would soon give a click the colour of a region beside it.
+  const { page, context, problems } = await hero('clicks-colours.html', { seed: '9', radius: '6', palette: 'red lime blue' });
+  const clashes = await page.evaluate(() => {
+    // Paused, and grown by hand between clicks: the same run whatever the machine's load.
+    el.pause();
+    const s = () => el.sampler, L = el.palette.length;
+    const out = [];
+    let landed = 0;
+    for (let k = 0; k < 20; k++) {
+      const x = 40 + ((k * 173) % 520), y = 30 + ((k * 97) % 300);
+      const P = s().positions, g = s().groups, r = s().radius;
+      const near = new Set();
+      for (let i = 0; i < s().length; i++) if ((P[2 * i] - x) ** 2 + (P[2 * i + 1] - y) ** 2 < (8 * r) ** 2) near.add(g[i] % L);
+      const before = s().length;
+      if (el.addSeeds(x, y) === 0) continue;
+      landed++;
+      const colour = s().groups[before] % L;
+      if (near.has(colour) && near.size < L) out.push({ k, colour, near: [...near] });
+      s().stepPoints(80);
+    }
+    return { out, landed };
+  });
+  assert.ok(clashes.landed >= 10, `${clashes.landed} clicks landed`);
+  assert.deepEqual(clashes.out, []);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
