@@ -90,3 +90,37 @@ test('a new colour differs from the colours near the click (was: the palette cyc
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the keyboard plants seeds too: focus the hero, press Enter (was: mouse only)', async () => {
+  const { page, context, problems } = await hero('clicks-keys.html', { seed: '3' });
+  await page.evaluate(() => el.pause());
+  await page.keyboard.press('Tab');
+  const focused = await page.evaluate(() => el.shadowRoot.activeElement?.localName);
+  assert.equal(focused, 'canvas', 'Tab reaches the canvas');
+  let planted = 0;
+  for (let i = 0; i < 5; i++) {
+    const before = await page.evaluate(() => el.sampler.length);
+    await page.keyboard.press(i % 2 ? ' ' : 'Enter');
+    const got = await page.evaluate((n) => ({ n: el.sampler.length - n, rings: el.shadowRoot.querySelectorAll('[part=ring]').length }), before);
+    assert.ok(got.n > 0 || got.rings > 0, `press ${i}: no seeds and no ring`);
+    planted += got.n;
+  }
+  assert.ok(planted > 0, 'some presses planted seeds');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('every canvas on both pages has a role and a label saying what it shows (was: none)', async () => {
+  for (const path of ['index.html', 'explain.html']) {
+    const { page, context, problems } = await open(env, path);
+    const labels = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot)
+      .flatMap((e) => [...e.shadowRoot.querySelectorAll('canvas')].map((c) => ({ tag: e.localName, role: c.getAttribute('role'), label: c.getAttribute('aria-label') ?? '' }))));
+    assert.ok(labels.length >= 1, path);
+    for (const l of labels) {
+      assert.equal(l.role, 'img', `${path} ${l.tag}`);
+      assert.ok(l.label.length > 40, `${path} ${l.tag}: "${l.label}"`);
+    }
+    assert.deepEqual(problems, []);
+    await context.close();
+  }
+});

@@ -136,3 +136,26 @@ test('each element works alone in a page with one module script', async () => {
     await context.close();
   }
 });
+
+test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never resets (was: the status wrapped, the canvas shrank, the figure restarted)', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  await page.goto(`${env.url}/explain.html`);
+  const name = 'pt-bridson-steps';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const step = page.locator(`${name} button`, { hasText: 'Step' });
+  const first = await on(page, name, 'return { s: el.sampler, h: el.canvas.getBoundingClientRect().height }');
+  for (let i = 1; i <= 12; i++) {
+    await step.tap();
+    await page.waitForTimeout(60); // room for a resize to land, were there one
+    const now = await on(page, name, 'return { it: el.sampler.iterations, h: el.canvas.getBoundingClientRect().height, text: el.status.textContent }');
+    assert.equal(now.it, i, `tap ${i}: ${now.text}`);
+    assert.equal(now.h, first.h, `tap ${i}: the canvas changed height`);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -24,13 +24,18 @@ export class CanvasElement extends Base {
     hostStyles(root);
     this.canvas = document.createElement('canvas');
     Object.assign(this.canvas.style, { display: 'block', width: '100%', flex: '1 1 auto', minHeight: '0' });
+    // What the figure shows, for screen readers (each figure's static `label`).
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', this.constructor.label ?? 'A figure of the explainer');
     this.controls = document.createElement('div');
     this.controls.setAttribute('part', 'controls');
     Object.assign(this.controls.style, { display: 'flex', flexWrap: 'wrap', gap: '0.5rem', alignItems: 'center', padding: '0.4rem 0', font: '14px system-ui, sans-serif' });
     this.status = document.createElement('output');
     this.status.setAttribute('part', 'status');
     this.status.setAttribute('aria-live', 'polite');
-    Object.assign(this.status.style, { font: '13px ui-monospace, monospace', minHeight: '1.2em', display: 'block' });
+    // A fixed height (three lines, the rest clipped): the figure's size must never depend on the
+    // length of its own text, or a longer status would shrink the canvas and re-lay the figure.
+    Object.assign(this.status.style, { font: '13px/1.3 ui-monospace, monospace', height: '3.9em', overflow: 'hidden', display: 'block' });
     const box = document.createElement('div');
     Object.assign(box.style, { display: 'flex', flexDirection: 'column', height: '100%' });
     box.append(this.canvas, this.controls, this.status);
@@ -141,6 +146,8 @@ export class CanvasElement extends Base {
     const input = document.createElement('input');
     Object.assign(input, { type: 'range', min, max, step, value });
     const shown = document.createElement('span');
+    // Wide enough for any value, so the controls never re-wrap as it changes.
+    Object.assign(shown.style, { display: 'inline-block', minWidth: `${String(max).length + 2}ch` });
     shown.textContent = String(value);
     input.addEventListener('input', () => { shown.textContent = input.value; onInput(Number(input.value)); });
     text.textContent = `${label} `;

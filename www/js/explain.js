@@ -27,6 +27,7 @@ function label(ctx, text, x, y, colour = INK) {
 
 /** 1. The same number of points, white noise left and Poisson right. */
 class RandomVsPoisson extends CanvasElement {
+  static label = 'Two panels with the same number of points: on the left uniformly random points, which clump and leave gaps; on the right a Poisson-disc set, evenly spread.';
   counts = { random: 0, poisson: 0 };
   #roll = 1;
   constructor() {
@@ -57,6 +58,7 @@ class RandomVsPoisson extends CanvasElement {
 
 /** 2. Dart throwing, live, against Bridson's count for the same domain and radius. */
 class DartThrowing extends CanvasElement {
+  static label = 'Dart throwing: random darts land one after another; a dart closer than r to an accepted point is rejected, more and more often as the square fills.';
   stats = { attempts: 0, accepted: 0, checks: 0 };
   bridson = null;
   #pts = [];
@@ -123,6 +125,7 @@ class DartThrowing extends CanvasElement {
 
 /** 3. Bridson, step by step: grid, active list, annulus, candidates, the 5×5 window. */
 class BridsonSteps extends CanvasElement {
+  static label = "Bridson's algorithm step by step: the background grid, the active points, the annulus around the active point, each candidate accepted or rejected, and the 5 by 5 block of cells checked.";
   sampler = null;
   #r = 24;
   #k = 30;
@@ -217,6 +220,7 @@ class BridsonSteps extends CanvasElement {
 
 /** 4. The hero's click on a small canvas with the grid visible. */
 class FiveSeeds extends CanvasElement {
+  static label = 'Five seeds in a cross per click, each click a new colour; the coloured regions grow until they meet.';
   sampler = null;
   #group = 0;
   #drawn = 0;
@@ -260,6 +264,7 @@ class FiveSeeds extends CanvasElement {
 
 /** 5. Voronoi cells of Poisson and white-noise points, computed in wasm through the grid. */
 class Voronoi extends CanvasElement {
+  static label = 'Voronoi cells of drifting points: random points on one side, Poisson-disc points on the other, with histograms of the cell areas.';
   panels = [];
   #t = 0;
   constructor() {
@@ -343,6 +348,7 @@ class Voronoi extends CanvasElement {
 
 /** 6. Radially averaged power spectrum of Poisson vs white-noise sets on the unit square. */
 class Spectrum extends CanvasElement {
+  static label = 'Radially averaged power spectra of random points, flat, and of Poisson-disc points, with a hole at low frequencies.';
   curves = null;
   #roll = 1;
   constructor() {

@@ -64,6 +64,15 @@ export class PoissonTreeElement extends Base {
       const rect = this.#canvas.getBoundingClientRect();
       this.addSeeds(e.clientX - rect.left, e.clientY - rect.top);
     });
+    // From the keyboard: focus the canvas, Enter or Space plants a cross at a random spot.
+    this.#canvas.tabIndex = 0;
+    this.#canvas.setAttribute('role', 'img');
+    this.#canvas.setAttribute('aria-label', 'A tree of evenly spaced points growing from seeds, each region its own colour. Click, tap, or press Enter to plant five seeds in a new colour.');
+    this.#canvas.addEventListener('keydown', (e) => {
+      if (e.key !== 'Enter' && e.key !== ' ') return;
+      e.preventDefault();
+      this.addSeeds(Math.random() * this.#size.w, Math.random() * this.#size.h);
+    });
   }
 
   connectedCallback() {
