@@ -124,3 +124,16 @@ test('every canvas on both pages has a role and a label saying what it shows (wa
     await context.close();
   }
 });
+
+test('on a phone the hero page says "tap", and its text panel keeps clear of the edges and most of the screen (was: 28 %, flush right, "Click")', async () => {
+  const { page, context, problems } = await open(env, 'index.html', { viewport: { width: 390, height: 844 } });
+  const box = await page.evaluate(() => {
+    const p = document.querySelector('.hero-text'), r = p.getBoundingClientRect();
+    return { left: r.left, right: innerWidth - r.right, bottom: innerHeight - r.bottom, share: r.height / innerHeight, text: p.textContent };
+  });
+  assert.ok(box.left >= 8 && box.right >= 8 && box.bottom >= 8, JSON.stringify(box));
+  assert.ok(box.share <= 0.25, `the panel takes ${(100 * box.share).toFixed(0)} % of the screen`);
+  assert.match(box.text, /tap/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
