@@ -159,3 +159,21 @@ test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never res
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a live status changes at most a few times a second while its figure animates (was: every frame)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-dart-throwing';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const changes = await on(page, name, `
+    return new Promise((done) => {
+      let n = 0;
+      const watch = new MutationObserver(() => n++);
+      watch.observe(el.status, { childList: true, characterData: true, subtree: true });
+      setTimeout(() => { watch.disconnect(); done({ n, animating: el.animating }); }, 2000);
+    });`);
+  assert.ok(changes.animating, 'the figure animated throughout');
+  assert.ok(changes.n >= 2 && changes.n <= 10, `${changes.n} changes in 2 s`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -129,6 +129,33 @@ export class CanvasElement extends Base {
   /** One animation frame: subclasses override. */
   frame() {}
 
+  #said = 0;
+  #pending = null;
+
+  /**
+   * Set the status line. It is a live region (screen readers read each change), so while the
+   * figure animates at most four changes a second reach the page, the last one always; a still
+   * figure (a Step, a Re-roll) shows its text at once.
+   */
+  say(text) {
+    const now = performance.now();
+    if (!this.animating || now - this.#said >= 250) {
+      this.status.textContent = text;
+      this.#said = now;
+      this.#pending = null;
+      return;
+    }
+    if (this.#pending === null) {
+      setTimeout(() => {
+        if (this.#pending === null) return;
+        this.status.textContent = this.#pending;
+        this.#said = performance.now();
+        this.#pending = null;
+      }, 250 - (now - this.#said));
+    }
+    this.#pending = text;
+  }
+
   /** A labelled button. */
   button(label, onClick) {
     const b = document.createElement('button');

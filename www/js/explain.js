@@ -51,7 +51,7 @@ class RandomVsPoisson extends CanvasElement {
     label(this.ctx, 'random (white noise)', 8, 16);
     label(this.ctx, 'Poisson disc (blue noise)', w / 2 + 12, 16);
     this.counts = { random: n, poisson: n };
-    this.status.textContent = `${n} points on each side, r = ${r.toFixed(1)} px`;
+    this.say(`${n} points on each side, r = ${r.toFixed(1)} px`);
     s.free();
   }
 }
@@ -118,8 +118,8 @@ class DartThrowing extends CanvasElement {
   }
   #report() {
     const b = this.bridson, st = this.stats;
-    this.status.textContent = `darts ${st.attempts} · accepted ${st.accepted} · rejected lately ${(100 * this.rejectionRate).toFixed(1)}% · distance checks ${st.checks}` +
-      (b ? `  |  Bridson: ${b.points} points in ${b.iterations} steps, ${b.candidates} candidates, each checked against at most 16 grid cells` : '');
+    this.say(`darts ${st.attempts} · accepted ${st.accepted} · rejected lately ${(100 * this.rejectionRate).toFixed(1)}% · distance checks ${st.checks}` +
+      (b ? `  |  Bridson: ${b.points} points in ${b.iterations} steps, ${b.candidates} candidates, each checked against 16 of the 5×5 grid cells around it` : ''));
   }
 }
 
@@ -214,7 +214,7 @@ class BridsonSteps extends CanvasElement {
     }
     const what = !last ? 'press Step' : last.kind === 1 ? (last.active < 0 ? `placed the first seed #${last.index}` : `accepted #${last.index} after ${last.candidates.length / 4} candidates`)
       : last.kind === 2 ? `retired #${last.index} after ${last.candidates.length / 4} misses` : 'done: saturated';
-    this.status.textContent = `points ${n} · active ${act.length} · steps ${s.iterations} · ${what}`;
+    this.say(`points ${n} · active ${act.length} · steps ${s.iterations} · ${what}`);
   }
 }
 
@@ -241,7 +241,7 @@ class FiveSeeds extends CanvasElement {
     this.clear();
     drawGrid(this.ctx, this.sampler.cellSize, this.size.w, this.size.h, DIM);
     label(this.ctx, 'click to plant five seeds', 8, 16, '#8b949e');
-    this.status.textContent = 'points 0 · colours 0';
+    this.say('points 0 · colours 0');
   }
   /** Five seeds in a cross at (x, y), one new colour. Returns how many were placed. */
   plant(x, y) {
@@ -258,7 +258,7 @@ class FiveSeeds extends CanvasElement {
     const s = this.sampler;
     drawEdges(this.ctx, s.positions, s.parents, s.groups, this.#drawn, s.length, PALETTE, 2);
     this.#drawn = s.length;
-    this.status.textContent = `points ${s.length} · colours ${this.#group} · active ${s.active.length}`;
+    this.say(`points ${s.length} · colours ${this.#group} · active ${s.active.length}`);
   }
 }
 
@@ -342,7 +342,7 @@ class Voronoi extends CanvasElement {
       p.spread = sd;
       label(ctx, `${p.name}: cell area spread ${(100 * sd).toFixed(0)}% of the mean`, p.x0 + 4, p.ph + 12);
     }
-    this.status.textContent = this.panels.map((p) => `${p.name} ${p.grid.length} cells`).join(' · ');
+    this.say(this.panels.map((p) => `${p.name} ${p.grid.length} cells`).join(' · '));
   }
 }
 
@@ -411,7 +411,7 @@ class Spectrum extends CanvasElement {
     label(ctx, 'white noise: flat at 1', pad + 4, Y(1) - 6, '#8b949e');
     label(ctx, 'Poisson disc: a hole at low frequencies, a peak near 1/r', pad + 4, 16, '#48dbfb');
     label(ctx, 'radial frequency |f| →', w - pad - 150, h - 8, '#8b949e');
-    this.status.textContent = `${this.curves.n} points per set, 4 sets each, periodogram |Σ e^(-2πi f·x)|²/N radially averaged`;
+    this.say(`${this.curves.n} points per set, 4 sets each, periodogram |Σ e^(-2πi f·x)|²/N radially averaged`);
   }
 }
 
