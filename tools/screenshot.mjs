@@ -1,6 +1,8 @@
 // `make picture`: the README's pictures, rendered by headless Chromium from the served pages.
 //   docs/hero.png           the hero grown from seed 7 with four coloured clicks
 //   docs/explain-<name>.png each explainer element
+//   docs/page-<hero|explain>-<desktop|phone>.png  both pages as a reader sees them, at
+//                           1440×900 and at a phone's 390×844 (DPR 3)
 import { start, open } from '../tests/browser/helpers.mjs';
 
 const env = await start();
@@ -30,8 +32,22 @@ try {
     await el.screenshot({ path: `docs/explain-${name.slice(3)}.png` });
   }
   const all = [...problems, ...ex.problems];
+  for (const [w, h, dpr, device] of [[1440, 900, 1, 'desktop'], [390, 844, 3, 'phone']]) {
+    const context = await env.browser.newContext({ viewport: { width: w, height: h }, deviceScaleFactor: dpr });
+    const page = await context.newPage();
+    page.on('pageerror', (e) => all.push(e.message));
+    await page.goto(`${env.url}/index.html`);
+    await page.evaluate(() => document.querySelector('poisson-tree').setAttribute('seed', '7'));
+    await page.mouse.click(w * 0.7, h * 0.3);
+    await page.waitForTimeout(4000);
+    await page.screenshot({ path: `docs/page-hero-${device}.png` });
+    await page.goto(`${env.url}/explain.html`);
+    await page.waitForTimeout(2000);
+    await page.screenshot({ path: `docs/page-explain-${device}.png` });
+    await context.close();
+  }
   if (all.length) throw new Error(all.join('\n'));
-  console.log('wrote docs/hero.png and docs/explain-*.png');
+  console.log('wrote docs/hero.png, docs/explain-*.png and docs/page-*.png');
 } finally {
   await env.close();
 }

@@ -156,6 +156,11 @@ test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never res
     assert.equal(now.it, i, `tap ${i}: ${now.text}`);
     assert.equal(now.h, first.h, `tap ${i}: the canvas changed height`);
   }
+  // Touch targets: every control of every figure at least 44 px each way.
+  const small = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot)
+    .flatMap((e) => [...e.shadowRoot.querySelectorAll('button, label')].map((c) => ({ tag: e.localName, what: c.textContent, ...c.getBoundingClientRect().toJSON() })))
+    .filter((r) => r.height < 44 || r.width < 44));
+  assert.deepEqual(small, []);
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -13,16 +13,27 @@ export function define(name, cls) {
 
 let sheet = null;
 
+/** Every element's shadow styles, one theme: the host a block with `hidden` honoured
+ * (`:host { display: block }` alone would outrank the browser's `[hidden]` rule), controls
+ * styled for the dark page with touch targets of at least 44 px, and visible focus. */
+const STYLES = `
+:host { display: block } :host([hidden]) { display: none }
+button { min-height: 44px; min-width: 44px; padding: 0 1rem; font: 14px system-ui, sans-serif; color: #e6edf3;
+  background: #21262d; border: 1px solid #3d444d; border-radius: 6px; cursor: pointer }
+button:hover { background: #30363d }
+label { display: inline-flex; align-items: center; gap: 0.4rem; min-height: 44px; color: #e6edf3 }
+input[type=range] { accent-color: #48dbfb; min-height: 44px; margin: 0 }
+button:focus-visible, input:focus-visible, canvas:focus-visible { outline: 2px solid #58a6ff; outline-offset: 2px }`;
+
 /**
- * The host's own styles: a block (custom elements are inline by default), and `hidden` honoured
- * (`:host { display: block }` alone would outrank the browser's `[hidden]` rule). A constructed
- * stylesheet, shared by every element: CSSOM, so a strict `style-src` allows it, and, unlike an
- * inline style on the element, any page CSS still overrides it.
+ * Adopt STYLES into `root`: a constructed stylesheet, shared by every element. CSSOM, so a
+ * strict `style-src` allows it, and, unlike an inline style on the element, page CSS still
+ * overrides it.
  */
 export function hostStyles(root) {
   if (!sheet) {
     sheet = new CSSStyleSheet();
-    sheet.replaceSync(':host { display: block } :host([hidden]) { display: none }');
+    sheet.replaceSync(STYLES);
   }
   root.adoptedStyleSheets = [sheet];
 }
