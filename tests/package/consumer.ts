@@ -1,6 +1,7 @@
 // A typed consumer: `tsc --noEmit` must accept it against the installed package's types.
 import { init, poissonDisc, Sampler, StepKind, snapshot, forEachEdge, type SamplerOptions, type Snapshot } from 'poisson-tree';
 import { define, PoissonTreeElement, type PoissonTreeAttributes } from 'poisson-tree/element';
+import { define as defineFigures, BridsonSteps } from 'poisson-tree/explain';
 
 const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
 export async function run(): Promise<number> {
@@ -30,6 +31,7 @@ const sch: 'classic' | 'dense' = el.scheme;
 define();
 const placed: number = el.addSeeds(10, 20);
 const attrs: PoissonTreeAttributes = { radius: 8, loop: true, scheme: 'classic' };
-const steps = document.createElement('pt-bridson-steps');
+const steps: BridsonSteps = document.createElement('pt-bridson-steps');
+defineFigures();
 const kind2: number = steps.step();
 export { placed, attrs, kind2, r, sch };

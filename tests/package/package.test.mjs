@@ -70,13 +70,15 @@ test('the README\'s JavaScript example runs as pasted, against the installed tar
   assert.ok(points > 1000 && tree > 1000, out);
 });
 
-test('server-side import: "poisson-tree/element" and "poisson-tree" load in node with no DOM (was: HTMLElement is not defined)', () => {
+test('server-side import: "poisson-tree/element", "poisson-tree/explain" and "poisson-tree" load in node with no DOM (was: HTMLElement is not defined)', () => {
   // What Next.js, Astro and SvelteKit do when they render a page that imports the element.
   writeFileSync(join(dir, 'ssr.mjs'), `
     const el = await import('poisson-tree/element');
+    const figures = await import('poisson-tree/explain');
     const core = await import('poisson-tree');
     el.define(); // registers nothing here, and does not throw
-    console.log([typeof el.PoissonTreeElement, typeof el.BridsonSteps, typeof core.Sampler, typeof globalThis.customElements].join(' '));
+    figures.define();
+    console.log([typeof el.PoissonTreeElement, typeof figures.BridsonSteps, typeof core.Sampler, typeof globalThis.customElements].join(' '));
   `);
   const out = execFileSync(process.execPath, ['ssr.mjs'], { cwd: dir, encoding: 'utf8' });
   assert.equal(out.trim(), 'function function function undefined');
@@ -118,6 +120,29 @@ test('a plain HTML page with no bundler renders the element', async () => {
     <script type="module" src="/node_modules/poisson-tree/element.js"></script>
     <poisson-tree radius="6"></poisson-tree>`);
   await renders(dir, 'plain.html');
+});
+
+test('a plain page with "poisson-tree/explain" draws a figure, and loads none of it with the hero alone', async () => {
+  writeFileSync(join(dir, 'figures.css'), 'pt-random-vs-poisson { display: block; height: 300px; }\n');
+  writeFileSync(join(dir, 'figures.html'), `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="figures.css">
+    <script type="module" src="/node_modules/poisson-tree/explain.js"></script>
+    <pt-random-vs-poisson></pt-random-vs-poisson>`);
+  const { server, url } = await serve({ port: 0, dirs: [['/', dir]] });
+  const page = await browser.newPage({ viewport: { width: 600, height: 400 } });
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  try {
+    await page.goto(url + '/figures.html');
+    await page.waitForFunction(() => document.querySelector('pt-random-vs-poisson')?.counts?.poisson > 50, null, { timeout: 15000 });
+    assert.deepEqual(problems, []);
+    // The hero's entry does not contain the figures.
+    const hero = readFileSync(join(dir, 'node_modules/poisson-tree/element.js'), 'utf8');
+    assert.ok(!hero.includes('pt-bridson-steps') && !hero.includes('pt-voronoi'), 'the figures are bundled into the hero entry');
+  } finally {
+    await page.close();
+    await new Promise((ok) => server.close(ok));
+  }
 });
 
 test('a Vite 7 build of a page that imports "poisson-tree/element" renders it', async () => {
