@@ -164,13 +164,17 @@ ${table}
 The search for an edge that a candidate edge \`p → c\` would cross starts from the midpoint \`m\`
 of \`p → c\` and looks at the cells within a reach of \`m\`'s cell. The code uses 5, from the
 bound \`|mb| < |pc|/2 + |ab| < 3r\` (\`b\` the crossed edge's child), which needs no spacing
-argument. With the spacing rules (all four points at least \`r\` apart, edges shorter than \`2r\`),
-\`|mb|\` stays below \`2r\`: a hill-climbed random search over crossing configurations finds at most
-1.998r. That is 2.83 cells, so \`b\`'s cell is at most 3 cells from \`m\`'s, and mutant 8 (reach 3)
-changes no answer: it is equivalent, not a bug, and surviving it is correct. Reach 2 is a bug,
-and \`sampler::tests::the_crossing_search_reaches_every_edge_the_spacing_rules_allow\` catches it:
-it builds 20,000 crossing configurations favouring the far cases, and requires some at 3 cells.
-The code keeps 5 because that bound is proven.
+argument. With the spacing rules it is below \`2r\`. Let X be the crossing point, \`t = |Xp|\`,
+\`u = |Xc|\`, \`t ≤ u\` (else swap p and c), so \`L = t + u = |pc| < 2r\`. The points a and p are
+at least \`r\` apart, so \`|aX| ≥ r − t\`, and \`|bX| = |ab| − |aX| < 2r − (r − t) = r + t\`. X is
+\`L/2 − t\` from m. So \`|mb| ≤ |bX| + |Xm| < r + t + L/2 − t = r + L/2 < 2r\`, under
+\`2√2 ≈ 2.83\` cells, and \`b\`'s cell is at most 3 cells from \`m\`'s on each axis. (A
+hill-climbed random search over crossing configurations agrees: at most 1.998r.) So mutant 8
+(reach 3) changes no answer: it is equivalent, not a bug, and surviving it is correct. Reach 2
+is a bug, and \`sampler::tests::the_crossing_search_reaches_every_edge_the_spacing_rules_allow\`
+catches it: it builds 20,000 crossing configurations favouring the far cases, and requires some
+at 3 cells. The code keeps 5, the bound that needs no spacing argument; 3 would search 49 cells instead of
+121 for every classic candidate with the crossing rule, with the same answers.
 `;
 writeFileSync('docs/mutants.md', md);
 console.log(`mutants: ${caught} of ${real.length} caught by a test other than the golden hashes; docs/mutants.md written`);

@@ -66,8 +66,9 @@ fn after_a_retirement_the_early_pick_is_the_point_used_next() {
 /// The construction favours the far cases (crossing near `p` or `c` and near `a`), where `b` is
 /// farthest from the candidate edge's midpoint, which the search starts from.
 ///
-/// How far that is: a hill-climbed random search over such configurations finds `|mb|` up to
-/// 1.998r and never 2r, that is 2.83 cells, so `b`'s cell is at most 3 from the midpoint's,
+/// How far that is: with X the crossing point and `t = |Xp| ≤ |Xc|`, `|aX| ≥ r − t` (a and p
+/// are `r` apart), so `|bX| < 2r − (r − t)` and `|mb| ≤ |bX| + |Xm| < (r + t) + (|pc|/2 − t)
+/// < 2r`: under 2.83 cells, so `b`'s cell is at most 3 from the midpoint's (docs/mutants.md),
 /// and the cases at 3 do occur (this test requires them: a reach of 2 misses crossings). The
 /// search reaches 5, from the looser bound `|mb| < 3r` that needs no spacing argument.
 #[test]
