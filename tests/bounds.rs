@@ -4,7 +4,7 @@
 //! 2.5r inside every edge, no per-candidate test) run at every distance from the edges.
 mod common;
 use common::validate;
-use poisson_tree::{Options, Scheme};
+use poisson_tree::Scheme;
 
 #[test]
 fn points_placed_by_stepping_stay_inside_small_domains() {
@@ -24,12 +24,7 @@ fn points_placed_by_stepping_stay_inside_small_domains() {
                 ] {
                     for seed in 0..12 {
                         let (w, h) = (fw * r, fh * r);
-                        let mut s = Options::new(w, h, r)
-                            .seed(seed)
-                            .scheme(scheme)
-                            .non_crossing(nc)
-                            .build()
-                            .unwrap();
+                        let mut s = common::sampler(w, h, r, seed, scheme, nc);
                         // A seed in a corner, so steps begin right at two edges.
                         s.add_seed(w * 0.999, h * 0.999, 1).unwrap();
                         s.fill();

@@ -7,7 +7,7 @@
 //! the step names the first it finds, the model checks that one crosses); otherwise accepted.
 mod common;
 use common::{cross_exact, validate};
-use poisson_tree::{NO_PARENT, Options, Outcome, Scheme, Step, Trace};
+use poisson_tree::{NO_PARENT, Outcome, Scheme, Step, Trace};
 
 /// The points so far, in cells of side `r` (independent of the crate's `r/√2` grid).
 struct Model {
@@ -91,12 +91,7 @@ impl Model {
 /// Runs one sampler to the end, re-checking every traced candidate; returns how many.
 fn recheck(scheme: Scheme, nc: bool, seed: u64) -> usize {
     let (w, h, r) = (700.0, 500.0, 2.0);
-    let mut s = Options::new(w, h, r)
-        .seed(seed)
-        .scheme(scheme)
-        .non_crossing(nc)
-        .build()
-        .unwrap();
+    let mut s = common::sampler(w, h, r, seed, scheme, nc);
     let mut model = Model::new(w, h, r);
     let mut t = Trace::default();
     let mut counts = [0usize; 4];

@@ -3,7 +3,7 @@
 //! check its own exact orientation predicate, not the crate's `segments_cross`.
 #![allow(dead_code)]
 
-use poisson_tree::{NO_PARENT, Sampler, Scheme};
+use poisson_tree::{NO_PARENT, Options, Sampler, Scheme};
 use std::collections::HashMap;
 
 /// The determinism fixture: both the native test and the wasm test (in node) must produce
@@ -240,6 +240,16 @@ impl TestRng {
     pub fn unit(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
     }
+}
+
+/// A seeded sampler over `w × h` at `r` in `scheme`, with or without the crossing rule.
+pub fn sampler(w: f64, h: f64, r: f64, seed: u64, scheme: Scheme, non_crossing: bool) -> Sampler {
+    Options::new(w, h, r)
+        .seed(seed)
+        .scheme(scheme)
+        .non_crossing(non_crossing)
+        .build()
+        .unwrap()
 }
 
 /// ρ = sqrt(N·r²·√3 / (2·W·H)): 1 is the hexagonal packing.
