@@ -131,6 +131,8 @@ export class CanvasElement extends Base {
 
   #said = 0;
   #pending = null;
+  /** The one flush of `#pending` that may be scheduled (0: none). */
+  #flush = 0;
 
   /**
    * Set the status line. It is a live region (screen readers read each change), so while the
@@ -140,20 +142,22 @@ export class CanvasElement extends Base {
   say(text) {
     const now = performance.now();
     if (!this.animating || now - this.#said >= 250) {
+      // A direct write replaces any flush still scheduled: that flush, firing late, would
+      // otherwise write again right after this one.
+      clearTimeout(this.#flush);
+      this.#flush = 0;
+      this.#pending = null;
       this.status.textContent = text;
       this.#said = now;
-      this.#pending = null;
       return;
     }
-    if (this.#pending === null) {
-      setTimeout(() => {
-        if (this.#pending === null) return;
-        this.status.textContent = this.#pending;
-        this.#said = performance.now();
-        this.#pending = null;
-      }, 250 - (now - this.#said));
-    }
     this.#pending = text;
+    this.#flush ||= setTimeout(() => {
+      this.#flush = 0;
+      this.status.textContent = this.#pending;
+      this.#said = performance.now();
+      this.#pending = null;
+    }, 250 - (now - this.#said));
   }
 
   /** A labelled button. */
