@@ -56,15 +56,15 @@ test('a click on grown canvas shows a ring and uses no colour (was: nothing happ
   assert.match(got.colour, /^rgb/);
   // The failed click took no group: the next one that lands is group 1 or the next free colour.
   if (got.next !== null) assert.ok(got.next >= 1 && got.next <= 7, `next group ${got.next}`);
-  await page.waitForTimeout(900);
-  assert.equal(await page.evaluate(() => el.shadowRoot.querySelectorAll('[part=ring]').length), 0, 'the ring is gone');
+  await page.waitForFunction(() => el.shadowRoot.querySelectorAll('[part=ring]').length === 0, null, { timeout: 10000 });
   assert.deepEqual(problems, []);
   await context.close();
 });
 
 test('a new colour differs from the colours near the click (was: the palette cycled, neighbours could match)', async () => {
   // Three colours: plain cycling would soon give a click the colour of a region beside it.
-  const { page, context, problems } = await hero('clicks-colours.html', { seed: '9', radius: '6', palette: 'red lime blue' });
+  // speed 1: next to nothing grows before the pause, so every run starts from the same state.
+  const { page, context, problems } = await hero('clicks-colours.html', { seed: '9', radius: '6', palette: 'red lime blue', speed: '1' });
   const clashes = await page.evaluate(() => {
     // Paused, and grown by hand between clicks: the same run whatever the machine's load.
     el.pause();
@@ -83,9 +83,9 @@ test('a new colour differs from the colours near the click (was: the palette cyc
       if (near.has(colour) && near.size < L) out.push({ k, colour, near: [...near] });
       s().stepPoints(80);
     }
-    return { out, landed };
+    return { out, landed, n: s().length };
   });
-  assert.ok(clashes.landed >= 10, `${clashes.landed} clicks landed`);
+  assert.ok(clashes.landed >= 10, `${clashes.landed} clicks landed (${clashes.n} points)`);
   assert.deepEqual(clashes.out, []);
   assert.deepEqual(problems, []);
   await context.close();

@@ -27,9 +27,14 @@ async function hero(name, { w = '400px', h = '200px', attrs = {} } = {}) {
 test('hidden pauses and keeps the tree (was: thrown away and restarted when shown)', async () => {
   const { page, context, problems } = await hero('misuse-hidden.html', { attrs: { speed: '300', seed: '4' } });
   await page.waitForFunction(() => el.sampler?.length > 30, null, { timeout: 15000 });
+  // Polled, not timed: on a loaded machine the observers may take a while to report.
   const before = await page.evaluate(async () => {
     el.hidden = true;
-    await new Promise((r) => setTimeout(r, 400));
+    // Hidden: wait (up to 10 s) until two reads 300 ms apart agree: it has stopped.
+    for (let i = 0, last = -1; i < 30 && el.sampler.length !== last; i++) {
+      last = el.sampler.length;
+      await new Promise((r) => setTimeout(r, 300));
+    }
     return { sampler: el.sampler, n: el.sampler.length, first: [...el.sampler.positions.slice(0, 20)] };
   });
   const hiddenGrowth = await page.evaluate(async (n) => {
@@ -37,12 +42,13 @@ test('hidden pauses and keeps the tree (was: thrown away and restarted when show
     return el.sampler.length - n;
   }, before.n);
   assert.equal(hiddenGrowth, 0, 'no growth while hidden');
-  const after = await page.evaluate(async () => {
+  const after = await page.evaluate(async (n) => {
     const s = el.sampler;
     el.hidden = false;
-    await new Promise((r) => setTimeout(r, 400));
+    // Shown: wait (up to 10 s) for it to grow on.
+    for (let i = 0; i < 100 && el.sampler.length <= n; i++) await new Promise((r) => setTimeout(r, 100));
     return { same: s === el.sampler, n: el.sampler.length, first: [...el.sampler.positions.slice(0, 20)] };
-  });
+  }, before.n);
   assert.ok(after.same, 'the same sampler');
   assert.deepEqual(after.first, before.first, 'the same first points');
   assert.ok(after.n > before.n, 'and it grows on once shown');
