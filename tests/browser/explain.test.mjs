@@ -138,12 +138,7 @@ test('each element works alone in a page with one module script', async () => {
 });
 
 test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never resets (was: the status wrapped, the canvas shrank, the figure restarted)', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
-  const page = await context.newPage();
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
-  await page.goto(`${env.url}/explain.html`);
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
   const name = 'pt-bridson-steps';
   await page.locator(name).scrollIntoViewIfNeeded();
   await ready(page, name);

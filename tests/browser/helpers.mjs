@@ -25,8 +25,10 @@ export async function start() {
  * A new page that records problems: console errors, page errors, requests to other origins.
  * With `body`, `path` is served as that HTML (under the server's CSP) instead of a file of www/.
  */
-export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 }, body } = {}) {
-  const context = await env.browser.newContext({ viewport, reducedMotion, deviceScaleFactor: 1 });
+export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 }, body, phone = false } = {}) {
+  // `phone`: a 390×844 touch screen at DPR 3, as the explainer's readers on phones have.
+  const device = phone ? { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true } : { viewport, deviceScaleFactor: 1 };
+  const context = await env.browser.newContext({ ...device, reducedMotion });
   const page = await context.newPage();
   if (body !== undefined) {
     await page.route(`**/${path}`, (route) =>
