@@ -20,35 +20,9 @@ setup:
 setup-browser:
 	@tools/setup.sh browser
 
-# Release build -> wasm-bindgen --target web -> wasm-opt -O3 (binaryen from npm). With nightly and
-# rust-src (tools/setup.sh adds it), std is rebuilt with panic=immediate-abort: same code, no panic
-# formatting machinery, ~4 KB gzipped smaller. Otherwise the stable build.
+# The wasm, its glue and its inlined copy in pkg/ (tools/build-pkg.sh says how).
 pkg: setup
-	@if rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src'; then \
-	  echo "pkg: nightly build-std (panic=immediate-abort)"; \
-	  RUSTFLAGS="-C target-feature=+simd128 -Zunstable-options -Cpanic=immediate-abort" \
-	    cargo +nightly rustc --release --target wasm32-unknown-unknown --lib --crate-type cdylib --features small-alloc \
-	    -Zbuild-std=std,panic_abort --target-dir target/nightly; \
-	  cp target/nightly/wasm32-unknown-unknown/release/poisson_tree.wasm target/pkg.wasm; \
-	else \
-	  echo "pkg: stable build"; \
-	  cargo rustc --release --target wasm32-unknown-unknown --lib --crate-type cdylib --features small-alloc; \
-	  cp $(WASM) target/pkg.wasm; \
-	fi
-	rm -rf pkg
-	wasm-bindgen --target web --out-dir pkg --out-name poisson_tree_raw target/pkg.wasm
-	# One name for the .wasm (the glue's default URL follows), none for its internal typings.
-	mv pkg/poisson_tree_raw_bg.wasm pkg/poisson_tree_bg.wasm
-	sed -i 's/poisson_tree_raw_bg\.wasm/poisson_tree_bg.wasm/' pkg/poisson_tree_raw.js
-	rm -f pkg/poisson_tree_raw_bg.wasm.d.ts
-	node $(WASM_OPT) -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
-	  --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
-	  --strip-producers --strip-target-features pkg/poisson_tree_bg.wasm -o pkg/poisson_tree_bg.wasm
-	# The public module (argument checks, typed-array views) beside the wasm-bindgen glue, both
-	# minified; the docs stay in poisson_tree.d.ts.
-	node node_modules/terser/bin/terser pkg/poisson_tree_raw.js --module --compress --mangle -o pkg/poisson_tree_raw.js
-	node node_modules/terser/bin/terser src/js/poisson_tree.js --module --compress --mangle -o pkg/poisson_tree.js
-	cp src/js/poisson_tree.d.ts pkg/poisson_tree.d.ts
+	@tools/build-pkg.sh
 
 # The npm package: dist/ staged, then npm pack -> poisson-tree-<version>.tgz.
 package: pkg

@@ -49,8 +49,8 @@ try {
     def('fast-poisson-disk-sampling', function (module, exports, require) { ${src('fast-poisson-disk-sampling.js')} });
     window.FastPoissonDiskSampling = mods['fast-poisson-disk-sampling']; })();` });
   const result = await p2.evaluate(async () => {
-    const { load } = await import('/js/load.js');
-    const { drawPoints } = await import('/js/draw.js');
+    const { load } = await import('/js/core/load.js');
+    const { drawPoints } = await import('/js/core/draw.js');
     const Sampler = await load();
     const W = 1920, H = 1080, r = 6, chunk = 2000;
     const ctx = new OffscreenCanvas(W, H).getContext('2d');

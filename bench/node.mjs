@@ -3,12 +3,11 @@
 //   classic  vs poisson-disk-sampling@2.3.1          (Bridson, radius-uniform candidates)
 //   dense    vs fast-2d-poisson-disk-sampling@1.0.3  (Roberts-style dense candidates)
 // ρ = sqrt(N·r²·√3 / (2·W·H)); 1 is the hexagonal packing.
-import { readFileSync } from 'node:fs';
-import { initSync, Sampler } from '../pkg/poisson_tree.js';
+import { initSync, Sampler } from '../js/index.js';
 import PoissonDiskSampling from 'poisson-disk-sampling';
 import FastPoissonDiskSampling from 'fast-2d-poisson-disk-sampling';
 
-initSync({ module: readFileSync(new URL('../pkg/poisson_tree_bg.wasm', import.meta.url)) });
+initSync();
 const r = 2, k = 30;
 const median = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
 const rho = (n, w, h) => Math.sqrt((n * r * r * Math.sqrt(3)) / (2 * w * h));

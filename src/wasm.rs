@@ -2,7 +2,7 @@
 //!
 //! The exported class, `RawSampler`, takes and returns plain numbers, and hands out pointers
 //! into wasm memory instead of typed arrays: no `JsValue` argument, no js-sys, so the `.wasm`
-//! carries no conversion machinery. `src/js/poisson_tree.js` is the public face: its `Sampler`
+//! carries no conversion machinery. `js/sampler.js` is the public face: its `Sampler`
 //! checks every argument (a string, `BigInt`, `null` or object where a number belongs throws an
 //! `Error` naming it) before anything reaches this module, and builds a fresh typed-array view
 //! over wasm memory on every read of `positions`, `parents`, `groups`, `active` and

@@ -62,10 +62,10 @@ fn the_cell_cap_admits_its_limit_and_refuses_past_it() {
 }
 
 /// The JS `Sampler` throws the core's message for each code `RawSampler.check` returns; its
-/// copies of the texts (src/js/poisson_tree.js `MESSAGES`) must stay the core's, in code order.
+/// copies of the texts (js/sampler.js `MESSAGES`) must stay the core's, in code order.
 #[test]
 fn the_js_module_carries_the_core_messages_in_code_order() {
-    let js = include_str!("../src/js/poisson_tree.js");
+    let js = include_str!("../js/sampler.js");
     let mut at = js
         .find("const MESSAGES = [")
         .expect("MESSAGES in poisson_tree.js");

@@ -1,5 +1,5 @@
 //! wasm-bindgen tests, run in node: the raw binding (`src/wasm.rs`) that the JS `Sampler`
-//! (`src/js/poisson_tree.js`) drives, and the determinism hashes against the native build.
+//! (`js/sampler.js`) drives, and the determinism hashes against the native build.
 //! What the JS module adds (argument checks, views, messages) is tested from JS in
 //! `tests/node/`.
 #![cfg(target_arch = "wasm32")]
@@ -132,7 +132,7 @@ fn nearest_spans_form_the_voronoi_map() {
     assert_eq!(
         poisson_tree::wasm::SPAN,
         4096,
-        "src/js/poisson_tree.js reads 4096 pixels a span"
+        "js/sampler.js reads 4096 pixels a span"
     );
     let wide = poisson_tree::wasm::SPAN + 100;
     let _ = s.nearest_span(0, 0, wide, wide, 1);

@@ -1,13 +1,12 @@
-// The README's memory table: wasm memory for common canvases at r = 2, 6, 12, each case in a
+// docs/performance.md's memory table: wasm memory for common canvases at r = 2, 6, 12, each case in a
 // fresh node process (wasm memory never shrinks, so cases must not share an instance).
 import { execFileSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 const [, , w, h, r] = process.argv;
 if (w) {
-  const { initSync, Sampler } = await import('../pkg/poisson_tree.js');
-  const wasm = initSync({ module: readFileSync(new URL('../pkg/poisson_tree_bg.wasm', import.meta.url)) });
+  const { initSync, Sampler } = await import('../js/index.js');
+  const wasm = initSync();
   const base = wasm.memory.buffer.byteLength;
   let out;
   try {

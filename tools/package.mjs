@@ -1,29 +1,54 @@
-// `make package`: stage dist/ (the npm package: js/ and pkg/ side by side, as the element's
-// imports expect) and `npm pack` it into poisson-tree-<version>.tgz at the repository root.
-import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync, readdirSync } from 'node:fs';
+// `make package`: the npm package staged in dist/ from the sources in js/ and the build in pkg/,
+// then `npm pack`ed into poisson-tree-<version>.tgz at the repository root.
+//
+// Each entry ships as one minified module, bundled by rollup:
+//   index.js    js/index.js: the sampler with the wasm inlined (zero configuration)
+//   slim.js     js/slim.js: the sampler, poisson_tree_bg.wasm beside it
+//   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
+//   explain.js  js/explain.js: the six figures       } either, both and "poisson-tree" has one wasm
+// One file gzips smaller than its modules apart and costs one request.
+import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
+import { resolve } from 'node:path';
 import { rollup } from 'rollup';
+import { minify } from 'terser';
 
 const root = JSON.parse(readFileSync('package.json', 'utf8'));
+const INDEX = resolve('js/index.js');
 rmSync('dist', { recursive: true, force: true });
-mkdirSync('dist/pkg', { recursive: true });
-const PKG = ['poisson_tree.js', 'poisson_tree.d.ts', 'poisson_tree_raw.js', 'poisson_tree_raw.d.ts', 'poisson_tree_bg.wasm'];
-for (const f of PKG) cpSync(`pkg/${f}`, `dist/pkg/${f}`);
-for (const f of readdirSync('npm')) cpSync(`npm/${f}`, `dist/${f}`);
-// Each element entry ships as one module: npm/element.js (the hero) and npm/explain.js (the
-// explainer's figures), each with the www/js modules it imports, bundled by rollup (the
-// sampler's pkg/ files stay separate, so a page that imports both, or "poisson-tree" too,
-// shares one wasm instance), then minified. One file gzips smaller than its modules apart, and
-// costs one request instead of several. A page with the hero loads none of the figures' code.
-cpSync('www/js', 'dist/js', { recursive: true });
-for (const entry of ['element', 'explain']) {
-  const bundle = await rollup({ input: `dist/${entry}.js`, external: (id) => id.includes('/pkg/'), onwarn: (w) => { throw new Error(w.message); } });
-  await bundle.write({ file: `dist/${entry}.js`, format: 'es' });
+mkdirSync('dist');
+
+// In the source tree the .wasm is in ../pkg/; in the package, beside slim.js. The literal stays a
+// literal, so bundlers still see `new URL('./x.wasm', import.meta.url)` and copy the file.
+const wasmBeside = {
+  name: 'wasm-beside',
+  transform(code, id) {
+    if (!id.endsWith('/js/slim.js')) return null;
+    const out = code.replace("'../pkg/poisson_tree_bg.wasm'", "'./poisson_tree_bg.wasm'");
+    if (out === code) this.error('js/slim.js no longer names ../pkg/poisson_tree_bg.wasm');
+    return { code: out, map: null };
+  },
+};
+
+for (const entry of ['index', 'slim', 'element', 'explain']) {
+  const shared = entry === 'element' || entry === 'explain';
+  const bundle = await rollup({
+    input: `js/${entry}.js`,
+    external: shared ? [INDEX] : [],
+    plugins: [wasmBeside],
+    onwarn: (w) => { throw new Error(w.message); },
+  });
+  const { output: [chunk] } = await bundle.generate({ format: 'es', paths: { [INDEX]: './index.js' } });
   await bundle.close();
-  execFileSync(process.execPath, ['node_modules/terser/bin/terser', `dist/${entry}.js`, '--module', '--compress', '--mangle', '-o', `dist/${entry}.js`]);
+  // ascii_only: the inlined wasm's \xNN escapes stay escapes (js/index.js says why).
+  const { code } = await minify(chunk.code, { module: true, compress: true, mangle: true, format: { ascii_only: true } });
+  writeFileSync(`dist/${entry}.js`, code);
 }
-rmSync('dist/js', { recursive: true });
+const TYPES = ['index.d.ts', 'slim.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
+for (const f of [...TYPES, 'README.md']) cpSync(`js/${f}`, `dist/${f}`);
+cpSync('pkg/poisson_tree_bg.wasm', 'dist/poisson_tree_bg.wasm');
 cpSync('LICENSE', 'dist/LICENSE');
+const entry = (name) => ({ types: `./${name}.d.ts`, default: `./${name}.js` });
 const pkg = {
   name: root.name,
   version: root.version,
@@ -35,15 +60,16 @@ const pkg = {
   main: './index.js',
   types: './index.d.ts',
   exports: {
-    '.': { types: './index.d.ts', default: './index.js' },
-    './element': { types: './element.d.ts', default: './element.js' },
-    './explain': { types: './explain.d.ts', default: './explain.js' },
-    './poisson_tree_bg.wasm': './pkg/poisson_tree_bg.wasm',
+    '.': entry('index'),
+    './slim': entry('slim'),
+    './element': entry('element'),
+    './explain': entry('explain'),
+    './poisson_tree_bg.wasm': './poisson_tree_bg.wasm',
     './package.json': './package.json',
   },
   // Importing an element entry registers its custom elements; nothing else has side effects.
   sideEffects: ['./element.js', './explain.js'],
-  files: ['index.js', 'index.d.ts', 'element.js', 'element.d.ts', 'explain.js', 'explain.d.ts', ...PKG.map((f) => `pkg/${f}`)],
+  files: ['index.js', 'slim.js', 'element.js', 'explain.js', 'poisson_tree_bg.wasm', ...TYPES],
 };
 writeFileSync('dist/package.json', JSON.stringify(pkg, null, 2) + '\n');
 const out = execFileSync('npm', ['pack', './dist', '--pack-destination', '.', '--json'], { encoding: 'utf8' });

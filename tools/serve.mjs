@@ -1,4 +1,5 @@
-// A small static server for the widgets: www/ at /, the wasm package at /pkg/, on 127.0.0.1.
+// A small static server for the widgets: the pages of www/ at /, the JS sources of js/ at /js/ and
+// the wasm build at /pkg/, on 127.0.0.1.
 // `node tools/serve.mjs [--port 8080]`; port 0 picks a free one. Also imported by the tests.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
@@ -19,7 +20,7 @@ const TYPES = {
 // The strict policy the hero promises to run under; every page gets it.
 export const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:";
 
-/** Map a URL path to a file: /pkg/* from pkg/, anything else from www/ (or `dirs` given). */
+/** Map a URL path to a file: /pkg/* from pkg/, /js/* from js/, anything else from www/ (or `dirs` given). */
 function locate(urlPath, dirs) {
   const clean = normalize(decodeURIComponent(urlPath.split('?')[0])).replace(/^(\.\.[/\\])+/, '');
   for (const [prefix, dir] of dirs) {
@@ -31,10 +32,11 @@ function locate(urlPath, dirs) {
   return null;
 }
 
-/** Start serving; resolves to { server, url }. */
-export function serve({ port = 8080, dirs } = {}) {
+/** Start serving; resolves to { server, url }. `csp`: the policy sent (null: none). */
+export function serve({ port = 8080, dirs, csp = CSP } = {}) {
   const map = dirs ?? [
     ['/pkg/', join(root, 'pkg')],
+    ['/js/', join(root, 'js')],
     ['/', join(root, 'www')],
   ];
   const server = createServer(async (req, res) => {
@@ -44,7 +46,7 @@ export function serve({ port = 8080, dirs } = {}) {
       const body = await readFile(file);
       res.writeHead(200, {
         'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
-        'content-security-policy': CSP,
+        ...(csp && { 'content-security-policy': csp }),
         'cache-control': 'no-store',
       });
       res.end(body);

@@ -77,7 +77,12 @@ test('attributes are reflected as properties (was: el.radius = 6 did nothing)', 
 test('a failed wasm load sets state "error" and dispatches an error event with the cause (was: silent, state idle)', async () => {
   const context = await env.browser.newContext({ viewport: { width: 400, height: 300 } });
   const p = await context.newPage();
-  await p.route('**/poisson_tree_bg.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
+  // What a site with a strict policy that forgot 'wasm-unsafe-eval' sees: the inlined bytes are
+  // there, but the browser refuses to compile them.
+  await p.route('**/index.html', async (route) => {
+    const res = await route.fetch();
+    route.fulfill({ response: res, headers: { ...res.headers(), 'content-security-policy': "default-src 'self'; style-src 'self'" } });
+  });
   const logged = [];
   p.on('console', (m) => m.type() === 'error' && logged.push(m.text()));
   // A capture listener on window sees the element's (non-bubbling) error event, whenever it comes.
@@ -92,7 +97,7 @@ test('a failed wasm load sets state "error" and dispatches an error event with t
   const errors = await p.evaluate(() => window.errors);
   assert.equal(errors.length, 1);
   assert.match(errors[0].message, /could not load the sampler/);
-  assert.match(errors[0].cause, /404/);
+  assert.match(errors[0].cause, /CompileError.*(unsafe-eval|Content Security Policy)/);
   assert.ok(logged.some((m) => m.includes('could not load the sampler')), logged.join('\n'));
   await context.close();
 });

@@ -193,7 +193,7 @@ test('soak: 10 loop cycles with flat wasm memory and a clean console', async () 
   const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 } });
   await ready(page);
   await hero(page, `el.setAttribute('speed', '200000'); el.setAttribute('hold', '0'); el.setAttribute('loop', '')`);
-  const memory = () => page.evaluate(async () => (await import('/js/load.js')).wasmMemoryBytes());
+  const memory = () => page.evaluate(async () => (await import('/js/core/load.js')).wasmMemoryBytes());
   await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 1, null, { timeout: 20000 });
   const first = await memory();
   await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 10, null, { timeout: 60000, polling: 200 });

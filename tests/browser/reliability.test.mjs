@@ -14,7 +14,7 @@ async function memory(page) {
   await cdp.send('HeapProfiler.collectGarbage');
   const { usedSize } = await cdp.send('Runtime.getHeapUsage');
   await cdp.detach();
-  const wasm = await page.evaluate(async () => (await import('/js/load.js')).wasmMemoryBytes());
+  const wasm = await page.evaluate(async () => (await import('/js/core/load.js')).wasmMemoryBytes());
   return { wasm, heap: usedSize };
 }
 
@@ -138,7 +138,7 @@ test('a canvas too large for the radius gets the documented error and the page s
   const { page, problems, context } = await open(env, 'index.html');
   await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
   const msg = await page.evaluate(async () => {
-    const Sampler = await (await import('/js/load.js')).load();
+    const Sampler = await (await import('/js/core/load.js')).load();
     try { new Sampler({ width: 7680, height: 4320, radius: 2 }); return 'no error'; } catch (e) { return `${e.constructor.name}: ${e.message}`; }
   });
   assert.match(msg, /^Error: radius too small/);

@@ -1,7 +1,7 @@
 // The drawing module with a fake 2D context: it draws exactly the new edges, batched by colour.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { drawEdges, drawGrid, drawPoints, paint, colourOf } from '../../www/js/draw.js';
+import { drawEdges, drawGrid, drawPoints, paint, colourOf } from '../../js/core/draw.js';
 
 function fakeContext() {
   const calls = [];
@@ -57,7 +57,7 @@ test('drawGrid draws one line per cell boundary', () => {
 });
 
 test('plantCross places five seeds 1.2r apart from the centre, in one group, skipping conflicts', async () => {
-  const { plantCross } = await import('../../www/js/seeds.js');
+  const { plantCross } = await import('../../js/core/seeds.js');
   const seeds = [];
   const fake = { radius: 10, addSeed: (x, y, g) => { const ok = seeds.length !== 2; seeds.push([x, y, g]); return { placed: ok }; } };
   assert.equal(plantCross(fake, 100, 50, 3), 4);

@@ -4,15 +4,30 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
-import { initSync, poissonDisc, Sampler } from '../../pkg/poisson_tree.js';
+import { execFileSync } from 'node:child_process';
+import { initSync, poissonDisc, Sampler } from '../../js/index.js';
 
 const bytes = readFileSync(new URL('../../pkg/poisson_tree_bg.wasm', import.meta.url));
 const ok = { width: 300, height: 200, radius: 6, seed: 1 };
 
-test('new Sampler before the wasm is loaded says what to call (was: reading rawsampler_check of undefined)', async () => {
-  // A fresh instance of the module, never initialised.
-  const fresh = await import('../../pkg/poisson_tree.js?never-initialised');
-  assert.throws(() => new fresh.Sampler(ok), { name: 'Error', message: /not loaded yet: await init\(\) first .*initSync/ });
+test('new Sampler with no init() loads the wasm itself, from either entry (was: reading rawsampler_check of undefined)', () => {
+  // A fresh process: nothing has loaded the module before the first use.
+  for (const entry of ['index.js', 'slim.js']) {
+    const url = new URL(`../../js/${entry}`, import.meta.url).href;
+    const out = execFileSync(process.execPath, ['--input-type=module', '-e', `
+      const { Sampler, poissonDisc } = await import(${JSON.stringify(url)});
+      const s = new Sampler({ width: 100, height: 100, radius: 5, seed: 1 });
+      console.log(s.fill(), poissonDisc({ width: 100, height: 100, radius: 5, seed: 1 }).length / 2);`], { encoding: 'utf8' });
+    const [a, b] = out.trim().split(' ').map(Number);
+    assert.ok(a > 200 && a === b, `${entry}: ${out}`);
+  }
+});
+
+test('initSync() without bytes: the entry\'s own (was: "Argument 0 must be a buffer source")', () => {
+  const wasm = initSync();
+  assert.ok(wasm.memory instanceof WebAssembly.Memory);
+  // Once loaded, any form returns the same instance: one module per page, whatever is passed.
+  assert.equal(initSync({ module: bytes }), wasm);
 });
 
 const wasm = initSync({ module: bytes });

@@ -1,10 +1,9 @@
 // The wasm package from JavaScript, in node 20: what `import { Sampler, initSync }` users get.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import { initSync, Sampler, StepKind } from '../../pkg/poisson_tree.js';
+import { initSync, Sampler, StepKind } from '../../js/index.js';
 
-const wasm = initSync({ module: readFileSync(new URL('../../pkg/poisson_tree_bg.wasm', import.meta.url)) });
+const wasm = initSync();
 const ok = { width: 300, height: 200, radius: 6, seed: 1 };
 
 /** The same invariants as tests/common/mod.rs, from the typed arrays. */

@@ -35,3 +35,10 @@ const steps: BridsonSteps = document.createElement('pt-bridson-steps');
 defineFigures();
 const kind2: number = steps.step();
 export { placed, attrs, kind2, r, sch };
+
+// The slim entry has the same API; init() takes a URL for a .wasm served from elsewhere.
+import { init as initSlim, Sampler as SlimSampler } from 'poisson-tree/slim';
+export async function slim(): Promise<number> {
+  await initSlim(new URL('https://cdn.example/poisson_tree_bg.wasm'));
+  return new SlimSampler({ width: 10, height: 10, radius: 1 }).fill();
+}

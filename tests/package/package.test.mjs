@@ -1,6 +1,8 @@
-// The packed tarball, as users meet it: installed in a scratch folder, never the source tree.
-// 1. node 20 imports the sampler; 2. tsc accepts a typed consumer; 3. a plain HTML page with no
-// bundler renders the element in Chromium; 4. a Vite 7 build of a page renders it too.
+// The packed tarball, as users meet it: installed in a scratch folder, never the source tree, and
+// loaded the way each environment loads it, with its default configuration: node (both
+// entries, the README's examples, a server-side import), tsc, a page with no bundler (relative
+// paths and an import map), Vite's dev server and build, webpack 5, esbuild and Rollup 4. Each
+// page must draw and keep a clean console. One install, one browser, for every case.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -9,7 +11,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { serve } from '../../tools/serve.mjs';
+import { serve, CSP } from '../../tools/serve.mjs';
 import { FLAGS } from '../browser/helpers.mjs';
 
 const repo = resolve(fileURLToPath(new URL('../..', import.meta.url)));
@@ -28,30 +30,60 @@ after(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
-/** Load `path` from a server over `root`; the element must render with a clean console. */
-async function renders(root, path) {
-  const { server, url } = await serve({ port: 0, dirs: [['/', root]] });
+/** Pixels of the first <poisson-tree>'s canvas brighter than the background. */
+const HERO_DRAWN = () => {
+  const c = document.querySelector('poisson-tree').shadowRoot.querySelector('canvas');
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let n = 0;
+  for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 120) n++;
+  return n;
+};
+
+/**
+ * Open `url` in a fresh page: `ready` (a page function) must come true, then the hero must have
+ * drawn (unless `hero: false`), with no console error, page error or request to another origin.
+ */
+async function check(url, { ready = () => document.querySelector('poisson-tree')?.sampler?.length > 20, hero = true } = {}) {
   const page = await browser.newPage({ viewport: { width: 600, height: 400 } });
+  const origin = new URL(url).origin;
   const problems = [];
   page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
   page.on('pageerror', (e) => problems.push(e.message));
-  page.on('request', (r) => !r.url().startsWith(url) && !r.url().startsWith('data:') && problems.push(`external: ${r.url()}`));
+  page.on('request', (r) => !r.url().startsWith(origin) && !r.url().startsWith('data:') && problems.push(`external: ${r.url()}`));
   try {
-    await page.goto(url + path);
-    await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler?.length > 20, null, { timeout: 15000 });
-    const drawn = await page.evaluate(() => {
-      const c = document.querySelector('poisson-tree').shadowRoot.querySelector('canvas');
-      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-      let n = 0;
-      for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 120) n++;
-      return n;
-    });
-    assert.ok(drawn > 50, `only ${drawn} pixels drawn`);
+    await page.goto(url);
+    await page.waitForFunction(ready, null, { timeout: 20000 });
+    if (hero) {
+      const drawn = await page.evaluate(HERO_DRAWN);
+      assert.ok(drawn > 50, `only ${drawn} pixels drawn`);
+    }
     assert.deepEqual(problems, []);
+    return page;
   } finally {
     await page.close();
+  }
+}
+
+/** Serve `root` (under the strict policy unless `csp` says otherwise) and check `path`. */
+async function renders(root, path, { csp = CSP, ...opts } = {}) {
+  const { server, url } = await serve({ port: 0, dirs: [['/', root]], csp });
+  try {
+    await check(url + path.replace(/^\//, ''), opts);
+  } finally {
     await new Promise((ok) => server.close(ok));
   }
+}
+
+/** A folder beside node_modules with an index.html that loads `script` and a sized hero. */
+function app(name, main, { html = '<poisson-tree radius="6"></poisson-tree>', script = './main.js', type = 'module', head = '' } = {}) {
+  const where = join(dir, name);
+  mkdirSync(where, { recursive: true });
+  writeFileSync(join(where, 'style.css'), 'poisson-tree { display: block; height: 300px; }\n');
+  writeFileSync(join(where, 'index.html'), `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
+    <link rel="stylesheet" href="style.css">${head}<script ${type === 'module' ? 'type="module"' : 'defer'} src="${script}"></script>
+    ${html}`);
+  writeFileSync(join(where, 'main.js'), main);
+  return where;
 }
 
 /** The ```js blocks of a Markdown file under `heading` (a `## ` section), in order. */
@@ -62,17 +94,60 @@ function jsBlocks(file, heading) {
   return [...section.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
 }
 
-test('the README\'s JavaScript example runs as pasted, against the installed tarball', () => {
-  const [block] = jsBlocks('README.md', 'From JavaScript');
-  writeFileSync(join(dir, 'readme.mjs'), block);
-  const out = execFileSync(process.execPath, ['readme.mjs'], { cwd: dir, encoding: 'utf8' });
-  const [points, tree] = out.match(/\d+/g).map(Number);
-  assert.ok(points > 1000 && tree > 1000, out);
+const node = (file, src) => {
+  writeFileSync(join(dir, file), src);
+  return execFileSync(process.execPath, [file], { cwd: dir, encoding: 'utf8' });
+};
+const tool = (rel) => join(repo, 'node_modules', rel);
+
+test('the READMEs\' JavaScript examples run as pasted, against the installed tarball', () => {
+  // The repository's README and the one npm shows (js/README.md).
+  const blocks = [...jsBlocks('README.md', 'Quick start'), ...jsBlocks('js/README.md', 'The sampler')];
+  assert.ok(blocks.length >= 3);
+  for (const [i, block] of blocks.entries()) {
+    if (/\b(document|window)\b/.test(block)) continue; // a browser block: below
+    const out = node(`readme-${i}.mjs`, block);
+    // Each prints the number of points first.
+    assert.ok(Number(out.match(/\d+/)?.[0]) > 1000, `block ${i} printed ${JSON.stringify(out)}`);
+  }
+});
+
+test('node: poissonDisc() straight after the import, no init, no path (was: "fetch failed" from await init())', () => {
+  const out = JSON.parse(node('zero.mjs', `
+    import { poissonDisc, Sampler, snapshot } from 'poisson-tree';
+    const xy = poissonDisc({ width: 200, height: 100, radius: 5, seed: 3 });
+    const n = xy.length / 2;
+    let bad = 0;
+    for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++)
+      if ((xy[2*i] - xy[2*j]) ** 2 + (xy[2*i+1] - xy[2*j+1]) ** 2 < 25) bad++;
+    const s = new Sampler({ width: 200, height: 100, radius: 5, seed: 3 });
+    const filled = s.fill();
+    const same = snapshot(s).positions.every((v, i) => v === xy[i]);
+    let err = ''; try { new Sampler({ width: 200, height: 100, radious: 5 }); } catch (e) { err = e.message; }
+    console.log(JSON.stringify({ n, filled, same, bad, err }));`));
+  assert.ok(out.n > 200, `only ${out.n} points`);
+  assert.equal(out.filled, out.n);
+  assert.equal(out.same, true, 'poissonDisc and a seeded Sampler differ');
+  assert.equal(out.bad, 0);
+  assert.match(out.err, /has no option "radious"/);
+});
+
+test('node: "poisson-tree/slim" reads its .wasm from disk itself; "poisson-tree/poisson_tree_bg.wasm" resolves', () => {
+  const out = node('slim.mjs', `
+    import { readFileSync } from 'node:fs';
+    import { fileURLToPath } from 'node:url';
+    import { init, poissonDisc, initSync } from 'poisson-tree/slim';
+    await init(); // optional in node, and works (was: "fetch failed")
+    const a = poissonDisc({ width: 200, height: 100, radius: 5, seed: 3 }).length;
+    const bytes = readFileSync(fileURLToPath(import.meta.resolve('poisson-tree/poisson_tree_bg.wasm')));
+    console.log(a, bytes.length, initSync({ module: bytes }).memory instanceof WebAssembly.Memory);`);
+  const [a, bytes, same] = out.trim().split(' ');
+  assert.ok(Number(a) > 400 && Number(bytes) > 1000 && same === 'true', out);
 });
 
 test('server-side import: "poisson-tree/element", "poisson-tree/explain" and "poisson-tree" load in node with no DOM (was: HTMLElement is not defined)', () => {
   // What Next.js, Astro and SvelteKit do when they render a page that imports the element.
-  writeFileSync(join(dir, 'ssr.mjs'), `
+  const out = node('ssr.mjs', `
     const el = await import('poisson-tree/element');
     const figures = await import('poisson-tree/explain');
     const core = await import('poisson-tree');
@@ -80,81 +155,118 @@ test('server-side import: "poisson-tree/element", "poisson-tree/explain" and "po
     figures.define();
     console.log([typeof el.PoissonTreeElement, typeof figures.BridsonSteps, typeof core.Sampler, typeof globalThis.customElements].join(' '));
   `);
-  const out = execFileSync(process.execPath, ['ssr.mjs'], { cwd: dir, encoding: 'utf8' });
   assert.equal(out.trim(), 'function function function undefined');
-});
-
-test('node 20: import { Sampler, initSync } from "poisson-tree"', () => {
-  writeFileSync(join(dir, 'node.mjs'), `
-    import { readFileSync } from 'node:fs';
-    import { fileURLToPath } from 'node:url';
-    import { initSync, Sampler, snapshot } from 'poisson-tree';
-    initSync({ module: readFileSync(fileURLToPath(import.meta.resolve('poisson-tree/poisson_tree_bg.wasm'))) });
-    const s = new Sampler({ width: 200, height: 100, radius: 5, seed: 3 });
-    const n = s.fill();
-    const { positions: P, parents } = snapshot(s);
-    let bad = 0;
-    for (let i = 0; i < s.length; i++) for (let j = i + 1; j < s.length; j++)
-      if ((P[2*i] - P[2*j]) ** 2 + (P[2*i+1] - P[2*j+1]) ** 2 < 25) bad++;
-    let err = ''; try { new Sampler({ width: 'x', height: 1, radius: 1 }); } catch (e) { err = e.message; }
-    console.log(JSON.stringify({ n, length: s.length, seeds: [...parents].filter((p) => p < 0).length, bad, err }));`);
-  const out = JSON.parse(execFileSync(process.execPath, ['node.mjs'], { cwd: dir, encoding: 'utf8' }));
-  assert.equal(out.length, out.n, "fill() counts the automatic first seed too");
-  assert.ok(out.n > 200);
-  assert.equal(out.seeds, 1);
-  assert.equal(out.bad, 0);
-  assert.match(out.err, /width/);
 });
 
 test('tsc --noEmit accepts a typed consumer', () => {
   for (const f of ['consumer.ts', 'tsconfig.json']) cpSync(join(repo, 'tests/package', f), join(dir, f));
-  execFileSync(process.execPath, [join(repo, 'node_modules/typescript/bin/tsc'), '-p', dir], { cwd: dir, stdio: 'pipe' });
+  execFileSync(process.execPath, [tool('typescript/bin/tsc'), '-p', dir], { cwd: dir, stdio: 'pipe' });
   writeFileSync(join(dir, 'bad.ts'), `import { Sampler } from 'poisson-tree';\nconst s: string = new Sampler({ width: 1, height: 1, radius: 1 }).positions;\n`);
-  assert.throws(() => execFileSync(process.execPath, [join(repo, 'node_modules/typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', 'bad.ts'], { cwd: dir, stdio: 'pipe' }), 'the types must reject a wrong use');
+  assert.throws(() => execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', 'bad.ts'], { cwd: dir, stdio: 'pipe' }), 'the types must reject a wrong use');
 });
 
-test('a plain HTML page with no bundler renders the element', async () => {
-  // Sized by a stylesheet: the served pages forbid inline styles (style-src 'self').
-  writeFileSync(join(dir, 'plain.css'), 'poisson-tree { display: block; height: 300px; }\n');
-  writeFileSync(join(dir, 'plain.html'), `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="plain.css">
-    <script type="module" src="/node_modules/poisson-tree/element.js"></script>
-    <poisson-tree radius="6"></poisson-tree>`);
-  await renders(dir, 'plain.html');
-});
-
-test('a plain page with "poisson-tree/explain" draws a figure, and loads none of it with the hero alone', async () => {
-  writeFileSync(join(dir, 'figures.css'), 'pt-random-vs-poisson { display: block; height: 300px; }\n');
-  writeFileSync(join(dir, 'figures.html'), `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="figures.css">
-    <script type="module" src="/node_modules/poisson-tree/explain.js"></script>
-    <pt-random-vs-poisson></pt-random-vs-poisson>`);
-  const { server, url } = await serve({ port: 0, dirs: [['/', dir]] });
-  const page = await browser.newPage({ viewport: { width: 600, height: 400 } });
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
-  try {
-    await page.goto(url + '/figures.html');
-    await page.waitForFunction(() => document.querySelector('pt-random-vs-poisson')?.counts?.poisson > 50, null, { timeout: 15000 });
-    assert.deepEqual(problems, []);
-    // The hero's entry does not contain the figures.
-    const hero = readFileSync(join(dir, 'node_modules/poisson-tree/element.js'), 'utf8');
-    assert.ok(!hero.includes('pt-bridson-steps') && !hero.includes('pt-voronoi'), 'the figures are bundled into the hero entry');
-  } finally {
-    await page.close();
-    await new Promise((ok) => server.close(ok));
+test('the README\'s browser examples, each pasted into a page, draw', async () => {
+  const html = (f) => [...readFileSync(join(repo, f), 'utf8').matchAll(/```html\n([\s\S]*?)```/g)].map((m) => m[1]);
+  const blocks = [...html('README.md'), ...html('js/README.md')];
+  assert.ok(blocks.length >= 3, 'the READMEs have fewer ```html blocks than they had');
+  for (const [i, block] of blocks.entries()) {
+    // As pasted into a page beside node_modules, whose author wrote no policy (the examples
+    // have inline styles, which the strict policy of the other cases refuses).
+    writeFileSync(join(dir, `readme-${i}.html`), `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">\n${block}`);
+    await renders(dir, `readme-${i}.html`, { csp: null });
   }
 });
 
-test('a Vite 7 build of a page that imports "poisson-tree/element" renders it', async () => {
-  const app = join(dir, 'app');
-  mkdirSync(app);
-  writeFileSync(join(app, 'index.html'), `<!doctype html><link rel="icon" href="data:,">
-    <script type="module" src="./main.js"></script>
-    <poisson-tree radius="6"></poisson-tree>`);
-  writeFileSync(join(app, 'style.css'), 'poisson-tree { display: block; height: 300px; }\n');
-  writeFileSync(join(app, 'main.js'), `import './style.css';\nimport 'poisson-tree/element';\n`);
-  execFileSync(process.execPath, [join(repo, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'warn'], { cwd: app, stdio: 'pipe' });
-  const built = readdirSync(join(app, 'dist/assets'));
-  assert.ok(built.some((f) => f.endsWith('.wasm')), `no .wasm emitted: ${built}`);
-  await renders(join(app, 'dist'), 'index.html');
+// The app of the import-map page and of every bundler: the hero and a poissonDisc() call.
+const MAIN = `import 'poisson-tree/element';
+import { poissonDisc } from 'poisson-tree';
+document.body.dataset.points = poissonDisc({ width: 100, height: 100, radius: 4, seed: 1 }).length / 2;
+`;
+const BUILT = () => document.body.dataset.points > 200 && document.querySelector('poisson-tree')?.sampler?.length > 20;
+
+test('a page with no bundler: the element by a relative path into node_modules', async () => {
+  app('plain', '', { script: '../node_modules/poisson-tree/element.js' });
+  await renders(dir, 'plain/index.html');
+});
+
+test('a page with no bundler: bare names through an import map, under a strict policy that allows it by hash', async () => {
+  const map = JSON.stringify({ imports: { 'poisson-tree': '/node_modules/poisson-tree/index.js', 'poisson-tree/element': '/node_modules/poisson-tree/element.js' } });
+  app('importmap', MAIN, { head: `<script type="importmap">${map}</script>` });
+  const { createHash } = await import('node:crypto');
+  const hash = createHash('sha256').update(map).digest('base64');
+  await renders(dir, 'importmap/index.html', {
+    csp: CSP.replace("script-src 'self'", `script-src 'self' 'sha256-${hash}'`),
+    ready: BUILT,
+  });
+});
+
+test('a page with "poisson-tree/slim" and no bundler: await init() fetches the .wasm beside it; before that, new Sampler says what to call', async () => {
+  app('slim', `import { init, Sampler } from '../node_modules/poisson-tree/slim.js';
+    try { new Sampler({ width: 10, height: 10, radius: 1 }); } catch (e) { document.body.dataset.before = e.message; }
+    await init();
+    document.body.dataset.points = new Sampler({ width: 300, height: 200, radius: 5, seed: 1 }).fill();`, { html: '' });
+  await renders(dir, 'slim/index.html', { hero: false, ready: () => document.body.dataset.points > 500 && /await init\(\) first/.test(document.body.dataset.before) });
+});
+
+test('a plain page with "poisson-tree/explain" draws a figure, and loads none of it with the hero alone', async () => {
+  app('figures', '', { script: '../node_modules/poisson-tree/explain.js', html: '<pt-random-vs-poisson></pt-random-vs-poisson>' });
+  writeFileSync(join(dir, 'figures/style.css'), 'pt-random-vs-poisson { display: block; height: 300px; }\n');
+  await renders(dir, 'figures/index.html', { hero: false, ready: () => document.querySelector('pt-random-vs-poisson')?.counts?.poisson > 50 });
+  // The hero's entry does not contain the figures.
+  const hero = readFileSync(join(dir, 'node_modules/poisson-tree/element.js'), 'utf8');
+  assert.ok(!hero.includes('pt-bridson-steps') && !hero.includes('pt-voronoi'), 'the figures are bundled into the hero entry');
+});
+
+test('Vite 7 dev server, default config (was: the .wasm requested from .vite/deps, CompileError)', async () => {
+  const where = app('vite-dev', `import './style.css';\n${MAIN}`);
+  const { createServer } = await import(tool('vite/dist/node/index.js'));
+  const server = await createServer({ root: where, configFile: false, logLevel: 'silent', server: { port: 0, host: '127.0.0.1' } });
+  await server.listen();
+  try {
+    const { port } = server.httpServer.address();
+    await check(`http://127.0.0.1:${port}/index.html`, { ready: BUILT });
+  } finally {
+    await server.close();
+  }
+});
+
+test('Vite 7 build, default config; and "poisson-tree/slim" in a Vite build emits and fetches its .wasm', async () => {
+  const where = app('vite-build', `import './style.css';\n${MAIN}
+import { init, Sampler } from 'poisson-tree/slim';
+await init();
+document.body.dataset.slim = new Sampler({ width: 100, height: 100, radius: 4, seed: 1 }).fill();`);
+  execFileSync(process.execPath, [tool('vite/bin/vite.js'), 'build', '--logLevel', 'warn'], { cwd: where, stdio: 'pipe' });
+  const built = readdirSync(join(where, 'dist/assets'));
+  assert.ok(built.some((f) => f.endsWith('.wasm')), `slim's .wasm not emitted: ${built}`);
+  await renders(join(where, 'dist'), 'index.html', { ready: () => document.body.dataset.slim > 200 && document.body.dataset.points === document.body.dataset.slim && document.querySelector('poisson-tree')?.sampler?.length > 20 });
+});
+
+test('webpack 5, production mode, no loaders', async () => {
+  const where = app('webpack', MAIN, { script: './dist/main.js' });
+  const { default: webpack } = await import(tool('webpack/lib/index.js'));
+  const stats = await new Promise((ok, fail) => webpack({ mode: 'production', context: where, entry: './main.js', output: { path: join(where, 'dist'), filename: 'main.js' } }, (e, s) => (e ? fail(e) : ok(s))));
+  assert.ok(!stats.hasErrors() && !stats.hasWarnings(), stats.toString('errors-warnings'));
+  await renders(where, 'index.html', { ready: BUILT });
+});
+
+test('esbuild --bundle --format=esm, and --format=iife (was: no wasm at runtime; top-level await)', async () => {
+  const esbuild = await import(tool('esbuild/lib/main.js'));
+  for (const format of ['esm', 'iife']) {
+    const where = app(`esbuild-${format}`, MAIN, { script: './out.js', type: format === 'esm' ? 'module' : 'classic' });
+    const result = await esbuild.build({ entryPoints: [join(where, 'main.js')], bundle: true, format, outfile: join(where, 'out.js'), logLevel: 'silent' });
+    assert.deepEqual(result.warnings, []);
+    await renders(where, 'index.html', { ready: BUILT });
+  }
+});
+
+test('Rollup 4 with @rollup/plugin-node-resolve', async () => {
+  const where = app('rollup', MAIN, { script: './out.js' });
+  const { rollup } = await import('rollup');
+  const { default: nodeResolve } = await import('@rollup/plugin-node-resolve');
+  const warnings = [];
+  const bundle = await rollup({ input: join(where, 'main.js'), plugins: [nodeResolve()], onwarn: (w) => warnings.push(w.message) });
+  await bundle.write({ file: join(where, 'out.js'), format: 'es' });
+  await bundle.close();
+  assert.deepEqual(warnings, []);
+  await renders(where, 'index.html', { ready: BUILT });
 });

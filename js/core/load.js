@@ -1,6 +1,6 @@
-// Loads the wasm package once per page. `new URL(..., import.meta.url)` (inside the glue) finds
-// the .wasm next to it, so no bundler configuration is needed.
-import init, { Sampler } from '../pkg/poisson_tree.js';
+// Loads the sampler once per page, for every element. The main entry has the wasm inlined, so
+// this needs no URL and no bundler configuration; `init()` compiles it off the main thread.
+import { init, Sampler } from '../index.js';
 
 let ready = null;
 let exports = null;

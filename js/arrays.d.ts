@@ -1,6 +1,4 @@
-export { default as init, initSync, poissonDisc, Sampler, StepKind } from './pkg/poisson_tree.js';
-export type { InitInput, InitOutput, SyncInitInput, SamplerOptions, SeedResult } from './pkg/poisson_tree.js';
-import type { Sampler } from './pkg/poisson_tree.js';
+import type { Sampler } from './sampler.js';
 
 export interface Snapshot {
   positions: Float64Array;

@@ -1,4 +1,4 @@
-import type { Sampler } from './pkg/poisson_tree.js';
+import type { Sampler } from './index.js';
 
 /**
  * `<poisson-tree>`: Bridson's sampler growing a visible spanning tree.

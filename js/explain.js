@@ -1,10 +1,10 @@
 // poisson-tree/explain: registers the explainer's figures (<pt-random-vs-poisson>,
 // <pt-dart-throwing>, <pt-bridson-steps>, <pt-five-seeds>, <pt-voronoi>, <pt-spectrum>) when
 // imported in a browser. On a server (no DOM) importing it registers nothing and throws nothing.
-import { define as register } from './js/base.js';
-import { EXPLAINERS } from './js/explain.js';
+import { define as register } from './core/base.js';
+import { EXPLAINERS } from './figures.js';
 
-export { RandomVsPoisson, DartThrowing, BridsonSteps, FiveSeeds, Voronoi, Spectrum } from './js/explain.js';
+export { RandomVsPoisson, DartThrowing, BridsonSteps, FiveSeeds, Voronoi, Spectrum } from './figures.js';
 
 /** Register every figure not yet registered (importing already does, where it can). */
 export function define() {

@@ -1,12 +1,22 @@
-// Types of pkg/poisson_tree.js (src/js/poisson_tree.js): the sampler's public JS API.
-import type { InitInput, InitOutput, SyncInitInput } from './poisson_tree_raw.js';
-export type { InitInput, InitOutput, SyncInitInput };
+// Types of the sampler's public JS API (js/sampler.js), the same from "poisson-tree" and
+// "poisson-tree/slim".
 
-/** Loads `poisson_tree_bg.wasm` beside this file (or `input`); resolves to the wasm exports. */
+/** Where a .wasm can come from: a URL, a fetch `Response`, bytes, or a compiled module. */
+export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
+export type SyncInitInput = BufferSource | WebAssembly.Module;
+/** The wasm module's exports (its memory included); the `Sampler` class is the API to use. */
+export type InitOutput = WebAssembly.Exports & { readonly memory: WebAssembly.Memory };
+
+/**
+ * Compile and instantiate the wasm, once (later calls resolve to the same exports). Optional
+ * with "poisson-tree" (the bytes are inlined; this compiles them off the main thread); needed
+ * once in a browser with "poisson-tree/slim", which fetches `poisson_tree_bg.wasm` beside
+ * itself, or `input` (a CDN URL, say).
+ */
 export default function init(input?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>): Promise<InitOutput>;
 
-/** Instantiates the module from bytes or a `WebAssembly.Module`: `initSync({ module: bytes })`. */
-export function initSync(input: { module: SyncInitInput } | SyncInitInput): InitOutput;
+/** The same, synchronously: no argument where the entry has the bytes, or `initSync({ module: bytes })`. */
+export function initSync(input?: { module: SyncInitInput } | SyncInitInput): InitOutput;
 
 /** Options accepted by `new Sampler(options)`. */
 export interface SamplerOptions {

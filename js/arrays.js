@@ -1,6 +1,4 @@
-// poisson-tree: the sampler. `init()` (browsers; finds the .wasm beside this file) or
-// `initSync({ module: bytes })` (node), then `new Sampler({ width, height, radius })`.
-export { default as init, initSync, poissonDisc, Sampler, StepKind } from './pkg/poisson_tree.js';
+// Helpers over a sampler's flat arrays, shared by both entries (js/index.js, js/slim.js).
 
 /**
  * Copies of the sampler's flat arrays, safe to keep across calls (the getters return views that

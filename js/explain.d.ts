@@ -1,5 +1,5 @@
 // Types of poisson-tree/explain: the explainer's figures.
-import type { Sampler } from './pkg/poisson_tree.js';
+import type { Sampler } from './index.js';
 
 /** Base of the explainer elements: a canvas sized by CSS, controls, a status line. */
 export declare class ExplainerElement extends HTMLElement {

@@ -1,31 +1,53 @@
-// The public JS face of the wasm sampler: `init()` / `initSync()` and `Sampler`.
+// The public JS face of the wasm sampler: `init()` / `initSync()`, `Sampler`, `poissonDisc()`.
 //
 // Every argument is checked here, once, so a string, BigInt, null or object where a number
 // belongs throws an Error naming the argument (never a coercion, never a wasm trap); the core
 // checks what only it can (ranges, the cell cap) and its errors are thrown as Errors too.
 // The wasm side (`RawSampler`, src/wasm.rs) takes plain numbers and returns addresses, so the
-// .wasm carries no conversion machinery. `make pkg` ships this file minified as
-// pkg/poisson_tree.js beside the wasm-bindgen glue, pkg/poisson_tree_raw.js.
+// .wasm carries no conversion machinery.
+//
+// Where the wasm comes from is the entry's business, not this file's: js/index.js hands over
+// bytes inlined in the module (zero configuration anywhere), js/slim.js a URL beside itself (the
+// .wasm a separate, streaming-compiled file). Either way `new Sampler()` works with no `init()`
+// wherever the bytes can be had synchronously (inlined, or read from disk in node).
 //
 // Typed-array getters (positions, parents, groups, active, traceCandidates) build a fresh view
 // over wasm memory on every read: a view is valid until the next call that may allocate (any
 // step, addSeed, fill, reserve), because memory growth detaches it.
-import rawInit, { initSync as rawInitSync, RawSampler } from './poisson_tree_raw.js';
+import rawInit, { initSync as rawInitSync, RawSampler } from '../pkg/poisson_tree_raw.js';
 
 let memory = null;
+let wasm = null;
+/** Set once by the entry: `{ bytes() }` (sync: bytes or null) and `{ input() }` (for init()). */
+let source = null;
 
-/** Browsers (and anything with fetch): loads `poisson_tree_bg.wasm` beside this file. */
-export default async function init(input) {
-  const wasm = await rawInit(input);
-  memory = wasm.memory;
-  return wasm;
+/** Called once by the entry module (js/index.js, js/slim.js): where the wasm comes from. */
+export function provide(s) {
+  source = s;
 }
 
-/** Node and workers: `initSync({ module: bytes })`. */
+const loaded = (w) => {
+  wasm = w;
+  memory = w.memory;
+  return w;
+};
+
+/**
+ * Instantiate the wasm module (once; later calls resolve to the same exports). With no argument
+ * the entry's own source is used; `input` is a URL, a `Response`, bytes or a `WebAssembly.Module`
+ * (or `{ module_or_path }`), for a .wasm served from elsewhere (a CDN).
+ */
+export default async function init(input) {
+  if (wasm) return wasm;
+  return loaded(await rawInit({ module_or_path: input === undefined ? source.input() : input?.module_or_path ?? input }));
+}
+
+/** The same, synchronously: `initSync()` (when the entry can read the bytes) or `initSync({ module: bytes })`. */
 export function initSync(input) {
-  const wasm = rawInitSync(input);
-  memory = wasm.memory;
-  return wasm;
+  if (wasm) return wasm;
+  const module = input === undefined ? source.bytes() : input?.module ?? input;
+  if (!module) fail('initSync()', 'needs the bytes here: initSync({ module: bytes }), or await init()');
+  return loaded(rawInitSync({ module }));
 }
 
 /** What `step()` did. */
@@ -89,7 +111,11 @@ export class Sampler {
   #raw;
 
   constructor(options) {
-    if (!memory) fail('poisson-tree', 'is not loaded yet: await init() first (in node: initSync({ module: bytes }))');
+    if (!memory) {
+      const bytes = source.bytes();
+      if (!bytes) fail('poisson-tree/slim', 'is not loaded yet: await init() first');
+      initSync({ module: bytes });
+    }
     if (options === null || typeof options !== 'object') fail('options', 'must be an object like { width, height, radius }');
     const o = read(options);
     const width = number(o.width, 'width');

@@ -1,10 +1,10 @@
 // The explainer's elements, one per figure of the blog post. Each works alone in a page with
 // this one module script; each reads the sampler's own state and step reports.
 //   <pt-random-vs-poisson> <pt-dart-throwing> <pt-bridson-steps> <pt-five-seeds> <pt-voronoi> <pt-spectrum>
-import { CanvasElement } from './canvas-element.js';
-import { define } from './base.js';
-import { drawEdges, drawGrid, drawPoints } from './draw.js';
-import { plantCross } from './seeds.js';
+import { CanvasElement } from './core/canvas-element.js';
+import { define } from './core/base.js';
+import { drawEdges, drawGrid, drawPoints } from './core/draw.js';
+import { plantCross } from './core/seeds.js';
 
 const BG = '#0d1117', INK = '#e6edf3', DIM = '#30363d', ACTIVE = '#feca57', OK = '#1dd1a1', BAD = '#ff6b6b';
 const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];

@@ -8,11 +8,11 @@
 // (0.1-20, 1.25), scheme ("classic", non-crossing, or "dense"), loop (boolean), hold (seconds a
 // saturated canvas holds before a loop fades it, 0-60, 2.5).
 // API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
-import { load } from './load.js';
-import { colourOf, drawEdges, paint } from './draw.js';
-import { plantCross } from './seeds.js';
-import * as attr from './attributes.js';
-import { Base, backingScale, define, hostStyles } from './base.js';
+import { load } from './core/load.js';
+import { colourOf, drawEdges, paint } from './core/draw.js';
+import { plantCross } from './core/seeds.js';
+import * as attr from './core/attributes.js';
+import { Base, backingScale, define, hostStyles } from './core/base.js';
 
 const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
 const BACKGROUND = '#0d1117';

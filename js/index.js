@@ -1,0 +1,16 @@
+// poisson-tree: the sampler, with its wasm inlined, so it loads with no configuration anywhere a
+// module runs (node, any bundler, a dev server, a plain page): `new Sampler({ width, height,
+// radius })` or `poissonDisc({ ... })` straight after the import, no `init()` needed (it is
+// there for those who prefer to compile off the main thread: `await init()`).
+//
+// pkg/poisson_tree_bytes.js (tools/inline-wasm.mjs) holds the .wasm as a pure-ASCII string, one
+// char per byte, rotated by ROT so that gzip sees few escapes: 0.6 KB more than the .wasm.
+import BYTES, { ROT } from '../pkg/poisson_tree_bytes.js';
+import { provide } from './sampler.js';
+
+let bytes = null;
+const decode = () => (bytes ??= Uint8Array.from(BYTES, (c) => c.charCodeAt(0) - ROT));
+provide({ bytes: decode, input: decode });
+
+export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
+export { snapshot, forEachEdge } from './arrays.js';

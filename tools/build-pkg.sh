@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# `make pkg`: the wasm and its glue in pkg/, which the JS sources in js/ import.
+#   release build -> wasm-bindgen --target web -> wasm-opt -O3 (binaryen from npm) -> terser.
+# With nightly and rust-src (tools/setup.sh adds it), std is rebuilt with panic=immediate-abort:
+# same code, no panic formatting machinery, ~4 KB gzipped smaller. Otherwise the stable build.
+# The crate stays a plain rlib for its dependents; the cdylib is asked for here, on the command line.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src'; then
+  echo "pkg: nightly build-std (panic=immediate-abort)"
+  RUSTFLAGS="-C target-feature=+simd128 -Zunstable-options -Cpanic=immediate-abort" \
+    cargo +nightly rustc --release --target wasm32-unknown-unknown --lib --crate-type cdylib --features small-alloc \
+    -Zbuild-std=std,panic_abort --target-dir target/nightly
+  cp target/nightly/wasm32-unknown-unknown/release/poisson_tree.wasm target/pkg.wasm
+else
+  echo "pkg: stable build"
+  cargo rustc --release --target wasm32-unknown-unknown --lib --crate-type cdylib --features small-alloc
+  cp target/wasm32-unknown-unknown/release/poisson_tree.wasm target/pkg.wasm
+fi
+rm -rf pkg
+wasm-bindgen --target web --out-dir pkg --out-name poisson_tree_raw target/pkg.wasm
+# One name for the .wasm (the glue's default URL follows); no typings: js/sampler.d.ts has them.
+mv pkg/poisson_tree_raw_bg.wasm pkg/poisson_tree_bg.wasm
+sed -i 's/poisson_tree_raw_bg\.wasm/poisson_tree_bg.wasm/' pkg/poisson_tree_raw.js
+rm -f pkg/*.d.ts
+node node_modules/binaryen/bin/wasm-opt -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
+  --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
+  --strip-producers --strip-target-features pkg/poisson_tree_bg.wasm -o pkg/poisson_tree_bg.wasm
+node node_modules/terser/bin/terser pkg/poisson_tree_raw.js --module --compress --mangle -o pkg/poisson_tree_raw.js
+node tools/inline-wasm.mjs pkg/poisson_tree_bg.wasm pkg/poisson_tree_bytes.js
