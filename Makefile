@@ -38,7 +38,7 @@ lint: setup
 	cargo clippy --target wasm32-unknown-unknown --lib --test web --features small-alloc -- -D warnings
 
 test-native: setup
-	cargo test --profile test-native
+	cargo test --profile test-native --features serde
 
 test-wasm: setup
 	cargo test --target wasm32-unknown-unknown --test web --features small-alloc
@@ -56,6 +56,7 @@ test-package: package setup-browser
 test-crate: setup
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 	cargo publish --dry-run --allow-dirty
+	@tools/no-std.sh
 
 test: lint test-native test-wasm test-node test-browser test-package test-crate fuzz-smoke
 

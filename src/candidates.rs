@@ -20,12 +20,15 @@
 //! point, so sets pack denser (ρ ≈ 0.87 against 0.73 classic) and, since every edge is shorter
 //! than `√2·r`, no two parent→child edges can cross.
 
+use crate::math;
+use alloc::boxed::Box;
 use rand::Rng;
 use rand::rngs::Xoshiro256PlusPlus;
 
 /// The generator: named and portable (`SmallRng` may change between platforms and versions),
 /// and 64 bits per call of plain 64-bit arithmetic, which wasm has natively.
-pub(crate) type Gen = Xoshiro256PlusPlus;
+pub type DefaultRng = Xoshiro256PlusPlus;
+pub(crate) type Gen = DefaultRng;
 
 /// How candidates around an active point are drawn.
 ///
@@ -35,6 +38,7 @@ pub(crate) type Gen = Xoshiro256PlusPlus;
 /// assert_eq!(s.scheme(), Scheme::Dense);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub enum Scheme {
     /// Bridson 2007: `k` candidates uniform by area in `[r, 2r)`. The default.
@@ -133,7 +137,7 @@ impl Compass {
         let bits = rng.next_u64();
         let (ux, uy) = self.unit_vector((bits >> 32) as u32);
         let u = f64::from(bits as u32) * (1.0 / 4_294_967_296.0);
-        let d = r * (1.0 + 3.0 * u).sqrt();
+        let d = r * math::sqrt(1.0 + 3.0 * u);
         (ux * d, uy * d)
     }
 

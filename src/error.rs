@@ -62,7 +62,7 @@ impl fmt::Display for Error {
     }
 }
 
-impl std::error::Error for Error {}
+impl core::error::Error for Error {}
 
 /// Why [`Sampler::add_seed`](crate::Sampler::add_seed) did not place a seed. Nothing changes
 /// when a seed is refused.
@@ -93,4 +93,4 @@ impl fmt::Display for SeedError {
     }
 }
 
-impl std::error::Error for SeedError {}
+impl core::error::Error for SeedError {}

@@ -28,6 +28,8 @@
 //! per cell" true.
 
 use crate::Error;
+use crate::math;
+use alloc::{vec, vec::Vec};
 
 #[cfg(test)]
 mod exactness;
@@ -158,8 +160,8 @@ impl Grid {
     /// Cell side, columns and rows for a domain, or the cap's error; allocates nothing.
     pub(crate) fn shape(width: f64, height: f64, radius: f64) -> Result<(f64, f64, f64), Error> {
         let cell = radius / core::f64::consts::SQRT_2 * (1.0 - 1e-12);
-        let cols = (width / cell).ceil().max(1.0);
-        let rows = (height / cell).ceil().max(1.0);
+        let cols = math::ceil(width / cell).max(1.0);
+        let rows = math::ceil(height / cell).max(1.0);
         let total = cols * rows;
         if total > MAX_CELLS as f64 {
             return Err(Error::TooManyCells(total));

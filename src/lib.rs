@@ -31,22 +31,30 @@
 //! that knows about JavaScript.
 
 #![warn(missing_docs)]
+// `std` (a default feature) brings getrandom, for unseeded samplers; without it the crate is
+// `no_std` + `alloc`, and its two float functions come from libm (`math`).
+#![cfg_attr(not(feature = "std"), no_std)]
+
+extern crate alloc;
 
 mod candidates;
 mod error;
 mod geometry;
 mod grid;
+mod math;
 mod options;
 mod sampler;
 mod trace;
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", feature = "std"))]
 pub mod wasm;
 
-pub use candidates::{DENSE_EPSILON, Scheme};
+pub use candidates::{DENSE_EPSILON, DefaultRng, Scheme};
 pub use error::{Error, SeedError};
 pub use geometry::segments_cross;
 pub use grid::MAX_CELLS;
-pub use options::{MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
+pub use options::{FIXED_SEED, MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
+/// The `rand` this crate uses: its `Rng` trait is what [`Options::build_from_rng`] takes.
+pub use rand;
 pub use sampler::{NO_PARENT, Point, Sampler, Step};
 pub use trace::{NoTrace, Outcome, Trace, Tracer, Tried};
 

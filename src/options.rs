@@ -3,6 +3,8 @@
 use crate::candidates::Scheme;
 use crate::grid::Grid;
 use crate::{Error, Sampler};
+use alloc::vec::Vec;
+use rand::{Rng, SeedableRng};
 
 /// The largest `tries` (`k`) accepted. One step tries at most this many candidates, so a single
 /// call can never stall a frame.
@@ -30,6 +32,10 @@ pub const MIN_RADIUS: f64 = 1e-100;
 /// ```
 pub const MAX_RADIUS: f64 = 1e100;
 
+/// The seed of an unseeded sampler where there is no entropy: without the `std` feature, or on
+/// a platform whose entropy source fails.
+pub const FIXED_SEED: u64 = 0x9e37_79b9_7f4a_7c15;
+
 /// How to build a [`Sampler`]: the domain `[0, width) × [0, height)`, the minimum distance
 /// `radius`, and the optional settings. Chain the setters, then [`build`](Options::build).
 ///
@@ -46,6 +52,7 @@ pub const MAX_RADIUS: f64 = 1e100;
 /// ```
 #[must_use]
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Options {
     pub(crate) width: f64,
     pub(crate) height: f64,
@@ -178,12 +185,39 @@ impl Options {
     /// assert!(matches!(Options::new(10.0, 10.0, 1.0).tries(0).build(), Err(Error::Tries(0))));
     /// ```
     pub fn build(self) -> Result<Sampler, Error> {
-        // No seed: 64 bits of entropy. Should the platform have none, fall back to a fixed seed
-        // rather than fail: the points are still valid, only repeatable.
-        let seed = self
-            .seed
-            .unwrap_or_else(|| getrandom::u64().unwrap_or(0x9e37_79b9_7f4a_7c15));
-        self.build_seeded(seed)
+        // No seed: 64 bits of entropy. Should the platform have none (or the crate be built
+        // without `std`, which brings getrandom), fall back to a fixed seed rather than fail: the
+        // points are still valid, only repeatable.
+        #[cfg(feature = "std")]
+        let entropy = || getrandom::u64().unwrap_or(FIXED_SEED);
+        #[cfg(not(feature = "std"))]
+        let entropy = || FIXED_SEED;
+        self.build_seeded(self.seed.unwrap_or_else(entropy))
+    }
+
+    /// [`build`](Options::build) seeded from a generator of your own: any [`rand::Rng`] (rand
+    /// 0.10's name for what was `RngCore`; [`poisson_tree::rand`](crate::rand) is the version
+    /// this crate uses). The sampler's own generator, xoshiro256++ ([`DefaultRng`](crate::DefaultRng)),
+    /// takes its 256-bit state from `rng`, so the same state of your generator gives the same
+    /// points, and one generator can drive many samplers; the `seed` option is not used. The hot
+    /// loop keeps one concrete generator: a `Sampler` generic over its generator measured 401 B
+    /// more of wasm (2 %), which the size budget does not have.
+    ///
+    /// ```
+    /// use poisson_tree::{Options, rand::{SeedableRng, rngs::Xoshiro128PlusPlus}};
+    /// let o = Options::new(100.0, 100.0, 5.0);
+    /// let mut mine = Xoshiro128PlusPlus::seed_from_u64(9);
+    /// let (mut a, mut b) = (o.build_from_rng(&mut mine)?, o.build_from_rng(&mut mine)?);
+    /// assert!(a.fill() > 100 && b.fill() > 100);
+    /// assert_ne!(a.positions(), b.positions()); // mine moved on between the two
+    /// let mut c = o.build_from_rng(&mut Xoshiro128PlusPlus::seed_from_u64(9))?;
+    /// c.fill();
+    /// assert_eq!(a.positions(), c.positions()); // the same state, the same points
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn build_from_rng<R: Rng + ?Sized>(self, rng: &mut R) -> Result<Sampler, Error> {
+        self.check()?;
+        Sampler::with_rng(&self, crate::DefaultRng::from_rng(rng))
     }
 
     /// [`build`](Options::build) with the generator's seed given (the wasm binding draws it in

@@ -1,6 +1,7 @@
 //! The sampler: the step, the batch helpers built on it, seeds and groups. Its options are in
 //! `options.rs`.
 
+use alloc::{boxed::Box, vec::Vec};
 use rand::{Rng, SeedableRng};
 
 use crate::candidates::{self, Compass, DENSE_EPSILON, Rotation, Scheme};
@@ -20,6 +21,7 @@ mod tests;
 /// assert_eq!(s.point(0), Some(p));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Point {
     /// Its index in [`Sampler::positions`] (`x` at `2·index`, `y` at `2·index + 1`).
     pub index: u32,
@@ -186,6 +188,11 @@ pub const NO_PARENT: u32 = EMPTY;
 impl Sampler {
     /// The sampler for checked options `o` (see [`Options::build`]), its generator seeded with `seed`.
     pub(crate) fn new(o: &Options, seed: u64) -> Result<Sampler, Error> {
+        Sampler::with_rng(o, candidates::Gen::seed_from_u64(seed))
+    }
+
+    /// The sampler for checked options `o`, drawing from `rng`.
+    pub(crate) fn with_rng(o: &Options, rng: candidates::Gen) -> Result<Sampler, Error> {
         let grid = Grid::new(o.width, o.height, o.radius)?;
         let look_ahead =
             o.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
@@ -209,7 +216,7 @@ impl Sampler {
             ahead: NO_AHEAD,
             sink: 0.0,
             iterations: 0,
-            rng: candidates::Gen::seed_from_u64(seed),
+            rng,
             near: Box::new(Near::new()),
         })
     }

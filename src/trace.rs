@@ -4,6 +4,8 @@
 //! [`Sampler::step`](crate::Sampler::step) passes [`NoTrace`], whose empty methods inline away,
 //! so tracing costs nothing when unused.
 
+use alloc::vec::Vec;
+
 /// What happened to one candidate.
 ///
 /// ```

@@ -15,11 +15,22 @@ test('new Sampler with no init() loads the wasm itself, from either entry (was: 
   for (const entry of ['index.js', 'slim.js']) {
     const url = new URL(`../../js/${entry}`, import.meta.url).href;
     const out = execFileSync(process.execPath, ['--input-type=module', '-e', `
-      const { Sampler, poissonDisc } = await import(${JSON.stringify(url)});
+      const { init, Sampler, poissonDisc } = await import(${JSON.stringify(url)});
       const s = new Sampler({ width: 100, height: 100, radius: 5, seed: 1 });
       console.log(s.fill(), poissonDisc({ width: 100, height: 100, radius: 5, seed: 1 }).length / 2);`], { encoding: 'utf8' });
     const [a, b] = out.trim().split(' ').map(Number);
     assert.ok(a > 200 && a === b, `${entry}: ${out}`);
+  }
+});
+
+test('await init() in node, from either entry, loads the module (was: "fetch failed" with the npm README\'s await init())', () => {
+  for (const entry of ['index.js', 'slim.js']) {
+    const url = new URL(`../../js/${entry}`, import.meta.url).href;
+    const out = execFileSync(process.execPath, ['--input-type=module', '-e', `
+      const { init, Sampler } = await import(${JSON.stringify(url)});
+      const wasm = await init();
+      console.log(wasm.memory instanceof WebAssembly.Memory, (await init()) === wasm, new Sampler({ width: 100, height: 100, radius: 5, seed: 1 }).fill());`], { encoding: 'utf8' });
+    assert.match(out, /^true true \d{3}/, `${entry}: ${out}`);
   }
 });
 

@@ -1,0 +1,18 @@
+//! The float functions the sampler needs that `core` lacks: std's where there is std, libm's
+//! without it. Both are exact (sqrt is correctly rounded by IEEE 754, ceil has one answer), so a
+//! seed gives the same points with and without std; wasm32's std uses the same libm code.
+
+#[cfg(feature = "std")]
+#[inline(always)]
+pub(crate) fn sqrt(x: f64) -> f64 {
+    x.sqrt()
+}
+
+#[cfg(feature = "std")]
+#[inline(always)]
+pub(crate) fn ceil(x: f64) -> f64 {
+    x.ceil()
+}
+
+#[cfg(not(feature = "std"))]
+pub(crate) use libm::{ceil, sqrt};
