@@ -61,7 +61,7 @@ try {
         const t0 = performance.now();
         s.stepPoints(chunk);
         const t1 = performance.now();
-        drawPoints(ctx, s.positions, drawn, s.length, '#fff', 1);
+        drawPoints(ctx, s.views().positions, drawn, s.length, '#fff', 1);
         drawn = s.length;
         draw += performance.now() - t1;
         sample += t1 - t0;

@@ -43,7 +43,7 @@ class RandomVsPoisson extends CanvasElement {
     const n = s.length;
     this.ctx.save();
     this.ctx.translate(w / 2 + 4, 0);
-    drawPoints(this.ctx, s.positions, 0, n, INK, 1.6);
+    drawPoints(this.ctx, s.views().positions, 0, n, INK, 1.6);
     this.ctx.restore();
     const rnd = mulberry32(this.#roll), xy = new Float64Array(2 * n);
     for (let i = 0; i < 2 * n; i += 2) { xy[i] = rnd() * half; xy[i + 1] = rnd() * h; }
@@ -177,10 +177,9 @@ class BridsonSteps extends CanvasElement {
     const s = this.sampler, ctx = this.ctx, { w, h } = this.size, c = s.cellSize;
     this.clear();
     drawGrid(ctx, c, w, h, DIM);
-    const P = s.positions, n = s.length;
-    drawEdges(ctx, P, s.parents, s.groups, 0, n, ['#57606a'], 1);
+    const { positions: P, parents, groups, active: act } = s.views(), n = s.length;
+    drawEdges(ctx, P, parents, groups, 0, n, ['#57606a'], 1);
     drawPoints(ctx, P, 0, n, '#8b949e', 3);
-    const act = s.active;
     for (const i of act) drawPoints(ctx, P, i, i + 1, ACTIVE, 3.5);
     const last = this.last;
     if (last && last.active >= 0) {
@@ -256,9 +255,10 @@ class FiveSeeds extends CanvasElement {
   }
   #draw() {
     const s = this.sampler;
-    drawEdges(this.ctx, s.positions, s.parents, s.groups, this.#drawn, s.length, PALETTE, 2);
+    const v = s.views();
+    drawEdges(this.ctx, v.positions, v.parents, v.groups, this.#drawn, s.length, PALETTE, 2);
     this.#drawn = s.length;
-    this.say(`points ${s.length} · colours ${this.#group} · active ${s.active.length}`);
+    this.say(`points ${s.length} · colours ${this.#group} · active ${v.active.length}`);
   }
 }
 
@@ -278,7 +278,7 @@ class Voronoi extends CanvasElement {
     const r = Math.max(10, Math.sqrt((pw * ph) / 200));
     const poisson = new this.Sampler({ width: pw, height: ph, radius: r, seed: 11 });
     poisson.fill();
-    const base = [poisson.positions.slice()];
+    const base = [poisson.positions];
     poisson.free();
     const n = base[0].length / 2, rnd = mulberry32(3), white = new Float64Array(2 * n);
     for (let i = 0; i < 2 * n; i += 2) { white[i] = rnd() * pw; white[i + 1] = rnd() * ph; }
@@ -330,7 +330,7 @@ class Voronoi extends CanvasElement {
       ctx.drawImage(p.tmp, p.x0, 0, p.pw, p.ph);
       ctx.save();
       ctx.translate(p.x0, 0);
-      drawPoints(ctx, g.positions, 0, g.length, '#0d1117', 1.8);
+      drawPoints(ctx, g.views().positions, 0, g.length, '#0d1117', 1.8);
       ctx.restore();
       // Histogram of cell areas (in raster pixels), 20 bins up to 3x the mean.
       const mean = (p.cols * p.rows) / g.length, bins = new Array(20).fill(0);
@@ -388,7 +388,7 @@ class Spectrum extends CanvasElement {
     for (let k = 0; k < 4; k++) {
       const s = new this.Sampler({ width: 1, height: 1, radius: 0.035, seed: this.#roll * 10 + k });
       s.fill();
-      sets.poisson.push(s.positions.slice());
+      sets.poisson.push(s.positions);
       const n = s.length, white = new Float64Array(2 * n);
       for (let i = 0; i < 2 * n; i++) white[i] = rnd();
       sets.white.push(white);

@@ -13,4 +13,4 @@ const decode = () => (bytes ??= Uint8Array.from(BYTES, (c) => c.charCodeAt(0) - 
 provide({ bytes: decode, input: decode });
 
 export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
-export { snapshot, forEachEdge } from './arrays.js';
+export { forEachEdge } from './arrays.js';

@@ -228,7 +228,7 @@ export class PoissonTreeElement extends Base {
    */
   #newGroup(x, y) {
     const s = this.#sampler, n = this.#config.palette.length;
-    const P = s.positions, g = s.groups, reach2 = (8 * s.radius) ** 2;
+    const { positions: P, groups: g } = s.views(), reach2 = (8 * s.radius) ** 2;
     const near = new Set();
     for (let i = 0; i < s.length; i++) if ((P[2 * i] - x) ** 2 + (P[2 * i + 1] - y) ** 2 < reach2) near.add(g[i] % n);
     for (let k = this.#group + 1; k <= this.#group + n; k++) if (!near.has(k % n)) return k;
@@ -296,13 +296,15 @@ export class PoissonTreeElement extends Base {
         nonCrossing: true,
       });
     } catch (e) {
-      // Only a canvas too large for the radius gets here (the grid cap): stay blank until resized.
+      // A canvas too large for the radius (the grid cap), or for the memory left: stay blank
+      // until resized; out of memory is an error the page may want to hear about.
       console.warn(`<poisson-tree>: ${e.message}`);
+      if (e.message.startsWith('out of memory')) {
+        this.#setState('error');
+        this.dispatchEvent(new ErrorEvent('error', { error: e, message: e.message }));
+      }
       return;
     }
-    // It will saturate: reserve the expected count once (classic 0.62, dense 0.87 points per r²,
-    // with a margin), so the arrays are not reallocated while growing.
-    this.#sampler.reserve(Math.ceil(((c.scheme === 'dense' ? 0.95 : 0.7) * w * h) / (c.radius * c.radius)));
     this.#group = 0;
     this.#begin();
   }
@@ -343,7 +345,8 @@ export class PoissonTreeElement extends Base {
     const n = s.length;
     if (n > this.#drawn) {
       // Views are rebuilt on every read: a step may have grown wasm memory.
-      drawEdges(this.#ctx, s.positions, s.parents, s.groups, this.#drawn, n, this.#config.palette, this.#config.lineWidth);
+      const v = s.views(); // zero-copy: read now, before any other call on a sampler
+      drawEdges(this.#ctx, v.positions, v.parents, v.groups, this.#drawn, n, this.#config.palette, this.#config.lineWidth);
       this.#drawn = n;
     }
   }

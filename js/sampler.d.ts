@@ -60,9 +60,13 @@ export enum StepKind {
  * when done (or `using s = new Sampler(...)`). Only the options' own properties are read, and an
  * unknown option name throws.
  *
- * The typed-array getters return a fresh view over wasm memory on every read, valid until the
- * next call that may allocate (any step, `addSeed`, `fill`, `reserve`). Read them again after
- * each call: `positions[2i], positions[2i+1]` is point i; `parents[i]` is -1 for seeds.
+ * The array getters return copies the caller owns: keep them, write to them, nothing reaches the
+ * sampler. `positions[2i], positions[2i+1]` is point i; `parents[i]` is -1 for seeds. Read a
+ * getter once into a local (each read copies). `views()` is the zero-copy path for frame loops.
+ *
+ * A sampler takes all the memory it can ever need when it is made, so only the constructor,
+ * `setTracing(true)` and `nearestMap` can run out of memory; they throw an `Error` that says so
+ * and change nothing.
  */
 export class Sampler {
   /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`. */
@@ -78,7 +82,7 @@ export class Sampler {
   stepIterations(n: number): number;
   /** Step until done; returns how many points were accepted. */
   fill(): number;
-  /** Room for `n` more points (capped at one per cell), so stepping does not reallocate. */
+  /** Does nothing (a sampler has room for every point it can hold from the start); kept for old callers. */
   reserve(n: number): void;
   /** Forget every point; same options, the generator continues. */
   reset(): void;
@@ -98,18 +102,23 @@ export class Sampler {
   nearestMap(cols: number, rows: number, out: Uint32Array): void;
   /** Turn the trace of `step()` on or off (off by default; costs nothing when off). */
   setTracing(on: boolean): void;
-  /** Positions `[x0, y0, x1, y1, …]`: a fresh view. */
+  /**
+   * Zero-copy views over wasm memory, for a frame loop: valid until the next call on any sampler
+   * (one that allocates may move them), and read-only by contract (a write corrupts the sampler).
+   */
+  views(): { positions: Float64Array; parents: Int32Array; groups: Uint32Array; active: Uint32Array };
+  /** Positions `[x0, y0, x1, y1, …]`: a copy. */
   readonly positions: Float64Array;
-  /** Parent of each point, -1 for seeds: a fresh view. */
+  /** Parent of each point, -1 for seeds: a copy. */
   readonly parents: Int32Array;
-  /** Group of each point: a fresh view. */
+  /** Group of each point: a copy. */
   readonly groups: Uint32Array;
-  /** The active list (point indices): a fresh view. */
+  /** The active list (point indices): a copy. */
   readonly active: Uint32Array;
   /**
    * The candidates of the last traced `step()`, 4 numbers each: `x, y, outcome, other`, with
    * outcome 0 accepted, 1 out of bounds, 2 too close (other = that point), 3 crosses (other =
-   * the child end of the crossed edge); other is -1 when unused. A fresh view.
+   * the child end of the crossed edge); other is -1 when unused. A copy.
    */
   readonly traceCandidates: Float64Array;
   /** Number of points. */

@@ -11,13 +11,23 @@
 // .wasm a separate, streaming-compiled file). Either way `new Sampler()` works with no `init()`
 // wherever the bytes can be had synchronously (inlined, or read from disk in node).
 //
-// Typed-array getters (positions, parents, groups, active, traceCandidates) build a fresh view
-// over wasm memory on every read: a view is valid until the next call that may allocate (any
-// step, addSeed, fill, reserve), because memory growth detaches it.
-import rawInit, { initSync as rawInitSync, RawSampler } from '../pkg/poisson_tree_raw.js';
+// The one rule for arrays: the getters (positions, parents, groups, active, traceCandidates)
+// return copies the caller owns, so no kept, stale or written-to array can reach the sampler
+// or another one. `views()` is the zero-copy path for frame loops (the elements use it): views
+// over wasm memory, valid until the next call on any sampler, and read-only by contract.
+//
+// Nothing that passes the checks traps (src/wasm.rs): out of memory comes back as a code and
+// is thrown here as an Error that says so; should the module trap anyway, that sampler is
+// marked dead with a message saying why, instead of wasm-bindgen's borrow errors ever after.
+//
+// The wasm exports are called directly (js/wasm.js instantiates the module): `rawsampler_x(ptr,
+// ...)` for `RawSampler::x`, the sampler being the pointer `#ptr`.
+import { instantiate, instantiateSync } from './wasm.js';
 
 let memory = null;
 let wasm = null;
+/** A sampler the program forgot: freed by the garbage collector (1: "not borrowed by JS"). */
+const forgotten = new FinalizationRegistry((ptr) => wasm.__wbg_rawsampler_free(ptr, 1));
 /** Set once by the entry: `{ bytes() }` (sync: bytes or null) and `{ input() }` (for init()). */
 let source = null;
 
@@ -39,7 +49,7 @@ const loaded = (w) => {
  */
 export default async function init(input) {
   if (wasm) return wasm;
-  return loaded(await rawInit({ module_or_path: input === undefined ? source.input() : input?.module_or_path ?? input }));
+  return loaded(await instantiate(input === undefined ? source.input() : input?.module_or_path ?? input));
 }
 
 /** The same, synchronously: `initSync()` (when the entry can read the bytes) or `initSync({ module: bytes })`. */
@@ -47,7 +57,7 @@ export function initSync(input) {
   if (wasm) return wasm;
   const module = input === undefined ? source.bytes() : input?.module ?? input;
   if (!module) fail('initSync()', 'needs the bytes here: initSync({ module: bytes }), or await init()');
-  return loaded(rawInitSync({ module }));
+  return loaded(instantiateSync(module));
 }
 
 /** What `step()` did. */
@@ -92,6 +102,7 @@ const read = (options) => {
   return o;
 };
 const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
+const oom = (what) => fail('out of memory:', `${what} needs ${wasm.lastAsked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
 const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
 // src/error.rs `Error::message()`, by `RawSampler.check` code (tests/errors.rs keeps them equal).
@@ -108,7 +119,10 @@ const MESSAGES = [
  * Call `free()` when done with it (or use `using`): its memory lives in the wasm module.
  */
 export class Sampler {
-  #raw;
+  /** The Rust object's address; 0 once freed (or dropped after a trap). */
+  #ptr = 0;
+  /** Why the sampler cannot be used: freed, or trapped. */
+  #dead = 'was freed (free() was called): make a new Sampler';
 
   constructor(options) {
     if (!memory) {
@@ -130,37 +144,44 @@ export class Sampler {
     if (scheme !== 'classic' && scheme !== 'dense') fail('scheme', 'must be "classic" or "dense"');
     let nonCrossing = o.nonCrossing;
     nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
-    const code = RawSampler.check(width, height, radius, tries);
+    const code = wasm.rawsampler_check(width, height, radius, tries);
     if (code) throw new Error(MESSAGES[code - 1]);
-    this.#raw = new RawSampler(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing);
+    // 0: out of memory. A trap is too, here: only wasm-bindgen's box around the new sampler
+    // (a few hundred bytes, made after the sampler's own checked allocation) can fail.
+    try {
+      this.#ptr = wasm.rawsampler_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing);
+    } catch {}
+    this.#ptr || oom('a sampler of this width, height and radius');
+    forgotten.register(this, this.#ptr, this);
   }
 
+  // u32 results come back as i32 (`>>> 0`); addresses too, which pass 2^31 in a large memory.
   /** One iteration; see `lastIndex` for the point it accepted or retired. */
-  step() { return this.#live().step(); }
+  step() { return this.#call('step') >>> 0; }
   /** Step until `n` more points were accepted (or done); returns how many were. */
-  stepPoints(n) { return this.#live().stepPoints(count(n, 'n')); }
+  stepPoints(n) { return this.#call('stepPoints', count(n, 'n')) >>> 0; }
   /** Run up to `n` iterations (or until done); returns how many points were accepted. */
-  stepIterations(n) { return this.#live().stepIterations(count(n, 'n')); }
+  stepIterations(n) { return this.#call('stepIterations', count(n, 'n')) >>> 0; }
   /** Step until done; returns how many points were accepted. */
-  fill() { return this.#live().fill(); }
-  /** Room for `n` more points (capped at one per cell), so stepping does not reallocate. */
-  reserve(n) { this.#live().reserve(count(n, 'n')); }
+  fill() { return this.#call('fill') >>> 0; }
+  /** Does nothing: a sampler has room for every point it can hold from the start. Kept for old callers. */
+  reserve(n) { count(n, 'n'); this.#call('state'); }
   /** Forget every point; same options, the generator continues. */
-  reset() { this.#live().reset(); }
+  reset() { this.#call('reset'); }
 
   /**
    * Place a seed: `{ placed: true, index }`, `{ placed: false, reason: "outOfBounds" }` or
    * `{ placed: false, reason: "tooClose", conflict }`. NaN counts as out of bounds.
    */
   addSeed(x, y, g) {
-    const code = this.#live().addSeed(number(x, 'x'), number(y, 'y'), group(g));
+    const code = this.#call('addSeed', number(x, 'x'), number(y, 'y'), group(g));
     if (code >= 0) return { placed: true, index: code };
     if (code === -1) return { placed: false, reason: 'outOfBounds' };
     return { placed: false, reason: 'tooClose', conflict: -2 - code };
   }
 
   /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
-  nearest(x, y) { return this.#live().nearest(number(x, 'x'), number(y, 'y')); }
+  nearest(x, y) { return this.#call('nearest', number(x, 'x'), number(y, 'y')); }
 
   /**
    * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the
@@ -174,21 +195,41 @@ export class Sampler {
     // may be the sampler's own array, which the map would overwrite.
     if (c * r > 16777216) fail('nearestMap', 'maps at most 4096 x 4096 pixels a call: map tiles');
     if (out.buffer === memory.buffer) fail('out', 'must not be a view of wasm memory: pass a new Uint32Array');
-    const raw = this.#live();
     // 4096 pixels a call (src/wasm.rs SPAN): the wasm side never holds more.
-    for (let j = 0; j < r; j++) for (let i = 0; i < c; i += 4096) out.set(view(Uint32Array, raw.nearestSpan(j, i, Math.min(4096, c - i), c, r), Math.min(4096, c - i)), j * c + i);
+    for (let j = 0; j < r; j++) {
+      for (let i = 0; i < c; i += 4096) {
+        const at = this.#call('nearestSpan', j, i, Math.min(4096, c - i), c, r) >>> 0 || oom('nearestMap()');
+        out.set(view(Uint32Array, at, Math.min(4096, c - i)), j * c + i);
+      }
+    }
   }
 
   /** Turn the trace of `step()` on or off. */
-  setTracing(on) { this.#live().setTracing(bool(on, 'on')); }
+  setTracing(on) { this.#call('setTracing', bool(on, 'on')) || oom('setTracing()'); }
 
-  // The getters are documented in poisson_tree.d.ts; each reads the state block.
-  get positions() { const s = this.#state(); return view(Float64Array, s[4], 2 * s[0]); }
-  // -1 (NO_PARENT, 0xFFFFFFFF) for seeds, through an Int32Array.
-  get parents() { const s = this.#state(); return view(Int32Array, s[5], s[0]); }
-  get groups() { const s = this.#state(); return view(Uint32Array, s[6], s[0]); }
-  get active() { const s = this.#state(); return view(Uint32Array, s[7], s[8]); }
-  get traceCandidates() { const s = this.#state(); return view(Float64Array, s[9], s[10]); }
+  /**
+   * Zero-copy: `{ positions, parents, groups, active }` as views over wasm memory, for a frame
+   * loop that reads the new slice each frame. Valid until the next call on any sampler (a call
+   * that allocates may move or detach them); read them, never write them.
+   */
+  views() {
+    const s = this.#state();
+    return {
+      positions: view(Float64Array, s[4], 2 * s[0]),
+      // -1 (NO_PARENT, 0xFFFFFFFF) for seeds, through an Int32Array.
+      parents: view(Int32Array, s[5], s[0]),
+      groups: view(Uint32Array, s[6], s[0]),
+      active: view(Uint32Array, s[7], s[8]),
+    };
+  }
+
+  // The state block by slot (src/wasm.rs `STATE_SLOTS` names them; tests/web.rs checks each
+  // index here against its name there). The getters are documented in sampler.d.ts.
+  get positions() { return this.views().positions.slice(); }
+  get parents() { return this.views().parents.slice(); }
+  get groups() { return this.views().groups.slice(); }
+  get active() { return this.views().active.slice(); }
+  get traceCandidates() { const s = this.#state(); return view(Float64Array, s[9], s[10]).slice(); }
   get length() { return this.#state()[0]; }
   get lastIndex() { return this.#state()[1]; }
   get isDone() { return this.#state()[2] === 1; }
@@ -207,16 +248,35 @@ export class Sampler {
   get gridRows() { return this.#state()[22]; }
 
   /** The state block (src/wasm.rs `state()`), refreshed: one wasm call per read. */
-  #state() { return view(Float64Array, this.#live().state(), 23); }
+  #state() { return view(Float64Array, this.#call('state') >>> 0, 23); }
 
-  /** The wasm object, or a clear error once `free()` has run (not wasm-bindgen's null pointer). */
-  #live() { return this.#raw ?? fail('Sampler', 'was freed (free() was called): make a new Sampler'); }
+  /**
+   * `rawsampler_<method>(ptr, ...args)`, or a clear error: once `free()` has run (not
+   * wasm-bindgen's null pointer), or once the module trapped in this sampler. A trap leaves the
+   * Rust object borrowed for good (every later call: "recursive use of an object detected"), so
+   * the sampler is dropped here and its wasm memory given up; the module and other samplers go on.
+   */
+  #call(method, ...args) {
+    const ptr = this.#ptr || fail('Sampler', this.#dead);
+    try {
+      return wasm[`rawsampler_${method}`](ptr, ...args);
+    } catch (e) {
+      if (!(e instanceof WebAssembly.RuntimeError)) throw e;
+      this.#ptr = 0;
+      forgotten.unregister(this); // the collector's free() would throw on a borrowed object
+      this.#dead = `is unusable: the wasm module trapped in ${method}() (${e.message}); make a new Sampler`;
+      throw new Error(`Sampler ${this.#dead}`, { cause: e });
+    }
+  }
 
   /** Release the sampler's wasm memory. Idempotent; any other use afterwards throws. */
   free() {
-    const raw = this.#raw;
-    this.#raw = null;
-    raw?.free();
+    const ptr = this.#ptr;
+    this.#ptr = 0;
+    if (ptr) {
+      forgotten.unregister(this);
+      wasm.__wbg_rawsampler_free(ptr, 0);
+    }
   }
 }
 if (Symbol.dispose) Sampler.prototype[Symbol.dispose] = Sampler.prototype.free;
@@ -229,7 +289,7 @@ export function poissonDisc(options) {
   const s = new Sampler(options);
   try {
     s.fill();
-    return s.positions.slice();
+    return s.positions; // a copy already
   } finally {
     s.free();
   }

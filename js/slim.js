@@ -17,4 +17,4 @@ provide({
 });
 
 export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
-export { snapshot, forEachEdge } from './arrays.js';
+export { forEachEdge } from './arrays.js';

@@ -1,4 +1,4 @@
-//! The one error type construction can return.
+//! The error types: why a sampler could not be built (or grow), and why a seed was refused.
 
 use core::fmt;
 
@@ -28,6 +28,10 @@ pub enum Error {
     /// The background grid would need more than [`MAX_CELLS`](crate::MAX_CELLS) cells: the
     /// radius is too small for the area. Holds the number of cells asked for.
     TooManyCells(f64),
+    /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
+    /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
+    /// return it: a sampler takes all the memory it will ever need when it is built.
+    OutOfMemory(usize),
 }
 
 impl Error {
@@ -47,6 +51,9 @@ impl Error {
             Error::TooManyCells(_) => {
                 "radius too small for this width and height: the grid would exceed 8388608 cells of radius/sqrt(2)"
             }
+            Error::OutOfMemory(_) => {
+                "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
+            }
         }
     }
 }
@@ -58,6 +65,7 @@ impl fmt::Display for Error {
                 write!(f, "{} (got {v})", self.message())
             }
             Error::Tries(v) => write!(f, "{} (got {v})", self.message()),
+            Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),
         }
     }
 }

@@ -169,6 +169,12 @@ impl Grid {
         Ok((cell, cols, rows))
     }
 
+    /// Cells of the grid for these options, padding included (each array has one entry a cell).
+    pub(crate) fn cells_for(width: f64, height: f64, radius: f64) -> Result<usize, Error> {
+        let (_, cols, rows) = Grid::shape(width, height, radius)?;
+        Ok((cols as usize + 2 * PAD) * (rows as usize + 2 * PAD))
+    }
+
     pub(crate) fn new(width: f64, height: f64, radius: f64) -> Result<Grid, Error> {
         let (cell, cols, rows) = Grid::shape(width, height, radius)?;
         let (cols, rows) = (cols as usize, rows as usize);

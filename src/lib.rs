@@ -41,6 +41,8 @@ mod candidates;
 mod error;
 mod geometry;
 mod grid;
+#[cfg(any(test, all(target_arch = "wasm32", feature = "small-alloc")))]
+mod heap;
 mod math;
 mod options;
 mod sampler;

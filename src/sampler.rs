@@ -170,6 +170,24 @@ fn below(v: f64, edge: f64) -> f64 {
     }
 }
 
+/// The most points a set with minimum distance `r` can have in a `w × h` rectangle, so that a
+/// sampler can take all the room it will ever need when it is built, and never reallocate:
+/// Oler's inequality (1961) for points at mutual distance ≥ r in a convex region of area A and
+/// perimeter P, `N ≤ 2A / (√3 r²) + P / (2r) + 1`, or one per grid cell if that is fewer. About
+/// 1.9× a saturated classic set and 1.35× a dense one on a large canvas; the same for small
+/// ones, where the perimeter term counts.
+///
+/// ```text
+///   a saturated set ≈ 0.62 / r² (classic), 0.87 / r² (dense)  ≤  2 / (√3 r²) = 1.155 / r²
+/// ```
+fn max_points(w: f64, h: f64, r: f64, cells: usize) -> usize {
+    let (a, b) = (w / r, h / r);
+    let oler = 2.0 / 3f64.sqrt() * a * b + (a + b) + 1.0;
+    // A hair over, against the rounding of the four operations above; `as` saturates.
+    let n = (oler * (1.0 + 1e-9)) as usize + 1;
+    n.min(cells)
+}
+
 /// Complex product: `v` turned by the angle of the unit vector `by`.
 #[inline]
 fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
@@ -193,6 +211,35 @@ impl Sampler {
 
     /// The sampler for checked options `o`, drawing from `rng`.
     pub(crate) fn with_rng(o: &Options, rng: candidates::Gen) -> Result<Sampler, Error> {
+        let (_, cols, rows) = Grid::shape(o.width, o.height, o.radius)?;
+        let most = max_points(o.width, o.height, o.radius, cols as usize * rows as usize);
+        let dense = o.scheme == Scheme::Dense;
+        // Every allocation this sampler will make, asked for at once: if it fits, it is freed and
+        // the arrays below are carved from the block it leaves (one thread, and a first-fit free
+        // list in wasm, src/heap.rs), so none of them can fail; if not, the error, and nothing
+        // was allocated. One fallible call instead of eight kept the cleanup code of seven
+        // partial failures out of the `.wasm` (about 1 KB). The sum is exact (each allocation
+        // rounded to 8 bytes, as src/heap.rs does), so a freed sampler's hole fits the next one of
+        // its size: an estimate with slack would not fit, and memory would grow instead.
+        let r8 = |bytes: usize| bytes.saturating_add(7) & !7;
+        let cells = Grid::cells_for(o.width, o.height, o.radius)?;
+        let need = [
+            r8(4 * cells) + 2 * r8(cells * size_of::<f32>()),
+            r8(most.saturating_mul(2 * size_of::<f64>())),
+            3 * r8(most.saturating_mul(size_of::<u32>())),
+            if dense {
+                r8(most.saturating_mul(size_of::<Heading>()))
+            } else {
+                0
+            },
+            r8(256 * size_of::<[f64; 2]>()),
+            r8(size_of::<Near>()),
+        ]
+        .iter()
+        .fold(0usize, |a, &b| a.saturating_add(b));
+        Vec::<u8>::new()
+            .try_reserve_exact(need)
+            .map_err(|_| Error::OutOfMemory(need))?;
         let grid = Grid::new(o.width, o.height, o.radius)?;
         let look_ahead =
             o.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
@@ -207,11 +254,11 @@ impl Sampler {
             rotation: Rotation::new(o.tries),
             compass: Compass::new(),
             grid,
-            positions: Vec::new(),
-            parents: Vec::new(),
-            groups: Vec::new(),
-            active: Vec::new(),
-            headings: Vec::new(),
+            positions: Vec::with_capacity(2 * most),
+            parents: Vec::with_capacity(most),
+            groups: Vec::with_capacity(most),
+            active: Vec::with_capacity(most),
+            headings: Vec::with_capacity(if dense { most } else { 0 }),
             look_ahead,
             ahead: NO_AHEAD,
             sink: 0.0,
@@ -560,30 +607,18 @@ impl Sampler {
         Ok(self.push(x, y, NO_PARENT, group, (0.0, 0.0)).index)
     }
 
-    /// Reserve room for `additional` more points (capped at the grid's cell count, which bounds
-    /// the number of points), so stepping does not reallocate. A long-running page that knows it
-    /// will saturate reserves once instead of doubling a dozen times, which keeps wasm memory
-    /// from fragmenting when other allocations interleave.
+    /// Does nothing, and is kept so that code written for earlier versions builds: a sampler
+    /// takes room for every point it can ever hold when it is built (see [`Options::build`]),
+    /// so stepping never reallocates.
     ///
     /// ```
     /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// let built = s.memory_bytes();
     /// s.reserve(1000);
-    /// let reserved = s.memory_bytes();
     /// s.fill();
-    /// assert_eq!(s.memory_bytes(), reserved, "no reallocation while filling");
-    /// s.reserve(usize::MAX); // capped: at most one point per cell
+    /// assert_eq!(s.memory_bytes(), built, "no reallocation while filling");
     /// ```
-    pub fn reserve(&mut self, additional: usize) {
-        let (cols, rows) = self.grid_size();
-        let n = additional.min((cols * rows).saturating_sub(self.len()));
-        self.positions.reserve_exact(2 * n);
-        self.parents.reserve_exact(n);
-        self.groups.reserve_exact(n);
-        self.active.reserve_exact(n);
-        if self.scheme == Scheme::Dense {
-            self.headings.reserve_exact(n);
-        }
-    }
+    pub fn reserve(&mut self, _additional: usize) {}
 
     /// Forget every point and start over with the same options. The generator is not reseeded,
     /// so the next run differs; the arrays keep their capacity, so a looping animation reuses
@@ -847,19 +882,24 @@ impl Sampler {
     }
 
     /// Bytes held by the grid and the point arrays (their capacity), the memory that scales with
-    /// the canvas. Bounded by the grid cap: see [`MAX_CELLS`](crate::MAX_CELLS).
+    /// the canvas: all of it taken when the sampler is built (12 bytes a cell, and 28 a point,
+    /// 44 dense, for the most points the domain can hold), so it never changes. Bounded by the
+    /// grid cap: see [`MAX_CELLS`](crate::MAX_CELLS).
     ///
     /// ```
     /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
-    /// let empty = s.memory_bytes();
+    /// let built = s.memory_bytes();
     /// s.fill();
-    /// assert!(s.memory_bytes() > empty);
+    /// assert_eq!(s.memory_bytes(), built);
+    /// let (cols, rows) = s.grid_size();
+    /// assert!(built < 12 * (cols + 6) * (rows + 6) + 28 * cols * rows);
     /// ```
     #[must_use]
     pub fn memory_bytes(&self) -> usize {
         self.grid.bytes()
             + self.positions.capacity() * 8
             + (self.parents.capacity() + self.groups.capacity() + self.active.capacity()) * 4
+            + self.headings.capacity() * size_of::<Heading>()
             + self.headings.capacity() * core::mem::size_of::<Heading>()
     }
 

@@ -12,35 +12,20 @@
 //! What only the core can judge (sizes, radius, tries, the cell cap) it answers through
 //! `check`, as a code; the wrapper throws the core's fixed message for it (a test keeps the
 //! two texts identical).
+//!
+//! Nothing that passed the checks can trap. A sampler takes the room for every point it can hold
+//! when it is created (Oler's bound, `Sampler::new`), so no step, seed or fill allocates; what
+//! does allocate is fallible: `create` (`None`), `setTracing` (`false`), `nearestSpan` (0).
+//! Then `lastAsked()` says how many bytes were wanted and the wrapper throws an `Error` saying
+//! memory ran out; the call changed nothing, and the sampler and the module stay usable.
 
-/// The `small-alloc` feature (on in `make pkg`): lol_alloc's free-list allocator, sorted by
-/// address and coalescing, so freed canvases are reused; about 6 KB smaller than dlmalloc.
+/// The `small-alloc` feature (on in `make pkg`): the crate's own free list (`src/heap.rs`),
+/// which keeps small blocks low and large ones high so that samplers coming and going do not
+/// fragment memory; smaller than dlmalloc by about 6 KB.
 #[cfg(feature = "small-alloc")]
 #[global_allocator]
-static ALLOCATOR: Small = Small(
-    // SAFETY: wasm32-unknown-unknown without atomics runs one thread.
-    unsafe { lol_alloc::AssumeSingleThreaded::new(lol_alloc::FreeListAllocator::new()) },
-);
-
-/// lol_alloc behind calls that are never inlined: inlined, its free-list walk was copied into
-/// every `Drop` (3 KB of the `.wasm` in `JsSampler`'s alone).
-#[cfg(feature = "small-alloc")]
-struct Small(lol_alloc::AssumeSingleThreaded<lol_alloc::FreeListAllocator>);
-
-// SAFETY: forwards to lol_alloc's allocator unchanged.
-#[cfg(feature = "small-alloc")]
-unsafe impl core::alloc::GlobalAlloc for Small {
-    #[inline(never)]
-    unsafe fn alloc(&self, layout: core::alloc::Layout) -> *mut u8 {
-        // SAFETY: the caller's contract is passed on.
-        unsafe { self.0.alloc(layout) }
-    }
-    #[inline(never)]
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: core::alloc::Layout) {
-        // SAFETY: the caller's contract is passed on.
-        unsafe { self.0.dealloc(ptr, layout) }
-    }
-}
+static ALLOCATOR: crate::heap::FreeList<crate::heap::Wasm> =
+    crate::heap::FreeList::new(crate::heap::Wasm);
 
 use wasm_bindgen::prelude::*;
 
@@ -63,10 +48,55 @@ pub struct JsSampler {
 }
 
 /// Length of the state block.
-const STATE: usize = 23;
+const STATE: usize = STATE_SLOTS.len();
+
+/// The state block's slots, in the order `state()` writes them: the one table of them.
+/// `js/sampler.js` has the same list (`STATE`), which it reads the slots by, and
+/// `tests/web.rs` checks that the two are equal. `…At` are addresses in wasm memory.
+pub const STATE_SLOTS: [&str; 23] = [
+    "length",
+    "lastIndex",
+    "isDone",
+    "iterations",
+    "positionsAt",
+    "parentsAt",
+    "groupsAt",
+    "activeAt",
+    "activeLength",
+    "traceAt",
+    "traceLength",
+    "traceActive",
+    "tracing",
+    "memoryBytes",
+    "width",
+    "height",
+    "radius",
+    "tries",
+    "dense",
+    "nonCrossing",
+    "cellSize",
+    "gridCols",
+    "gridRows",
+];
 
 /// The most pixels one `nearestSpan` call computes.
 pub const SPAN: u32 = 4096;
+
+/// The bytes the last failed allocation asked for (one thread: a plain cell would do, but a
+/// `static` must be `Sync`).
+static LAST_ASKED: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
+
+fn asked(e: Error) {
+    if let Error::OutOfMemory(bytes) = e {
+        LAST_ASKED.store(bytes, core::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+/// The bytes the last allocation that failed asked for (0: none has).
+#[wasm_bindgen(js_name = lastAsked)]
+pub fn last_asked() -> f64 {
+    LAST_ASKED.load(core::sync::atomic::Ordering::Relaxed) as f64
+}
 
 #[wasm_bindgen(js_class = RawSampler)]
 impl JsSampler {
@@ -82,15 +112,15 @@ impl JsSampler {
             Err(Error::Radius(_)) => 3,
             Err(Error::Tries(_)) => 4,
             Err(Error::TooManyCells(_)) => 5,
+            Err(Error::OutOfMemory(_)) => 6,
         }
     }
 
-    /// Options that passed [`check`](JsSampler::check) (the wrapper always asks first; if not,
-    /// this aborts). `scheme`: 0 classic, 1 dense. `seed`: the wrapper draws one from
-    /// `crypto.getRandomValues` (getrandom's own source in browsers and node) when none is
-    /// given, so the `.wasm` needs no entropy import.
-    #[wasm_bindgen(constructor)]
-    pub fn new(
+    /// A sampler for options that passed [`check`](JsSampler::check), or `None` (undefined in
+    /// JS) when its grid does not fit in memory. `scheme`: 0 classic, 1 dense. `seed`: the
+    /// wrapper draws one from `crypto.getRandomValues` (getrandom's own source in browsers and
+    /// node) when none is given, so the `.wasm` needs no entropy import.
+    pub fn create(
         width: f64,
         height: f64,
         radius: f64,
@@ -98,7 +128,7 @@ impl JsSampler {
         seed: u64,
         scheme: u32,
         non_crossing: bool,
-    ) -> JsSampler {
+    ) -> Option<JsSampler> {
         let inner = Options::new(width, height, radius)
             .tries(tries)
             .scheme(if scheme == 1 {
@@ -108,21 +138,20 @@ impl JsSampler {
             })
             .non_crossing(non_crossing)
             .build_seeded(seed);
-        let Ok(inner) = inner else {
-            // Unreachable through the wrapper, which checked first.
-            std::process::abort()
-        };
-        JsSampler {
+        // Out of memory, or (never through the wrapper, which checked first) bad options.
+        let inner = inner.map_err(asked).ok()?;
+        Some(JsSampler {
             inner,
             last: -1,
             trace: None,
             trace_flat: Vec::new(),
             row: Vec::new(),
             state: [0.0; STATE],
-        }
+        })
     }
 
-    /// One iteration: 0 done, 1 accepted, 2 retired; `lastIndex` says which point.
+    /// One iteration: 0 done, 1 accepted, 2 retired; `lastIndex` says which point. Never
+    /// allocates (the arrays were sized for every possible point by `create`).
     pub fn step(&mut self) -> u32 {
         let step = match self.trace.as_mut() {
             Some(t) => self.inner.step_traced(t),
@@ -150,11 +179,6 @@ impl JsSampler {
     #[wasm_bindgen(js_name = stepIterations)]
     pub fn step_iterations(&mut self, n: u32) -> u32 {
         self.inner.step_iterations(n)
-    }
-
-    /// Room for `n` more points (capped at one per cell).
-    pub fn reserve(&mut self, n: u32) {
-        self.inner.reserve(n as usize);
     }
 
     /// Step until done; returns how many points were accepted.
@@ -198,6 +222,10 @@ impl JsSampler {
         );
         let y = (f64::from(j) + 0.5) * sy;
         self.row.clear();
+        if self.row.try_reserve_exact(SPAN as usize).is_err() {
+            asked(Error::OutOfMemory(4 * SPAN as usize));
+            return 0;
+        }
         for i in i0..i0.saturating_add(n.min(SPAN)) {
             let x = (f64::from(i) + 0.5) * sx;
             self.row.push(self.inner.nearest(x, y).unwrap_or(NO_PARENT));
@@ -205,8 +233,8 @@ impl JsSampler {
         self.row.as_ptr() as usize
     }
 
-    /// Refresh and return the address of the state block: [`STATE`] f64 values, laid out as
-    /// the wrapper's `#state()` reads them. One export instead of two dozen getters keeps the
+    /// Refresh and return the address of the state block: one f64 per slot of
+    /// [`STATE_SLOTS`], in that order. One export instead of two dozen getters keeps the
     /// `.wasm` and the glue small; the wrapper's getters read it.
     pub fn state(&mut self) -> usize {
         let s = &self.inner;
@@ -240,11 +268,25 @@ impl JsSampler {
         self.state.as_ptr() as usize
     }
 
-    /// Turn the trace of `step()` on or off.
+    /// Turn the trace of `step()` on or off; `false`: out of memory (tracing stays off). Room
+    /// for a step's candidates (at most `tries`) is taken now, so a traced step never allocates.
     #[wasm_bindgen(js_name = setTracing)]
-    pub fn set_tracing(&mut self, on: bool) {
-        self.trace = on.then(Trace::default);
+    pub fn set_tracing(&mut self, on: bool) -> bool {
+        self.trace = None;
         self.trace_flat.clear();
+        if !on {
+            return true;
+        }
+        let k = self.inner.tries() as usize + 1;
+        let mut t = Trace::default();
+        if t.tried.try_reserve_exact(k).is_err()
+            || self.trace_flat.try_reserve_exact(4 * k).is_err()
+        {
+            asked(Error::OutOfMemory(k * (size_of::<crate::Tried>() + 32)));
+            return false;
+        }
+        self.trace = Some(t);
+        true
     }
 }
 

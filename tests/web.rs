@@ -13,14 +13,74 @@ const DENSE: u32 = 1;
 
 fn raw(w: f64, h: f64, r: f64, seed: u64, scheme: u32) -> Raw {
     assert_eq!(Raw::check(w, h, r, 30), 0);
-    Raw::new(w, h, r, 30, seed, scheme, false)
+    Raw::create(w, h, r, 30, seed, scheme, false).expect("a small sampler fits")
 }
 
 /// The state block, copied (`state()` returns its address in this same memory).
 fn state(s: &mut Raw) -> Vec<f64> {
     let at = s.state();
-    // SAFETY: `state()` returns the address of a live [f64; 23] inside `s`.
-    unsafe { core::slice::from_raw_parts(at as *const f64, 23) }.to_vec()
+    let n = poisson_tree::wasm::STATE_SLOTS.len();
+    // SAFETY: `state()` returns the address of a live [f64; STATE_SLOTS.len()] inside `s`.
+    unsafe { core::slice::from_raw_parts(at as *const f64, n) }.to_vec()
+}
+
+/// The slot of the state block called `name` (src/wasm.rs `STATE_SLOTS`).
+fn slot(name: &str) -> usize {
+    let slots = poisson_tree::wasm::STATE_SLOTS;
+    slots
+        .iter()
+        .position(|&s| s == name)
+        .unwrap_or_else(|| panic!("no slot {name}"))
+}
+
+#[wasm_bindgen_test]
+fn the_js_module_reads_each_slot_of_the_state_block_by_its_name() {
+    // js/sampler.js reads slots by index: `get width() { return this.#state()[14]; }`, and in
+    // views() and traceCandidates `name: view(Type, s[at], ... s[length])`. Each index must be
+    // the slot of that name in STATE_SLOTS (an array's `name` reads `nameAt`).
+    let js = include_str!("../js/sampler.js");
+    let slots = poisson_tree::wasm::STATE_SLOTS;
+    let index = |s: &str| s.parse::<usize>().expect("a slot index");
+    let mut seen = std::collections::BTreeSet::new();
+    for part in js.split("get ").skip(1) {
+        let name = &part[..part.find('(').unwrap()];
+        if let Some(at) = part.find("this.#state()[") {
+            let rest = &part[at + "this.#state()[".len()..];
+            let i = index(&rest[..rest.find(']').unwrap()]);
+            // `scheme` reads the slot `dense`.
+            let want = if name == "scheme" { "dense" } else { name };
+            if part.find('}').unwrap() > at {
+                assert_eq!(slots[i], want, "get {name} reads slot {i}");
+                seen.insert(i);
+            }
+        }
+    }
+    // The line that reads an array: its two `s[i]` indices, address and length.
+    let pair = |line: &str| -> Vec<usize> {
+        line.split("s[")
+            .skip(1)
+            .map(|p| index(&p[..p.find(']').unwrap()]))
+            .collect()
+    };
+    let line = |starts: &str| {
+        js.lines()
+            .find(|l| l.trim_start().starts_with(starts))
+            .unwrap()
+    };
+    for (starts, at, len) in [
+        ("positions: view(", "positionsAt", "length"),
+        ("parents: view(", "parentsAt", "length"),
+        ("groups: view(", "groupsAt", "length"),
+        ("active: view(", "activeAt", "activeLength"),
+        ("get traceCandidates()", "traceAt", "traceLength"),
+    ] {
+        let idx = pair(line(starts));
+        assert_eq!((slots[idx[0]], slots[idx[1]]), (at, len), "{starts}");
+        seen.extend(idx);
+    }
+    // Every slot is read, each where its name says.
+    assert_eq!(seen.len(), slots.len(), "slots read: {seen:?}");
+    assert!(js.contains(&format!("this.#call('state') >>> 0, {})", slots.len())));
 }
 
 /// A copy of `n` values of `T` at `at` in wasm memory.
@@ -32,9 +92,9 @@ fn read<T: Copy>(at: f64, n: f64) -> Vec<T> {
 fn snapshot(s: &mut Raw) -> (Vec<f64>, Vec<u32>, Vec<u32>) {
     let st = state(s);
     (
-        read(st[4], 2.0 * st[0]),
-        read(st[5], st[0]),
-        read(st[6], st[0]),
+        read(st[slot("positionsAt")], 2.0 * st[slot("length")]),
+        read(st[slot("parentsAt")], st[slot("length")]),
+        read(st[slot("groupsAt")], st[slot("length")]),
     )
 }
 
@@ -42,20 +102,35 @@ fn snapshot(s: &mut Raw) -> (Vec<f64>, Vec<u32>, Vec<u32>) {
 fn constructs_steps_and_fills() {
     let mut s = raw(200.0, 150.0, 5.0, 1, CLASSIC);
     let st = state(&mut s);
-    assert_eq!((st[14], st[15], st[16], st[17]), (200.0, 150.0, 5.0, 30.0));
+    assert_eq!(
+        (
+            st[slot("width")],
+            st[slot("height")],
+            st[slot("radius")],
+            st[slot("tries")]
+        ),
+        (200.0, 150.0, 5.0, 30.0)
+    );
     assert_eq!(s.step(), 1);
     assert_eq!(
-        state(&mut s)[..2],
+        [
+            state(&mut s)[slot("length")],
+            state(&mut s)[slot("lastIndex")]
+        ],
         [1.0, 0.0],
         "one point, the last index 0"
     );
     let n = s.fill();
     let st = state(&mut s);
-    assert_eq!(st[0], f64::from(n + 1));
-    assert_eq!(st[2], 1.0, "done");
+    assert_eq!(st[slot("length")], f64::from(n + 1));
+    assert_eq!(st[slot("isDone")], 1.0, "done");
     assert_eq!(s.step(), 0);
-    assert_eq!(state(&mut s)[1], -1.0);
-    assert_eq!(st[3], 2.0 * st[0], "2N iterations with the automatic seed");
+    assert_eq!(state(&mut s)[slot("lastIndex")], -1.0);
+    assert_eq!(
+        st[slot("iterations")],
+        2.0 * st[slot("length")],
+        "2N iterations with the automatic seed"
+    );
 }
 
 #[wasm_bindgen_test]
@@ -70,7 +145,7 @@ fn arrays_hold_a_valid_forest() {
         let d = (pos[2 * i] - pos[2 * p]).hypot(pos[2 * i + 1] - pos[2 * p + 1]);
         assert!((5.0..10.0).contains(&d));
     }
-    assert_eq!(state(&mut s)[8], 0.0, "nothing active");
+    assert_eq!(state(&mut s)[slot("activeLength")], 0.0, "nothing active");
 }
 
 #[wasm_bindgen_test]
@@ -93,8 +168,12 @@ fn trace_reports_candidates() {
     s.set_tracing(true);
     assert_eq!(s.step(), 1);
     let st = state(&mut s);
-    assert_eq!((st[11], st[12]), (0.0, 1.0), "active point 0, tracing on");
-    let t: Vec<f64> = read(st[9], st[10]);
+    assert_eq!(
+        (st[slot("traceActive")], st[slot("tracing")]),
+        (0.0, 1.0),
+        "active point 0, tracing on"
+    );
+    let t: Vec<f64> = read(st[slot("traceAt")], st[slot("traceLength")]);
     assert_eq!(t.len() % 4, 0);
     assert_eq!(t[t.len() - 2], 0.0, "last candidate accepted");
     let (pos, _, _) = snapshot(&mut s);
@@ -170,7 +249,7 @@ fn determinism_hash_of_a_large_grid_equals_the_native_one() {
 fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
     let (w, h, r, seed) = common::GOLDEN_NON_CROSSING;
     assert_eq!(Raw::check(w, h, r, 30), 0);
-    let mut s = Raw::new(w, h, r, 30, seed, CLASSIC, true);
+    let mut s = Raw::create(w, h, r, 30, seed, CLASSIC, true).expect("fits");
     for (x, y, g) in common::GOLDEN_NON_CROSSING_SEEDS {
         assert!(s.add_seed(x, y, g) >= 0.0);
     }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# `make pkg`: the wasm and its glue in pkg/, which the JS sources in js/ import.
-#   release build -> wasm-bindgen --target web -> wasm-opt -O3 (binaryen from npm) -> terser.
+# `make pkg`: the wasm in pkg/, which the JS sources in js/ import: the .wasm itself
+# (poisson-tree/slim) and inlined in a module (poisson-tree).
+#   release build -> wasm-bindgen (the .wasm only: js/wasm.js is the glue) -> wasm-opt -O3.
 # With nightly and rust-src (tools/setup.sh adds it), std is rebuilt with panic=immediate-abort:
 # same code, no panic formatting machinery, ~4 KB gzipped smaller. Otherwise the stable build.
 # The crate stays a plain rlib for its dependents; the cdylib is asked for here, on the command line.
@@ -18,13 +19,10 @@ else
   cp target/wasm32-unknown-unknown/release/poisson_tree.wasm target/pkg.wasm
 fi
 rm -rf pkg
-wasm-bindgen --target web --out-dir pkg --out-name poisson_tree_raw target/pkg.wasm
-# One name for the .wasm (the glue's default URL follows); no typings: js/sampler.d.ts has them.
-mv pkg/poisson_tree_raw_bg.wasm pkg/poisson_tree_bg.wasm
-sed -i 's/poisson_tree_raw_bg\.wasm/poisson_tree_bg.wasm/' pkg/poisson_tree_raw.js
-rm -f pkg/*.d.ts
+wasm-bindgen --target web --out-dir pkg --out-name poisson_tree target/pkg.wasm
+# Its JS glue and typings are not used: js/wasm.js and js/sampler.d.ts stand in for them.
+rm -f pkg/*.js pkg/*.d.ts
 node node_modules/binaryen/bin/wasm-opt -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
   --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
   --strip-producers --strip-target-features pkg/poisson_tree_bg.wasm -o pkg/poisson_tree_bg.wasm
-node node_modules/terser/bin/terser pkg/poisson_tree_raw.js --module --compress --mangle -o pkg/poisson_tree_raw.js
 node tools/inline-wasm.mjs pkg/poisson_tree_bg.wasm pkg/poisson_tree_bytes.js

@@ -41,7 +41,7 @@ for (const entry of ['index', 'slim', 'element', 'explain']) {
   const { output: [chunk] } = await bundle.generate({ format: 'es', paths: { [INDEX]: './index.js' } });
   await bundle.close();
   // ascii_only: the inlined wasm's \xNN escapes stay escapes (js/index.js says why).
-  const { code } = await minify(chunk.code, { module: true, compress: true, mangle: true, format: { ascii_only: true } });
+  const { code } = await minify(chunk.code, { module: true, compress: { passes: 2 }, mangle: true, format: { ascii_only: true } });
   writeFileSync(`dist/${entry}.js`, code);
 }
 const TYPES = ['index.d.ts', 'slim.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];

@@ -101,3 +101,28 @@ test('a failed wasm load sets state "error" and dispatches an error event with t
   assert.ok(logged.some((m) => m.includes('could not load the sampler')), logged.join('\n'));
   await context.close();
 });
+
+test('out of memory in the hero: state "error", an error event that says so, and removal is quiet (was: "unreachable", then a throw on removal)', async () => {
+  const { page: p, context, problems } = await open(env, 'fw-oom.html', { body: page('') });
+  const got = await p.evaluate(async () => {
+    // Fill the module's address space first (pages reserved, never touched), as 27 full-screen
+    // heroes would.
+    const wasm = await (await import('/js/index.js')).init();
+    wasm.memory.grow(65536 - wasm.memory.buffer.byteLength / 65536);
+    const el = document.createElement('poisson-tree');
+    Object.assign(el.style, { display: 'block', width: '1200px', height: '800px' });
+    el.setAttribute('radius', '1.5');
+    const heard = new Promise((ok) => el.addEventListener('error', (e) => ok(e.message)));
+    document.body.append(el);
+    const message = await heard;
+    const state = el.state;
+    el.remove();
+    await new Promise((ok) => setTimeout(ok, 100));
+    return { message, state };
+  });
+  assert.equal(got.state, 'error');
+  assert.match(got.message, /^out of memory: a sampler of this width, height and radius needs \d+ more bytes/);
+  // The one warning the element logs, and nothing else.
+  assert.deepEqual(problems, []);
+  await context.close();
+});

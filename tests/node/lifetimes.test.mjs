@@ -6,6 +6,7 @@ import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
 import { execFileSync } from 'node:child_process';
 import { initSync, poissonDisc, Sampler } from '../../js/index.js';
+import { validate } from './validate.mjs';
 
 const bytes = readFileSync(new URL('../../pkg/poisson_tree_bg.wasm', import.meta.url));
 const ok = { width: 300, height: 200, radius: 6, seed: 1 };
@@ -142,8 +143,58 @@ test('nearestMap is bounded: a huge raster is refused, not a trap, and no memory
 test('nearestMap refuses an out that lives in wasm memory (was: the active list overwritten)', () => {
   const s = new Sampler(ok);
   s.stepPoints(50);
-  const active = [...s.active];
-  assert.throws(() => s.nearestMap(s.active.length, 1, s.active), { name: 'Error', message: /out must not be a view of wasm memory/ });
-  assert.deepEqual([...s.active], active, 'unchanged');
+  const active = s.active;
+  // The getter is a copy now, so passing it is harmless; the zero-copy view is refused.
+  s.nearestMap(active.length, 1, s.active);
+  assert.throws(() => s.nearestMap(active.length, 1, s.views().active), { name: 'Error', message: /out must not be a view of wasm memory/ });
+  assert.deepEqual(s.active, active, 'unchanged');
   s.free();
+});
+
+test('out of memory is an Error that says so, with the bytes asked for; the module and other samplers go on (was: RuntimeError: unreachable, then borrow errors)', () => {
+  // A fresh process whose wasm memory is grown to the 4 GiB ceiling first (address space only:
+  // the pages are never touched), so the next large allocation must fail.
+  const url = new URL('../../js/index.js', import.meta.url).href;
+  const out = JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', `
+    const { initSync, Sampler } = await import(${JSON.stringify(url)});
+    const wasm = initSync();
+    const small = new Sampler({ width: 300, height: 200, radius: 5, seed: 1, tries: 10000 });
+    wasm.memory.grow(65536 - wasm.memory.buffer.byteLength / 65536);
+    const tryIt = (f) => { try { f(); return 'ok'; } catch (e) { return (e instanceof WebAssembly.RuntimeError ? 'TRAP ' : '') + e.message; } };
+    const big = tryIt(() => new Sampler({ width: 4000, height: 4000, radius: 2 }));
+    const tracing = tryIt(() => small.setTracing(true));
+    const filled = small.fill();
+    const again = tryIt(() => new Sampler({ width: 4000, height: 4000, radius: 2 }));
+    const fits = tryIt(() => new Sampler({ width: 50, height: 50, radius: 5 }).fill());
+    const tracingOff = small.tracing === false;
+    small.free();
+    console.log(JSON.stringify({ big, tracing, filled, tracingOff, again, fits }));`], { encoding: 'utf8' }));
+  assert.match(out.big, /^out of memory: a sampler of this width, height and radius needs \d{8,} more bytes and wasm memory \(4294967296 bytes\) cannot grow/);
+  assert.match(out.tracing, /^out of memory: setTracing\(\) needs \d+ more bytes/);
+  assert.ok(out.filled > 1000, 'the sampler that was there fills');
+  assert.equal(out.tracingOff, true, 'a refused setTracing(true) leaves tracing off');
+  assert.equal(out.again, out.big, 'the same answer again: nothing was poisoned');
+  assert.equal(out.fits, 'ok', 'what fits in the free list is still made');
+});
+
+test('a trap marks that sampler dead with a message that says so; later calls and free() say the same (was: "recursive use of an object detected")', () => {
+  const s = new Sampler(ok);
+  const other = new Sampler(ok);
+  s.stepPoints(20);
+  // No checked call traps any more; a write through a view, which the docs forbid, still can:
+  // an active list pointing past the points makes the step index out of bounds in Rust.
+  s.views().active.fill(0x7fffffff);
+  assert.throws(() => s.step(), (e) => e instanceof Error && !(e instanceof WebAssembly.RuntimeError)
+    && /^Sampler is unusable: the wasm module trapped in step\(\) \(unreachable\); make a new Sampler$/.test(e.message)
+    && e.cause instanceof WebAssembly.RuntimeError);
+  assert.throws(() => s.fill(), { message: /trapped in step\(\)/ });
+  assert.throws(() => s.length, { message: /trapped in step\(\)/ });
+  s.free(); // quiet: what cannot be released is not tried
+  s.free();
+  other.fill();
+  validate(other);
+  const third = new Sampler(ok);
+  assert.ok(third.fill() > 100, 'the module goes on');
+  other.free();
+  third.free();
 });

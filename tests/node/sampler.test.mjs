@@ -2,29 +2,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { initSync, Sampler, StepKind } from '../../js/index.js';
+import { validate } from './validate.mjs';
 
 const wasm = initSync();
 const ok = { width: 300, height: 200, radius: 6, seed: 1 };
 
-/** The same invariants as tests/common/mod.rs, from the typed arrays. */
-function validate(s) {
-  const P = s.positions, par = s.parents, g = s.groups, n = s.length, r = s.radius;
-  assert.equal(P.length, 2 * n);
-  for (let i = 0; i < n; i++) {
-    assert.ok(P[2 * i] >= 0 && P[2 * i] < s.width && P[2 * i + 1] >= 0 && P[2 * i + 1] < s.height);
-    const p = par[i];
-    if (p >= 0) {
-      assert.ok(p < i);
-      const d = Math.hypot(P[2 * i] - P[2 * p], P[2 * i + 1] - P[2 * p + 1]);
-      assert.ok(d >= r && d < 2 * r, `edge ${p}->${i} is ${d}`);
-      assert.equal(g[i], g[p]);
-    }
-    for (let j = i + 1; j < n; j++) {
-      const d2 = (P[2 * i] - P[2 * j]) ** 2 + (P[2 * i + 1] - P[2 * j + 1]) ** 2;
-      if (d2 < r * r) assert.fail(`points ${i} and ${j} closer than r`);
-    }
-  }
-}
 
 test('fill, step and seeds through the JS API', () => {
   const s = new Sampler({ ...ok, nonCrossing: true });
@@ -40,16 +22,43 @@ test('fill, step and seeds through the JS API', () => {
   s.free();
 });
 
-test('a view is valid until the next allocating call; a fresh read is always right', () => {
-  const s = new Sampler({ width: 2000, height: 2000, radius: 2, seed: 2 });
+test('the getters return copies: kept, written to or kept past free(), they change nothing (was: 567 pairs closer than r in the next sampler)', () => {
+  const s = new Sampler({ width: 400, height: 300, radius: 4, seed: 2 });
   s.stepPoints(10);
-  const old = s.positions;
-  const before = wasm.memory.buffer.byteLength;
-  s.stepPoints(200000); // enough to grow wasm memory
-  assert.ok(wasm.memory.buffer.byteLength > before, 'memory grew');
-  assert.equal(old.length, 0, 'the old view is detached, as documented');
-  assert.equal(s.positions.length, 2 * s.length);
+  const kept = s.positions;
+  s.fill();
+  assert.equal(kept.length, 20, 'a kept array keeps what it was');
+  assert.deepEqual([...kept], [...s.positions.subarray(0, 20)]);
+  // Write through every array the sampler handed out, then free it and let a new sampler take
+  // the same memory: the new one must be untouched.
+  const mine = [s.positions, s.parents, s.groups, s.active];
   s.free();
+  const t = new Sampler({ width: 400, height: 300, radius: 4, seed: 3 });
+  for (const a of mine) a.fill(0);
+  t.fill();
+  validate(t);
+  for (const a of [t.positions, t.parents]) a.fill(0);
+  validate(t);
+  t.free();
+});
+
+test('views() is zero-copy, and documented as valid until the next call that may allocate', () => {
+  const s = new Sampler({ width: 400, height: 300, radius: 4, seed: 2 });
+  s.fill();
+  const v = s.views();
+  assert.equal(v.positions.buffer, wasm.memory.buffer, 'a view of wasm memory');
+  assert.deepEqual([...v.positions], [...s.positions]);
+  assert.deepEqual([...v.parents], [...s.parents]);
+  assert.deepEqual([...v.groups], [...s.groups]);
+  assert.equal(v.active.length, 0);
+  // A view taken before the points existed shows the length it had: read views() again.
+  const t = new Sampler({ width: 400, height: 300, radius: 4, seed: 2 });
+  const early = t.views().positions;
+  t.fill();
+  assert.equal(early.length, 0);
+  assert.equal(t.views().positions.length, 2 * t.length);
+  s.free();
+  t.free();
 });
 
 test('same seed, same points; BigInt seeds accepted', () => {

@@ -1,5 +1,5 @@
 // A typed consumer: `tsc --noEmit` must accept it against the installed package's types.
-import { init, poissonDisc, Sampler, StepKind, snapshot, forEachEdge, type SamplerOptions, type Snapshot } from 'poisson-tree';
+import { init, poissonDisc, Sampler, StepKind, forEachEdge, type SamplerOptions } from 'poisson-tree';
 import { define, PoissonTreeElement, type PoissonTreeAttributes } from 'poisson-tree/element';
 import { define as defineFigures, BridsonSteps } from 'poisson-tree/explain';
 
@@ -10,13 +10,14 @@ export async function run(): Promise<number> {
   const kind: StepKind = s.step();
   const xs: Float64Array = s.positions;
   const parents: Int32Array = s.parents;
-  const copy: Snapshot = snapshot(s);
+  const copy: { positions: Float64Array } = { positions: s.positions };
+  const views: { parents: Int32Array; active: Uint32Array } = s.views();
   let edges = 0;
   forEachEdge(s, (x0, y0, x1, y1, group) => { edges += x0 + y0 + x1 + y1 + group > -1 ? 1 : 0; });
   const n: number = s.fill();
   s.free();
   const all: Float64Array = poissonDisc(options);
-  return all.length + n + kind + xs.length + parents.length + copy.positions.length + edges;
+  return all.length + n + kind + xs.length + parents.length + copy.positions.length + views.parents.length + edges;
 }
 
 const el: PoissonTreeElement = document.createElement('poisson-tree');

@@ -114,7 +114,7 @@ test('the READMEs\' JavaScript examples run as pasted, against the installed tar
 
 test('node: poissonDisc() straight after the import, no init, no path (was: "fetch failed" from await init())', () => {
   const out = JSON.parse(node('zero.mjs', `
-    import { poissonDisc, Sampler, snapshot } from 'poisson-tree';
+    import { poissonDisc, Sampler } from 'poisson-tree';
     const xy = poissonDisc({ width: 200, height: 100, radius: 5, seed: 3 });
     const n = xy.length / 2;
     let bad = 0;
@@ -122,7 +122,7 @@ test('node: poissonDisc() straight after the import, no init, no path (was: "fet
       if ((xy[2*i] - xy[2*j]) ** 2 + (xy[2*i+1] - xy[2*j+1]) ** 2 < 25) bad++;
     const s = new Sampler({ width: 200, height: 100, radius: 5, seed: 3 });
     const filled = s.fill();
-    const same = snapshot(s).positions.every((v, i) => v === xy[i]);
+    const same = s.positions.every((v, i) => v === xy[i]);
     let err = ''; try { new Sampler({ width: 200, height: 100, radious: 5 }); } catch (e) { err = e.message; }
     console.log(JSON.stringify({ n, filled, same, bad, err }));`));
   assert.ok(out.n > 200, `only ${out.n} points`);
