@@ -2,9 +2,9 @@
 // <pt-dart-throwing>, <pt-bridson-steps>, <pt-five-seeds>, <pt-voronoi>, <pt-spectrum>) when
 // imported in a browser. On a server (no DOM) importing it registers nothing and throws nothing.
 import { define as register } from './core/base.js';
-import { EXPLAINERS } from './figures.js';
+import { EXPLAINERS } from './explain/index.js';
 
-export { RandomVsPoisson, DartThrowing, BridsonSteps, FiveSeeds, Voronoi, Spectrum } from './figures.js';
+export { RandomVsPoisson, DartThrowing, BridsonSteps, FiveSeeds, Voronoi, Spectrum } from './explain/index.js';
 
 /** Register every figure not yet registered (importing already does, where it can). */
 export function define() {

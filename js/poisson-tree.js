@@ -14,8 +14,7 @@ import { plantCross } from './core/seeds.js';
 import * as attr from './core/attributes.js';
 import { Base, backingScale, define, hostStyles } from './core/base.js';
 
-const PALETTE = ['#ff6b6b', '#feca57', '#48dbfb', '#1dd1a1', '#ff9ff3', '#54a0ff', '#f8f9fa'];
-const BACKGROUND = '#0d1117';
+import { BG as BACKGROUND, PALETTE } from './core/theme.js';
 const FADE_MS = 900;
 const FRAME_BUDGET_MS = 6; // stepping stops within a frame after this much time
 const SATURATE_S = 14; // the default pace fills the canvas in about this long

@@ -3,7 +3,7 @@
 // Every argument is checked here, once, so a string, BigInt, null or object where a number
 // belongs throws an Error naming the argument (never a coercion, never a wasm trap); the core
 // checks what only it can (ranges, the cell cap) and its errors are thrown as Errors too.
-// The wasm side (`RawSampler`, src/wasm.rs) takes plain numbers and returns addresses, so the
+// The wasm side (`JsSampler`, src/wasm.rs) takes plain numbers and returns addresses, so the
 // .wasm carries no conversion machinery.
 //
 // Where the wasm comes from is the entry's business, not this file's: js/index.js hands over
@@ -18,16 +18,16 @@
 //
 // Nothing that passes the checks traps (src/wasm.rs): out of memory comes back as a code and
 // is thrown here as an Error that says so; should the module trap anyway, that sampler is
-// marked dead with a message saying why, instead of wasm-bindgen's borrow errors ever after.
+// marked dead with a message saying why, and the module and other samplers go on.
 //
-// The wasm exports are called directly (js/wasm.js instantiates the module): `rawsampler_x(ptr,
-// ...)` for `RawSampler::x`, the sampler being the pointer `#ptr`.
+// The wasm exports are called directly (js/wasm.js instantiates the module): `pt_x(ptr, ...)`
+// for `JsSampler::x` (src/wasm.rs), the sampler being its address, `#ptr`.
 import { instantiate, instantiateSync } from './wasm.js';
 
 let memory = null;
 let wasm = null;
-/** A sampler the program forgot: freed by the garbage collector (1: "not borrowed by JS"). */
-const forgotten = new FinalizationRegistry((ptr) => wasm.__wbg_rawsampler_free(ptr, 1));
+/** A sampler the program forgot: freed by the garbage collector. */
+const forgotten = new FinalizationRegistry((ptr) => wasm.pt_free(ptr));
 /** Set once by the entry: `{ bytes() }` (sync: bytes or null) and `{ input() }` (for init()). */
 let source = null;
 
@@ -102,10 +102,10 @@ const read = (options) => {
   return o;
 };
 const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
-const oom = (what) => fail('out of memory:', `${what} needs ${wasm.lastAsked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
+const oom = (what) => fail('out of memory:', `${what} needs ${wasm.pt_last_asked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
 const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
-// src/error.rs `Error::message()`, by `RawSampler.check` code (tests/errors.rs keeps them equal).
+// src/error.rs `Error::message()`, by `pt_check` code (tests/errors.rs keeps them equal).
 const MESSAGES = [
   'width must be a finite number > 0',
   'height must be a finite number > 0',
@@ -144,14 +144,10 @@ export class Sampler {
     if (scheme !== 'classic' && scheme !== 'dense') fail('scheme', 'must be "classic" or "dense"');
     let nonCrossing = o.nonCrossing;
     nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
-    const code = wasm.rawsampler_check(width, height, radius, tries);
+    const code = wasm.pt_check(width, height, radius, tries);
     if (code) throw new Error(MESSAGES[code - 1]);
-    // 0: out of memory. A trap is too, here: only wasm-bindgen's box around the new sampler
-    // (a few hundred bytes, made after the sampler's own checked allocation) can fail.
-    try {
-      this.#ptr = wasm.rawsampler_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing);
-    } catch {}
-    this.#ptr || oom('a sampler of this width, height and radius');
+    // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
+    this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing) || oom('a sampler of this width, height and radius');
     forgotten.register(this, this.#ptr, this);
   }
 
@@ -159,9 +155,9 @@ export class Sampler {
   /** One iteration; see `lastIndex` for the point it accepted or retired. */
   step() { return this.#call('step') >>> 0; }
   /** Step until `n` more points were accepted (or done); returns how many were. */
-  stepPoints(n) { return this.#call('stepPoints', count(n, 'n')) >>> 0; }
+  stepPoints(n) { return this.#call('step_points', count(n, 'n')) >>> 0; }
   /** Run up to `n` iterations (or until done); returns how many points were accepted. */
-  stepIterations(n) { return this.#call('stepIterations', count(n, 'n')) >>> 0; }
+  stepIterations(n) { return this.#call('step_iterations', count(n, 'n')) >>> 0; }
   /** Step until done; returns how many points were accepted. */
   fill() { return this.#call('fill') >>> 0; }
   /** Does nothing: a sampler has room for every point it can hold from the start. Kept for old callers. */
@@ -174,7 +170,7 @@ export class Sampler {
    * `{ placed: false, reason: "tooClose", conflict }`. NaN counts as out of bounds.
    */
   addSeed(x, y, g) {
-    const code = this.#call('addSeed', number(x, 'x'), number(y, 'y'), group(g));
+    const code = this.#call('add_seed', number(x, 'x'), number(y, 'y'), group(g));
     if (code >= 0) return { placed: true, index: code };
     if (code === -1) return { placed: false, reason: 'outOfBounds' };
     return { placed: false, reason: 'tooClose', conflict: -2 - code };
@@ -198,14 +194,14 @@ export class Sampler {
     // 4096 pixels a call (src/wasm.rs SPAN): the wasm side never holds more.
     for (let j = 0; j < r; j++) {
       for (let i = 0; i < c; i += 4096) {
-        const at = this.#call('nearestSpan', j, i, Math.min(4096, c - i), c, r) >>> 0 || oom('nearestMap()');
+        const at = this.#call('nearest_span', j, i, Math.min(4096, c - i), c, r) >>> 0 || oom('nearestMap()');
         out.set(view(Uint32Array, at, Math.min(4096, c - i)), j * c + i);
       }
     }
   }
 
   /** Turn the trace of `step()` on or off. */
-  setTracing(on) { this.#call('setTracing', bool(on, 'on')) || oom('setTracing()'); }
+  setTracing(on) { this.#call('set_tracing', bool(on, 'on')) || oom('setTracing()'); }
 
   /**
    * Zero-copy: `{ positions, parents, groups, active }` as views over wasm memory, for a frame
@@ -251,19 +247,19 @@ export class Sampler {
   #state() { return view(Float64Array, this.#call('state') >>> 0, 23); }
 
   /**
-   * `rawsampler_<method>(ptr, ...args)`, or a clear error: once `free()` has run (not
-   * wasm-bindgen's null pointer), or once the module trapped in this sampler. A trap leaves the
-   * Rust object borrowed for good (every later call: "recursive use of an object detected"), so
-   * the sampler is dropped here and its wasm memory given up; the module and other samplers go on.
+   * `pt_<method>(ptr, ...args)`, or a clear error: once `free()` has run, or once the module
+   * trapped in this sampler. A trap can leave the sampler half-way through a change (and its
+   * memory was written to by someone, as the only way to trap is a write through a view), so it
+   * is dropped here, its wasm memory given up, not freed; the module and other samplers go on.
    */
   #call(method, ...args) {
     const ptr = this.#ptr || fail('Sampler', this.#dead);
     try {
-      return wasm[`rawsampler_${method}`](ptr, ...args);
+      return wasm[`pt_${method}`](ptr, ...args);
     } catch (e) {
       if (!(e instanceof WebAssembly.RuntimeError)) throw e;
       this.#ptr = 0;
-      forgotten.unregister(this); // the collector's free() would throw on a borrowed object
+      forgotten.unregister(this); // nor by the collector: freeing corrupt arrays could trap
       this.#dead = `is unusable: the wasm module trapped in ${method}() (${e.message}); make a new Sampler`;
       throw new Error(`Sampler ${this.#dead}`, { cause: e });
     }
@@ -275,7 +271,7 @@ export class Sampler {
     this.#ptr = 0;
     if (ptr) {
       forgotten.unregister(this);
-      wasm.__wbg_rawsampler_free(ptr, 0);
+      wasm.pt_free(ptr);
     }
   }
 }

@@ -31,8 +31,8 @@
 //! that knows about JavaScript.
 
 #![warn(missing_docs)]
-// `std` (a default feature) brings getrandom, for unseeded samplers; without it the crate is
-// `no_std` + `alloc`, and its two float functions come from libm (`math`).
+// Without `std` (a default feature) the crate is `no_std` + `alloc`, and its two float
+// functions come from libm (`math`); `getrandom` (default) seeds unseeded samplers.
 #![cfg_attr(not(feature = "std"), no_std)]
 
 extern crate alloc;
@@ -47,7 +47,7 @@ mod math;
 mod options;
 mod sampler;
 mod trace;
-#[cfg(all(target_arch = "wasm32", feature = "std"))]
+#[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
 pub use candidates::{DENSE_EPSILON, DefaultRng, Scheme};

@@ -32,8 +32,8 @@ pub const MIN_RADIUS: f64 = 1e-100;
 /// ```
 pub const MAX_RADIUS: f64 = 1e100;
 
-/// The seed of an unseeded sampler where there is no entropy: without the `std` feature, or on
-/// a platform whose entropy source fails.
+/// The seed of an unseeded sampler where there is no entropy: without the `getrandom` feature,
+/// or on a platform whose entropy source fails.
 pub const FIXED_SEED: u64 = 0x9e37_79b9_7f4a_7c15;
 
 /// How to build a [`Sampler`]: the domain `[0, width) × [0, height)`, the minimum distance
@@ -186,11 +186,11 @@ impl Options {
     /// ```
     pub fn build(self) -> Result<Sampler, Error> {
         // No seed: 64 bits of entropy. Should the platform have none (or the crate be built
-        // without `std`, which brings getrandom), fall back to a fixed seed rather than fail: the
+        // without the `getrandom` feature), fall back to a fixed seed rather than fail: the
         // points are still valid, only repeatable.
-        #[cfg(feature = "std")]
+        #[cfg(feature = "getrandom")]
         let entropy = || getrandom::u64().unwrap_or(FIXED_SEED);
-        #[cfg(not(feature = "std"))]
+        #[cfg(not(feature = "getrandom"))]
         let entropy = || FIXED_SEED;
         self.build_seeded(self.seed.unwrap_or_else(entropy))
     }

@@ -6,6 +6,7 @@ use rand::{Rng, SeedableRng};
 
 use crate::candidates::{self, Compass, DENSE_EPSILON, Rotation, Scheme};
 use crate::grid::{EMPTY, Grid, Near};
+use crate::math;
 use crate::trace::{Outcome, Tracer};
 use crate::{Error, Options, SeedError};
 
@@ -182,7 +183,7 @@ fn below(v: f64, edge: f64) -> f64 {
 /// ```
 fn max_points(w: f64, h: f64, r: f64, cells: usize) -> usize {
     let (a, b) = (w / r, h / r);
-    let oler = 2.0 / 3f64.sqrt() * a * b + (a + b) + 1.0;
+    let oler = 2.0 / math::sqrt(3.0) * a * b + (a + b) + 1.0;
     // A hair over, against the rounding of the four operations above; `as` saturates.
     let n = (oler * (1.0 + 1e-9)) as usize + 1;
     n.min(cells)

@@ -1,13 +1,14 @@
-//! The JavaScript binding: the only module that knows about wasm-bindgen.
+//! The JavaScript binding: the only module that knows about JavaScript.
 //!
-//! The exported class, `RawSampler`, takes and returns plain numbers, and hands out pointers
-//! into wasm memory instead of typed arrays: no `JsValue` argument, no js-sys, so the `.wasm`
-//! carries no conversion machinery. `js/sampler.js` is the public face: its `Sampler`
-//! checks every argument (a string, `BigInt`, `null` or object where a number belongs throws an
-//! `Error` naming it) before anything reaches this module, and builds a fresh typed-array view
-//! over wasm memory on every read of `positions`, `parents`, `groups`, `active` and
-//! `traceCandidates`. A view is valid until the next call that may allocate (memory growth
-//! detaches it).
+//! Plain `extern "C"` exports, `pt_<method>(sampler, ...)`, over a `JsSampler` that JS holds by
+//! its address: numbers in, numbers out, and pointers into wasm memory instead of typed arrays,
+//! so the `.wasm` imports nothing and carries no conversion machinery, and `js/wasm.js`, its
+//! glue, is a few lines. (It was a wasm-bindgen class; its runtime, an externref table, `Rc`
+//! boxes and borrow flags that one trap left set for good, cost about 2 KB of the `.wasm` and
+//! 1.5 KB of glue, while every call crossed as plain numbers anyway.) `js/sampler.js` is the
+//! public face: its `Sampler` checks every argument (a string, `BigInt`, `null` or object where
+//! a number belongs throws an `Error` naming it) before anything reaches this module, and only
+//! ever passes the address `pt_create` returned, until `pt_free`.
 //!
 //! What only the core can judge (sizes, radius, tries, the cell cap) it answers through
 //! `check`, as a code; the wrapper throws the core's fixed message for it (a test keeps the
@@ -15,8 +16,8 @@
 //!
 //! Nothing that passed the checks can trap. A sampler takes the room for every point it can hold
 //! when it is created (Oler's bound, `Sampler::new`), so no step, seed or fill allocates; what
-//! does allocate is fallible: `create` (`None`), `setTracing` (`false`), `nearestSpan` (0).
-//! Then `lastAsked()` says how many bytes were wanted and the wrapper throws an `Error` saying
+//! does allocate is fallible: `create` (null), `setTracing` (`false`), `nearestSpan` (0). Then
+//! `pt_last_asked()` says how many bytes were wanted and the wrapper throws an `Error` saying
 //! memory ran out; the call changed nothing, and the sampler and the module stay usable.
 
 /// The `small-alloc` feature (on in `make pkg`): the crate's own free list (`src/heap.rs`),
@@ -27,13 +28,10 @@
 static ALLOCATOR: crate::heap::FreeList<crate::heap::Wasm> =
     crate::heap::FreeList::new(crate::heap::Wasm);
 
-use wasm_bindgen::prelude::*;
-
 use crate::{Error, NO_PARENT, Options, Outcome, Scheme, SeedError, Step, Trace, Tracer};
 
 /// The sampler as the JS wrapper drives it. Counts arrive as `u32` (the wrapper maps
 /// `Infinity` to `u32::MAX`, "no limit").
-#[wasm_bindgen(js_name = RawSampler)]
 pub struct JsSampler {
     inner: crate::Sampler,
     last: i32,
@@ -93,12 +91,10 @@ fn asked(e: Error) {
 }
 
 /// The bytes the last allocation that failed asked for (0: none has).
-#[wasm_bindgen(js_name = lastAsked)]
 pub fn last_asked() -> f64 {
     LAST_ASKED.load(core::sync::atomic::Ordering::Relaxed) as f64
 }
 
-#[wasm_bindgen(js_class = RawSampler)]
 impl JsSampler {
     /// What the core says about these options: 0 fine, else the code of the [`Error`] (1
     /// width, 2 height, 3 radius, 4 tries, 5 too many cells), whose message the wrapper
@@ -114,40 +110,6 @@ impl JsSampler {
             Err(Error::TooManyCells(_)) => 5,
             Err(Error::OutOfMemory(_)) => 6,
         }
-    }
-
-    /// A sampler for options that passed [`check`](JsSampler::check), or `None` (undefined in
-    /// JS) when its grid does not fit in memory. `scheme`: 0 classic, 1 dense. `seed`: the
-    /// wrapper draws one from `crypto.getRandomValues` (getrandom's own source in browsers and
-    /// node) when none is given, so the `.wasm` needs no entropy import.
-    pub fn create(
-        width: f64,
-        height: f64,
-        radius: f64,
-        tries: u32,
-        seed: u64,
-        scheme: u32,
-        non_crossing: bool,
-    ) -> Option<JsSampler> {
-        let inner = Options::new(width, height, radius)
-            .tries(tries)
-            .scheme(if scheme == 1 {
-                Scheme::Dense
-            } else {
-                Scheme::Classic
-            })
-            .non_crossing(non_crossing)
-            .build_seeded(seed);
-        // Out of memory, or (never through the wrapper, which checked first) bad options.
-        let inner = inner.map_err(asked).ok()?;
-        Some(JsSampler {
-            inner,
-            last: -1,
-            trace: None,
-            trace_flat: Vec::new(),
-            row: Vec::new(),
-            state: [0.0; STATE],
-        })
     }
 
     /// One iteration: 0 done, 1 accepted, 2 retired; `lastIndex` says which point. Never
@@ -170,13 +132,11 @@ impl JsSampler {
     }
 
     /// Step until `n` more points were accepted (or done); returns how many were.
-    #[wasm_bindgen(js_name = stepPoints)]
     pub fn step_points(&mut self, n: u32) -> u32 {
         self.inner.step_points(n)
     }
 
     /// Run up to `n` iterations (or until done); returns how many points were accepted.
-    #[wasm_bindgen(js_name = stepIterations)]
     pub fn step_iterations(&mut self, n: u32) -> u32 {
         self.inner.step_iterations(n)
     }
@@ -187,7 +147,6 @@ impl JsSampler {
     }
 
     /// The new point's index; -1 out of bounds (NaN included); `-2 - j` too close to point `j`.
-    #[wasm_bindgen(js_name = addSeed)]
     pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> f64 {
         match self.inner.add_seed(x, y, group) {
             Ok(i) => f64::from(i),
@@ -214,7 +173,6 @@ impl JsSampler {
     /// Pixels `i0 .. i0 + n` (`n` at most [`SPAN`]) of row `j` of a `cols × rows`
     /// nearest-point raster (pixel centres); returns the address of the `n` indices
     /// (`0xFFFFFFFF`: no points), valid until the next call.
-    #[wasm_bindgen(js_name = nearestSpan)]
     pub fn nearest_span(&mut self, j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize {
         let (sx, sy) = (
             self.inner.width() / f64::from(cols),
@@ -270,7 +228,6 @@ impl JsSampler {
 
     /// Turn the trace of `step()` on or off; `false`: out of memory (tracing stays off). Room
     /// for a step's candidates (at most `tries`) is taken now, so a traced step never allocates.
-    #[wasm_bindgen(js_name = setTracing)]
     pub fn set_tracing(&mut self, on: bool) -> bool {
         self.trace = None;
         self.trace_flat.clear();
@@ -303,10 +260,114 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
     }
 }
 
-/// Not exported to JS: for the wasm tests.
+/// Not exported: for the wasm tests.
 impl JsSampler {
     /// Capacity of the `nearestSpan` buffer, in pixels.
     pub fn row_capacity(&self) -> usize {
         self.row.capacity()
     }
+}
+
+/// The exports, one per method: `pt_<method>(sampler, ...)` calls `JsSampler::<method>` on the
+/// sampler at that address.
+macro_rules! exports {
+    ($($name:ident => $method:ident($($arg:ident: $t:ty),*) $(-> $ret:ty)?;)*) => {$(
+        /// # Safety
+        /// `s` is an address `pt_create` returned and `pt_free` has not taken back:
+        /// js/sampler.js passes no other.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(s: *mut JsSampler, $($arg: $t),*) $(-> $ret)? {
+            // SAFETY: the caller's contract: a live, unaliased JsSampler.
+            unsafe { (*s).$method($($arg),*) }
+        }
+    )*};
+}
+
+exports! {
+    pt_step => step() -> u32;
+    pt_step_points => step_points(n: u32) -> u32;
+    pt_step_iterations => step_iterations(n: u32) -> u32;
+    pt_fill => fill() -> u32;
+    pt_add_seed => add_seed(x: f64, y: f64, group: u32) -> f64;
+    pt_reset => reset();
+    pt_nearest => nearest(x: f64, y: f64) -> i32;
+    pt_nearest_span => nearest_span(j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize;
+    pt_state => state() -> usize;
+}
+
+/// `JsSampler::check`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pt_check(width: f64, height: f64, radius: f64, tries: u32) -> u32 {
+    JsSampler::check(width, height, radius, tries)
+}
+
+/// A sampler for options that passed `pt_check`: its address, or null when it does not fit in
+/// memory (`pt_last_asked` says how much it asked for). `scheme`: 0 classic, 1 dense;
+/// `non_crossing`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none
+/// is given, so the `.wasm` needs no entropy import.
+#[unsafe(no_mangle)]
+pub extern "C" fn pt_create(
+    width: f64,
+    height: f64,
+    radius: f64,
+    tries: u32,
+    seed: u64,
+    scheme: u32,
+    non_crossing: u32,
+) -> *mut JsSampler {
+    // The box is asked for first, fallibly (the sampler's own allocation is checked in
+    // `build_seeded`): nothing here can trap.
+    let mut slot: Vec<JsSampler> = Vec::new();
+    if slot.try_reserve_exact(1).is_err() {
+        asked(Error::OutOfMemory(size_of::<JsSampler>()));
+        return core::ptr::null_mut();
+    }
+    let inner = Options::new(width, height, radius)
+        .tries(tries)
+        .scheme(if scheme == 1 {
+            Scheme::Dense
+        } else {
+            Scheme::Classic
+        })
+        .non_crossing(non_crossing != 0)
+        .build_seeded(seed);
+    // Out of memory, or (never through the wrapper, which checked first) bad options.
+    let Ok(inner) = inner.map_err(asked) else {
+        return core::ptr::null_mut();
+    };
+    slot.push(JsSampler {
+        inner,
+        last: -1,
+        trace: None,
+        trace_flat: Vec::new(),
+        row: Vec::new(),
+        state: [0.0; STATE],
+    });
+    Box::into_raw(slot.into_boxed_slice()).cast()
+}
+
+/// Drop the sampler at `s`.
+///
+/// # Safety
+/// As the other exports; `s` is not used again.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_free(s: *mut JsSampler) {
+    // SAFETY: `s` came from `pt_create`'s one-element boxed slice, the same layout as a Box.
+    drop(unsafe { Box::from_raw(s) });
+}
+
+/// `JsSampler::set_tracing`: 1 done, 0 out of memory. `on`: 0 or 1.
+///
+/// # Safety
+/// As the other exports.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_set_tracing(s: *mut JsSampler, on: u32) -> u32 {
+    // SAFETY: the caller's contract.
+    u32::from(unsafe { (*s).set_tracing(on != 0) })
+}
+
+/// [`last_asked`].
+#[unsafe(no_mangle)]
+pub extern "C" fn pt_last_asked() -> f64 {
+    last_asked()
 }

@@ -61,7 +61,7 @@ fn the_cell_cap_admits_its_limit_and_refuses_past_it() {
     assert!(Options::new(2049.0 * c, 4096.0 * c, 1.0).build().is_err());
 }
 
-/// The JS `Sampler` throws the core's message for each code `RawSampler.check` returns; its
+/// The JS `Sampler` throws the core's message for each code `pt_check` returns; its
 /// copies of the texts (js/sampler.js `MESSAGES`) must stay the core's, in code order.
 #[test]
 fn the_js_module_carries_the_core_messages_in_code_order() {

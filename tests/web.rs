@@ -11,9 +11,17 @@ use wasm_bindgen_test::wasm_bindgen_test;
 const CLASSIC: u32 = 0;
 const DENSE: u32 = 1;
 
-fn raw(w: f64, h: f64, r: f64, seed: u64, scheme: u32) -> Raw {
+fn raw(w: f64, h: f64, r: f64, seed: u64, scheme: u32) -> Box<Raw> {
+    made(w, h, r, seed, scheme, 0)
+}
+
+/// What `pt_create` made, owned here (dropped as `pt_free` would).
+fn made(w: f64, h: f64, r: f64, seed: u64, scheme: u32, non_crossing: u32) -> Box<Raw> {
     assert_eq!(Raw::check(w, h, r, 30), 0);
-    Raw::create(w, h, r, 30, seed, scheme, false).expect("a small sampler fits")
+    let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, non_crossing);
+    assert!(!s.is_null(), "a small sampler fits");
+    // SAFETY: a live sampler from pt_create, owned by nobody else.
+    unsafe { Box::from_raw(s) }
 }
 
 /// The state block, copied (`state()` returns its address in this same memory).
@@ -249,7 +257,7 @@ fn determinism_hash_of_a_large_grid_equals_the_native_one() {
 fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
     let (w, h, r, seed) = common::GOLDEN_NON_CROSSING;
     assert_eq!(Raw::check(w, h, r, 30), 0);
-    let mut s = Raw::create(w, h, r, 30, seed, CLASSIC, true).expect("fits");
+    let mut s = made(w, h, r, seed, CLASSIC, 1);
     for (x, y, g) in common::GOLDEN_NON_CROSSING_SEEDS {
         assert!(s.add_seed(x, y, g) >= 0.0);
     }

@@ -3,8 +3,7 @@
 // it). Printable ASCII stands for itself and every other code is a \xNN escape, so the file is
 // pure ASCII: no charset, minifier or bundler can re-encode it wrongly. Escapes cost gzip, so
 // ROT is the rotation that gzips smallest (most of the wasm's frequent bytes, 0x00 above all,
-// land on printable codes). Measured on the 19 KB .wasm: 9.2 KB gzipped, against 8.6 KB for the
-// .wasm itself, 10.2 KB unrotated and 11.5 KB as base64.
+// land on printable codes): see docs/performance.md, Size, for what each encoding costs.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Idempotent set-up for a fresh machine of the `rust` kind: installs only what is missing.
-#   tools/setup.sh          everything `make demo` needs (wasm target, wasm-bindgen CLI, npm ci)
+#   tools/setup.sh          everything `make demo` needs (wasm target, wasm-bindgen CLI for the
+#                           wasm tests' runner, npm ci)
 #   tools/setup.sh browser  also Chromium, for the browser tests and benches
 set -euo pipefail
 cd "$(dirname "$0")/.."

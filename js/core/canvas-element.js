@@ -4,6 +4,7 @@
 import { load } from './load.js';
 import { paint } from './draw.js';
 import { Base, backingScale, hostStyles } from './base.js';
+import { BG } from './theme.js';
 
 export class CanvasElement extends Base {
   /** Set by subclasses that animate: frame(dt) is called while true, visible and not paused. */
@@ -188,7 +189,7 @@ export class CanvasElement extends Base {
   }
 
   /** Clear to the page background. */
-  clear(colour = '#0d1117') {
+  clear(colour = BG) {
     paint(this.ctx, this.size.w, this.size.h, colour);
   }
 }

@@ -3,6 +3,7 @@
 //
 // The arrays: positions [x0, y0, x1, y1, ...], parents (Int32Array, -1 for seeds), groups.
 //   const x = positions[2 * i], y = positions[2 * i + 1], p = parents[i];
+import { INK } from './theme.js';
 
 /** Colour of a group: the palette, cycled. */
 export function colourOf(palette, group) {
@@ -80,4 +81,11 @@ export function paint(ctx, width, height, background, alpha = 1) {
   }
   ctx.fillRect(0, 0, width, height);
   ctx.restore();
+}
+
+/** A line of text at `(x, y)` (its baseline), in the explainer's type. */
+export function label(ctx, text, x, y, colour = INK) {
+  ctx.fillStyle = colour;
+  ctx.font = '13px system-ui, sans-serif';
+  ctx.fillText(text, x, y);
 }

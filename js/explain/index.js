@@ -1,0 +1,15 @@
+// The explainer's elements, one per figure of the blog post, one file each. Each works alone in
+// a page with the "poisson-tree/explain" entry; each reads the sampler's own state and steps.
+import { define } from '../core/base.js';
+import { RandomVsPoisson } from './random-vs-poisson.js';
+import { DartThrowing } from './dart-throwing.js';
+import { BridsonSteps } from './bridson-steps.js';
+import { FiveSeeds } from './five-seeds.js';
+import { Voronoi } from './voronoi.js';
+import { Spectrum } from './spectrum.js';
+
+/** The explainer's tags and classes. */
+export const EXPLAINERS = [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-bridson-steps', BridsonSteps],
+  ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum]];
+for (const [name, cls] of EXPLAINERS) define(name, cls);
+export { RandomVsPoisson, DartThrowing, BridsonSteps, FiveSeeds, Voronoi, Spectrum };

@@ -1,0 +1,49 @@
+// The explainer's arithmetic (js/explain/maths.js), without a canvas: what its figures claim.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { histogram, mulberry32, spectrum, spread } from '../../js/explain/maths.js';
+import { Sampler } from '../../js/index.js';
+
+test('mulberry32: the same seed gives the same sequence, uniform in [0, 1)', () => {
+  const a = mulberry32(7), b = mulberry32(7), c = mulberry32(8);
+  const xs = Array.from({ length: 100000 }, a);
+  assert.deepEqual(xs.slice(0, 10), Array.from({ length: 10 }, b));
+  assert.notEqual(xs[0], c());
+  assert.ok(xs.every((x) => x >= 0 && x < 1));
+  const mean = xs.reduce((s, x) => s + x, 0) / xs.length;
+  assert.ok(Math.abs(mean - 0.5) < 0.005, `mean ${mean}`);
+  const bins = histogram(xs, 10, 1);
+  assert.ok(bins.every((n) => Math.abs(n - 10000) < 500), `deciles ${bins}`);
+});
+
+test('histogram: equal bins over [0, max), the rest in the last, nothing lost', () => {
+  assert.deepEqual(histogram([0, 0.5, 0.99, 1, 1.5, 2, 7], 4, 2), [1, 2, 1, 3]);
+  assert.equal(histogram(Array.from({ length: 1000 }, (_, i) => i / 7), 20, 50).reduce((s, n) => s + n), 1000);
+});
+
+test('spread: standard deviation over mean', () => {
+  assert.equal(spread([3, 3, 3]), 0);
+  assert.equal(spread([0, 2]), 1);
+  assert.ok(Math.abs(spread([1, 2, 3, 4]) - Math.sqrt(1.25) / 2.5) < 1e-15);
+});
+
+test('spectrum: white noise is flat at 1; a Poisson-disc set has a hole at low frequencies and a peak near 1/r', () => {
+  const rnd = mulberry32(1), r = 0.035, poisson = [], white = [];
+  for (let k = 0; k < 4; k++) {
+    const s = new Sampler({ width: 1, height: 1, radius: r, seed: k + 1 });
+    s.fill();
+    poisson.push(s.positions);
+    white.push(Float64Array.from({ length: 2 * s.length }, rnd));
+    s.free();
+  }
+  const W = spectrum(white), P = spectrum(poisson);
+  assert.equal(W.length, 40);
+  const mean = (a, from, to) => a.slice(from, to).reduce((s, v) => s + v, 0) / (to - from);
+  const flat = mean(W, 2, 40);
+  assert.ok(Math.abs(flat - 1) < 0.1, `white noise averages ${flat}`);
+  // Below about 0.5/r (f < 14 here) a blue-noise set has almost no power; near 1/r (28.6) it
+  // peaks above the white level.
+  assert.ok(mean(P, 1, 10) < 0.2, `low frequencies ${mean(P, 1, 10)}`);
+  const peak = P.indexOf(Math.max(...P.slice(1)));
+  assert.ok(peak > 20 && peak < 36 && P[peak] > 1.2, `peak ${P[peak]} at ${peak}`);
+});

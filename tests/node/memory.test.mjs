@@ -1,0 +1,14 @@
+// Wasm memory over a page's life: what comes back when samplers come and go (issue 13).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+
+test('large samplers coming and going between kept small ones: wasm memory within 2x of the peak live set (was: 74.6 MiB for about 16 MiB)', () => {
+  // A fresh process: the pattern must start from an empty module.
+  const tool = new URL('../../tools/fragmentation.mjs', import.meta.url).href;
+  const out = JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', `
+    const { interleave } = await import(${JSON.stringify(tool)});
+    console.log(JSON.stringify(interleave({ rounds: 12 })));`], { encoding: 'utf8' }));
+  assert.ok(out.peakLive > 40 * 2 ** 20, `the pattern is large enough to matter (${out.peakLive} bytes)`);
+  assert.ok(out.ratio <= 2, `${(out.wasm / 2 ** 20).toFixed(1)} MiB of wasm memory for a peak live set of ${(out.peakLive / 2 ** 20).toFixed(1)} MiB`);
+});
