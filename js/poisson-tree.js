@@ -11,6 +11,7 @@
 import { load } from './core/load.js';
 import { colourOf, drawEdges, paint } from './core/draw.js';
 import { plantCross } from './core/seeds.js';
+import { carry } from './core/carry.js';
 import * as attr from './core/attributes.js';
 import { Base, backingScale, define, hostStyles } from './core/base.js';
 
@@ -281,7 +282,11 @@ export class PoissonTreeElement extends Base {
     this.#canvas.width = Math.round(w * dpr);
     this.#canvas.height = Math.round(h * dpr);
     const c = this.#config;
-    // Free the old sampler first: two alive at once would raise wasm memory's high-water mark.
+    // A resize keeps the tree (a change of radius, tries, seed or scheme forces a new one): the
+    // old arrays are copied, the old sampler freed first (two alive at once would raise wasm
+    // memory's high-water mark), and the points that fit carried to the new one.
+    const s = this.#sampler;
+    const old = !force && s?.length ? { positions: s.positions, parents: s.parents, groups: s.groups } : null;
     this.#sampler?.free();
     this.#sampler = null;
     try {
@@ -302,6 +307,14 @@ export class PoissonTreeElement extends Base {
         this.#setState('error');
         this.dispatchEvent(new ErrorEvent('error', { error: e, message: e.message }));
       }
+      return;
+    }
+    if (old && carry(old, this.#sampler)) {
+      this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0); // sizing the canvas reset it
+      this.#setState('growing');
+      this.#redraw();
+      if (this.#reduced()) this.#finishNow();
+      else this.#schedule();
       return;
     }
     this.#group = 0;

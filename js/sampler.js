@@ -118,6 +118,9 @@ const MESSAGES = [
  * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`.
  * Call `free()` when done with it (or use `using`): its memory lives in the wasm module.
  */
+/** How `resized()` hands a new sampler's address to the constructor (not an option). */
+const ADOPT = Symbol('adopt');
+
 export class Sampler {
   /** The Rust object's address; 0 once freed (or dropped after a trap). */
   #ptr = 0;
@@ -125,6 +128,7 @@ export class Sampler {
   #dead = 'was freed (free() was called): make a new Sampler';
 
   constructor(options) {
+    if (options?.[ADOPT]) return this.#adopt(options[ADOPT]);
     if (!memory) {
       const bytes = source.bytes();
       if (!bytes) fail('poisson-tree/slim', 'is not loaded yet: await init() first');
@@ -147,8 +151,24 @@ export class Sampler {
     const code = wasm.pt_check(width, height, radius, tries);
     if (code) throw new Error(MESSAGES[code - 1]);
     // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-    this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing) || oom('a sampler of this width, height and radius');
-    forgotten.register(this, this.#ptr, this);
+    this.#adopt(wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing));
+  }
+
+  #adopt(ptr) {
+    this.#ptr = ptr || oom('a sampler of this width, height and radius');
+    forgotten.register(this, ptr, this);
+  }
+
+  /**
+   * The same set on a `width × height` domain, as a new Sampler (this one is unchanged; free it
+   * when done): the points inside, with their parents where those are inside too, all active,
+   * so that a larger domain grows on from the old border. Same options; the generator goes on.
+   */
+  resized(width, height) {
+    const w = number(width, 'width'), h = number(height, 'height');
+    const code = wasm.pt_check(w, h, this.radius, this.tries);
+    if (code) throw new Error(MESSAGES[code - 1]);
+    return new Sampler({ [ADOPT]: this.#call('resized', w, h) });
   }
 
   // u32 results come back as i32 (`>>> 0`); addresses too, which pass 2^31 in a large memory.
@@ -167,10 +187,13 @@ export class Sampler {
 
   /**
    * Place a seed: `{ placed: true, index }`, `{ placed: false, reason: "outOfBounds" }` or
-   * `{ placed: false, reason: "tooClose", conflict }`. NaN counts as out of bounds.
+   * `{ placed: false, reason: "tooClose", conflict }`. NaN counts as out of bounds. With
+   * `parent` (an earlier point's index), the point is that one's child: how a set is carried to
+   * another sampler (a canvas to its new size) with its tree.
    */
-  addSeed(x, y, g) {
-    const code = this.#call('add_seed', number(x, 'x'), number(y, 'y'), group(g));
+  addSeed(x, y, g, parent) {
+    const p = parent === undefined ? U32_MAX : Number.isInteger(parent) && parent >= 0 && parent < this.length ? parent : fail('parent', 'must be the index of an earlier point');
+    const code = this.#call('add_seed', number(x, 'x'), number(y, 'y'), group(g), p);
     if (code >= 0) return { placed: true, index: code };
     if (code === -1) return { placed: false, reason: 'outOfBounds' };
     return { placed: false, reason: 'tooClose', conflict: -2 - code };

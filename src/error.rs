@@ -90,6 +90,9 @@ pub enum SeedError {
     OutOfBounds,
     /// Closer than `radius` to the point with this index.
     TooClose(u32),
+    /// The parent given to [`Sampler::add_point`](crate::Sampler::add_point) is not an earlier
+    /// point.
+    NoSuchParent,
 }
 
 impl fmt::Display for SeedError {
@@ -97,6 +100,7 @@ impl fmt::Display for SeedError {
         match self {
             SeedError::OutOfBounds => f.write_str("seed is outside [0, width) x [0, height)"),
             SeedError::TooClose(j) => write!(f, "seed is closer than radius to point {j}"),
+            SeedError::NoSuchParent => f.write_str("the parent is not an earlier point"),
         }
     }
 }

@@ -597,15 +597,38 @@ impl Sampler {
     /// assert!(s.add_seed(50.0, 50.0, 7).is_err()); // saturated: every spot is within r of a point
     /// ```
     pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> Result<u32, SeedError> {
+        self.add_point(x, y, group, NO_PARENT)
+    }
+
+    /// [`add_seed`](Sampler::add_seed) with a parent: an earlier point, whose edge to the new
+    /// one the tree then has (or [`NO_PARENT`], a seed). The same checks (bounds, `radius`
+    /// clear of every point) and the point is active. How a set is carried to another sampler,
+    /// a canvas to its new size: add its points in order, each with its parent's new index. The
+    /// edge itself is the caller's: it is not held to `[r, 2r)` or the crossing rule, which a
+    /// set carried over already kept.
+    ///
+    /// ```
+    /// use poisson_tree::{NO_PARENT, Options, SeedError};
+    /// let mut s = Options::new(100.0, 100.0, 5.0).seed(1).build()?;
+    /// let a = s.add_point(50.0, 50.0, 2, NO_PARENT).unwrap();
+    /// let b = s.add_point(57.0, 50.0, 2, a).unwrap();
+    /// assert_eq!(s.parents(), &[NO_PARENT, a]);
+    /// assert_eq!(s.add_point(70.0, 50.0, 2, b + 1), Err(SeedError::NoSuchParent));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn add_point(&mut self, x: f64, y: f64, group: u32, parent: u32) -> Result<u32, SeedError> {
+        if parent != NO_PARENT && parent as usize >= self.len() {
+            return Err(SeedError::NoSuchParent);
+        }
         if !self.in_bounds(x, y) {
             return Err(SeedError::OutOfBounds);
         }
         if let Some(j) = self.grid.conflict(x, y, self.r2, &self.positions) {
             return Err(SeedError::TooClose(j));
         }
-        // The early pick was uniform over the list without this seed.
+        // The early pick was uniform over the list without this point.
         self.ahead = NO_AHEAD;
-        Ok(self.push(x, y, NO_PARENT, group, (0.0, 0.0)).index)
+        Ok(self.push(x, y, parent, group, (0.0, 0.0)).index)
     }
 
     /// Does nothing, and is kept so that code written for earlier versions builds: a sampler

@@ -146,12 +146,13 @@ impl JsSampler {
         self.inner.fill()
     }
 
-    /// The new point's index; -1 out of bounds (NaN included); `-2 - j` too close to point `j`.
-    pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> f64 {
-        match self.inner.add_seed(x, y, group) {
+    /// The new point's index; -1 out of bounds (NaN included) or no such parent (the wrapper
+    /// checks that first); `-2 - j` too close to point `j`. `parent`: `NO_PARENT` for a seed.
+    pub fn add_seed(&mut self, x: f64, y: f64, group: u32, parent: u32) -> f64 {
+        match self.inner.add_point(x, y, group, parent) {
             Ok(i) => f64::from(i),
-            Err(SeedError::OutOfBounds) => -1.0,
             Err(SeedError::TooClose(j)) => -2.0 - f64::from(j),
+            Err(_) => -1.0,
         }
     }
 
@@ -288,7 +289,7 @@ exports! {
     pt_step_points => step_points(n: u32) -> u32;
     pt_step_iterations => step_iterations(n: u32) -> u32;
     pt_fill => fill() -> u32;
-    pt_add_seed => add_seed(x: f64, y: f64, group: u32) -> f64;
+    pt_add_seed => add_seed(x: f64, y: f64, group: u32, parent: u32) -> f64;
     pt_reset => reset();
     pt_nearest => nearest(x: f64, y: f64) -> i32;
     pt_nearest_span => nearest_span(j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize;
@@ -315,24 +316,29 @@ pub extern "C" fn pt_create(
     scheme: u32,
     non_crossing: u32,
 ) -> *mut JsSampler {
-    // The box is asked for first, fallibly (the sampler's own allocation is checked in
-    // `build_seeded`): nothing here can trap.
+    boxed(|| {
+        Options::new(width, height, radius)
+            .tries(tries)
+            .scheme(if scheme == 1 {
+                Scheme::Dense
+            } else {
+                Scheme::Classic
+            })
+            .non_crossing(non_crossing != 0)
+            .build_seeded(seed)
+    })
+}
+
+/// A new `JsSampler` around what `make` builds, boxed: its address, or null when that fails
+/// (`pt_last_asked` says how much memory it asked for). The box is asked for first, fallibly,
+/// and the sampler's own allocation is checked where it is made: nothing here can trap.
+fn boxed(make: impl FnOnce() -> Result<crate::Sampler, Error>) -> *mut JsSampler {
     let mut slot: Vec<JsSampler> = Vec::new();
     if slot.try_reserve_exact(1).is_err() {
         asked(Error::OutOfMemory(size_of::<JsSampler>()));
         return core::ptr::null_mut();
     }
-    let inner = Options::new(width, height, radius)
-        .tries(tries)
-        .scheme(if scheme == 1 {
-            Scheme::Dense
-        } else {
-            Scheme::Classic
-        })
-        .non_crossing(non_crossing != 0)
-        .build_seeded(seed);
-    // Out of memory, or (never through the wrapper, which checked first) bad options.
-    let Ok(inner) = inner.map_err(asked) else {
+    let Ok(inner) = make().map_err(asked) else {
         return core::ptr::null_mut();
     };
     slot.push(JsSampler {

@@ -40,10 +40,13 @@ test('reduced motion: a click plants the clicked colour (was: regrown in the fir
 });
 
 test('a click on grown canvas shows a ring and uses no colour (was: nothing happened)', async () => {
-  const { page, context, problems } = await hero('clicks-grown.html', { seed: '5', speed: '20000' });
-  await page.waitForFunction(() => el.sampler.length > 800, null, { timeout: 15000 });
+  const { page, context, problems } = await hero('clicks-grown.html', { seed: '5', speed: '4000' });
+  // Paused in the same task that sees 800 points: still growing, not yet saturated (a click on a
+  // saturated canvas starts a fresh one, which is another test; under load a separate pause
+  // had come after saturation).
+  await page.waitForFunction(() => el.sampler.length > 800 && (el.pause(), true), null, { timeout: 15000 });
+  assert.equal(await page.evaluate(() => el.state), 'growing');
   const got = await page.evaluate(() => {
-    el.pause();
     // The first seed's spot: long since packed.
     const [x, y] = el.sampler.positions;
     const placed = el.addSeeds(x, y);

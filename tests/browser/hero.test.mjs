@@ -155,6 +155,42 @@ test('resizing re-lays the canvas to the new size, sharp at devicePixelRatio', a
   await hi.close();
 });
 
+test('a resize keeps the tree: the points inside stay, in order, with their edges, and the new area grows on (was: thrown away)', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 900, height: 600 } });
+  await ready(page);
+  await hero(page, `el.setAttribute('speed', '20000')`);
+  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler.length > 2000);
+  await hero(page, 'el.pause()');
+  const before = await hero(page, `const s = el.sampler; return { P: [...s.positions], parents: [...s.parents], n: s.length }`);
+  await hero(page, 'el.play()');
+  // Narrower and shorter: the points inside 600 × 400 must all be there, first and in order.
+  await page.setViewportSize({ width: 600, height: 400 });
+  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler.width === 600);
+  await hero(page, 'el.pause()');
+  const after = await hero(page, `const s = el.sampler; return { P: [...s.positions], parents: [...s.parents], n: s.length, state: el.state }`);
+  const inside = [];
+  for (let i = 0; i < before.n; i++) if (before.P[2 * i] < 600 && before.P[2 * i + 1] < 400) inside.push(i);
+  assert.ok(inside.length > 500, `${inside.length} points inside`);
+  assert.ok(after.n >= inside.length);
+  inside.forEach((i, j) => {
+    assert.deepEqual([after.P[2 * j], after.P[2 * j + 1]], [before.P[2 * i], before.P[2 * i + 1]], `point ${i} kept as ${j}`);
+    const p = before.parents[i], at = inside.indexOf(p);
+    assert.equal(after.parents[j], p >= 0 && at >= 0 ? at : -1, `the edge of point ${i}`);
+  });
+  // Larger again: the new area fills from the kept tree, and no edges cross.
+  await hero(page, `el.play(); el.setAttribute('speed', '100000')`);
+  await page.setViewportSize({ width: 1000, height: 650 });
+  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler.width === 1000);
+  await saturated(page);
+  const grown = await hero(page, 'return el.sampler.length');
+  assert.ok(grown > 1.5 * after.n, `${grown} points after growing back from ${after.n}`);
+  const { found, edges } = await crossings(page);
+  assert.equal(found, 0, `${found} crossing pairs among ${edges} edges`);
+  assert.ok((await drawnPixels(page)) > 50000);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('bad attributes fall back to defaults with a warning, never an error', async () => {
   const { page, problems, context } = await open(env, 'index.html');
   const warnings = [];

@@ -156,3 +156,15 @@ test('nearestMap matches a brute-force nearest point on sampled pixels', () => {
   throwsNaming(() => s.nearestMap(10, 10, new Uint32Array(5)), 'out');
   s.free();
 });
+
+test('addSeed with a parent: the point is its child; a parent that is not an earlier point throws, naming it', () => {
+  const s = new Sampler({ width: 100, height: 100, radius: 5, seed: 1 });
+  const a = s.addSeed(50, 50, 2);
+  const b = s.addSeed(57, 50, 2, a.index);
+  assert.deepEqual([...s.parents], [-1, a.index]);
+  assert.ok(b.placed);
+  for (const bad of [2, -1, 0.5, '0', null, NaN]) throwsNaming(() => s.addSeed(70, 50, 2, bad), 'parent');
+  assert.equal(s.length, 2, 'nothing added by a refused call');
+  validate(s);
+  s.free();
+});
