@@ -64,6 +64,7 @@ bench: pkg setup-browser
 	node bench/node.mjs
 	cargo bench --bench native
 	node bench/hero.mjs
+	node bench/pace.mjs
 
 size: package
 	@node tools/size.mjs

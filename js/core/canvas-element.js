@@ -110,10 +110,11 @@ export class CanvasElement extends Base {
   /** (Re)build for the current size: subclasses override. */
   layout() {}
 
-  schedule() {
+  /** Keep a frame coming while animating; from a frame the clock goes on (see the hero's). */
+  schedule(fromFrame = false) {
     const run = this.animating && this.#visible && document.visibilityState !== 'hidden';
     if (run && !this.#raf) {
-      this.#last = performance.now();
+      if (!fromFrame) this.#last = performance.now();
       this.#raf = requestAnimationFrame((t) => this.#frame(t));
     }
   }
@@ -124,7 +125,7 @@ export class CanvasElement extends Base {
     this.#last = t;
     if (!this.animating || !this.#visible || document.visibilityState === 'hidden') return;
     this.#guard(() => this.frame(dt));
-    this.schedule();
+    this.schedule(true);
   }
 
   /** One animation frame: subclasses override. */

@@ -165,7 +165,8 @@ test('a resize keeps the tree: the points inside stay, in order, with their edge
   await hero(page, 'el.play()');
   // Narrower and shorter: the points inside 600 × 400 must all be there, first and in order.
   await page.setViewportSize({ width: 600, height: 400 });
-  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler.width === 600);
+  // Both sides: a resize can reach the element as two layouts, the width first.
+  await page.waitForFunction(() => { const s = document.querySelector('poisson-tree').sampler; return s.width === 600 && s.height === 400; });
   await hero(page, 'el.pause()');
   const after = await hero(page, `const s = el.sampler; return { P: [...s.positions], parents: [...s.parents], n: s.length, state: el.state }`);
   const inside = [];
@@ -180,7 +181,7 @@ test('a resize keeps the tree: the points inside stay, in order, with their edge
   // Larger again: the new area fills from the kept tree, and no edges cross.
   await hero(page, `el.play(); el.setAttribute('speed', '100000')`);
   await page.setViewportSize({ width: 1000, height: 650 });
-  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler.width === 1000);
+  await page.waitForFunction(() => { const s = document.querySelector('poisson-tree').sampler; return s.width === 1000 && s.height === 650; });
   await saturated(page);
   const grown = await hero(page, 'return el.sampler.length');
   assert.ok(grown > 1.5 * after.n, `${grown} points after growing back from ${after.n}`);
