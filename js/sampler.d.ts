@@ -87,12 +87,6 @@ export class Sampler {
   /** Forget every point; same options, the generator continues. */
   reset(): void;
   /**
-   * The same set on a `width × height` domain, as a new Sampler (free both when done): the
-   * points inside, with their parents where those are inside too, all active, so a larger
-   * domain grows on from the old border. How the hero keeps its tree when resized.
-   */
-  resized(width: number, height: number): Sampler;
-  /**
    * Place a seed: `{ placed: true, index }`, or `{ placed: false, reason: "outOfBounds" }`, or
    * `{ placed: false, reason: "tooClose", conflict }`. `NaN` counts as out of bounds. With
    * `parent` (an earlier point's index) the point becomes its child: how a set is carried to

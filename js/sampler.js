@@ -118,9 +118,6 @@ const MESSAGES = [
  * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`.
  * Call `free()` when done with it (or use `using`): its memory lives in the wasm module.
  */
-/** How `resized()` hands a new sampler's address to the constructor (not an option). */
-const ADOPT = Symbol('adopt');
-
 export class Sampler {
   /** The Rust object's address; 0 once freed (or dropped after a trap). */
   #ptr = 0;
@@ -128,7 +125,6 @@ export class Sampler {
   #dead = 'was freed (free() was called): make a new Sampler';
 
   constructor(options) {
-    if (options?.[ADOPT]) return this.#adopt(options[ADOPT]);
     if (!memory) {
       const bytes = source.bytes();
       if (!bytes) fail('poisson-tree/slim', 'is not loaded yet: await init() first');
@@ -151,24 +147,8 @@ export class Sampler {
     const code = wasm.pt_check(width, height, radius, tries);
     if (code) throw new Error(MESSAGES[code - 1]);
     // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-    this.#adopt(wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing));
-  }
-
-  #adopt(ptr) {
-    this.#ptr = ptr || oom('a sampler of this width, height and radius');
-    forgotten.register(this, ptr, this);
-  }
-
-  /**
-   * The same set on a `width × height` domain, as a new Sampler (this one is unchanged; free it
-   * when done): the points inside, with their parents where those are inside too, all active,
-   * so that a larger domain grows on from the old border. Same options; the generator goes on.
-   */
-  resized(width, height) {
-    const w = number(width, 'width'), h = number(height, 'height');
-    const code = wasm.pt_check(w, h, this.radius, this.tries);
-    if (code) throw new Error(MESSAGES[code - 1]);
-    return new Sampler({ [ADOPT]: this.#call('resized', w, h) });
+    this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing) || oom('a sampler of this width, height and radius');
+    forgotten.register(this, this.#ptr, this);
   }
 
   // u32 results come back as i32 (`>>> 0`); addresses too, which pass 2^31 in a large memory.

@@ -158,9 +158,10 @@ test('resizing re-lays the canvas to the new size, sharp at devicePixelRatio', a
 test('a resize keeps the tree: the points inside stay, in order, with their edges, and the new area grows on (was: thrown away)', async () => {
   const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 900, height: 600 } });
   await ready(page);
-  await hero(page, `el.setAttribute('speed', '20000')`);
-  await page.waitForFunction(() => document.querySelector('poisson-tree').sampler.length > 2000);
-  await hero(page, 'el.pause()');
+  // A fixed seed, and most of the canvas grown: without a seed the first point lands anywhere,
+  // and 2000 points around a corner seed left only a few hundred inside the smaller size.
+  await hero(page, `el.setAttribute('seed', '3'); el.setAttribute('speed', '20000')`);
+  await page.waitForFunction(() => { const el = document.querySelector('poisson-tree'); return el.sampler.length > 4000 && (el.pause(), true); });
   const before = await hero(page, `const s = el.sampler; return { P: [...s.positions], parents: [...s.parents], n: s.length }`);
   await hero(page, 'el.play()');
   // Narrower and shorter: the points inside 600 × 400 must all be there, first and in order.

@@ -1,6 +1,7 @@
 // The wasm package from JavaScript, in node 20: what `import { Sampler, initSync }` users get.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { initSync, Sampler, StepKind } from '../../js/index.js';
 import { validate } from './validate.mjs';
 
@@ -167,4 +168,13 @@ test('addSeed with a parent: the point is its child; a parent that is not an ear
   assert.equal(s.length, 2, 'nothing added by a refused call');
   validate(s);
   s.free();
+});
+
+test('every export js/sampler.js calls exists in the .wasm (was: resized() called a pt_resized that had been removed: a TypeError)', () => {
+  const src = readFileSync(new URL('../../js/sampler.js', import.meta.url), 'utf8');
+  const names = new Set([...src.matchAll(/#call\('(\w+)'/g)].map((m) => `pt_${m[1]}`));
+  for (const m of src.matchAll(/wasm\.(pt_\w+)/g)) names.add(m[1]);
+  assert.ok(names.size >= 12, [...names].join(' '));
+  const missing = [...names].filter((n) => typeof wasm[n] !== 'function');
+  assert.deepEqual(missing, []);
 });
