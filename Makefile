@@ -65,6 +65,7 @@ bench: pkg setup-browser
 	cargo bench --bench native
 	node bench/hero.mjs
 	node bench/pace.mjs
+	node bench/figures.mjs
 
 size: package
 	@node tools/size.mjs

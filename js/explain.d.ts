@@ -7,6 +7,10 @@ export declare class ExplainerElement extends HTMLElement {
   animating: boolean;
   readonly canvas: HTMLCanvasElement;
   readonly status: HTMLOutputElement;
+  /** The figure's own coordinates (CSS px when first laid out); a resize scales, never restarts. */
+  readonly size: { w: number; h: number };
+  /** Lay the figure out anew for its current size (what its Reset / Re-roll / Clear button does). */
+  restart(): void;
 }
 /** Random vs Poisson: the same number of points, side by side; a Re-roll button. */
 export declare class RandomVsPoisson extends ExplainerElement {
@@ -17,20 +21,40 @@ export declare class DartThrowing extends ExplainerElement {
   readonly stats: { attempts: number; accepted: number; checks: number };
   readonly bridson: { points: number; iterations: number; candidates: number } | null;
   readonly rejectionRate: number;
+  /** [darts thrown, rejection rate, points kept / Bridson's points], every 20 darts. */
+  readonly curve: [number, number, number][];
 }
-/** Bridson step by step: Step, Play/Pause, speed, Reset, r, k. */
+/** One grid cell r/√2 wide: its diagonal is r, so a point's disc of radius r covers it. */
+export declare class GridCell extends ExplainerElement {
+  /** The point, in cell units from the cell's top-left corner. */
+  readonly point: [number, number];
+  /** The farthest spot of the cell from the point, in units of r (never more than 1). */
+  readonly farthest: number;
+}
+/** Bridson step by step: Back, Step, Play/Pause, Reset, a timeline, speed, r, k. */
 export declare class BridsonSteps extends ExplainerElement {
   readonly sampler: Sampler | null;
+  /** Steps in the whole run, to saturation. */
+  readonly total: number;
   /** One sampler step: 0 done, 1 accepted, 2 retired. */
   step(): number;
+  /** Go to step t (0 to total), forward or back. */
+  seek(t: number): void;
 }
 /** The five-seed click on a small canvas with the grid visible. */
 export declare class FiveSeeds extends ExplainerElement {
   readonly sampler: Sampler | null;
+  /** Colours planted so far (clicks that placed at least one seed). */
+  readonly colours: number;
+  /** Points a second it grows at (it fills in about 24 s). */
+  readonly pace: number;
+  /** Plant five seeds at (x, y) in figure coordinates; returns how many fitted. */
   plant(x: number, y: number): number;
 }
-/** Voronoi cells (computed in wasm) of Poisson vs white-noise points, with area histograms. */
-export declare class Voronoi extends ExplainerElement {}
+/** Voronoi cells (exact polygons) of drifting Poisson vs white-noise points, with area histograms. */
+export declare class Voronoi extends ExplainerElement {
+  readonly panels: { name: string; n: number; pw: number; ph: number; xy: Float64Array; cells: number[][]; areas: Float64Array; spread: number }[];
+}
 /** Radially averaged power spectrum of Poisson vs white-noise sets. */
 export declare class Spectrum extends ExplainerElement {
   readonly curves: { poisson: number[]; white: number[]; n: number } | null;
@@ -45,6 +69,7 @@ declare global {
     interface IntrinsicElements {
       'pt-random-vs-poisson': Record<string, unknown>;
       'pt-dart-throwing': Record<string, unknown>;
+      'pt-grid-cell': Record<string, unknown>;
       'pt-bridson-steps': Record<string, unknown>;
       'pt-five-seeds': Record<string, unknown>;
       'pt-voronoi': Record<string, unknown>;
@@ -54,6 +79,7 @@ declare global {
   interface HTMLElementTagNameMap {
     'pt-random-vs-poisson': RandomVsPoisson;
     'pt-dart-throwing': DartThrowing;
+    'pt-grid-cell': GridCell;
     'pt-bridson-steps': BridsonSteps;
     'pt-five-seeds': FiveSeeds;
     'pt-voronoi': Voronoi;

@@ -10,10 +10,11 @@
 // API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
 import { load } from './core/load.js';
 import { colourOf, drawEdges, paint } from './core/draw.js';
-import { plantCross } from './core/seeds.js';
+import { freshGroup, plantCross } from './core/seeds.js';
 import { carry } from './core/carry.js';
 import * as attr from './core/attributes.js';
-import { Base, backingScale, define, hostStyles } from './core/base.js';
+import { Base, define, hostStyles } from './core/base.js';
+import { Surface } from './core/surface.js';
 
 import { BG as BACKGROUND, PALETTE } from './core/theme.js';
 const FADE_MS = 900;
@@ -30,19 +31,19 @@ export class PoissonTreeElement extends Base {
   #Sampler = null;
   #sampler = null;
   #config = null;
-  #size = { w: 0, h: 0, dpr: 1 };
+  /** The canvas lifecycle (size, DPR, resize, visibility, frame loop), shared with the figures. */
+  #surface;
+  /** The next layout starts a new tree (a radius, tries, seed or scheme change) instead of carrying it. */
+  #fresh = true;
   #drawn = 0;
   #group = 0;
   #state = 'idle'; // growing | saturated | fading
   #stateSince = 0;
   #cycles = 0;
   #carry = 0;
-  #last = 0;
-  #raf = 0;
-  #visible = true;
   #paused = false;
-  #observers = [];
   #motion = null;
+  #offMotion = null;
 
   /** Set to an array to collect { sample, draw, points } (ms) per growing frame; for benches. */
   frameStats = null;
@@ -60,6 +61,14 @@ export class PoissonTreeElement extends Base {
     this.#layer.append(this.#canvas);
     root.append(this.#layer);
     this.#ctx = this.#canvas.getContext('2d');
+    this.#surface = new Surface(this, this.#canvas, this, {
+      resize: () => this.#layout(),
+      frame: (dt, now) => this.#frame(dt, now),
+      // A saturated canvas holds without `loop`, and always under reduced motion (no fading
+      // cycles): no frames until a click or a reset.
+      wants: () => Boolean(this.#sampler) && !this.#paused && !(this.#state === 'saturated' && (!this.hasAttribute('loop') || this.#reduced())),
+      gone: () => this.#teardown(),
+    });
     this.#canvas.addEventListener('pointerdown', (e) => {
       const rect = this.#canvas.getBoundingClientRect();
       this.addSeeds(e.clientX - rect.left, e.clientY - rect.top);
@@ -71,40 +80,20 @@ export class PoissonTreeElement extends Base {
     this.#canvas.addEventListener('keydown', (e) => {
       if (e.key !== 'Enter' && e.key !== ' ') return;
       e.preventDefault();
-      this.addSeeds(Math.random() * this.#size.w, Math.random() * this.#size.h);
+      this.addSeeds(Math.random() * this.#surface.w, Math.random() * this.#surface.h);
     });
   }
 
   connectedCallback() {
     this.#config = this.#readConfig();
-    const resize = new ResizeObserver(() => this.#layout());
-    resize.observe(this);
-    const seen = new IntersectionObserver(([e]) => {
-      this.#visible = e.isIntersecting;
-      this.#schedule();
-    });
-    seen.observe(this);
-    // The element's own document and window (not the module's: it may have been moved into an
-    // iframe). When that document goes away (the iframe removed), stop and free the sampler.
-    const doc = this.ownerDocument, win = doc.defaultView;
-    const onVisibility = () => this.#schedule();
-    doc.addEventListener('visibilitychange', onVisibility);
-    // Not for a page kept in the back-forward cache (persisted): it comes back as it was.
-    const onGone = (e) => e.persisted || this.#teardown();
-    win?.addEventListener('pagehide', onGone);
+    this.#surface.connect();
     this.#motion = matchMedia('(prefers-reduced-motion: reduce)');
     const onMotion = () => this.reset();
     this.#motion.addEventListener('change', onMotion);
-    this.#observers = [
-      () => resize.disconnect(),
-      () => seen.disconnect(),
-      () => doc.removeEventListener('visibilitychange', onVisibility),
-      () => win?.removeEventListener('pagehide', onGone),
-      () => this.#motion.removeEventListener('change', onMotion),
-    ];
+    this.#offMotion = () => this.#motion.removeEventListener('change', onMotion);
     load().then((Sampler) => {
       this.#Sampler = Sampler;
-      if (this.isConnected) this.#layout(true);
+      if (this.isConnected) this.#relayout();
     }, (e) => {
       console.error('<poisson-tree>: could not load the sampler', e);
       this.#setState('error');
@@ -118,13 +107,18 @@ export class PoissonTreeElement extends Base {
 
   /** Stop the loop, drop the observers and free the sampler (removed, or its document gone). */
   #teardown() {
-    cancelAnimationFrame(this.#raf);
-    this.#raf = 0;
-    this.#observers.forEach((off) => off());
-    this.#observers = [];
+    this.#surface.disconnect();
+    this.#offMotion?.();
+    this.#offMotion = null;
     this.#sampler?.free();
     this.#sampler = null;
-    this.#size = { w: 0, h: 0, dpr: 1 };
+    this.#fresh = true;
+  }
+
+  /** A new tree for the current size (an option that shapes the tree changed, or first load). */
+  #relayout() {
+    this.#fresh = true;
+    this.#surface.measure(true);
   }
 
   attributeChangedCallback(name, old, value) {
@@ -132,9 +126,9 @@ export class PoissonTreeElement extends Base {
     const before = this.#config;
     this.#config = this.#readConfig();
     const c = this.#config;
-    if (['radius', 'tries', 'seed', 'scheme'].includes(name) && before[name] !== c[name]) this.#layout(true);
+    if (['radius', 'tries', 'seed', 'scheme'].includes(name) && before[name] !== c[name]) this.#relayout();
     else if (name === 'background' || name === 'palette' || name === 'line-width') this.#redraw();
-    else if (name === 'loop' || name === 'hold') this.#schedule();
+    else if (name === 'loop' || name === 'hold') this.#surface.schedule();
   }
 
   /** The live wasm Sampler (read its arrays; do not free it). Null before the module loads. */
@@ -187,12 +181,12 @@ export class PoissonTreeElement extends Base {
 
   pause() {
     this.#paused = true;
-    this.#schedule();
+    this.#surface.schedule();
   }
 
   play() {
     this.#paused = false;
-    this.#schedule();
+    this.#surface.schedule();
   }
 
   /**
@@ -209,7 +203,7 @@ export class PoissonTreeElement extends Base {
       s.reset();
       this.#begin(false);
     }
-    const group = this.#newGroup(x, y);
+    const group = freshGroup(s, x, y, this.#group, this.#config.palette.length);
     const placed = plantCross(s, x, y, group);
     if (placed === 0) {
       this.#ring(x, y, group);
@@ -217,22 +211,8 @@ export class PoissonTreeElement extends Base {
     }
     this.#group = group;
     if (this.#reduced()) this.#finishNow();
-    else this.#schedule();
+    else this.#surface.schedule();
     return placed;
-  }
-
-  /**
-   * The next group whose colour no point within 8r of (x, y) has, so that a new region does not
-   * grow into one of its own colour (the palette cycles). One pass over the points: a click's
-   * cost, not a frame's.
-   */
-  #newGroup(x, y) {
-    const s = this.#sampler, n = this.#config.palette.length;
-    const { positions: P, groups: g } = s.views(), reach2 = (8 * s.radius) ** 2;
-    const near = new Set();
-    for (let i = 0; i < s.length; i++) if ((P[2 * i] - x) ** 2 + (P[2 * i + 1] - y) ** 2 < reach2) near.add(g[i] % n);
-    for (let k = this.#group + 1; k <= this.#group + n; k++) if (!near.has(k % n)) return k;
-    return this.#group + 1;
   }
 
   /** A ring at (x, y) that grows and fades (only fades, with reduced motion): "no room here". */
@@ -267,20 +247,14 @@ export class PoissonTreeElement extends Base {
     return this.#motion?.matches ?? false;
   }
 
-  /** Size the canvas to the element (CSS px x devicePixelRatio) and start a sampler for it. */
-  #layout(force = false) {
+  /**
+   * The surface has a new size (or a new tree was asked for): start a sampler for it, carrying
+   * the tree over unless `#fresh`.
+   */
+  #layout() {
     if (!this.#Sampler) return;
-    const rect = this.getBoundingClientRect();
-    // Not rendered (hidden, display: none, or collapsed to nothing): keep the tree as it is; the
-    // loop is paused (off-screen) and the next real size decides.
-    if (rect.width === 0 || rect.height === 0) return;
-    const w = Math.max(1, Math.round(rect.width));
-    const h = Math.max(1, Math.round(rect.height));
-    const dpr = backingScale(this, w, h, devicePixelRatio);
-    if (!force && w === this.#size.w && h === this.#size.h && dpr === this.#size.dpr) return;
-    this.#size = { w, h, dpr };
-    this.#canvas.width = Math.round(w * dpr);
-    this.#canvas.height = Math.round(h * dpr);
+    const { w, h, dpr } = this.#surface, force = this.#fresh;
+    this.#fresh = false;
     const c = this.#config;
     // A resize keeps the tree (a change of radius, tries, seed or scheme forces a new one): the
     // old arrays are copied, the old sampler freed first (two alive at once would raise wasm
@@ -314,7 +288,6 @@ export class PoissonTreeElement extends Base {
       this.#setState('growing');
       this.#redraw();
       if (this.#reduced()) this.#finishNow();
-      else this.#schedule();
       return;
     }
     this.#group = 0;
@@ -327,7 +300,7 @@ export class PoissonTreeElement extends Base {
    * finish) from there. Filling now would put a random seed first and leave the click no room.
    */
   #begin(seed = true) {
-    const { w, h, dpr } = this.#size;
+    const { w, h, dpr } = this.#surface;
     this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     paint(this.#ctx, w, h, this.#config.background);
     this.#drawn = 0;
@@ -336,7 +309,7 @@ export class PoissonTreeElement extends Base {
     if (!seed) return;
     this.#sampler.step(); // the first step places the random seed
     if (this.#reduced()) this.#finishNow();
-    else this.#schedule();
+    else this.#surface.schedule();
   }
 
   #finishNow() {
@@ -347,7 +320,7 @@ export class PoissonTreeElement extends Base {
 
   #redraw() {
     if (!this.#sampler) return;
-    paint(this.#ctx, this.#size.w, this.#size.h, this.#config.background);
+    paint(this.#ctx, this.#surface.w, this.#surface.h, this.#config.background);
     this.#drawn = 0;
     this.#drawNew();
   }
@@ -378,36 +351,13 @@ export class PoissonTreeElement extends Base {
   /** Points per second: the attribute, or enough to saturate in about SATURATE_S seconds. */
   #pace() {
     if (this.#config.speed > 0) return this.#config.speed;
-    const { w, h } = this.#size;
+    const { w, h } = this.#surface;
     const expected = (0.6 * w * h) / (this.#config.radius * this.#config.radius);
     return Math.max(60, expected / SATURATE_S);
   }
 
-  #running() {
-    return this.#sampler && this.#visible && !this.#paused && this.ownerDocument.visibilityState !== 'hidden';
-  }
-
-  /**
-   * Keep a frame coming while running. From idle the clock restarts now; from a frame
-   * (`fromFrame`) it must not: that frame's own time set `#last`, and restarting it after the
-   * frame's work dropped that work's milliseconds from every dt (the pace ran 15 % slow).
-   */
-  #schedule(fromFrame = false) {
-    if (this.#running() && !this.#raf) {
-      if (!fromFrame) this.#last = performance.now();
-      this.#raf = requestAnimationFrame((t) => this.#frame(t));
-    } else if (!this.#running() && this.#raf) {
-      cancelAnimationFrame(this.#raf);
-      this.#raf = 0;
-    }
-  }
-
-  #frame(now) {
-    this.#raf = 0;
-    if (!this.ownerDocument.defaultView) return this.#teardown();
-    if (!this.#running()) return;
-    const dt = Math.min(100, Math.max(0, now - this.#last));
-    this.#last = now;
+  /** One frame of the surface's loop: grow, hold, or fade. */
+  #frame(dt, now) {
     const s = this.#sampler;
     if (this.#state === 'growing') {
       this.#carry += (this.#pace() * dt) / 1000;
@@ -424,13 +374,11 @@ export class PoissonTreeElement extends Base {
       this.frameStats?.push({ sample: sampled - start, draw: performance.now() - sampled, points: s.length });
       if (s.isDone) this.#saturated();
     } else if (this.#state === 'saturated') {
-      if (!this.hasAttribute('loop')) return; // hold: no more frames until a click or reset
       if (now - this.#stateSince > this.#config.hold * 1000) this.#setState('fading');
     } else if (this.#state === 'fading') {
-      paint(this.#ctx, this.#size.w, this.#size.h, this.#config.background, 0.12);
+      paint(this.#ctx, this.#surface.w, this.#surface.h, this.#config.background, 0.12);
       if (now - this.#stateSince > FADE_MS) this.reset();
     }
-    this.#schedule(true);
   }
 }
 

@@ -5,7 +5,7 @@
 //   index.js    js/index.js: the sampler with the wasm inlined (zero configuration)
 //   slim.js     js/slim.js: the sampler, poisson_tree_bg.wasm beside it
 //   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
-//   explain.js  js/explain.js: the six figures       } either, both and "poisson-tree" has one wasm
+//   explain.js  js/explain.js: the seven figures     } either, both and "poisson-tree" has one wasm
 // One file gzips smaller than its modules apart and costs one request.
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';

@@ -2,7 +2,10 @@
 //   docs/hero.png           the hero grown from seed 7 with four coloured clicks
 //   docs/explain-<name>.png each explainer element
 //   docs/page-<hero|explain>-<desktop|phone>.png  both pages as a reader sees them, at
-//                           1440×900 and at a phone's 390×844 (DPR 3)
+//                           1440×900 and at a phone's 390×844 (DPR 3); the explainer scrolled
+//                           to its step-by-step figure, a few steps in
+//   docs/before/            the same pictures from before the explainer became a blog post
+//                           (kept by hand, for the record; not regenerated)
 import { start, open } from '../tests/browser/helpers.mjs';
 
 const env = await start();
@@ -17,18 +20,17 @@ try {
   await page.screenshot({ path: 'docs/hero.png' });
 
   const ex = await open(env, 'explain.html', { viewport: { width: 1000, height: 900 } });
-  for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum']) {
+  for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum']) {
     const el = ex.page.locator(name);
     await el.scrollIntoViewIfNeeded();
     await ex.page.waitForFunction((n) => document.querySelector(n)?.size.w > 0 && document.querySelector(n).Sampler, name);
     if (name === 'pt-bridson-steps') for (let i = 0; i < 60; i++) await el.locator('button', { hasText: 'Step' }).click();
     if (name === 'pt-five-seeds') {
       const b = await el.boundingBox();
-      await ex.page.mouse.click(b.x + 220, b.y + 150);
-      await ex.page.mouse.click(b.x + 640, b.y + 180);
-      await ex.page.waitForFunction(() => document.querySelector('pt-five-seeds').sampler.isDone, null, { timeout: 20000 });
+      for (const [x, y] of [[180, 120], [560, 90], [380, 230]]) { await ex.page.mouse.click(b.x + x, b.y + y); await ex.page.waitForTimeout(500); }
+      await ex.page.waitForTimeout(9000);
     }
-    await ex.page.waitForTimeout(name === 'pt-dart-throwing' ? 2500 : 600);
+    await ex.page.waitForTimeout(name === 'pt-dart-throwing' ? 6000 : 1200);
     await el.screenshot({ path: `docs/explain-${name.slice(3)}.png` });
   }
   const all = [...problems, ...ex.problems];
@@ -42,7 +44,11 @@ try {
     await page.waitForTimeout(4000);
     await page.screenshot({ path: `docs/page-hero-${device}.png` });
     await page.goto(`${env.url}/explain.html`);
-    await page.waitForTimeout(2000);
+    const steps = page.locator('pt-bridson-steps');
+    await page.evaluate(() => document.querySelector('#steps').scrollIntoView());
+    await page.waitForFunction(() => document.querySelector('pt-bridson-steps').size.w > 0);
+    for (let i = 0; i < 40; i++) await steps.locator('button', { hasText: 'Step' }).click();
+    await page.waitForTimeout(500);
     await page.screenshot({ path: `docs/page-explain-${device}.png` });
     await context.close();
   }

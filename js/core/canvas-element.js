@@ -1,23 +1,38 @@
-// The shared base of the explainer elements: a canvas sized by CSS and sharp at
-// devicePixelRatio, controls built with createElement (never innerHTML), a frame loop that
-// pauses off-screen and in hidden tabs, and prefers-reduced-motion (no autoplay).
+// The shared base of the explainer's figures. It composes the one canvas lifecycle (Surface:
+// size, DPR, resize, visibility, frame loop) with what a figure adds: controls built with
+// createElement (never innerHTML), a status line, prefers-reduced-motion (no autoplay), and a
+// figure's own coordinates that survive any resize.
+//
+// A figure lays itself out once, in the CSS size its canvas has when it first gets one (its
+// "model": `this.size`), and from then on is drawn scaled to fit the canvas, centred:
+//
+//   canvas (any size, any DPR)        model (this.size, fixed until a Reset/Re-roll asks)
+//   +---------------------------+     +-----------------+
+//   |   ox  +---------------+   |  =  | all state lives |   drawn at scale s = min(W/w, H/h)
+//   |<----->| model × s     |   |     | in these units  |   offset (ox, oy) to centre
+//   |       +---------------+   |     +-----------------+
+//   +---------------------------+
+//
+// So a resize, a rotation or controls re-wrapping re-draw the same state (`draw()`), never
+// restart it; only the figure's own Reset/Re-roll/Clear lays it out anew (`restart()`).
 import { load } from './load.js';
 import { paint } from './draw.js';
-import { Base, backingScale, hostStyles } from './base.js';
+import { Base, hostStyles } from './base.js';
+import { Surface } from './surface.js';
 import { BG } from './theme.js';
 
 export class CanvasElement extends Base {
-  /** Set by subclasses that animate: frame(dt) is called while true, visible and not paused. */
-  animating = false;
   ctx = null;
+  /** The figure's coordinates (CSS px at first layout); all its state is in these units. */
   size = { w: 0, h: 0 };
   Sampler = null;
-  #raf = 0;
-  #last = 0;
-  #visible = true;
-  #offs = [];
+  /** The canvas lifecycle (see surface.js). */
+  surface;
+  #animating = false;
+  #fit = { s: 1, ox: 0, oy: 0 };
   /** The message of the error that stopped the figure, if one did. */
   #broken = null;
+  #play = null;
 
   constructor() {
     super();
@@ -30,35 +45,55 @@ export class CanvasElement extends Base {
     this.canvas.setAttribute('aria-label', this.constructor.label ?? 'A figure of the explainer');
     this.controls = document.createElement('div');
     this.controls.setAttribute('part', 'controls');
-    Object.assign(this.controls.style, { display: 'flex', flexWrap: 'wrap', gap: '0.5rem', alignItems: 'center', padding: '0.4rem 0', font: '14px system-ui, sans-serif' });
+    Object.assign(this.controls.style, { display: 'flex', flexWrap: 'wrap', gap: '0.5rem', alignItems: 'center', padding: '0.5rem 0 0.25rem' });
     this.status = document.createElement('output');
     this.status.setAttribute('part', 'status');
     this.status.setAttribute('aria-live', 'polite');
-    // A fixed height (three lines, the rest clipped): the figure's size must never depend on the
+    // A fixed height (two lines, the rest clipped): the figure's size must never depend on the
     // length of its own text, or a longer status would shrink the canvas and re-lay the figure.
-    Object.assign(this.status.style, { font: '13px/1.3 ui-monospace, monospace', height: '3.9em', overflow: 'hidden', display: 'block' });
+    Object.assign(this.status.style, { font: '14px/1.4 system-ui, sans-serif', color: '#9da7b3', height: '2.8em', overflow: 'hidden', display: 'block' });
     const box = document.createElement('div');
     Object.assign(box.style, { display: 'flex', flexDirection: 'column', height: '100%' });
     box.append(this.canvas, this.controls, this.status);
     root.append(box);
     this.ctx = this.canvas.getContext('2d');
+    this.surface = new Surface(this, this.canvas, this.canvas, {
+      resize: () => this.#resized(),
+      frame: (dt, now) => this.#guard(() => this.frame(dt, now)),
+      wants: () => this.#animating,
+      gone: () => this.dispose?.(),
+    });
   }
 
   get reduced() {
     return matchMedia('(prefers-reduced-motion: reduce)').matches;
   }
 
+  /** Whether the figure plays (frames run while it is also on screen); a Play/Pause button follows it. */
+  get animating() {
+    return this.#animating;
+  }
+
+  set animating(on) {
+    this.#animating = Boolean(on);
+    if (this.#play) {
+      this.#play.textContent = on ? 'Pause' : 'Play';
+      this.#play.setAttribute('aria-pressed', String(!on));
+    }
+    this.surface.schedule();
+  }
+
+  /** The one Play/Pause button of a figure. */
+  playButton() {
+    this.#play = this.button('Pause', () => (this.animating = !this.animating));
+    return this.#play;
+  }
+
   connectedCallback() {
-    const resize = new ResizeObserver(() => this.#resize());
-    resize.observe(this.canvas);
-    const seen = new IntersectionObserver(([e]) => { this.#visible = e.isIntersecting; this.schedule(); });
-    seen.observe(this);
-    const vis = () => this.schedule();
-    document.addEventListener('visibilitychange', vis);
-    this.#offs = [() => resize.disconnect(), () => seen.disconnect(), () => document.removeEventListener('visibilitychange', vis)];
+    this.surface.connect();
     load().then((Sampler) => {
       this.Sampler = Sampler;
-      if (this.isConnected) this.#resize(true);
+      if (this.isConnected) this.surface.measure(true);
     }, (e) => {
       console.error(`<${this.localName}>: could not load the sampler`, e);
       this.status.textContent = 'The sampler could not be loaded.';
@@ -67,69 +102,84 @@ export class CanvasElement extends Base {
   }
 
   disconnectedCallback() {
-    cancelAnimationFrame(this.#raf);
-    this.#raf = 0;
-    this.#offs.forEach((f) => f());
+    this.surface.disconnect();
     this.dispose?.();
+    this.size = { w: 0, h: 0 };
   }
 
-  #resize(force = false) {
+  #resized() {
     if (!this.Sampler) return;
-    const r = this.canvas.getBoundingClientRect();
-    // Not rendered (hidden, or no room at all): keep the figure as it is until there is a size.
-    if (r.width === 0 || r.height === 0) return;
-    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
-    if (!force && w === this.size.w && h === this.size.h) return;
-    const dpr = backingScale(this, w, h, devicePixelRatio);
-    this.canvas.width = Math.round(w * dpr);
-    this.canvas.height = Math.round(h * dpr);
-    this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    this.size = { w, h };
-    this.#guard(() => this.layout());
-    this.schedule();
+    const { w, h } = this.surface;
+    if (!this.size.w) {
+      this.size = { w, h };
+      this.#fitTo();
+      this.#guard(() => { this.layout(); this.draw(); });
+      return;
+    }
+    this.#fitTo();
+    if (!this.#broken) this.#guard(() => this.draw());
+  }
+
+  /** Scale and centre the model in the canvas. */
+  #fitTo() {
+    const { w, h, dpr } = this.surface, s = Math.min(w / this.size.w, h / this.size.h);
+    this.#fit = { s, ox: (w - s * this.size.w) / 2, oy: (h - s * this.size.h) / 2 };
+    this.ctx.setTransform(dpr * s, 0, 0, dpr * s, dpr * this.#fit.ox, dpr * this.#fit.oy);
+  }
+
+  /** Lay the figure out anew for the canvas as it is now (what Reset, Re-roll and Clear do). */
+  restart() {
+    if (!this.Sampler || !this.surface.w) return;
+    this.size = { w: this.surface.w, h: this.surface.h };
+    this.#fitTo();
+    this.#guard(() => { this.layout(); this.draw(); });
+    this.surface.schedule();
+  }
+
+  /** A pointer event's position in the figure's coordinates. */
+  at(e) {
+    const [x, y] = this.surface.local(e.clientX, e.clientY), f = this.#fit;
+    return [(x - f.ox) / f.s, (y - f.oy) / f.s];
+  }
+
+  /** A point in the figure's coordinates, in client coordinates (the inverse of `at`). */
+  client(x, y) {
+    const r = this.canvas.getBoundingClientRect(), f = this.#fit;
+    return [r.left + f.ox + x * f.s, r.top + f.oy + y * f.s];
   }
 
   /**
-   * Run a subclass's `layout` or `frame`. A figure given a size it cannot use (a few pixels, or
-   * one that needs more grid cells than the sampler allows) stops and says so, once, instead of
-   * throwing on every frame; the next size tries again.
+   * Run a subclass's `layout`, `draw` or `frame`. A figure given a size it cannot use (a few
+   * pixels, or one that needs more grid cells than the sampler allows) stops and says so, once,
+   * instead of throwing on every frame; the next Reset or first size tries again.
    */
   #guard(f) {
     try {
       f();
       this.#broken = null;
     } catch (e) {
-      this.animating = false;
+      this.#animating = false;
       this.clear();
       this.status.textContent = `This figure cannot be drawn at ${this.size.w}×${this.size.h} px.`;
       if (this.#broken !== e.message) console.warn(`<${this.localName}>: ${e.message}`);
       this.#broken = e.message;
+      this.size = { w: 0, h: 0 };
     }
   }
 
-  /** (Re)build for the current size: subclasses override. */
+  /** Build the figure's state for `this.size`: subclasses override. */
   layout() {}
 
-  /** Keep a frame coming while animating; from a frame the clock goes on (see the hero's). */
-  schedule(fromFrame = false) {
-    const run = this.animating && this.#visible && document.visibilityState !== 'hidden';
-    if (run && !this.#raf) {
-      if (!fromFrame) this.#last = performance.now();
-      this.#raf = requestAnimationFrame((t) => this.#frame(t));
-    }
-  }
-
-  #frame(t) {
-    this.#raf = 0;
-    const dt = Math.min(100, t - this.#last);
-    this.#last = t;
-    if (!this.animating || !this.#visible || document.visibilityState === 'hidden') return;
-    this.#guard(() => this.frame(dt));
-    this.schedule(true);
-  }
+  /** Draw everything from the state (after layout, and on every resize): subclasses override. */
+  draw() {}
 
   /** One animation frame: subclasses override. */
   frame() {}
+
+  /** Ask for frames again (after `animating` or the state changed). */
+  schedule() {
+    this.surface.schedule();
+  }
 
   #said = 0;
   #pending = null;
@@ -180,17 +230,20 @@ export class CanvasElement extends Base {
     Object.assign(input, { type: 'range', min, max, step, value });
     const shown = document.createElement('span');
     // Wide enough for any value, so the controls never re-wrap as it changes.
-    Object.assign(shown.style, { display: 'inline-block', minWidth: `${String(max).length + 2}ch` });
+    Object.assign(shown.style, { display: 'inline-block', minWidth: `${String(max).length + 1}ch`, fontVariantNumeric: 'tabular-nums' });
     shown.textContent = String(value);
     input.addEventListener('input', () => { shown.textContent = input.value; onInput(Number(input.value)); });
-    text.textContent = `${label} `;
+    text.textContent = label;
     l.append(text, input, shown);
     this.controls.append(l);
     return input;
   }
 
-  /** Clear to the page background. */
+  /** Clear the whole canvas (margins included) to the page background. */
   clear(colour = BG) {
-    paint(this.ctx, this.size.w, this.size.h, colour);
+    this.ctx.save();
+    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    paint(this.ctx, this.canvas.width, this.canvas.height, colour);
+    this.ctx.restore();
   }
 }

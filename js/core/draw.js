@@ -83,9 +83,79 @@ export function paint(ctx, width, height, background, alpha = 1) {
   ctx.restore();
 }
 
-/** A line of text at `(x, y)` (its baseline), in the explainer's type. */
-export function label(ctx, text, x, y, colour = INK) {
+/** A line of text at `(x, y)` (its baseline), in the explainer's type; `align` as canvas's. */
+export function label(ctx, text, x, y, colour = INK, align = 'left', size = 13) {
   ctx.fillStyle = colour;
-  ctx.font = '13px system-ui, sans-serif';
+  ctx.font = `${size}px system-ui, sans-serif`;
+  ctx.textAlign = align;
   ctx.fillText(text, x, y);
+  ctx.textAlign = 'left';
+}
+
+/**
+ * A legend inside a figure: entries `[colour, text, mark]` (mark: 'dot', 'ring', 'line' or
+ * 'box'), laid left to right from (x, y) and wrapped within `width`, on a dark backing so it
+ * reads over anything. Returns the height it took.
+ */
+export function legend(ctx, entries, x, y, width, size = 12) {
+  ctx.font = `${size}px system-ui, sans-serif`;
+  const line = size + 8, rows = [[]];
+  let used = 0;
+  for (const e of entries) {
+    const w = 18 + ctx.measureText(e[1]).width + 12;
+    if (used + w > width && rows.at(-1).length) { rows.push([]); used = 0; }
+    rows.at(-1).push([e, used]);
+    used += w;
+  }
+  const h = rows.length * line + 4, wide = Math.min(width, Math.max(...rows.map((r) => { const [e, at] = r.at(-1); return at + 30 + ctx.measureText(e[1]).width; })));
+  ctx.fillStyle = 'rgba(13, 17, 23, 0.82)';
+  ctx.fillRect(x, y, wide, h);
+  rows.forEach((row, k) => {
+    const cy = y + 2 + k * line + line / 2;
+    for (const [[colour, text, mark = 'dot'], at] of row) {
+      const mx = x + 6 + at + 6;
+      ctx.strokeStyle = ctx.fillStyle = colour;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      if (mark === 'dot') { ctx.arc(mx, cy, 4, 0, Math.PI * 2); ctx.fill(); }
+      else if (mark === 'ring') { ctx.arc(mx, cy, 5, 0, Math.PI * 2); ctx.stroke(); }
+      else if (mark === 'line') { ctx.moveTo(mx - 7, cy); ctx.lineTo(mx + 7, cy); ctx.stroke(); }
+      else { ctx.strokeRect(mx - 5, cy - 5, 10, 10); }
+      ctx.lineWidth = 1;
+      label(ctx, text, mx + 12, cy + size / 2 - 2, INK, 'left', size);
+    }
+  });
+  return h;
+}
+
+/** "Nice" tick values from 0 up to the first at or past `max`: steps of 1, 2 or 5 × 10^k, about
+ * `count` of them. The last one is the axis's end, so nothing plotted passes it. */
+export function ticks(max, count = 4) {
+  const raw = max / count, p = 10 ** Math.floor(Math.log10(raw)), m = raw / p;
+  const step = (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
+  const out = [0];
+  while (out.at(-1) < max * (1 - 1e-9)) out.push(Number((out.length * step).toPrecision(12)));
+  return out;
+}
+
+/**
+ * The axes of a chart in the box (x, y, w, h): a baseline and a left axis, ticks with labels
+ * (`fmt` formats a value), and each axis's title with its unit. `X` and `Y` map values to pixels.
+ */
+export function axes(ctx, { x, y, w, h, xTicks, yTicks, X, Y, xTitle, yTitle, xFmt = String, yFmt = String, colour = '#8b949e' }) {
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.moveTo(x, y); ctx.lineTo(x, y + h); ctx.lineTo(x + w, y + h);
+  for (const v of xTicks) { ctx.moveTo(X(v), y + h); ctx.lineTo(X(v), y + h + 4); }
+  for (const v of yTicks) { ctx.moveTo(x - 4, Y(v)); ctx.lineTo(x, Y(v)); }
+  ctx.stroke();
+  for (const v of xTicks) label(ctx, xFmt(v), X(v), y + h + 16, colour, 'center', 11);
+  for (const v of yTicks) label(ctx, yFmt(v), x - 6, Y(v) + 4, colour, 'right', 11);
+  label(ctx, xTitle, x + w, y + h + 30, colour, 'right', 11);
+  ctx.save();
+  ctx.translate(x - 40, y + h / 2);
+  ctx.rotate(-Math.PI / 2);
+  label(ctx, yTitle, 0, 0, colour, 'center', 11);
+  ctx.restore();
 }

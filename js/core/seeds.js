@@ -1,4 +1,5 @@
-// The click of the hero and the explainer: five seeds in a small cross, one group.
+// The click of the hero and the explainer: five seeds in a small cross, one group, in a colour
+// its neighbours do not have.
 // Arms sit 1.2r from the centre (so 1.7r from each other): each seed clears the others.
 const CROSS = [[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1]];
 
@@ -8,4 +9,17 @@ export function plantCross(sampler, x, y, group) {
   let placed = 0;
   for (const [dx, dy] of CROSS) if (sampler.addSeed(x + dx * arm, y + dy * arm, group).placed) placed++;
   return placed;
+}
+
+/**
+ * The next group after `last` whose colour (group mod `colours`) no point within 8r of (x, y)
+ * has, so a new region does not grow into one of its own colour though the palette cycles.
+ * One pass over the points: a click's cost, not a frame's.
+ */
+export function freshGroup(sampler, x, y, last, colours) {
+  const { positions: P, groups: g } = sampler.views(), reach2 = (8 * sampler.radius) ** 2;
+  const near = new Set();
+  for (let i = 0; i < sampler.length; i++) if ((P[2 * i] - x) ** 2 + (P[2 * i + 1] - y) ** 2 < reach2) near.add(g[i] % colours);
+  for (let k = last + 1; k <= last + colours; k++) if (!near.has(k % colours)) return k;
+  return last + 1;
 }

@@ -1,56 +1,93 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawEdges, drawGrid, drawPoints } from '../core/draw.js';
-import { DIM, ACTIVE, OK, BAD } from '../core/theme.js';
+import { drawEdges, drawGrid, drawPoints, legend } from '../core/draw.js';
+import { ACTIVE, BAD, DIM, OK } from '../core/theme.js';
 
-/** 3. Bridson, step by step: grid, active list, annulus, candidates, the 5×5 window. */
+const RING = '#48dbfb';
+const WINDOW = '#b392f0';
+const SEED = 3;
+
+/**
+ * 4. Bridson, step by step: the grid, the active list, the annulus, each candidate and the
+ * block of cells it is checked against. Steps go forward and back, or scrub the timeline: the
+ * sampler is deterministic for its seed, so going back is replaying from the start to step t.
+ */
 export class BridsonSteps extends CanvasElement {
-  static label = "Bridson's algorithm step by step: the background grid, the active points, the annulus around the active point, each candidate accepted or rejected, and the 5 by 5 block of cells checked.";
+  static label = "Bridson's algorithm step by step: the background grid, the active points, the annulus between r and 2r around the chosen active point, each candidate accepted or rejected, and the block of cells a candidate is checked against.";
   sampler = null;
+  /** Steps in the whole run (saturation), counted once per layout. */
+  total = 0;
+  last = null;
   #r = 24;
   #k = 30;
   #speed = 8;
   #carry = 0;
   constructor() {
     super();
+    this.backButton = this.button('Back', () => this.seek(this.sampler.iterations - 1));
     this.button('Step', () => this.step());
-    this.playButton = this.button('Play', () => this.toggle());
-    this.slider('speed', 1, 60, 1, this.#speed, (v) => (this.#speed = v));
-    this.button('Reset', () => this.layout());
-    this.slider('r', 10, 60, 1, this.#r, (v) => { this.#r = v; this.layout(); });
-    this.slider('k', 1, 60, 1, this.#k, (v) => { this.#k = v; this.layout(); });
-  }
-  toggle() {
-    this.animating = !this.animating;
-    this.playButton.textContent = this.animating ? 'Pause' : 'Play';
-    this.schedule();
+    this.playButton();
+    this.button('Reset', () => this.restart());
+    this.timeline = this.slider('step', 0, 9999, 1, 0, (t) => this.seek(t));
+    this.timeline.parentElement.style.flex = '1 1 16rem';
+    this.timeline.style.flex = '1';
+    this.slider('steps/s', 1, 60, 1, this.#speed, (v) => (this.#speed = v));
+    this.slider('r', 10, 60, 1, this.#r, (v) => { this.#r = v; this.restart(); });
+    this.slider('k', 1, 60, 1, this.#k, (v) => { this.#k = v; this.restart(); });
+    this.animating = false;
   }
   dispose() {
     this.sampler?.free();
     this.sampler = null;
   }
-  layout() {
-    this.sampler?.free();
+  #fresh() {
     const { w, h } = this.size;
-    this.sampler = new this.Sampler({ width: w, height: h, radius: this.#r, tries: this.#k, seed: 3 });
-    this.sampler.setTracing(true);
-    this.last = null;
+    return new this.Sampler({ width: w, height: h, radius: this.#r, tries: this.#k, seed: SEED });
+  }
+  layout() {
+    const probe = this.#fresh();
+    probe.fill();
+    this.total = probe.iterations;
+    probe.free();
+    this.timeline.max = String(this.total);
+    this.seek(0);
+  }
+  /** Go to step `t` (0 to total): forward by stepping, back by replaying from the start. */
+  seek(t) {
+    t = Math.max(0, Math.min(this.total, Math.round(t)));
+    if (!this.sampler || t < this.sampler.iterations) {
+      this.sampler?.free();
+      this.sampler = this.#fresh();
+      this.sampler.setTracing(true);
+      this.last = null;
+    }
+    while (this.sampler.iterations < t && this.#one() !== 0);
     this.draw();
+    this.#report();
+  }
+  #one() {
+    const s = this.sampler, kind = s.step();
+    this.last = { kind, index: s.lastIndex, active: s.traceActive, candidates: s.traceCandidates };
+    return kind;
   }
   /** One sampler step; returns its kind (0 done, 1 accepted, 2 retired). */
   step() {
-    const s = this.sampler;
-    const kind = s.step();
-    this.last = { kind, index: s.lastIndex, active: s.traceActive, candidates: s.traceCandidates.slice() };
+    const kind = this.#one();
     this.draw();
-    if (kind === 0 && this.animating) this.toggle();
+    this.#report();
+    if (kind === 0 && this.animating) this.animating = false;
     return kind;
   }
   frame(dt) {
     this.#carry += (this.#speed * dt) / 1000;
+    let kind = -1;
     while (this.#carry >= 1) {
       this.#carry--;
-      if (this.step() === 0) break;
+      if ((kind = this.#one()) === 0) break;
     }
+    if (kind < 0) return;
+    this.draw();
+    this.#report();
+    if (kind === 0) this.animating = false;
   }
   draw() {
     const s = this.sampler, ctx = this.ctx, { w, h } = this.size, c = s.cellSize;
@@ -68,9 +105,10 @@ export class BridsonSteps extends CanvasElement {
       ctx.arc(ax, ay, 2 * r, 0, Math.PI * 2);
       ctx.arc(ax, ay, r, 0, Math.PI * 2, true);
       ctx.fill();
-      ctx.strokeStyle = '#48dbfb';
+      ctx.strokeStyle = RING;
+      ctx.lineWidth = 1.5;
       ctx.beginPath();
-      ctx.arc(ax, ay, 5, 0, Math.PI * 2);
+      ctx.arc(ax, ay, 6, 0, Math.PI * 2);
       ctx.stroke();
       const T = last.candidates;
       for (let t = 0; t < T.length; t += 4) {
@@ -79,19 +117,38 @@ export class BridsonSteps extends CanvasElement {
           ctx.strokeStyle = 'rgba(255, 107, 107, 0.6)';
           ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(P[2 * other], P[2 * other + 1]); ctx.stroke();
         }
-        drawPoints(ctx, T, t / 2, t / 2 + 1, outcome === 0 ? OK : outcome === 1 ? '#6e7681' : BAD, outcome === 0 ? 4 : 2.5);
+        drawPoints(ctx, T, t / 2, t / 2 + 1, outcome === 0 ? OK : outcome === 1 ? '#6e7681' : BAD, outcome === 0 ? 4.5 : 2.5);
       }
       if (T.length) {
-        // The 5×5 block of cells around the last candidate's cell: where a conflict could be.
+        // The last candidate's cell, the 5×5 block around it where a conflict could be, and the
+        // 4×4 part of it that can hold one given which quarter of its cell the candidate is in
+        // (the grid reads those 16 cells: see src/grid.rs).
         const x = T[T.length - 4], y = T[T.length - 3];
         const ci = Math.floor(x / c), cj = Math.floor(y / c);
-        ctx.strokeStyle = '#feca57';
+        const qi = x / c - ci < 0.5 ? -2 : -1, qj = y / c - cj < 0.5 ? -2 : -1;
+        ctx.strokeStyle = WINDOW;
+        ctx.lineWidth = 1;
+        ctx.setLineDash([4, 3]);
         ctx.strokeRect((ci - 2) * c, (cj - 2) * c, 5 * c, 5 * c);
-        ctx.strokeRect(ci * c, cj * c, c, c);
+        ctx.setLineDash([]);
+        ctx.lineWidth = 2;
+        ctx.strokeRect((ci + qi) * c, (cj + qj) * c, 4 * c, 4 * c);
+        ctx.fillStyle = 'rgba(179, 146, 240, 0.25)';
+        ctx.fillRect(ci * c, cj * c, c, c);
+        ctx.lineWidth = 1;
       }
     }
-    const what = !last ? 'press Step' : last.kind === 1 ? (last.active < 0 ? `placed the first seed #${last.index}` : `accepted #${last.index} after ${last.candidates.length / 4} candidates`)
-      : last.kind === 2 ? `retired #${last.index} after ${last.candidates.length / 4} misses` : 'done: saturated';
-    this.say(`points ${n} · active ${act.length} · steps ${s.iterations} · ${what}`);
+    legend(ctx, [[ACTIVE, 'active'], [RING, 'ring r to 2r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']], 4, 4, w - 8);
+  }
+  #report() {
+    const s = this.sampler, last = this.last, n = s.length, a = s.views().active.length;
+    this.timeline.value = String(s.iterations);
+    this.timeline.nextSibling.textContent = String(s.iterations);
+    this.backButton.disabled = s.iterations === 0;
+    const tried = last ? last.candidates.length / 4 : 0;
+    const what = !last ? 'Press Step, or Play.' : last.kind === 0 ? 'Done: no active point is left, the square is full.'
+      : last.active < 0 ? `Step 1 places the first seed, at random.`
+        : last.kind === 1 ? `Accepted candidate ${tried} of at most ${s.tries} as point ${last.index}.` : `All ${tried} candidates were too close: point ${last.index} retires.`;
+    this.say(`Step ${s.iterations} of ${this.total}: ${n} points, ${a} active. ${what}`);
   }
 }

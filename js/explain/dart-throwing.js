@@ -1,70 +1,123 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { INK } from '../core/theme.js';
+import { axes, drawPoints, label, legend, ticks } from '../core/draw.js';
+import { BAD, DIM, INK, OK } from '../core/theme.js';
 import { mulberry32 } from './maths.js';
 
-/** 2. Dart throwing, live, against Bridson's count for the same domain and radius. */
+/** Darts a second: constant, so the points a second fall as the misses rise, and you see it. */
+const DARTS_PER_S = 90;
+/** A miss stays on screen this long, fading. */
+const MISS_MS = 900;
+/** The rejection rate is over the last WINDOW darts. */
+const WINDOW = 100;
+
+/**
+ * 2. Dart throwing, live: a random dart, tested against every point so far, kept if it is at
+ * least r clear. Misses flash red; beside it, the rejection rate and the points so far (as a
+ * share of what Bridson places in the same square) against the darts thrown.
+ */
 export class DartThrowing extends CanvasElement {
-  static label = 'Dart throwing: random darts land one after another; a dart closer than r to an accepted point is rejected, more and more often as the square fills.';
+  static label = 'Dart throwing: random darts land one after another; a dart closer than r to a kept point is rejected and flashes red, more and more often as the square fills. A chart beside it plots the rejection rate and the points kept against the darts thrown.';
   stats = { attempts: 0, accepted: 0, checks: 0 };
   bridson = null;
+  /** The curve: [darts, rejection rate, points / Bridson's] every 20 darts. */
+  curve = [];
+  /** The kept darts, flat: [x0, y0, x1, y1, ...]. */
   #pts = [];
+  #misses = [];
   #recent = [];
-  #rnd = mulberry32(7);
+  #rnd = null;
   #r = 10;
+  #carry = 0;
+  #box = null;
   constructor() {
     super();
-    this.playButton = this.button('Pause', () => { this.animating = !this.animating; this.playButton.textContent = this.animating ? 'Pause' : 'Play'; this.schedule(); });
-    this.button('Restart', () => this.layout());
+    this.playButton();
+    this.button('Restart', () => this.restart());
   }
   layout() {
     const { w, h } = this.size;
-    this.#r = Math.max(6, Math.sqrt((w * h) / 1400));
+    // The square on the left (or the top, on a tall figure), the chart in the rest.
+    const wide = w >= h * 1.3, side = Math.floor(wide ? Math.min(h, w * 0.5) : Math.min(w, h * 0.5));
+    this.#box = wide ? { side, cx: side + 48, cy: 12, cw: w - side - 60, ch: h - 52 } : { side, cx: 48, cy: side + 14, cw: w - 60, ch: h - side - 58 };
+    this.#r = Math.max(5, side / 24);
     this.#pts = [];
+    this.#misses = [];
     this.#recent = [];
+    this.curve = [[0, 0, 0]];
+    this.#rnd = mulberry32(7);
     this.stats = { attempts: 0, accepted: 0, checks: 0 };
-    this.clear();
-    // Bridson's cost for the same domain and radius, from its own traced steps.
-    const s = new this.Sampler({ width: w, height: h, radius: this.#r, seed: 1 });
+    // Bridson's cost for the same square and radius, from its own traced steps.
+    const s = new this.Sampler({ width: side, height: side, radius: this.#r, seed: 1 });
     s.setTracing(true);
     let candidates = 0;
     while (s.step() !== 0) candidates += s.traceCandidates.length / 4;
     this.bridson = { points: s.length, iterations: s.iterations, candidates };
     s.free();
     this.animating = !this.reduced;
-    this.playButton.textContent = this.animating ? 'Pause' : 'Play';
     this.#report();
   }
-  frame() {
-    const { w, h } = this.size, r2 = this.#r * this.#r;
-    for (let t = 0; t < 40; t++) {
-      const x = this.#rnd() * w, y = this.#rnd() * h;
-      let ok = true;
-      for (const [px, py] of this.#pts) {
-        this.stats.checks++;
-        if ((px - x) ** 2 + (py - y) ** 2 < r2) { ok = false; break; }
-      }
-      this.stats.attempts++;
-      this.#recent.push(ok);
-      if (this.#recent.length > 500) this.#recent.shift();
-      if (ok) {
-        this.#pts.push([x, y]);
-        this.stats.accepted++;
-        this.ctx.fillStyle = INK;
-        this.ctx.beginPath();
-        this.ctx.arc(x, y, 2, 0, Math.PI * 2);
-        this.ctx.fill();
-      }
+  /** Throw one dart; true if kept. */
+  throw() {
+    const side = this.#box.side, r2 = this.#r * this.#r, x = this.#rnd() * side, y = this.#rnd() * side;
+    let ok = true;
+    const P = this.#pts;
+    for (let i = 0; i < P.length; i += 2) {
+      this.stats.checks++;
+      if ((P[i] - x) ** 2 + (P[i + 1] - y) ** 2 < r2) { ok = false; break; }
     }
-    if (this.stats.attempts > 400000) this.animating = false;
+    this.stats.attempts++;
+    this.#recent.push(ok);
+    if (this.#recent.length > WINDOW) this.#recent.shift();
+    if (ok) { this.#pts.push(x, y); this.stats.accepted++; } else this.#misses.push([x, y, performance.now()]);
+    if (this.stats.attempts % 20 === 0) this.curve.push([this.stats.attempts, this.rejectionRate, this.stats.accepted / this.bridson.points]);
+    return ok;
+  }
+  frame(dt) {
+    this.#carry += (DARTS_PER_S * dt) / 1000;
+    while (this.#carry >= 1) { this.#carry--; this.throw(); }
+    const now = performance.now();
+    while (this.#misses.length && now - this.#misses[0][2] > MISS_MS) this.#misses.shift();
+    // Nearly every dart misses: it has stopped being worth watching.
+    const st = this.stats, most = this.bridson.points;
+    if ((this.rejectionRate >= 0.99 && st.attempts > 20 * most) || st.attempts > 100 * most) this.animating = false;
+    this.draw();
     this.#report();
   }
-  /** Share of the last 500 darts that missed. */
+  /** Share of the last WINDOW darts that missed. */
   get rejectionRate() {
     return this.#recent.length ? this.#recent.filter((ok) => !ok).length / this.#recent.length : 0;
   }
+  draw() {
+    const ctx = this.ctx, { side, cx, cy, cw, ch } = this.#box, now = performance.now();
+    this.clear();
+    ctx.strokeStyle = DIM;
+    ctx.strokeRect(0.5, 0.5, side - 1, side - 1);
+    drawPoints(ctx, this.#pts, 0, this.#pts.length / 2, INK, 2);
+    for (const [x, y, t] of this.#misses) {
+      ctx.globalAlpha = 1 - (now - t) / MISS_MS;
+      ctx.strokeStyle = BAD;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(x - 4, y - 4); ctx.lineTo(x + 4, y + 4); ctx.moveTo(x + 4, y - 4); ctx.lineTo(x - 4, y + 4); ctx.stroke();
+    }
+    ctx.globalAlpha = 1;
+    // The chart: darts thrown (x) against two shares (y, 0 to 100 %).
+    const xMax = Math.max(200, this.curve.at(-1)[0]), xt = ticks(xMax, cw < 200 ? 2 : 4);
+    const X = (v) => cx + (cw * v) / xt.at(-1), Y = (v) => cy + ch - ch * v;
+    axes(ctx, { x: cx, y: cy, w: cw, h: ch, xTicks: xt, yTicks: [0, 0.5, 1], X, Y, xTitle: 'darts thrown', yTitle: 'share', yFmt: (v) => `${100 * v}%` });
+    for (const [k, colour] of [[1, BAD], [2, OK]]) {
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      this.curve.forEach((p, i) => (i ? ctx.lineTo(X(p[0]), Y(p[k])) : ctx.moveTo(X(p[0]), Y(p[k]))));
+      ctx.stroke();
+    }
+    ctx.lineWidth = 1;
+    legend(ctx, [[BAD, `rejected (last ${WINDOW})`, 'line'], [OK, "points kept ÷ Bridson's", 'line']], cx + 6, cy + 2, cw - 8, 11);
+    if (!this.stats.attempts) label(ctx, 'press Play', side / 2, side / 2, '#8b949e', 'center');
+  }
   #report() {
     const b = this.bridson, st = this.stats;
-    this.say(`darts ${st.attempts} · accepted ${st.accepted} · rejected lately ${(100 * this.rejectionRate).toFixed(1)}% · distance checks ${st.checks}` +
-      (b ? `  |  Bridson: ${b.points} points in ${b.iterations} steps, ${b.candidates} candidates, each checked against 16 of the 5×5 grid cells around it` : ''));
+    this.say(`${st.attempts} darts, ${st.accepted} kept, ${(100 * this.rejectionRate).toFixed(0)}% of the last ${WINDOW} missed; ${st.checks} distance tests. ` +
+      `Bridson fills this square with ${b.points} points after ${b.candidates} candidates, each tested against the points of at most 16 cells.`);
   }
 }

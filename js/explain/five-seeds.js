@@ -1,20 +1,31 @@
 import { CanvasElement } from '../core/canvas-element.js';
 import { drawEdges, drawGrid, label } from '../core/draw.js';
-import { plantCross } from '../core/seeds.js';
+import { freshGroup, plantCross } from '../core/seeds.js';
 import { DIM, PALETTE } from '../core/theme.js';
 
-/** 4. The hero's click on a small canvas with the grid visible. */
+/** How long the figure takes to fill, so that regions planted a second or two apart still meet. */
+const FILL_S = 24;
+const RING_MS = 700;
+
+/** 5. The hero's click on a small canvas with the grid visible, slowly enough to watch regions meet. */
 export class FiveSeeds extends CanvasElement {
-  static label = 'Five seeds in a cross per click, each click a new colour; the coloured regions grow until they meet.';
+  static label = 'Five seeds in a cross per click or Enter, each a new colour; the coloured regions grow slowly until they meet at a border, never merging. Focus it and press Enter to plant at a random spot.';
   sampler = null;
+  /** Colours planted (clicks that placed at least one seed). */
+  colours = 0;
   #group = 0;
-  #drawn = 0;
+  #carry = 0;
+  /** Clicks that found no room: [x, y, colour, start ms], drawn as fading rings. */
+  #rings = [];
   constructor() {
     super();
-    this.button('Clear', () => this.layout());
-    this.canvas.addEventListener('pointerdown', (e) => {
-      const b = this.canvas.getBoundingClientRect();
-      this.plant(e.clientX - b.left, e.clientY - b.top);
+    this.button('Clear', () => this.restart());
+    this.canvas.tabIndex = 0;
+    this.canvas.addEventListener('pointerdown', (e) => this.plant(...this.at(e)));
+    this.canvas.addEventListener('keydown', (e) => {
+      if (e.key !== 'Enter' && e.key !== ' ') return;
+      e.preventDefault();
+      this.plant(Math.random() * this.size.w, Math.random() * this.size.h);
     });
   }
   dispose() { this.sampler?.free(); this.sampler = null; }
@@ -22,28 +33,65 @@ export class FiveSeeds extends CanvasElement {
     this.sampler?.free();
     this.sampler = new this.Sampler({ width: this.size.w, height: this.size.h, radius: 12, nonCrossing: true, seed: 5 });
     this.#group = 0;
-    this.#drawn = 0;
-    this.clear();
-    drawGrid(this.ctx, this.sampler.cellSize, this.size.w, this.size.h, DIM);
-    label(this.ctx, 'click to plant five seeds', 8, 16, '#8b949e');
-    this.say('points 0 · colours 0');
+    this.colours = 0;
+    this.#rings = [];
+    this.animating = false;
+    this.say('Click or tap to plant five seeds; each click is a new colour.');
   }
-  /** Five seeds in a cross at (x, y), one new colour. Returns how many were placed. */
+  /** Points per second: the figure fills in about FILL_S seconds. */
+  get pace() {
+    return Math.max(20, (0.6 * this.size.w * this.size.h) / 144 / FILL_S);
+  }
+  /** Five seeds in a cross at (x, y), in a colour its neighbours lack. Returns how many were placed. */
   plant(x, y) {
-    const s = this.sampler, placed = plantCross(s, x, y, ++this.#group);
-    if (this.reduced) { s.fill(); this.#draw(); } else { this.animating = true; this.schedule(); }
+    const s = this.sampler;
+    if (!s) return 0;
+    const group = freshGroup(s, x, y, this.#group, PALETTE.length);
+    const placed = plantCross(s, x, y, group);
+    if (placed === 0) {
+      this.#rings.push([x, y, PALETTE[group % PALETTE.length], performance.now()]);
+      this.say(s.isDone ? 'The canvas is full: press Clear to start again.' : 'No room there: every spot within r of a point is taken. Try a dark area.');
+    } else {
+      this.#group = group;
+      this.colours++;
+    }
+    if (this.reduced) { s.fill(); this.draw(); this.#report(); } else this.animating = true;
     return placed;
   }
-  frame() {
-    this.sampler.stepPoints(12);
-    this.#draw();
-    if (this.sampler.isDone) this.animating = false;
-  }
-  #draw() {
+  frame(dt) {
     const s = this.sampler;
+    this.#carry += (this.pace * dt) / 1000;
+    const want = Math.floor(this.#carry);
+    this.#carry -= want;
+    if (want) s.stepPoints(want);
+    const now = performance.now();
+    this.#rings = this.#rings.filter((r) => now - r[3] < RING_MS);
+    this.draw();
+    if (s.isDone && !this.#rings.length) this.animating = false;
+    if (want) this.#report();
+  }
+  draw() {
+    const s = this.sampler, { w, h } = this.size, ctx = this.ctx;
+    this.clear();
+    drawGrid(ctx, s.cellSize, w, h, DIM);
     const v = s.views();
-    drawEdges(this.ctx, v.positions, v.parents, v.groups, this.#drawn, s.length, PALETTE, 2);
-    this.#drawn = s.length;
-    this.say(`points ${s.length} · colours ${this.#group} · active ${v.active.length}`);
+    drawEdges(ctx, v.positions, v.parents, v.groups, 0, s.length, PALETTE, 2);
+    const now = performance.now();
+    for (const [x, y, colour, t0] of this.#rings) {
+      const k = Math.min(1, (now - t0) / RING_MS);
+      ctx.globalAlpha = 1 - k;
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(x, y, 12 + 36 * (this.reduced ? 1 : k), 0, Math.PI * 2);
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+    }
+    if (!s.length) label(ctx, 'click or tap to plant five seeds', w / 2, h / 2, '#8b949e', 'center', 14);
+  }
+  #report() {
+    const s = this.sampler;
+    this.say(s.isDone ? `Full: ${s.length} points in ${this.colours} colours. Click anywhere for a ring; Clear starts over.`
+      : `${s.length} points in ${this.colours} colour${this.colours === 1 ? '' : 's'}; ${s.views().active.length} still active at the growing edges.`);
   }
 }

@@ -3,13 +3,14 @@
 import { define } from '../core/base.js';
 import { RandomVsPoisson } from './random-vs-poisson.js';
 import { DartThrowing } from './dart-throwing.js';
+import { GridCell } from './grid-cell.js';
 import { BridsonSteps } from './bridson-steps.js';
 import { FiveSeeds } from './five-seeds.js';
 import { Voronoi } from './voronoi.js';
 import { Spectrum } from './spectrum.js';
 
 /** The explainer's tags and classes. */
-export const EXPLAINERS = [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-bridson-steps', BridsonSteps],
+export const EXPLAINERS = [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-grid-cell', GridCell], ['pt-bridson-steps', BridsonSteps],
   ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum]];
 for (const [name, cls] of EXPLAINERS) define(name, cls);
-export { RandomVsPoisson, DartThrowing, BridsonSteps, FiveSeeds, Voronoi, Spectrum };
+export { RandomVsPoisson, DartThrowing, GridCell, BridsonSteps, FiveSeeds, Voronoi, Spectrum };

@@ -14,31 +14,64 @@ export function mulberry32(seed) {
 
 /** P(f) = |Σ exp(-2πi f·x)|² / N over integer f with |f| < F, radially averaged by |f|. */
 export function spectrum(sets, F = 40) {
-  const sum = new Float64Array(F), count = new Float64Array(F);
+  const p = new Periodogram(F);
   for (const xy of sets) {
-    const n = xy.length / 2;
-    const re = new Float64Array((2 * F + 1) * (F + 1)), im = new Float64Array(re.length);
-    const cx = new Float64Array(2 * F + 1), sx = new Float64Array(2 * F + 1), cy = new Float64Array(F + 1), sy = new Float64Array(F + 1);
-    for (let i = 0; i < n; i++) {
+    p.start();
+    p.add(xy, 0, xy.length / 2);
+    p.end();
+  }
+  return p.curve();
+}
+
+/**
+ * The same sum, a few points at a time, so a figure can spread it over frames: `start()` a set,
+ * `add(xy, from, to)` its points in any chunks, `end()` it; `curve()` averages the sets so far.
+ */
+export class Periodogram {
+  constructor(F = 40) {
+    this.F = F;
+    this.sum = new Float64Array(F);
+    this.count = new Float64Array(F);
+    this.re = new Float64Array((2 * F + 1) * (F + 1));
+    this.im = new Float64Array(this.re.length);
+    this.n = 0;
+    this.trig = [new Float64Array(2 * F + 1), new Float64Array(2 * F + 1), new Float64Array(F + 1), new Float64Array(F + 1)];
+  }
+  start() {
+    this.re.fill(0);
+    this.im.fill(0);
+    this.n = 0;
+  }
+  add(xy, from, to) {
+    const { F, re, im } = this, [cx, sx, cy, sy] = this.trig;
+    for (let i = from; i < to; i++) {
       const ax = -2 * Math.PI * xy[2 * i], ay = -2 * Math.PI * xy[2 * i + 1];
       for (let f = -F; f <= F; f++) { cx[f + F] = Math.cos(ax * f); sx[f + F] = Math.sin(ax * f); }
       for (let f = 0; f <= F; f++) { cy[f] = Math.cos(ay * f); sy[f] = Math.sin(ay * f); }
-      for (let fy = 0; fy <= F; fy++) for (let fx = -F; fx <= F; fx++) {
-        const k = fy * (2 * F + 1) + fx + F;
-        re[k] += cx[fx + F] * cy[fy] - sx[fx + F] * sy[fy];
-        im[k] += cx[fx + F] * sy[fy] + sx[fx + F] * cy[fy];
+      for (let fy = 0; fy <= F; fy++) {
+        const c = cy[fy], s = sy[fy], row = fy * (2 * F + 1);
+        for (let fx = 0; fx <= 2 * F; fx++) {
+          re[row + fx] += cx[fx] * c - sx[fx] * s;
+          im[row + fx] += cx[fx] * s + sx[fx] * c;
+        }
       }
     }
+    this.n += to - from;
+  }
+  end() {
+    const { F, re, im, n } = this;
     for (let fy = 0; fy <= F; fy++) for (let fx = -F; fx <= F; fx++) {
       if (fy === 0 && fx <= 0) continue; // half plane: P(f) = P(-f); skip f = 0
       const b = Math.round(Math.hypot(fx, fy));
       if (b >= F) continue;
       const k = fy * (2 * F + 1) + fx + F;
-      sum[b] += (re[k] ** 2 + im[k] ** 2) / n;
-      count[b]++;
+      this.sum[b] += (re[k] ** 2 + im[k] ** 2) / n;
+      this.count[b]++;
     }
   }
-  return Array.from(sum, (s, b) => (count[b] ? s / count[b] : NaN));
+  curve() {
+    return Array.from(this.sum, (s, b) => (this.count[b] ? s / this.count[b] : NaN));
+  }
 }
 
 /** Counts of `values` in `bins` equal bins over [0, max); larger values go in the last bin. */
@@ -56,4 +89,64 @@ export function spread(values) {
   let sq = 0;
   for (const v of values) sq += (v - mean) ** 2;
   return Math.sqrt(sq / values.length) / mean;
+}
+
+/**
+ * The Voronoi cells of `n` points `xy` ([x0, y0, x1, y1, ...]) clipped to [0, w] × [0, h]: for
+ * each point, its cell as a flat convex polygon [x0, y0, x1, y1, ...], and its area. Each cell starts as the box and is
+ * cut by the bisector with each neighbour, nearest cells of a bucket grid first; a point farther
+ * than twice the cell's farthest vertex cannot cut it, which ends the search. About O(n) for
+ * even sets, O(n log n)-ish for clumped ones.
+ */
+export function voronoi(xy, n, w, h) {
+  const g = Math.max(1e-9, Math.sqrt((w * h) / Math.max(1, n))), cols = Math.max(1, Math.ceil(w / g)), rows = Math.max(1, Math.ceil(h / g));
+  const head = new Int32Array(cols * rows).fill(-1), next = new Int32Array(n);
+  const cellOf = (i) => Math.min(rows - 1, Math.max(0, Math.floor(xy[2 * i + 1] / g))) * cols + Math.min(cols - 1, Math.max(0, Math.floor(xy[2 * i] / g)));
+  for (let i = 0; i < n; i++) { const c = cellOf(i); next[i] = head[c]; head[c] = i; }
+  const cells = new Array(n), areas = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const sx = xy[2 * i], sy = xy[2 * i + 1], ci = Math.floor(sx / g), cj = Math.floor(sy / g);
+    let poly = [0, 0, w, 0, w, h, 0, h];
+    for (let ring = 0; ; ring++) {
+      for (let j = cj - ring; j <= cj + ring; j++) {
+        if (j < 0 || j >= rows) continue;
+        const edge = j === cj - ring || j === cj + ring;
+        for (let k = ci - ring; k <= ci + ring; k += edge ? 1 : 2 * ring) {
+          if (k >= 0 && k < cols) for (let q = head[j * cols + k]; q >= 0; q = next[q]) if (q !== i) poly = cut(poly, sx, sy, xy[2 * q], xy[2 * q + 1]);
+        }
+      }
+      // Every point not yet seen is at least ring·g away; it cuts nothing if that exceeds twice
+      // the farthest vertex (its bisector lies beyond every vertex).
+      let far = 0;
+      for (let v = 0; v < poly.length; v += 2) far = Math.max(far, (poly[v] - sx) ** 2 + (poly[v + 1] - sy) ** 2);
+      if (ring * g >= 2 * Math.sqrt(far) || ring > cols + rows) break;
+    }
+    cells[i] = poly;
+    let a = 0;
+    for (let v = 0; v < poly.length; v += 2) {
+      const u = (v + 2) % poly.length;
+      a += poly[v] * poly[u + 1] - poly[u] * poly[v + 1];
+    }
+    areas[i] = Math.abs(a) / 2;
+  }
+  return { cells, areas };
+}
+
+/** The part of convex polygon `poly` nearer (sx, sy) than (qx, qy) (Sutherland-Hodgman, one plane). */
+function cut(poly, sx, sy, qx, qy) {
+  const dx = qx - sx, dy = qy - sy, m = (dx * (sx + qx) + dy * (sy + qy)) / 2;
+  const side = (v) => poly[v] * dx + poly[v + 1] * dy - m; // > 0: nearer q
+  let inside = true;
+  for (let v = 0; v < poly.length; v += 2) if (side(v) > 0) { inside = false; break; }
+  if (inside) return poly;
+  const out = [];
+  for (let v = 0; v < poly.length; v += 2) {
+    const u = (v + 2) % poly.length, a = side(v), b = side(u);
+    if (a <= 0) out.push(poly[v], poly[v + 1]);
+    if ((a <= 0) !== (b <= 0)) {
+      const t = a / (a - b);
+      out.push(poly[v] + t * (poly[u] - poly[v]), poly[v + 1] + t * (poly[u + 1] - poly[v + 1]));
+    }
+  }
+  return out;
 }

@@ -1,6 +1,6 @@
 import { CanvasElement } from '../core/canvas-element.js';
 import { drawPoints, label } from '../core/draw.js';
-import { INK } from '../core/theme.js';
+import { DIM, INK } from '../core/theme.js';
 import { mulberry32 } from './maths.js';
 
 /** 1. The same number of points, white noise left and Poisson right. */
@@ -8,28 +8,40 @@ export class RandomVsPoisson extends CanvasElement {
   static label = 'Two panels with the same number of points: on the left uniformly random points, which clump and leave gaps; on the right a Poisson-disc set, evenly spread.';
   counts = { random: 0, poisson: 0 };
   #roll = 1;
+  #sets = null;
   constructor() {
     super();
-    this.button('Re-roll', () => { this.#roll++; this.layout(); });
+    this.button('Re-roll', () => { this.#roll++; this.restart(); });
   }
   layout() {
     const { w, h } = this.size, half = w / 2 - 4;
-    this.clear();
     const r = Math.max(4, Math.sqrt((half * h) / 900));
     const s = new this.Sampler({ width: half, height: h, radius: r, seed: this.#roll });
     s.fill();
-    const n = s.length;
-    this.ctx.save();
-    this.ctx.translate(w / 2 + 4, 0);
-    drawPoints(this.ctx, s.views().positions, 0, n, INK, 1.6);
-    this.ctx.restore();
-    const rnd = mulberry32(this.#roll), xy = new Float64Array(2 * n);
-    for (let i = 0; i < 2 * n; i += 2) { xy[i] = rnd() * half; xy[i + 1] = rnd() * h; }
-    drawPoints(this.ctx, xy, 0, n, INK, 1.6);
-    label(this.ctx, 'random (white noise)', 8, 16);
-    label(this.ctx, 'Poisson disc (blue noise)', w / 2 + 12, 16);
-    this.counts = { random: n, poisson: n };
-    this.say(`${n} points on each side, r = ${r.toFixed(1)} px`);
+    const n = s.length, poisson = s.positions;
     s.free();
+    const rnd = mulberry32(this.#roll), random = new Float64Array(2 * n);
+    for (let i = 0; i < 2 * n; i += 2) { random[i] = rnd() * half; random[i + 1] = rnd() * h; }
+    this.#sets = { half, r, n, poisson, random };
+    this.counts = { random: n, poisson: n };
+    this.say(`${n} points in each panel. On the right no two are closer than r = ${r.toFixed(1)} px.`);
+  }
+  draw() {
+    const { w, h } = this.size, { half, n, poisson, random } = this.#sets, ctx = this.ctx;
+    this.clear();
+    ctx.strokeStyle = DIM;
+    ctx.strokeRect(0.5, 0.5, half - 1, h - 1);
+    ctx.strokeRect(w / 2 + 4.5, 0.5, half - 1, h - 1);
+    drawPoints(ctx, random, 0, n, INK, 1.6);
+    ctx.save();
+    ctx.translate(w / 2 + 4, 0);
+    drawPoints(ctx, poisson, 0, n, INK, 1.6);
+    ctx.restore();
+    for (const [text, x] of [['random: white noise', 0], ['Poisson disc: blue noise', w / 2 + 4]]) {
+      ctx.font = '13px system-ui, sans-serif';
+      ctx.fillStyle = 'rgba(13, 17, 23, 0.85)';
+      ctx.fillRect(x + 1, 1, Math.min(half - 2, ctx.measureText(text).width + 12), 22);
+      label(ctx, text, x + 7, 16);
+    }
   }
 }

@@ -1,45 +1,84 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { label } from '../core/draw.js';
+import { axes, label, legend, ticks } from '../core/draw.js';
 import { DIM } from '../core/theme.js';
-import { mulberry32, spectrum } from './maths.js';
+import { mulberry32, Periodogram } from './maths.js';
 
-/** 6. Radially averaged power spectrum of Poisson vs white-noise sets on the unit square. */
+const BUDGET_MS = 2.5; // of a frame, for the sums
+
+const R = 0.05; // radius on the unit square: the peak sits near 1/R = 20 cycles per side
+const F = 32;
+const SETS = 4;
+const WHITE = '#8b949e';
+const BLUE = '#48dbfb';
+
+/**
+ * 7. The radially averaged power spectrum of Poisson-disc and white-noise sets on the unit
+ * square. The sums take about 50 ms in all; a (re-)roll spreads them over frames, BUDGET_MS a
+ * frame, so the page never stalls on them.
+ */
 export class Spectrum extends CanvasElement {
-  static label = 'Radially averaged power spectra of random points, flat, and of Poisson-disc points, with a hole at low frequencies.';
+  static label = 'Radially averaged power spectra against frequency: random points give a flat line at 1; Poisson-disc points have almost no power at low frequencies and a peak near 1 over r.';
+  /** { poisson, white, n } once every set is in; null while rolling. */
   curves = null;
   #roll = 1;
+  /** Sets still to sum: [periodogram, points, next point]; the sums so far. */
+  #todo = [];
+  #sums = null;
+  #n = 0;
   constructor() {
     super();
-    this.button('Re-roll', () => { this.#roll++; this.layout(); });
+    this.button('Re-roll', () => { this.#roll++; this.restart(); });
   }
   layout() {
-    const sets = { poisson: [], white: [] }, rnd = mulberry32(this.#roll);
-    for (let k = 0; k < 4; k++) {
-      const s = new this.Sampler({ width: 1, height: 1, radius: 0.035, seed: this.#roll * 10 + k });
+    this.curves = null;
+    this.#sums = { poisson: new Periodogram(F), white: new Periodogram(F) };
+    this.#todo = [];
+    for (let k = 0; k < SETS; k++) {
+      const s = new this.Sampler({ width: 1, height: 1, radius: R, seed: this.#roll * 10 + k });
       s.fill();
-      sets.poisson.push(s.positions);
-      const n = s.length, white = new Float64Array(2 * n);
-      for (let i = 0; i < 2 * n; i++) white[i] = rnd();
-      sets.white.push(white);
+      const xy = s.positions, n = s.length, rnd = mulberry32(this.#roll * 10 + k), white = new Float64Array(2 * n);
       s.free();
+      for (let i = 0; i < 2 * n; i++) white[i] = rnd();
+      this.#todo.push([this.#sums.poisson, xy, 0], [this.#sums.white, white, 0]);
+      this.#n = n;
     }
-    this.curves = { poisson: spectrum(sets.poisson), white: spectrum(sets.white), n: sets.poisson[0].length / 2 };
-    this.#draw();
+    this.say('Computing the spectra…');
+    this.animating = true;
   }
-  #draw() {
-    const ctx = this.ctx, { w, h } = this.size, pad = 30, F = this.curves.poisson.length, yMax = 2;
+  frame() {
+    const t0 = performance.now();
+    while (this.#todo.length && performance.now() - t0 < BUDGET_MS) {
+      const job = this.#todo[0], [p, xy, at] = job, n = xy.length / 2;
+      if (at === 0) p.start();
+      const to = Math.min(n, at + 8);
+      p.add(xy, at, to);
+      job[2] = to;
+      if (to === n) { p.end(); this.#todo.shift(); }
+    }
+    if (this.#todo.length) return;
+    this.curves = { poisson: this.#sums.poisson.curve(), white: this.#sums.white.curve(), n: this.#n };
+    this.animating = false;
+    this.say(`The average of ${SETS} random and ${SETS} Poisson-disc sets of about ${this.#n} points each. Re-roll for new sets.`);
+    this.draw();
+  }
+  draw() {
+    const ctx = this.ctx, { w, h } = this.size, yMax = 2.45; // room above 2 for the legend
     this.clear();
-    const X = (f) => pad + ((w - 2 * pad) * f) / F, Y = (v) => h - pad - ((h - 2 * pad) * Math.min(v, yMax)) / yMax;
+    const box = { x: 46, y: 12, w: w - 60, h: h - 58 };
+    const X = (f) => box.x + (box.w * f) / F, Y = (v) => box.y + box.h - (box.h * Math.min(v, yMax)) / yMax;
     ctx.strokeStyle = DIM;
-    ctx.beginPath(); ctx.moveTo(pad, Y(1)); ctx.lineTo(w - pad, Y(1)); ctx.moveTo(pad, Y(0)); ctx.lineTo(w - pad, Y(0)); ctx.stroke();
-    for (const [key, colour] of [['white', '#8b949e'], ['poisson', '#48dbfb']]) {
+    ctx.setLineDash([4, 4]);
+    ctx.beginPath(); ctx.moveTo(box.x, Y(1)); ctx.lineTo(box.x + box.w, Y(1)); ctx.moveTo(X(1 / R), box.y); ctx.lineTo(X(1 / R), box.y + box.h); ctx.stroke();
+    ctx.setLineDash([]);
+    label(ctx, '1/r', X(1 / R) + 4, box.y + box.h - 6, WHITE, 'left', 11);
+    axes(ctx, { ...box, xTicks: ticks(F, w < 400 ? 3 : 6).filter((v) => v <= F), yTicks: [0, 0.5, 1, 1.5, 2], X, Y, xTitle: 'frequency (cycles per side)', yTitle: 'power' });
+    if (!this.curves) return label(ctx, 'computing…', box.x + box.w / 2, box.y + box.h / 2, WHITE, 'center');
+    for (const [key, colour] of [['white', WHITE], ['poisson', BLUE]]) {
       ctx.strokeStyle = colour; ctx.lineWidth = 2; ctx.beginPath();
       this.curves[key].forEach((v, f) => { if (f > 0 && Number.isFinite(v)) (f === 1 ? ctx.moveTo : ctx.lineTo).call(ctx, X(f), Y(v)); });
       ctx.stroke();
     }
-    label(ctx, 'white noise: flat at 1', pad + 4, Y(1) - 6, '#8b949e');
-    label(ctx, 'Poisson disc: a hole at low frequencies, a peak near 1/r', pad + 4, 16, '#48dbfb');
-    label(ctx, 'radial frequency |f| →', w - pad - 150, h - 8, '#8b949e');
-    this.say(`${this.curves.n} points per set, 4 sets each, periodogram |Σ e^(-2πi f·x)|²/N radially averaged`);
+    ctx.lineWidth = 1;
+    legend(ctx, [[WHITE, 'random: flat at 1', 'line'], [BLUE, 'Poisson disc: a hole, then a peak just below 1/r', 'line']], box.x + 8, box.y + 4, box.w - 16);
   }
 }

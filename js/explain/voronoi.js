@@ -1,87 +1,116 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawPoints, label } from '../core/draw.js';
-import { INK } from '../core/theme.js';
-import { histogram, mulberry32, spread } from './maths.js';
+import { axes, drawPoints, label, ticks } from '../core/draw.js';
+import { BG, INK } from '../core/theme.js';
+import { histogram, mulberry32, spread, voronoi } from './maths.js';
 
-/** 5. Voronoi cells of Poisson and white-noise points, computed in wasm through the grid. */
+/** Cell colours by area ÷ mean, from 0 to 2 and past: small cells purple, average teal, large yellow. */
+const RAMP = [[59, 31, 92], [31, 111, 139], [254, 202, 87]];
+const LEVELS = 24;
+const BINS = 15;
+const MAX_RATIO = 3;
+
+function ramp(t) {
+  const u = Math.min(1, Math.max(0, t)) * (RAMP.length - 1), k = Math.min(RAMP.length - 2, Math.floor(u)), f = u - k;
+  return `rgb(${RAMP[k].map((c, i) => Math.round(c + f * (RAMP[k + 1][i] - c))).join(',')})`;
+}
+const COLOURS = Array.from({ length: LEVELS }, (_, k) => ramp((k + 0.5) / LEVELS));
+const COLOUR_MAX = 2; // area ÷ mean at the ramp's end
+
+/**
+ * 6. The Voronoi cells of drifting points, white noise beside Poisson disc, each cell coloured by
+ * its area; under each panel the histogram of the areas in the same colours (its axis is the
+ * colour legend). The cells are exact polygons (maths.js), drawn as paths: sharp at any size.
+ */
 export class Voronoi extends CanvasElement {
-  static label = 'Voronoi cells of drifting points: random points on one side, Poisson-disc points on the other, with histograms of the cell areas.';
+  static label = 'Voronoi cells of slowly drifting points: random points on the left, Poisson-disc points on the right, each cell coloured by its area, with a histogram of the cell areas under each panel. The random cells vary widely; the Poisson cells are nearly equal.';
   panels = [];
   #t = 0;
   constructor() {
     super();
-    this.playButton = this.button('Pause', () => { this.animating = !this.animating; this.playButton.textContent = this.animating ? 'Pause' : 'Play'; this.schedule(); });
+    this.playButton();
   }
-  dispose() { for (const p of this.panels) p.grid.free(); this.panels = []; }
   layout() {
-    this.dispose();
-    const { w, h } = this.size, pw = Math.floor(w / 2) - 4, ph = h - 60;
-    const r = Math.max(10, Math.sqrt((pw * ph) / 200));
-    const poisson = new this.Sampler({ width: pw, height: ph, radius: r, seed: 11 });
-    poisson.fill();
-    const base = [poisson.positions];
-    poisson.free();
-    const n = base[0].length / 2, rnd = mulberry32(3), white = new Float64Array(2 * n);
+    const { w, h } = this.size, pw = Math.floor(w / 2) - 4, ph = Math.max(40, h - 96);
+    const r = Math.max(10, Math.sqrt((pw * ph) / 240));
+    const s = new this.Sampler({ width: pw, height: ph, radius: r, seed: 11 });
+    s.fill();
+    const poisson = s.positions, n = s.length;
+    s.free();
+    const rnd = mulberry32(3), white = new Float64Array(2 * n);
     for (let i = 0; i < 2 * n; i += 2) { white[i] = rnd() * pw; white[i + 1] = rnd() * ph; }
-    base.push(white);
-    // Each panel's points live in a sampler whose grid answers the nearest-point queries; its
-    // radius is small enough that drifting points (at most 0.15r) still fit.
-    this.panels = base.map((xy, k) => ({
-      name: k ? 'white noise' : 'Poisson disc', x0: k ? pw + 8 : 0, base: xy,
-      grid: new this.Sampler({ width: pw, height: ph, radius: k ? 1 : r * 0.6 }),
-      cols: Math.ceil(pw / 3), rows: Math.ceil(ph / 3), map: null, pw, ph,
-    }));
-    // Per-frame buffers, made once per layout: the frame loop allocates nothing of its own.
-    for (const p of this.panels) {
-      p.map = new Uint32Array(p.cols * p.rows);
-      p.tmp = new OffscreenCanvas(p.cols, p.rows);
-      p.img = p.tmp.getContext('2d').createImageData(p.cols, p.rows);
-      p.area = new Uint32Array(p.base.length / 2);
-    }
+    // Each point drifts on its own small loop: a phase and a speed each, amplitude 0.35 r.
+    const phase = Float64Array.from({ length: 2 * n }, () => rnd() * 2 * Math.PI), speed = Float64Array.from({ length: 2 * n }, () => 0.5 + 0.5 * rnd());
+    this.panels = [['random', white, 0], ['Poisson disc', poisson, pw + 8]].map(([name, base, x0]) => ({ name, base, x0, pw, ph, n, amp: 0.35 * r, phase, speed, xy: new Float64Array(2 * n), cells: null, areas: null, spread: 0 }));
+    this.#t = 0;
+    this.#move();
     this.animating = !this.reduced;
-    this.playButton.textContent = this.animating ? 'Pause' : 'Play';
-    this.#render();
   }
   frame(dt) {
     this.#t += dt / 1000;
-    this.#render();
+    this.#move();
+    this.draw();
   }
-  #render() {
+  /** Drift the points to time #t and recompute the cells. */
+  #move() {
+    for (const p of this.panels) {
+      const { base, xy, amp, phase, speed, pw, ph } = p;
+      for (let i = 0; i < xy.length; i += 2) {
+        xy[i] = Math.min(pw, Math.max(0, base[i] + amp * Math.sin(this.#t * speed[i] + phase[i])));
+        xy[i + 1] = Math.min(ph, Math.max(0, base[i + 1] + amp * Math.cos(this.#t * speed[i + 1] + phase[i + 1])));
+      }
+      Object.assign(p, voronoi(xy, p.n, pw, ph));
+      p.spread = spread(p.areas);
+    }
+    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
+  }
+  draw() {
     const ctx = this.ctx;
     this.clear();
     for (const p of this.panels) {
-      const g = p.grid, n = p.base.length / 2, amp = 0.15 * (p.name === 'white noise' ? 8 : g.radius / 0.6);
-      g.reset();
-      p.index = new Int32Array(n).fill(-1);
-      for (let i = 0; i < n; i++) {
-        const x = p.base[2 * i] + amp * Math.sin(this.#t * 0.7 + i * 1.3), y = p.base[2 * i + 1] + amp * Math.cos(this.#t * 0.6 + i * 2.1);
-        const res = g.addSeed(Math.min(p.pw - 1e-6, Math.max(0, x)), Math.min(p.ph - 1e-6, Math.max(0, y)), i);
-        if (res.placed) p.index[i] = res.index;
-      }
-      g.nearestMap(p.cols, p.rows, p.map);
-      const img = p.img, area = p.area.subarray(0, g.length);
-      area.fill(0);
-      for (let k = 0; k < p.map.length; k++) {
-        const o = p.map[k], hue = (o * 2654435761) >>> 0;
-        area[o]++;
-        img.data[4 * k] = 60 + (hue & 127); img.data[4 * k + 1] = 60 + ((hue >> 8) & 127); img.data[4 * k + 2] = 90 + ((hue >> 16) & 127); img.data[4 * k + 3] = 255;
-      }
-      p.tmp.getContext('2d').putImageData(img, 0, 0);
-      ctx.imageSmoothingEnabled = false;
-      ctx.drawImage(p.tmp, p.x0, 0, p.pw, p.ph);
+      const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
+      p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
       ctx.save();
       ctx.translate(p.x0, 0);
-      drawPoints(ctx, g.views().positions, 0, g.length, '#0d1117', 1.8);
+      ctx.beginPath();
+      ctx.rect(0, 0, p.pw, p.ph);
+      ctx.clip();
+      byColour.forEach((ids, k) => {
+        if (!ids.length) return;
+        ctx.fillStyle = COLOURS[k];
+        ctx.beginPath();
+        for (const i of ids) poly(ctx, p.cells[i]);
+        ctx.fill();
+      });
+      ctx.strokeStyle = BG;
+      ctx.lineWidth = 1.2;
+      ctx.beginPath();
+      for (const c of p.cells) poly(ctx, c);
+      ctx.stroke();
+      drawPoints(ctx, p.xy, 0, p.n, INK, 2);
       ctx.restore();
-      // Histogram of cell areas (in raster pixels), 20 bins up to 3x the mean.
-      const mean = (p.cols * p.rows) / g.length, bins = histogram(area, 20, 3 * mean);
-      const top = Math.max(...bins), bw = p.pw / 20;
-      ctx.fillStyle = INK;
-      bins.forEach((b, i) => ctx.fillRect(p.x0 + i * bw, this.size.h - 4 - (b / top) * 40, bw - 1, (b / top) * 40));
-      const sd = spread(area);
-      p.spread = sd;
-      label(ctx, `${p.name}: cell area spread ${(100 * sd).toFixed(0)}% of the mean`, p.x0 + 4, p.ph + 12);
+      ctx.font = '13px system-ui, sans-serif';
+      const sd = `${(100 * p.spread).toFixed(0)}%`, title = p.pw > 260 ? `${p.name}: areas vary ${sd}` : `${p.name}: ±${sd}`;
+      ctx.fillStyle = 'rgba(13, 17, 23, 0.85)';
+      ctx.fillRect(p.x0, 0, Math.min(p.pw, ctx.measureText(title).width + 12), 22);
+      label(ctx, title, p.x0 + 6, 16);
+      this.#histogram(p, mean);
     }
-    this.say(this.panels.map((p) => `${p.name} ${p.grid.length} cells`).join(' · '));
   }
+  /** The areas' histogram under the panel, bars in the cells' colours; the x axis is the legend. */
+  #histogram(p, mean) {
+    const ctx = this.ctx, x = p.x0 + 46, y = p.ph + 10, w = p.pw - 52, h = this.size.h - p.ph - 10 - 40;
+    const bins = histogram(Array.from(p.areas, (a) => a / mean), BINS, MAX_RATIO), share = bins.map((b) => b / p.n);
+    const yt = ticks(Math.max(0.05, ...share), 2), X = (v) => x + (w * v) / MAX_RATIO, Y = (v) => y + h - (h * v) / yt.at(-1);
+    share.forEach((v, k) => {
+      ctx.fillStyle = ramp(((k + 0.5) * MAX_RATIO) / BINS / COLOUR_MAX);
+      ctx.fillRect(X((k * MAX_RATIO) / BINS) + 0.5, Y(v), w / BINS - 1, y + h - Y(v));
+    });
+    axes(ctx, { x, y, w, h, xTicks: [0, 1, 2, 3], yTicks: yt, X, Y, xTitle: 'cell area ÷ mean', yTitle: 'cells', xFmt: (v) => `${v}×`, yFmt: (v) => `${Math.round(100 * v)}%` });
+  }
+}
+
+function poly(ctx, c) {
+  ctx.moveTo(c[0], c[1]);
+  for (let v = 2; v < c.length; v += 2) ctx.lineTo(c[v], c[v + 1]);
+  ctx.closePath();
 }

@@ -8,7 +8,7 @@ let env;
 before(async () => (env = await start()));
 after(async () => env?.close());
 
-const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum'];
+const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum'];
 const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
 const inked = (page, name) => on(page, name, `
   const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -41,9 +41,9 @@ test('Step advances the sampler by one step; the displayed counts are the sample
     else { await step.focus(); await page.keyboard.press('Enter'); } // keyboard works as well as the mouse
     const s = await on(page, name, `const s = el.sampler; return { it: s.iterations, n: s.length, a: s.active.length, text: el.status.textContent }`);
     assert.equal(s.it, before + 1, `step ${i}`);
-    const m = s.text.match(/points (\d+) · active (\d+) · steps (\d+)/);
+    const m = s.text.match(/^Step (\d+) of \d+: (\d+) points, (\d+) active\./);
     assert.ok(m, s.text);
-    assert.deepEqual([+m[1], +m[2], +m[3]], [s.n, s.a, s.it]);
+    assert.deepEqual([+m[2], +m[3], +m[1]], [s.n, s.a, s.it]);
   }
   // Every control has an accessible name.
   const names = await page.locator(`${name} button, ${name} input`).evaluateAll((els) => els.map((e) => e.textContent.trim() || e.closest('label')?.textContent.trim()));
@@ -52,28 +52,34 @@ test('Step advances the sampler by one step; the displayed counts are the sample
   await context.close();
 });
 
-test('Voronoi ownership matches a brute-force nearest point on sampled pixels', async () => {
+test('Voronoi: every probed pixel lies in the drawn cell of its brute-force nearest point; the points drift visibly; Poisson cells are more even', async () => {
   const { page, problems, context } = await open(env, 'explain.html');
   const name = 'pt-voronoi';
   await page.locator(name).scrollIntoViewIfNeeded();
-  await page.waitForFunction((n) => document.querySelector(n)?.panels?.[1]?.area, name);
+  await page.waitForFunction((n) => document.querySelector(n)?.panels?.[1]?.cells, name);
+  const where = 'return el.panels.map((p) => Array.from(p.xy))';
+  const before = await on(page, name, where);
+  await page.waitForTimeout(1500);
+  const after = await on(page, name, where);
+  const moved = before.map((xy, k) => Math.max(...xy.map((v, i) => Math.abs(v - after[k][i]))));
+  assert.ok(moved.every((d) => d > 2), `the largest drift in 1.5 s, in px: ${moved} (was: 0.2 px in 2 s)`);
   const r = await on(page, name, `el.animating = false;
+    const inside = (c, x, y) => { let pos = 0, neg = 0; for (let v = 0; v < c.length; v += 2) { const u = (v + 2) % c.length, z = (c[u] - c[v]) * (y - c[v + 1]) - (c[u + 1] - c[v + 1]) * (x - c[v]); if (z > 1e-9) pos++; else if (z < -1e-9) neg++; } return !pos || !neg; };
     return el.panels.map((p) => {
-      const P = p.grid.positions, n = p.grid.length, sx = p.pw / p.cols, sy = p.ph / p.rows;
       let checked = 0, wrong = 0;
-      for (let k = 0; k < p.map.length; k += 13) {
-        const x = ((k % p.cols) + 0.5) * sx, y = (Math.floor(k / p.cols) + 0.5) * sy;
+      for (let y = 0.5; y < p.ph; y += 7) for (let x = 0.5; x < p.pw; x += 7) {
         let best = -1, bd = Infinity;
-        for (let i = 0; i < n; i++) { const d = (P[2*i] - x) ** 2 + (P[2*i+1] - y) ** 2; if (d < bd) { bd = d; best = i; } }
-        checked++; if (p.map[k] !== best) wrong++;
+        for (let i = 0; i < p.n; i++) { const d = (p.xy[2*i] - x) ** 2 + (p.xy[2*i+1] - y) ** 2; if (d < bd) { bd = d; best = i; } }
+        checked++; if (!inside(p.cells[best], x, y)) wrong++;
       }
-      return { name: p.name, checked, wrong, spread: p.spread };
+      return { name: p.name, checked, wrong, spread: p.spread, area: p.areas.reduce((a, b) => a + b, 0) / (p.pw * p.ph) };
     });`);
   for (const p of r) {
-    assert.ok(p.checked > 100);
-    assert.equal(p.wrong, 0, `${p.name}: ${p.wrong} of ${p.checked} pixels owned by the wrong point`);
+    assert.ok(p.checked > 500);
+    assert.equal(p.wrong, 0, `${p.name}: ${p.wrong} of ${p.checked} pixels outside their nearest point's cell`);
+    assert.ok(Math.abs(p.area - 1) < 1e-6, `${p.name}: the cells cover ${p.area} of the panel`);
   }
-  assert.ok(r[0].spread < r[1].spread * 0.7, `Poisson cells should be more even: ${JSON.stringify(r)}`);
+  assert.ok(r[1].spread < r[0].spread * 0.7, `Poisson cells should be more even: ${JSON.stringify(r)}`);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -103,8 +109,8 @@ test('five-seed clicks plant colours; reduced motion means no autoplay; off-scre
   await ready(page, 'pt-five-seeds');
   const box = await page.locator('pt-five-seeds').boundingBox();
   await page.mouse.click(box.x + 100, box.y + 100);
-  const s = await on(page, 'pt-five-seeds', 'return { n: el.sampler.length, done: el.sampler.isDone, groups: new Set(el.sampler.groups).size }');
-  assert.ok(s.done && s.n > 100 && s.groups === 1, JSON.stringify(s));
+  const s = await on(page, 'pt-five-seeds', 'return { n: el.sampler.length, done: el.sampler.isDone, groups: new Set(el.sampler.groups).size, colours: el.colours }');
+  assert.ok(s.done && s.n > 100 && s.groups === 1 && s.colours === 1, JSON.stringify(s));
   await context.close();
 
   const moving = await open(env, 'explain.html');
@@ -174,6 +180,150 @@ test('a live status changes at most a few times a second while its figure animat
     });`);
   assert.ok(changes.animating, 'the figure animated throughout');
   assert.ok(changes.n >= 2 && changes.n <= 10, `${changes.n} changes in 2 s`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/** The figures' state, to compare across a resize: what each would lose if it restarted. */
+const STATE = {
+  'pt-random-vs-poisson': 'return el.counts.poisson',
+  'pt-dart-throwing': 'return el.stats.attempts',
+  'pt-grid-cell': 'return el.size.w',
+  'pt-bridson-steps': 'return el.sampler.iterations',
+  'pt-five-seeds': 'return el.sampler.length',
+  'pt-voronoi': 'return el.panels[0].n',
+  'pt-spectrum': 'return el.curves?.poisson.join()',
+};
+
+test('every figure keeps its state through a resize, phone to desktop and back, and draws at the new size (was: any layout change restarted it)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const steps = page.locator('pt-bridson-steps button', { hasText: 'Step' });
+  await page.locator('pt-bridson-steps').scrollIntoViewIfNeeded();
+  await ready(page, 'pt-bridson-steps');
+  for (let i = 0; i < 15; i++) await steps.tap();
+  const five = page.locator('pt-five-seeds');
+  await five.scrollIntoViewIfNeeded();
+  await ready(page, 'pt-five-seeds');
+  const b = await five.boundingBox();
+  await page.touchscreen.tap(b.x + b.width / 2, b.y + 100);
+  await page.waitForFunction(() => document.querySelector('pt-five-seeds').sampler.length > 20);
+  await page.locator('pt-spectrum').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.querySelector('pt-spectrum').curves);
+  for (const name of NAMES) { await page.locator(name).scrollIntoViewIfNeeded(); await ready(page, name); }
+  const snapshot = async () => Object.fromEntries(await Promise.all(NAMES.map(async (n) => [n, await on(page, n, `el.animating = false; ${STATE[n]}`)])));
+  await page.evaluate(() => { window.__kept = [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).map((e) => [e.sampler, e.panels, e.curves, e.bridson]); });
+  const before = await snapshot();
+  for (const [width, height] of [[1440, 900], [700, 500], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForTimeout(250);
+    const now = await snapshot();
+    assert.deepEqual(now, before, `at ${width}×${height}`);
+    const same = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).every((e, i) => [e.sampler, e.panels, e.curves, e.bridson].every((o, k) => o === window.__kept[i][k])));
+    assert.ok(same, `at ${width}×${height}: a figure rebuilt its state`);
+    // Drawn at the new size: each backing store follows its canvas box.
+    const sizes = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).map((e) => { const c = e.shadowRoot.querySelector('canvas'), r = c.getBoundingClientRect(); return [e.localName, Math.abs(c.width - Math.round(r.width) * devicePixelRatio) <= 3]; }));
+    assert.ok(sizes.every(([, ok]) => ok), JSON.stringify(sizes));
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Bridson steps back: Back and the timeline replay to the same state as stepping forward', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-bridson-steps';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const state = `const s = el.sampler; return { it: s.iterations, xy: Array.from(s.positions).join(), active: Array.from(s.active).join(), text: el.status.textContent }`;
+  const at = [];
+  at[0] = await on(page, name, state);
+  for (let i = 1; i <= 12; i++) { await page.locator(`${name} button`, { hasText: 'Step' }).tap(); at[i] = await on(page, name, state); }
+  for (let i = 11; i >= 8; i--) {
+    await page.locator(`${name} button`, { hasText: 'Back' }).tap();
+    assert.deepEqual(await on(page, name, state), at[i], `back to step ${i}`);
+  }
+  // The timeline: drag to any step, forward or back; its end is saturation.
+  const slider = page.locator(`${name} input[type=range]`).first();
+  for (const t of [3, 12, 0]) {
+    await slider.fill(String(t));
+    assert.deepEqual(await on(page, name, state), at[t], `timeline at ${t}`);
+  }
+  const end = await on(page, name, 'el.seek(el.total); return { done: el.sampler.isDone, it: el.sampler.iterations, total: el.total }');
+  assert.ok(end.done && end.it === end.total && end.total > 100, JSON.stringify(end));
+  assert.equal(await page.locator(`${name} button`, { hasText: 'Back' }).isDisabled(), false);
+  await slider.fill('0');
+  assert.equal(await page.locator(`${name} button`, { hasText: 'Back' }).isDisabled(), true, 'Back is disabled at step 0');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('five seeds, three taps on a phone: the regions grow slowly and at least two colours meet (was: full in a second, colours never met)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-five-seeds';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const b = await page.locator(name).boundingBox();
+  for (const [fx, fy] of [[0.2, 0.25], [0.75, 0.3], [0.45, 0.6]]) {
+    await page.touchscreen.tap(b.x + fx * b.width, b.y + fy * (b.height - 150));
+    await page.waitForTimeout(300);
+  }
+  const early = await on(page, name, 'return { n: el.sampler.length, colours: el.colours, done: el.sampler.isDone, groups: new Set(el.sampler.groups).size }');
+  assert.equal(early.colours, 3, JSON.stringify(early));
+  assert.equal(early.groups, 3, JSON.stringify(early));
+  assert.ok(!early.done, 'not full a second after the taps');
+  // Meeting: two points of different colours within 2r of each other (neighbours across a border).
+  const meet = `const s = el.sampler, P = s.positions, g = s.groups, r2 = (2 * s.radius) ** 2; let pairs = 0;
+    for (let i = 0; i < s.length; i++) for (let j = i + 1; j < s.length; j++) if (g[i] !== g[j] && (P[2*i] - P[2*j]) ** 2 + (P[2*i+1] - P[2*j+1]) ** 2 < r2) pairs++;
+    return pairs`;
+  let pairs = 0;
+  for (const until = Date.now() + 30000; Date.now() < until && !pairs;) { pairs = await on(page, name, meet); await page.waitForTimeout(250); }
+  assert.ok(pairs > 0, 'two colours met within 30 s');
+  // Colours meet but never mix: every point's parent has its colour.
+  const mixed = await on(page, name, 'const s = el.sampler, p = s.parents, g = s.groups; let bad = 0; for (let i = 0; i < s.length; i++) if (p[i] >= 0 && g[p[i]] !== g[i]) bad++; return bad');
+  assert.equal(mixed, 0);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('dart throwing shows its misses and a rejection curve that climbs (was: accepted darts only, a number)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-dart-throwing';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  await page.waitForFunction(() => document.querySelector('pt-dart-throwing').stats.attempts > 400, null, { timeout: 20000, polling: 200 });
+  const got = await on(page, name, `el.animating = false; el.draw();
+    const c = el.canvas, d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let red = 0; for (let i = 0; i < d.length; i += 4) if (d[i] > 180 && d[i + 1] < 140 && d[i + 2] < 140) red++;
+    return { red, curve: el.curve, rate: el.rejectionRate, s: el.stats }`);
+  assert.ok(got.red > 50, `misses drawn: ${got.red} red pixels`);
+  const rates = got.curve.map((p) => p[1]);
+  assert.ok(got.curve.length >= 20, `${got.curve.length} curve points`);
+  assert.ok(rates.at(-1) > rates[2] + 0.2, `the rejection rate climbs: ${rates.map((v) => v.toFixed(2))}`);
+  // Paced so the slowdown is felt: it is nowhere near done after a few seconds.
+  assert.ok(got.curve.at(-1)[2] < 0.9, `points kept ÷ Bridson's: ${got.curve.at(-1)[2]}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the grid cell: its diagonal is r, and the farthest spot of the cell from the point is never beyond r', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-grid-cell';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const seen = [];
+  for (let t = 0; t < 12; t++) {
+    seen.push(await on(page, name, 'return { p: el.point, far: el.farthest }'));
+    await page.waitForTimeout(120);
+  }
+  assert.ok(seen.every((s) => s.far <= 1 + 1e-12 && s.far >= 0.5), JSON.stringify(seen));
+  assert.ok(new Set(seen.map((s) => s.p.join())).size > 5, 'the point moves');
+  // The pointer moves it. At a corner of the cell the farthest spot is the opposite corner: the
+  // diagonal, exactly r; at the middle it is half of that.
+  for (const [u, v, want] of [[0.001, 0.001, 1], [0.5, 0.5, 0.5], [0.999, 0.2, Math.hypot(0.999, 0.8) / Math.SQRT2]]) {
+    const [x, y] = await on(page, name, 'return el.client(el.cell.x + a[0] * el.cell.size, el.cell.y + a[1] * el.cell.size)', [u, v]);
+    await page.mouse.move(x, y);
+    const far = await on(page, name, 'return el.farthest');
+    assert.ok(Math.abs(far - want) < 0.02, `pointer at (${u}, ${v}) of the cell: farthest ${far}, want ${want}`);
+  }
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -47,15 +47,17 @@ test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after war
     for (let i = 0; i < clicks; i++) await page.mouse.click(5 + rnd() * 390, 5 + rnd() * 240);
     await page.evaluate(() => { const el = document.querySelector('poisson-tree'); el.style.width = '800px'; el.style.height = '450px'; });
   };
-  // Warm-up runs every path once (loop cycles, re-layout, clicks) so compiled code and the
-  // allocator's pools are in place; the measured phase then repeats the mix at 9x the volume.
+  // Warm-up runs the same mix as the measured phase (loop cycles, re-layouts, clicks), so compiled
+  // code, the allocator's pools and Chromium's one-time caches are in place: measured here, a
+  // first round grows the JS heap by about 7 % (old code and new alike), later rounds by < 1 %,
+  // so what this compares is round two against round one, where a leak would show as growth.
   await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 3, null, { timeout: 30000 });
-  await work(20, 100);
+  await work(100, 500);
   const cyclesAtWarm = await page.evaluate(() => document.querySelector('poisson-tree').cycles);
   await page.waitForFunction((c) => document.querySelector('poisson-tree').cycles >= c + 2, cyclesAtWarm, { timeout: 30000 });
   const warm = await memory(page);
   await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 50, null, { timeout: 120000, polling: 250 });
-  await work(180, 900);
+  await work(100, 500);
   const cyclesAtEnd = await page.evaluate(() => document.querySelector('poisson-tree').cycles);
   await page.waitForFunction((c) => document.querySelector('poisson-tree').cycles >= c + 2, cyclesAtEnd, { timeout: 60000, polling: 250 });
   const end = await memory(page);

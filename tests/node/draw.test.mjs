@@ -1,13 +1,14 @@
 // The drawing module with a fake 2D context: it draws exactly the new edges, batched by colour.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { drawEdges, drawGrid, drawPoints, paint, colourOf } from '../../js/core/draw.js';
+import { axes, drawEdges, drawGrid, drawPoints, legend, paint, colourOf, ticks } from '../../js/core/draw.js';
 
 function fakeContext() {
   const calls = [];
   const ctx = new Proxy({ calls }, {
     get: (t, k) => (k in t ? t[k] : (...a) => calls.push([k, ...a])),
-    set: (t, k, v) => { calls.push([`=${String(k)}`, v]); return true; },
+    // A function assigned is a method the test provides (measureText); anything else is state.
+    set: (t, k, v) => { if (typeof v === 'function') t[k] = v; else calls.push([`=${String(k)}`, v]); return true; },
   });
   return ctx;
 }
@@ -88,4 +89,36 @@ test('drawing costs the same whatever the palette length (was: one pass over the
   assert.ok(small.reads <= 2 * n, `${small.reads} reads of groups for ${n} points`);
   // One moveTo and lineTo per edge, and a handful of calls per colour and per seed.
   assert.ok(small.calls < 2 * n + 40, `${small.calls} calls`);
+});
+
+test('ticks: 0 to the first nice value at or past max, in steps of 1, 2 or 5 × 10^k', () => {
+  assert.deepEqual(ticks(32, 6), [0, 5, 10, 15, 20, 25, 30, 35]);
+  assert.deepEqual(ticks(1, 2), [0, 0.5, 1]);
+  assert.deepEqual(ticks(0.23, 2), [0, 0.1, 0.2, 0.3]);
+  for (const max of [0.07, 3, 200, 4567, 1e6]) {
+    const t = ticks(max), step = t[1] - t[0];
+    assert.ok(t.at(-1) >= max && t.at(-2) < max, `${max}: ${t}`);
+    assert.ok([1, 2, 5, 10].some((m) => Math.abs(step / 10 ** Math.floor(Math.log10(step)) - m) < 1e-9), `${max}: step ${step}`);
+  }
+});
+
+test('legend: wraps its entries within the width, one mark and one label each', () => {
+  const ctx = fakeContext();
+  ctx.measureText = (s) => ({ width: 7 * s.length });
+  const entries = [['#f00', 'active'], ['#0f0', 'ring r to 2r', 'ring'], ['#00f', 'accepted'], ['#ff0', 'rejected', 'line'], ['#0ff', 'cells checked', 'box']];
+  const wide = legend(ctx, entries, 0, 0, 1000, 12), narrow = legend(ctx, entries, 0, 0, 150, 12);
+  assert.ok(narrow > 2 * wide, `a narrow legend takes more rows: ${narrow} vs ${wide}`);
+  const texts = ctx.calls.filter(([k]) => k === 'fillText').map(([, t]) => t);
+  assert.deepEqual(texts, [...entries, ...entries].map((e) => e[1]));
+});
+
+test('axes: a tick and a label per value, at the mapped positions, and both titles', () => {
+  const ctx = fakeContext();
+  ctx.save = ctx.restore = ctx.translate = ctx.rotate = () => {};
+  const X = (v) => 10 + v * 100, Y = (v) => 200 - v * 100;
+  axes(ctx, { x: 10, y: 100, w: 200, h: 100, xTicks: [0, 1, 2], yTicks: [0, 0.5, 1], X, Y, xTitle: 'darts', yTitle: 'share', yFmt: (v) => `${100 * v}%` });
+  const texts = ctx.calls.filter(([k]) => k === 'fillText');
+  assert.deepEqual(texts.map(([, t]) => t), ['0', '1', '2', '0%', '50%', '100%', 'darts', 'share']);
+  assert.deepEqual(texts.slice(0, 3).map(([, , x]) => x), [10, 110, 210]);
+  assert.deepEqual(texts.slice(3, 6).map(([, , , y]) => y), [204, 154, 104]);
 });

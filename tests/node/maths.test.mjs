@@ -1,7 +1,7 @@
 // The explainer's arithmetic (js/explain/maths.js), without a canvas: what its figures claim.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { histogram, mulberry32, spectrum, spread } from '../../js/explain/maths.js';
+import { histogram, mulberry32, spectrum, spread, voronoi } from '../../js/explain/maths.js';
 import { Sampler } from '../../js/index.js';
 
 test('mulberry32: the same seed gives the same sequence, uniform in [0, 1)', () => {
@@ -47,3 +47,37 @@ test('spectrum: white noise is flat at 1; a Poisson-disc set has a hole at low f
   const peak = P.indexOf(Math.max(...P.slice(1)));
   assert.ok(peak > 20 && peak < 36 && P[peak] > 1.2, `peak ${P[peak]} at ${peak}`);
 });
+
+test('voronoi: the cells tile the box, and every probe lies in the cell of its nearest point (brute force)', () => {
+  const rnd = mulberry32(9), w = 300, h = 170;
+  const poisson = new Sampler({ width: w, height: h, radius: 9, seed: 4 });
+  poisson.fill();
+  // An even set, white noise, a clump with far outliers, and duplicates-free tiny sets.
+  const white = Float64Array.from({ length: 600 }, (_, i) => rnd() * (i % 2 ? h : w));
+  const clump = Float64Array.from({ length: 400 }, (_, i) => (i < 390 ? 20 + rnd() * 10 : rnd() * (i % 2 ? h : w)));
+  for (const [name, xy] of [['poisson', poisson.positions], ['white', white], ['clump', clump], ['one', new Float64Array([5, 5])], ['two', new Float64Array([10, 10, 250, 150])]]) {
+    const n = xy.length / 2, { cells, areas } = voronoi(xy, n, w, h);
+    const total = areas.reduce((a, b) => a + b, 0);
+    assert.ok(Math.abs(total - w * h) < 1e-6 * w * h, `${name}: the cells cover ${total} of ${w * h}`);
+    let wrong = 0;
+    for (let t = 0; t < 3000; t++) {
+      const x = rnd() * w, y = rnd() * h;
+      let best = 0, bd = Infinity;
+      for (let i = 0; i < n; i++) { const d = (xy[2 * i] - x) ** 2 + (xy[2 * i + 1] - y) ** 2; if (d < bd) { bd = d; best = i; } }
+      if (!inside(cells[best], x, y)) wrong++;
+    }
+    assert.equal(wrong, 0, `${name}: ${wrong} of 3000 probes outside their nearest point's cell`);
+  }
+  poisson.free();
+});
+
+/** Whether (x, y) is inside convex polygon `p` (either orientation), with a little slack. */
+function inside(p, x, y) {
+  let pos = 0, neg = 0;
+  for (let v = 0; v < p.length; v += 2) {
+    const u = (v + 2) % p.length, c = (p[u] - p[v]) * (y - p[v + 1]) - (p[u + 1] - p[v + 1]) * (x - p[v]);
+    if (c > 1e-9) pos++;
+    else if (c < -1e-9) neg++;
+  }
+  return pos === 0 || neg === 0;
+}

@@ -1,0 +1,62 @@
+// `make bench` (browser part): main-thread time per frame, and long tasks, for the hero and for
+// each explainer figure in view, at a desktop's 1440×900 and a phone's 390×844 (DPR 3), in
+// headless Chromium. Per frame is the element's frame callback (the Surface's frameTimes; the
+// hero's sampling + drawing), median and p95 over about 3 s of use; long tasks (> 50 ms) come
+// from a PerformanceObserver over the same time, Re-roll / Reset / Clear clicks included (their
+// own cost is timed around the click). Timings are reported, never asserted.
+import { start, open } from '../tests/browser/helpers.mjs';
+
+const q = (a, p) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.min(s.length - 1, Math.floor(p * s.length))] : NaN; };
+const f = (v) => (Number.isFinite(v) ? v.toFixed(2) : '-').padStart(6);
+const WATCH_MS = 3000;
+
+/** What a reader does with each figure while it is measured. */
+const USE = {
+  'pt-bridson-steps': async (page, el) => { await el.evaluate((e) => { e.shadowRoot.querySelectorAll('input')[1].value = '60'; e.shadowRoot.querySelectorAll('input')[1].dispatchEvent(new Event('input')); }); await el.locator('button', { hasText: 'Play' }).click(); },
+  'pt-five-seeds': async (page, el) => { const b = await el.boundingBox(); for (const fx of [0.2, 0.5, 0.8]) await page.mouse.click(b.x + fx * b.width, b.y + 60); },
+};
+const CLICK = { 'pt-random-vs-poisson': 'Re-roll', 'pt-spectrum': 'Re-roll', 'pt-bridson-steps': 'Reset', 'pt-five-seeds': 'Clear', 'pt-dart-throwing': 'Restart' };
+
+const env = await start();
+const rows = [];
+try {
+  for (const [device, opts] of [['1440×900', { viewport: { width: 1440, height: 900 } }], ['390×844', { phone: true }]]) {
+    // The hero.
+    {
+      const { page, context } = await open(env, 'index.html', opts);
+      await page.waitForFunction(() => document.querySelector('poisson-tree').sampler);
+      await page.evaluate(() => { window.__long = []; new PerformanceObserver((l) => l.getEntries().forEach((e) => window.__long.push(e.duration))).observe({ type: 'longtask' }); document.querySelector('poisson-tree').frameStats = []; });
+      await page.mouse.click(300, 300);
+      await page.waitForTimeout(WATCH_MS);
+      const { t, long } = await page.evaluate(() => ({ t: document.querySelector('poisson-tree').frameStats.map((s) => s.sample + s.draw), long: window.__long }));
+      rows.push({ device, name: 'hero (poisson-tree)', frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), long: long.length, click: NaN });
+      await context.close();
+    }
+    const { page, context, problems } = await open(env, 'explain.html', opts);
+    for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum']) {
+      const el = page.locator(name);
+      await el.scrollIntoViewIfNeeded();
+      await page.waitForFunction((n) => document.querySelector(n)?.size.w > 0, name);
+      await page.evaluate((n) => { window.__long = []; window.__obs?.disconnect(); window.__obs = new PerformanceObserver((l) => l.getEntries().forEach((e) => window.__long.push(e.duration))); window.__obs.observe({ type: 'longtask' }); document.querySelector(n).surface.frameTimes = []; }, name);
+      await USE[name]?.(page, el);
+      await page.waitForTimeout(WATCH_MS);
+      // The button that lays the figure out anew: its cost, timed around the click.
+      const click = CLICK[name] ? await page.evaluate(([n, text]) => {
+        const b = [...document.querySelector(n).shadowRoot.querySelectorAll('button')].find((x) => x.textContent === text), t0 = performance.now();
+        b.click();
+        return performance.now() - t0;
+      }, [name, CLICK[name]]) : NaN;
+      await page.waitForTimeout(500);
+      const { t, long } = await page.evaluate((n) => ({ t: document.querySelector(n).surface.frameTimes, long: window.__long }), name);
+      rows.push({ device, name, frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), long: long.length, click });
+    }
+    if (problems.length) console.log('problems:', problems);
+    await context.close();
+  }
+} finally {
+  await env.close();
+}
+console.log('main-thread ms per frame (frame callback), long tasks (> 50 ms) while in use, Chromium headless');
+console.log('| viewport | element | frames | median | p95 | long tasks | Re-roll/Reset click (ms) |');
+console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: |');
+for (const r of rows) console.log(`| ${r.device} | ${r.name} | ${r.frames} | ${f(r.median)} | ${f(r.p95)} | ${r.long} | ${f(r.click)} |`);

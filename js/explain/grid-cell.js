@@ -1,0 +1,105 @@
+import { CanvasElement } from '../core/canvas-element.js';
+import { drawGrid, drawPoints, label, legend } from '../core/draw.js';
+import { ACTIVE, BAD, DIM, INK } from '../core/theme.js';
+
+const DISC = '#48dbfb';
+
+/**
+ * 3. Why the cells are r/√2 wide: a cell's diagonal is then exactly r, so a point anywhere in a
+ * cell is within r of every spot of it and no second point fits. A point wanders through the
+ * middle cell (or follows the pointer); its disc of radius r always covers the whole cell, and
+ * the farthest spot of the cell from it is at most r away.
+ *
+ *        r/√2
+ *      +------+        diagonal² = 2 (r/√2)² = r²
+ *      |    / |
+ *      |  /r  |  r/√2
+ *      |/     |
+ *      +------+
+ */
+export class GridCell extends CanvasElement {
+  static label = 'One grid cell r over root 2 wide, its diagonal marked r. A point moves inside it with its disc of radius r, which always covers the whole cell; a line to the farthest spot of the cell is never longer than r.';
+  /** The point, in units of the cell from its top-left corner (0 to 1 on each axis). */
+  point = [0.3, 0.35];
+  /** The farthest spot of the cell from the point, in units of r (≤ 1). */
+  farthest = 0;
+  #t = 0;
+  #follow = false;
+  #geo = null;
+  constructor() {
+    super();
+    this.playButton();
+    this.canvas.addEventListener('pointermove', (e) => this.#pointer(e));
+    this.canvas.addEventListener('pointerdown', (e) => this.#pointer(e));
+    this.canvas.addEventListener('pointerleave', () => { this.#follow = false; });
+  }
+  layout() {
+    const { w, h } = this.size, wide = w >= h * 1.4;
+    // The 5×5 block around the middle cell, on the left (or the top when the figure is narrow).
+    const c = Math.floor(Math.min(wide ? h / 5.2 : w / 5.2, wide ? (w * 0.5) / 5.2 : (h * 0.6) / 5.2));
+    this.#geo = { c, x0: Math.round(wide ? c * 0.2 : (w - 5 * c) / 2), y0: Math.round(wide ? (h - 5 * c) / 2 : c * 0.2), wide };
+    this.animating = !this.reduced;
+    this.#measure();
+  }
+  #pointer(e) {
+    const [x, y] = this.at(e), { c, x0, y0 } = this.#geo;
+    const u = (x - x0) / c - 2, v = (y - y0) / c - 2;
+    if (u < -0.5 || u > 1.5 || v < -0.5 || v > 1.5) return;
+    this.#follow = true;
+    this.point = [Math.min(1, Math.max(0, u)), Math.min(1, Math.max(0, v))];
+    this.#measure();
+    this.draw();
+  }
+  frame(dt) {
+    if (this.#follow) return;
+    this.#t += dt / 1000;
+    this.point = [0.5 + 0.45 * Math.sin(this.#t * 0.9), 0.5 + 0.45 * Math.sin(this.#t * 1.3 + 1)];
+    this.#measure();
+    this.draw();
+  }
+  /** The middle cell, in figure coordinates: top-left corner and side. */
+  get cell() {
+    const { c, x0, y0 } = this.#geo;
+    return { x: x0 + 2 * c, y: y0 + 2 * c, size: c };
+  }
+  #measure() {
+    const [u, v] = this.point;
+    // In units of the cell the farthest corner is at hypot(max(u, 1-u), max(v, 1-v)); r = √2 cells.
+    this.farthest = Math.hypot(Math.max(u, 1 - u), Math.max(v, 1 - v)) / Math.SQRT2;
+    this.say(`The farthest spot of the cell is ${this.farthest.toFixed(2)} r from the point: never more than r, so no second point can share the cell.`);
+  }
+  draw() {
+    const ctx = this.ctx, { w, h } = this.size, { c, x0, y0, wide } = this.#geo, r = c * Math.SQRT2;
+    this.clear();
+    ctx.save();
+    ctx.translate(x0, y0);
+    drawGrid(ctx, c, 5 * c + 0.5, 5 * c + 0.5, DIM);
+    ctx.fillStyle = 'rgba(254, 202, 87, 0.12)';
+    ctx.fillRect(2 * c, 2 * c, c, c);
+    const [u, v] = this.point, px = (2 + u) * c, py = (2 + v) * c;
+    ctx.fillStyle = 'rgba(72, 219, 251, 0.14)';
+    ctx.strokeStyle = DISC;
+    ctx.beginPath();
+    ctx.arc(px, py, r, 0, Math.PI * 2);
+    ctx.fill();
+    ctx.stroke();
+    // The diagonal, labelled r, and a side, labelled r/√2.
+    ctx.strokeStyle = ACTIVE;
+    ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.moveTo(2 * c, 3 * c); ctx.lineTo(3 * c, 2 * c); ctx.stroke();
+    ctx.strokeRect(2 * c, 2 * c, c, c);
+    label(ctx, 'r', 2.5 * c + 6, 2.5 * c + 10, ACTIVE, 'left', 15);
+    label(ctx, 'r/√2', 2.5 * c, 3 * c + 16, ACTIVE, 'center', 13);
+    // The farthest spot of the cell.
+    const fx = (u < 0.5 ? 3 : 2) * c, fy = (v < 0.5 ? 3 : 2) * c;
+    ctx.strokeStyle = BAD;
+    ctx.beginPath(); ctx.moveTo(px, py); ctx.lineTo(fx, fy); ctx.stroke();
+    ctx.lineWidth = 1;
+    drawPoints(ctx, [px, py], 0, 1, INK, 4);
+    ctx.restore();
+    let [x, y, width] = wide ? [x0 + 5.5 * c, 8, w - x0 - 5.5 * c - 4] : [8, y0 + 5.25 * c, w - 16];
+    for (const entry of [[ACTIVE, 'side r/√2, so the diagonal is r', 'line'], [DISC, 'within r of the point: the whole cell', 'ring'],
+      [BAD, `farthest spot: ${this.farthest.toFixed(2)} r, never over r`, 'line']]) y += legend(ctx, [entry], x, y, width, 13) + 4;
+    if (h - y > 30) label(ctx, 'move the pointer over the cell', x + 6, y + 16, '#8b949e');
+  }
+}
