@@ -49,6 +49,7 @@ try {
       await page.waitForTimeout(500);
       const { t, long } = await page.evaluate((n) => ({ t: document.querySelector(n).surface.frameTimes, long: window.__long }), name);
       rows.push({ device, name, frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), long: long.length, click });
+      if (long.length) console.log(`${device} ${name}: long tasks of ${long.map((d) => d.toFixed(0)).join(", ")} ms`);
     }
     if (problems.length) console.log('problems:', problems);
     await context.close();

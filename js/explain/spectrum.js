@@ -3,7 +3,7 @@ import { axes, label, legend, ticks } from '../core/draw.js';
 import { DIM } from '../core/theme.js';
 import { mulberry32, Periodogram } from './maths.js';
 
-const BUDGET_MS = 2.5; // of a frame, for the sums
+const BUDGET_MS = 2; // of a frame, for the sums
 
 const R = 0.05; // radius on the unit square: the peak sits near 1/R = 20 cycles per side
 const F = 32;

@@ -327,3 +327,16 @@ test('the grid cell: its diagonal is r, and the farthest spot of the cell from t
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the five-seed figure plants from the keyboard: focus it, Enter or Space plants a cross in a new colour (was: pointer only)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-five-seeds';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  await page.locator(`${name} canvas`).focus();
+  for (const key of ['Enter', ' ']) await page.keyboard.press(key);
+  const got = await on(page, name, 'return { colours: el.colours, groups: new Set(el.sampler.groups).size, n: el.sampler.length, focused: el.shadowRoot.activeElement === el.canvas }');
+  assert.ok(got.focused && got.colours === 2 && got.groups === 2 && got.n >= 6, JSON.stringify(got));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
