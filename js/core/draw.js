@@ -59,8 +59,10 @@ export function drawPoints(ctx, positions, from, to, colour, size) {
   ctx.fill();
 }
 
-/** Lines of a grid of `cell`-sized squares over width × height. */
+/** Lines of a grid of `cell`-sized squares over width × height (nothing for cells under 1 px). */
 export function drawGrid(ctx, cell, width, height, colour) {
+  // A cell under a pixel would be a solid fill of lines, and a cell of 0 an endless loop.
+  if (!(cell >= 1)) return;
   ctx.strokeStyle = colour;
   ctx.lineWidth = 1;
   ctx.beginPath();

@@ -37,6 +37,7 @@ export class GridCell extends CanvasElement {
     const { w, h } = this.size, wide = w >= h * 1.4;
     // The 5×5 block around the middle cell, on the left (or the top when the figure is narrow).
     const c = Math.floor(Math.min(wide ? h / 5.2 : w / 5.2, wide ? (w * 0.5) / 5.2 : (h * 0.6) / 5.2));
+    if (c < 6) throw new Error(`a ${w}x${h} figure leaves cells of ${c} px: too small to show`);
     this.#geo = { c, x0: Math.round(wide ? c * 0.2 : (w - 5 * c) / 2), y0: Math.round(wide ? (h - 5 * c) / 2 : c * 0.2), wide };
     this.animating = !this.reduced;
     this.#measure();

@@ -122,3 +122,11 @@ test('axes: a tick and a label per value, at the mapped positions, and both titl
   assert.deepEqual(texts.slice(0, 3).map(([, , x]) => x), [10, 110, 210]);
   assert.deepEqual(texts.slice(3, 6).map(([, , , y]) => y), [204, 154, 104]);
 });
+
+test('drawGrid with a cell under a pixel draws nothing and returns (was: a cell of 0 looped forever and crashed the tab)', () => {
+  for (const cell of [0, 0.5, -3, NaN]) {
+    const ctx = fakeContext();
+    drawGrid(ctx, cell, 100, 100, '#333');
+    assert.equal(ctx.calls.filter(([k]) => k === 'lineTo').length, 0, `cell ${cell}`);
+  }
+});
