@@ -74,4 +74,51 @@ fn main() {
             ours / peer
         );
     }
+    scale(r, k);
+}
+
+/// Native scale: about 1 M and 10 M points, the cell cap raised (`Options::max_cells`); Mpts/s
+/// at each (10 M should be within 25 % of 1 M: the step is O(1), only cache misses grow) and
+/// the memory a sampler holds per point it placed.
+fn scale(r: f64, k: u32) {
+    let runs: usize = std::env::var("RUNS_SCALE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3);
+    println!("native scale, r = {r}, k = {k}, the cell cap raised to 2^27, median of {runs} runs");
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        // Saturated density: about 0.62 / r² classic, 0.87 / r² dense.
+        let density = if scheme == Scheme::Classic {
+            0.62
+        } else {
+            0.87
+        };
+        let mut at = Vec::new();
+        for target in [1e6, 1e7] {
+            let side = (target * r * r / density).sqrt().round();
+            let o = Options::new(side, side, r)
+                .tries(k)
+                .scheme(scheme)
+                .max_cells(1 << 27);
+            let (mut bytes, mut placed) = (0, 0);
+            let name = format!("{scheme:?} {side}x{side}");
+            let pps = run(&name, runs, side, side, r, || {
+                let mut s = o.build().unwrap();
+                let n = s.fill() as usize;
+                (bytes, placed) = (s.memory_bytes(), n);
+                n
+            });
+            println!(
+                "{:<28} {:.1} bytes held per point placed ({:.0} MiB)",
+                "",
+                bytes as f64 / placed.max(1) as f64,
+                bytes as f64 / 1048576.0
+            );
+            at.push(pps);
+        }
+        println!(
+            "{scheme:?}: Mpts/s at 10 M is {:.0} % of 1 M (target >= 75 %)\n",
+            100.0 * at[1] / at[0]
+        );
+    }
 }

@@ -111,7 +111,7 @@ const MESSAGES = [
   'height must be a finite number > 0',
   'radius must be a finite number from 1e-100 to 1e100',
   'tries must be an integer from 1 to 10000',
-  'radius too small for this width and height: the grid would exceed 8388608 cells of radius/sqrt(2)',
+  'radius too small for this width and height: the grid would exceed its cap of cells of radius/sqrt(2) (8388608 by default)',
 ];
 
 /**

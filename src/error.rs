@@ -25,9 +25,12 @@ pub enum Error {
     Radius(f64),
     /// `tries` is not in `1..=`[`MAX_TRIES`](crate::MAX_TRIES).
     Tries(u32),
-    /// The background grid would need more than [`MAX_CELLS`](crate::MAX_CELLS) cells: the
-    /// radius is too small for the area. Holds the number of cells asked for.
+    /// The background grid would need more than [`MAX_CELLS`](crate::MAX_CELLS) cells (or the
+    /// cap [`Options::max_cells`](crate::Options::max_cells) set): the radius is too small for
+    /// the area. Holds the number of cells asked for.
     TooManyCells(f64),
+    /// [`Options::max_cells`](crate::Options::max_cells) is not in `1..=`[`CELL_LIMIT`](crate::CELL_LIMIT).
+    MaxCells(u64),
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
     /// return it: a sampler takes all the memory it will ever need when it is built.
@@ -49,8 +52,9 @@ impl Error {
             Error::Radius(_) => "radius must be a finite number from 1e-100 to 1e100",
             Error::Tries(_) => "tries must be an integer from 1 to 10000",
             Error::TooManyCells(_) => {
-                "radius too small for this width and height: the grid would exceed 8388608 cells of radius/sqrt(2)"
+                "radius too small for this width and height: the grid would exceed its cap of cells of radius/sqrt(2) (8388608 by default)"
             }
+            Error::MaxCells(_) => "max_cells must be an integer from 1 to 4294967294",
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
             }
@@ -65,6 +69,7 @@ impl fmt::Display for Error {
                 write!(f, "{} (got {v})", self.message())
             }
             Error::Tries(v) => write!(f, "{} (got {v})", self.message()),
+            Error::MaxCells(v) => write!(f, "{} (got {v})", self.message()),
             Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),
         }
     }

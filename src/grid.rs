@@ -37,10 +37,11 @@ mod exactness;
 /// Marks an empty cell (and, in the parent array, "no parent").
 pub const EMPTY: u32 = u32::MAX;
 
-/// The most grid cells (`ceil(w/cell) × ceil(h/cell)`, before padding) a sampler may allocate.
-/// A cell is 12 bytes (its point's index and `f32` offsets), so the grid is at most 96 MiB
-/// (plus padding); points cost 28 bytes each, at most one per cell (in practice 0.31 per cell
-/// classic, 0.44 dense). A 3840×2160 canvas at `r = 2` needs 4.2 M cells.
+/// The most grid cells (`ceil(w/cell) × ceil(h/cell)`, before padding) a sampler may allocate
+/// unless [`Options::max_cells`](crate::Options::max_cells) says otherwise (the wasm build
+/// keeps it). A cell is 12 bytes (its point's index and `f32` offsets), so the grid is at most
+/// 96 MiB (plus padding); points cost 28 bytes each, at most one per cell (in practice 0.31 per
+/// cell classic, 0.44 dense). A 3840×2160 canvas at `r = 2` needs 4.2 M cells.
 ///
 /// ```
 /// use poisson_tree::{Error, MAX_CELLS, Options};
@@ -48,6 +49,11 @@ pub const EMPTY: u32 = u32::MAX;
 /// assert!(matches!(Options::new(7680.0, 4320.0, 2.0).build(), Err(Error::TooManyCells(c)) if c > MAX_CELLS as f64));
 /// ```
 pub const MAX_CELLS: u64 = 1 << 23;
+
+/// The highest cap [`Options::max_cells`](crate::Options::max_cells) accepts: a point's index
+/// is a `u32` and [`NO_PARENT`](crate::NO_PARENT) takes the last value, so a grid (at most one
+/// point a cell) may have up to `2³² − 2` cells.
+pub const CELL_LIMIT: u64 = u32::MAX as u64 - 1;
 
 /// Empty cells around the grid: 3, the dense gather's reach, so no window needs clamping.
 const PAD: usize = 3;
@@ -158,25 +164,42 @@ pub(crate) struct Grid {
 
 impl Grid {
     /// Cell side, columns and rows for a domain, or the cap's error; allocates nothing.
-    pub(crate) fn shape(width: f64, height: f64, radius: f64) -> Result<(f64, f64, f64), Error> {
+    pub(crate) fn shape(
+        width: f64,
+        height: f64,
+        radius: f64,
+        max_cells: u64,
+    ) -> Result<(f64, f64, f64), Error> {
         let cell = radius / core::f64::consts::SQRT_2 * (1.0 - 1e-12);
         let cols = math::ceil(width / cell).max(1.0);
         let rows = math::ceil(height / cell).max(1.0);
         let total = cols * rows;
-        if total > MAX_CELLS as f64 {
+        if total > max_cells as f64 {
             return Err(Error::TooManyCells(total));
         }
         Ok((cell, cols, rows))
     }
 
     /// Cells of the grid for these options, padding included (each array has one entry a cell).
-    pub(crate) fn cells_for(width: f64, height: f64, radius: f64) -> Result<usize, Error> {
-        let (_, cols, rows) = Grid::shape(width, height, radius)?;
-        Ok((cols as usize + 2 * PAD) * (rows as usize + 2 * PAD))
+    /// Past what the address space can hold (a raised cap on a 32-bit target), out of memory.
+    pub(crate) fn cells_for(
+        width: f64,
+        height: f64,
+        radius: f64,
+        max_cells: u64,
+    ) -> Result<usize, Error> {
+        let (_, cols, rows) = Grid::shape(width, height, radius, max_cells)?;
+        let side = |n: f64| usize::try_from(n as u64).ok()?.checked_add(2 * PAD);
+        side(cols)
+            .zip(side(rows))
+            .and_then(|(c, r)| c.checked_mul(r))
+            .filter(|n| n.checked_mul(12).is_some())
+            .ok_or(Error::OutOfMemory(usize::MAX))
     }
 
-    pub(crate) fn new(width: f64, height: f64, radius: f64) -> Result<Grid, Error> {
-        let (cell, cols, rows) = Grid::shape(width, height, radius)?;
+    /// The grid; `cells_for` must have said yes to the same arguments.
+    pub(crate) fn new(width: f64, height: f64, radius: f64, max_cells: u64) -> Result<Grid, Error> {
+        let (cell, cols, rows) = Grid::shape(width, height, radius, max_cells)?;
         let (cols, rows) = (cols as usize, rows as usize);
         let stride = cols + 2 * PAD;
         let n = stride * (rows + 2 * PAD);

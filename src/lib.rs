@@ -39,6 +39,7 @@ extern crate alloc;
 
 mod candidates;
 mod error;
+mod frontier;
 mod geometry;
 mod grid;
 #[cfg(any(test, all(target_arch = "wasm32", feature = "small-alloc")))]
@@ -46,6 +47,7 @@ mod heap;
 mod math;
 mod options;
 mod sampler;
+mod scheme;
 mod trace;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
@@ -53,7 +55,7 @@ pub mod wasm;
 pub use candidates::{DENSE_EPSILON, DefaultRng, Scheme};
 pub use error::{Error, SeedError};
 pub use geometry::segments_cross;
-pub use grid::MAX_CELLS;
+pub use grid::{CELL_LIMIT, MAX_CELLS};
 pub use options::{FIXED_SEED, MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
 /// The `rand` this crate uses: its `Rng` trait is what [`Options::build_from_rng`] takes.
 pub use rand;

@@ -1,7 +1,7 @@
 //! How to build a [`Sampler`]: the domain, the radius and the settings, checked once.
 
 use crate::candidates::Scheme;
-use crate::grid::Grid;
+use crate::grid::{CELL_LIMIT, Grid, MAX_CELLS};
 use crate::{Error, Sampler};
 use alloc::vec::Vec;
 use rand::{Rng, SeedableRng};
@@ -61,6 +61,13 @@ pub struct Options {
     pub(crate) seed: Option<u64>,
     pub(crate) scheme: Scheme,
     pub(crate) non_crossing: bool,
+    #[cfg_attr(feature = "serde", serde(default = "default_max_cells"))]
+    pub(crate) max_cells: u64,
+}
+
+#[cfg(feature = "serde")]
+fn default_max_cells() -> u64 {
+    MAX_CELLS
 }
 
 impl Options {
@@ -80,6 +87,7 @@ impl Options {
             seed: None,
             scheme: Scheme::Classic,
             non_crossing: false,
+            max_cells: MAX_CELLS,
         }
     }
 
@@ -133,6 +141,27 @@ impl Options {
         self
     }
 
+    /// The cap on grid cells, [`MAX_CELLS`] (2²³) unless raised: from 1 to [`CELL_LIMIT`]
+    /// (2³² − 2). The default keeps a sampler's grid within 96 MiB, right for wasm memory (the
+    /// npm package keeps it); a native program that wants tens of millions of points raises it.
+    /// A sampler takes all its memory when it is built: about 12 bytes a cell and 28 bytes for
+    /// each point the domain could hold (`docs/performance.md` has the measured cost per point),
+    /// in one allocation, so a cap too high for the machine is an
+    /// [`Error::OutOfMemory`] from [`build`](Options::build), never a failure later.
+    ///
+    /// ```
+    /// use poisson_tree::{Error, MAX_CELLS, Options};
+    /// let big = Options::new(8000.0, 8000.0, 2.0); // 32 M cells
+    /// assert!(matches!(big.check(), Err(Error::TooManyCells(_))));
+    /// assert_eq!(big.max_cells(1 << 25).check(), Ok(()));
+    /// assert_eq!(Options::new(9.0, 9.0, 1.0).max_cells(0).check(), Err(Error::MaxCells(0)));
+    /// # assert_eq!(MAX_CELLS, 1 << 23);
+    /// ```
+    pub fn max_cells(mut self, cells: u64) -> Options {
+        self.max_cells = cells;
+        self
+    }
+
     /// The whole set in one call: build, fill, and return the points as `[x, y]` pairs in a
     /// `Vec` the caller owns. The first point is placed at random (group 0); for seeds, groups
     /// or the tree, use [`build`](Options::build) and the [`Sampler`].
@@ -173,7 +202,10 @@ impl Options {
         if self.tries == 0 || self.tries > MAX_TRIES {
             return Err(Error::Tries(self.tries));
         }
-        Grid::shape(self.width, self.height, self.radius).map(|_| ())
+        if self.max_cells == 0 || self.max_cells > CELL_LIMIT {
+            return Err(Error::MaxCells(self.max_cells));
+        }
+        Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())
     }
 
     /// Check the options (once: the step never validates again) and allocate the grid.

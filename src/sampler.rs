@@ -2,11 +2,13 @@
 //! `options.rs`.
 
 use alloc::{boxed::Box, vec::Vec};
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 
 use crate::candidates::{self, Compass, DENSE_EPSILON, Rotation, Scheme};
+use crate::frontier::{Frontier, Heading, Pick};
 use crate::grid::{EMPTY, Grid, Near};
 use crate::math;
+use crate::scheme::{classic, dense};
 use crate::trace::{Outcome, Tracer};
 use crate::{Error, Options, SeedError};
 
@@ -116,28 +118,14 @@ pub struct Sampler {
     positions: Vec<f64>,
     parents: Vec<u32>,
     groups: Vec<u32>,
-    active: Vec<u32>,
-    /// Whether steps draw the next step's pick early: classic on grids past [`LOOK_AHEAD_CELLS`].
-    look_ahead: bool,
-    /// The slot of `active` the next step picks, drawn one step early ([`NO_AHEAD`]: draw then).
-    ahead: u32,
+    /// The active list, the dense headings and the look-ahead pick (frontier.rs).
+    frontier: Frontier,
     /// Where the early look at the next pick's neighbourhood goes, so it is not optimised away.
     sink: f32,
-    /// Dense scheme only: per entry of `active`, its heading and tries spent.
-    headings: Vec<Heading>,
     iterations: u64,
     rng: candidates::Gen,
     /// Scratch for the step: the points near the active point (boxed: 600 bytes, reused).
     near: Box<Near>,
-}
-
-/// The dense scheme's per-active-point state.
-#[derive(Debug, Clone, Copy)]
-struct Heading {
-    /// Unit direction of the next candidate; `(0, 0)` for a seed not yet picked.
-    u: (f64, f64),
-    /// Tries used so far, out of `k`.
-    spent: u32,
 }
 
 /// Grids above this many cells (12 MiB) outgrow the caches, and a classic step is long
@@ -152,12 +140,6 @@ struct Start {
     parent: u32,
     heading: Heading,
 }
-
-/// No early pick: the next step draws its active point itself.
-const NO_AHEAD: u32 = u32::MAX;
-
-/// `(cos 60°, sin 60°)`.
-const SIXTY_DEGREES: (f64, f64) = (0.5, 0.866_025_403_784_438_6);
 
 /// `v` if it is below `edge` (> 0), else the float just below `edge`. `u · edge` with `u < 1`
 /// rounds below `edge` for every normal `edge` (`u ≤ 1 − 2⁻³²`, far more than an ulp), but for a
@@ -189,12 +171,6 @@ fn max_points(w: f64, h: f64, r: f64, cells: usize) -> usize {
     n.min(cells)
 }
 
-/// Complex product: `v` turned by the angle of the unit vector `by`.
-#[inline]
-fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
-    (x * c - y * s, x * s + y * c)
-}
-
 /// The parent of a seed in [`Sampler::parents`].
 ///
 /// ```
@@ -212,7 +188,8 @@ impl Sampler {
 
     /// The sampler for checked options `o`, drawing from `rng`.
     pub(crate) fn with_rng(o: &Options, rng: candidates::Gen) -> Result<Sampler, Error> {
-        let (_, cols, rows) = Grid::shape(o.width, o.height, o.radius)?;
+        let cells = Grid::cells_for(o.width, o.height, o.radius, o.max_cells)?;
+        let (_, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
         let most = max_points(o.width, o.height, o.radius, cols as usize * rows as usize);
         let dense = o.scheme == Scheme::Dense;
         // Every allocation this sampler will make, asked for at once: if it fits, it is freed and
@@ -223,16 +200,12 @@ impl Sampler {
         // rounded to 8 bytes, as src/heap.rs does), so a freed sampler's hole fits the next one of
         // its size: an estimate with slack would not fit, and memory would grow instead.
         let r8 = |bytes: usize| bytes.saturating_add(7) & !7;
-        let cells = Grid::cells_for(o.width, o.height, o.radius)?;
         let need = [
             r8(4 * cells) + 2 * r8(cells * size_of::<f32>()),
             r8(most.saturating_mul(2 * size_of::<f64>())),
-            3 * r8(most.saturating_mul(size_of::<u32>())),
-            if dense {
-                r8(most.saturating_mul(size_of::<Heading>()))
-            } else {
-                0
-            },
+            2 * r8(most.saturating_mul(size_of::<u32>())),
+            r8(Frontier::bytes_for(most, dense)[0]),
+            r8(Frontier::bytes_for(most, dense)[1]),
             r8(256 * size_of::<[f64; 2]>()),
             r8(size_of::<Near>()),
         ]
@@ -241,7 +214,7 @@ impl Sampler {
         Vec::<u8>::new()
             .try_reserve_exact(need)
             .map_err(|_| Error::OutOfMemory(need))?;
-        let grid = Grid::new(o.width, o.height, o.radius)?;
+        let grid = Grid::new(o.width, o.height, o.radius, o.max_cells)?;
         let look_ahead =
             o.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
         Ok(Sampler {
@@ -258,10 +231,7 @@ impl Sampler {
             positions: Vec::with_capacity(2 * most),
             parents: Vec::with_capacity(most),
             groups: Vec::with_capacity(most),
-            active: Vec::with_capacity(most),
-            headings: Vec::with_capacity(if dense { most } else { 0 }),
-            look_ahead,
-            ahead: NO_AHEAD,
+            frontier: Frontier::with_capacity(most, dense, look_ahead),
             sink: 0.0,
             iterations: 0,
             rng,
@@ -315,7 +285,7 @@ impl Sampler {
     /// The step. `start`, when given, receives the state the candidates begin from.
     #[inline(never)]
     fn step_with(&mut self, start: Option<&mut Start>) -> Step {
-        if self.active.is_empty() {
+        if self.frontier.active().is_empty() {
             if !self.positions.is_empty() {
                 return Step::Done;
             }
@@ -325,32 +295,17 @@ impl Sampler {
             return Step::Accepted(self.push(x, y, NO_PARENT, 0, (0.0, 0.0)));
         }
         self.iterations += 1;
-        let n = self.active.len() as u32;
-        let slot = if self.ahead < n {
-            self.ahead
-        } else {
-            candidates::below(&mut self.rng, n)
-        } as usize;
-        // On large grids (classic), the next step's pick is drawn now, so that its neighbourhood
-        // is fetched from memory while this step runs: uniform over this list plus slot `n`, the
-        // child this step may add. If this step retires instead, an `ahead` of `n` or of `slot`
-        // is discarded and the next step draws afresh; the others stay uniform over what
-        // remains. So every pick is exactly uniform over the active list of its own step.
-        let ahead = if self.look_ahead {
-            candidates::below(&mut self.rng, n + 1)
-        } else {
-            NO_AHEAD
-        };
-        if ahead < n {
-            let (qx, qy) = self.xy(self.active[ahead as usize]);
+        let pick = self.frontier.pick(&mut self.rng);
+        if let Some(q) = self.frontier.early(pick) {
+            let (qx, qy) = self.xy(q);
             self.sink = self.grid.touch(qx, qy);
         }
-        let parent = self.active[slot];
+        let parent = self.frontier.point(pick.slot);
         if let Some(start) = start {
             start.rng = self.rng.clone();
             start.parent = parent;
             if self.scheme == Scheme::Dense {
-                start.heading = self.headings[slot];
+                start.heading = self.frontier.heading(pick.slot);
             }
         }
         let (px, py) = self.xy(parent);
@@ -360,15 +315,13 @@ impl Sampler {
         let interior =
             px >= margin && px < self.width - margin && py >= margin && py < self.height - margin;
         let step = match self.scheme {
-            Scheme::Classic => self.step_classic(slot, parent, px, py, interior),
-            Scheme::Dense => self.step_dense(slot, parent, px, py, interior),
+            Scheme::Classic => self.step_classic(pick, parent, px, py, interior),
+            Scheme::Dense => self.step_dense(pick, parent, px, py, interior),
         };
-        self.ahead = match step {
-            Step::Retired(_) if ahead == n || ahead as usize == slot => NO_AHEAD,
-            // swap_remove moved the last entry into the retired one's slot.
-            Step::Retired(_) if ahead == n - 1 => slot as u32,
-            _ => ahead,
-        };
+        match step {
+            Step::Retired(_) => self.frontier.retire(pick),
+            _ => self.frontier.grew(pick),
+        }
         step
     }
 
@@ -390,9 +343,9 @@ impl Sampler {
 
     /// Classic Bridson: up to `k` candidates uniform by area in the annulus, then retire.
     #[inline(always)]
-    fn step_classic(&mut self, slot: usize, parent: u32, px: f64, py: f64, interior: bool) -> Step {
-        for _ in 0..self.tries {
-            let (dx, dy) = self.compass.annulus(&mut self.rng, self.radius);
+    fn step_classic(&mut self, _pick: Pick, parent: u32, px: f64, py: f64, interior: bool) -> Step {
+        let mut c = classic::Candidates::new(self.tries);
+        while let Some((dx, dy)) = c.next(&self.compass, &mut self.rng, self.radius) {
             let (x, y) = (px + dx, py + dy);
             if self.fits((px, py), (x, y), interior, |s| {
                 s.grid.blocked(x, y, &s.positions)
@@ -401,32 +354,15 @@ impl Sampler {
                 return Step::Accepted(self.push(x, y, parent, group, (0.0, 0.0)));
             }
         }
-        self.active.swap_remove(slot);
         Step::Retired(parent)
     }
 
-    /// The dense scheme's first heading of a pick: a point picked for the first time turns the
-    /// direction it grew in by up to ±120° (a third of the circle each side), or, for a seed,
-    /// takes a random one.
+    /// Dense: the point's walk of candidates (scheme/dense.rs), tested against the few points
+    /// near it gathered once.
     #[inline(always)]
-    fn first_heading(compass: &Compass, rng: &mut candidates::Gen, h: Heading) -> (f64, f64) {
-        if h.spent != 0 {
-            h.u
-        } else if h.u == (0.0, 0.0) {
-            compass.direction(rng)
-        } else {
-            let a = ((u64::from(rng.next_u32()) * 2_863_311_531) >> 32) as u32;
-            rotate(h.u, compass.unit_vector(a.wrapping_sub(1_431_655_765)))
-        }
-    }
-
-    /// Dense (Roberts, with fast-2d-poisson-disk-sampling's stateful angle): each active point
-    /// keeps a heading and a count of tries spent; see [`Scheme::Dense`].
-    #[inline(always)]
-    fn step_dense(&mut self, slot: usize, parent: u32, px: f64, py: f64, interior: bool) -> Step {
-        let h = self.headings[slot];
-        let mut spent = h.spent;
-        if spent < self.tries {
+    fn step_dense(&mut self, pick: Pick, parent: u32, px: f64, py: f64, interior: bool) -> Step {
+        let h = self.frontier.heading(pick.slot);
+        if h.spent < self.tries {
             // A point that can reject a candidate (r(1+ε) from p) lies within r(2+ε) of p, at
             // most 3 cells away. Gather those (~10) once; each candidate then tests that list,
             // not 25 cells. The 1e-9 margin keeps it conservative.
@@ -434,30 +370,22 @@ impl Sampler {
             let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
             self.grid.gather7(px, py, max_d2, &mut self.near);
         }
-        let mut u = Self::first_heading(&self.compass, &mut self.rng, h);
-        let d = self.radius * (1.0 + DENSE_EPSILON);
+        let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, self.radius, self.tries);
         let mut hint = 0;
-        while spent < self.tries {
-            let (ox, oy) = (u.0 * d, u.1 * d);
+        while let Some((ox, oy)) = walk.current() {
             let (x, y) = (px + ox, py + oy);
             let near = &self.near;
             if self.fits((px, py), (x, y), interior, |s| {
                 near.blocked(&s.grid, (ox, oy), (x, y), &s.positions, &mut hint)
             }) {
                 let group = self.groups[parent as usize];
-                let child = self.push(x, y, parent, group, u);
-                let jitter = self.compass.unit_vector(self.rng.next_u32() / self.tries);
-                self.headings[slot] = Heading {
-                    u: rotate(rotate(u, SIXTY_DEGREES), jitter),
-                    spent: spent + self.tries / 6 + 1,
-                };
+                let child = self.push(x, y, parent, group, walk.u);
+                let next = walk.accepted(&self.compass, &mut self.rng);
+                self.frontier.set_heading(pick.slot, next);
                 return Step::Accepted(child);
             }
-            u = self.rotation.apply(u);
-            spent += 1;
+            walk.miss(&self.rotation);
         }
-        self.active.swap_remove(slot);
-        self.headings.swap_remove(slot);
         Step::Retired(parent)
     }
 
@@ -511,25 +439,29 @@ impl Sampler {
             tracer.tried(x, y, outcome);
             false
         };
+        // The same generators the step drove, from the same state.
         match self.scheme {
             Scheme::Classic => {
-                for _ in 0..self.tries {
-                    let (dx, dy) = self.compass.annulus(&mut rng, self.radius);
+                let mut c = classic::Candidates::new(self.tries);
+                while let Some((dx, dy)) = c.next(&self.compass, &mut rng, self.radius) {
                     if report(px + dx, py + dy) {
                         return;
                     }
                 }
             }
             Scheme::Dense => {
-                let mut spent = start.heading.spent;
-                let mut u = Self::first_heading(&self.compass, &mut rng, start.heading);
-                let d = self.radius * (1.0 + DENSE_EPSILON);
-                while spent < self.tries {
-                    if report(px + u.0 * d, py + u.1 * d) {
+                let mut walk = dense::Walk::start(
+                    &self.compass,
+                    &mut rng,
+                    start.heading,
+                    self.radius,
+                    self.tries,
+                );
+                while let Some((ox, oy)) = walk.current() {
+                    if report(px + ox, py + oy) {
                         return;
                     }
-                    u = self.rotation.apply(u);
-                    spent += 1;
+                    walk.miss(&self.rotation);
                 }
             }
         }
@@ -626,8 +558,7 @@ impl Sampler {
         if let Some(j) = self.grid.conflict(x, y, self.r2, &self.positions) {
             return Err(SeedError::TooClose(j));
         }
-        // The early pick was uniform over the list without this point.
-        self.ahead = NO_AHEAD;
+        self.frontier.forget_pick();
         Ok(self.push(x, y, parent, group, (0.0, 0.0)).index)
     }
 
@@ -659,9 +590,7 @@ impl Sampler {
         self.positions.clear();
         self.parents.clear();
         self.groups.clear();
-        self.active.clear();
-        self.headings.clear();
-        self.ahead = NO_AHEAD;
+        self.frontier.clear();
         self.iterations = 0;
     }
 
@@ -715,7 +644,7 @@ impl Sampler {
     /// ```
     #[must_use]
     pub fn active(&self) -> &[u32] {
-        &self.active
+        self.frontier.active()
     }
 
     /// Point `i`, or `None` past the end.
@@ -775,7 +704,7 @@ impl Sampler {
     /// ```
     #[must_use]
     pub fn is_done(&self) -> bool {
-        self.active.is_empty() && !self.positions.is_empty()
+        self.frontier.active().is_empty() && !self.positions.is_empty()
     }
 
     /// Steps that accepted or retired since construction or [`reset`](Sampler::reset).
@@ -922,9 +851,8 @@ impl Sampler {
     pub fn memory_bytes(&self) -> usize {
         self.grid.bytes()
             + self.positions.capacity() * 8
-            + (self.parents.capacity() + self.groups.capacity() + self.active.capacity()) * 4
-            + self.headings.capacity() * size_of::<Heading>()
-            + self.headings.capacity() * core::mem::size_of::<Heading>()
+            + (self.parents.capacity() + self.groups.capacity()) * 4
+            + self.frontier.bytes()
     }
 
     #[inline]
@@ -945,17 +873,11 @@ impl Sampler {
     /// (`(0, 0)`: a random one at its first pick).
     fn push(&mut self, x: f64, y: f64, parent: u32, group: u32, heading: (f64, f64)) -> Point {
         let index = self.parents.len() as u32;
-        if self.scheme == Scheme::Dense {
-            self.headings.push(Heading {
-                u: heading,
-                spent: 0,
-            });
-        }
         self.positions.extend_from_slice(&[x, y]);
         self.parents.push(parent);
         self.groups.push(group);
         self.grid.insert(x, y, index);
-        self.active.push(index);
+        self.frontier.add(index, heading);
         Point {
             index,
             x,

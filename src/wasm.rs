@@ -107,7 +107,8 @@ impl JsSampler {
             Err(Error::Height(_)) => 2,
             Err(Error::Radius(_)) => 3,
             Err(Error::Tries(_)) => 4,
-            Err(Error::TooManyCells(_)) => 5,
+            // MaxCells cannot come from JS (it has no max_cells option).
+            Err(Error::TooManyCells(_) | Error::MaxCells(_)) => 5,
             Err(Error::OutOfMemory(_)) => 6,
         }
     }

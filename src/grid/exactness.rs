@@ -60,7 +60,7 @@ struct Bench {
 impl Bench {
     fn new((w, h, r): (f64, f64, f64)) -> Bench {
         Bench {
-            grid: Grid::new(w, h, r).unwrap(),
+            grid: Grid::new(w, h, r, crate::MAX_CELLS).unwrap(),
             positions: Vec::new(),
             w,
             h,

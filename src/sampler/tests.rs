@@ -17,13 +17,17 @@ use crate::geometry::segments_cross;
 #[test]
 fn after_a_retirement_the_early_pick_is_the_point_used_next() {
     let mut s = Options::new(1500.0, 1500.0, 2.0).seed(6).build().unwrap();
-    assert!(s.look_ahead);
+    assert!(s.frontier.looks_ahead());
     let mut t = Trace::default();
     let (mut kept, mut moved, mut steps) = (0, 0, 0);
     let mut expect: Option<u32> = None;
     while steps < 60_000 {
         // Not a clone of the sampler: that would copy its 13 MB grid every step.
-        let (rng0, ahead0, active0) = (s.rng.clone(), s.ahead, s.active.clone());
+        let (rng0, ahead0, active0) = (
+            s.rng.clone(),
+            s.frontier.pending(),
+            s.frontier.active().to_vec(),
+        );
         let n = active0.len() as u32;
         let step = s.step_traced(&mut t);
         if step == Step::Done {
