@@ -15,7 +15,7 @@ const USE = {
   'pt-bridson-steps': async (page, el) => { await el.evaluate((e) => { e.shadowRoot.querySelectorAll('input')[1].value = '60'; e.shadowRoot.querySelectorAll('input')[1].dispatchEvent(new Event('input')); }); await el.locator('button', { hasText: 'Play' }).click(); },
   'pt-five-seeds': async (page, el) => { const b = await el.boundingBox(); for (const fx of [0.2, 0.5, 0.8]) await page.mouse.click(b.x + fx * b.width, b.y + 60); },
 };
-const CLICK = { 'pt-random-vs-poisson': 'Re-roll', 'pt-spectrum': 'Re-roll', 'pt-bridson-steps': 'Reset', 'pt-five-seeds': 'Clear', 'pt-dart-throwing': 'Restart' };
+const CLICK = { 'pt-tiling': 'Re-roll', 'pt-random-vs-poisson': 'Re-roll', 'pt-spectrum': 'Re-roll', 'pt-bridson-steps': 'Reset', 'pt-five-seeds': 'Clear', 'pt-dart-throwing': 'Restart' };
 
 const env = await start();
 const rows = [];
@@ -33,7 +33,7 @@ try {
       await context.close();
     }
     const { page, context, problems } = await open(env, 'explain.html', opts);
-    for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum']) {
+    for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling']) {
       const el = page.locator(name);
       await el.scrollIntoViewIfNeeded();
       await page.waitForFunction((n) => document.querySelector(n)?.size.w > 0, name);

@@ -60,6 +60,14 @@ export declare class Spectrum extends ExplainerElement {
   readonly curves: { poisson: number[]; white: number[]; n: number } | null;
 }
 
+/** One tile made with `wrap: true`, repeated 3×3 with its Voronoi cells; Wrap on/off, Re-roll. */
+export declare class Tiling extends ExplainerElement {
+  /** Whether the tile is made on a torus (the Wrap button). */
+  wrap: boolean;
+  /** Pairs closer than r in the 3×3 tiling (only across seams can there be any). */
+  readonly tooClose: number;
+}
+
 /** Register every figure not yet registered. Importing this module in a browser already does;
  * on a server (no DOM) importing registers nothing and throws nothing. */
 export function define(): void;
@@ -74,6 +82,7 @@ declare global {
       'pt-five-seeds': Record<string, unknown>;
       'pt-voronoi': Record<string, unknown>;
       'pt-spectrum': Record<string, unknown>;
+      'pt-tiling': Record<string, unknown>;
     }
   }
   interface HTMLElementTagNameMap {
@@ -84,5 +93,6 @@ declare global {
     'pt-five-seeds': FiveSeeds;
     'pt-voronoi': Voronoi;
     'pt-spectrum': Spectrum;
+    'pt-tiling': Tiling;
   }
 }

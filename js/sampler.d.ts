@@ -31,6 +31,12 @@ export interface SamplerOptions {
   scheme?: 'classic' | 'dense';
   /** Reject classic candidates whose edge to the parent would cross an existing edge. */
   nonCrossing?: boolean;
+  /**
+   * Make the domain a torus: distances wrap across the edges, so the set tiles seamlessly when
+   * repeated every width and height. Width and height must each be at least 4 × radius. The
+   * non-crossing rule does not apply under wrap; an edge across a seam goes the short way round.
+   */
+  wrap?: boolean;
 }
 
 /**
@@ -69,7 +75,7 @@ export enum StepKind {
  * and change nothing.
  */
 export class Sampler {
-  /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`. */
+  /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false })`. */
   constructor(options: SamplerOptions);
   /** Release the wasm memory; idempotent. Any other use afterwards throws `Sampler was freed`. */
   free(): void;
@@ -143,6 +149,8 @@ export class Sampler {
   readonly scheme: 'classic' | 'dense';
   /** Whether crossing edges are rejected. */
   readonly nonCrossing: boolean;
+  /** Whether the domain is a torus (`wrap`). */
+  readonly wrap: boolean;
   /** Grid cell side, `radius / √2`. */
   readonly cellSize: number;
   /** Grid columns. */

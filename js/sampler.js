@@ -85,7 +85,9 @@ const seed = (v) => {
   if (typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= 2 ** 53) return BigInt(v);
   return fail('seed', SEED_RULE);
 };
-const OPTIONS = ['width', 'height', 'radius', 'tries', 'seed', 'scheme', 'nonCrossing'];
+/** Slots of the state block: src/wasm.rs `STATE_SLOTS.len()` (tests/web.rs checks it). */
+const SLOTS = 24;
+const OPTIONS = ['width', 'height', 'radius', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap'];
 /**
  * The options as data: a null-prototype copy of the object's own enumerable properties, so an
  * inherited `tries` (a polluted Object.prototype) is not the caller's word, a getter runs once,
@@ -112,10 +114,12 @@ const MESSAGES = [
   'radius must be a finite number from 1e-100 to 1e100',
   'tries must be an integer from 1 to 10000',
   'radius too small for this width and height: the grid would exceed its cap of cells of radius/sqrt(2) (8388608 by default)',
+  'wrap needs width and height of at least 4 x radius',
+  'wrap is not in this build: poisson-tree/slim leaves it out to stay small; import "poisson-tree" for it',
 ];
 
 /**
- * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false })`.
+ * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false })`.
  * Call `free()` when done with it (or use `using`): its memory lives in the wasm module.
  */
 export class Sampler {
@@ -144,10 +148,11 @@ export class Sampler {
     if (scheme !== 'classic' && scheme !== 'dense') fail('scheme', 'must be "classic" or "dense"');
     let nonCrossing = o.nonCrossing;
     nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
-    const code = wasm.pt_check(width, height, radius, tries);
+    const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
+    const code = wasm.pt_check(width, height, radius, tries, wrap);
     if (code) throw new Error(MESSAGES[code - 1]);
     // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-    this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing) || oom('a sampler of this width, height and radius');
+    this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing, wrap) || oom('a sampler of this width, height and radius');
     forgotten.register(this, this.#ptr, this);
   }
 
@@ -242,12 +247,14 @@ export class Sampler {
   get tries() { return this.#state()[17]; }
   get scheme() { return this.#state()[18] === 1 ? 'dense' : 'classic'; }
   get nonCrossing() { return this.#state()[19] === 1; }
+  /** Whether the domain is a torus (the `wrap` option): the set tiles every width and height. */
+  get wrap() { return this.#state()[23] === 1; }
   get cellSize() { return this.#state()[20]; }
   get gridCols() { return this.#state()[21]; }
   get gridRows() { return this.#state()[22]; }
 
   /** The state block (src/wasm.rs `state()`), refreshed: one wasm call per read. */
-  #state() { return view(Float64Array, this.#call('state') >>> 0, 23); }
+  #state() { return view(Float64Array, this.#call('state') >>> 0, SLOTS); }
 
   /**
    * `pt_<method>(ptr, ...args)`, or a clear error: once `free()` has run, or once the module

@@ -31,6 +31,11 @@ pub enum Error {
     TooManyCells(f64),
     /// [`Options::max_cells`](crate::Options::max_cells) is not in `1..=`[`CELL_LIMIT`](crate::CELL_LIMIT).
     MaxCells(u64),
+    /// [`Options::wrap`](crate::Options::wrap) on a domain narrower or shorter than `4 × radius`.
+    Wrap,
+    /// [`Options::wrap`](crate::Options::wrap) in a build without the `wrap` feature (the npm
+    /// package's `poisson-tree/slim`).
+    WrapNotBuilt,
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
     /// return it: a sampler takes all the memory it will ever need when it is built.
@@ -55,6 +60,10 @@ impl Error {
                 "radius too small for this width and height: the grid would exceed its cap of cells of radius/sqrt(2) (8388608 by default)"
             }
             Error::MaxCells(_) => "max_cells must be an integer from 1 to 4294967294",
+            Error::Wrap => "wrap needs width and height of at least 4 x radius",
+            Error::WrapNotBuilt => {
+                "wrap is not in this build: poisson-tree/slim leaves it out to stay small; import \"poisson-tree\" for it"
+            }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
             }
@@ -70,6 +79,7 @@ impl fmt::Display for Error {
             }
             Error::Tries(v) => write!(f, "{} (got {v})", self.message()),
             Error::MaxCells(v) => write!(f, "{} (got {v})", self.message()),
+            Error::Wrap | Error::WrapNotBuilt => f.write_str(self.message()),
             Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),
         }
     }

@@ -406,6 +406,47 @@ impl Grid {
         self.conflict_before(x, y, r2, positions, EMPTY)
     }
 
+    /// [`conflict_before`](Grid::conflict_before) on a torus `w × h`: the point closer than
+    /// `sqrt(r2)` to `(x, y)` (in bounds) directly or across an edge, lowest index first. Each
+    /// image of `(x, y)` within `r` of the domain is looked up around its cell, clamped to the
+    /// grid: 3 cells reach every point within `r` of an image up to `r` outside (module docs).
+    #[inline(never)]
+    pub(crate) fn conflict_wrapped(
+        &self,
+        (x, y): (f64, f64),
+        (w, h): (f64, f64),
+        r2: f64,
+        positions: &[f64],
+        end: u32,
+    ) -> Option<u32> {
+        let r = math::sqrt(r2);
+        // The images' shifts on one axis: none, and the period the way of a near edge.
+        let shifts = |v: f64, side: f64| {
+            let s = if v < r {
+                side
+            } else if v >= side - r {
+                -side
+            } else {
+                0.0
+            };
+            [0.0, s]
+        };
+        let (sx, sy) = (shifts(x, w), shifts(y, h));
+        let mut found: Option<u32> = None;
+        for (k, dx) in sx.into_iter().enumerate() {
+            for (l, dy) in sy.into_iter().enumerate() {
+                // A zero second shift is no image: each is looked up once.
+                if (k == 1 && dx == 0.0) || (l == 1 && dy == 0.0) {
+                    continue;
+                }
+                if let Some(j) = self.conflict_within(x + dx, y + dy, 3, r2, positions, end) {
+                    found = Some(found.map_or(j, |f| f.min(j)));
+                }
+            }
+        }
+        found
+    }
+
     /// [`conflict`](Grid::conflict) among the points with an index below `end` only: what the
     /// state held before a step added point `end` (for the trace's replay).
     pub(crate) fn conflict_before(
@@ -416,8 +457,23 @@ impl Grid {
         positions: &[f64],
         end: u32,
     ) -> Option<u32> {
+        self.conflict_within(x, y, 2, r2, positions, end)
+    }
+
+    /// [`conflict_before`](Grid::conflict_before) over the cells within `reach` of `(x, y)`'s
+    /// cell (clamped to the grid, so `(x, y)` may lie a little outside it).
+    #[inline(never)]
+    fn conflict_within(
+        &self,
+        x: f64,
+        y: f64,
+        reach: usize,
+        r2: f64,
+        positions: &[f64],
+        end: u32,
+    ) -> Option<u32> {
         let mut found = None;
-        self.find_near(x, y, 2, |j| {
+        self.find_near(x, y, reach, |j| {
             if j >= end {
                 return false;
             }

@@ -63,6 +63,8 @@ pub struct Options {
     pub(crate) non_crossing: bool,
     #[cfg_attr(feature = "serde", serde(default = "default_max_cells"))]
     pub(crate) max_cells: u64,
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(crate) wrap: bool,
 }
 
 #[cfg(feature = "serde")]
@@ -88,6 +90,7 @@ impl Options {
             scheme: Scheme::Classic,
             non_crossing: false,
             max_cells: MAX_CELLS,
+            wrap: false,
         }
     }
 
@@ -162,6 +165,33 @@ impl Options {
         self
     }
 
+    /// Make the domain a torus: distances are measured across the edges (a point near `x = 0`
+    /// is near one at `x = width`), candidates that leave one side come in at the other, and the
+    /// set tiles the plane seamlessly when repeated every `width` and `height`. Both schemes;
+    /// `width` and `height` must each be at least `4 × radius`. Edges are the shortest way
+    /// round (a parent and child across a seam are `[r, 2r)` apart through it), and the
+    /// non-crossing rule does not apply under wrap ([`Sampler::non_crossing`] reads false).
+    /// Needs the `wrap` feature (default); without it, [`Error::WrapNotBuilt`].
+    ///
+    /// ```
+    /// use poisson_tree::Options;
+    /// let mut s = Options::new(60.0, 40.0, 3.0).seed(4).wrap(true).build()?;
+    /// s.fill();
+    /// let p = s.positions();
+    /// // No two points closer than r, across the seams too.
+    /// let d = |a: usize, b: usize| {
+    ///     let dx = (p[2 * a] - p[2 * b]).abs().min(60.0 - (p[2 * a] - p[2 * b]).abs());
+    ///     let dy = (p[2 * a + 1] - p[2 * b + 1]).abs().min(40.0 - (p[2 * a + 1] - p[2 * b + 1]).abs());
+    ///     dx.hypot(dy)
+    /// };
+    /// assert!((0..s.len()).all(|a| (0..a).all(|b| d(a, b) >= 3.0)));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn wrap(mut self, on: bool) -> Options {
+        self.wrap = on;
+        self
+    }
+
     /// The whole set in one call: build, fill, and return the points as `[x, y]` pairs in a
     /// `Vec` the caller owns. The first point is placed at random (group 0); for seeds, groups
     /// or the tree, use [`build`](Options::build) and the [`Sampler`].
@@ -204,6 +234,13 @@ impl Options {
         }
         if self.max_cells == 0 || self.max_cells > CELL_LIMIT {
             return Err(Error::MaxCells(self.max_cells));
+        }
+        // Not `!(… >= …)`-style: width and height are already known finite and positive.
+        if self.wrap && !cfg!(feature = "wrap") {
+            return Err(Error::WrapNotBuilt);
+        }
+        if self.wrap && (self.width < 4.0 * self.radius || self.height < 4.0 * self.radius) {
+            return Err(Error::Wrap);
         }
         Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())
     }

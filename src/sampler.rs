@@ -111,6 +111,8 @@ pub struct Sampler {
     tries: u32,
     scheme: Scheme,
     non_crossing: bool,
+    /// The domain is a torus (see [`Options::wrap`]).
+    wrap: bool,
     rotation: Rotation,
     /// Direction table for candidates (4 KiB).
     compass: Compass,
@@ -224,7 +226,8 @@ impl Sampler {
             r2: o.radius * o.radius,
             tries: o.tries,
             scheme: o.scheme,
-            non_crossing: o.non_crossing && o.scheme == Scheme::Classic,
+            non_crossing: o.non_crossing && o.scheme == Scheme::Classic && !o.wrap,
+            wrap: o.wrap,
             rotation: Rotation::new(o.tries),
             compass: Compass::new(),
             grid,
@@ -314,9 +317,16 @@ impl Sampler {
         let margin = 2.5 * self.radius;
         let interior =
             px >= margin && px < self.width - margin && py >= margin && py < self.height - margin;
+        // On a torus, a step within 3.5r of an edge is a seam step: its candidates may wrap, or
+        // lie within r of an edge where neighbours across it count; each is tested the slow,
+        // exact way (`conflict_wrapped`). Farther in, a step is an ordinary one.
+        let seam = self.torus() && {
+            let m = 3.5 * self.radius;
+            !(px >= m && px < self.width - m && py >= m && py < self.height - m)
+        };
         let step = match self.scheme {
-            Scheme::Classic => self.step_classic(pick, parent, px, py, interior),
-            Scheme::Dense => self.step_dense(pick, parent, px, py, interior),
+            Scheme::Classic => self.step_classic(parent, (px, py), interior, seam),
+            Scheme::Dense => self.step_dense(pick, parent, (px, py), interior, seam),
         };
         match step {
             Step::Retired(_) => self.frontier.retire(pick),
@@ -343,13 +353,22 @@ impl Sampler {
 
     /// Classic Bridson: up to `k` candidates uniform by area in the annulus, then retire.
     #[inline(always)]
-    fn step_classic(&mut self, _pick: Pick, parent: u32, px: f64, py: f64, interior: bool) -> Step {
+    fn step_classic(
+        &mut self,
+        parent: u32,
+        (px, py): (f64, f64),
+        interior: bool,
+        seam: bool,
+    ) -> Step {
         let mut c = classic::Candidates::new(self.tries);
         while let Some((dx, dy)) = c.next(&self.compass, &mut self.rng, self.radius) {
-            let (x, y) = (px + dx, py + dy);
+            // On a seam step, brought into the domain, and then also tested across the edges
+            // (once it passed the fast test: rarely, and out of the hot closure's way).
+            let (x, y) = self.wrapped(px + dx, py + dy, seam);
             if self.fits((px, py), (x, y), interior, |s| {
                 s.grid.blocked(x, y, &s.positions)
-            }) {
+            }) && !(seam && self.seam_blocked(x, y))
+            {
                 let group = self.groups[parent as usize];
                 return Step::Accepted(self.push(x, y, parent, group, (0.0, 0.0)));
             }
@@ -360,7 +379,14 @@ impl Sampler {
     /// Dense: the point's walk of candidates (scheme/dense.rs), tested against the few points
     /// near it gathered once.
     #[inline(always)]
-    fn step_dense(&mut self, pick: Pick, parent: u32, px: f64, py: f64, interior: bool) -> Step {
+    fn step_dense(
+        &mut self,
+        pick: Pick,
+        parent: u32,
+        (px, py): (f64, f64),
+        interior: bool,
+        seam: bool,
+    ) -> Step {
         let h = self.frontier.heading(pick.slot);
         if h.spent < self.tries {
             // A point that can reject a candidate (r(1+ε) from p) lies within r(2+ε) of p, at
@@ -375,10 +401,14 @@ impl Sampler {
         while let Some((ox, oy)) = walk.current() {
             let (x, y) = (px + ox, py + oy);
             let near = &self.near;
-            if self.fits((px, py), (x, y), interior, |s| {
+            // The gathered points test the candidate where it is (off the domain, on a seam
+            // step); across the edges it is tested once it passed, and placed inside.
+            if self.fits((px, py), (x, y), interior || seam, |s| {
                 near.blocked(&s.grid, (ox, oy), (x, y), &s.positions, &mut hint)
-            }) {
+            }) && !(seam && self.seam_blocked(x, y))
+            {
                 let group = self.groups[parent as usize];
+                let (x, y) = self.wrapped(x, y, seam);
                 let child = self.push(x, y, parent, group, walk.u);
                 let next = walk.accepted(&self.compass, &mut self.rng);
                 self.frontier.set_heading(pick.slot, next);
@@ -415,16 +445,15 @@ impl Sampler {
         };
         let mut rng = start.rng.clone();
         let mut report = |x: f64, y: f64| {
+            // As the step saw it: on a torus, brought into the domain.
+            let (x, y) = self.wrapped(x, y, self.torus());
             if accepted == Some((x, y)) {
                 tracer.tried(x, y, Outcome::Accepted);
                 return true;
             }
             let outcome = if !self.in_bounds(x, y) {
                 Outcome::OutOfBounds
-            } else if let Some(j) =
-                self.grid
-                    .conflict_before(x, y, self.r2, &self.positions, before)
-            {
+            } else if let Some(j) = self.conflict(x, y, before) {
                 Outcome::TooClose(if T::DETAIL { j } else { NO_PARENT })
             } else if let Some(b) = self
                 .non_crossing
@@ -555,7 +584,7 @@ impl Sampler {
         if !self.in_bounds(x, y) {
             return Err(SeedError::OutOfBounds);
         }
-        if let Some(j) = self.grid.conflict(x, y, self.r2, &self.positions) {
+        if let Some(j) = self.conflict(x, y, EMPTY) {
             return Err(SeedError::TooClose(j));
         }
         self.frontier.forget_pick();
@@ -853,6 +882,68 @@ impl Sampler {
             + self.positions.capacity() * 8
             + (self.parents.capacity() + self.groups.capacity()) * 4
             + self.frontier.bytes()
+    }
+
+    /// On a torus (`on`), `(x, y)` brought into the domain from at most one period outside it;
+    /// otherwise as it is.
+    #[inline]
+    fn wrapped(&self, x: f64, y: f64, on: bool) -> (f64, f64) {
+        if on { self.folded(x, y) } else { (x, y) }
+    }
+
+    /// [`wrapped`](Sampler::wrapped)'s work, out of line: seam steps are few.
+    #[inline(never)]
+    fn folded(&self, x: f64, y: f64) -> (f64, f64) {
+        let fold = |v: f64, side: f64| {
+            if v < 0.0 {
+                // -tiny + side rounds to side itself: keep it inside.
+                below(v + side, side)
+            } else if v >= side {
+                v - side
+            } else {
+                v
+            }
+        };
+        (fold(x, self.width), fold(y, self.height))
+    }
+
+    /// A seam step's test: a point closer than `r` to `(x, y)` (up to one period outside the
+    /// domain) directly or across an edge.
+    #[cold]
+    #[inline(never)]
+    fn seam_blocked(&self, x: f64, y: f64) -> bool {
+        let (x, y) = self.folded(x, y);
+        self.conflict(x, y, EMPTY).is_some()
+    }
+
+    /// The lowest-indexed point below `end` closer than `r` to `(x, y)` (in bounds): across
+    /// the edges too on a torus. The exact, cold test: seeds, the trace, seam steps.
+    fn conflict(&self, x: f64, y: f64, end: u32) -> Option<u32> {
+        if self.torus() {
+            let side = (self.width, self.height);
+            self.grid
+                .conflict_wrapped((x, y), side, self.r2, &self.positions, end)
+        } else {
+            self.grid
+                .conflict_before(x, y, self.r2, &self.positions, end)
+        }
+    }
+
+    /// `wrap`, known false at compile time without the feature, so no torus code is built.
+    #[inline(always)]
+    fn torus(&self) -> bool {
+        cfg!(feature = "wrap") && self.wrap
+    }
+
+    /// Whether the domain is a torus ([`Options::wrap`]).
+    ///
+    /// ```
+    /// let s = poisson_tree::Options::new(40.0, 40.0, 2.0).wrap(true).build().unwrap();
+    /// assert!(s.wrap() && !s.non_crossing());
+    /// ```
+    #[must_use]
+    pub fn wrap(&self) -> bool {
+        self.wrap
     }
 
     #[inline]

@@ -51,7 +51,7 @@ const STATE: usize = STATE_SLOTS.len();
 /// The state block's slots, in the order `state()` writes them: the one table of them.
 /// `js/sampler.js` has the same list (`STATE`), which it reads the slots by, and
 /// `tests/web.rs` checks that the two are equal. `…At` are addresses in wasm memory.
-pub const STATE_SLOTS: [&str; 23] = [
+pub const STATE_SLOTS: [&str; 24] = [
     "length",
     "lastIndex",
     "isDone",
@@ -75,6 +75,7 @@ pub const STATE_SLOTS: [&str; 23] = [
     "cellSize",
     "gridCols",
     "gridRows",
+    "wrap",
 ];
 
 /// The most pixels one `nearestSpan` call computes.
@@ -97,11 +98,16 @@ pub fn last_asked() -> f64 {
 
 impl JsSampler {
     /// What the core says about these options: 0 fine, else the code of the [`Error`] (1
-    /// width, 2 height, 3 radius, 4 tries, 5 too many cells), whose message the wrapper
-    /// throws. Numbers only: nothing crosses as a `JsValue`, so the `.wasm` and the glue
-    /// carry no externref or string machinery.
-    pub fn check(width: f64, height: f64, radius: f64, tries: u32) -> u32 {
-        match Options::new(width, height, radius).tries(tries).check() {
+    /// width, 2 height, 3 radius, 4 tries, 5 too many cells, 6 wrap on too small a domain, 7
+    /// wrap in a build without it),
+    /// whose message the wrapper throws. Numbers only: nothing crosses as a `JsValue`, so the
+    /// `.wasm` and the glue carry no externref or string machinery.
+    pub fn check(width: f64, height: f64, radius: f64, tries: u32, wrap: bool) -> u32 {
+        match Options::new(width, height, radius)
+            .tries(tries)
+            .wrap(wrap)
+            .check()
+        {
             Ok(()) => 0,
             Err(Error::Width(_)) => 1,
             Err(Error::Height(_)) => 2,
@@ -109,7 +115,10 @@ impl JsSampler {
             Err(Error::Tries(_)) => 4,
             // MaxCells cannot come from JS (it has no max_cells option).
             Err(Error::TooManyCells(_) | Error::MaxCells(_)) => 5,
-            Err(Error::OutOfMemory(_)) => 6,
+            Err(Error::Wrap) => 6,
+            Err(Error::WrapNotBuilt) => 7,
+            // `check` allocates nothing, so this cannot come; the wrapper has no text for it.
+            Err(Error::OutOfMemory(_)) => 8,
         }
     }
 
@@ -224,6 +233,7 @@ impl JsSampler {
             s.cell_size(),
             cols as f64,
             rows as f64,
+            f64::from(u8::from(s.wrap())),
         ];
         self.state.as_ptr() as usize
     }
@@ -299,13 +309,13 @@ exports! {
 
 /// `JsSampler::check`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pt_check(width: f64, height: f64, radius: f64, tries: u32) -> u32 {
-    JsSampler::check(width, height, radius, tries)
+pub extern "C" fn pt_check(width: f64, height: f64, radius: f64, tries: u32, wrap: u32) -> u32 {
+    JsSampler::check(width, height, radius, tries, wrap != 0)
 }
 
 /// A sampler for options that passed `pt_check`: its address, or null when it does not fit in
 /// memory (`pt_last_asked` says how much it asked for). `scheme`: 0 classic, 1 dense;
-/// `non_crossing`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none
+/// `non_crossing` and `wrap`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none
 /// is given, so the `.wasm` needs no entropy import.
 #[unsafe(no_mangle)]
 pub extern "C" fn pt_create(
@@ -316,6 +326,7 @@ pub extern "C" fn pt_create(
     seed: u64,
     scheme: u32,
     non_crossing: u32,
+    wrap: u32,
 ) -> *mut JsSampler {
     boxed(|| {
         Options::new(width, height, radius)
@@ -326,6 +337,7 @@ pub extern "C" fn pt_create(
                 Scheme::Classic
             })
             .non_crossing(non_crossing != 0)
+            .wrap(wrap != 0)
             .build_seeded(seed)
     })
 }

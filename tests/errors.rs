@@ -75,6 +75,8 @@ fn the_js_module_carries_the_core_messages_in_code_order() {
         Error::Radius(0.0),
         Error::Tries(0),
         Error::TooManyCells(0.0),
+        Error::Wrap,
+        Error::WrapNotBuilt,
     ] {
         let quoted = format!("'{}'", e.message());
         let found = js[at..].find(&quoted);

@@ -17,8 +17,8 @@ fn raw(w: f64, h: f64, r: f64, seed: u64, scheme: u32) -> Box<Raw> {
 
 /// What `pt_create` made, owned here (dropped as `pt_free` would).
 fn made(w: f64, h: f64, r: f64, seed: u64, scheme: u32, non_crossing: u32) -> Box<Raw> {
-    assert_eq!(Raw::check(w, h, r, 30), 0);
-    let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, non_crossing);
+    assert_eq!(Raw::check(w, h, r, 30, false), 0);
+    let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, non_crossing, 0);
     assert!(!s.is_null(), "a small sampler fits");
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     unsafe { Box::from_raw(s) }
@@ -49,6 +49,17 @@ fn the_js_module_reads_each_slot_of_the_state_block_by_its_name() {
     let js = include_str!("../js/sampler.js");
     let slots = poisson_tree::wasm::STATE_SLOTS;
     let index = |s: &str| s.parse::<usize>().expect("a slot index");
+    // The block's length, which the wrapper's view of it takes (was a bare 23: a slot added in
+    // Rust read as undefined in JS).
+    let count = js
+        .split("const SLOTS = ")
+        .nth(1)
+        .expect("const SLOTS in js/sampler.js");
+    assert_eq!(
+        index(&count[..count.find(';').unwrap()]),
+        slots.len(),
+        "const SLOTS"
+    );
     let mut seen = std::collections::BTreeSet::new();
     for part in js.split("get ").skip(1) {
         let name = &part[..part.find('(').unwrap()];
@@ -88,7 +99,10 @@ fn the_js_module_reads_each_slot_of_the_state_block_by_its_name() {
     }
     // Every slot is read, each where its name says.
     assert_eq!(seen.len(), slots.len(), "slots read: {seen:?}");
-    assert!(js.contains(&format!("this.#call('state') >>> 0, {})", slots.len())));
+    assert!(
+        js.contains("this.#call('state') >>> 0, SLOTS)"),
+        "the state view takes SLOTS slots"
+    );
 }
 
 /// A copy of `n` values of `T` at `at` in wasm memory.
@@ -198,12 +212,14 @@ fn trace_reports_candidates() {
 
 #[wasm_bindgen_test]
 fn check_gives_each_error_its_code() {
-    assert_eq!(Raw::check(f64::NAN, 1.0, 1.0, 30), 1);
-    assert_eq!(Raw::check(1.0, 0.0, 1.0, 30), 2);
-    assert_eq!(Raw::check(1.0, 1.0, 1e300, 30), 3);
-    assert_eq!(Raw::check(1.0, 1.0, 1.0, 0), 4);
-    assert_eq!(Raw::check(7680.0, 4320.0, 2.0, 30), 5);
-    assert_eq!(Raw::check(3840.0, 2160.0, 2.0, 30), 0);
+    assert_eq!(Raw::check(f64::NAN, 1.0, 1.0, 30, false), 1);
+    assert_eq!(Raw::check(1.0, 0.0, 1.0, 30, false), 2);
+    assert_eq!(Raw::check(1.0, 1.0, 1e300, 30, false), 3);
+    assert_eq!(Raw::check(1.0, 1.0, 1.0, 0, false), 4);
+    assert_eq!(Raw::check(7680.0, 4320.0, 2.0, 30, false), 5);
+    assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, true), 6);
+    assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, false), 0);
+    assert_eq!(Raw::check(3840.0, 2160.0, 2.0, 30, false), 0);
 }
 
 #[wasm_bindgen_test]
@@ -264,7 +280,7 @@ fn determinism_hash_of_a_large_grid_equals_the_native_one() {
 #[wasm_bindgen_test]
 fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
     let (w, h, r, seed) = common::GOLDEN_NON_CROSSING;
-    assert_eq!(Raw::check(w, h, r, 30), 0);
+    assert_eq!(Raw::check(w, h, r, 30, false), 0);
     let mut s = made(w, h, r, seed, CLASSIC, 1);
     for (x, y, g) in common::GOLDEN_NON_CROSSING_SEEDS {
         assert!(s.add_seed(x, y, g, poisson_tree::NO_PARENT) >= 0.0);
@@ -272,4 +288,28 @@ fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
     s.fill();
     let (p, q, g) = snapshot(&mut s);
     assert_eq!(common::hash(&p, &q, &g), common::GOLDEN_NON_CROSSING_HASH);
+}
+
+/// A torus in wasm is the same torus as natively: the same points for the same seed.
+#[wasm_bindgen_test]
+fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
+    assert_eq!(Raw::check(123.4, 77.7, 2.9, 30, true), 0);
+    let s = poisson_tree::wasm::pt_create(123.4, 77.7, 2.9, 30, 11, DENSE, 0, 1);
+    assert!(!s.is_null());
+    // SAFETY: a live sampler from pt_create, owned by nobody else.
+    let mut s = unsafe { Box::from_raw(s) };
+    s.fill();
+    let (pos, parents, groups) = snapshot(&mut s);
+    let mut native = poisson_tree::Options::new(123.4, 77.7, 2.9)
+        .seed(11)
+        .scheme(poisson_tree::Scheme::Dense)
+        .wrap(true)
+        .build()
+        .unwrap();
+    native.fill();
+    common::validate(&native);
+    assert_eq!(
+        common::hash(&pos, &parents, &groups),
+        common::hash(native.positions(), native.parents(), native.groups())
+    );
 }

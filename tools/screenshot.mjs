@@ -20,7 +20,7 @@ try {
   await page.screenshot({ path: 'docs/hero.png' });
 
   const ex = await open(env, 'explain.html', { viewport: { width: 1000, height: 900 } });
-  for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum']) {
+  for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling']) {
     const el = ex.page.locator(name);
     await el.scrollIntoViewIfNeeded();
     await ex.page.waitForFunction((n) => document.querySelector(n)?.size.w > 0 && document.querySelector(n).Sampler, name);

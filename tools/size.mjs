@@ -8,8 +8,8 @@ const rows = [
   ['poisson-tree', ['index.js'], 16384, 'the sampler, wasm inlined (zero configuration)'],
   ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], 12288, 'the sampler, the .wasm fetched beside it'],
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
-  // Seven figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
-  ['poisson-tree/explain', ['explain.js', 'index.js'], 26624, 'the seven figures, with the sampler'],
+  // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
+  ['poisson-tree/explain', ['explain.js', 'index.js'], 26624, 'the eight figures, with the sampler'],
 ];
 let over = 0;
 for (const [name, files, budget, what] of rows) {

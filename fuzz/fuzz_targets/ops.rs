@@ -37,6 +37,7 @@ struct Input {
     seed: u64,
     dense: bool,
     non_crossing: bool,
+    wrap: bool,
     ops: Vec<Op>,
 }
 
@@ -67,6 +68,7 @@ fuzz_target!(|input: Input| {
         .seed(input.seed)
         .scheme(scheme)
         .non_crossing(input.non_crossing)
+        .wrap(input.wrap)
         .build();
     let Ok(mut s) = built else { return };
     // Keep each run short: fill only small grids (a saturated large grid is not a bug, just slow).

@@ -8,9 +8,10 @@ import { BridsonSteps } from './bridson-steps.js';
 import { FiveSeeds } from './five-seeds.js';
 import { Voronoi } from './voronoi.js';
 import { Spectrum } from './spectrum.js';
+import { Tiling } from './tiling.js';
 
 /** The explainer's tags and classes. */
 export const EXPLAINERS = [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-grid-cell', GridCell], ['pt-bridson-steps', BridsonSteps],
-  ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum]];
+  ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum], ['pt-tiling', Tiling]];
 for (const [name, cls] of EXPLAINERS) define(name, cls);
-export { RandomVsPoisson, DartThrowing, GridCell, BridsonSteps, FiveSeeds, Voronoi, Spectrum };
+export { RandomVsPoisson, DartThrowing, GridCell, BridsonSteps, FiveSeeds, Voronoi, Spectrum, Tiling };

@@ -8,7 +8,7 @@ let env;
 before(async () => (env = await start()));
 after(async () => env?.close());
 
-const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum'];
+const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling'];
 const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
 const inked = (page, name) => on(page, name, `
   const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -193,6 +193,7 @@ const STATE = {
   'pt-five-seeds': 'return el.sampler.length',
   'pt-voronoi': 'return el.panels[0].n',
   'pt-spectrum': 'return el.curves?.poisson.join()',
+  'pt-tiling': 'return el.tooClose',
 };
 
 test('every figure keeps its state through a resize, phone to desktop and back, and draws at the new size (was: any layout change restarted it)', async () => {
@@ -337,6 +338,19 @@ test('the five-seed figure plants from the keyboard: focus it, Enter or Space pl
   for (const key of ['Enter', ' ']) await page.keyboard.press(key);
   const got = await on(page, name, 'return { colours: el.colours, groups: new Set(el.sampler.groups).size, n: el.sampler.length, focused: el.shadowRoot.activeElement === el.canvas }');
   assert.ok(got.focused && got.colours === 2 && got.groups === 2 && got.n >= 6, JSON.stringify(got));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the tiling figure: with wrap the 3×3 tiling has no pair closer than r; with wrap off it has some, across the seams', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-tiling';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  assert.equal(await on(page, name, 'return el.wrap && el.tooClose'), 0);
+  await page.locator(`${name} button`, { hasText: 'Wrap: on' }).click();
+  const off = await on(page, name, 'return { wrap: el.wrap, close: el.tooClose, pressed: el.wrapButton.getAttribute("aria-pressed") }');
+  assert.ok(!off.wrap && off.close > 0 && off.pressed === 'false', JSON.stringify(off));
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -136,7 +136,7 @@ test('every element renders or degrades quietly at any size, past the canvas lim
     body: `<!doctype html><meta charset="utf-8"><body>
 <script type="module" src="/js/poisson-tree.js"></script><script type="module" src="/js/explain.js"></script>`,
   });
-  const tags = ['poisson-tree', 'pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum'];
+  const tags = ['poisson-tree', 'pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling'];
   const sizes = [[0, 0], [1, 1], [8, 400], [400, 60], [4000, 3000], [70000, 50]];
   const seen = await page.evaluate(async ({ tags, sizes }) => {
     const out = [];

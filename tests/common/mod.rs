@@ -58,7 +58,12 @@ pub fn validate(s: &Sampler) {
             let p = p as usize;
             assert!(p < i, "point {i} has parent {p}, not an earlier point");
             let (px, py) = xy(p);
-            let d = ((x - px).powi(2) + (y - py).powi(2)).sqrt();
+            // On a torus the edge goes the shortest way round.
+            let (mut dx, mut dy) = ((x - px).abs(), (y - py).abs());
+            if s.wrap() {
+                (dx, dy) = (dx.min(w - dx), dy.min(h - dy));
+            }
+            let d = (dx * dx + dy * dy).sqrt();
             assert!(
                 d >= r * (1.0 - 1e-12) && d < 2.0 * r,
                 "point {i} is {d} from its parent (r = {r})"
@@ -78,8 +83,21 @@ pub fn validate(s: &Sampler) {
         seen[a] = true;
     }
 
-    for (i, j) in close_pairs(pos, r) {
-        let (a, b) = (xy(i), xy(j));
+    // On a torus, the set tiled 3×3: every pair across a seam is a pair in the tiling.
+    let tiled: Vec<f64> = if s.wrap() {
+        (0..9)
+            .flat_map(|t| {
+                let (ox, oy) = ((t % 3) as f64 * w, (t / 3) as f64 * h);
+                pos.chunks_exact(2)
+                    .flat_map(move |p| [p[0] + ox, p[1] + oy])
+            })
+            .collect()
+    } else {
+        pos.to_vec()
+    };
+    let at = |i: usize| (tiled[2 * i], tiled[2 * i + 1]);
+    for (i, j) in close_pairs(&tiled, r) {
+        let (a, b) = (at(i), at(j));
         let d2 = (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2);
         assert!(
             d2 >= r * r,
@@ -88,7 +106,8 @@ pub fn validate(s: &Sampler) {
         );
     }
 
-    if s.non_crossing() || s.scheme() == Scheme::Dense {
+    // Under wrap nothing promises planarity in the plane (edges cross the seams).
+    if (s.non_crossing() || s.scheme() == Scheme::Dense) && !s.wrap() {
         if let Some((e, f)) = crossing_edges(pos, parents, 2.0 * r) {
             panic!("edges ending at {e} and {f} cross");
         }

@@ -35,6 +35,19 @@ test('await init() in node, from either entry, loads the module (was: "fetch fai
   }
 });
 
+test('wrap: in poisson-tree (the inlined wasm has it); poisson-tree/slim leaves it out and says which entry has it', () => {
+  const out = {};
+  for (const entry of ['index.js', 'slim.js']) {
+    const url = new URL(`../../js/${entry}`, import.meta.url).href;
+    out[entry] = execFileSync(process.execPath, ['--input-type=module', '-e', `
+      const { Sampler } = await import(${JSON.stringify(url)});
+      try { const s = new Sampler({ width: 100, height: 100, radius: 5, seed: 1, wrap: true }); console.log(s.wrap, s.fill()); }
+      catch (e) { console.log('threw', e.message); }`], { encoding: 'utf8' }).trim();
+  }
+  assert.match(out['index.js'], /^true \d{3}$/);
+  assert.equal(out['slim.js'], 'threw wrap is not in this build: poisson-tree/slim leaves it out to stay small; import "poisson-tree" for it');
+});
+
 test('initSync() without bytes: the entry\'s own (was: "Argument 0 must be a buffer source")', () => {
   const wasm = initSync();
   assert.ok(wasm.memory instanceof WebAssembly.Memory);
@@ -46,7 +59,7 @@ const wasm = initSync({ module: bytes });
 
 test('a misspelt option throws and names it (was: silently ignored)', () => {
   for (const bad of ['radious', 'mode', 'nonCrosing', 'Width', 'k']) {
-    assert.throws(() => new Sampler({ ...ok, [bad]: 1 }), { name: 'Error', message: new RegExp(`has no option "${bad}"; the options are width, height, radius, tries, seed, scheme, nonCrossing`) });
+    assert.throws(() => new Sampler({ ...ok, [bad]: 1 }), { name: 'Error', message: new RegExp(`has no option "${bad}"; the options are width, height, radius, tries, seed, scheme, nonCrossing, wrap`) });
   }
   // Every known option together is fine.
   new Sampler({ ...ok, tries: 5, scheme: 'dense', nonCrossing: false }).free();

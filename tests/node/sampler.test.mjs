@@ -178,3 +178,26 @@ test('every export js/sampler.js calls exists in the .wasm (was: resized() calle
   const missing = [...names].filter((n) => typeof wasm[n] !== 'function');
   assert.deepEqual(missing, []);
 });
+
+test('wrap: a torus whose set tiles (validate checks across the seams), both schemes, seeds and groups', async () => {
+  const { validate } = await import('./validate.mjs');
+  for (const scheme of ['classic', 'dense']) {
+    const s = new Sampler({ width: 123.4, height: 77.7, radius: 4, seed: 3, scheme, wrap: true });
+    assert.equal(s.wrap, true);
+    assert.equal(s.addSeed(1, 1, 1).placed, true);
+    assert.equal(s.addSeed(122.9, 77.2, 2).placed, false, 'too close across the corner');
+    s.fill();
+    validate(s);
+    // Some edge grows across a seam: parent and child more than 2r apart as stored.
+    const P = s.positions, par = s.parents;
+    assert.ok([...par].some((p, i) => p >= 0 && Math.hypot(P[2 * i] - P[2 * p], P[2 * i + 1] - P[2 * p + 1]) > 8), scheme);
+    s.free();
+  }
+  // Without wrap the same set has pairs closer than r through the seams: the check is real.
+  const plain = new Sampler({ width: 123.4, height: 77.7, radius: 4, seed: 3 });
+  plain.fill();
+  assert.throws(() => validate({ positions: plain.positions, parents: plain.parents, groups: plain.groups, length: plain.length, radius: 4, width: 123.4, height: 77.7, wrap: true }), /closer than r|edge/);
+  plain.free();
+  assert.throws(() => new Sampler({ width: 10, height: 40, radius: 3, wrap: true }), { message: 'wrap needs width and height of at least 4 x radius' });
+  assert.throws(() => new Sampler({ width: 40, height: 40, radius: 3, wrap: 1 }), { message: /wrap must be true or false/ });
+});

@@ -1,24 +1,28 @@
 // The invariants every JS test checks on a sampler, the same as tests/common/mod.rs's
 // `validate()` (written from the arrays, independently of the crate): bounds, parents before
-// children, edges in [r, 2r), groups inherited, and no two points closer than r.
+// children, edges in [r, 2r), groups inherited, and no two points closer than r. On a torus
+// (`wrap`), distances are measured the short way round: the set tiled 3×3 keeps r everywhere.
 import assert from 'node:assert/strict';
 
 /** The same invariants as tests/common/mod.rs, from the typed arrays. */
 export function validate(s) {
-  const P = s.positions, par = s.parents, g = s.groups, n = s.length, r = s.radius;
+  const P = s.positions, par = s.parents, g = s.groups, n = s.length, r = s.radius, w = s.width, h = s.height;
+  // The distance between two points: straight, or on a torus the least over the 3×3 tiling.
+  const apart = (i, j) => {
+    let dx = Math.abs(P[2 * i] - P[2 * j]), dy = Math.abs(P[2 * i + 1] - P[2 * j + 1]);
+    if (s.wrap) { dx = Math.min(dx, w - dx); dy = Math.min(dy, h - dy); }
+    return Math.hypot(dx, dy);
+  };
   assert.equal(P.length, 2 * n);
   for (let i = 0; i < n; i++) {
-    assert.ok(P[2 * i] >= 0 && P[2 * i] < s.width && P[2 * i + 1] >= 0 && P[2 * i + 1] < s.height);
+    assert.ok(P[2 * i] >= 0 && P[2 * i] < w && P[2 * i + 1] >= 0 && P[2 * i + 1] < h);
     const p = par[i];
     if (p >= 0) {
       assert.ok(p < i);
-      const d = Math.hypot(P[2 * i] - P[2 * p], P[2 * i + 1] - P[2 * p + 1]);
+      const d = apart(i, p);
       assert.ok(d >= r && d < 2 * r, `edge ${p}->${i} is ${d}`);
       assert.equal(g[i], g[p]);
     }
-    for (let j = i + 1; j < n; j++) {
-      const d2 = (P[2 * i] - P[2 * j]) ** 2 + (P[2 * i + 1] - P[2 * j + 1]) ** 2;
-      if (d2 < r * r) assert.fail(`points ${i} and ${j} closer than r`);
-    }
+    for (let j = i + 1; j < n; j++) if (apart(i, j) < r) assert.fail(`points ${i} and ${j} closer than r`);
   }
 }

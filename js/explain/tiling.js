@@ -1,0 +1,87 @@
+import { CanvasElement } from '../core/canvas-element.js';
+import { drawPoints, label, legend } from '../core/draw.js';
+import { BG, INK, PALETTE } from '../core/theme.js';
+import { voronoi } from './maths.js';
+
+const SEAM = '#feca57';
+
+/**
+ * 8. A texture that tiles: one Poisson-disc tile made on a torus (`wrap: true`), repeated 3×3,
+ * with the Voronoi cells of the repeated points. With wrap off, the same tiling shows its
+ * seams: points closer than r across them (marked) and gaps along them.
+ */
+export class Tiling extends CanvasElement {
+  static label = 'One square tile of Poisson-disc points repeated three by three, with the Voronoi cells of all the points. Made on a torus, the tiles join without seams; with wrap off, pairs of points too close together appear along the tile borders.';
+  /** Whether the tile is made on a torus; and pairs closer than r across its seams, as drawn. */
+  wrap = true;
+  tooClose = 0;
+  #roll = 1;
+  #tile = null;
+  constructor() {
+    super();
+    this.wrapButton = this.button('Wrap: on', () => { this.wrap = !this.wrap; this.restart(); });
+    this.button('Re-roll', () => { this.#roll++; this.restart(); });
+  }
+  layout() {
+    const { w, h } = this.size, side = Math.floor(Math.min(w, h) / 3), r = Math.max(6, side / 9);
+    const s = new this.Sampler({ width: side, height: side, radius: r, seed: this.#roll, wrap: this.wrap });
+    s.fill();
+    const one = s.positions, n = s.length;
+    s.free();
+    // The tile repeated 3×3; the cells of the middle tile are those of a seamless texture.
+    const xy = new Float64Array(18 * n);
+    for (let t = 0; t < 9; t++) for (let i = 0; i < n; i++) {
+      xy[2 * (t * n + i)] = one[2 * i] + (t % 3) * side;
+      xy[2 * (t * n + i) + 1] = one[2 * i + 1] + Math.floor(t / 3) * side;
+    }
+    // Pairs closer than r: only across seams can there be any.
+    const close = [];
+    for (let i = 0; i < 9 * n; i++) for (let j = i + 1; j < 9 * n; j++) {
+      if ((xy[2 * i] - xy[2 * j]) ** 2 + (xy[2 * i + 1] - xy[2 * j + 1]) ** 2 < r * r) close.push(i, j);
+    }
+    this.tooClose = close.length / 2;
+    this.#tile = { side, r, n, xy, close, cells: voronoi(xy, 9 * n, 3 * side, 3 * side).cells };
+    this.wrapButton.textContent = `Wrap: ${this.wrap ? 'on' : 'off'}`;
+    this.wrapButton.setAttribute('aria-pressed', String(this.wrap));
+    this.say(this.wrap ? `One tile of ${n} points made with wrap: true, repeated 3×3. No two points anywhere are closer than r = ${r.toFixed(1)} px, across the seams too.`
+      : `The same tile made without wrap: ${this.tooClose} pairs closer than r across the seams (circled), and gaps where the edges did not know about each other.`);
+  }
+  draw() {
+    const ctx = this.ctx, { side, n, xy, close, cells } = this.#tile, { w, h } = this.size;
+    this.clear();
+    ctx.save();
+    ctx.translate(Math.round((w - 3 * side) / 2), Math.round((h - 3 * side) / 2));
+    cells.forEach((c, k) => {
+      ctx.fillStyle = PALETTE[(k % n) % PALETTE.length] + '55';
+      ctx.beginPath();
+      ctx.moveTo(c[0], c[1]);
+      for (let v = 2; v < c.length; v += 2) ctx.lineTo(c[v], c[v + 1]);
+      ctx.closePath();
+      ctx.fill();
+      ctx.strokeStyle = BG;
+      ctx.stroke();
+    });
+    drawPoints(ctx, xy, 0, 9 * n, INK, 1.8);
+    ctx.strokeStyle = SEAM;
+    ctx.setLineDash([5, 4]);
+    for (let k = 1; k < 3; k++) {
+      ctx.beginPath();
+      ctx.moveTo(k * side, 0); ctx.lineTo(k * side, 3 * side);
+      ctx.moveTo(0, k * side); ctx.lineTo(3 * side, k * side);
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    ctx.strokeStyle = '#ff6b6b';
+    ctx.lineWidth = 2;
+    for (let q = 0; q < close.length; q += 2) {
+      const [i, j] = [close[q], close[q + 1]];
+      ctx.beginPath();
+      ctx.arc((xy[2 * i] + xy[2 * j]) / 2, (xy[2 * i + 1] + xy[2 * j + 1]) / 2, 7, 0, Math.PI * 2);
+      ctx.stroke();
+    }
+    ctx.lineWidth = 1;
+    ctx.restore();
+    legend(ctx, [[SEAM, 'tile borders', 'line'], ['#ff6b6b', `closer than r: ${this.tooClose}`, 'ring']], 4, 4, Math.min(w - 8, 320));
+    if (!this.wrap) label(ctx, 'wrap off', w - 8, h - 8, '#ff6b6b', 'right');
+  }
+}
