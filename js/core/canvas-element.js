@@ -62,7 +62,10 @@ export class CanvasElement extends Base {
       frame: (dt, now) => this.#guard(() => this.frame(dt, now)),
       wants: () => this.#animating,
       gone: () => this.dispose?.(),
-    });
+      // At most 2× for the figures: on a 3× phone, rastering several full-width figures at 3×
+      // while scrolling past them made long tasks of 51 to 80 ms (bench/figures.mjs,
+      // bench/long.mjs); at 2× none, and their lines stay crisp. The hero keeps 3×.
+    }, 2);
   }
 
   get reduced() {

@@ -27,17 +27,20 @@ export class Surface {
   #last = 0;
   #onScreen = true;
   #offs = [];
+  #maxScale;
 
   /**
    * `host`: the element; `canvas`: the canvas it draws on; `box`: the element whose size the
    * canvas takes (the host itself, or the canvas where controls share the host);
-   * `on`: { resize(changed), frame(dt, now), wants(), gone() }.
+   * `on`: { resize(changed), frame(dt, now), wants(), gone() }; `maxScale`: the highest
+   * backing scale used, whatever devicePixelRatio is.
    */
-  constructor(host, canvas, box, on) {
+  constructor(host, canvas, box, on, maxScale = 3) {
     this.#host = host;
     this.#canvas = canvas;
     this.#box = box;
     this.#on = on;
+    this.#maxScale = maxScale;
   }
 
   /** Start observing (from connectedCallback). */
@@ -78,7 +81,7 @@ export class Surface {
     const r = this.#box.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) return false;
     const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
-    const dpr = backingScale(this.#host, w, h, devicePixelRatio);
+    const dpr = backingScale(this.#host, w, h, Math.min(this.#maxScale, devicePixelRatio));
     if (!force && w === this.w && h === this.h && dpr === this.dpr) return false;
     Object.assign(this, { w, h, dpr });
     this.#canvas.width = Math.round(w * dpr);

@@ -69,11 +69,10 @@ export class Voronoi extends CanvasElement {
     for (const p of this.panels) {
       const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
       p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
+      // No clip: the cells are cut to the panel already (a clip here cost Chromium one long
+      // task of 50 to 80 ms when the figure came into view on a phone, bench/long.mjs).
       ctx.save();
       ctx.translate(p.x0, 0);
-      ctx.beginPath();
-      ctx.rect(0, 0, p.pw, p.ph);
-      ctx.clip();
       byColour.forEach((ids, k) => {
         if (!ids.length) return;
         ctx.fillStyle = COLOURS[k];

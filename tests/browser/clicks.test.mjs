@@ -13,7 +13,8 @@ async function hero(name, attrs, options = {}) {
   const o = await open(env, name, { body: BODY, ...options });
   await o.page.evaluate((attrs) => {
     const el = document.createElement('poisson-tree');
-    Object.assign(el.style, { width: '600px', height: '360px' });
+    // The width of the viewport up to 600 px: the same element on a phone and a desktop.
+    Object.assign(el.style, { width: 'min(600px, 100vw)', height: '360px' });
     for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
     document.body.style.margin = '0';
     document.body.append(el);
@@ -23,46 +24,57 @@ async function hero(name, attrs, options = {}) {
   return o;
 }
 
-test('reduced motion: a click plants the clicked colour (was: regrown in the first colour, the cross rejected)', async () => {
-  const { page, context, problems } = await hero('clicks-reduced.html', { seed: '2' }, { reducedMotion: 'reduce' });
-  assert.equal(await page.evaluate(() => el.state), 'saturated');
-  await page.mouse.click(300, 180);
-  const got = await page.evaluate(() => {
-    const g = [...el.sampler.groups];
-    return { state: el.state, n: g.length, groups: [...new Set(g)], seedsAt0: el.sampler.parents[0] };
-  });
-  assert.equal(got.state, 'saturated', 'finished at once');
-  assert.ok(got.n > 500);
-  assert.equal(got.groups.length, 1, 'one region: the click');
-  assert.ok(got.groups[0] >= 1, `the click's group, not the automatic seed's 0 (${got.groups})`);
-  assert.deepEqual(problems, []);
-  await context.close();
-});
+/** A real click (desktop) or tap (phone) at (x, y) in the page. */
+const press = (page, phone, x, y) => (phone ? page.touchscreen.tap(x, y) : page.mouse.click(x, y));
 
-test('a click on grown canvas shows a ring and uses no colour (was: nothing happened)', async () => {
-  const { page, context, problems } = await hero('clicks-grown.html', { seed: '5', speed: '4000' });
-  // Paused in the same task that sees 800 points: still growing, not yet saturated (a click on a
-  // saturated canvas starts a fresh one, which is another test; under load a separate pause
-  // had come after saturation).
-  await page.waitForFunction(() => el.sampler.length > 800 && (el.pause(), true), null, { timeout: 15000 });
-  assert.equal(await page.evaluate(() => el.state), 'growing');
-  const got = await page.evaluate(() => {
-    // The first seed's spot: long since packed.
-    const [x, y] = el.sampler.positions;
-    const placed = el.addSeeds(x, y);
-    const ring = el.shadowRoot.querySelector('[part=ring]');
-    const next = el.addSeeds(598, 2) > 0 ? el.sampler.groups[el.sampler.length - 1] : null;
-    return { placed, ring: !!ring, animating: ring?.getAnimations().length, colour: ring && getComputedStyle(ring).borderTopColor, next };
+for (const phone of [false, true]) {
+  const at = phone ? 'on a 390×844 phone (tap)' : 'at 960×540 (click)';
+
+  test(`reduced motion: a click plants the clicked colour ${at} (was: regrown in the first colour, the cross rejected)`, async () => {
+    const { page, context, problems } = await hero('clicks-reduced.html', { seed: '2' }, { reducedMotion: 'reduce', phone });
+    assert.equal(await page.evaluate(() => el.state), 'saturated');
+    const box = await page.locator('poisson-tree').boundingBox();
+    await press(page, phone, box.x + box.width / 2, box.y + box.height / 2);
+    const got = await page.evaluate(() => {
+      const g = [...el.sampler.groups];
+      return { state: el.state, n: g.length, groups: [...new Set(g)], seedsAt0: el.sampler.parents[0] };
+    });
+    assert.equal(got.state, 'saturated', 'finished at once');
+    assert.ok(got.n > 300, `${got.n} points`);
+    assert.equal(got.groups.length, 1, 'one region: the click');
+    assert.ok(got.groups[0] >= 1, `the click's group, not the automatic seed's 0 (${got.groups})`);
+    assert.deepEqual(problems, []);
+    await context.close();
   });
-  assert.equal(got.placed, 0);
-  assert.ok(got.ring && got.animating === 1, 'a ring, animating');
-  assert.match(got.colour, /^rgb/);
-  // The failed click took no group: the next one that lands is group 1 or the next free colour.
-  if (got.next !== null) assert.ok(got.next >= 1 && got.next <= 7, `next group ${got.next}`);
-  await page.waitForFunction(() => el.shadowRoot.querySelectorAll('[part=ring]').length === 0, null, { timeout: 10000 });
-  assert.deepEqual(problems, []);
-  await context.close();
-});
+
+  test(`a click on grown canvas shows a ring and uses no colour ${at} (was: nothing happened)`, async () => {
+    const { page, context, problems } = await hero('clicks-grown.html', { seed: '5', speed: '4000' }, { phone });
+    // Paused in the same task that sees 500 points: still growing, not yet saturated (a click on
+    // a saturated canvas starts a fresh one, which is another test; under load a separate pause
+    // had come after saturation).
+    await page.waitForFunction(() => el.sampler.length > 500 && (el.pause(), true), null, { timeout: 15000 });
+    assert.equal(await page.evaluate(() => el.state), 'growing');
+    // A real click on the first seed's spot, long since packed.
+    const [x, y] = await page.evaluate(() => { const r = el.getBoundingClientRect(), p = el.sampler.positions; return [r.left + p[0], r.top + p[1]]; });
+    const before = await page.evaluate(() => ({ n: el.sampler.length, groups: [...new Set(el.sampler.groups)] }));
+    await press(page, phone, x, y);
+    const got = await page.evaluate(() => {
+      const ring = el.shadowRoot.querySelector('[part=ring]'), n = el.sampler.length;
+      const w = el.getBoundingClientRect().width;
+      const next = el.addSeeds(w - 2, 2) > 0 ? el.sampler.groups[el.sampler.length - 1] : null;
+      return { n, ring: !!ring, animating: ring?.getAnimations().length, colour: ring && getComputedStyle(ring).borderTopColor, next };
+    });
+    assert.equal(got.n, before.n, 'the click placed nothing');
+    assert.ok(got.ring && got.animating === 1, 'a ring, animating');
+    assert.match(got.colour, /^rgb/);
+    // The failed click took no group: the next one that lands is group 1 or the next free colour.
+    assert.deepEqual(before.groups, [0]);
+    if (got.next !== null) assert.ok(got.next >= 1 && got.next <= 7, `next group ${got.next}`);
+    await page.waitForFunction(() => el.shadowRoot.querySelectorAll('[part=ring]').length === 0, null, { timeout: 10000 });
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}
 
 test('a new colour differs from the colours near the click (was: the palette cycled, neighbours could match)', async () => {
   // Three colours: plain cycling would soon give a click the colour of a region beside it.

@@ -222,7 +222,7 @@ test('every figure keeps its state through a resize, phone to desktop and back, 
     const same = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).every((e, i) => [e.sampler, e.panels, e.curves, e.bridson].every((o, k) => o === window.__kept[i][k])));
     assert.ok(same, `at ${width}×${height}: a figure rebuilt its state`);
     // Drawn at the new size: each backing store follows its canvas box.
-    const sizes = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).map((e) => { const c = e.shadowRoot.querySelector('canvas'), r = c.getBoundingClientRect(); return [e.localName, Math.abs(c.width - Math.round(r.width) * devicePixelRatio) <= 3]; }));
+    const sizes = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).map((e) => { const c = e.shadowRoot.querySelector('canvas'), r = c.getBoundingClientRect(); return [e.localName, Math.abs(c.width - Math.round(r.width) * Math.min(2, devicePixelRatio)) <= 3]; }));
     assert.ok(sizes.every(([, ok]) => ok), JSON.stringify(sizes));
   }
   assert.deepEqual(problems, []);
