@@ -202,12 +202,13 @@ impl Sampler {
         // rounded to 8 bytes, as src/heap.rs does), so a freed sampler's hole fits the next one of
         // its size: an estimate with slack would not fit, and memory would grow instead.
         let r8 = |bytes: usize| bytes.saturating_add(7) & !7;
+        let [active, headings] = Frontier::bytes_for(most, dense);
         let need = [
             r8(4 * cells) + 2 * r8(cells * size_of::<f32>()),
             r8(most.saturating_mul(2 * size_of::<f64>())),
             2 * r8(most.saturating_mul(size_of::<u32>())),
-            r8(Frontier::bytes_for(most, dense)[0]),
-            r8(Frontier::bytes_for(most, dense)[1]),
+            r8(active),
+            r8(headings),
             r8(256 * size_of::<[f64; 2]>()),
             r8(size_of::<Near>()),
         ]

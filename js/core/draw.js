@@ -94,6 +94,21 @@ export function label(ctx, text, x, y, colour = INK, align = 'left', size = 13) 
   ctx.textAlign = 'left';
 }
 
+/** A panel's title on a dark backing, at the panel's top-left `(x, 0)`, at most `width` wide. */
+export function title(ctx, text, x, width) {
+  ctx.font = '13px system-ui, sans-serif';
+  ctx.fillStyle = 'rgba(13, 17, 23, 0.85)';
+  ctx.fillRect(x, 0, Math.min(width, ctx.measureText(text).width + 12), 22);
+  label(ctx, text, x + 6, 16);
+}
+
+/** Add a flat polygon `[x0, y0, x1, y1, ...]` to the current path, closed. */
+export function polygon(ctx, c) {
+  ctx.moveTo(c[0], c[1]);
+  for (let v = 2; v < c.length; v += 2) ctx.lineTo(c[v], c[v + 1]);
+  ctx.closePath();
+}
+
 /**
  * A legend inside a figure: entries `[colour, text, mark]` (mark: 'dot', 'ring', 'line' or
  * 'box'), laid left to right from (x, y) and wrapped within `width`, on a dark backing so it

@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawPoints, label } from '../core/draw.js';
+import { drawPoints, title } from '../core/draw.js';
 import { DIM, INK } from '../core/theme.js';
 import { mulberry32 } from './maths.js';
 
@@ -37,11 +37,7 @@ export class RandomVsPoisson extends CanvasElement {
     ctx.translate(w / 2 + 4, 0);
     drawPoints(ctx, poisson, 0, n, INK, 1.6);
     ctx.restore();
-    for (const [text, x] of [['random: white noise', 0], ['Poisson disc: blue noise', w / 2 + 4]]) {
-      ctx.font = '13px system-ui, sans-serif';
-      ctx.fillStyle = 'rgba(13, 17, 23, 0.85)';
-      ctx.fillRect(x + 1, 1, Math.min(half - 2, ctx.measureText(text).width + 12), 22);
-      label(ctx, text, x + 7, 16);
-    }
+    title(ctx, 'random: white noise', 0, half);
+    title(ctx, 'Poisson disc: blue noise', w / 2 + 4, half);
   }
 }

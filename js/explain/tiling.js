@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawPoints, label, legend } from '../core/draw.js';
+import { drawPoints, label, legend, polygon } from '../core/draw.js';
 import { BG, INK, PALETTE } from '../core/theme.js';
 import { voronoi } from './maths.js';
 
@@ -54,9 +54,7 @@ export class Tiling extends CanvasElement {
     cells.forEach((c, k) => {
       ctx.fillStyle = PALETTE[(k % n) % PALETTE.length] + '55';
       ctx.beginPath();
-      ctx.moveTo(c[0], c[1]);
-      for (let v = 2; v < c.length; v += 2) ctx.lineTo(c[v], c[v + 1]);
-      ctx.closePath();
+      polygon(ctx, c);
       ctx.fill();
       ctx.strokeStyle = BG;
       ctx.stroke();

@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { axes, drawPoints, label, ticks } from '../core/draw.js';
+import { axes, drawPoints, polygon, ticks, title } from '../core/draw.js';
 import { BG, INK } from '../core/theme.js';
 import { histogram, mulberry32, spread, voronoi } from './maths.js';
 
@@ -77,21 +77,18 @@ export class Voronoi extends CanvasElement {
         if (!ids.length) return;
         ctx.fillStyle = COLOURS[k];
         ctx.beginPath();
-        for (const i of ids) poly(ctx, p.cells[i]);
+        for (const i of ids) polygon(ctx, p.cells[i]);
         ctx.fill();
       });
       ctx.strokeStyle = BG;
       ctx.lineWidth = 1.2;
       ctx.beginPath();
-      for (const c of p.cells) poly(ctx, c);
+      for (const c of p.cells) polygon(ctx, c);
       ctx.stroke();
       drawPoints(ctx, p.xy, 0, p.n, INK, 2);
       ctx.restore();
-      ctx.font = '13px system-ui, sans-serif';
-      const sd = `${(100 * p.spread).toFixed(0)}%`, title = p.pw > 260 ? `${p.name}: areas vary ${sd}` : `${p.name}: ±${sd}`;
-      ctx.fillStyle = 'rgba(13, 17, 23, 0.85)';
-      ctx.fillRect(p.x0, 0, Math.min(p.pw, ctx.measureText(title).width + 12), 22);
-      label(ctx, title, p.x0 + 6, 16);
+      const sd = `${(100 * p.spread).toFixed(0)}%`;
+      title(ctx, p.pw > 260 ? `${p.name}: areas vary ${sd}` : `${p.name}: ±${sd}`, p.x0, p.pw);
       this.#histogram(p, mean);
     }
   }
@@ -106,10 +103,4 @@ export class Voronoi extends CanvasElement {
     });
     axes(ctx, { x, y, w, h, xTicks: [0, 1, 2, 3], yTicks: yt, X, Y, xTitle: 'cell area ÷ mean', yTitle: 'cells', xFmt: (v) => `${v}×`, yFmt: (v) => `${Math.round(100 * v)}%` });
   }
-}
-
-function poly(ctx, c) {
-  ctx.moveTo(c[0], c[1]);
-  for (let v = 2; v < c.length; v += 2) ctx.lineTo(c[v], c[v + 1]);
-  ctx.closePath();
 }

@@ -1,7 +1,7 @@
 // The drawing module with a fake 2D context: it draws exactly the new edges, batched by colour.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { axes, drawEdges, drawGrid, drawPoints, legend, paint, colourOf, ticks } from '../../js/core/draw.js';
+import { axes, drawEdges, drawGrid, drawPoints, legend, paint, colourOf, polygon, ticks, title } from '../../js/core/draw.js';
 
 function fakeContext() {
   const calls = [];
@@ -129,4 +129,16 @@ test('drawGrid with a cell under a pixel draws nothing and returns (was: a cell 
     drawGrid(ctx, cell, 100, 100, '#333');
     assert.equal(ctx.calls.filter(([k]) => k === 'lineTo').length, 0, `cell ${cell}`);
   }
+});
+
+test('polygon adds one closed ring of the flat vertices; title backs its text no wider than the panel', () => {
+  const ctx = fakeContext();
+  polygon(ctx, [0, 0, 10, 0, 10, 5]);
+  assert.deepEqual(ctx.calls.map(([k, ...a]) => [k, ...a]), [['moveTo', 0, 0], ['lineTo', 10, 0], ['lineTo', 10, 5], ['closePath']]);
+  const t = fakeContext();
+  t.measureText = (s) => ({ width: 7 * s.length });
+  title(t, 'a long panel title', 40, 60);
+  const rect = t.calls.find(([k]) => k === 'fillRect');
+  assert.deepEqual(rect.slice(1), [40, 0, 60, 22]);
+  assert.deepEqual(t.calls.find(([k]) => k === 'fillText').slice(1), ['a long panel title', 46, 16]);
 });
