@@ -3,12 +3,17 @@
 // headless Chromium. Per frame is the element's frame callback (the Surface's frameTimes; the
 // hero's sampling + drawing), median and p95 over about 3 s of use; long tasks (> 50 ms) come
 // from a PerformanceObserver over the same time, Re-roll / Reset / Clear clicks included (their
-// own cost is timed around the click). Timings are reported, never asserted.
+// own cost is timed around the click). "Whole frame" is Chromium's main-thread frame from a trace
+// (ProxyMain::BeginMainFrame: the callbacks, style, paint, and the commit in which the canvases'
+// recorded drawing is rastered, which the callback's own time does not see). Timings are
+// reported, never asserted.
 import { start, open } from '../tests/browser/helpers.mjs';
 
 const q = (a, p) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.min(s.length - 1, Math.floor(p * s.length))] : NaN; };
 const f = (v) => (Number.isFinite(v) ? v.toFixed(2) : '-').padStart(6);
 const WATCH_MS = 3000;
+// Traced after the watch, not during it: starting and stopping a trace is itself a long task.
+const TRACE_MS = 1500;
 
 /** What a reader does with each figure while it is measured. */
 const USE = {
@@ -16,6 +21,20 @@ const USE = {
   'pt-five-seeds': async (page, el) => { const b = await el.boundingBox(); for (const fx of [0.2, 0.5, 0.8]) await page.mouse.click(b.x + fx * b.width, b.y + 60); },
 };
 const CLICK = { 'pt-tiling': 'Re-roll', 'pt-random-vs-poisson': 'Re-roll', 'pt-spectrum': 'Re-roll', 'pt-bridson-steps': 'Reset', 'pt-five-seeds': 'Clear', 'pt-dart-throwing': 'Restart' };
+
+/** Run `during` under a Chromium trace; the main thread's whole-frame durations in ms. */
+async function frames(context, page, during) {
+  const cdp = await context.newCDPSession(page), events = [];
+  cdp.on('Tracing.dataCollected', (d) => events.push(...d.value));
+  const done = new Promise((ok) => cdp.once('Tracing.tracingComplete', ok));
+  await cdp.send('Tracing.start', { categories: 'cc,toplevel', transferMode: 'ReportEvents' });
+  await during();
+  await cdp.send('Tracing.end');
+  await done;
+  await cdp.detach();
+  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+  return events.filter((e) => e.pid === main.pid && e.tid === main.tid && e.name === 'ProxyMain::BeginMainFrame' && e.dur).map((e) => e.dur / 1000);
+}
 
 const env = await start();
 const rows = [];
@@ -29,7 +48,8 @@ try {
       await page.mouse.click(300, 300);
       await page.waitForTimeout(WATCH_MS);
       const { t, long } = await page.evaluate(() => ({ t: document.querySelector('poisson-tree').frameStats.map((s) => s.sample + s.draw), long: window.__long }));
-      rows.push({ device, name: 'hero (poisson-tree)', frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), long: long.length, click: NaN });
+      const whole = await frames(context, page, () => page.waitForTimeout(TRACE_MS));
+      rows.push({ device, name: 'hero (poisson-tree)', frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), wMedian: q(whole, 0.5), wP95: q(whole, 0.95), long: long.length, click: NaN });
       await context.close();
     }
     const { page, context, problems } = await open(env, 'explain.html', opts);
@@ -48,7 +68,8 @@ try {
       }, [name, CLICK[name]]) : NaN;
       await page.waitForTimeout(500);
       const { t, long } = await page.evaluate((n) => ({ t: document.querySelector(n).surface.frameTimes, long: window.__long }), name);
-      rows.push({ device, name, frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), long: long.length, click });
+      const whole = await frames(context, page, () => page.waitForTimeout(TRACE_MS));
+      rows.push({ device, name, frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), wMedian: q(whole, 0.5), wP95: q(whole, 0.95), long: long.length, click });
       if (long.length) console.log(`${device} ${name}: long tasks of ${long.map((d) => d.toFixed(0)).join(", ")} ms`);
     }
     if (problems.length) console.log('problems:', problems);
@@ -57,7 +78,7 @@ try {
 } finally {
   await env.close();
 }
-console.log('main-thread ms per frame (frame callback), long tasks (> 50 ms) while in use, Chromium headless');
-console.log('| viewport | element | frames | median | p95 | long tasks | Re-roll/Reset click (ms) |');
-console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: |');
-for (const r of rows) console.log(`| ${r.device} | ${r.name} | ${r.frames} | ${f(r.median)} | ${f(r.p95)} | ${r.long} | ${f(r.click)} |`);
+console.log('main-thread ms per frame (the frame callback, and the whole frame from a trace), long tasks (> 50 ms) while in use, Chromium headless');
+console.log('| viewport | element | frames | callback median | callback p95 | whole frame median | whole frame p95 | long tasks | Re-roll/Reset click (ms) |');
+console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+for (const r of rows) console.log(`| ${r.device} | ${r.name} | ${r.frames} | ${f(r.median)} | ${f(r.p95)} | ${f(r.wMedian)} | ${f(r.wP95)} | ${r.long} | ${f(r.click)} |`);

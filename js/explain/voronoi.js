@@ -1,6 +1,6 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { axes, drawPoints, polygon, ticks, title } from '../core/draw.js';
-import { BG, INK } from '../core/theme.js';
+import { axes, drawPoints, inset, polygon, ticks, title } from '../core/draw.js';
+import { INK } from '../core/theme.js';
 import { histogram, mulberry32, spread, voronoi } from './maths.js';
 
 /** Cell colours by area ÷ mean, from 0 to 2 and past: small cells purple, average teal, large yellow. */
@@ -8,6 +8,7 @@ const RAMP = [[59, 31, 92], [31, 111, 139], [254, 202, 87]];
 const LEVELS = 24;
 const BINS = 15;
 const MAX_RATIO = 3;
+const GAP = 1.2; // px of background between cells
 
 function ramp(t) {
   const u = Math.min(1, Math.max(0, t)) * (RAMP.length - 1), k = Math.min(RAMP.length - 2, Math.floor(u)), f = u - k;
@@ -73,18 +74,16 @@ export class Voronoi extends CanvasElement {
       // task of 50 to 80 ms when the figure came into view on a phone, bench/long.mjs).
       ctx.save();
       ctx.translate(p.x0, 0);
+      // The gaps between cells are the cells filled inset by half a gap: a stroke of every
+      // edge (each drawn twice) was 5 of the 10 ms Chromium spent rastering a frame on a phone.
+      const scratch = [];
       byColour.forEach((ids, k) => {
         if (!ids.length) return;
         ctx.fillStyle = COLOURS[k];
         ctx.beginPath();
-        for (const i of ids) polygon(ctx, p.cells[i]);
+        for (const i of ids) polygon(ctx, inset(p.cells[i], GAP / 2, scratch));
         ctx.fill();
       });
-      ctx.strokeStyle = BG;
-      ctx.lineWidth = 1.2;
-      ctx.beginPath();
-      for (const c of p.cells) polygon(ctx, c);
-      ctx.stroke();
       drawPoints(ctx, p.xy, 0, p.n, INK, 2);
       ctx.restore();
       const sd = `${(100 * p.spread).toFixed(0)}%`;

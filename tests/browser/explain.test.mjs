@@ -13,7 +13,9 @@ const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('
 const inked = (page, name) => on(page, name, `
   const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
   let n = 0; for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 150) n++; return n;`);
-const ready = (page, name) => page.waitForFunction((n) => document.querySelector(n)?.Sampler && document.querySelector(n).size.w > 0, name);
+// Laid out, and rendered: a figure far off screen is skipped (content-visibility: auto) and its
+// canvas takes no clicks until the page paints it.
+const ready = (page, name) => page.waitForFunction((n) => { const e = document.querySelector(n); return e?.Sampler && e.size.w > 0 && e.shadowRoot.querySelector('canvas').checkVisibility({ contentVisibilityAuto: true }); }, name);
 
 test('every element renders on the explainer page with a clean console', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { viewport: { width: 1000, height: 800 } });
@@ -221,9 +223,17 @@ test('every figure keeps its state through a resize, phone to desktop and back, 
     assert.deepEqual(now, before, `at ${width}×${height}`);
     const same = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).every((e, i) => [e.sampler, e.panels, e.curves, e.bridson].every((o, k) => o === window.__kept[i][k])));
     assert.ok(same, `at ${width}×${height}: a figure rebuilt its state`);
-    // Drawn at the new size: each backing store follows its canvas box.
-    const sizes = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).map((e) => { const c = e.shadowRoot.querySelector('canvas'), r = c.getBoundingClientRect(); return [e.localName, Math.abs(c.width - Math.round(r.width) * Math.min(2, devicePixelRatio)) <= 3]; }));
+    // Drawn at the new size once it is on screen (off screen it is not painted, so not resized):
+    // each backing store follows its canvas box.
+    const sizes = [];
+    for (const n of NAMES) {
+      await page.locator(n).scrollIntoViewIfNeeded();
+      await ready(page, n);
+      await page.waitForTimeout(50);
+      sizes.push(await on(page, n, 'const c = el.shadowRoot.querySelector("canvas"), r = c.getBoundingClientRect(); return [el.localName, Math.abs(c.width - Math.round(r.width) * Math.min(2, devicePixelRatio)) <= 3]'));
+    }
     assert.ok(sizes.every(([, ok]) => ok), JSON.stringify(sizes));
+    assert.deepEqual(await snapshot(), before, `at ${width}×${height}, after scrolling through`);
   }
   assert.deepEqual(problems, []);
   await context.close();

@@ -1,7 +1,7 @@
 // The drawing module with a fake 2D context: it draws exactly the new edges, batched by colour.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { axes, drawEdges, drawGrid, drawPoints, legend, paint, colourOf, polygon, ticks, title } from '../../js/core/draw.js';
+import { axes, drawEdges, drawGrid, drawPoints, inset, legend, paint, colourOf, polygon, ticks, title } from '../../js/core/draw.js';
 
 function fakeContext() {
   const calls = [];
@@ -141,4 +141,26 @@ test('polygon adds one closed ring of the flat vertices; title backs its text no
   const rect = t.calls.find(([k]) => k === 'fillRect');
   assert.deepEqual(rect.slice(1), [40, 0, 60, 22]);
   assert.deepEqual(t.calls.find(([k]) => k === 'fillText').slice(1), ['a long panel title', 46, 16]);
+});
+
+test('inset moves every side of a convex polygon in by d, in either orientation, and caps sharp corners', () => {
+  // Distance from (x, y) to the line through (ax, ay)–(bx, by).
+  const dist = (x, y, ax, ay, bx, by) => Math.abs((bx - ax) * (ay - y) - (ax - x) * (by - ay)) / Math.hypot(bx - ax, by - ay);
+  const cases = [[0, 0, 10, 0, 10, 10, 0, 10], [0, 0, 0, 10, 10, 10, 10, 0], [0, 0, 30, 2, 12, 20], [5, 0, 9, 3, 8, 9, 2, 9, 0, 4]];
+  for (const c of cases) {
+    const d = 0.6, o = inset(c, d), n = c.length / 2;
+    assert.equal(o.length, c.length);
+    for (let i = 0; i < n; i++) {
+      const j = (i + 1) % n;
+      // Both new ends of side i lie at distance d from the old side, and inside it.
+      for (const v of [i, j]) assert.ok(Math.abs(dist(o[2 * v], o[2 * v + 1], c[2 * i], c[2 * i + 1], c[2 * j], c[2 * j + 1]) - d) < 1e-9, `case ${c}: side ${i}`);
+    }
+    const area = (p) => { let a = 0; for (let i = 0; i < p.length / 2; i++) { const j = (i + 1) % (p.length / 2); a += p[2 * i] * p[2 * j + 1] - p[2 * j] * p[2 * i + 1]; } return a / 2; };
+    assert.ok(Math.abs(area(o)) < Math.abs(area(c)) && Math.sign(area(o)) === Math.sign(area(c)));
+  }
+  inset([0, 0, 10, 0, 10, 10, 0, 10], 1).forEach((v, k) => assert.ok(Math.abs(v - [1, 1, 9, 1, 9, 9, 1, 9][k]) < 1e-12));
+  // A needle corner (about 1°) moves at most 4d, not the 115d its bisector would ask for.
+  const tip = [0, 0, 100, -1, 100, 1], needle = inset(tip, 0.5);
+  for (let v = 0; v < 3; v++) assert.ok(Math.hypot(needle[2 * v] - tip[2 * v], needle[2 * v + 1] - tip[2 * v + 1]) <= 2 + 1e-9, `vertex ${v}`);
+  assert.ok(needle[0] > 1.9, 'the tip moves in by the cap, 4d');
 });
