@@ -1,5 +1,5 @@
-// Types of the sampler's public JS API (js/sampler.js), the same from "poisson-tree" and
-// "poisson-tree/slim".
+// Types of the sampler's public JS API (js/sampler.js), the same from "poisson-tree",
+// "poisson-tree/slim" and "poisson-tree/variable" (only the last accepts `radii`).
 
 /** Where a .wasm can come from: a URL, a fetch `Response`, bytes, or a compiled module. */
 export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
@@ -18,11 +18,23 @@ export default function init(input?: { module_or_path: InitInput | Promise<InitI
 /** The same, synchronously: no argument where the entry has the bytes, or `initSync({ module: bytes })`. */
 export function initSync(input?: { module: SyncInitInput } | SyncInitInput): InitOutput;
 
-/** Options accepted by `new Sampler(options)`. */
+/**
+ * A radius that varies over the domain ("poisson-tree/variable" only), stretched over it:
+ * `{ data, cols, rows }`, radii row-major (`data[row * cols + col]`), or `{ image, min, max,
+ * gamma }`: dark pixels get `min`, light ones `max`, `r = min + (max - min) * luminance^gamma`
+ * (transparent counts as white). Every two points are at least `max(r(p), r(q))` apart.
+ */
+export type Radii =
+  | { data: Float32Array | Float64Array | number[]; cols: number; rows: number }
+  | { image: ImageData | { data: Uint8ClampedArray | Uint8Array; width: number; height: number }; min: number; max: number; gamma?: number };
+
+/** Options accepted by `new Sampler(options)`: `radius`, or (in "poisson-tree/variable") `radii`. */
 export interface SamplerOptions {
   width: number;
   height: number;
-  radius: number;
+  radius?: number;
+  /** A radius that varies over the domain, instead of `radius`: classic scheme, no wrap, no nonCrossing. */
+  radii?: Radii;
   /** Candidates per active point, 1 to 10000. Default 30. */
   tries?: number;
   /** Integer up to 2^53, or a BigInt up to 2^64 - 1. Default: crypto.getRandomValues. */
@@ -59,6 +71,8 @@ export enum StepKind {
   Accepted = 1,
   /** An active point retired; its index is `lastIndex`. */
   Retired = 2,
+  /** With `radii`: the gap sweep looked at part of the grid and found no gap yet; keep stepping. */
+  Swept = 3,
 }
 
 /**
@@ -114,7 +128,7 @@ export class Sampler {
    * Zero-copy views over wasm memory, for a frame loop: valid until the next call on any sampler
    * (one that allocates may move them), and read-only by contract (a write corrupts the sampler).
    */
-  views(): { positions: Float64Array; parents: Int32Array; groups: Uint32Array; active: Uint32Array };
+  views(): { positions: Float64Array; parents: Int32Array; groups: Uint32Array; active: Uint32Array; radii: Float64Array | null };
   /** Positions `[x0, y0, x1, y1, …]`: a copy. */
   readonly positions: Float64Array;
   /** Parent of each point, -1 for seeds: a copy. */
@@ -141,8 +155,12 @@ export class Sampler {
   readonly width: number;
   /** Domain height. */
   readonly height: number;
-  /** Minimum distance. */
+  /** Minimum distance (with `radii`, the smallest radius). */
   readonly radius: number;
+  /** The largest radius (`radius`, or the raster's largest with `radii`). */
+  readonly maxRadius: number;
+  /** Each point's radius with `radii` (a copy); null with one `radius`. */
+  readonly radii: Float64Array | null;
   /** Candidates per active point. */
   readonly tries: number;
   /** `"classic"` or `"dense"`. */

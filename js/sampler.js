@@ -28,12 +28,18 @@ let memory = null;
 let wasm = null;
 /** A sampler the program forgot: freed by the garbage collector. */
 const forgotten = new FinalizationRegistry((ptr) => wasm.pt_free(ptr));
-/** Set once by the entry: `{ bytes() }` (sync: bytes or null) and `{ input() }` (for init()). */
+/**
+ * Set once by the entry: `{ bytes() }` (sync: bytes or null), `{ input() }` (for init()), and
+ * in "poisson-tree/variable" `{ radii(wasm, radii, width, height, tries, seed) }` (js/radii.js).
+ */
 let source = null;
 
 /** Called once by the entry module (js/index.js, js/slim.js): where the wasm comes from. */
 export function provide(s) {
-  source = s;
+  // Where two entries share this file (the source tree: an explainer page with a figure from
+  // each), the one with `radii` wins until the wasm is loaded: its .wasm does everything the
+  // other's does. (The package's entries are separate bundles, each with its own copy.)
+  if (!source || (s.radii && !source.radii && !wasm)) source = s;
 }
 
 const loaded = (w) => {
@@ -61,13 +67,13 @@ export function initSync(input) {
 }
 
 /** What `step()` did. */
-export const StepKind = Object.freeze({ Done: 0, Accepted: 1, Retired: 2, 0: 'Done', 1: 'Accepted', 2: 'Retired' });
+export const StepKind = Object.freeze({ Done: 0, Accepted: 1, Retired: 2, Swept: 3, 0: 'Done', 1: 'Accepted', 2: 'Retired', 3: 'Swept' });
 
 const U32_MAX = 4294967295;
-const fail = (name, rule) => { throw new Error(`${name} ${rule}`); };
-const number = (v, name) => (typeof v === 'number' ? v : fail(name, 'must be a number'));
+export const fail = (name, rule) => { throw new Error(`${name} ${rule}`); };
+export const number = (v, name) => (typeof v === 'number' ? v : fail(name, 'must be a number'));
 /** A count: a whole number >= 0; Infinity and anything past 2^32-1 mean "no limit". */
-const count = (v, name) => {
+export const count = (v, name) => {
   const n = number(v, name);
   if (!(n >= 0) || (Number.isFinite(n) && !Number.isInteger(n))) fail(name, 'must be a whole number >= 0 (or Infinity)');
   return n > U32_MAX ? U32_MAX : n;
@@ -86,8 +92,8 @@ const seed = (v) => {
   return fail('seed', SEED_RULE);
 };
 /** Slots of the state block: src/wasm.rs `STATE_SLOTS.len()` (tests/web.rs checks it). */
-const SLOTS = 24;
-const OPTIONS = ['width', 'height', 'radius', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap'];
+const SLOTS = 26;
+const OPTIONS = ['width', 'height', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap'];
 /**
  * The options as data: a null-prototype copy of the object's own enumerable properties, so an
  * inherited `tries` (a polluted Object.prototype) is not the caller's word, a getter runs once,
@@ -103,12 +109,12 @@ const read = (options) => {
   for (const k in o) if (!OPTIONS.includes(k)) fail('options', `has no option "${k}"; the options are ${OPTIONS.join(', ')}`);
   return o;
 };
-const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
-const oom = (what) => fail('out of memory:', `${what} needs ${wasm.pt_last_asked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
+export const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
+export const oom = (what) => fail('out of memory:', `${what} needs ${wasm.pt_last_asked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
 const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
 // src/error.rs `Error::message()`, by `pt_check` code (tests/errors.rs keeps them equal).
-const MESSAGES = [
+export const MESSAGES = [
   'width must be a finite number > 0',
   'height must be a finite number > 0',
   'radius must be a finite number from 1e-100 to 1e100',
@@ -116,10 +122,17 @@ const MESSAGES = [
   'radius too small for this width and height: the grid would exceed its cap of cells of radius/sqrt(2) (8388608 by default)',
   'wrap needs width and height of at least 4 x radius',
   'wrap is not in this build: poisson-tree/slim leaves it out to stay small; import "poisson-tree" for it',
+  null, // 8, out of memory: pt_check allocates nothing, and oom() says it where it can happen
+  'the radius raster must hold cols x rows finite numbers > 0 (cols, rows >= 1)',
+  'radii is not in this build; import "poisson-tree/variable" for it (the variable radius is in its own entry)',
+  'a variable radius works with the classic scheme, without wrap or nonCrossing, for now',
 ];
+/** `pt_check` codes the wrapper throws itself, with a raster (js/radii.js). */
+export const UNSUPPORTED = 11, NOT_BUILT = 10;
 
 /**
- * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false })`.
+ * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false })`,
+ * or with `radii` (see `raster()`) in place of `radius`: a radius that varies over the domain.
  * Call `free()` when done with it (or use `using`): its memory lives in the wasm module.
  */
 export class Sampler {
@@ -138,7 +151,9 @@ export class Sampler {
     const o = read(options);
     const width = number(o.width, 'width');
     const height = number(o.height, 'height');
-    const radius = number(o.radius, 'radius');
+    const variable = o.radii !== undefined;
+    if (variable && o.radius !== undefined) fail('options', 'take radius or radii, not both: radii sets the radius everywhere');
+    const radius = variable ? 0 : number(o.radius, 'radius');
     let tries = o.tries;
     if (tries === undefined) tries = 30;
     else if (!(typeof tries === 'number' && Number.isInteger(tries) && tries >= 1 && tries <= 10000)) fail('tries', 'must be an integer from 1 to 10000');
@@ -149,10 +164,17 @@ export class Sampler {
     let nonCrossing = o.nonCrossing;
     nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
     const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
-    const code = wasm.pt_check(width, height, radius, tries, wrap);
-    if (code) throw new Error(MESSAGES[code - 1]);
-    // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-    this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing, wrap) || oom('a sampler of this width, height and radius');
+    if (variable) {
+      if (scheme === 'dense' || nonCrossing || wrap) throw new Error(MESSAGES[UNSUPPORTED - 1]);
+      // Only "poisson-tree/variable" provides it (its own .wasm and js/radii.js).
+      if (!source.radii || typeof wasm.pt_buffer !== 'function') throw new Error(MESSAGES[NOT_BUILT - 1]);
+      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy());
+    } else {
+      const code = wasm.pt_check(width, height, radius, tries, wrap);
+      if (code) throw new Error(MESSAGES[code - 1]);
+      // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
+      this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing, wrap) || oom('a sampler of this width, height and radius');
+    }
     forgotten.register(this, this.#ptr, this);
   }
 
@@ -224,6 +246,8 @@ export class Sampler {
       parents: view(Int32Array, s[5], s[0]),
       groups: view(Uint32Array, s[6], s[0]),
       active: view(Uint32Array, s[7], s[8]),
+      // Each point's radius, with `radii`; null with one radius.
+      radii: s[24] ? view(Float64Array, s[24], s[0]) : null,
     };
   }
 
@@ -249,6 +273,10 @@ export class Sampler {
   get nonCrossing() { return this.#state()[19] === 1; }
   /** Whether the domain is a torus (the `wrap` option): the set tiles every width and height. */
   get wrap() { return this.#state()[23] === 1; }
+  /** Each point's radius (a copy), with the `radii` option; null with one `radius`. */
+  get radii() { return this.views().radii?.slice() ?? null; }
+  /** The largest radius: `radius`, or the raster's largest with `radii` (`radius` is its smallest). */
+  get maxRadius() { return this.#state()[25]; }
   get cellSize() { return this.#state()[20]; }
   get gridCols() { return this.#state()[21]; }
   get gridRows() { return this.#state()[22]; }

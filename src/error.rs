@@ -36,6 +36,17 @@ pub enum Error {
     /// [`Options::wrap`](crate::Options::wrap) in a build without the `wrap` feature (the npm
     /// package's `poisson-tree/slim`).
     WrapNotBuilt,
+    /// A variable radius's `r_max` is not a finite number from `r_min` (the options' `radius`)
+    /// to [`MAX_RADIUS`](crate::MAX_RADIUS).
+    RadiusRange(f64),
+    /// A [`Raster`](crate::Raster) whose data is not `cols × rows` long (both ≥ 1), or holds a
+    /// value that is not a finite number > 0.
+    Raster,
+    /// Variable radius with `wrap`, `non_crossing` or the dense scheme: not built yet.
+    VariableUnsupported,
+    /// A variable radius (`radii`) asked of a `.wasm` built without the `variable` feature
+    /// (the npm package's `poisson-tree` and `poisson-tree/slim`: it is in `poisson-tree/variable`).
+    VariableNotBuilt,
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
     /// return it: a sampler takes all the memory it will ever need when it is built.
@@ -64,6 +75,18 @@ impl Error {
             Error::WrapNotBuilt => {
                 "wrap is not in this build: poisson-tree/slim leaves it out to stay small; import \"poisson-tree\" for it"
             }
+            Error::RadiusRange(_) => {
+                "maxRadius must be a finite number from radius (the smallest radius) to 1e100"
+            }
+            Error::Raster => {
+                "the radius raster must hold cols x rows finite numbers > 0 (cols, rows >= 1)"
+            }
+            Error::VariableUnsupported => {
+                "a variable radius works with the classic scheme, without wrap or nonCrossing, for now"
+            }
+            Error::VariableNotBuilt => {
+                "radii is not in this build; import \"poisson-tree/variable\" for it (the variable radius is in its own entry)"
+            }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
             }
@@ -74,12 +97,20 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::Width(v) | Error::Height(v) | Error::Radius(v) | Error::TooManyCells(v) => {
+            Error::Width(v)
+            | Error::Height(v)
+            | Error::Radius(v)
+            | Error::TooManyCells(v)
+            | Error::RadiusRange(v) => {
                 write!(f, "{} (got {v})", self.message())
             }
             Error::Tries(v) => write!(f, "{} (got {v})", self.message()),
             Error::MaxCells(v) => write!(f, "{} (got {v})", self.message()),
-            Error::Wrap | Error::WrapNotBuilt => f.write_str(self.message()),
+            Error::Wrap
+            | Error::WrapNotBuilt
+            | Error::Raster
+            | Error::VariableUnsupported
+            | Error::VariableNotBuilt => f.write_str(self.message()),
             Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),
         }
     }

@@ -26,7 +26,7 @@
 //! ([`Sampler::positions`], [`Sampler::parents`], [`Sampler::groups`], [`Sampler::active`]).
 //!
 //! Layout: `options` (the builder and its checks), `sampler` (step, seeds), `grid` (the `r/√2` background grid),
-//! `candidates` (classic annulus and dense Roberts schemes, the random numbers), `trace` (what a
+//! `variable` (a radius that varies over the domain), `candidates` (classic annulus and dense Roberts schemes, the random numbers), `trace` (what a
 //! step did, for the explainer), `geometry`, `error`; `wasm` (wasm32 only) is the one module
 //! that knows about JavaScript.
 
@@ -49,6 +49,7 @@ mod options;
 mod sampler;
 mod scheme;
 mod trace;
+pub mod variable;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
@@ -61,6 +62,7 @@ pub use options::{FIXED_SEED, MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
 pub use rand;
 pub use sampler::{NO_PARENT, Point, Sampler, Step};
 pub use trace::{NoTrace, Outcome, Trace, Tracer, Tried};
+pub use variable::{RadiusField, Raster, VariableOptions, VariableSampler};
 
 /// The README's Rust examples, compiled and run as doc-tests.
 #[cfg(doctest)]

@@ -84,6 +84,9 @@ pub enum Step {
     Retired(u32),
     /// The active list is empty: nothing more fits (until a seed is added).
     Done,
+    /// A variable-radius sampler's gap sweep looked at part of its grid and found no gap yet
+    /// (see [`VariableSampler::step`](crate::VariableSampler::step)); keep stepping.
+    Swept,
 }
 
 /// An incremental Bridson sampler over `[0, width) × [0, height)`.
@@ -147,7 +150,7 @@ struct Start {
 /// rounds below `edge` for every normal `edge` (`u ≤ 1 − 2⁻³²`, far more than an ulp), but for a
 /// subnormal one it can round up to `edge` itself, outside `[0, edge)`.
 #[inline]
-fn below(v: f64, edge: f64) -> f64 {
+pub(crate) fn below(v: f64, edge: f64) -> f64 {
     if v < edge {
         v
     } else {
@@ -165,7 +168,7 @@ fn below(v: f64, edge: f64) -> f64 {
 /// ```text
 ///   a saturated set ≈ 0.62 / r² (classic), 0.87 / r² (dense)  ≤  2 / (√3 r²) = 1.155 / r²
 /// ```
-fn max_points(w: f64, h: f64, r: f64, cells: usize) -> usize {
+pub(crate) fn max_points(w: f64, h: f64, r: f64, cells: usize) -> usize {
     let (a, b) = (w / r, h / r);
     let oler = 2.0 / math::sqrt(3.0) * a * b + (a + b) + 1.0;
     // A hair over, against the rounding of the four operations above; `as` saturates.
@@ -428,7 +431,7 @@ impl Sampler {
     /// rejected for another reason (a crossing), which is the one to report.
     fn replay<T: Tracer>(&self, start: &Start, step: Step, tracer: &mut T) {
         let accepted = match step {
-            Step::Done => return,
+            Step::Done | Step::Swept => return,
             Step::Accepted(p) if p.parent.is_none() => {
                 tracer.begin(None);
                 tracer.tried(p.x, p.y, Outcome::Accepted);
@@ -509,7 +512,7 @@ impl Sampler {
         while accepted < n {
             match self.step() {
                 Step::Accepted(_) => accepted += 1,
-                Step::Retired(_) => {}
+                Step::Retired(_) | Step::Swept => {}
                 Step::Done => break,
             }
         }
@@ -530,7 +533,7 @@ impl Sampler {
         for _ in 0..n {
             match self.step() {
                 Step::Accepted(_) => accepted += 1,
-                Step::Retired(_) => {}
+                Step::Retired(_) | Step::Swept => {}
                 Step::Done => break,
             }
         }
@@ -1014,7 +1017,7 @@ impl Iterator for Sampler {
         loop {
             match self.step() {
                 Step::Accepted(p) => return Some(p),
-                Step::Retired(_) => {}
+                Step::Retired(_) | Step::Swept => {}
                 Step::Done => return None,
             }
         }

@@ -30,10 +30,28 @@ static ALLOCATOR: crate::heap::FreeList<crate::heap::Wasm> =
 
 use crate::{Error, NO_PARENT, Options, Outcome, Scheme, SeedError, Step, Trace, Tracer};
 
+/// The core sampler behind a `JsSampler`: one radius, or a radius raster (`radii` in JS).
+enum Inner {
+    Fixed(crate::Sampler),
+    #[cfg(feature = "variable")]
+    Variable(crate::VariableSampler<crate::Raster>),
+}
+
+/// `$e` with `$s` bound to whichever sampler `$inner` holds: the two have the same methods.
+macro_rules! each {
+    ($inner:expr, $s:ident => $e:expr) => {
+        match $inner {
+            Inner::Fixed($s) => $e,
+            #[cfg(feature = "variable")]
+            Inner::Variable($s) => $e,
+        }
+    };
+}
+
 /// The sampler as the JS wrapper drives it. Counts arrive as `u32` (the wrapper maps
 /// `Infinity` to `u32::MAX`, "no limit").
 pub struct JsSampler {
-    inner: crate::Sampler,
+    inner: Inner,
     last: i32,
     trace: Option<Trace>,
     /// The last trace as `[x, y, outcome, other]` per candidate, for `traceCandidates`.
@@ -51,7 +69,7 @@ const STATE: usize = STATE_SLOTS.len();
 /// The state block's slots, in the order `state()` writes them: the one table of them.
 /// `js/sampler.js` has the same list (`STATE`), which it reads the slots by, and
 /// `tests/web.rs` checks that the two are equal. `…At` are addresses in wasm memory.
-pub const STATE_SLOTS: [&str; 24] = [
+pub const STATE_SLOTS: [&str; 26] = [
     "length",
     "lastIndex",
     "isDone",
@@ -76,6 +94,8 @@ pub const STATE_SLOTS: [&str; 24] = [
     "gridCols",
     "gridRows",
     "wrap",
+    "radiiAt",
+    "maxRadius",
 ];
 
 /// The most pixels one `nearestSpan` call computes.
@@ -99,7 +119,8 @@ pub fn last_asked() -> f64 {
 impl JsSampler {
     /// What the core says about these options: 0 fine, else the code of the [`Error`] (1
     /// width, 2 height, 3 radius, 4 tries, 5 too many cells, 6 wrap on too small a domain, 7
-    /// wrap in a build without it),
+    /// wrap in a build without it, 8 out of memory, 9 a bad radius raster, 10 a raster in a
+    /// build without `variable`, 11 a raster with wrap, nonCrossing or dense, 12 r_max < r_min),
     /// whose message the wrapper throws. Numbers only: nothing crosses as a `JsValue`, so the
     /// `.wasm` and the glue carry no externref or string machinery.
     pub fn check(width: f64, height: f64, radius: f64, tries: u32, wrap: bool) -> u32 {
@@ -116,18 +137,34 @@ impl JsSampler {
             // MaxCells cannot come from JS (it has no max_cells option).
             Err(Error::TooManyCells(_) | Error::MaxCells(_)) => 5,
             Err(Error::Wrap) => 6,
-            Err(Error::WrapNotBuilt) => 7,
-            // `check` allocates nothing, so this cannot come; the wrapper has no text for it.
-            Err(Error::OutOfMemory(_)) => 8,
+            Err(e) => code(e),
         }
     }
 
-    /// One iteration: 0 done, 1 accepted, 2 retired; `lastIndex` says which point. Never
+    /// [`check`](JsSampler::check) for a radius raster of `cols × rows` at `data` (`n` floats):
+    /// the same codes, with `radius` the raster's smallest value.
+    #[cfg(feature = "variable")]
+    pub fn check_raster(
+        width: f64,
+        height: f64,
+        tries: u32,
+        cols: u32,
+        rows: u32,
+        data: &[f32],
+    ) -> u32 {
+        match crate::Raster::check(cols as usize, rows as usize, data) {
+            Ok((min, _)) => Self::check(width, height, min, tries, false),
+            Err(e) => code(e),
+        }
+    }
+
+    /// One iteration: 0 done, 1 accepted, 2 retired, 3 swept (a variable radius's gap sweep
+    /// found no gap yet); `lastIndex` says which point. Never
     /// allocates (the arrays were sized for every possible point by `create`).
     pub fn step(&mut self) -> u32 {
         let step = match self.trace.as_mut() {
-            Some(t) => self.inner.step_traced(t),
-            None => self.inner.step(),
+            Some(t) => each!(&mut self.inner, s => s.step_traced(t)),
+            None => each!(&mut self.inner, s => s.step()),
         };
         if let Some(t) = &self.trace {
             flatten(t, &mut self.trace_flat);
@@ -136,6 +173,7 @@ impl JsSampler {
             Step::Accepted(p) => (1, p.index as i32),
             Step::Retired(i) => (2, i as i32),
             Step::Done => (0, -1),
+            Step::Swept => (3, -1),
         };
         self.last = last;
         kind
@@ -143,23 +181,23 @@ impl JsSampler {
 
     /// Step until `n` more points were accepted (or done); returns how many were.
     pub fn step_points(&mut self, n: u32) -> u32 {
-        self.inner.step_points(n)
+        each!(&mut self.inner, s => s.step_points(n))
     }
 
     /// Run up to `n` iterations (or until done); returns how many points were accepted.
     pub fn step_iterations(&mut self, n: u32) -> u32 {
-        self.inner.step_iterations(n)
+        each!(&mut self.inner, s => s.step_iterations(n))
     }
 
     /// Step until done; returns how many points were accepted.
     pub fn fill(&mut self) -> u32 {
-        self.inner.fill()
+        each!(&mut self.inner, s => s.fill())
     }
 
     /// The new point's index; -1 out of bounds (NaN included) or no such parent (the wrapper
     /// checks that first); `-2 - j` too close to point `j`. `parent`: `NO_PARENT` for a seed.
     pub fn add_seed(&mut self, x: f64, y: f64, group: u32, parent: u32) -> f64 {
-        match self.inner.add_point(x, y, group, parent) {
+        match each!(&mut self.inner, s => s.add_point(x, y, group, parent)) {
             Ok(i) => f64::from(i),
             Err(SeedError::TooClose(j)) => -2.0 - f64::from(j),
             Err(_) => -1.0,
@@ -168,7 +206,7 @@ impl JsSampler {
 
     /// Forget every point; same options, the generator continues.
     pub fn reset(&mut self) {
-        self.inner.reset();
+        each!(&mut self.inner, s => s.reset());
         self.last = -1;
         self.trace_flat.clear();
         if let Some(t) = self.trace.as_mut() {
@@ -178,17 +216,15 @@ impl JsSampler {
 
     /// Index of the point nearest to `(x, y)`, or -1 when there are none.
     pub fn nearest(&self, x: f64, y: f64) -> i32 {
-        self.inner.nearest(x, y).map_or(-1, |i| i as i32)
+        each!(&self.inner, s => s.nearest(x, y)).map_or(-1, |i| i as i32)
     }
 
     /// Pixels `i0 .. i0 + n` (`n` at most [`SPAN`]) of row `j` of a `cols × rows`
     /// nearest-point raster (pixel centres); returns the address of the `n` indices
     /// (`0xFFFFFFFF`: no points), valid until the next call.
     pub fn nearest_span(&mut self, j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize {
-        let (sx, sy) = (
-            self.inner.width() / f64::from(cols),
-            self.inner.height() / f64::from(rows),
-        );
+        let (w, h) = each!(&self.inner, s => (s.width(), s.height()));
+        let (sx, sy) = (w / f64::from(cols), h / f64::from(rows));
         let y = (f64::from(j) + 0.5) * sy;
         self.row.clear();
         if self.row.try_reserve_exact(SPAN as usize).is_err() {
@@ -197,7 +233,8 @@ impl JsSampler {
         }
         for i in i0..i0.saturating_add(n.min(SPAN)) {
             let x = (f64::from(i) + 0.5) * sx;
-            self.row.push(self.inner.nearest(x, y).unwrap_or(NO_PARENT));
+            let near = each!(&self.inner, s => s.nearest(x, y));
+            self.row.push(near.unwrap_or(NO_PARENT));
         }
         self.row.as_ptr() as usize
     }
@@ -206,35 +243,50 @@ impl JsSampler {
     /// [`STATE_SLOTS`], in that order. One export instead of two dozen getters keeps the
     /// `.wasm` and the glue small; the wrapper's getters read it.
     pub fn state(&mut self) -> usize {
-        let s = &self.inner;
-        let (cols, rows) = s.grid_size();
         let t = self.trace.as_ref();
-        self.state = [
-            s.len() as f64,
-            f64::from(self.last),
-            f64::from(u8::from(s.is_done())),
-            s.iterations() as f64,
-            s.positions().as_ptr() as usize as f64,
-            s.parents().as_ptr() as usize as f64,
-            s.groups().as_ptr() as usize as f64,
-            s.active().as_ptr() as usize as f64,
-            s.active().len() as f64,
+        let (radii_at, max_radius) = match &self.inner {
+            Inner::Fixed(s) => (0.0, s.radius()),
+            #[cfg(feature = "variable")]
+            Inner::Variable(s) => (s.radii().as_ptr() as usize as f64, s.radius_range().1),
+        };
+        let (trace_at, trace_len) = (
             self.trace_flat.as_ptr() as usize as f64,
             self.trace_flat.len() as f64,
-            t.and_then(|t| t.active).map_or(-1.0, f64::from),
-            f64::from(u8::from(t.is_some())),
-            s.memory_bytes() as f64,
-            s.width(),
-            s.height(),
-            s.radius(),
-            f64::from(s.tries()),
-            f64::from(u8::from(s.scheme() == Scheme::Dense)),
-            f64::from(u8::from(s.non_crossing())),
-            s.cell_size(),
-            cols as f64,
-            rows as f64,
-            f64::from(u8::from(s.wrap())),
-        ];
+        );
+        let trace_active = t.and_then(|t| t.active).map_or(-1.0, f64::from);
+        let tracing = f64::from(u8::from(t.is_some()));
+        let last = f64::from(self.last);
+        self.state = each!(&self.inner, s => {
+            let (cols, rows) = s.grid_size();
+            [
+                s.len() as f64,
+                last,
+                f64::from(u8::from(s.is_done())),
+                s.iterations() as f64,
+                s.positions().as_ptr() as usize as f64,
+                s.parents().as_ptr() as usize as f64,
+                s.groups().as_ptr() as usize as f64,
+                s.active().as_ptr() as usize as f64,
+                s.active().len() as f64,
+                trace_at,
+                trace_len,
+                trace_active,
+                tracing,
+                s.memory_bytes() as f64,
+                s.width(),
+                s.height(),
+                s.radius(),
+                f64::from(s.tries()),
+                f64::from(u8::from(s.scheme() == Scheme::Dense)),
+                f64::from(u8::from(s.non_crossing())),
+                s.cell_size(),
+                cols as f64,
+                rows as f64,
+                f64::from(u8::from(s.wrap())),
+                radii_at,
+                max_radius,
+            ]
+        });
         self.state.as_ptr() as usize
     }
 
@@ -246,7 +298,7 @@ impl JsSampler {
         if !on {
             return true;
         }
-        let k = self.inner.tries() as usize + 1;
+        let k = each!(&self.inner, s => s.tries()) as usize + 1;
         let mut t = Trace::default();
         if t.tried.try_reserve_exact(k).is_err()
             || self.trace_flat.try_reserve_exact(4 * k).is_err()
@@ -269,6 +321,29 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
             Outcome::Crosses(j) => (3.0, f64::from(j)),
         };
         out.extend_from_slice(&[c.x, c.y, code, other]);
+    }
+}
+
+/// The `pt_check` code of an error (see [`JsSampler::check`]); js/sampler.js `MESSAGES` holds
+/// their texts in this order (tests/errors.rs).
+fn code(e: Error) -> u32 {
+    match e {
+        Error::Width(_) => 1,
+        Error::Height(_) => 2,
+        Error::Radius(_) => 3,
+        Error::Tries(_) => 4,
+        // MaxCells cannot come from JS (it has no max_cells option).
+        Error::TooManyCells(_) | Error::MaxCells(_) => 5,
+        Error::Wrap => 6,
+        Error::WrapNotBuilt => 7,
+        // `check` allocates nothing, so this cannot come from it.
+        Error::OutOfMemory(_) => 8,
+        Error::Raster => 9,
+        Error::VariableNotBuilt => 10,
+        // JS refuses wrap, nonCrossing and dense with a raster itself, with this code's text.
+        Error::VariableUnsupported => 11,
+        // JS takes r_max from the raster: this cannot come.
+        Error::RadiusRange(_) => 12,
     }
 }
 
@@ -339,13 +414,92 @@ pub extern "C" fn pt_create(
             .non_crossing(non_crossing != 0)
             .wrap(wrap != 0)
             .build_seeded(seed)
+            .map(Inner::Fixed)
     })
+}
+
+#[cfg(feature = "variable")]
+/// `JsSampler::check_raster` for the `n` floats at `data`.
+///
+/// # Safety
+/// `data` is `pt_buffer(n)`'s address, not yet given to `pt_create_raster`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_check_raster(
+    width: f64,
+    height: f64,
+    tries: u32,
+    cols: u32,
+    rows: u32,
+    data: *const f32,
+    n: u32,
+) -> u32 {
+    // SAFETY: the caller's contract: n floats from `pt_buffer`, written by JS.
+    let data = unsafe { core::slice::from_raw_parts(data, n as usize) };
+    JsSampler::check_raster(width, height, tries, cols, rows, data)
+}
+
+#[cfg(feature = "variable")]
+/// Room for `n` floats in wasm memory, for JS to write a radius raster into: its address, or 0
+/// when it does not fit (`pt_last_asked`). Give it to `pt_create_raster` (which takes it) or
+/// `pt_buffer_free`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pt_buffer(n: u32) -> *mut f32 {
+    let mut v: Vec<f32> = Vec::new();
+    if v.try_reserve_exact(n as usize).is_err() {
+        asked(Error::OutOfMemory(4 * n as usize));
+        return core::ptr::null_mut();
+    }
+    v.resize(n as usize, 0.0);
+    core::mem::ManuallyDrop::new(v).as_mut_ptr()
+}
+
+#[cfg(feature = "variable")]
+/// Give back a `pt_buffer(n)` that no sampler took.
+///
+/// # Safety
+/// `data` is `pt_buffer(n)`'s address, not given to `pt_create_raster`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_buffer_free(data: *mut f32, n: u32) {
+    // SAFETY: the caller's contract: that Vec's parts.
+    drop(unsafe { Vec::from_raw_parts(data, n as usize, n as usize) });
+}
+
+#[cfg(feature = "variable")]
+/// A sampler whose radius is the `cols × rows` raster at `data` (`pt_buffer(n)`, checked by
+/// `pt_check_raster`), stretched over the domain; it takes the buffer, whatever the outcome.
+/// Its address, or null when it does not fit in memory.
+///
+/// # Safety
+/// As `pt_buffer_free`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_create_raster(
+    width: f64,
+    height: f64,
+    tries: u32,
+    seed: u64,
+    cols: u32,
+    rows: u32,
+    data: *mut f32,
+    n: u32,
+) -> *mut JsSampler {
+    // SAFETY: the caller's contract: that Vec's parts, now ours.
+    let data = unsafe { Vec::from_raw_parts(data, n as usize, n as usize) };
+    {
+        boxed(|| {
+            let raster = crate::Raster::new(width, height, cols as usize, rows as usize, data)?;
+            let sampler = Options::new(width, height, raster.min())
+                .tries(tries)
+                .raster(raster)
+                .build_seeded(seed)?;
+            Ok(Inner::Variable(sampler))
+        })
+    }
 }
 
 /// A new `JsSampler` around what `make` builds, boxed: its address, or null when that fails
 /// (`pt_last_asked` says how much memory it asked for). The box is asked for first, fallibly,
 /// and the sampler's own allocation is checked where it is made: nothing here can trap.
-fn boxed(make: impl FnOnce() -> Result<crate::Sampler, Error>) -> *mut JsSampler {
+fn boxed(make: impl FnOnce() -> Result<Inner, Error>) -> *mut JsSampler {
     let mut slot: Vec<JsSampler> = Vec::new();
     if slot.try_reserve_exact(1).is_err() {
         asked(Error::OutOfMemory(size_of::<JsSampler>()));

@@ -77,6 +77,9 @@ fn the_js_module_carries_the_core_messages_in_code_order() {
         Error::TooManyCells(0.0),
         Error::Wrap,
         Error::WrapNotBuilt,
+        Error::Raster,
+        Error::VariableNotBuilt,
+        Error::VariableUnsupported,
     ] {
         let quoted = format!("'{}'", e.message());
         let found = js[at..].find(&quoted);

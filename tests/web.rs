@@ -92,9 +92,19 @@ fn the_js_module_reads_each_slot_of_the_state_block_by_its_name() {
         ("groups: view(", "groupsAt", "length"),
         ("active: view(", "activeAt", "activeLength"),
         ("get traceCandidates()", "traceAt", "traceLength"),
+        // `radii: s[at] ? view(Float64Array, s[at], s[length]) : null`.
+        ("radii: s[", "radiiAt", "length"),
     ] {
         let idx = pair(line(starts));
-        assert_eq!((slots[idx[0]], slots[idx[1]]), (at, len), "{starts}");
+        assert!(
+            idx[..idx.len() - 1].iter().all(|&i| slots[i] == at),
+            "{starts}"
+        );
+        assert_eq!(
+            (slots[idx[0]], slots[*idx.last().unwrap()]),
+            (at, len),
+            "{starts}"
+        );
         seen.extend(idx);
     }
     // Every slot is read, each where its name says.
@@ -312,4 +322,43 @@ fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
         common::hash(&pos, &parents, &groups),
         common::hash(native.positions(), native.parents(), native.groups())
     );
+}
+
+/// A variable radius in wasm (a raster written into `pt_buffer`, taken by `pt_create_raster`)
+/// gives the native set, radii included.
+#[wasm_bindgen_test]
+fn a_variable_radius_set_in_wasm_equals_the_native_one() {
+    use poisson_tree::wasm::{pt_buffer, pt_check_raster, pt_create_raster};
+    let (w, h, seed) = common::GOLDEN_VARIABLE;
+    let (cols, rows, data) = common::golden_raster();
+    let n = data.len() as u32;
+    let buf = pt_buffer(n);
+    assert!(!buf.is_null());
+    // SAFETY: `buf` holds n floats from pt_buffer.
+    unsafe { core::slice::from_raw_parts_mut(buf, n as usize) }.copy_from_slice(&data);
+    // SAFETY: as above, not yet given away.
+    assert_eq!(
+        unsafe { pt_check_raster(w, h, 30, cols as u32, rows as u32, buf, n) },
+        0
+    );
+    // SAFETY: pt_create_raster takes the buffer.
+    let s = unsafe { pt_create_raster(w, h, 30, seed, cols as u32, rows as u32, buf, n) };
+    assert!(!s.is_null());
+    // SAFETY: a live sampler, owned by nobody else.
+    let mut s = unsafe { Box::from_raw(s) };
+    s.fill();
+    let (p, q, g) = snapshot(&mut s);
+    let st = state(&mut s);
+    let radii: Vec<f64> = read(st[slot("radiiAt")], st[slot("length")]);
+    assert_eq!(
+        common::hash(&p, &q, &g) ^ common::hash(&radii, &[], &[]).rotate_left(7),
+        common::GOLDEN_VARIABLE_HASH
+    );
+    // A bad raster is code 9, and the buffer goes back.
+    let bad = pt_buffer(2);
+    // SAFETY: as above.
+    unsafe { core::slice::from_raw_parts_mut(bad, 2) }.copy_from_slice(&[1.0, f32::NAN]);
+    // SAFETY: as above; then freed, not given to pt_create_raster.
+    assert_eq!(unsafe { pt_check_raster(w, h, 30, 2, 1, bad, 2) }, 9);
+    unsafe { poisson_tree::wasm::pt_buffer_free(bad, 2) };
 }

@@ -8,8 +8,9 @@
 # The crate stays a plain rlib for its dependents; the cdylib is asked for here, on the command line.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Two builds of the same crate: with `wrap` (tileable sets) for the inlined `poisson-tree` entry,
-# without it for `poisson-tree/slim`, whose .wasm has a 12 KB budget (tools/size.mjs).
+# Three builds of the same crate: with `wrap` (tileable sets) for the inlined `poisson-tree` entry;
+# with `wrap` and `variable` (the variable radius) for `poisson-tree/variable`; with neither for
+# `poisson-tree/slim`, whose .wasm has a 12 KB budget (tools/size.mjs).
 #   build FEATURES OUT: the optimised .wasm for those features at OUT.
 build() {
   if rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src'; then
@@ -31,4 +32,6 @@ rm -rf pkg
 mkdir pkg
 build std,small-alloc,wrap target/pkg-wrap.wasm
 node tools/inline-wasm.mjs target/pkg-wrap.wasm pkg/poisson_tree_bytes.js
+build std,small-alloc,wrap,variable target/pkg-variable.wasm
+node tools/inline-wasm.mjs target/pkg-variable.wasm pkg/poisson_tree_variable_bytes.js
 build std,small-alloc pkg/poisson_tree_bg.wasm

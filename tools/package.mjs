@@ -4,6 +4,7 @@
 // Each entry ships as one minified module, bundled by rollup:
 //   index.js    js/index.js: the sampler with the wasm inlined (zero configuration)
 //   slim.js     js/slim.js: the sampler, poisson_tree_bg.wasm beside it
+//   variable.js js/variable.js: the sampler with the variable radius (`radii`), its own wasm inlined
 //   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
 //   explain.js  js/explain.js: the seven figures     } either, both and "poisson-tree" has one wasm
 // One file gzips smaller than its modules apart and costs one request.
@@ -30,7 +31,7 @@ const wasmBeside = {
   },
 };
 
-for (const entry of ['index', 'slim', 'element', 'explain']) {
+for (const entry of ['index', 'slim', 'variable', 'element', 'explain']) {
   const shared = entry === 'element' || entry === 'explain';
   const bundle = await rollup({
     input: `js/${entry}.js`,
@@ -44,7 +45,7 @@ for (const entry of ['index', 'slim', 'element', 'explain']) {
   const { code } = await minify(chunk.code, { module: true, compress: { passes: 2 }, mangle: true, format: { ascii_only: true } });
   writeFileSync(`dist/${entry}.js`, code);
 }
-const TYPES = ['index.d.ts', 'slim.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
+const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
 for (const f of [...TYPES, 'README.md']) cpSync(`js/${f}`, `dist/${f}`);
 cpSync('pkg/poisson_tree_bg.wasm', 'dist/poisson_tree_bg.wasm');
 cpSync('LICENSE', 'dist/LICENSE');
@@ -62,6 +63,7 @@ const pkg = {
   exports: {
     '.': entry('index'),
     './slim': entry('slim'),
+    './variable': entry('variable'),
     './element': entry('element'),
     './explain': entry('explain'),
     './poisson_tree_bg.wasm': './poisson_tree_bg.wasm',
@@ -69,7 +71,7 @@ const pkg = {
   },
   // Importing an element entry registers its custom elements; nothing else has side effects.
   sideEffects: ['./element.js', './explain.js'],
-  files: ['index.js', 'slim.js', 'element.js', 'explain.js', 'poisson_tree_bg.wasm', ...TYPES],
+  files: ['index.js', 'slim.js', 'variable.js', 'element.js', 'explain.js', 'poisson_tree_bg.wasm', ...TYPES],
 };
 writeFileSync('dist/package.json', JSON.stringify(pkg, null, 2) + '\n');
 const out = execFileSync('npm', ['pack', './dist', '--pack-destination', '.', '--json'], { encoding: 'utf8' });

@@ -7,6 +7,8 @@ const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 const rows = [
   ['poisson-tree', ['index.js'], 16384, 'the sampler, wasm inlined (zero configuration)'],
   ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], 12288, 'the sampler, the .wasm fetched beside it'],
+  // The variable radius (stippling): its own entry, so the others do not carry it.
+  ['poisson-tree/variable', ['variable.js'], 20480, 'the sampler with radii (a radius raster), its own wasm inlined'],
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
   // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
   ['poisson-tree/explain', ['explain.js', 'index.js'], 26624, 'the eight figures, with the sampler'],

@@ -1,13 +1,14 @@
 //! Arbitrary sequences of operations on the core: construct (raw floats, or values mapped into
 //! sane ranges so most runs get past validation), add seeds anywhere (NaN and infinities too),
 //! step by arbitrary counts, fill, reset. After every operation the shared `validate()` holds;
-//! construction either succeeds or returns an error. A crash becomes a named regression test in
-//! tests/regressions.rs.
+//! construction either succeeds or returns an error. With `radii`, the same on a variable-radius
+//! sampler (a 3 × 2 raster of radii from r to 4r; `validate_variable`, the pair rule). A crash
+//! becomes a named regression test in tests/regressions.rs.
 #![no_main]
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use poisson_tree::{Options, Scheme};
+use poisson_tree::{Options, Raster, Scheme};
 
 #[path = "../../tests/common/mod.rs"]
 mod common;
@@ -38,7 +39,62 @@ struct Input {
     dense: bool,
     non_crossing: bool,
     wrap: bool,
+    /// A variable radius: six radii from r to 4r (the other settings then do not apply).
+    radii: Option<[u8; 6]>,
     ops: Vec<Op>,
+}
+
+/// The operations on a built sampler `$s` (fixed or variable radius: the same methods), with
+/// `$validate` after each.
+macro_rules! run {
+    ($s:ident, $ops:expr, $w:expr, $h:expr, $validate:path) => {{
+        let (w, h) = ($w, $h);
+    // Keep each run short: fill only small grids (a saturated large grid is not a bug, just slow).
+    let (cols, rows) = $s.grid_size();
+    let small = cols * rows <= 40_000;
+    for op in $ops.into_iter().take(64) {
+        // Raw sizes can admit a million cells; past 10 k points only seeds and resets run, so
+        // one input cannot spend seconds in validate().
+        let big = $s.len() > 10_000;
+        match op {
+            Op::Seed { x, y, group } => {
+                let before = $s.len();
+                match $s.add_seed(x, y, group) {
+                    Ok(i) => assert_eq!(i as usize, before),
+                    Err(_) => assert_eq!($s.len(), before, "a refused seed changed the set"),
+                }
+            }
+            Op::SeedInside { fx, fy, group } => {
+                let (x, y) = (f64::from(fx) / 65536.0 * w, f64::from(fy) / 65536.0 * h);
+                let _ = $s.add_seed(x, y, u32::from(group));
+            }
+            Op::Step(n) if !big => {
+                for _ in 0..n {
+                    $s.step();
+                }
+            }
+            Op::StepPoints(n) if !big => {
+                $s.step_points(u32::from(n));
+            }
+            Op::StepIterations(n) if !big => {
+                $s.step_iterations(u32::from(n));
+            }
+            Op::Fill if small => {
+                $s.fill();
+                assert!($s.is_done());
+            }
+            Op::Fill if !big => {
+                $s.step_points(2000);
+            }
+            Op::Step(_) | Op::StepPoints(_) | Op::StepIterations(_) | Op::Fill => {}
+            Op::Reset => {
+                $s.reset();
+                assert!($s.is_empty());
+            }
+        }
+        $validate(&$s);
+    }
+    }};
 }
 
 fuzz_target!(|input: Input| {
@@ -62,6 +118,14 @@ fuzz_target!(|input: Input| {
     if cells > 1e6 && cells <= poisson_tree::MAX_CELLS as f64 {
         return;
     }
+    if let Some(radii) = input.radii {
+        let data = radii.iter().map(|&v| (r * (1.0 + 3.0 * f64::from(v) / 255.0)) as f32).collect();
+        let Ok(raster) = Raster::new(w, h, 3, 2, data) else { return };
+        let built = Options::new(w, h, raster.min()).tries(tries).seed(input.seed).raster(raster).build();
+        let Ok(mut s) = built else { return };
+        run!(s, input.ops, w, h, common::validate_variable);
+        return;
+    }
     let scheme = if input.dense { Scheme::Dense } else { Scheme::Classic };
     let built = Options::new(w, h, r)
         .tries(tries)
@@ -71,49 +135,5 @@ fuzz_target!(|input: Input| {
         .wrap(input.wrap)
         .build();
     let Ok(mut s) = built else { return };
-    // Keep each run short: fill only small grids (a saturated large grid is not a bug, just slow).
-    let (cols, rows) = s.grid_size();
-    let small = cols * rows <= 40_000;
-    for op in input.ops.into_iter().take(64) {
-        // Raw sizes can admit a million cells; past 10 k points only seeds and resets run, so
-        // one input cannot spend seconds in validate().
-        let big = s.len() > 10_000;
-        match op {
-            Op::Seed { x, y, group } => {
-                let before = s.len();
-                match s.add_seed(x, y, group) {
-                    Ok(i) => assert_eq!(i as usize, before),
-                    Err(_) => assert_eq!(s.len(), before, "a refused seed changed the set"),
-                }
-            }
-            Op::SeedInside { fx, fy, group } => {
-                let (x, y) = (f64::from(fx) / 65536.0 * w, f64::from(fy) / 65536.0 * h);
-                let _ = s.add_seed(x, y, u32::from(group));
-            }
-            Op::Step(n) if !big => {
-                for _ in 0..n {
-                    s.step();
-                }
-            }
-            Op::StepPoints(n) if !big => {
-                s.step_points(u32::from(n));
-            }
-            Op::StepIterations(n) if !big => {
-                s.step_iterations(u32::from(n));
-            }
-            Op::Fill if small => {
-                s.fill();
-                assert!(s.is_done());
-            }
-            Op::Fill if !big => {
-                s.step_points(2000);
-            }
-            Op::Step(_) | Op::StepPoints(_) | Op::StepIterations(_) | Op::Fill => {}
-            Op::Reset => {
-                s.reset();
-                assert!(s.is_empty());
-            }
-        }
-        common::validate(&s);
-    }
+    run!(s, input.ops, w, h, common::validate);
 });

@@ -3,7 +3,7 @@
 //! check its own exact orientation predicate, not the crate's `segments_cross`.
 #![allow(dead_code)]
 
-use poisson_tree::{NO_PARENT, Options, Sampler, Scheme};
+use poisson_tree::{NO_PARENT, Options, RadiusField, Sampler, Scheme, VariableSampler};
 use std::collections::HashMap;
 
 /// The determinism fixture: both the native test and the wasm test (in node) must produce
@@ -39,13 +39,83 @@ pub fn hash(positions: &[f64], parents: &[u32], groups: &[u32]) -> u64 {
 
 /// Every invariant of a sampler's state. Panics with the first that fails.
 pub fn validate(s: &Sampler) {
-    let (w, h, r) = (s.width(), s.height(), s.radius());
-    let (pos, parents, groups, active) = (s.positions(), s.parents(), s.groups(), s.active());
-    let n = s.len();
+    validate_set(&Set {
+        w: s.width(),
+        h: s.height(),
+        positions: s.positions(),
+        parents: s.parents(),
+        groups: s.groups(),
+        active: s.active(),
+        radius: Radius::Fixed(s.radius()),
+        wrap: s.wrap(),
+        planar: (s.non_crossing() || s.scheme() == Scheme::Dense) && !s.wrap(),
+    });
+}
+
+/// Every invariant of a variable-radius sampler's state, with the pair rule: every two points
+/// at least `max(r(p), r(q))` apart, each child in `[r(parent), 2r(parent))` of its parent, and
+/// each point's radius in `[r_min, r_max]`.
+pub fn validate_variable<F: RadiusField>(s: &VariableSampler<F>) {
+    let (w, h) = (s.width(), s.height());
+    let (lo, hi) = s.radius_range();
+    assert_eq!(s.radii().len(), s.len(), "radii length");
+    for (i, &r) in s.radii().iter().enumerate() {
+        assert!(
+            r >= lo && r <= hi,
+            "point {i} has radius {r}, outside [{lo}, {hi}]"
+        );
+    }
+    validate_set(&Set {
+        w,
+        h,
+        positions: s.positions(),
+        parents: s.parents(),
+        groups: s.groups(),
+        active: s.active(),
+        radius: Radius::Each(s.radii(), hi),
+        wrap: false,
+        planar: false,
+    });
+}
+
+/// The radius a set keeps: one for all, or one a point (with their largest).
+pub enum Radius<'a> {
+    Fixed(f64),
+    Each(&'a [f64], f64),
+}
+
+/// A sampler's state, whichever kind made it.
+pub struct Set<'a> {
+    pub w: f64,
+    pub h: f64,
+    pub positions: &'a [f64],
+    pub parents: &'a [u32],
+    pub groups: &'a [u32],
+    pub active: &'a [u32],
+    pub radius: Radius<'a>,
+    pub wrap: bool,
+    /// Whether no two edges may cross.
+    pub planar: bool,
+}
+
+/// The invariants of any set: bounds, parents earlier and in the annulus of their radius,
+/// groups inherited, the active list, the distance rule (across the seams on a torus), and no
+/// crossing edges where promised.
+pub fn validate_set(s: &Set) {
+    let (w, h) = (s.w, s.h);
+    let (pos, parents, groups, active) = (s.positions, s.parents, s.groups, s.active);
+    let n = parents.len();
     assert_eq!(pos.len(), 2 * n, "positions length");
-    assert_eq!(parents.len(), n, "parents length");
     assert_eq!(groups.len(), n, "groups length");
     let xy = |i: usize| (pos[2 * i], pos[2 * i + 1]);
+    let r_of = |i: usize| match s.radius {
+        Radius::Fixed(r) => r,
+        Radius::Each(radii, _) => radii[i],
+    };
+    let reach = match s.radius {
+        Radius::Fixed(r) => r,
+        Radius::Each(_, hi) => hi,
+    };
 
     for i in 0..n {
         let (x, y) = xy(i);
@@ -60,10 +130,11 @@ pub fn validate(s: &Sampler) {
             let (px, py) = xy(p);
             // On a torus the edge goes the shortest way round.
             let (mut dx, mut dy) = ((x - px).abs(), (y - py).abs());
-            if s.wrap() {
+            if s.wrap {
                 (dx, dy) = (dx.min(w - dx), dy.min(h - dy));
             }
             let d = (dx * dx + dy * dy).sqrt();
+            let r = r_of(p);
             assert!(
                 d >= r * (1.0 - 1e-12) && d < 2.0 * r,
                 "point {i} is {d} from its parent (r = {r})"
@@ -84,7 +155,7 @@ pub fn validate(s: &Sampler) {
     }
 
     // On a torus, the set tiled 3×3: every pair across a seam is a pair in the tiling.
-    let tiled: Vec<f64> = if s.wrap() {
+    let tiled: Vec<f64> = if s.wrap {
         (0..9)
             .flat_map(|t| {
                 let (ox, oy) = ((t % 3) as f64 * w, (t / 3) as f64 * h);
@@ -96,19 +167,20 @@ pub fn validate(s: &Sampler) {
         pos.to_vec()
     };
     let at = |i: usize| (tiled[2 * i], tiled[2 * i + 1]);
-    for (i, j) in close_pairs(&tiled, r) {
+    for (i, j) in close_pairs(&tiled, reach) {
         let (a, b) = (at(i), at(j));
         let d2 = (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2);
+        let r = r_of(i % n).max(r_of(j % n));
         assert!(
             d2 >= r * r,
-            "points {i} and {j} are {} apart, less than r = {r}",
+            "points {i} and {j} are {} apart, less than {r} (the larger of their radii)",
             d2.sqrt()
         );
     }
 
     // Under wrap nothing promises planarity in the plane (edges cross the seams).
-    if (s.non_crossing() || s.scheme() == Scheme::Dense) && !s.wrap() {
-        if let Some((e, f)) = crossing_edges(pos, parents, 2.0 * r) {
+    if s.planar {
+        if let Some((e, f)) = crossing_edges(pos, parents, 2.0 * reach) {
             panic!("edges ending at {e} and {f} cross");
         }
     }
@@ -274,4 +346,18 @@ pub fn sampler(w: f64, h: f64, r: f64, seed: u64, scheme: Scheme, non_crossing: 
 /// ρ = sqrt(N·r²·√3 / (2·W·H)): 1 is the hexagonal packing.
 pub fn rho(n: usize, w: f64, h: f64, r: f64) -> f64 {
     (n as f64 * r * r * 3f64.sqrt() / (2.0 * w * h)).sqrt()
+}
+
+/// The variable-radius fixture: a 7 × 5 raster of radii from 2 to 7.6 over 260 × 180, seed,
+/// filled (gap sweep included). Native and wasm must both give `GOLDEN_VARIABLE_HASH`.
+pub const GOLDEN_VARIABLE: (f64, f64, u64) = (260.0, 180.0, 20261217);
+pub const GOLDEN_VARIABLE_HASH: u64 = 0x3f9e_de75_d2d6_b0d3;
+
+/// The fixture's raster: `(cols, rows, radii)`.
+pub fn golden_raster() -> (usize, usize, Vec<f32>) {
+    let (cols, rows) = (7, 5);
+    let data = (0..cols * rows)
+        .map(|k| 2.0 + ((k * 37) % 15) as f32 * 0.4)
+        .collect();
+    (cols, rows, data)
 }

@@ -59,7 +59,7 @@ const wasm = initSync({ module: bytes });
 
 test('a misspelt option throws and names it (was: silently ignored)', () => {
   for (const bad of ['radious', 'mode', 'nonCrosing', 'Width', 'k']) {
-    assert.throws(() => new Sampler({ ...ok, [bad]: 1 }), { name: 'Error', message: new RegExp(`has no option "${bad}"; the options are width, height, radius, tries, seed, scheme, nonCrossing, wrap`) });
+    assert.throws(() => new Sampler({ ...ok, [bad]: 1 }), { name: 'Error', message: new RegExp(`has no option "${bad}"; the options are width, height, radius, radii, tries, seed, scheme, nonCrossing, wrap`) });
   }
   // Every known option together is fine.
   new Sampler({ ...ok, tries: 5, scheme: 'dense', nonCrossing: false }).free();
@@ -210,4 +210,19 @@ test('a trap marks that sampler dead with a message that says so; later calls an
   assert.ok(third.fill() > 100, 'the module goes on');
   other.free();
   third.free();
+});
+
+test('radii: in poisson-tree/variable; poisson-tree and poisson-tree/slim leave it out and say which entry has it', () => {
+  const out = {};
+  for (const entry of ['variable.js', 'index.js', 'slim.js']) {
+    const url = new URL(`../../js/${entry}`, import.meta.url).href;
+    out[entry] = execFileSync(process.execPath, ['--input-type=module', '-e', `
+      const { Sampler } = await import(${JSON.stringify(url)});
+      try { const s = new Sampler({ width: 100, height: 100, radii: { data: new Float32Array([2, 6]), cols: 2, rows: 1 }, seed: 1 }); console.log(s.fill() > 100 ? 'filled' : 'few'); s.free(); }
+      catch (e) { console.log('threw', e.message); }`], { encoding: 'utf8' }).trim();
+  }
+  assert.equal(out['variable.js'], 'filled');
+  const not = 'threw radii is not in this build; import "poisson-tree/variable" for it (the variable radius is in its own entry)';
+  assert.equal(out['index.js'], not);
+  assert.equal(out['slim.js'], not);
 });

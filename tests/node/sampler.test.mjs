@@ -173,10 +173,17 @@ test('addSeed with a parent: the point is its child; a parent that is not an ear
 test('every export js/sampler.js calls exists in the .wasm (was: resized() called a pt_resized that had been removed: a TypeError)', () => {
   const src = readFileSync(new URL('../../js/sampler.js', import.meta.url), 'utf8');
   const names = new Set([...src.matchAll(/#call\('(\w+)'/g)].map((m) => `pt_${m[1]}`));
-  for (const m of src.matchAll(/wasm\.(pt_\w+)/g)) names.add(m[1]);
+  // (A `typeof wasm.pt_x` is a presence test, not a call.)
+  for (const m of src.matchAll(/(?<!typeof )wasm\.(pt_\w+)/g)) names.add(m[1]);
   assert.ok(names.size >= 12, [...names].join(' '));
   const missing = [...names].filter((n) => typeof wasm[n] !== 'function');
   assert.deepEqual(missing, []);
+  // js/radii.js calls the raster exports, which only poisson-tree/variable's .wasm has
+  // (tests/node/variable.test.mjs checks them there).
+  const radii = readFileSync(new URL('../../js/radii.js', import.meta.url), 'utf8');
+  const more = [...radii.matchAll(/wasm\.(pt_\w+)/g)].map((m) => m[1]);
+  assert.ok(more.length >= 4, more.join(' '));
+  assert.deepEqual(more.filter((n) => typeof wasm[n] === 'function'), [], 'poisson-tree carries no raster exports');
 });
 
 test('wrap: a torus whose set tiles (validate checks across the seams), both schemes, seeds and groups', async () => {

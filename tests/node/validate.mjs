@@ -2,11 +2,18 @@
 // `validate()` (written from the arrays, independently of the crate): bounds, parents before
 // children, edges in [r, 2r), groups inherited, and no two points closer than r. On a torus
 // (`wrap`), distances are measured the short way round: the set tiled 3×3 keeps r everywhere.
+// With a variable radius (`radii`), the pair rule: every two points at least max(r(p), r(q))
+// apart, each edge in [r(parent), 2r(parent)), each radius in [radius, maxRadius].
 import assert from 'node:assert/strict';
 
 /** The same invariants as tests/common/mod.rs, from the typed arrays. */
 export function validate(s) {
-  const P = s.positions, par = s.parents, g = s.groups, n = s.length, r = s.radius, w = s.width, h = s.height;
+  const P = s.positions, par = s.parents, g = s.groups, n = s.length, w = s.width, h = s.height;
+  const radii = s.radii, r = radii ? (i) => radii[i] : () => s.radius;
+  if (radii) {
+    assert.equal(radii.length, n);
+    for (let i = 0; i < n; i++) assert.ok(radii[i] >= s.radius && radii[i] <= s.maxRadius, `radius ${radii[i]} of point ${i}`);
+  }
   // The distance between two points: straight, or on a torus the least over the 3×3 tiling.
   const apart = (i, j) => {
     let dx = Math.abs(P[2 * i] - P[2 * j]), dy = Math.abs(P[2 * i + 1] - P[2 * j + 1]);
@@ -20,9 +27,9 @@ export function validate(s) {
     if (p >= 0) {
       assert.ok(p < i);
       const d = apart(i, p);
-      assert.ok(d >= r && d < 2 * r, `edge ${p}->${i} is ${d}`);
+      assert.ok(d >= r(p) && d < 2 * r(p), `edge ${p}->${i} is ${d}, r(parent) ${r(p)}`);
       assert.equal(g[i], g[p]);
     }
-    for (let j = i + 1; j < n; j++) if (apart(i, j) < r) assert.fail(`points ${i} and ${j} closer than r`);
+    for (let j = i + 1; j < n; j++) if (apart(i, j) < Math.max(r(i), r(j))) assert.fail(`points ${i} and ${j} closer than r (the larger of their radii)`);
   }
 }

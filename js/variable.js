@@ -1,0 +1,14 @@
+// poisson-tree/variable: "poisson-tree" (wasm inlined, zero configuration) plus the `radii`
+// option, a radius that varies over the domain (stippling, density maps). Its own entry with
+// its own .wasm, because the variable sampler would take "poisson-tree" past its size budget
+// (docs/performance.md, Size): pages that never vary the radius do not download it.
+import BYTES, { ROT } from '../pkg/poisson_tree_variable_bytes.js';
+import { provide } from './sampler.js';
+import { create } from './radii.js';
+
+let bytes = null;
+const decode = () => (bytes ??= Uint8Array.from(BYTES, (c) => c.charCodeAt(0) - ROT));
+provide({ bytes: decode, input: decode, radii: create });
+
+export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
+export { forEachEdge } from './arrays.js';

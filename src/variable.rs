@@ -1,0 +1,862 @@
+//! Variable radius: a radius `r(x, y)` that varies over the domain between `r_min` and `r_max`,
+//! for stippling and density maps.
+//!
+//! **The pair rule.** Every two points `p`, `q` are at least `max(r(p), r(q))` apart, where
+//! `r(p)` is the radius at `p` when it was placed (kept in [`VariableSampler::radii`]). A point's
+//! candidates lie in `[r(p), 2r(p))` around it, uniform by area, as in classic Bridson.
+//!
+//! ```text
+//!   grid cell = r_min/√2 (one point a cell, as every pair is ≥ r_min apart)
+//!   a candidate q checks every cell within max(r(q), r_max) of it:
+//!
+//!      . . . . . . .      w = ceil(reach / cell) cells each side
+//!      . . . . . . .      (r_max = 2 r_min: w = 3, a 7×7 block)
+//!      . . . q . . .
+//!      . . . . . . .      a point s there blocks q if |qs| < max(r(q), r(s))
+//! ```
+//!
+//! **Gaps.** A candidate lies under `2r(p)` from its parent, so growth cannot cross into a region
+//! where the radius is `2r(p)` or more (a raster with a hard edge, dark beside light): that
+//! region would stay empty. So when the active list runs out, a sweep goes over the grid, cell
+//! by cell, and tries one random spot in every empty cell that no point's disc wholly covers; a
+//! spot that keeps the pair rule becomes a seed (group 0, no parent, like the automatic first
+//! one) and Bridson grows from it. A step sweeps at most 4096 cells; one that finds no gap
+//! returns [`Step::Swept`]. The sweep is near-free where the radius is large: placing a point
+//! marks the cells inside its disc, which also rejects candidates there at a glance.
+//!
+//! The step API is the fixed-radius sampler's: [`step`](VariableSampler::step),
+//! [`step_traced`](VariableSampler::step_traced), [`fill`](VariableSampler::fill), seeds with
+//! groups, parents. Classic scheme only, on a bounded box (no `wrap`, no `non_crossing` yet).
+//!
+//! ```
+//! use poisson_tree::{Options, Step};
+//! // Radius 2 on the left, 8 on the right.
+//! let mut s = Options::new(200.0, 100.0, 2.0).seed(1).variable(8.0, |x: f64, _y: f64| 2.0 + 6.0 * x / 200.0).build()?;
+//! s.fill();
+//! let (p, r) = (s.positions(), s.radii());
+//! for i in 0..s.len() {
+//!     for j in 0..i {
+//!         let d = (p[2 * i] - p[2 * j]).hypot(p[2 * i + 1] - p[2 * j + 1]);
+//!         assert!(d >= r[i].max(r[j]));
+//!     }
+//! }
+//! # Ok::<(), poisson_tree::Error>(())
+//! ```
+
+use crate::candidates::{self, Compass, Gen};
+use crate::frontier::Frontier;
+use crate::grid::Grid;
+use crate::sampler::{NO_PARENT, Point, Step, below, max_points};
+use crate::trace::{Outcome, Tracer};
+use crate::{Error, Options, SeedError, math};
+use alloc::vec;
+use alloc::vec::Vec;
+use rand::{Rng, SeedableRng};
+
+/// A cell with no point.
+const EMPTY: u32 = u32::MAX;
+/// A cell with no point that lies wholly inside some point's disc: nothing can go there.
+const COVERED: u32 = u32::MAX - 1;
+/// Cells a side of a block, the unit of `block_r` (the largest radius placed in each block).
+const BLOCK: usize = 8;
+/// The most cells one step's gap sweep looks at.
+const SWEEP: usize = 4096;
+
+/// A radius that varies over the domain. Any `Fn(f64, f64) -> f64` is one; so is a [`Raster`].
+/// Values are clamped to `[r_min, r_max]`; NaN counts as `r_max`.
+pub trait RadiusField {
+    /// The radius at `(x, y)`, a point of the domain.
+    fn radius(&self, x: f64, y: f64) -> f64;
+}
+
+impl<F: Fn(f64, f64) -> f64> RadiusField for F {
+    #[inline]
+    fn radius(&self, x: f64, y: f64) -> f64 {
+        self(x, y)
+    }
+}
+
+/// A raster of radii, `cols × rows`, row-major, stretched over the domain `width × height`:
+/// pixel `(i, j)` gives the radius on `[i·width/cols, (i+1)·width/cols) × [j·height/rows, …)`.
+///
+/// ```
+/// use poisson_tree::{Options, Raster};
+/// let radii = Raster::new(100.0, 100.0, 2, 1, vec![2.0, 6.0])?; // left half 2, right half 6
+/// assert_eq!((radii.min(), radii.max()), (2.0, 6.0));
+/// let mut s = Options::new(100.0, 100.0, radii.min()).seed(3).raster(radii).build()?;
+/// s.fill();
+/// assert!(s.radii().iter().all(|&r| r == 2.0 || r == 6.0));
+/// # Ok::<(), poisson_tree::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Raster {
+    cols: usize,
+    rows: usize,
+    data: Vec<f32>,
+    sx: f64,
+    sy: f64,
+    min: f64,
+    max: f64,
+}
+
+impl Raster {
+    /// The raster, or [`Error::Raster`] when `data` is not `cols × rows` long (both ≥ 1) or a
+    /// value is not a finite number > 0, and [`Error::Width`] / [`Error::Height`] for the domain.
+    pub fn new(
+        width: f64,
+        height: f64,
+        cols: usize,
+        rows: usize,
+        data: Vec<f32>,
+    ) -> Result<Raster, Error> {
+        if !(width.is_finite() && width > 0.0) {
+            return Err(Error::Width(width));
+        }
+        if !(height.is_finite() && height > 0.0) {
+            return Err(Error::Height(height));
+        }
+        let (min, max) = Raster::check(cols, rows, &data)?;
+        Ok(Raster {
+            cols,
+            rows,
+            data,
+            sx: cols as f64 / width,
+            sy: rows as f64 / height,
+            min,
+            max,
+        })
+    }
+
+    /// What [`new`](Raster::new) would say about `data` as `cols × rows` radii, without taking
+    /// it: the smallest and largest value, or [`Error::Raster`].
+    pub fn check(cols: usize, rows: usize, data: &[f32]) -> Result<(f64, f64), Error> {
+        if cols == 0 || rows == 0 || cols.checked_mul(rows) != Some(data.len()) {
+            return Err(Error::Raster);
+        }
+        let (mut min, mut max) = (f64::INFINITY, 0.0f64);
+        for &v in data {
+            let v = f64::from(v);
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::Raster);
+            }
+            min = min.min(v);
+            max = max.max(v);
+        }
+        Ok((min, max))
+    }
+
+    /// The smallest radius in the raster.
+    #[must_use]
+    pub fn min(&self) -> f64 {
+        self.min
+    }
+
+    /// The largest radius in the raster.
+    #[must_use]
+    pub fn max(&self) -> f64 {
+        self.max
+    }
+}
+
+impl RadiusField for Raster {
+    #[inline]
+    fn radius(&self, x: f64, y: f64) -> f64 {
+        // `as` saturates: a NaN or negative coordinate gives 0, one past the end the last pixel.
+        let i = ((x * self.sx) as usize).min(self.cols - 1);
+        let j = ((y * self.sy) as usize).min(self.rows - 1);
+        f64::from(self.data[j * self.cols + i])
+    }
+}
+
+/// How to build a [`VariableSampler`]: [`Options`] (its `radius` is `r_min`) with `r_max` and the
+/// field. Made by [`Options::variable`] or [`Options::raster`].
+#[must_use]
+#[derive(Clone)]
+pub struct VariableOptions<F> {
+    options: Options,
+    r_max: f64,
+    field: F,
+}
+
+impl Options {
+    /// A variable radius from `field`, between this options' `radius` (`r_min`) and `r_max`.
+    /// See the [`variable`](crate::variable) module for the pair rule.
+    pub fn variable<F: RadiusField>(self, r_max: f64, field: F) -> VariableOptions<F> {
+        VariableOptions {
+            options: self,
+            r_max,
+            field,
+        }
+    }
+
+    /// A variable radius from a [`Raster`]; `r_max` is the raster's largest value.
+    pub fn raster(self, raster: Raster) -> VariableOptions<Raster> {
+        let r_max = raster.max();
+        self.variable(r_max, raster)
+    }
+}
+
+// By hand: a closure field has no `Debug`, and `unwrap_err` on a build wants one.
+impl<F> core::fmt::Debug for VariableOptions<F> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("VariableOptions")
+            .field("options", &self.options)
+            .field("r_max", &self.r_max)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<F> core::fmt::Debug for VariableSampler<F> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("VariableSampler")
+            .field("size", &(self.width, self.height))
+            .field("radius_range", &(self.r_min, self.r_max))
+            .field("len", &self.parents.len())
+            .field("active", &self.frontier.active().len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl<F: RadiusField> VariableOptions<F> {
+    /// Check the options ([`Options::check`] with `radius = r_min`, then [`Error::RadiusRange`]
+    /// unless `r_min ≤ r_max ≤ MAX_RADIUS`, and [`Error::VariableUnsupported`] with `wrap`,
+    /// `non_crossing` or the dense scheme) and build, seeded as [`Options::build`] is.
+    pub fn build(self) -> Result<VariableSampler<F>, Error> {
+        #[cfg(feature = "getrandom")]
+        let entropy = || getrandom::u64().unwrap_or(crate::FIXED_SEED);
+        #[cfg(not(feature = "getrandom"))]
+        let entropy = || crate::FIXED_SEED;
+        let seed = self.options.seed.unwrap_or_else(entropy);
+        self.build_seeded(seed)
+    }
+
+    /// [`build`](VariableOptions::build) with the generator's seed given.
+    pub fn build_seeded(self, seed: u64) -> Result<VariableSampler<F>, Error> {
+        let o = self.options;
+        o.check()?;
+        if !(self.r_max >= o.radius && self.r_max <= crate::MAX_RADIUS) {
+            return Err(Error::RadiusRange(self.r_max));
+        }
+        if o.wrap || o.non_crossing || o.scheme != candidates::Scheme::Classic {
+            return Err(Error::VariableUnsupported);
+        }
+        VariableSampler::new(&o, self.r_max, self.field, Gen::seed_from_u64(seed))
+    }
+}
+
+/// A Poisson-disc sampler whose radius varies over the domain (see the [`variable`](crate::variable)
+/// module). The same step API and flat arrays as [`Sampler`](crate::Sampler), plus
+/// [`radii`](VariableSampler::radii).
+#[derive(Clone)]
+pub struct VariableSampler<F> {
+    width: f64,
+    height: f64,
+    r_min: f64,
+    r_max: f64,
+    /// The largest radius placed so far: the reach of the neighbour test, at most `r_max`.
+    r_seen: f64,
+    tries: u32,
+    field: F,
+    compass: Compass,
+    cell: f64,
+    inv_cell: f64,
+    cols: usize,
+    rows: usize,
+    /// One point index per cell, or `EMPTY`, or `COVERED` (no point, inside a point's disc).
+    cells: Vec<u32>,
+    /// The gap sweep's next cell (see the module docs); `cells.len()` when it is over.
+    sweep: usize,
+    /// The largest radius placed in each `BLOCK × BLOCK` block of cells (0: none): a candidate
+    /// need look only as far as the largest radius near it, not `r_max` (1/64 of a cell each).
+    block_r: Vec<f64>,
+    block_cols: usize,
+    positions: Vec<f64>,
+    radii: Vec<f64>,
+    parents: Vec<u32>,
+    groups: Vec<u32>,
+    frontier: Frontier,
+    iterations: u64,
+    rng: Gen,
+}
+
+impl<F: RadiusField> VariableSampler<F> {
+    fn new(o: &Options, r_max: f64, field: F, rng: Gen) -> Result<Self, Error> {
+        let (cell, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
+        let (cols, rows) = (cols as usize, rows as usize);
+        let cells = cols
+            .checked_mul(rows)
+            .filter(|n| n.checked_mul(4).is_some())
+            .ok_or(Error::OutOfMemory(usize::MAX))?;
+        // Every pair is ≥ r_min apart: at most Oler's bound for r_min (or one a cell).
+        let most = max_points(o.width, o.height, o.radius, cells);
+        // Taken once, as the fixed-radius sampler does: if it fits, the arrays below fit.
+        let need = cells
+            .saturating_mul(4)
+            .saturating_add((cells / (BLOCK * BLOCK) + cols + rows + 1).saturating_mul(8))
+            .saturating_add(most.saturating_mul(2 * 8 + 8 + 4 + 4 + 4));
+        Vec::<u8>::new()
+            .try_reserve_exact(need)
+            .map_err(|_| Error::OutOfMemory(need))?;
+        Ok(VariableSampler {
+            width: o.width,
+            height: o.height,
+            r_min: o.radius,
+            r_max,
+            r_seen: o.radius,
+            tries: o.tries,
+            field,
+            compass: Compass::new(),
+            cell,
+            inv_cell: 1.0 / cell,
+            cols,
+            rows,
+            cells: vec![EMPTY; cells],
+            sweep: 0,
+            block_r: vec![0.0; cols.div_ceil(BLOCK) * rows.div_ceil(BLOCK)],
+            block_cols: cols.div_ceil(BLOCK),
+            positions: Vec::with_capacity(2 * most),
+            radii: Vec::with_capacity(most),
+            parents: Vec::with_capacity(most),
+            groups: Vec::with_capacity(most),
+            frontier: Frontier::with_capacity(most, false, false),
+            iterations: 0,
+            rng,
+        })
+    }
+
+    /// The radius at `(x, y)`, clamped to `[r_min, r_max]` (NaN: `r_max`).
+    #[inline]
+    fn r_at(&self, x: f64, y: f64) -> f64 {
+        let v = self.field.radius(x, y);
+        if v <= self.r_min {
+            self.r_min
+        } else if v <= self.r_max {
+            v
+        } else {
+            self.r_max
+        }
+    }
+
+    #[inline]
+    fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
+        (
+            ((x * self.inv_cell) as usize).min(self.cols - 1),
+            ((y * self.inv_cell) as usize).min(self.rows - 1),
+        )
+    }
+
+    /// The first point that `(x, y)` with radius `r` would be too close to, by the pair rule.
+    /// Rings of cells outward from `(x, y)`'s own, so that the point that rejects a candidate
+    /// (nearly always a near one) is met within the first rings, not half-way through a
+    /// `(2w+1)²` block; the rings stop where they are farther than the reach.
+    /// Out of line: the step, the seeds and the sweep share one copy (the `.wasm` size).
+    #[inline(never)]
+    fn blocker(&self, x: f64, y: f64, r: f64) -> Option<u32> {
+        // First as far as the candidate's own radius, where nearly every rejection is found;
+        // then, only for a candidate still clear, out to the largest radius near it.
+        let mut reach = r;
+        let mut widened = false;
+        let (cx, cy) = self.cell_of(x, y);
+        let r2 = r * r;
+        let test = |i: usize, j: usize| -> Option<u32> {
+            let s = self.cells[j * self.cols + i];
+            if s >= COVERED {
+                return None;
+            }
+            let (sx, sy) = (
+                self.positions[2 * s as usize],
+                self.positions[2 * s as usize + 1],
+            );
+            let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
+            let rs = self.radii[s as usize];
+            (d2 < r2.max(rs * rs)).then_some(s)
+        };
+        if let Some(s) = test(cx, cy) {
+            return Some(s);
+        }
+        let (last_col, last_row) = (self.cols - 1, self.rows - 1);
+        let far = self.cols.max(self.rows);
+        let mut m = 1;
+        while m <= far {
+            // Every cell of ring m is at least (m - 1) cells from (x, y).
+            if (m - 1) as f64 * self.cell >= reach {
+                if widened {
+                    break;
+                }
+                widened = true;
+                reach = reach.max(self.near_r(x, y));
+                continue;
+            }
+            let (x0, x1) = (cx.saturating_sub(m), (cx + m).min(last_col));
+            // The ring's top and bottom rows, where they are on the grid.
+            for j in [cy.checked_sub(m), (cy + m <= last_row).then_some(cy + m)]
+                .into_iter()
+                .flatten()
+            {
+                for i in x0..=x1 {
+                    if let Some(s) = test(i, j) {
+                        return Some(s);
+                    }
+                }
+            }
+            // Its left and right columns, between those rows.
+            let (y0, y1) = (cy.saturating_sub(m - 1), (cy + m - 1).min(last_row));
+            for i in [cx.checked_sub(m), (cx + m <= last_col).then_some(cx + m)]
+                .into_iter()
+                .flatten()
+            {
+                for j in y0..=y1 {
+                    if let Some(s) = test(i, j) {
+                        return Some(s);
+                    }
+                }
+            }
+            m += 1;
+        }
+        None
+    }
+
+    /// The largest radius of any point within `r_seen` of `(x, y)` (or more: whole blocks).
+    #[inline]
+    fn near_r(&self, x: f64, y: f64) -> f64 {
+        let per = self.inv_cell * (1.0 / BLOCK as f64);
+        let (bx0, bx1) = (
+            ((x - self.r_seen) * per).max(0.0) as usize,
+            ((x + self.r_seen) * per) as usize,
+        );
+        let (by0, by1) = (
+            ((y - self.r_seen) * per).max(0.0) as usize,
+            ((y + self.r_seen) * per) as usize,
+        );
+        let brows = self.block_r.len() / self.block_cols;
+        let mut most = 0.0f64;
+        for j in by0..=by1.min(brows - 1) {
+            for &v in &self.block_r[j * self.block_cols..][bx0..=bx1.min(self.block_cols - 1)] {
+                most = most.max(v);
+            }
+        }
+        most
+    }
+
+    #[inline]
+    fn in_bounds(&self, x: f64, y: f64) -> bool {
+        x >= 0.0 && x < self.width && y >= 0.0 && y < self.height
+    }
+
+    #[inline(never)]
+    fn push(&mut self, x: f64, y: f64, r: f64, parent: u32, group: u32) -> Point {
+        let index = self.parents.len() as u32;
+        let (cx, cy) = self.cell_of(x, y);
+        self.cells[cy * self.cols + cx] = index;
+        self.positions.extend_from_slice(&[x, y]);
+        self.radii.push(r);
+        self.parents.push(parent);
+        self.groups.push(group);
+        self.frontier.add(index, (0.0, 0.0));
+        self.r_seen = self.r_seen.max(r);
+        let b = (cy / BLOCK) * self.block_cols + cx / BLOCK;
+        self.block_r[b] = self.block_r[b].max(r);
+        self.cover(x, y, r);
+        Point {
+            index,
+            x,
+            y,
+            parent: (parent != NO_PARENT).then_some(parent),
+            group,
+        }
+    }
+
+    /// Mark the empty cells wholly inside the disc of radius `r` around `(x, y)`: every spot in
+    /// them is under `r` from this point, so nothing can go there. Over a fill this writes each
+    /// cell about once where the radius is large, and skips where it is small (a cell's
+    /// diagonal is `r_min`): linear in the cells.
+    fn cover(&mut self, x: f64, y: f64, r: f64) {
+        let c = self.cell;
+        let w = math::ceil(r * self.inv_cell) as usize;
+        // A hair inside the disc, against rounding: a cell marked is surely inside.
+        let r2 = r * r * (1.0 - 1e-9);
+        let (cx, cy) = self.cell_of(x, y);
+        for j in cy.saturating_sub(w)..=(cy + w).min(self.rows - 1) {
+            let (top, bottom) = (j as f64 * c, (j + 1) as f64 * c);
+            let dy = (y - top).abs().max((bottom - y).abs());
+            if dy * dy >= r2 {
+                continue;
+            }
+            for i in cx.saturating_sub(w)..=(cx + w).min(self.cols - 1) {
+                let (left, right) = (i as f64 * c, (i + 1) as f64 * c);
+                let dx = (x - left).abs().max((right - x).abs());
+                let cell = &mut self.cells[j * self.cols + i];
+                if dx * dx + dy * dy < r2 && *cell == EMPTY {
+                    *cell = COVERED;
+                }
+            }
+        }
+    }
+
+    /// Whether `(x, y)` lies in a covered cell: surely too close to some point.
+    #[inline]
+    fn covered(&self, x: f64, y: f64) -> bool {
+        let (cx, cy) = self.cell_of(x, y);
+        self.cells[cy * self.cols + cx] == COVERED
+    }
+
+    /// The gap sweep (module docs): up to [`SWEEP`] cells from where it stopped; a seed in the
+    /// first gap found, `Swept` when none was, `Done` once the grid is swept.
+    #[inline(never)]
+    fn sweep<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        let end = (self.sweep + SWEEP).min(self.cells.len());
+        while self.sweep < end {
+            let k = self.sweep;
+            self.sweep += 1;
+            if self.cells[k] != EMPTY {
+                continue;
+            }
+            let (i, j) = (k % self.cols, k / self.cols);
+            let bits = self.rng.next_u64();
+            let (u, v) = (f64::from(bits as u32), f64::from((bits >> 32) as u32));
+            let x = (i as f64 + u * (1.0 / 4_294_967_296.0)) * self.cell;
+            let y = (j as f64 + v * (1.0 / 4_294_967_296.0)) * self.cell;
+            if !self.in_bounds(x, y) {
+                continue;
+            }
+            let r = self.r_at(x, y);
+            if self.blocker(x, y, r).is_none() {
+                tracer.begin(None);
+                tracer.tried(x, y, Outcome::Accepted);
+                return Step::Accepted(self.push(x, y, r, NO_PARENT, 0));
+            }
+        }
+        if self.sweep < self.cells.len() {
+            Step::Swept
+        } else {
+            Step::Done
+        }
+    }
+
+    /// One step: pick a random active point `p`, try up to `k` candidates in `[r(p), 2r(p))`,
+    /// accept the first that keeps the pair rule, or retire `p`. The first call on an empty
+    /// sampler places a seed uniformly at random (group 0). With no point active, the gap
+    /// sweep (module docs): a seed in a gap, [`Step::Swept`], or [`Step::Done`].
+    pub fn step(&mut self) -> Step {
+        self.step_traced(&mut crate::NoTrace)
+    }
+
+    /// [`step`](VariableSampler::step), reporting the active point and every candidate to
+    /// `tracer` as it goes.
+    pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        self.step_with(tracer)
+    }
+
+    /// The step, one copy per tracer type (and out of line, so `fill`, `step_points` and the
+    /// rest call it rather than each carry a copy).
+    #[inline(never)]
+    fn step_with<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        if self.frontier.active().is_empty() {
+            if !self.positions.is_empty() {
+                self.iterations += 1;
+                return self.sweep(tracer);
+            }
+            let x = below(candidates::unit(&mut self.rng) * self.width, self.width);
+            let y = below(candidates::unit(&mut self.rng) * self.height, self.height);
+            self.iterations += 1;
+            tracer.begin(None);
+            tracer.tried(x, y, Outcome::Accepted);
+            let r = self.r_at(x, y);
+            return Step::Accepted(self.push(x, y, r, NO_PARENT, 0));
+        }
+        self.iterations += 1;
+        let pick = self.frontier.pick(&mut self.rng);
+        let parent = self.frontier.point(pick.slot);
+        tracer.begin(Some(parent));
+        let (px, py) = (
+            self.positions[2 * parent as usize],
+            self.positions[2 * parent as usize + 1],
+        );
+        let rp = self.radii[parent as usize];
+        for _ in 0..self.tries {
+            let (dx, dy) = self.compass.annulus(&mut self.rng, rp);
+            let (x, y) = (px + dx, py + dy);
+            if !self.in_bounds(x, y) {
+                tracer.tried(x, y, Outcome::OutOfBounds);
+                continue;
+            }
+            if !T::DETAIL && self.covered(x, y) {
+                tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
+                continue;
+            }
+            let r = self.r_at(x, y);
+            match self.blocker(x, y, r) {
+                Some(s) => tracer.tried(
+                    x,
+                    y,
+                    Outcome::TooClose(if T::DETAIL { s } else { NO_PARENT }),
+                ),
+                None => {
+                    tracer.tried(x, y, Outcome::Accepted);
+                    let group = self.groups[parent as usize];
+                    self.frontier.grew(pick);
+                    return Step::Accepted(self.push(x, y, r, parent, group));
+                }
+            }
+        }
+        self.frontier.retire(pick);
+        Step::Retired(parent)
+    }
+
+    /// Step until `n` more points are accepted or the sampler is done; how many were.
+    pub fn step_points(&mut self, n: u32) -> u32 {
+        let mut got = 0;
+        while got < n {
+            match self.step() {
+                Step::Accepted(_) => got += 1,
+                Step::Done => break,
+                _ => {}
+            }
+        }
+        got
+    }
+
+    /// Step until done; how many points were accepted.
+    pub fn fill(&mut self) -> u32 {
+        self.step_points(u32::MAX)
+    }
+
+    /// A seed at `(x, y)` in `group`, active, with the radius there; refused (nothing changes)
+    /// out of bounds or where the pair rule fails.
+    pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> Result<u32, SeedError> {
+        self.add_point(x, y, group, NO_PARENT)
+    }
+
+    /// [`add_seed`](VariableSampler::add_seed) with a parent (an earlier point, or
+    /// [`NO_PARENT`]), as [`Sampler::add_point`](crate::Sampler::add_point): how a set is
+    /// carried to another sampler with its tree. The pair rule holds; the edge is the caller's.
+    pub fn add_point(&mut self, x: f64, y: f64, group: u32, parent: u32) -> Result<u32, SeedError> {
+        if parent != NO_PARENT && parent as usize >= self.len() {
+            return Err(SeedError::NoSuchParent);
+        }
+        if !self.in_bounds(x, y) {
+            return Err(SeedError::OutOfBounds);
+        }
+        let r = self.r_at(x, y);
+        if let Some(s) = self.blocker(x, y, r) {
+            return Err(SeedError::TooClose(s));
+        }
+        self.frontier.forget_pick();
+        Ok(self.push(x, y, r, parent, group).index)
+    }
+
+    /// Run up to `n` iterations (or until done); how many points were accepted.
+    pub fn step_iterations(&mut self, n: u32) -> u32 {
+        let mut got = 0;
+        for _ in 0..n {
+            match self.step() {
+                Step::Accepted(_) => got += 1,
+                Step::Done => break,
+                _ => {}
+            }
+        }
+        got
+    }
+
+    /// The point nearest to `(x, y)`, or `None` when there are none: rings of cells outward
+    /// from `(x, y)`'s cell until the ring is farther than the best found.
+    #[must_use]
+    pub fn nearest(&self, x: f64, y: f64) -> Option<u32> {
+        if self.is_empty() {
+            return None;
+        }
+        let (x, y) = (x.clamp(0.0, self.width), y.clamp(0.0, self.height));
+        let (cx, cy) = self.cell_of(x, y);
+        let (mut best, mut best_d2) = (None, f64::INFINITY);
+        for ring in 0..self.cols.max(self.rows) {
+            // Every cell of this ring is at least (ring - 1) cells from (x, y).
+            let gap = (ring as f64 - 1.0).max(0.0) * self.cell;
+            if gap * gap > best_d2 {
+                break;
+            }
+            let (x0, x1) = (cx as isize - ring as isize, cx as isize + ring as isize);
+            let (y0, y1) = (cy as isize - ring as isize, cy as isize + ring as isize);
+            for j in y0..=y1 {
+                if j < 0 || j as usize >= self.rows {
+                    continue;
+                }
+                let step = if j == y0 || j == y1 {
+                    1
+                } else {
+                    (x1 - x0).max(1) as usize
+                };
+                for i in (x0..=x1).step_by(step) {
+                    if i < 0 || i as usize >= self.cols {
+                        continue;
+                    }
+                    let s = self.cells[j as usize * self.cols + i as usize];
+                    if s == EMPTY {
+                        continue;
+                    }
+                    let (sx, sy) = (
+                        self.positions[2 * s as usize],
+                        self.positions[2 * s as usize + 1],
+                    );
+                    let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
+                    if d2 < best_d2 {
+                        (best, best_d2) = (Some(s), d2);
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// Forget every point; the radius field, options and generator state stay.
+    pub fn reset(&mut self) {
+        self.cells.fill(EMPTY);
+        self.block_r.fill(0.0);
+        self.sweep = 0;
+        self.positions.clear();
+        self.radii.clear();
+        self.parents.clear();
+        self.groups.clear();
+        self.frontier.clear();
+        self.r_seen = self.r_min;
+        self.iterations = 0;
+    }
+
+    /// Flat `[x0, y0, x1, y1, …]`, as [`Sampler::positions`](crate::Sampler::positions).
+    #[must_use]
+    pub fn positions(&self) -> &[f64] {
+        &self.positions
+    }
+
+    /// Each point's radius `r(p)`, the one the pair rule uses.
+    #[must_use]
+    pub fn radii(&self) -> &[f64] {
+        &self.radii
+    }
+
+    /// Each point's parent ([`NO_PARENT`] for seeds).
+    #[must_use]
+    pub fn parents(&self) -> &[u32] {
+        &self.parents
+    }
+
+    /// Each point's group.
+    #[must_use]
+    pub fn groups(&self) -> &[u32] {
+        &self.groups
+    }
+
+    /// The active points' indices.
+    #[must_use]
+    pub fn active(&self) -> &[u32] {
+        self.frontier.active()
+    }
+
+    /// How many points.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.parents.len()
+    }
+
+    /// Whether there are none.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.parents.is_empty()
+    }
+
+    /// Whether it is saturated: no point active, the gap sweep over, and at least one point.
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        self.frontier.active().is_empty()
+            && !self.parents.is_empty()
+            && self.sweep >= self.cells.len()
+    }
+
+    /// Steps taken.
+    #[must_use]
+    pub fn iterations(&self) -> u64 {
+        self.iterations
+    }
+
+    /// The domain's width.
+    #[must_use]
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// The domain's height.
+    #[must_use]
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// The smallest radius, `r_min` (the grid is built for it).
+    #[must_use]
+    pub fn radius(&self) -> f64 {
+        self.r_min
+    }
+
+    /// Candidates tried per step before a point retires.
+    #[must_use]
+    pub fn tries(&self) -> u32 {
+        self.tries
+    }
+
+    /// Always [`Scheme::Classic`](crate::Scheme::Classic): candidates uniform by area in the annulus.
+    #[must_use]
+    pub fn scheme(&self) -> candidates::Scheme {
+        candidates::Scheme::Classic
+    }
+
+    /// Always `false` (not built for variable radius yet).
+    #[must_use]
+    pub fn non_crossing(&self) -> bool {
+        false
+    }
+
+    /// Always `false` (not built for variable radius yet).
+    #[must_use]
+    pub fn wrap(&self) -> bool {
+        false
+    }
+
+    /// The grid's columns and rows.
+    #[must_use]
+    pub fn grid_size(&self) -> (usize, usize) {
+        (self.cols, self.rows)
+    }
+
+    /// `(r_min, r_max)`.
+    #[must_use]
+    pub fn radius_range(&self) -> (f64, f64) {
+        (self.r_min, self.r_max)
+    }
+
+    /// The grid's cell side, `r_min/√2`.
+    #[must_use]
+    pub fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
+    /// Bytes held: every array at its capacity, which never changes after `build`.
+    #[must_use]
+    pub fn memory_bytes(&self) -> usize {
+        self.cells.capacity() * 4
+            + self.positions.capacity() * 8
+            + self.radii.capacity() * 8
+            + (self.parents.capacity() + self.groups.capacity()) * 4
+            + self.frontier.bytes()
+    }
+}
+
+impl<F: RadiusField> Iterator for VariableSampler<F> {
+    type Item = Point;
+    fn next(&mut self) -> Option<Point> {
+        loop {
+            match self.step() {
+                Step::Accepted(p) => return Some(p),
+                Step::Done => return None,
+                _ => {}
+            }
+        }
+    }
+}

@@ -1,0 +1,101 @@
+// The variable radius from JavaScript ("poisson-tree/variable", its own .wasm): the pair rule
+// through the shared validate(), rasters and images, errors, memory. Its own file, so its own
+// process: js/sampler.js is one module per process, and this entry's .wasm must be the one loaded.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { initSync, Sampler, StepKind } from '../../js/variable.js';
+import { validate } from './validate.mjs';
+
+const wasm = initSync();
+
+test('every export js/radii.js calls exists in poisson-tree/variable\'s .wasm', () => {
+  const src = readFileSync(new URL('../../js/radii.js', import.meta.url), 'utf8');
+  const names = [...src.matchAll(/wasm\.(pt_\w+)/g)].map((m) => m[1]);
+  assert.ok(names.length >= 4);
+  assert.deepEqual(names.filter((n) => typeof wasm[n] !== 'function'), []);
+});
+
+test('a step of the gap sweep is StepKind.Swept, and stepping one by one ends Done with the same set as fill()', () => {
+  const radii = { data: [2, 8], cols: 2, rows: 1 };
+  const a = new Sampler({ width: 300, height: 150, radii, seed: 3 }), b = new Sampler({ width: 300, height: 150, radii, seed: 3 });
+  a.fill();
+  const kinds = new Set();
+  for (let k; (k = b.step()) !== StepKind.Done;) kinds.add(k);
+  assert.ok(kinds.has(StepKind.Swept) && kinds.has(StepKind.Accepted) && kinds.has(StepKind.Retired), [...kinds].join());
+  assert.deepEqual(b.positions, a.positions);
+  assert.ok(a.isDone && b.isDone);
+  validate(a);
+  a.free(); b.free();
+});
+
+test('radii: a radius raster keeps the pair rule (validate), each point takes its pixel\'s radius, and the density follows it', () => {
+  const cols = 40, rows = 20, data = new Float32Array(cols * rows);
+  for (let j = 0; j < rows; j++) for (let i = 0; i < cols; i++) data[j * cols + i] = 2 + 6 * (i / cols) * (j / rows);
+  for (const seed of [1, 2, 3]) {
+    const s = new Sampler({ width: 300, height: 150, radii: { data, cols, rows }, seed });
+    s.addSeed(20, 20, 4);
+    s.fill();
+    validate(s);
+    assert.equal(s.radius, Math.min(...data));
+    assert.equal(s.maxRadius, Math.max(...data));
+    const P = s.positions, R = s.radii;
+    for (let i = 0; i < s.length; i++) {
+      const c = Math.min(cols - 1, Math.floor(P[2 * i] / 300 * cols)), r = Math.min(rows - 1, Math.floor(P[2 * i + 1] / 150 * rows));
+      assert.equal(R[i], data[r * cols + c]);
+    }
+    assert.ok(new Set(s.groups).has(4));
+    s.free();
+  }
+  // Two halves, radius 2 and 4: about 4× the points where the radius is half.
+  const halves = new Sampler({ width: 400, height: 200, radii: { data: [2, 4], cols: 2, rows: 1 }, seed: 5 });
+  halves.fill();
+  const xs = halves.positions.filter((_, k) => k % 2 === 0), left = xs.filter((x) => x < 200).length;
+  const ratio = left / (xs.length - left);
+  assert.ok(ratio > 3.3 && ratio < 4.7, `left/right ${ratio}`);
+  halves.free();
+});
+
+test('radii from an image: dark pixels get min, light ones max, through gamma; transparent counts as white', () => {
+  const px = new Uint8ClampedArray([0, 0, 0, 255, 255, 255, 255, 255, 128, 128, 128, 255, 0, 0, 0, 0]);
+  const image = { width: 4, height: 1, data: px };
+  const s = new Sampler({ width: 400, height: 100, radii: { image, min: 2, max: 6, gamma: 2 }, seed: 1 });
+  s.fill();
+  validate(s);
+  const P = s.positions, R = s.radii, grey = 2 + 4 * (128 / 255) ** 2;
+  for (let i = 0; i < s.length; i++) {
+    const want = [2, 6, grey, 6][Math.floor(P[2 * i] / 100)];
+    assert.ok(Math.abs(R[i] - want) < 1e-5, `${R[i]} vs ${want}`);
+  }
+  s.free();
+});
+
+test('radii: bad input throws an Error that says what to give, and the sampler is not made', () => {
+  const data = new Float32Array([1, 2]);
+  const cases = [
+    [{ radius: 1, radii: { data, cols: 2, rows: 1 } }, /radius or radii, not both/],
+    [{ radii: data }, /must be \{ data, cols, rows \}/],
+    [{ radii: { data, cols: 3, rows: 1 } }, /cols \* rows radii/],
+    [{ radii: { data: [1, 'x'], cols: 2, rows: 1 } }, /finite numbers > 0/],
+    [{ radii: { data: [1, -1], cols: 2, rows: 1 } }, /finite numbers > 0/],
+    [{ radii: { data, cols: 2, rows: 1, gamma: 2 } }, /has no option "gamma"/],
+    [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 3, max: 1 } }, /0 < min <= max/],
+    [{ radii: { image: { width: 2, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2 } }, /4 \* width \* height/],
+    [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2, gamma: 0 } }, /gamma must be/],
+    [{ radii: { data, cols: 2, rows: 1 }, wrap: true }, /classic scheme, without wrap or nonCrossing/],
+    [{ radii: { data, cols: 2, rows: 1 }, scheme: 'dense' }, /classic scheme/],
+    [{ radii: { data: [1e-3], cols: 1, rows: 1 } }, /radius too small/],
+  ];
+  for (const [o, message] of cases) assert.throws(() => new Sampler({ width: 100, height: 100, seed: 1, ...o }), message, JSON.stringify(o));
+});
+
+test('radii: a refused raster gives its wasm buffer back (300 refusals of a 1 MB raster leave memory as it was)', async () => {
+  const { memory } = wasm;
+  const bad = { data: new Float32Array(250000).fill(2), cols: 500, rows: 500 };
+  bad.data[7] = NaN; // found in wasm (pt_check_raster), after the buffer was taken
+  const tooSmall = { data: new Float32Array(250000).fill(1e-3), cols: 500, rows: 500 }; // the cell cap
+  for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }), /radius raster|radius too small/);
+  const before = memory.buffer.byteLength;
+  for (let i = 0; i < 300; i++) for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }));
+  assert.equal(memory.buffer.byteLength, before);
+});
