@@ -63,6 +63,7 @@ test: lint test-native test-wasm test-node test-browser test-package test-crate 
 bench: pkg setup-browser
 	node bench/node.mjs
 	node bench/matrix.mjs
+	node bench/variable.mjs
 	cargo bench --bench native
 	node bench/hero.mjs
 	node bench/pace.mjs

@@ -20,7 +20,7 @@ const USE = {
   'pt-bridson-steps': async (page, el) => { await el.evaluate((e) => { e.shadowRoot.querySelectorAll('input')[1].value = '60'; e.shadowRoot.querySelectorAll('input')[1].dispatchEvent(new Event('input')); }); await el.locator('button', { hasText: 'Play' }).click(); },
   'pt-five-seeds': async (page, el) => { const b = await el.boundingBox(); for (const fx of [0.2, 0.5, 0.8]) await page.mouse.click(b.x + fx * b.width, b.y + 60); },
 };
-const CLICK = { 'pt-tiling': 'Re-roll', 'pt-random-vs-poisson': 'Re-roll', 'pt-spectrum': 'Re-roll', 'pt-bridson-steps': 'Reset', 'pt-five-seeds': 'Clear', 'pt-dart-throwing': 'Restart' };
+const CLICK = { 'pt-stipple': 'Restart', 'pt-tiling': 'Re-roll', 'pt-random-vs-poisson': 'Re-roll', 'pt-spectrum': 'Re-roll', 'pt-bridson-steps': 'Reset', 'pt-five-seeds': 'Clear', 'pt-dart-throwing': 'Restart' };
 
 /** Run `during` under a Chromium trace; the main thread's whole-frame durations in ms. */
 async function frames(context, page, during) {
@@ -53,7 +53,7 @@ try {
       await context.close();
     }
     const { page, context, problems } = await open(env, 'explain.html', opts);
-    for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling']) {
+    for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling']) {
       const el = page.locator(name);
       await el.scrollIntoViewIfNeeded();
       await page.waitForFunction((n) => document.querySelector(n)?.size.w > 0, name);

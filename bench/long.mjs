@@ -3,7 +3,7 @@
 // belongs to. `node bench/long.mjs [tag]` stops that one figure first (e.g. pt-voronoi).
 import { start, open } from '../tests/browser/helpers.mjs';
 const env = await start();
-const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling'];
+const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling'];
 for (let run = 0; run < 2; run++) {
   const { page, context } = await open(env, 'explain.html', { phone: true });
   await page.waitForTimeout(1500);

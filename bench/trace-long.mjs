@@ -6,7 +6,7 @@
 // `node bench/trace-long.mjs [runs]`; ONLY=pt-voronoi scrolls to that figure alone.
 import { start, open } from '../tests/browser/helpers.mjs';
 const env = await start();
-const NAMES = process.env.ONLY ? process.env.ONLY.split(',') : ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling'];
+const NAMES = process.env.ONLY ? process.env.ONLY.split(',') : ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling'];
 const runs = Number(process.argv[2] || 4), over = Number(process.env.OVER || 50);
 const within = (e, t) => e.ts >= t.ts && e.ts + e.dur <= t.ts + t.dur;
 for (let run = 0; run < runs; run++) {

@@ -42,11 +42,17 @@ export function provide(s) {
   if (!source || (s.radii && !source.radii && !wasm)) source = s;
 }
 
+// The first instance stays. Two init() calls at once (two elements each loading), or an
+// initSync() while an init() compiles, would each instantiate the module; had the later one
+// replaced the first, samplers made in between would call into the wrong memory and trap.
 const loaded = (w) => {
-  wasm = w;
-  memory = w.memory;
-  return w;
+  if (!wasm) {
+    wasm = w;
+    memory = w.memory;
+  }
+  return wasm;
 };
+let pending = null;
 
 /**
  * Instantiate the wasm module (once; later calls resolve to the same exports). With no argument
@@ -55,7 +61,8 @@ const loaded = (w) => {
  */
 export default async function init(input) {
   if (wasm) return wasm;
-  return loaded(await instantiate(input === undefined ? source.input() : input?.module_or_path ?? input));
+  pending ??= instantiate(input === undefined ? source.input() : input?.module_or_path ?? input).then(loaded, (e) => { pending = null; throw e; });
+  return pending;
 }
 
 /** The same, synchronously: `initSync()` (when the entry can read the bytes) or `initSync({ module: bytes })`. */

@@ -841,6 +841,7 @@ impl<F: RadiusField> VariableSampler<F> {
     #[must_use]
     pub fn memory_bytes(&self) -> usize {
         self.cells.capacity() * 4
+            + self.block_r.capacity() * 8
             + self.positions.capacity() * 8
             + self.radii.capacity() * 8
             + (self.parents.capacity() + self.groups.capacity()) * 4

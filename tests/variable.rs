@@ -296,3 +296,22 @@ fn validate_checks_the_larger_radius_not_the_smaller() {
         ..set
     });
 }
+
+#[test]
+fn memory_is_taken_at_build_and_counted() {
+    let raster = Raster::new(300.0, 200.0, 2, 1, vec![2.0, 8.0]).unwrap();
+    let mut s = Options::new(300.0, 200.0, 2.0)
+        .seed(2)
+        .raster(raster)
+        .build()
+        .unwrap();
+    let built = s.memory_bytes();
+    let (cols, rows) = s.grid_size();
+    // 4 bytes a cell, 8 a block of 8 × 8, 36 a point for Oler's bound at r_min = 2.
+    let oler = 2.0 / 3f64.sqrt() * (300.0 / 2.0) * (200.0 / 2.0) + (150.0 + 100.0) + 1.0;
+    let blocks = cols.div_ceil(8) * rows.div_ceil(8);
+    let want = 4 * cols * rows + 8 * blocks + 36 * (oler as usize + 1).min(cols * rows);
+    assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
+    s.fill();
+    assert_eq!(s.memory_bytes(), built, "no allocation while filling");
+}

@@ -6,7 +6,8 @@
 //   slim.js     js/slim.js: the sampler, poisson_tree_bg.wasm beside it
 //   variable.js js/variable.js: the sampler with the variable radius (`radii`), its own wasm inlined
 //   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
-//   explain.js  js/explain.js: the seven figures     } either, both and "poisson-tree" has one wasm
+//   explain.js  js/explain.js: the eight figures     } either, both and "poisson-tree" has one wasm
+//   stipple.js  js/stipple.js: <pt-stipple>, importing ./variable.js
 // One file gzips smaller than its modules apart and costs one request.
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
@@ -31,21 +32,24 @@ const wasmBeside = {
   },
 };
 
-for (const entry of ['index', 'slim', 'variable', 'element', 'explain']) {
-  const shared = entry === 'element' || entry === 'explain';
+const VARIABLE = resolve('js/variable.js');
+// The element entries import a sampler entry, kept a separate file: ./index.js, or for
+// pt-stipple (radii) ./variable.js.
+const SHARED = { element: INDEX, explain: INDEX, stipple: VARIABLE };
+for (const entry of ['index', 'slim', 'variable', 'element', 'explain', 'stipple']) {
   const bundle = await rollup({
     input: `js/${entry}.js`,
-    external: shared ? [INDEX] : [],
+    external: SHARED[entry] ? [SHARED[entry]] : [],
     plugins: [wasmBeside],
     onwarn: (w) => { throw new Error(w.message); },
   });
-  const { output: [chunk] } = await bundle.generate({ format: 'es', paths: { [INDEX]: './index.js' } });
+  const { output: [chunk] } = await bundle.generate({ format: 'es', paths: { [INDEX]: './index.js', [VARIABLE]: './variable.js' } });
   await bundle.close();
   // ascii_only: the inlined wasm's \xNN escapes stay escapes (js/index.js says why).
   const { code } = await minify(chunk.code, { module: true, compress: { passes: 2 }, mangle: true, format: { ascii_only: true } });
   writeFileSync(`dist/${entry}.js`, code);
 }
-const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
+const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
 for (const f of [...TYPES, 'README.md']) cpSync(`js/${f}`, `dist/${f}`);
 cpSync('pkg/poisson_tree_bg.wasm', 'dist/poisson_tree_bg.wasm');
 cpSync('LICENSE', 'dist/LICENSE');
@@ -66,12 +70,13 @@ const pkg = {
     './variable': entry('variable'),
     './element': entry('element'),
     './explain': entry('explain'),
+    './stipple': entry('stipple'),
     './poisson_tree_bg.wasm': './poisson_tree_bg.wasm',
     './package.json': './package.json',
   },
   // Importing an element entry registers its custom elements; nothing else has side effects.
-  sideEffects: ['./element.js', './explain.js'],
-  files: ['index.js', 'slim.js', 'variable.js', 'element.js', 'explain.js', 'poisson_tree_bg.wasm', ...TYPES],
+  sideEffects: ['./element.js', './explain.js', './stipple.js'],
+  files: ['index.js', 'slim.js', 'variable.js', 'element.js', 'explain.js', 'stipple.js', 'poisson_tree_bg.wasm', ...TYPES],
 };
 writeFileSync('dist/package.json', JSON.stringify(pkg, null, 2) + '\n');
 const out = execFileSync('npm', ['pack', './dist', '--pack-destination', '.', '--json'], { encoding: 'utf8' });

@@ -20,7 +20,7 @@ try {
   await page.screenshot({ path: 'docs/hero.png' });
 
   const ex = await open(env, 'explain.html', { viewport: { width: 1000, height: 900 } });
-  for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling']) {
+  for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling']) {
     const el = ex.page.locator(name);
     await el.scrollIntoViewIfNeeded();
     await ex.page.waitForFunction((n) => document.querySelector(n)?.size.w > 0 && document.querySelector(n).Sampler, name);
@@ -30,6 +30,8 @@ try {
       for (const [x, y] of [[180, 120], [560, 90], [380, 230]]) { await ex.page.mouse.click(b.x + x, b.y + y); await ex.page.waitForTimeout(500); }
       await ex.page.waitForTimeout(9000);
     }
+    // The stipple, once it is full.
+    if (name === 'pt-stipple') await ex.page.waitForFunction(() => document.querySelector('pt-stipple').sampler?.isDone, null, { timeout: 30000 });
     await ex.page.waitForTimeout(name === 'pt-dart-throwing' ? 6000 : 1200);
     await el.screenshot({ path: `docs/explain-${name.slice(3)}.png` });
   }

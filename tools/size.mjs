@@ -7,11 +7,15 @@ const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 const rows = [
   ['poisson-tree', ['index.js'], 16384, 'the sampler, wasm inlined (zero configuration)'],
   ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], 12288, 'the sampler, the .wasm fetched beside it'],
-  // The variable radius (stippling): its own entry, so the others do not carry it.
-  ['poisson-tree/variable', ['variable.js'], 20480, 'the sampler with radii (a radius raster), its own wasm inlined'],
+  // The variable radius (stippling): its own entry, so the others do not carry it (in
+  // "poisson-tree" it took that entry from 12.9 to 19.3 KB).
+  ['poisson-tree/variable', ['variable.js'], 22528, 'the sampler with radii (a radius raster), its own wasm inlined'],
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
   // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
-  ['poisson-tree/explain', ['explain.js', 'index.js'], 26624, 'the eight figures, with the sampler'],
+  // 27 KB since session 6: the sampler's JS grew by the radii option's wiring and the one-instance
+  // init() fix (0.3 KB), the Voronoi by inset().
+  ['poisson-tree/explain', ['explain.js', 'index.js'], 27648, 'the eight figures, with the sampler'],
+  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 27648, '<pt-stipple>, with the variable sampler'],
 ];
 let over = 0;
 for (const [name, files, budget, what] of rows) {

@@ -15,7 +15,6 @@
 //
 // So a resize, a rotation or controls re-wrapping re-draw the same state (`draw()`), never
 // restart it; only the figure's own Reset/Re-roll/Clear lays it out anew (`restart()`).
-import { load } from './load.js';
 import { paint } from './draw.js';
 import { Base, hostStyles } from './base.js';
 import { Surface } from './surface.js';
@@ -94,7 +93,10 @@ export class CanvasElement extends Base {
 
   connectedCallback() {
     this.surface.connect();
-    load().then((Sampler) => {
+    // Where the sampler comes from is the figure's: `static load` (explain/index.js gives the
+    // figures "poisson-tree"'s; pt-stipple names "poisson-tree/variable"'s). Not imported
+    // here, so that an entry bundles only the sampler its figures use.
+    this.constructor.load().then((Sampler) => {
       this.Sampler = Sampler;
       if (this.isConnected) this.surface.measure(true);
     }, (e) => {

@@ -8,7 +8,9 @@ let env;
 before(async () => (env = await start()));
 after(async () => env?.close());
 
-const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-tiling'];
+const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling'];
+/** The module that registers a figure: pt-stipple has its own entry (poisson-tree/stipple). */
+const MODULE = (name) => (name === 'pt-stipple' ? '/js/stipple.js' : '/js/explain.js');
 const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
 const inked = (page, name) => on(page, name, `
   const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -135,7 +137,7 @@ test('each element works alone in a page with one module script', async () => {
   for (const name of NAMES) {
     const { page, problems, context } = await open(env, 'alone.html', {
       viewport: { width: 700, height: 500 },
-      body: `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="/style.css"><body class="explain"><script type="module" src="/js/explain.js"></script><${name}></${name}></body>`,
+      body: `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="/style.css"><body class="explain"><script type="module" src="${MODULE(name)}"></script><${name}></${name}></body>`,
     });
     await ready(page, name);
     await page.waitForTimeout(200);
@@ -194,6 +196,7 @@ const STATE = {
   'pt-bridson-steps': 'return el.sampler.iterations',
   'pt-five-seeds': 'return el.sampler.length',
   'pt-voronoi': 'return el.panels[0].n',
+  'pt-stipple': 'return [el.sampler.length, el.art.pw, el.art.ph]',
   'pt-spectrum': 'return el.curves?.poisson.join()',
   'pt-tiling': 'return el.tooClose',
 };
@@ -363,4 +366,55 @@ test('the tiling figure: with wrap the 3×3 tiling has no pair closer than r; wi
   assert.ok(!off.wrap && off.close > 0 && off.pressed === 'false', JSON.stringify(off));
   assert.deepEqual(problems, []);
   await context.close();
+});
+
+test('stipple: grows live under the pair rule, dots sized by radius, dense where the picture is dark; an image property re-stipples; a bad src says so', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  await page.locator('pt-stipple').scrollIntoViewIfNeeded();
+  await ready(page, 'pt-stipple').catch(async (e) => {
+    throw new Error(`${e.message}: ${JSON.stringify(await on(page, 'pt-stipple', 'return [el.status.textContent, el.size, !!el.Sampler, el.shadowRoot.querySelector("canvas").checkVisibility({ contentVisibilityAuto: true })]'))} ${problems}`);
+  });
+  const early = await on(page, 'pt-stipple', 'return el.sampler.length');
+  await page.waitForTimeout(1500);
+  const later = await on(page, 'pt-stipple', 'return [el.sampler.length, el.sampler.isDone, el.art.expected]');
+  assert.ok(later[0] > early + 200 && !later[1], `grows over seconds, not at once: ${early} then ${later}`);
+  // The pair rule on the element's own set, and each dot drawn at its radius's size.
+  const check = `
+    el.animating = false;
+    const s = el.sampler, P = s.positions, R = s.radii, n = s.length;
+    let bad = 0;
+    for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++) if (Math.hypot(P[2 * i] - P[2 * j], P[2 * i + 1] - P[2 * j + 1]) < Math.max(R[i], R[j])) bad++;
+    const sizes = [], arc = el.ctx.arc.bind(el.ctx);
+    el.ctx.arc = (x, y, d, a, b) => { sizes.push(d); return arc(x, y, d, a, b); };
+    el.draw();
+    el.ctx.arc = arc;
+    const order = [...R.keys()].sort((a, b) => R[a] - R[b]);
+    return { n, bad, drawn: sizes.length, grows: sizes[order[0]] < sizes[order[n - 1]], min: Math.min(...R), max: Math.max(...R) };`;
+  const got = await on(page, 'pt-stipple', check);
+  assert.equal(got.bad, 0);
+  assert.equal(got.drawn, got.n);
+  assert.ok(got.grows && got.max > 3 * got.min, JSON.stringify(got));
+  // An ImageData, dark on the left and light on the right: far more dots on the left.
+  const halves = await on(page, 'pt-stipple', `
+    const img = new ImageData(20, 10);
+    for (let i = 0; i < 200; i++) { const v = i % 20 < 10 ? 0 : 255; img.data.set([v, v, v, 255], 4 * i); }
+    el.image = img;
+    el.sampler.fill();
+    const P = el.sampler.positions, w = el.art.pw;
+    let left = 0; for (let i = 0; i < P.length; i += 2) if (P[i] < w / 2) left++;
+    return [left, el.sampler.length - left];`);
+  assert.ok(halves[0] > 10 * halves[1], `dark half ${halves[0]} dots, light half ${halves[1]}`);
+  await on(page, 'pt-stipple', 'el.setAttribute("src", "/no-such-picture.png")');
+  await page.waitForTimeout(500);
+  assert.match(await on(page, 'pt-stipple', 'return el.status.textContent'), /could not be loaded/);
+  // The only problem is the 404 asked for.
+  assert.deepEqual(problems.filter((p) => !/404/.test(p)), []);
+  await context.close();
+
+  // Reduced motion: the stipple is there at once, complete.
+  const still = await open(env, 'explain.html', { reducedMotion: 'reduce' });
+  await still.page.locator('pt-stipple').scrollIntoViewIfNeeded();
+  await ready(still.page, 'pt-stipple');
+  assert.deepEqual(await on(still.page, 'pt-stipple', 'return [el.sampler.isDone, el.animating]'), [true, false]);
+  await still.context.close();
 });

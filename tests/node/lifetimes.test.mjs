@@ -226,3 +226,17 @@ test('radii: in poisson-tree/variable; poisson-tree and poisson-tree/slim leave 
   assert.equal(out['index.js'], not);
   assert.equal(out['slim.js'], not);
 });
+
+test('two init() at once, or initSync() while init() compiles, give one module (was: the second replaced the first, and samplers made in between trapped)', () => {
+  const url = new URL('../../js/index.js', import.meta.url).href;
+  const out = execFileSync(process.execPath, ['--input-type=module', '-e', `
+    const { init, initSync, Sampler } = await import(${JSON.stringify(url)});
+    const first = init(), second = init();
+    const sync = initSync();
+    const s = new Sampler({ width: 200, height: 200, radius: 4, seed: 1 });
+    const [a, b] = await Promise.all([first, second]);
+    // Both promises and initSync() name the same instance, and the sampler made before they
+    // resolved still works in it.
+    console.log(a === b && a === sync, s.fill() > 500, s.length === new Sampler({ width: 200, height: 200, radius: 4, seed: 1 }).fill());`], { encoding: 'utf8' }).trim();
+  assert.equal(out, 'true true true');
+});

@@ -2,6 +2,18 @@
 import { init, poissonDisc, Sampler, StepKind, forEachEdge, type SamplerOptions } from 'poisson-tree';
 import { define, PoissonTreeElement, type PoissonTreeAttributes } from 'poisson-tree/element';
 import { define as defineFigures, BridsonSteps } from 'poisson-tree/explain';
+import { Sampler as VariableSampler, type Radii } from 'poisson-tree/variable';
+import { Stipple, scene } from 'poisson-tree/stipple';
+
+const radii: Radii = { data: new Float32Array([2, 4]), cols: 2, rows: 1 };
+export function stippled(): number {
+  const v = new VariableSampler({ width: 100, height: 50, radii, seed: 1 });
+  const r: Float64Array | null = v.radii;
+  const most: number = v.maxRadius;
+  const st = document.createElement('pt-stipple') as Stipple;
+  st.image = scene(20, 10);
+  return v.fill() + (r?.length ?? 0) + most + (st.art?.expected ?? 0);
+}
 
 const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
 export async function run(): Promise<number> {

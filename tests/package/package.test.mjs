@@ -170,6 +170,30 @@ test('server-side import: "poisson-tree/element", "poisson-tree/explain" and "po
   assert.equal(out.trim(), 'function function function undefined');
 });
 
+test('"poisson-tree/variable": radii from the tarball keep the pair rule; "poisson-tree/stipple" imports in node with no DOM', () => {
+  const out = node('variable.mjs', `
+    import { Sampler } from 'poisson-tree/variable';
+    const stipple = await import('poisson-tree/stipple');
+    stipple.define(); // no DOM: registers nothing, throws nothing
+    const s = new Sampler({ width: 300, height: 200, radii: { data: [2, 3, 5, 8], cols: 2, rows: 2 }, seed: 1 });
+    s.fill();
+    const P = s.positions, R = s.radii;
+    let bad = 0;
+    for (let i = 0; i < s.length; i++) for (let j = i + 1; j < s.length; j++)
+      if (Math.hypot(P[2 * i] - P[2 * j], P[2 * i + 1] - P[2 * j + 1]) < Math.max(R[i], R[j])) bad++;
+    const img = stipple.scene(30, 20);
+    console.log(s.length > 1000, bad, typeof stipple.Stipple, img.data.length === 4 * 600);`);
+  assert.equal(out.trim(), 'true 0 function true');
+});
+
+test('a plain page with "poisson-tree/stipple" stipples (it loads ./variable.js, not ./index.js)', async () => {
+  app('stipple', '', { script: '../node_modules/poisson-tree/stipple.js', html: '<pt-stipple></pt-stipple>' });
+  writeFileSync(join(dir, 'stipple/style.css'), 'pt-stipple { display: block; height: 320px; }\n');
+  await renders(dir, 'stipple/index.html', { hero: false, ready: () => document.querySelector('pt-stipple')?.sampler?.length > 500 });
+  const code = readFileSync(join(dir, 'node_modules/poisson-tree/stipple.js'), 'utf8');
+  assert.ok(code.includes('./variable.js') && !code.includes('./index.js'), 'stipple.js should import ./variable.js only');
+});
+
 test('tsc --noEmit accepts a typed consumer', () => {
   for (const f of ['consumer.ts', 'tsconfig.json']) cpSync(join(repo, 'tests/package', f), join(dir, f));
   execFileSync(process.execPath, [tool('typescript/bin/tsc'), '-p', dir], { cwd: dir, stdio: 'pipe' });

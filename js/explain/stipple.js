@@ -1,0 +1,149 @@
+import { CanvasElement } from '../core/canvas-element.js';
+import { loadVariable } from '../core/load-variable.js';
+import { label } from '../core/draw.js';
+
+const PAPER = '#f3eee4';
+const INK_DOT = '#16181d';
+/** Seconds the stipple takes to grow, at the pace the figure steps. */
+const GROW_S = 8;
+
+/**
+ * The image stippled when none is given: a lit sphere on a graded ground with its shadow,
+ * computed per pixel (no file, no download), as RGBA like an ImageData: `{ data, width, height }`.
+ */
+export function scene(width, height) {
+  const data = new Uint8ClampedArray(4 * width * height), s = Math.min(width, height);
+  const [lx, ly, lz] = [-0.5, -0.62, 0.6].map((v, _, a) => v / Math.hypot(...a));
+  for (let j = 0; j < height; j++) for (let i = 0; i < width; i++) {
+    const x = (i + 0.5 - width * 0.5) / s, y = (j + 0.5 - height * 0.46) / s;
+    // The ground: light at the top, darker towards the bottom, with the sphere's soft shadow.
+    let lum = 0.9 - 0.5 * (j / height);
+    const sh = ((x - 0.12) / 0.42) ** 2 + ((y - 0.33) / 0.1) ** 2;
+    if (sh < 1) lum *= 0.45 + 0.55 * sh;
+    const dx = x / 0.3, dy = y / 0.3, d2 = dx * dx + dy * dy;
+    if (d2 < 1) {
+      // Lambert with a little ambient light, and a highlight.
+      const nz = Math.sqrt(1 - d2), dot = Math.max(0, dx * lx + dy * ly + nz * lz);
+      lum = 0.02 + 0.9 * dot + 0.4 * dot ** 24;
+    }
+    const v = Math.round(255 * Math.min(1, Math.max(0, lum)));
+    data.set([v, v, v, 255], 4 * (j * width + i));
+  }
+  return { data, width, height };
+}
+
+/**
+ * Stippling: dots placed by a variable-radius Poisson-disc sampler (poisson-tree/variable's
+ * `radii` from an image), growing live: dark where the radius is small, so the dots are dense,
+ * light where it is large. Each dot's size follows its point's radius (its fourth root, so that
+ * darkness, density × dot area, still falls steeply as the radius grows: as r^-1.5). `src` (a
+ * same-origin image) or the `image` property (an ImageData) sets the picture; without either
+ * it stipples `scene()`.
+ */
+export class Stipple extends CanvasElement {
+  static label = 'A stippled picture: black dots on paper, dense where the picture is dark and sparse where it is light, placed as a Poisson-disc set whose radius follows the picture\'s brightness; it grows from a few seeds until the paper is full.';
+  static load = loadVariable;
+  static observedAttributes = ['src'];
+  #image = null;
+  #sampler = null;
+  /** The panel and the radius range of the current stipple. */
+  art = null;
+  /** Dots drawn so far (the frame draws only the new ones). */
+  drawn = 0;
+  constructor() {
+    super();
+    this.playButton();
+    this.button('Restart', () => this.restart());
+  }
+  /** The picture: an ImageData (or `{ data, width, height }` of RGBA bytes); re-stipples. */
+  get image() {
+    return this.#image;
+  }
+  set image(v) {
+    this.#image = v;
+    this.restart();
+  }
+  get sampler() {
+    return this.#sampler;
+  }
+  attributeChangedCallback(name, _, src) {
+    if (name !== 'src' || !src) return;
+    const img = new Image();
+    img.onload = () => {
+      const c = document.createElement('canvas');
+      [c.width, c.height] = [img.naturalWidth, img.naturalHeight];
+      const g = c.getContext('2d', { willReadFrequently: true });
+      g.drawImage(img, 0, 0);
+      try {
+        this.image = g.getImageData(0, 0, c.width, c.height);
+      } catch (e) {
+        this.say(`The image at ${src} cannot be read (is it on another origin?): ${e.message}`);
+      }
+    };
+    img.onerror = () => this.say(`The image at ${src} could not be loaded.`);
+    img.src = src;
+  }
+  layout() {
+    const { w, h } = this.size, pad = 8, pw = w - 2 * pad, ph = h - 2 * pad;
+    // The radius range scales with the panel: about 9 000 dots on a 720 × 340 panel.
+    const min = Math.max(1.2, Math.sqrt(pw * ph) / 360), max = 6 * min;
+    const image = this.#image ?? scene(Math.max(2, Math.round(pw / 3)), Math.max(2, Math.round(ph / 3)));
+    this.#sampler?.free();
+    const s = (this.#sampler = new this.Sampler({ width: pw, height: ph, radii: { image, min, max, gamma: 1.4 }, seed: 7 }));
+    // A few seeds across the paper, so that the growth reads as the picture filling in.
+    for (let k = 0; k < 5; k++) s.addSeed(pw * (0.1 + 0.2 * k), ph * (k % 2 ? 0.3 : 0.7), 0);
+    // The expected number of dots: about 0.62 / r² a unit of area, summed over the picture.
+    let expected = 0;
+    const px = image.data, cell = (pw * ph) / (image.width * image.height);
+    for (let q = 0; q < px.length; q += 4) {
+      const a = px[q + 3] / 255, lum = ((0.2126 * px[q] + 0.7152 * px[q + 1] + 0.0722 * px[q + 2]) / 255) * a + 1 - a;
+      const r = min + (max - min) * lum ** 1.4;
+      expected += (0.62 * cell) / (r * r);
+    }
+    this.art = { pad, pw, ph, min, max, expected };
+    this.drawn = 0;
+    if (this.reduced) s.fill();
+    this.animating = !this.reduced;
+  }
+  frame(dt) {
+    const s = this.#sampler;
+    if (!s) return;
+    s.stepPoints(Math.max(1, Math.ceil((this.art.expected * dt) / 1000 / GROW_S)));
+    this.#dots(this.drawn, s.length);
+    this.#report();
+    if (s.isDone) this.animating = false;
+  }
+  draw() {
+    if (!this.art) return;
+    const ctx = this.ctx, { pad, pw, ph } = this.art;
+    this.clear();
+    ctx.fillStyle = PAPER;
+    ctx.fillRect(pad, pad, pw, ph);
+    this.drawn = 0;
+    this.#dots(0, this.#sampler?.length ?? 0);
+    if (!this.#sampler?.length) label(ctx, 'stippling…', pad + pw / 2, pad + ph / 2, INK_DOT, 'center', 14);
+    this.#report();
+  }
+  /** Dots `from` to `to`, each sized by its point's radius. */
+  #dots(from, to) {
+    if (to <= from) return;
+    const ctx = this.ctx, { pad, min } = this.art, { positions, radii } = this.#sampler.views();
+    ctx.fillStyle = INK_DOT;
+    ctx.beginPath();
+    for (let i = from; i < to; i++) {
+      const x = pad + positions[2 * i], y = pad + positions[2 * i + 1], d = 0.55 * min * (radii[i] / min) ** 0.25;
+      ctx.moveTo(x + d, y);
+      ctx.arc(x, y, d, 0, Math.PI * 2);
+    }
+    ctx.fill();
+    this.drawn = to;
+  }
+  #report() {
+    const s = this.#sampler, { min, max } = this.art;
+    this.say(`${s.length} dots${s.isDone ? '' : ' so far'}; the radius runs from ${min.toFixed(1)} px where the picture is darkest to ${max.toFixed(1)} px where it is lightest.`);
+  }
+  dispose() {
+    this.#sampler?.free();
+    this.#sampler = null;
+  }
+}
