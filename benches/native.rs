@@ -74,7 +74,49 @@ fn main() {
             ours / peer
         );
     }
+    maximal(r, runs);
     scale(r, k);
+}
+
+/// Maximal sets (`Options::maximal`): time and ρ against plain classic and dense on the same
+/// canvas, runs interleaved; the target is at most 1.5× classic's time.
+fn maximal(r: f64, runs: usize) {
+    let (w, h) = (1000.0, 1000.0);
+    for k in [30, 10] {
+        println!("maximal sets, {w}x{h}, r = {r}, k = {k}, medians of {runs} interleaved runs");
+        let kinds: [(&str, Scheme, bool); 4] = [
+            ("classic", Scheme::Classic, false),
+            ("classic, maximal", Scheme::Classic, true),
+            ("dense", Scheme::Dense, false),
+            ("dense, maximal", Scheme::Dense, true),
+        ];
+        let mut times = vec![Vec::new(); kinds.len()];
+        let mut counts = vec![0; kinds.len()];
+        for _ in 0..runs {
+            for (i, &(_, scheme, on)) in kinds.iter().enumerate() {
+                let t = Instant::now();
+                let mut s = Options::new(w, h, r)
+                    .tries(k)
+                    .scheme(scheme)
+                    .maximal(on)
+                    .build()
+                    .unwrap();
+                counts[i] = std::hint::black_box(s.fill()) as usize;
+                times[i].push(t.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+        let base = median(times[0].clone());
+        for (i, (name, _, _)) in kinds.iter().enumerate() {
+            let ms = median(times[i].clone());
+            println!(
+                "{name:<28} {:>9} pts {ms:>9.1} ms  rho {:.4}  {:.2}x classic's time",
+                counts[i],
+                rho(counts[i], w, h, r),
+                ms / base
+            );
+        }
+        println!();
+    }
 }
 
 /// Native scale: about 1 M and 10 M points, the cell cap raised (`Options::max_cells`); Mpts/s

@@ -47,6 +47,9 @@ pub enum Error {
     /// A variable radius (`radii`) asked of a `.wasm` built without the `variable` feature
     /// (the npm package's `poisson-tree` and `poisson-tree/slim`: it is in `poisson-tree/variable`).
     VariableNotBuilt,
+    /// [`Options::maximal`](crate::Options::maximal) with `wrap`, or in a build without the
+    /// `maximal` feature.
+    Maximal,
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
     /// return it: a sampler takes all the memory it will ever need when it is built.
@@ -87,6 +90,9 @@ impl Error {
             Error::VariableNotBuilt => {
                 "radii is not in this build; import \"poisson-tree/variable\" for it (the variable radius is in its own entry)"
             }
+            Error::Maximal => {
+                "maximal works without wrap, in a build with the maximal feature (the Rust crate's default)"
+            }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
             }
@@ -110,7 +116,8 @@ impl fmt::Display for Error {
             | Error::WrapNotBuilt
             | Error::Raster
             | Error::VariableUnsupported
-            | Error::VariableNotBuilt => f.write_str(self.message()),
+            | Error::VariableNotBuilt
+            | Error::Maximal => f.write_str(self.message()),
             Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),
         }
     }

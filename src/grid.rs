@@ -229,6 +229,11 @@ impl Grid {
         (i, j)
     }
 
+    /// Whether cell `(i, j)` holds a point.
+    pub(crate) fn occupied(&self, i: usize, j: usize) -> bool {
+        self.cells[self.slot(i, j)] != EMPTY
+    }
+
     /// Index of cell `(i, j)` (in the grid) in the padded arrays.
     #[inline]
     fn slot(&self, i: usize, j: usize) -> usize {

@@ -45,6 +45,7 @@ mod grid;
 #[cfg(any(test, all(target_arch = "wasm32", feature = "small-alloc")))]
 mod heap;
 mod math;
+mod maximal;
 mod options;
 mod sampler;
 mod scheme;

@@ -65,6 +65,8 @@ pub struct Options {
     pub(crate) max_cells: u64,
     #[cfg_attr(feature = "serde", serde(default))]
     pub(crate) wrap: bool,
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(crate) maximal: bool,
 }
 
 #[cfg(feature = "serde")]
@@ -91,6 +93,7 @@ impl Options {
             non_crossing: false,
             max_cells: MAX_CELLS,
             wrap: false,
+            maximal: false,
         }
     }
 
@@ -192,6 +195,23 @@ impl Options {
         self
     }
 
+    /// Make the set maximal: once Bridson is done, a gap-filling pass (src/maximal.rs) plants a
+    /// seed wherever another point would still fit, so that every point of the domain ends
+    /// within `radius` of a sample. Steps of the pass that find no gap return
+    /// [`Step::Swept`](crate::Step::Swept). Not with `wrap` ([`Error::Maximal`]); in a build
+    /// without the `maximal` feature (the npm package's wasm) it is [`Error::Maximal`] too.
+    ///
+    /// ```
+    /// let mut s = poisson_tree::Options::new(200.0, 100.0, 5.0).seed(3).maximal(true).build()?;
+    /// s.fill();
+    /// assert!(s.is_done() && s.maximal());
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn maximal(mut self, on: bool) -> Options {
+        self.maximal = on;
+        self
+    }
+
     /// The whole set in one call: build, fill, and return the points as `[x, y]` pairs in a
     /// `Vec` the caller owns. The first point is placed at random (group 0); for seeds, groups
     /// or the tree, use [`build`](Options::build) and the [`Sampler`].
@@ -241,6 +261,9 @@ impl Options {
         }
         if self.wrap && (self.width < 4.0 * self.radius || self.height < 4.0 * self.radius) {
             return Err(Error::Wrap);
+        }
+        if self.maximal && (self.wrap || !cfg!(feature = "maximal")) {
+            return Err(Error::Maximal);
         }
         Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())
     }

@@ -131,6 +131,10 @@ pub struct Sampler {
     rng: candidates::Gen,
     /// Scratch for the step: the points near the active point (boxed: 600 bytes, reused).
     near: Box<Near>,
+    /// Whether the gap-filling pass runs when the active list empties (`Options::maximal`).
+    maximal: bool,
+    /// The pass's progress (src/maximal.rs).
+    pub(crate) gaps: crate::maximal::Gaps,
 }
 
 /// Grids above this many cells (12 MiB) outgrow the caches, and a classic step is long
@@ -243,6 +247,8 @@ impl Sampler {
             iterations: 0,
             rng,
             near: Box::new(Near::new()),
+            maximal: cfg!(feature = "maximal") && o.maximal,
+            gaps: crate::maximal::Gaps::default(),
         })
     }
 
@@ -294,6 +300,12 @@ impl Sampler {
     fn step_with(&mut self, start: Option<&mut Start>) -> Step {
         if self.frontier.active().is_empty() {
             if !self.positions.is_empty() {
+                // `cfg!` here, not only where the field is set: so a build without the feature
+                // (the npm wasm) links none of the pass (1.3 KB gzipped).
+                if cfg!(feature = "maximal") && self.maximal {
+                    self.iterations += 1;
+                    return self.fill_gap();
+                }
                 return Step::Done;
             }
             let x = below(candidates::unit(&mut self.rng) * self.width, self.width);
@@ -620,6 +632,7 @@ impl Sampler {
     /// ```
     pub fn reset(&mut self) {
         self.grid.clear();
+        self.gaps.clear();
         self.positions.clear();
         self.parents.clear();
         self.groups.clear();
@@ -737,7 +750,30 @@ impl Sampler {
     /// ```
     #[must_use]
     pub fn is_done(&self) -> bool {
-        self.frontier.active().is_empty() && !self.positions.is_empty()
+        self.frontier.active().is_empty()
+            && !self.positions.is_empty()
+            && !(cfg!(feature = "maximal")
+                && self.maximal
+                && !self.gaps.over(self.grid.cols() * self.grid.rows()))
+    }
+
+    /// Whether the set is made maximal ([`Options::maximal`]): the gap-filling pass runs once
+    /// Bridson is done.
+    #[must_use]
+    pub fn maximal(&self) -> bool {
+        self.maximal
+    }
+
+    pub(crate) fn grid_occupied(&self, i: usize, j: usize) -> bool {
+        self.grid.occupied(i, j)
+    }
+
+    /// The positions of the points within `reach` cells of `(x, y)`'s cell, into `out`.
+    pub(crate) fn grid_points_near(&self, x: f64, y: f64, reach: usize, out: &mut Vec<(f64, f64)>) {
+        self.grid.find_near(x, y, reach, |p| {
+            out.push(self.xy(p));
+            false
+        });
     }
 
     /// Steps that accepted or retired since construction or [`reset`](Sampler::reset).

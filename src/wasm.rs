@@ -344,6 +344,8 @@ fn code(e: Error) -> u32 {
         Error::VariableUnsupported => 11,
         // JS takes r_max from the raster: this cannot come.
         Error::RadiusRange(_) => 12,
+        // JS has no maximal option, and the wasm builds no `maximal` feature.
+        Error::Maximal => 13,
     }
 }
 

@@ -39,6 +39,8 @@ struct Input {
     dense: bool,
     non_crossing: bool,
     wrap: bool,
+    /// The gap-filling pass (not with wrap: that is an error, which the build also exercises).
+    maximal: bool,
     /// A variable radius: six radii from r to 4r (the other settings then do not apply).
     radii: Option<[u8; 6]>,
     ops: Vec<Op>,
@@ -133,6 +135,7 @@ fuzz_target!(|input: Input| {
         .scheme(scheme)
         .non_crossing(input.non_crossing)
         .wrap(input.wrap)
+        .maximal(input.maximal)
         .build();
     let Ok(mut s) = built else { return };
     run!(s, input.ops, w, h, common::validate);

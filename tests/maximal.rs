@@ -1,0 +1,170 @@
+//! Maximal sets, proved another way than the pass that makes them: the largest empty circle
+//! centred in the domain has its centre at a Voronoi vertex inside it (a Delaunay triangle's
+//! circumcentre) or on the domain's border. So a set is maximal (every point of the domain within
+//! r of a sample) when every Delaunay triangle whose circumcentre lies in the domain has a
+//! circumradius of at most r, and every point of the border is within r of a sample (an exact
+//! union of intervals on each side). Triangulation by the `delaunator` crate.
+mod common;
+use common::validate;
+use poisson_tree::{Error, Options, Scheme, Step};
+use proptest::prelude::*;
+
+/// A side of the domain: for a point, its position along the side and its distance from it.
+type Along = Box<dyn Fn(&[f64]) -> (f64, f64)>;
+
+/// Why `pos` is not maximal in `[0, w) × [0, h)` for `r`, if it is not.
+fn not_maximal(pos: &[f64], w: f64, h: f64, r: f64) -> Option<String> {
+    let pts: Vec<delaunator::Point> = pos
+        .chunks_exact(2)
+        .map(|p| delaunator::Point { x: p[0], y: p[1] })
+        .collect();
+    let slack = r * 1e-9;
+    if pts.len() >= 3 {
+        let t = delaunator::triangulate(&pts);
+        for tri in t.triangles.chunks_exact(3) {
+            let (a, b, c) = (&pts[tri[0]], &pts[tri[1]], &pts[tri[2]]);
+            let (bx, by, cx, cy) = (b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
+            let d = 2.0 * (bx * cy - by * cx);
+            if d.abs() < 1e-300 {
+                continue; // collinear: no circle
+            }
+            let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
+            let (ux, uy) = ((cy * b2 - by * c2) / d, (bx * c2 - cx * b2) / d);
+            let (ox, oy) = (a.x + ux, a.y + uy);
+            if (0.0..=w).contains(&ox) && (0.0..=h).contains(&oy) {
+                let radius = ux.hypot(uy);
+                if radius > r + slack {
+                    return Some(format!(
+                        "an empty circle of radius {radius} (> r = {r}) centred at ({ox}, {oy})"
+                    ));
+                }
+            }
+        }
+    } else {
+        return Some(format!("{} points", pts.len()));
+    }
+    // The border: each side covered by the chords of the discs that reach it.
+    let sides: [(f64, Along); 4] = [
+        (w, Box::new(|p: &[f64]| (p[0], p[1]))), // y = 0: along x, distance y
+        (w, Box::new(move |p: &[f64]| (p[0], h - p[1]))), // y = h
+        (h, Box::new(|p: &[f64]| (p[1], p[0]))), // x = 0
+        (h, Box::new(move |p: &[f64]| (p[1], w - p[0]))), // x = w
+    ];
+    for (k, (len, along)) in sides.iter().enumerate() {
+        let mut chords: Vec<(f64, f64)> = pos
+            .chunks_exact(2)
+            .filter_map(|p| {
+                let (t, d) = along(p);
+                (d <= r).then(|| {
+                    let half = (r * r - d * d).max(0.0).sqrt();
+                    (t - half, t + half)
+                })
+            })
+            .collect();
+        chords.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut reach = 0.0f64;
+        for (lo, hi) in chords {
+            if lo > reach + slack {
+                return Some(format!(
+                    "side {k}: ({reach}, {lo}) is farther than r from every point"
+                ));
+            }
+            reach = reach.max(hi);
+        }
+        if reach + slack < *len {
+            return Some(format!(
+                "side {k}: ({reach}, {len}) is farther than r from every point"
+            ));
+        }
+    }
+    None
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, failure_persistence: None, ..ProptestConfig::default() })]
+    #[test]
+    fn a_maximal_set_leaves_no_gap(
+        w in 10.0f64..300.0,
+        h in 10.0f64..300.0,
+        r in 1.0f64..20.0,
+        k in 1u32..40,
+        seed in any::<u64>(),
+        dense in any::<bool>(),
+        nc in any::<bool>(),
+    ) {
+        let scheme = if dense { Scheme::Dense } else { Scheme::Classic };
+        let mut s = Options::new(w, h, r).tries(k).seed(seed).scheme(scheme).non_crossing(nc).maximal(true).build().unwrap();
+        s.fill();
+        prop_assert!(s.is_done());
+        validate(&s);
+        if let Some(why) = not_maximal(s.positions(), w, h, r) {
+            prop_assert!(false, "{}", why);
+        }
+    }
+}
+
+#[test]
+fn plain_bridson_leaves_gaps_that_the_proof_finds() {
+    // The proof is not vacuous: at k = 1 Bridson alone leaves holes, and it says where.
+    let mut s = Options::new(300.0, 300.0, 4.0)
+        .tries(1)
+        .seed(5)
+        .build()
+        .unwrap();
+    s.fill();
+    assert!(not_maximal(s.positions(), 300.0, 300.0, 4.0).is_some());
+    let mut m = Options::new(300.0, 300.0, 4.0)
+        .tries(1)
+        .seed(5)
+        .maximal(true)
+        .build()
+        .unwrap();
+    m.fill();
+    assert_eq!(not_maximal(m.positions(), 300.0, 300.0, 4.0), None);
+    assert!(m.len() > s.len());
+}
+
+#[test]
+fn the_pass_is_part_of_the_step_and_seeds_in_group_zero() {
+    // 600² at r = 3: 80 k cells, so some steps of the pass find no gap in their 4096 cells.
+    let mut s = Options::new(600.0, 600.0, 3.0)
+        .seed(8)
+        .maximal(true)
+        .build()
+        .unwrap();
+    s.add_seed(300.0, 300.0, 5).unwrap();
+    let mut swept = 0;
+    let mut roots = 0;
+    loop {
+        match s.step() {
+            Step::Done => break,
+            Step::Swept => swept += 1,
+            Step::Accepted(p) if p.parent.is_none() => {
+                roots += 1;
+                assert_eq!(p.group, 0, "a gap seed is in group 0");
+            }
+            _ => {}
+        }
+    }
+    // (At k = 30 a gap turns up every few dozen cells, so a step of the pass seldom comes back
+    // empty-handed: `Swept` is for steps that do.)
+    assert!(s.is_done() && roots > 100, "roots {roots}, swept {swept}");
+    validate(&s);
+    assert_eq!(not_maximal(s.positions(), 600.0, 600.0, 3.0), None);
+    // After a reset the pass starts over.
+    s.reset();
+    s.fill();
+    assert_eq!(not_maximal(s.positions(), 600.0, 600.0, 3.0), None);
+}
+
+#[test]
+fn maximal_with_wrap_is_an_error() {
+    assert_eq!(
+        Options::new(100.0, 100.0, 5.0)
+            .wrap(true)
+            .maximal(true)
+            .build()
+            .unwrap_err(),
+        Error::Maximal
+    );
+}
