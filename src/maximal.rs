@@ -23,6 +23,7 @@
 //! another way: every Delaunay triangle's circumradius is at most `r`, and every point of the
 //! domain's border is within `r` of a sample.
 
+use crate::math;
 use crate::sampler::{NO_PARENT, Sampler, Step};
 use alloc::vec::Vec;
 
@@ -73,7 +74,7 @@ fn gap(
         .iter()
         .map(|&(px, py)| (px - mx) * (px - mx) + (py - my) * (py - my))
         .fold(f64::INFINITY, f64::min);
-    let half = 0.5 * ((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0)).sqrt();
+    let half = 0.5 * math::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));
     // Free: the centre is so far from every point that the whole rectangle is.
     if d2 >= (r + half) * (r + half) || (depth == 0 && d2 >= r2) {
         return Some((mx, my));

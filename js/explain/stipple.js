@@ -46,6 +46,7 @@ export class Stipple extends CanvasElement {
   static observedAttributes = ['src'];
   #image = null;
   #sampler = null;
+  #finished = false;
   /** The panel and the radius range of the current stipple. */
   art = null;
   /** Dots drawn so far (the frame draws only the new ones). */
@@ -77,11 +78,16 @@ export class Stipple extends CanvasElement {
       try {
         this.image = g.getImageData(0, 0, c.width, c.height);
       } catch (e) {
-        this.say(`The image at ${src} cannot be read (is it on another origin?): ${e.message}`);
+        this.#problem(`The image at ${src} cannot be read (is it on another origin?): ${e.message}`);
       }
     };
-    img.onerror = () => this.say(`The image at ${src} could not be loaded.`);
+    img.onerror = () => this.#problem(`The image at ${src} could not be loaded.`);
     img.src = src;
+  }
+  /** Stop where it is and say what went wrong (progress would overwrite it otherwise). */
+  #problem(text) {
+    this.animating = false;
+    this.say(text);
   }
   layout() {
     const { w, h } = this.size, pad = 8, pw = w - 2 * pad, ph = h - 2 * pad;
@@ -102,16 +108,25 @@ export class Stipple extends CanvasElement {
     }
     this.art = { pad, pw, ph, min, max, expected };
     this.drawn = 0;
+    this.#finished = false;
     if (this.reduced) s.fill();
     this.animating = !this.reduced;
   }
   frame(dt) {
     const s = this.#sampler;
     if (!s) return;
+    // Play on a stipple that finished plays it again.
+    if (this.#finished) {
+      this.restart();
+      return;
+    }
     s.stepPoints(Math.max(1, Math.ceil((this.art.expected * dt) / 1000 / GROW_S)));
     this.#dots(this.drawn, s.length);
     this.#report();
-    if (s.isDone) this.animating = false;
+    if (s.isDone) {
+      this.animating = false;
+      this.#finished = true;
+    }
   }
   draw() {
     if (!this.art) return;

@@ -404,6 +404,12 @@ test('stipple: grows live under the pair rule, dots sized by radius, dense where
     let left = 0; for (let i = 0; i < P.length; i += 2) if (P[i] < w / 2) left++;
     return [left, el.sampler.length - left];`);
   assert.ok(halves[0] > 10 * halves[1], `dark half ${halves[0]} dots, light half ${halves[1]}`);
+  // Play on the finished stipple plays it again (was: the button did nothing).
+  const full = await on(page, 'pt-stipple', 'el.draw(); return [el.sampler.isDone, el.sampler.length]');
+  await page.locator('pt-stipple button', { hasText: 'Play' }).tap();
+  await page.waitForTimeout(400);
+  const again = await on(page, 'pt-stipple', 'return [el.sampler.isDone, el.sampler.length, el.animating]');
+  assert.ok(full[0] && !again[0] && again[1] < full[1] && again[2], `${full} then ${again}`);
   await on(page, 'pt-stipple', 'el.setAttribute("src", "/no-such-picture.png")');
   await page.waitForTimeout(500);
   assert.match(await on(page, 'pt-stipple', 'return el.status.textContent'), /could not be loaded/);
