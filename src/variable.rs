@@ -690,7 +690,7 @@ impl<F: RadiusField> VariableSampler<F> {
                         continue;
                     }
                     let s = self.cells[j as usize * self.cols + i as usize];
-                    if s == EMPTY {
+                    if s >= COVERED {
                         continue;
                     }
                     let (sx, sy) = (

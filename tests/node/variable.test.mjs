@@ -99,3 +99,19 @@ test('radii: a refused raster gives its wasm buffer back (300 refusals of a 1 MB
   for (let i = 0; i < 300; i++) for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }));
   assert.equal(memory.buffer.byteLength, before);
 });
+
+test('radii: nearest and nearestMap find the nearest point, never a trap (was: a cell marked "inside a disc" read as a point index)', () => {
+  const s = new Sampler({ width: 200, height: 120, radii: { data: [1.5, 3, 6, 9], cols: 2, rows: 2 }, seed: 4 });
+  s.fill();
+  const P = s.positions, n = s.length, cols = 50, rows = 30, out = new Uint32Array(cols * rows);
+  s.nearestMap(cols, rows, out);
+  for (let j = 0; j < rows; j += 3) for (let i = 0; i < cols; i += 3) {
+    const x = (i + 0.5) * (200 / cols), y = (j + 0.5) * (120 / rows);
+    let best = Infinity;
+    for (let k = 0; k < n; k++) best = Math.min(best, Math.hypot(P[2 * k] - x, P[2 * k + 1] - y));
+    const got = out[j * cols + i], d = Math.hypot(P[2 * got] - x, P[2 * got + 1] - y);
+    assert.ok(Math.abs(d - best) < 1e-9, `pixel ${i},${j}`);
+    assert.equal(s.nearest(x, y), got);
+  }
+  s.free();
+});
