@@ -319,7 +319,11 @@ fn memory_is_taken_at_build_and_counted() {
 #[test]
 fn nearest_agrees_with_brute_force_and_add_point_keeps_its_parent() {
     let field = wave(240.0, 160.0, 1.5, 9.0, 2.0);
-    let mut s = Options::new(240.0, 160.0, 1.5).seed(6).variable(9.0, &field).build().unwrap();
+    let mut s = Options::new(240.0, 160.0, 1.5)
+        .seed(6)
+        .variable(9.0, &field)
+        .build()
+        .unwrap();
     assert_eq!(s.nearest(10.0, 10.0), None);
     s.fill();
     let p = s.positions();
@@ -337,16 +341,26 @@ fn nearest_agrees_with_brute_force_and_add_point_keeps_its_parent() {
             let got = s.nearest(x, y).unwrap() as usize;
             let (d, _) = brute(x.clamp(0.0, 240.0), y.clamp(0.0, 160.0));
             let dg = (p[2 * got] - x.clamp(0.0, 240.0)).hypot(p[2 * got + 1] - y.clamp(0.0, 160.0));
-            assert!((dg - d).abs() < 1e-9, "({x}, {y}): {got} at {dg}, nearest at {d}");
+            assert!(
+                (dg - d).abs() < 1e-9,
+                "({x}, {y}): {got} at {dg}, nearest at {d}"
+            );
             k += 1;
         }
     }
     assert_eq!(k, 2400);
     // add_point: a child of an earlier point, under the pair rule; no such parent is refused.
-    let mut t = Options::new(100.0, 100.0, 2.0).seed(1).variable(4.0, |_: f64, _: f64| 2.0).build().unwrap();
+    let mut t = Options::new(100.0, 100.0, 2.0)
+        .seed(1)
+        .variable(4.0, |_: f64, _: f64| 2.0)
+        .build()
+        .unwrap();
     let a = t.add_point(50.0, 50.0, 3, NO_PARENT).unwrap();
     let b = t.add_point(53.0, 50.0, 3, a).unwrap();
     assert_eq!(t.parents(), &[NO_PARENT, a]);
-    assert_eq!(t.add_point(70.0, 50.0, 3, b + 1), Err(SeedError::NoSuchParent));
+    assert_eq!(
+        t.add_point(70.0, 50.0, 3, b + 1),
+        Err(SeedError::NoSuchParent)
+    );
     assert_eq!(t.add_point(54.0, 50.0, 3, b), Err(SeedError::TooClose(b)));
 }
