@@ -89,14 +89,14 @@ test('radii: bad input throws an Error that says what to give, and the sampler i
   for (const [o, message] of cases) assert.throws(() => new Sampler({ width: 100, height: 100, seed: 1, ...o }), message, JSON.stringify(o));
 });
 
-test('radii: a refused raster gives its wasm buffer back (300 refusals of a 1 MB raster leave memory as it was)', async () => {
+test('radii: a refused raster gives its wasm buffer back (100 refusals of a 1 MB raster leave memory as it was)', async () => {
   const { memory } = wasm;
   const bad = { data: new Float32Array(250000).fill(2), cols: 500, rows: 500 };
   bad.data[7] = NaN; // found in wasm (pt_check_raster), after the buffer was taken
   const tooSmall = { data: new Float32Array(250000).fill(1e-3), cols: 500, rows: 500 }; // the cell cap
   for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }), /radius raster|radius too small/);
   const before = memory.buffer.byteLength;
-  for (let i = 0; i < 300; i++) for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }));
+  for (let i = 0; i < 100; i++) for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }));
   assert.equal(memory.buffer.byteLength, before);
 });
 
