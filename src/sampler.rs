@@ -180,6 +180,48 @@ pub(crate) fn max_points(w: f64, h: f64, r: f64, cells: usize) -> usize {
     n.min(cells)
 }
 
+// The three loops that wrap the step, once for both samplers (`Sampler`, `VariableSampler`).
+
+/// Step until `n` more points were accepted or it is done; how many were.
+#[inline(always)]
+pub(crate) fn accept(n: u32, mut step: impl FnMut() -> Step) -> u32 {
+    let mut accepted = 0;
+    while accepted < n {
+        match step() {
+            Step::Accepted(_) => accepted += 1,
+            Step::Retired(_) | Step::Swept => {}
+            Step::Done => break,
+        }
+    }
+    accepted
+}
+
+/// Step up to `n` times, or until it is done; how many points were accepted.
+#[inline(always)]
+pub(crate) fn iterate(n: u32, mut step: impl FnMut() -> Step) -> u32 {
+    let mut accepted = 0;
+    for _ in 0..n {
+        match step() {
+            Step::Accepted(_) => accepted += 1,
+            Step::Retired(_) | Step::Swept => {}
+            Step::Done => break,
+        }
+    }
+    accepted
+}
+
+/// Step until a point is accepted (`Some`) or it is done (`None`): the iterators' `next`.
+#[inline(always)]
+pub(crate) fn next_point(mut step: impl FnMut() -> Step) -> Option<Point> {
+    loop {
+        match step() {
+            Step::Accepted(p) => return Some(p),
+            Step::Retired(_) | Step::Swept => {}
+            Step::Done => return None,
+        }
+    }
+}
+
 /// The parent of a seed in [`Sampler::parents`].
 ///
 /// ```
@@ -520,15 +562,7 @@ impl Sampler {
     /// assert_eq!(s.len(), 50);
     /// ```
     pub fn step_points(&mut self, n: u32) -> u32 {
-        let mut accepted = 0;
-        while accepted < n {
-            match self.step() {
-                Step::Accepted(_) => accepted += 1,
-                Step::Retired(_) | Step::Swept => {}
-                Step::Done => break,
-            }
-        }
-        accepted
+        accept(n, || self.step())
     }
 
     /// Run up to `n` iterations (steps that accept or retire); returns how many points were
@@ -541,15 +575,7 @@ impl Sampler {
     /// assert!(accepted > 0 && accepted <= 100);
     /// ```
     pub fn step_iterations(&mut self, n: u32) -> u32 {
-        let mut accepted = 0;
-        for _ in 0..n {
-            match self.step() {
-                Step::Accepted(_) => accepted += 1,
-                Step::Retired(_) | Step::Swept => {}
-                Step::Done => break,
-            }
-        }
-        accepted
+        iterate(n, || self.step())
     }
 
     /// Step until done; returns how many points were accepted.
@@ -1050,12 +1076,6 @@ impl Iterator for Sampler {
     type Item = Point;
 
     fn next(&mut self) -> Option<Point> {
-        loop {
-            match self.step() {
-                Step::Accepted(p) => return Some(p),
-                Step::Retired(_) | Step::Swept => {}
-                Step::Done => return None,
-            }
-        }
+        next_point(|| self.step())
     }
 }

@@ -46,7 +46,7 @@
 use crate::candidates::{self, Compass, Gen};
 use crate::frontier::Frontier;
 use crate::grid::Grid;
-use crate::sampler::{NO_PARENT, Point, Step, below, max_points};
+use crate::sampler::{NO_PARENT, Point, Step, accept, below, iterate, max_points, next_point};
 use crate::trace::{Outcome, Tracer};
 use crate::{Error, Options, SeedError, math};
 use alloc::vec;
@@ -605,15 +605,7 @@ impl<F: RadiusField> VariableSampler<F> {
 
     /// Step until `n` more points are accepted or the sampler is done; how many were.
     pub fn step_points(&mut self, n: u32) -> u32 {
-        let mut got = 0;
-        while got < n {
-            match self.step() {
-                Step::Accepted(_) => got += 1,
-                Step::Done => break,
-                _ => {}
-            }
-        }
-        got
+        accept(n, || self.step())
     }
 
     /// Step until done; how many points were accepted.
@@ -647,15 +639,7 @@ impl<F: RadiusField> VariableSampler<F> {
 
     /// Run up to `n` iterations (or until done); how many points were accepted.
     pub fn step_iterations(&mut self, n: u32) -> u32 {
-        let mut got = 0;
-        for _ in 0..n {
-            match self.step() {
-                Step::Accepted(_) => got += 1,
-                Step::Done => break,
-                _ => {}
-            }
-        }
-        got
+        iterate(n, || self.step())
     }
 
     /// The point nearest to `(x, y)`, or `None` when there are none: rings of cells outward
@@ -852,12 +836,6 @@ impl<F: RadiusField> VariableSampler<F> {
 impl<F: RadiusField> Iterator for VariableSampler<F> {
     type Item = Point;
     fn next(&mut self) -> Option<Point> {
-        loop {
-            match self.step() {
-                Step::Accepted(p) => return Some(p),
-                Step::Done => return None,
-                _ => {}
-            }
-        }
+        next_point(|| self.step())
     }
 }
