@@ -36,6 +36,11 @@ fn main() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(7);
+    // `ONLY=maximal`: that section alone (for work on the pass).
+    if std::env::var("ONLY").as_deref() == Ok("maximal") {
+        maximal(r, runs);
+        return;
+    }
     // fast_poisson scales worse than linearly: at 4000 x 4000 one run did not finish in 4.5
     // minutes here, so it runs there only with PEER_LARGE=1 (once).
     let peer_large = std::env::var_os("PEER_LARGE").is_some();

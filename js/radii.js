@@ -44,7 +44,7 @@ function raster(v, out) {
 }
 
 /** The sampler's address for `radii` (src/wasm.rs `pt_create_raster`), or an Error. */
-export function create(wasm, radii, width, height, tries, seed) {
+export function create(wasm, radii, width, height, tries, seed, wrap) {
   let at = 0, n = 0;
   try {
     const [cols, rows] = raster(radii, (len) => {
@@ -52,11 +52,11 @@ export function create(wasm, radii, width, height, tries, seed) {
       at = wasm.pt_buffer(n) >>> 0 || oom('a radius raster');
       return view(Float32Array, at, n);
     });
-    const code = wasm.pt_check_raster(width, height, tries, cols, rows, at, n);
+    const code = wasm.pt_check_raster(width, height, tries, cols, rows, at, n, wrap);
     if (code) throw new Error(MESSAGES[code - 1]);
     const buf = at;
     at = 0; // taken, whatever comes of it
-    return wasm.pt_create_raster(width, height, tries, seed, cols, rows, buf, n) || oom('a sampler of this width, height and smallest radius');
+    return wasm.pt_create_raster(width, height, tries, seed, cols, rows, buf, n, wrap) || oom('a sampler of this width, height and smallest radius');
   } finally {
     if (at) wasm.pt_buffer_free(at, n);
   }

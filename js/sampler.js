@@ -127,12 +127,12 @@ export const MESSAGES = [
   'radius must be a finite number from 1e-100 to 1e100',
   'tries must be an integer from 1 to 10000',
   'radius too small for this width and height: the grid would exceed its cap of cells of radius/sqrt(2) (8388608 by default)',
-  'wrap needs width and height of at least 4 x radius',
+  'wrap needs width and height of at least 4 x radius (with radii, 4 x the largest radius)',
   'wrap is not in this build: poisson-tree/slim leaves it out to stay small; import "poisson-tree" for it',
   null, // 8, out of memory: pt_check allocates nothing, and oom() says it where it can happen
   'the radius raster must hold cols x rows finite numbers > 0 (cols, rows >= 1)',
   'radii is not in this build; import "poisson-tree/variable" for it (the variable radius is in its own entry)',
-  'a variable radius works with the classic scheme, without wrap or nonCrossing, for now',
+  'a variable radius works with the classic scheme, without nonCrossing, for now',
 ];
 /** `pt_check` codes the wrapper throws itself, with a raster (js/radii.js). */
 export const UNSUPPORTED = 11, NOT_BUILT = 10;
@@ -172,10 +172,10 @@ export class Sampler {
     nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
     const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
     if (variable) {
-      if (scheme === 'dense' || nonCrossing || wrap) throw new Error(MESSAGES[UNSUPPORTED - 1]);
+      if (scheme === 'dense' || nonCrossing) throw new Error(MESSAGES[UNSUPPORTED - 1]);
       // Only "poisson-tree/variable" provides it (its own .wasm and js/radii.js).
       if (!source.radii || typeof wasm.pt_buffer !== 'function') throw new Error(MESSAGES[NOT_BUILT - 1]);
-      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy());
+      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy(), wrap);
     } else {
       const code = wasm.pt_check(width, height, radius, tries, wrap);
       if (code) throw new Error(MESSAGES[code - 1]);

@@ -31,7 +31,8 @@ pub enum Error {
     TooManyCells(f64),
     /// [`Options::max_cells`](crate::Options::max_cells) is not in `1..=`[`CELL_LIMIT`](crate::CELL_LIMIT).
     MaxCells(u64),
-    /// [`Options::wrap`](crate::Options::wrap) on a domain narrower or shorter than `4 × radius`.
+    /// [`Options::wrap`](crate::Options::wrap) on a domain narrower or shorter than `4 × radius`
+    /// (`4 × r_max` with a variable radius).
     Wrap,
     /// [`Options::wrap`](crate::Options::wrap) in a build without the `wrap` feature (the npm
     /// package's `poisson-tree/slim`).
@@ -42,13 +43,13 @@ pub enum Error {
     /// A [`Raster`](crate::Raster) whose data is not `cols × rows` long (both ≥ 1), or holds a
     /// value that is not a finite number > 0.
     Raster,
-    /// Variable radius with `wrap`, `non_crossing` or the dense scheme: not built yet.
+    /// Variable radius with `non_crossing` or the dense scheme: not built yet.
     VariableUnsupported,
     /// A variable radius (`radii`) asked of a `.wasm` built without the `variable` feature
     /// (the npm package's `poisson-tree` and `poisson-tree/slim`: it is in `poisson-tree/variable`).
     VariableNotBuilt,
-    /// [`Options::maximal`](crate::Options::maximal) with `wrap`, or in a build without the
-    /// `maximal` feature.
+    /// [`Options::maximal`](crate::Options::maximal) with `wrap` or a variable radius, or in a
+    /// build without the `maximal` feature.
     Maximal,
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
@@ -74,7 +75,9 @@ impl Error {
                 "radius too small for this width and height: the grid would exceed its cap of cells of radius/sqrt(2) (8388608 by default)"
             }
             Error::MaxCells(_) => "max_cells must be an integer from 1 to 4294967294",
-            Error::Wrap => "wrap needs width and height of at least 4 x radius",
+            Error::Wrap => {
+                "wrap needs width and height of at least 4 x radius (with radii, 4 x the largest radius)"
+            }
             Error::WrapNotBuilt => {
                 "wrap is not in this build: poisson-tree/slim leaves it out to stay small; import \"poisson-tree\" for it"
             }
@@ -85,13 +88,13 @@ impl Error {
                 "the radius raster must hold cols x rows finite numbers > 0 (cols, rows >= 1)"
             }
             Error::VariableUnsupported => {
-                "a variable radius works with the classic scheme, without wrap or nonCrossing, for now"
+                "a variable radius works with the classic scheme, without nonCrossing, for now"
             }
             Error::VariableNotBuilt => {
                 "radii is not in this build; import \"poisson-tree/variable\" for it (the variable radius is in its own entry)"
             }
             Error::Maximal => {
-                "maximal works without wrap, in a build with the maximal feature (the Rust crate's default)"
+                "maximal works with one radius, without wrap, in a build with the maximal feature (the Rust crate's default)"
             }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"

@@ -162,6 +162,19 @@ pub(crate) fn below(v: f64, edge: f64) -> f64 {
     }
 }
 
+/// `v`, from at most one period outside `[0, side)`, brought into it (a torus's coordinate).
+#[inline]
+pub(crate) fn fold(v: f64, side: f64) -> f64 {
+    if v < 0.0 {
+        // -tiny + side rounds to side itself: keep it inside.
+        below(v + side, side)
+    } else if v >= side {
+        v - side
+    } else {
+        v
+    }
+}
+
 /// The most points a set with minimum distance `r` can have in a `w × h` rectangle, so that a
 /// sampler can take all the room it will ever need when it is built, and never reallocate:
 /// Oler's inequality (1961) for points at mutual distance ≥ r in a convex region of area A and
@@ -794,12 +807,21 @@ impl Sampler {
         self.grid.occupied(i, j)
     }
 
-    /// The positions of the points within `reach` cells of `(x, y)`'s cell, into `out`.
-    pub(crate) fn grid_points_near(&self, x: f64, y: f64, reach: usize, out: &mut Vec<(f64, f64)>) {
-        self.grid.find_near(x, y, reach, |p| {
-            out.push(self.xy(p));
-            false
-        });
+    /// Whether one point holds all of empty cell `(i, j)` in its disc (a fast, sure test).
+    pub(crate) fn grid_cell_covered(&self, i: usize, j: usize) -> bool {
+        self.grid.cell_covered(i, j)
+    }
+
+    /// The points within `reach` cells of cell `(i, j)`, into `out`, placed from the grid's
+    /// `f32` offsets (within `1e-7` cells; see `Grid::near_approx`), with their indices.
+    pub(crate) fn grid_near_approx(
+        &self,
+        i: usize,
+        j: usize,
+        reach: usize,
+        out: &mut Vec<(f64, f64, u32)>,
+    ) {
+        self.grid.near_approx(i, j, reach, out);
     }
 
     /// Steps that accepted or retired since construction or [`reset`](Sampler::reset).
@@ -960,16 +982,6 @@ impl Sampler {
     /// [`wrapped`](Sampler::wrapped)'s work, out of line: seam steps are few.
     #[inline(never)]
     fn folded(&self, x: f64, y: f64) -> (f64, f64) {
-        let fold = |v: f64, side: f64| {
-            if v < 0.0 {
-                // -tiny + side rounds to side itself: keep it inside.
-                below(v + side, side)
-            } else if v >= side {
-                v - side
-            } else {
-                v
-            }
-        };
         (fold(x, self.width), fold(y, self.height))
     }
 

@@ -26,7 +26,14 @@
 //!
 //! The step API is the fixed-radius sampler's: [`step`](VariableSampler::step),
 //! [`step_traced`](VariableSampler::step_traced), [`fill`](VariableSampler::fill), seeds with
-//! groups, parents. Classic scheme only, on a bounded box (no `wrap`, no `non_crossing` yet).
+//! groups, parents. Classic scheme only, without `non_crossing` (not built yet).
+//!
+//! **Tiling.** With [`Options::wrap`] the domain is a torus, as for a fixed radius: distances are
+//! the shortest way round, candidates that leave one side come in at the other, and the set
+//! repeated every `width` and `height` keeps the pair rule across the seams (give a radius
+//! field that is periodic too, or the density jumps at the seam; the rule holds either way).
+//! Width and height must be at least `4 × r_max`. A candidate within reach of an edge is tested
+//! at each of its images across the near edges, against the grid as it is.
 //!
 //! ```
 //! use poisson_tree::{Options, Step};
@@ -46,7 +53,9 @@
 use crate::candidates::{self, Compass, Gen};
 use crate::frontier::Frontier;
 use crate::grid::Grid;
-use crate::sampler::{NO_PARENT, Point, Step, accept, below, iterate, max_points, next_point};
+use crate::sampler::{
+    NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
+};
 use crate::trace::{Outcome, Tracer};
 use crate::{Error, Options, SeedError, math};
 use alloc::vec;
@@ -219,8 +228,9 @@ impl<F> core::fmt::Debug for VariableSampler<F> {
 
 impl<F: RadiusField> VariableOptions<F> {
     /// Check the options ([`Options::check`] with `radius = r_min`, then [`Error::RadiusRange`]
-    /// unless `r_min ≤ r_max ≤ MAX_RADIUS`, and [`Error::VariableUnsupported`] with `wrap`,
-    /// `non_crossing` or the dense scheme) and build, seeded as [`Options::build`] is.
+    /// unless `r_min ≤ r_max ≤ MAX_RADIUS`, [`Error::Wrap`] with `wrap` on a side under
+    /// `4 × r_max`, [`Error::VariableUnsupported`] with `non_crossing` or the dense scheme,
+    /// [`Error::Maximal`] with `maximal`) and build, seeded as [`Options::build`] is.
     pub fn build(self) -> Result<VariableSampler<F>, Error> {
         #[cfg(feature = "getrandom")]
         let entropy = || getrandom::u64().unwrap_or(crate::FIXED_SEED);
@@ -237,8 +247,14 @@ impl<F: RadiusField> VariableOptions<F> {
         if !(self.r_max >= o.radius && self.r_max <= crate::MAX_RADIUS) {
             return Err(Error::RadiusRange(self.r_max));
         }
-        if o.wrap || o.non_crossing || o.scheme != candidates::Scheme::Classic {
+        if o.wrap && (o.width < 4.0 * self.r_max || o.height < 4.0 * self.r_max) {
+            return Err(Error::Wrap);
+        }
+        if o.non_crossing || o.scheme != candidates::Scheme::Classic {
             return Err(Error::VariableUnsupported);
+        }
+        if o.maximal {
+            return Err(Error::Maximal);
         }
         VariableSampler::new(&o, self.r_max, self.field, Gen::seed_from_u64(seed))
     }
@@ -256,6 +272,8 @@ pub struct VariableSampler<F> {
     /// The largest radius placed so far: the reach of the neighbour test, at most `r_max`.
     r_seen: f64,
     tries: u32,
+    /// The domain is a torus (see the module docs).
+    wrap: bool,
     field: F,
     compass: Compass,
     cell: f64,
@@ -304,6 +322,7 @@ impl<F: RadiusField> VariableSampler<F> {
             r_max,
             r_seen: o.radius,
             tries: o.tries,
+            wrap: o.wrap,
             field,
             compass: Compass::new(),
             cell,
@@ -343,6 +362,55 @@ impl<F: RadiusField> VariableSampler<F> {
             ((x * self.inv_cell) as usize).min(self.cols - 1),
             ((y * self.inv_cell) as usize).min(self.rows - 1),
         )
+    }
+
+    /// `wrap`, known false at compile time without the feature, so no torus code is built.
+    #[inline(always)]
+    fn torus(&self) -> bool {
+        cfg!(feature = "wrap") && self.wrap
+    }
+
+    /// The first point that `(x, y)` (in bounds) with radius `r` would be too close to by the
+    /// pair rule: across the edges too on a torus.
+    #[inline]
+    fn blocked(&self, x: f64, y: f64, r: f64) -> Option<u32> {
+        if self.torus() {
+            self.blocked_wrapped(x, y, r)
+        } else {
+            self.blocker(x, y, r)
+        }
+    }
+
+    /// [`blocked`](VariableSampler::blocked) on a torus: `(x, y)` itself, then each image of it
+    /// across an edge within reach (`r` or the largest radius placed): the grid clamps an image
+    /// outside it to the edge cells, and the ring bound still holds there (an image is no
+    /// nearer a ring than its clamped cell is). Sides ≥ `4 r_max`: one image an axis suffices.
+    #[inline(never)]
+    fn blocked_wrapped(&self, x: f64, y: f64, r: f64) -> Option<u32> {
+        if let Some(s) = self.blocker(x, y, r) {
+            return Some(s);
+        }
+        let reach = r.max(self.r_seen);
+        let shift = |v: f64, side: f64| {
+            if v < reach {
+                side
+            } else if v >= side - reach {
+                -side
+            } else {
+                0.0
+            }
+        };
+        let (sx, sy) = (shift(x, self.width), shift(y, self.height));
+        // Each image once: a zero shift is no image.
+        let images = [
+            (sx != 0.0, sx, 0.0),
+            (sy != 0.0, 0.0, sy),
+            (sx != 0.0 && sy != 0.0, sx, sy),
+        ];
+        images
+            .into_iter()
+            .filter(|&(on, _, _)| on)
+            .find_map(|(_, dx, dy)| self.blocker(x + dx, y + dy, r))
     }
 
     /// The first point that `(x, y)` with radius `r` would be too close to, by the pair rule.
@@ -429,9 +497,14 @@ impl<F: RadiusField> VariableSampler<F> {
             ((y + self.r_seen) * per) as usize,
         );
         let brows = self.block_r.len() / self.block_cols;
+        // A torus's image past the right edge can start past the last block: none to look at.
+        let bx1 = bx1.min(self.block_cols - 1);
+        if bx0 > bx1 {
+            return 0.0;
+        }
         let mut most = 0.0f64;
         for j in by0..=by1.min(brows - 1) {
-            for &v in &self.block_r[j * self.block_cols..][bx0..=bx1.min(self.block_cols - 1)] {
+            for &v in &self.block_r[j * self.block_cols..][bx0..=bx1] {
                 most = most.max(v);
             }
         }
@@ -520,7 +593,7 @@ impl<F: RadiusField> VariableSampler<F> {
                 continue;
             }
             let r = self.r_at(x, y);
-            if self.blocker(x, y, r).is_none() {
+            if self.blocked(x, y, r).is_none() {
                 tracer.begin(None);
                 tracer.tried(x, y, Outcome::Accepted);
                 return Step::Accepted(self.push(x, y, r, NO_PARENT, 0));
@@ -575,7 +648,10 @@ impl<F: RadiusField> VariableSampler<F> {
         let rp = self.radii[parent as usize];
         for _ in 0..self.tries {
             let (dx, dy) = self.compass.annulus(&mut self.rng, rp);
-            let (x, y) = (px + dx, py + dy);
+            let (mut x, mut y) = (px + dx, py + dy);
+            if self.torus() {
+                (x, y) = (fold(x, self.width), fold(y, self.height));
+            }
             if !self.in_bounds(x, y) {
                 tracer.tried(x, y, Outcome::OutOfBounds);
                 continue;
@@ -585,7 +661,7 @@ impl<F: RadiusField> VariableSampler<F> {
                 continue;
             }
             let r = self.r_at(x, y);
-            match self.blocker(x, y, r) {
+            match self.blocked(x, y, r) {
                 Some(s) => tracer.tried(
                     x,
                     y,
@@ -630,7 +706,7 @@ impl<F: RadiusField> VariableSampler<F> {
             return Err(SeedError::OutOfBounds);
         }
         let r = self.r_at(x, y);
-        if let Some(s) = self.blocker(x, y, r) {
+        if let Some(s) = self.blocked(x, y, r) {
             return Err(SeedError::TooClose(s));
         }
         self.frontier.forget_pick();
@@ -642,16 +718,42 @@ impl<F: RadiusField> VariableSampler<F> {
         iterate(n, || self.step())
     }
 
-    /// The point nearest to `(x, y)`, or `None` when there are none: rings of cells outward
-    /// from `(x, y)`'s cell until the ring is farther than the best found.
+    /// The point nearest to `(x, y)` (clamped to the domain), or `None` when there are none:
+    /// rings of cells outward from `(x, y)`'s cell until the ring is farther than the best
+    /// found. On a torus, the shortest way round: the images of `(x, y)` one period away
+    /// are looked up too, those nearer the domain than the best found.
     #[must_use]
     pub fn nearest(&self, x: f64, y: f64) -> Option<u32> {
         if self.is_empty() {
             return None;
         }
         let (x, y) = (x.clamp(0.0, self.width), y.clamp(0.0, self.height));
+        let mut best = self.nearest_from(x, y, (None, f64::INFINITY));
+        if self.torus() {
+            let (w, h) = (self.width, self.height);
+            for (dx, dy) in [(-w, 0.0), (w, 0.0), (0.0, -h), (0.0, h)]
+                .into_iter()
+                .chain([(-w, -h), (-w, h), (w, -h), (w, h)])
+            {
+                let (ix, iy) = (x + dx, y + dy);
+                // The image's distance to the domain: no point of it is nearer.
+                let gx = (-ix).max(ix - w).max(0.0);
+                let gy = (-iy).max(iy - h).max(0.0);
+                if gx * gx + gy * gy < best.1 {
+                    best = self.nearest_from(ix, iy, best);
+                }
+            }
+        }
+        best.0
+    }
+
+    /// [`nearest`](VariableSampler::nearest)'s ring search from `(x, y)` (in the domain or
+    /// outside it), improving on `best` (an index and its squared distance). Out of line: one
+    /// copy for the point and its images (the `.wasm` size).
+    #[inline(never)]
+    fn nearest_from(&self, x: f64, y: f64, best: (Option<u32>, f64)) -> (Option<u32>, f64) {
         let (cx, cy) = self.cell_of(x, y);
-        let (mut best, mut best_d2) = (None, f64::INFINITY);
+        let (mut best, mut best_d2) = best;
         for ring in 0..self.cols.max(self.rows) {
             // Every cell of this ring is at least (ring - 1) cells from (x, y).
             let gap = (ring as f64 - 1.0).max(0.0) * self.cell;
@@ -688,7 +790,7 @@ impl<F: RadiusField> VariableSampler<F> {
                 }
             }
         }
-        best
+        (best, best_d2)
     }
 
     /// Forget every point; the radius field, options and generator state stay.
@@ -797,10 +899,10 @@ impl<F: RadiusField> VariableSampler<F> {
         false
     }
 
-    /// Always `false` (not built for variable radius yet).
+    /// Whether the domain is a torus ([`Options::wrap`]).
     #[must_use]
     pub fn wrap(&self) -> bool {
-        false
+        self.wrap
     }
 
     /// The grid's columns and rows.

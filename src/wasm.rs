@@ -120,7 +120,7 @@ impl JsSampler {
     /// What the core says about these options: 0 fine, else the code of the [`Error`] (1
     /// width, 2 height, 3 radius, 4 tries, 5 too many cells, 6 wrap on too small a domain, 7
     /// wrap in a build without it, 8 out of memory, 9 a bad radius raster, 10 a raster in a
-    /// build without `variable`, 11 a raster with wrap, nonCrossing or dense, 12 r_max < r_min),
+    /// build without `variable`, 11 a raster with nonCrossing or dense, 12 r_max < r_min),
     /// whose message the wrapper throws. Numbers only: nothing crosses as a `JsValue`, so the
     /// `.wasm` and the glue carry no externref or string machinery.
     pub fn check(width: f64, height: f64, radius: f64, tries: u32, wrap: bool) -> u32 {
@@ -142,7 +142,8 @@ impl JsSampler {
     }
 
     /// [`check`](JsSampler::check) for a radius raster of `cols × rows` at `data` (`n` floats):
-    /// the same codes, with `radius` the raster's smallest value.
+    /// the same codes, with `radius` the raster's smallest value, and `wrap` measured against
+    /// its largest (a torus's sides are at least `4 × r_max`).
     #[cfg(feature = "variable")]
     pub fn check_raster(
         width: f64,
@@ -151,9 +152,13 @@ impl JsSampler {
         cols: u32,
         rows: u32,
         data: &[f32],
+        wrap: bool,
     ) -> u32 {
         match crate::Raster::check(cols as usize, rows as usize, data) {
-            Ok((min, _)) => Self::check(width, height, min, tries, false),
+            Ok((min, max)) => match Self::check(width, height, min, tries, wrap) {
+                0 => Self::check(width, height, max, tries, wrap),
+                code => code,
+            },
             Err(e) => code(e),
         }
     }
@@ -340,7 +345,7 @@ fn code(e: Error) -> u32 {
         Error::OutOfMemory(_) => 8,
         Error::Raster => 9,
         Error::VariableNotBuilt => 10,
-        // JS refuses wrap, nonCrossing and dense with a raster itself, with this code's text.
+        // JS refuses nonCrossing and dense with a raster itself, with this code's text.
         Error::VariableUnsupported => 11,
         // JS takes r_max from the raster: this cannot come.
         Error::RadiusRange(_) => 12,
@@ -434,10 +439,11 @@ pub unsafe extern "C" fn pt_check_raster(
     rows: u32,
     data: *const f32,
     n: u32,
+    wrap: u32,
 ) -> u32 {
     // SAFETY: the caller's contract: n floats from `pt_buffer`, written by JS.
     let data = unsafe { core::slice::from_raw_parts(data, n as usize) };
-    JsSampler::check_raster(width, height, tries, cols, rows, data)
+    JsSampler::check_raster(width, height, tries, cols, rows, data, wrap != 0)
 }
 
 #[cfg(feature = "variable")]
@@ -483,6 +489,7 @@ pub unsafe extern "C" fn pt_create_raster(
     rows: u32,
     data: *mut f32,
     n: u32,
+    wrap: u32,
 ) -> *mut JsSampler {
     // SAFETY: the caller's contract: that Vec's parts, now ours.
     let data = unsafe { Vec::from_raw_parts(data, n as usize, n as usize) };
@@ -491,6 +498,7 @@ pub unsafe extern "C" fn pt_create_raster(
             let raster = crate::Raster::new(width, height, cols as usize, rows as usize, data)?;
             let sampler = Options::new(width, height, raster.min())
                 .tries(tries)
+                .wrap(wrap != 0)
                 .raster(raster)
                 .build_seeded(seed)?;
             Ok(Inner::Variable(sampler))

@@ -117,19 +117,26 @@ fn reset_starts_over_with_fresh_randomness_and_no_growth() {
     );
 }
 
+/// On the box and on the torus (`wrap`), each with its own hash, which wasm must give too.
 #[test]
 fn golden_hash_of_a_variable_radius_set() {
     let (w, h, seed) = common::GOLDEN_VARIABLE;
-    let (cols, rows, data) = common::golden_raster();
-    let raster = poisson_tree::Raster::new(w, h, cols, rows, data).unwrap();
-    let mut s = Options::new(w, h, raster.min())
-        .seed(seed)
-        .raster(raster)
-        .build()
-        .unwrap();
-    s.fill();
-    common::validate_variable(&s);
-    let got =
-        hash(s.positions(), s.parents(), s.groups()) ^ hash(s.radii(), &[], &[]).rotate_left(7);
-    assert_eq!(got, common::GOLDEN_VARIABLE_HASH, "got {got:#x}");
+    for (wrap, want) in [
+        (false, common::GOLDEN_VARIABLE_HASH),
+        (true, common::GOLDEN_VARIABLE_WRAP_HASH),
+    ] {
+        let (cols, rows, data) = common::golden_raster();
+        let raster = poisson_tree::Raster::new(w, h, cols, rows, data).unwrap();
+        let mut s = Options::new(w, h, raster.min())
+            .seed(seed)
+            .wrap(wrap)
+            .raster(raster)
+            .build()
+            .unwrap();
+        s.fill();
+        common::validate_variable(&s);
+        let got =
+            hash(s.positions(), s.parents(), s.groups()) ^ hash(s.radii(), &[], &[]).rotate_left(7);
+        assert_eq!(got, want, "wrap {wrap}: got {got:#x}");
+    }
 }

@@ -19,6 +19,12 @@ fn not_maximal(pos: &[f64], w: f64, h: f64, r: f64) -> Option<String> {
         .map(|p| delaunator::Point { x: p[0], y: p[1] })
         .collect();
     let slack = r * 1e-9;
+    if pts.is_empty() {
+        return Some("no points".into());
+    }
+    // Under 3 points (or all on a line) there is no Voronoi vertex: the farthest spot from the
+    // samples is on the border, which the chords below cover exactly (was: "1 points" failed a
+    // 10 × 10 domain at r = 19, which one point covers).
     if pts.len() >= 3 {
         let t = delaunator::triangulate(&pts);
         for tri in t.triangles.chunks_exact(3) {
@@ -40,8 +46,6 @@ fn not_maximal(pos: &[f64], w: f64, h: f64, r: f64) -> Option<String> {
                 }
             }
         }
-    } else {
-        return Some(format!("{} points", pts.len()));
     }
     // The border: each side covered by the chords of the discs that reach it.
     let sides: [(f64, Along); 4] = [
@@ -167,4 +171,39 @@ fn maximal_with_wrap_is_an_error() {
             .unwrap_err(),
         Error::Maximal
     );
+}
+
+/// Regression (found by the proptest above): a dense set on 156.8 × 179.8 at r = 2.27 left a
+/// sliver 1e-5 wide at the right border, finer than the quadtree's smallest square (2⁻¹⁶ of a
+/// cell then); the exact vertex test at the quadtree's leaves finds it.
+#[test]
+fn a_border_sliver_thinner_than_the_quadtree_is_filled() {
+    let (w, h, r) = (156.78568493886286, 179.83323329058646, 2.267649070547553);
+    let mut s = Options::new(w, h, r)
+        .tries(26)
+        .seed(10735786328120080138)
+        .scheme(Scheme::Dense)
+        .maximal(true)
+        .build()
+        .unwrap();
+    s.fill();
+    validate(&s);
+    assert_eq!(not_maximal(s.positions(), w, h, r), None);
+}
+
+/// Regression (the proof's, not the pass's): one point that covers a small domain is a maximal
+/// set, which the proof once refused for having under 3 points.
+#[test]
+fn one_point_that_covers_the_domain_is_maximal() {
+    let mut s = Options::new(10.0, 10.0, 19.4)
+        .tries(1)
+        .seed(0)
+        .maximal(true)
+        .build()
+        .unwrap();
+    s.fill();
+    assert_eq!(s.len(), 1);
+    assert_eq!(not_maximal(s.positions(), 10.0, 10.0, 19.4), None);
+    // And one that does not cover it is caught on the border.
+    assert!(not_maximal(&[1.0, 1.0], 10.0, 10.0, 5.0).is_some());
 }

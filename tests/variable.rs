@@ -1,6 +1,6 @@
 //! Variable radius: the pair rule (every two points ≥ max(r(p), r(q)) apart) over random
 //! fields, rasters, seeds and groups; each point's radius is the field's there; the density
-//! follows the field; the step API and errors.
+//! follows the field; the step API and errors; on a torus, the 3×3 tiling across the seams.
 mod common;
 use common::{Radius, Set, validate_set, validate_variable};
 use poisson_tree::{Error, NO_PARENT, Options, Outcome, Raster, SeedError, Step, Trace};
@@ -221,13 +221,29 @@ fn bad_options_are_errors() {
             .unwrap_err(),
         Error::Radius(-2.0)
     );
+    // A torus's sides are at least 4 r_max (4 r_min passes the fixed-radius check).
     assert_eq!(
         Options::new(10.0, 10.0, 2.0)
             .wrap(true)
             .variable(3.0, f)
             .build()
             .unwrap_err(),
-        Error::VariableUnsupported
+        Error::Wrap
+    );
+    assert!(
+        Options::new(12.0, 12.0, 2.0)
+            .wrap(true)
+            .variable(3.0, f)
+            .build()
+            .is_ok()
+    );
+    assert_eq!(
+        Options::new(10.0, 10.0, 2.0)
+            .maximal(true)
+            .variable(3.0, f)
+            .build()
+            .unwrap_err(),
+        Error::Maximal
     );
     assert_eq!(
         Options::new(10.0, 10.0, 2.0)
@@ -363,4 +379,161 @@ fn nearest_agrees_with_brute_force_and_add_point_keeps_its_parent() {
         Err(SeedError::NoSuchParent)
     );
     assert_eq!(t.add_point(54.0, 50.0, 3, b), Err(SeedError::TooClose(b)));
+}
+
+/// A field with period `w × h` (so a tile's density is seamless too).
+fn periodic(w: f64, h: f64, lo: f64, hi: f64, phase: f64) -> impl Fn(f64, f64) -> f64 {
+    use std::f64::consts::TAU;
+    move |x, y| {
+        let t = 0.5 + 0.25 * (x / w * TAU * 2.0 + phase).sin() + 0.25 * (y / h * TAU - phase).cos();
+        lo + (hi - lo) * t
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, failure_persistence: None, ..ProptestConfig::default() })]
+    /// `validate_variable` checks the set tiled 3×3 under wrap: every pair across a seam keeps
+    /// the pair rule, and edges are in the parent's annulus the short way round. Sizes no
+    /// multiple of the cell; fields periodic or not (the rule holds either way); seeds, groups.
+    #[test]
+    fn a_3x3_tiling_keeps_the_pair_rule_across_the_seams(
+        r_min in 0.8f64..6.0,
+        ratio in 1.0f64..5.0,
+        wx in 4.0f64..20.0,
+        hx in 4.0f64..20.0,
+        k in 1u32..40,
+        seed in any::<u64>(),
+        phase in 0.0f64..6.0,
+        smooth in any::<bool>(),
+        seeds in proptest::collection::vec((0.0f64..1.0, 0.0f64..1.0, 0u32..4), 0..6),
+    ) {
+        let r_max = r_min * ratio;
+        let (w, h) = (wx * r_max, hx * r_max);
+        let f = periodic(w, h, r_min, r_max, phase);
+        let g = wave(w, h, r_min, r_max, phase);
+        let field = move |x: f64, y: f64| if smooth { f(x, y) } else { g(x, y) };
+        let mut s = Options::new(w, h, r_min).tries(k).seed(seed).wrap(true).variable(r_max, field).build().unwrap();
+        for (x, y, g) in seeds {
+            let _ = s.add_seed(x * w, y * h, g);
+        }
+        s.fill();
+        prop_assert!(s.wrap() && s.is_done());
+        validate_variable(&s);
+    }
+
+    #[test]
+    fn a_tiled_raster_keeps_the_pair_rule_across_the_seams(
+        cols in 1usize..10,
+        rows in 1usize..10,
+        values in proptest::collection::vec(1.0f32..8.0, 100),
+        wx in 4.0f64..12.0,
+        hx in 4.0f64..12.0,
+        seed in any::<u64>(),
+    ) {
+        let data = values[..cols * rows].to_vec();
+        let r_max = f64::from(data.iter().copied().fold(0.0f32, f32::max));
+        let (w, h) = (wx * r_max, hx * r_max);
+        let raster = Raster::new(w, h, cols, rows, data).unwrap();
+        let mut s = Options::new(w, h, raster.min()).seed(seed).wrap(true).raster(raster).build().unwrap();
+        s.fill();
+        validate_variable(&s);
+    }
+}
+
+/// What the tiling check would catch: the same field on a plain box leaves pairs closer than
+/// the pair rule allows through the seams (so the 3×3 check above is a real one).
+#[test]
+fn without_wrap_a_variable_set_breaks_the_rule_across_the_seams() {
+    let (w, h) = (157.3, 101.9);
+    let field = periodic(w, h, 2.0, 6.0, 1.0);
+    let mut s = Options::new(w, h, 2.0)
+        .seed(4)
+        .variable(6.0, &field)
+        .build()
+        .unwrap();
+    s.fill();
+    let (p, r) = (s.positions(), s.radii());
+    let broken = (0..s.len())
+        .flat_map(|a| (0..a).map(move |b| (a, b)))
+        .filter(|&(a, b)| {
+            let dx = (p[2 * a] - p[2 * b]).abs();
+            let dy = (p[2 * a + 1] - p[2 * b + 1]).abs();
+            let (tx, ty) = (dx.min(w - dx), dy.min(h - dy));
+            tx.hypot(ty) < r[a].max(r[b])
+        })
+        .count();
+    assert!(
+        broken > 10,
+        "{broken} pairs break the rule through the seams"
+    );
+}
+
+/// Seamless under a variable radius: growth crosses the seams, so the bands along them hold
+/// as many points as a band of the same area in the middle (a uniform field, so the counts
+/// compare), and some edges go across.
+#[test]
+fn a_variable_torus_grows_across_its_seams() {
+    let (w, h) = (400.0, 300.0);
+    let field = |_: f64, _: f64| 2.0;
+    let mut s = Options::new(w, h, 2.0)
+        .seed(12)
+        .wrap(true)
+        .variable(3.0, field)
+        .build()
+        .unwrap();
+    s.fill();
+    validate_variable(&s);
+    let p = s.positions();
+    let band = |lo: f64, hi: f64| {
+        (0..s.len())
+            .filter(|&i| (lo..hi).contains(&p[2 * i]))
+            .count() as f64
+    };
+    let seam = band(0.0, 6.0) + band(w - 6.0, w);
+    let middle = band(w / 2.0 - 6.0, w / 2.0 + 6.0);
+    assert!(
+        (seam / middle - 1.0).abs() < 0.12,
+        "seam {seam}, middle {middle}"
+    );
+    let across = (0..s.len())
+        .filter(|&i| s.parents()[i] != NO_PARENT)
+        .filter(|&i| (p[2 * i] - p[2 * s.parents()[i] as usize]).abs() > w / 2.0)
+        .count();
+    assert!(across > 20, "{across} edges across the x seam");
+}
+
+/// On a torus `nearest` goes the short way round: probes near an edge find points across it.
+#[test]
+fn nearest_on_a_torus_agrees_with_brute_force_round_the_seams() {
+    let (w, h) = (120.0, 90.0);
+    let field = periodic(w, h, 1.5, 6.0, 0.5);
+    let mut s = Options::new(w, h, 1.5)
+        .seed(3)
+        .wrap(true)
+        .variable(6.0, &field)
+        .build()
+        .unwrap();
+    s.fill();
+    let p = s.positions();
+    let d = |i: usize, x: f64, y: f64| {
+        let (dx, dy) = ((p[2 * i] - x).abs(), (p[2 * i + 1] - y).abs());
+        dx.min(w - dx).hypot(dy.min(h - dy))
+    };
+    let mut across = 0;
+    for j in 0..45 {
+        for i in 0..60 {
+            let (x, y) = (i as f64 * 2.0 + 0.3, j as f64 * 2.0 + 0.7);
+            let best = (0..s.len())
+                .map(|k| d(k, x, y))
+                .fold(f64::INFINITY, f64::min);
+            let got = s.nearest(x, y).unwrap() as usize;
+            assert!((d(got, x, y) - best).abs() < 1e-9, "({x}, {y})");
+            let direct = (p[2 * got] - x).hypot(p[2 * got + 1] - y);
+            across += usize::from(direct > best + 1e-9);
+        }
+    }
+    assert!(
+        across > 10,
+        "{across} probes whose nearest is across a seam"
+    );
 }

@@ -325,40 +325,60 @@ fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
 }
 
 /// A variable radius in wasm (a raster written into `pt_buffer`, taken by `pt_create_raster`)
-/// gives the native set, radii included.
+/// gives the native set, radii included, on the box and on the torus.
 #[wasm_bindgen_test]
 fn a_variable_radius_set_in_wasm_equals_the_native_one() {
     use poisson_tree::wasm::{pt_buffer, pt_check_raster, pt_create_raster};
     let (w, h, seed) = common::GOLDEN_VARIABLE;
     let (cols, rows, data) = common::golden_raster();
     let n = data.len() as u32;
-    let buf = pt_buffer(n);
-    assert!(!buf.is_null());
-    // SAFETY: `buf` holds n floats from pt_buffer.
-    unsafe { core::slice::from_raw_parts_mut(buf, n as usize) }.copy_from_slice(&data);
-    // SAFETY: as above, not yet given away.
+    for (wrap, want) in [
+        (0, common::GOLDEN_VARIABLE_HASH),
+        (1, common::GOLDEN_VARIABLE_WRAP_HASH),
+    ] {
+        let buf = pt_buffer(n);
+        assert!(!buf.is_null());
+        // SAFETY: `buf` holds n floats from pt_buffer.
+        unsafe { core::slice::from_raw_parts_mut(buf, n as usize) }.copy_from_slice(&data);
+        // SAFETY: as above, not yet given away.
+        assert_eq!(
+            unsafe { pt_check_raster(w, h, 30, cols as u32, rows as u32, buf, n, wrap) },
+            0
+        );
+        // SAFETY: pt_create_raster takes the buffer.
+        let s = unsafe { pt_create_raster(w, h, 30, seed, cols as u32, rows as u32, buf, n, wrap) };
+        assert!(!s.is_null());
+        // SAFETY: a live sampler, owned by nobody else.
+        let mut s = unsafe { Box::from_raw(s) };
+        s.fill();
+        let (p, q, g) = snapshot(&mut s);
+        let st = state(&mut s);
+        let radii: Vec<f64> = read(st[slot("radiiAt")], st[slot("length")]);
+        assert_eq!(st[slot("wrap")], f64::from(wrap));
+        assert_eq!(
+            common::hash(&p, &q, &g) ^ common::hash(&radii, &[], &[]).rotate_left(7),
+            want
+        );
+    }
+    // A torus narrower than 4 r_max is code 6, though 4 r_min fits.
+    let small = pt_buffer(2);
+    // SAFETY: as above.
+    unsafe { core::slice::from_raw_parts_mut(small, 2) }.copy_from_slice(&[2.0, 4.0]);
+    // SAFETY: as above; then freed below.
     assert_eq!(
-        unsafe { pt_check_raster(w, h, 30, cols as u32, rows as u32, buf, n) },
+        unsafe { pt_check_raster(12.0, 12.0, 30, 2, 1, small, 2, 1) },
+        6
+    );
+    assert_eq!(
+        unsafe { pt_check_raster(16.0, 16.0, 30, 2, 1, small, 2, 1) },
         0
     );
-    // SAFETY: pt_create_raster takes the buffer.
-    let s = unsafe { pt_create_raster(w, h, 30, seed, cols as u32, rows as u32, buf, n) };
-    assert!(!s.is_null());
-    // SAFETY: a live sampler, owned by nobody else.
-    let mut s = unsafe { Box::from_raw(s) };
-    s.fill();
-    let (p, q, g) = snapshot(&mut s);
-    let st = state(&mut s);
-    let radii: Vec<f64> = read(st[slot("radiiAt")], st[slot("length")]);
-    assert_eq!(
-        common::hash(&p, &q, &g) ^ common::hash(&radii, &[], &[]).rotate_left(7),
-        common::GOLDEN_VARIABLE_HASH
-    );
+    unsafe { poisson_tree::wasm::pt_buffer_free(small, 2) };
     // A bad raster is code 9, and the buffer goes back.
     let bad = pt_buffer(2);
     // SAFETY: as above.
     unsafe { core::slice::from_raw_parts_mut(bad, 2) }.copy_from_slice(&[1.0, f32::NAN]);
     // SAFETY: as above; then freed, not given to pt_create_raster.
-    assert_eq!(unsafe { pt_check_raster(w, h, 30, 2, 1, bad, 2) }, 9);
+    assert_eq!(unsafe { pt_check_raster(w, h, 30, 2, 1, bad, 2, 0) }, 9);
     unsafe { poisson_tree::wasm::pt_buffer_free(bad, 2) };
 }

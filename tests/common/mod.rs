@@ -73,7 +73,7 @@ pub fn validate_variable<F: RadiusField>(s: &VariableSampler<F>) {
         groups: s.groups(),
         active: s.active(),
         radius: Radius::Each(s.radii(), hi),
-        wrap: false,
+        wrap: s.wrap(),
         planar: false,
     });
 }
@@ -349,9 +349,12 @@ pub fn rho(n: usize, w: f64, h: f64, r: f64) -> f64 {
 }
 
 /// The variable-radius fixture: a 7 × 5 raster of radii from 2 to 7.6 over 260 × 180, seed,
-/// filled (gap sweep included). Native and wasm must both give `GOLDEN_VARIABLE_HASH`.
+/// filled (gap sweep included). Native and wasm must both give `GOLDEN_VARIABLE_HASH`
+/// (`GOLDEN_VARIABLE_WRAP_HASH` with `wrap`).
 pub const GOLDEN_VARIABLE: (f64, f64, u64) = (260.0, 180.0, 20261217);
 pub const GOLDEN_VARIABLE_HASH: u64 = 0x3f9e_de75_d2d6_b0d3;
+/// The same fixture on a torus (`wrap`).
+pub const GOLDEN_VARIABLE_WRAP_HASH: u64 = 0x1c5c_af57_b4ec_a006;
 
 /// The fixture's raster: `(cols, rows, radii)`.
 pub fn golden_raster() -> (usize, usize, Vec<f32>) {

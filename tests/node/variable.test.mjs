@@ -82,11 +82,29 @@ test('radii: bad input throws an Error that says what to give, and the sampler i
     [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 3, max: 1 } }, /0 < min <= max/],
     [{ radii: { image: { width: 2, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2 } }, /4 \* width \* height/],
     [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2, gamma: 0 } }, /gamma must be/],
-    [{ radii: { data, cols: 2, rows: 1 }, wrap: true }, /classic scheme, without wrap or nonCrossing/],
+    [{ radii: { data, cols: 2, rows: 1 }, nonCrossing: true }, /classic scheme, without nonCrossing/],
+    [{ radii: { data: [2, 30], cols: 2, rows: 1 }, wrap: true }, /4 x the largest radius/],
     [{ radii: { data, cols: 2, rows: 1 }, scheme: 'dense' }, /classic scheme/],
     [{ radii: { data: [1e-3], cols: 1, rows: 1 } }, /radius too small/],
   ];
   for (const [o, message] of cases) assert.throws(() => new Sampler({ width: 100, height: 100, seed: 1, ...o }), message, JSON.stringify(o));
+});
+
+test('radii with wrap: the set tiles (validate checks it tiled 3×3 across the seams), and growth crosses the seams', () => {
+  const cols = 16, rows = 12, data = new Float32Array(cols * rows);
+  // A periodic map, so that the tile's density is seamless too.
+  for (let j = 0; j < rows; j++) for (let i = 0; i < cols; i++) data[j * cols + i] = 2 + 2.5 * (1 + Math.sin(2 * Math.PI * i / cols) * Math.cos(2 * Math.PI * j / rows));
+  for (const seed of [1, 2]) {
+    const s = new Sampler({ width: 250.5, height: 170.3, radii: { data, cols, rows }, wrap: true, seed });
+    s.fill();
+    assert.ok(s.wrap && s.isDone);
+    validate(s);
+    const P = s.positions, Q = s.parents;
+    let across = 0;
+    for (let i = 0; i < s.length; i++) if (Q[i] >= 0 && Math.abs(P[2 * i] - P[2 * Q[i]]) > 125) across++;
+    assert.ok(across > 5, `${across} edges across the x seam`);
+    s.free();
+  }
 });
 
 test('radii: a refused raster gives its wasm buffer back (100 refusals of a 1 MB raster leave memory as it was)', async () => {
