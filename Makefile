@@ -35,13 +35,13 @@ demo: pkg
 lint: setup
 	cargo fmt --check
 	cargo clippy --all-targets -- -D warnings
-	cargo clippy --target wasm32-unknown-unknown --lib --test web --no-default-features --features std,small-alloc,wrap,variable -- -D warnings
+	cargo clippy --target wasm32-unknown-unknown --lib --test web --no-default-features --features std,small-alloc,wrap,variable,maximal -- -D warnings
 
 test-native: setup
 	cargo test --profile test-native --features serde
 
 test-wasm: setup
-	cargo test --target wasm32-unknown-unknown --test web --no-default-features --features std,small-alloc,wrap,variable
+	cargo test --target wasm32-unknown-unknown --test web --no-default-features --features std,small-alloc,wrap,variable,maximal
 
 test-node: pkg
 	node --test tests/node/

@@ -36,12 +36,15 @@ async function frames(context, page, during) {
   return events.filter((e) => e.pid === main.pid && e.tid === main.tid && e.name === 'ProxyMain::BeginMainFrame' && e.dur).map((e) => e.dur / 1000);
 }
 
+// `ONLY=pt-voronoi,hero node bench/figures.mjs`: those rows alone (for work on one figure).
+const ONLY = process.env.ONLY?.split(',');
+const wanted = (name) => !ONLY || ONLY.includes(name);
 const env = await start();
 const rows = [];
 try {
   for (const [device, opts] of [['1440×900', { viewport: { width: 1440, height: 900 } }], ['390×844', { phone: true }]]) {
     // The hero.
-    {
+    if (wanted('hero')) {
       const { page, context } = await open(env, 'index.html', opts);
       await page.waitForFunction(() => document.querySelector('poisson-tree').sampler);
       await page.evaluate(() => { window.__long = []; new PerformanceObserver((l) => l.getEntries().forEach((e) => window.__long.push(e.duration))).observe({ type: 'longtask' }); document.querySelector('poisson-tree').frameStats = []; });
@@ -53,7 +56,7 @@ try {
       await context.close();
     }
     const { page, context, problems } = await open(env, 'explain.html', opts);
-    for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling']) {
+    for (const name of ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling'].filter(wanted)) {
       const el = page.locator(name);
       await el.scrollIntoViewIfNeeded();
       await page.waitForFunction((n) => document.querySelector(n)?.size.w > 0, name);

@@ -49,6 +49,12 @@ export interface SamplerOptions {
    * non-crossing rule does not apply under wrap; an edge across a seam goes the short way round.
    */
   wrap?: boolean;
+  /**
+   * Make the set maximal: once Bridson is done, a gap-filling pass plants a seed (group 0) wherever
+   * another point would still fit, so every spot of the domain ends within `radius` of a sample.
+   * In `poisson-tree/variable` only (the other entries throw, naming it); one radius, no `wrap`.
+   */
+  maximal?: boolean;
 }
 
 /**
@@ -89,7 +95,7 @@ export enum StepKind {
  * and change nothing.
  */
 export class Sampler {
-  /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false })`. */
+  /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false, maximal = false })`. */
   constructor(options: SamplerOptions);
   /** Release the wasm memory; idempotent. Any other use afterwards throws `Sampler was freed`. */
   free(): void;
@@ -169,6 +175,8 @@ export class Sampler {
   readonly nonCrossing: boolean;
   /** Whether the domain is a torus (`wrap`). */
   readonly wrap: boolean;
+  /** Whether the set is made maximal (`maximal`). */
+  readonly maximal: boolean;
   /** Grid cell side, `radius / √2`. */
   readonly cellSize: number;
   /** Grid columns. */

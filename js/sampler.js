@@ -99,8 +99,8 @@ const seed = (v) => {
   return fail('seed', SEED_RULE);
 };
 /** Slots of the state block: src/wasm.rs `STATE_SLOTS.len()` (tests/web.rs checks it). */
-const SLOTS = 26;
-const OPTIONS = ['width', 'height', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap'];
+const SLOTS = 27;
+const OPTIONS = ['width', 'height', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap', 'maximal'];
 /**
  * The options as data: a null-prototype copy of the object's own enumerable properties, so an
  * inherited `tries` (a polluted Object.prototype) is not the caller's word, a getter runs once,
@@ -133,12 +133,14 @@ export const MESSAGES = [
   'the radius raster must hold cols x rows finite numbers > 0 (cols, rows >= 1)',
   'radii is not in this build; import "poisson-tree/variable" for it (the variable radius is in its own entry)',
   'a variable radius works with the classic scheme, without nonCrossing, for now',
+  null, // 12, maxRadius out of range: the raster gives it, so it cannot come
+  'maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)',
 ];
 /** `pt_check` codes the wrapper throws itself, with a raster (js/radii.js). */
-export const UNSUPPORTED = 11, NOT_BUILT = 10;
+export const UNSUPPORTED = 11, NOT_BUILT = 10, MAXIMAL = 13;
 
 /**
- * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false })`,
+ * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false, maximal = false })`,
  * or with `radii` (see `raster()`) in place of `radius`: a radius that varies over the domain.
  * Call `free()` when done with it (or use `using`): its memory lives in the wasm module.
  */
@@ -171,16 +173,18 @@ export class Sampler {
     let nonCrossing = o.nonCrossing;
     nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
     const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
+    const maximal = o.maximal === undefined ? false : bool(o.maximal, 'maximal');
     if (variable) {
       if (scheme === 'dense' || nonCrossing) throw new Error(MESSAGES[UNSUPPORTED - 1]);
+      if (maximal) throw new Error(MESSAGES[MAXIMAL - 1]);
       // Only "poisson-tree/variable" provides it (its own .wasm and js/radii.js).
       if (!source.radii || typeof wasm.pt_buffer !== 'function') throw new Error(MESSAGES[NOT_BUILT - 1]);
       this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy(), wrap);
     } else {
-      const code = wasm.pt_check(width, height, radius, tries, wrap);
+      const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);
       if (code) throw new Error(MESSAGES[code - 1]);
       // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-      this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing, wrap) || oom('a sampler of this width, height and radius');
+      this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing, wrap, maximal) || oom('a sampler of this width, height and radius');
     }
     forgotten.register(this, this.#ptr, this);
   }
@@ -284,6 +288,8 @@ export class Sampler {
   get radii() { return this.views().radii?.slice() ?? null; }
   /** The largest radius: `radius`, or the raster's largest with `radii` (`radius` is its smallest). */
   get maxRadius() { return this.#state()[25]; }
+  /** Whether the set is made maximal (the `maximal` option): once Bridson is done, a pass fills every gap where a point still fits. */
+  get maximal() { return this.#state()[26] === 1; }
   get cellSize() { return this.#state()[20]; }
   get gridCols() { return this.#state()[21]; }
   get gridRows() { return this.#state()[22]; }

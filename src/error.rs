@@ -94,7 +94,7 @@ impl Error {
                 "radii is not in this build; import \"poisson-tree/variable\" for it (the variable radius is in its own entry)"
             }
             Error::Maximal => {
-                "maximal works with one radius, without wrap, in a build with the maximal feature (the Rust crate's default)"
+                "maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)"
             }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"

@@ -133,6 +133,31 @@ fn gap(
         .find_map(|q| gap(near, positions, r, q, depth - 1))
 }
 
+/// The first spot free of every disc (and in the rectangle), moved from the vertex `v` along
+/// `u` (a unit vector) by each of [`NUDGES`] in turn. Out of line: one copy for every vertex.
+#[inline(never)]
+fn nudged(
+    near: &[(f64, f64)],
+    r: f64,
+    (x0, y0, x1, y1): Rect,
+    (vx, vy): (f64, f64),
+    (ux, uy): (f64, f64),
+) -> Option<(f64, f64)> {
+    let r2 = r * r;
+    NUDGES
+        .iter()
+        .map(|&e| (vx + e * r * ux, vy + e * r * uy))
+        .find(|&(x, y)| {
+            x >= x0
+                && x < x1
+                && y >= y0
+                && y < y1
+                && near
+                    .iter()
+                    .all(|&(px, py)| (px - x) * (px - x) + (py - y) * (py - y) >= r2)
+        })
+}
+
 /// The exact test, for a square the quadtree left undecided. The part of the rectangle outside
 /// every disc, if there is any, is bounded by arcs and edges, so its closure holds a vertex of
 /// the arrangement: a corner, a circle meeting an edge, or two circles meeting (one piece of
@@ -145,22 +170,10 @@ fn gap(
 ///    disc  \  v /  disc   chord's perpendicular, away from its midpoint
 ///           \  /
 /// ```
-fn vertex_gap(near: &[(f64, f64)], r: f64, (x0, y0, x1, y1): Rect) -> Option<(f64, f64)> {
+fn vertex_gap(near: &[(f64, f64)], r: f64, rect: Rect) -> Option<(f64, f64)> {
+    let (x0, y0, x1, y1) = rect;
     let r2 = r * r;
-    let inside = |x: f64, y: f64| x >= x0 && x < x1 && y >= y0 && y < y1;
-    let free = |x: f64, y: f64| {
-        inside(x, y)
-            && near
-                .iter()
-                .all(|&(px, py)| (px - x) * (px - x) + (py - y) * (py - y) >= r2)
-    };
-    // The first free spot moved from (vx, vy) along (ux, uy), a unit vector.
-    let try_at = |(vx, vy): (f64, f64), (ux, uy): (f64, f64)| {
-        NUDGES
-            .iter()
-            .map(|&e| (vx + e * r * ux, vy + e * r * uy))
-            .find(|&(x, y)| free(x, y))
-    };
+    let try_at = |v: (f64, f64), u: (f64, f64)| nudged(near, r, rect, v, u);
     let unit = |x: f64, y: f64| {
         let n = math::sqrt(x * x + y * y);
         if n > 0.0 { (x / n, y / n) } else { (0.0, 0.0) }

@@ -905,6 +905,12 @@ impl<F: RadiusField> VariableSampler<F> {
         self.wrap
     }
 
+    /// Always `false`: [`Options::maximal`] is for one radius ([`Error::Maximal`] here).
+    #[must_use]
+    pub fn maximal(&self) -> bool {
+        false
+    }
+
     /// The grid's columns and rows.
     #[must_use]
     pub fn grid_size(&self) -> (usize, usize) {

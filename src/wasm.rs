@@ -69,7 +69,7 @@ const STATE: usize = STATE_SLOTS.len();
 /// The state block's slots, in the order `state()` writes them: the one table of them.
 /// `js/sampler.js` has the same list (`STATE`), which it reads the slots by, and
 /// `tests/web.rs` checks that the two are equal. `…At` are addresses in wasm memory.
-pub const STATE_SLOTS: [&str; 26] = [
+pub const STATE_SLOTS: [&str; 27] = [
     "length",
     "lastIndex",
     "isDone",
@@ -96,6 +96,7 @@ pub const STATE_SLOTS: [&str; 26] = [
     "wrap",
     "radiiAt",
     "maxRadius",
+    "maximal",
 ];
 
 /// The most pixels one `nearestSpan` call computes.
@@ -120,13 +121,22 @@ impl JsSampler {
     /// What the core says about these options: 0 fine, else the code of the [`Error`] (1
     /// width, 2 height, 3 radius, 4 tries, 5 too many cells, 6 wrap on too small a domain, 7
     /// wrap in a build without it, 8 out of memory, 9 a bad radius raster, 10 a raster in a
-    /// build without `variable`, 11 a raster with nonCrossing or dense, 12 r_max < r_min),
+    /// build without `variable`, 11 a raster with nonCrossing or dense, 12 r_max < r_min, 13
+    /// maximal with wrap or in a build without it),
     /// whose message the wrapper throws. Numbers only: nothing crosses as a `JsValue`, so the
     /// `.wasm` and the glue carry no externref or string machinery.
-    pub fn check(width: f64, height: f64, radius: f64, tries: u32, wrap: bool) -> u32 {
+    pub fn check(
+        width: f64,
+        height: f64,
+        radius: f64,
+        tries: u32,
+        wrap: bool,
+        maximal: bool,
+    ) -> u32 {
         match Options::new(width, height, radius)
             .tries(tries)
             .wrap(wrap)
+            .maximal(maximal)
             .check()
         {
             Ok(()) => 0,
@@ -155,8 +165,8 @@ impl JsSampler {
         wrap: bool,
     ) -> u32 {
         match crate::Raster::check(cols as usize, rows as usize, data) {
-            Ok((min, max)) => match Self::check(width, height, min, tries, wrap) {
-                0 => Self::check(width, height, max, tries, wrap),
+            Ok((min, max)) => match Self::check(width, height, min, tries, wrap, false) {
+                0 => Self::check(width, height, max, tries, wrap, false),
                 code => code,
             },
             Err(e) => code(e),
@@ -290,6 +300,7 @@ impl JsSampler {
                 f64::from(u8::from(s.wrap())),
                 radii_at,
                 max_radius,
+                f64::from(u8::from(s.maximal())),
             ]
         });
         self.state.as_ptr() as usize
@@ -349,7 +360,7 @@ fn code(e: Error) -> u32 {
         Error::VariableUnsupported => 11,
         // JS takes r_max from the raster: this cannot come.
         Error::RadiusRange(_) => 12,
-        // JS has no maximal option, and the wasm builds no `maximal` feature.
+        // maximal with wrap, or in a build without the feature (all but poisson-tree/variable).
         Error::Maximal => 13,
     }
 }
@@ -391,13 +402,20 @@ exports! {
 
 /// `JsSampler::check`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pt_check(width: f64, height: f64, radius: f64, tries: u32, wrap: u32) -> u32 {
-    JsSampler::check(width, height, radius, tries, wrap != 0)
+pub extern "C" fn pt_check(
+    width: f64,
+    height: f64,
+    radius: f64,
+    tries: u32,
+    wrap: u32,
+    maximal: u32,
+) -> u32 {
+    JsSampler::check(width, height, radius, tries, wrap != 0, maximal != 0)
 }
 
 /// A sampler for options that passed `pt_check`: its address, or null when it does not fit in
 /// memory (`pt_last_asked` says how much it asked for). `scheme`: 0 classic, 1 dense;
-/// `non_crossing` and `wrap`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none
+/// `non_crossing`, `wrap` and `maximal`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none
 /// is given, so the `.wasm` needs no entropy import.
 #[unsafe(no_mangle)]
 pub extern "C" fn pt_create(
@@ -409,6 +427,7 @@ pub extern "C" fn pt_create(
     scheme: u32,
     non_crossing: u32,
     wrap: u32,
+    maximal: u32,
 ) -> *mut JsSampler {
     boxed(|| {
         Options::new(width, height, radius)
@@ -420,6 +439,7 @@ pub extern "C" fn pt_create(
             })
             .non_crossing(non_crossing != 0)
             .wrap(wrap != 0)
+            .maximal(maximal != 0)
             .build_seeded(seed)
             .map(Inner::Fixed)
     })

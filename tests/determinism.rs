@@ -140,3 +140,24 @@ fn golden_hash_of_a_variable_radius_set() {
         assert_eq!(got, want, "wrap {wrap}: got {got:#x}");
     }
 }
+
+/// Maximal sets (the gap-filling pass in the step), both schemes; wasm must give them too.
+#[test]
+fn golden_hash_of_maximal_sets() {
+    let (w, h, r, seed) = common::GOLDEN_MAXIMAL;
+    for (scheme, want) in [
+        (Scheme::Classic, common::GOLDEN_MAXIMAL_HASH[0]),
+        (Scheme::Dense, common::GOLDEN_MAXIMAL_HASH[1]),
+    ] {
+        let mut s = Options::new(w, h, r)
+            .seed(seed)
+            .scheme(scheme)
+            .maximal(true)
+            .build()
+            .unwrap();
+        s.fill();
+        common::validate(&s);
+        let got = hash(s.positions(), s.parents(), s.groups());
+        assert_eq!(got, want, "{scheme:?}: got {got:#x}");
+    }
+}

@@ -80,6 +80,7 @@ fn the_js_module_carries_the_core_messages_in_code_order() {
         Error::Raster,
         Error::VariableNotBuilt,
         Error::VariableUnsupported,
+        Error::Maximal,
     ] {
         let quoted = format!("'{}'", e.message());
         let found = js[at..].find(&quoted);

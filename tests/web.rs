@@ -17,8 +17,8 @@ fn raw(w: f64, h: f64, r: f64, seed: u64, scheme: u32) -> Box<Raw> {
 
 /// What `pt_create` made, owned here (dropped as `pt_free` would).
 fn made(w: f64, h: f64, r: f64, seed: u64, scheme: u32, non_crossing: u32) -> Box<Raw> {
-    assert_eq!(Raw::check(w, h, r, 30, false), 0);
-    let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, non_crossing, 0);
+    assert_eq!(Raw::check(w, h, r, 30, false, false), 0);
+    let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, non_crossing, 0, 0);
     assert!(!s.is_null(), "a small sampler fits");
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     unsafe { Box::from_raw(s) }
@@ -222,14 +222,37 @@ fn trace_reports_candidates() {
 
 #[wasm_bindgen_test]
 fn check_gives_each_error_its_code() {
-    assert_eq!(Raw::check(f64::NAN, 1.0, 1.0, 30, false), 1);
-    assert_eq!(Raw::check(1.0, 0.0, 1.0, 30, false), 2);
-    assert_eq!(Raw::check(1.0, 1.0, 1e300, 30, false), 3);
-    assert_eq!(Raw::check(1.0, 1.0, 1.0, 0, false), 4);
-    assert_eq!(Raw::check(7680.0, 4320.0, 2.0, 30, false), 5);
-    assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, true), 6);
-    assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, false), 0);
-    assert_eq!(Raw::check(3840.0, 2160.0, 2.0, 30, false), 0);
+    assert_eq!(Raw::check(f64::NAN, 1.0, 1.0, 30, false, false), 1);
+    assert_eq!(Raw::check(1.0, 0.0, 1.0, 30, false, false), 2);
+    assert_eq!(Raw::check(1.0, 1.0, 1e300, 30, false, false), 3);
+    assert_eq!(Raw::check(1.0, 1.0, 1.0, 0, false, false), 4);
+    assert_eq!(Raw::check(7680.0, 4320.0, 2.0, 30, false, false), 5);
+    assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, true, false), 6);
+    assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, false, false), 0);
+    assert_eq!(Raw::check(3840.0, 2160.0, 2.0, 30, false, false), 0);
+    // maximal: fine on a box, code 13 on a torus.
+    assert_eq!(Raw::check(100.0, 100.0, 2.0, 30, false, true), 0);
+    assert_eq!(Raw::check(100.0, 100.0, 2.0, 30, true, true), 13);
+}
+
+/// A maximal set in wasm (`pt_create`'s `maximal`, the pass in the step) is the native one.
+#[wasm_bindgen_test]
+fn a_maximal_set_in_wasm_equals_the_native_one() {
+    let (w, h, r, seed) = common::GOLDEN_MAXIMAL;
+    for (scheme, want) in [
+        (CLASSIC, common::GOLDEN_MAXIMAL_HASH[0]),
+        (DENSE, common::GOLDEN_MAXIMAL_HASH[1]),
+    ] {
+        let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, 0, 0, 1);
+        assert!(!s.is_null());
+        // SAFETY: a live sampler from pt_create, owned by nobody else.
+        let mut s = unsafe { Box::from_raw(s) };
+        s.fill();
+        let st = state(&mut s);
+        assert_eq!(st[slot("maximal")], 1.0);
+        let (p, q, g) = snapshot(&mut s);
+        assert_eq!(common::hash(&p, &q, &g), want);
+    }
 }
 
 #[wasm_bindgen_test]
@@ -290,7 +313,7 @@ fn determinism_hash_of_a_large_grid_equals_the_native_one() {
 #[wasm_bindgen_test]
 fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
     let (w, h, r, seed) = common::GOLDEN_NON_CROSSING;
-    assert_eq!(Raw::check(w, h, r, 30, false), 0);
+    assert_eq!(Raw::check(w, h, r, 30, false, false), 0);
     let mut s = made(w, h, r, seed, CLASSIC, 1);
     for (x, y, g) in common::GOLDEN_NON_CROSSING_SEEDS {
         assert!(s.add_seed(x, y, g, poisson_tree::NO_PARENT) >= 0.0);
@@ -303,8 +326,8 @@ fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
 /// A torus in wasm is the same torus as natively: the same points for the same seed.
 #[wasm_bindgen_test]
 fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
-    assert_eq!(Raw::check(123.4, 77.7, 2.9, 30, true), 0);
-    let s = poisson_tree::wasm::pt_create(123.4, 77.7, 2.9, 30, 11, DENSE, 0, 1);
+    assert_eq!(Raw::check(123.4, 77.7, 2.9, 30, true, false), 0);
+    let s = poisson_tree::wasm::pt_create(123.4, 77.7, 2.9, 30, 11, DENSE, 0, 1, 0);
     assert!(!s.is_null());
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     let mut s = unsafe { Box::from_raw(s) };

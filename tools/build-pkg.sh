@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Three builds of the same crate: with `wrap` (tileable sets) for the inlined `poisson-tree` entry;
-# with `wrap` and `variable` (the variable radius) for `poisson-tree/variable`; with neither for
+# with `wrap`, `variable` (the variable radius) and `maximal` for `poisson-tree/variable`; with neither for
 # `poisson-tree/slim`, whose .wasm has a 12 KB budget (tools/size.mjs).
 #   build FEATURES OUT: the optimised .wasm for those features at OUT.
 build() {
@@ -32,6 +32,6 @@ rm -rf pkg
 mkdir pkg
 build std,small-alloc,wrap target/pkg-wrap.wasm
 node tools/inline-wasm.mjs target/pkg-wrap.wasm pkg/poisson_tree_bytes.js
-build std,small-alloc,wrap,variable target/pkg-variable.wasm
+build std,small-alloc,wrap,variable,maximal target/pkg-variable.wasm
 node tools/inline-wasm.mjs target/pkg-variable.wasm pkg/poisson_tree_variable_bytes.js
 build std,small-alloc pkg/poisson_tree_bg.wasm

@@ -208,3 +208,10 @@ test('wrap: a torus whose set tiles (validate checks across the seams), both sch
   assert.throws(() => new Sampler({ width: 10, height: 40, radius: 3, wrap: true }), { message: 'wrap needs width and height of at least 4 x radius (with radii, 4 x the largest radius)' });
   assert.throws(() => new Sampler({ width: 40, height: 40, radius: 3, wrap: 1 }), { message: /wrap must be true or false/ });
 });
+
+test('maximal: true in this entry (whose .wasm leaves it out) throws an Error naming the entry that has it', () => {
+  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true }), { message: 'maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)' });
+  const s = new Sampler({ width: 100, height: 100, radius: 2, maximal: false, seed: 1 });
+  assert.equal(s.maximal, false);
+  s.free();
+});

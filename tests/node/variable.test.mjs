@@ -133,3 +133,46 @@ test('radii: nearest and nearestMap find the nearest point, never a trap (was: a
   }
   s.free();
 });
+
+// Every probe of a grid of spacing r/4 over the domain within r of a point (by nearest()): a
+// sampled check of maximality from JS (tests/maximal.rs proves it natively).
+const uncovered = (s) => {
+  const P = s.positions, r = s.radius, step = r / 4;
+  let miss = 0;
+  for (let y = step / 2; y < s.height; y += step) for (let x = step / 2; x < s.width; x += step) {
+    const i = s.nearest(x, y);
+    if (Math.hypot(P[2 * i] - x, P[2 * i + 1] - y) > r) miss++;
+  }
+  return miss;
+};
+
+test('maximal: true (this entry only) leaves no gap where a point would fit, both schemes; the pass runs in the step', () => {
+  for (const scheme of ['classic', 'dense']) {
+    const s = new Sampler({ width: 240, height: 130, radius: 3, tries: 2, scheme, maximal: true, seed: 4 });
+    s.fill();
+    assert.ok(s.maximal && s.isDone, scheme);
+    validate(s);
+    assert.equal(uncovered(s), 0, scheme);
+    // Without the pass, k = 2 leaves holes that the same check finds (so it is a real one).
+    const plain = new Sampler({ width: 240, height: 130, radius: 3, tries: 2, scheme, seed: 4 });
+    plain.fill();
+    assert.ok(!plain.maximal && uncovered(plain) > 20, `${scheme}: ${uncovered(plain)} probes uncovered`);
+    assert.ok(s.length > plain.length);
+    s.free(); plain.free();
+  }
+  // The pass is part of the step: stepping one by one gives fill()'s set, its seeds (no
+  // parent) in group 0.
+  const a = new Sampler({ width: 300, height: 200, radius: 2, maximal: true, seed: 2 }), b = new Sampler({ width: 300, height: 200, radius: 2, maximal: true, seed: 2 });
+  a.fill();
+  while (b.step() !== StepKind.Done);
+  assert.deepEqual(b.positions, a.positions);
+  const roots = [...a.parents].filter((p) => p < 0).length;
+  assert.ok(roots > 10 && [...a.groups].every((g) => g === 0), `${roots} roots`);
+  a.free(); b.free();
+});
+
+test('maximal: refused with wrap, with radii, and when not a boolean, each with an Error saying so', () => {
+  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true, wrap: true }), /maximal works with one radius, without wrap/);
+  assert.throws(() => new Sampler({ width: 100, height: 100, radii: { data: [2, 3], cols: 2, rows: 1 }, maximal: true }), /maximal works with one radius/);
+  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: 1 }), /maximal must be/);
+});

@@ -10,9 +10,11 @@ export function stippled(): number {
   const v = new VariableSampler({ width: 100, height: 50, radii, seed: 1 });
   const r: Float64Array | null = v.radii;
   const most: number = v.maxRadius;
+  const full = new VariableSampler({ width: 60, height: 40, radius: 2, maximal: true, seed: 2 });
+  const maximal: boolean = full.maximal;
   const st = document.createElement('pt-stipple') as Stipple;
   st.image = scene(20, 10);
-  return v.fill() + (r?.length ?? 0) + most + (st.art?.expected ?? 0);
+  return v.fill() + (r?.length ?? 0) + most + (st.art?.expected ?? 0) + (maximal ? full.fill() : 0);
 }
 
 const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
