@@ -47,12 +47,12 @@ export function drawEdges(ctx, positions, parents, groups, from, to, palette, li
   }
 }
 
-/** Dots for points [from, to), in one colour. */
-export function drawPoints(ctx, positions, from, to, colour, size) {
+/** Dots for points [from, to) in one colour, one path; with `ids`, for points ids[from] to ids[to - 1]. */
+export function drawPoints(ctx, positions, from, to, colour, size, ids) {
   ctx.fillStyle = colour;
   ctx.beginPath();
-  for (let i = from; i < to; i++) {
-    const x = positions[2 * i], y = positions[2 * i + 1];
+  for (let k = from; k < to; k++) {
+    const i = ids ? ids[k] : k, x = positions[2 * i], y = positions[2 * i + 1];
     ctx.moveTo(x + size, y);
     ctx.arc(x, y, size, 0, Math.PI * 2);
   }

@@ -96,7 +96,8 @@ export class BridsonSteps extends CanvasElement {
     const { positions: P, parents, groups, active: act } = s.views(), n = s.length;
     drawEdges(ctx, P, parents, groups, 0, n, ['#57606a'], 1);
     drawPoints(ctx, P, 0, n, '#8b949e', 3);
-    for (const i of act) drawPoints(ctx, P, i, i + 1, ACTIVE, 3.5);
+    // One path for all of them: a fill per point was a fill call per active point a frame.
+    drawPoints(ctx, P, 0, act.length, ACTIVE, 3.5, act);
     const last = this.last;
     if (last && last.active >= 0) {
       const ax = P[2 * last.active], ay = P[2 * last.active + 1], r = s.radius;
@@ -111,14 +112,20 @@ export class BridsonSteps extends CanvasElement {
       ctx.arc(ax, ay, 6, 0, Math.PI * 2);
       ctx.stroke();
       const T = last.candidates;
+      // T holds 4 numbers a candidate (x, y, outcome, other): candidate t/4 is "point" t/2 of T
+      // read 2 at a time. One path for the lines to the points that blocked candidates, one a
+      // kind of dot (a path and a fill a candidate was 30 fills a frame at k = 30).
+      const kinds = [[], [], []];
+      ctx.strokeStyle = 'rgba(255, 107, 107, 0.6)';
+      ctx.beginPath();
       for (let t = 0; t < T.length; t += 4) {
-        const [x, y, outcome, other] = [T[t], T[t + 1], T[t + 2], T[t + 3]];
-        if (outcome === 2 && other >= 0) {
-          ctx.strokeStyle = 'rgba(255, 107, 107, 0.6)';
-          ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(P[2 * other], P[2 * other + 1]); ctx.stroke();
-        }
-        drawPoints(ctx, T, t / 2, t / 2 + 1, outcome === 0 ? OK : outcome === 1 ? '#6e7681' : BAD, outcome === 0 ? 4.5 : 2.5);
+        const outcome = T[t + 2], other = T[t + 3];
+        if (outcome === 2 && other >= 0) { ctx.moveTo(T[t], T[t + 1]); ctx.lineTo(P[2 * other], P[2 * other + 1]); }
+        kinds[Math.min(2, outcome)].push(t / 2);
       }
+      ctx.stroke();
+      // The accepted one last, on top.
+      for (const outcome of [1, 2, 0]) drawPoints(ctx, T, 0, kinds[outcome].length, outcome === 0 ? OK : outcome === 1 ? '#6e7681' : BAD, outcome === 0 ? 4.5 : 2.5, kinds[outcome]);
       if (T.length) {
         // The last candidate's cell, the 5×5 block around it where a conflict could be, and the
         // 4×4 part of it that can hold one given which quarter of its cell the candidate is in

@@ -1,6 +1,6 @@
 import { CanvasElement } from '../core/canvas-element.js';
 import { axes, drawPoints, inset, polygon, ticks, title } from '../core/draw.js';
-import { INK } from '../core/theme.js';
+import { BG, INK } from '../core/theme.js';
 import { histogram, mulberry32, spread, voronoi } from './maths.js';
 
 /** Cell colours by area ÷ mean, from 0 to 2 and past: small cells purple, average teal, large yellow. */
@@ -26,6 +26,8 @@ export class Voronoi extends CanvasElement {
   static label = 'Voronoi cells of slowly drifting points: random points on the left, Poisson-disc points on the right, each cell coloured by its area, with a histogram of the cell areas under each panel. The random cells vary widely; the Poisson cells are nearly equal.';
   panels = [];
   #t = 0;
+  /** The panel the next frame moves and redraws. */
+  #turn = 0;
   constructor() {
     super();
     this.playButton();
@@ -43,53 +45,64 @@ export class Voronoi extends CanvasElement {
     const phase = Float64Array.from({ length: 2 * n }, () => rnd() * 2 * Math.PI), speed = Float64Array.from({ length: 2 * n }, () => 0.5 + 0.5 * rnd());
     this.panels = [['random', white, 0], ['Poisson disc', poisson, pw + 8]].map(([name, base, x0]) => ({ name, base, x0, pw, ph, n, amp: 0.35 * r, phase, speed, xy: new Float64Array(2 * n), cells: null, areas: null, spread: 0 }));
     this.#t = 0;
-    this.#move();
+    for (const p of this.panels) this.#move(p);
     this.animating = !this.reduced;
   }
   frame(dt) {
     this.#t += dt / 1000;
-    this.#move();
-    this.draw();
+    // One panel a frame, in turn: each drifts and is redrawn 30 times a second (the drift is
+    // slow), so a frame computes and rasters half the figure (bench/figures.mjs: the whole
+    // figure a frame cost the main thread 9 to 11 ms, mostly Chromium rastering its paths).
+    const p = this.panels[this.#turn];
+    this.#turn = 1 - this.#turn;
+    this.#move(p);
+    this.#panel(p, true);
   }
-  /** Drift the points to time #t and recompute the cells. */
-  #move() {
-    for (const p of this.panels) {
-      const { base, xy, amp, phase, speed, pw, ph } = p;
-      for (let i = 0; i < xy.length; i += 2) {
-        xy[i] = Math.min(pw, Math.max(0, base[i] + amp * Math.sin(this.#t * speed[i] + phase[i])));
-        xy[i + 1] = Math.min(ph, Math.max(0, base[i + 1] + amp * Math.cos(this.#t * speed[i + 1] + phase[i + 1])));
-      }
-      Object.assign(p, voronoi(xy, p.n, pw, ph));
-      p.spread = spread(p.areas);
+  /** Drift a panel's points to time #t and recompute its cells. */
+  #move(p) {
+    const { base, xy, amp, phase, speed, pw, ph } = p;
+    for (let i = 0; i < xy.length; i += 2) {
+      xy[i] = Math.min(pw, Math.max(0, base[i] + amp * Math.sin(this.#t * speed[i] + phase[i])));
+      xy[i + 1] = Math.min(ph, Math.max(0, base[i + 1] + amp * Math.cos(this.#t * speed[i + 1] + phase[i + 1])));
     }
+    Object.assign(p, voronoi(xy, p.n, pw, ph));
+    p.spread = spread(p.areas);
     this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
   }
   draw() {
-    const ctx = this.ctx;
     this.clear();
-    for (const p of this.panels) {
-      const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
-      p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
-      // No clip: the cells are cut to the panel already (a clip here cost Chromium one long
-      // task of 50 to 80 ms when the figure came into view on a phone, bench/long.mjs).
-      ctx.save();
-      ctx.translate(p.x0, 0);
-      // The gaps between cells are the cells filled inset by half a gap: a stroke of every
-      // edge (each drawn twice) was 5 of the 10 ms Chromium spent rastering a frame on a phone.
-      const scratch = [];
-      byColour.forEach((ids, k) => {
-        if (!ids.length) return;
-        ctx.fillStyle = COLOURS[k];
-        ctx.beginPath();
-        for (const i of ids) polygon(ctx, inset(p.cells[i], GAP / 2, scratch));
-        ctx.fill();
-      });
-      drawPoints(ctx, p.xy, 0, p.n, INK, 2);
-      ctx.restore();
-      const sd = `${(100 * p.spread).toFixed(0)}%`;
-      title(ctx, p.pw > 260 ? `${p.name}: areas vary ${sd}` : `${p.name}: ±${sd}`, p.x0, p.pw);
-      this.#histogram(p, mean);
+    for (const p of this.panels) this.#panel(p, false);
+  }
+  /** One panel: its cells, points, title and histogram; over its own column cleared first. */
+  #panel(p, clear) {
+    const ctx = this.ctx;
+    if (clear) {
+      // The column from the middle of the 8 px gap: the other panel's pixels stay as they are.
+      const left = p.x0 ? p.x0 - 4 : 0;
+      ctx.fillStyle = BG;
+      ctx.fillRect(left, 0, p.x0 ? this.size.w - left : p.pw + 4, this.size.h);
     }
+    const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
+    p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
+    // No clip: the cells are cut to the panel already (a clip here cost Chromium one long
+    // task of 50 to 80 ms when the figure came into view on a phone, bench/long.mjs).
+    ctx.save();
+    ctx.translate(p.x0, 0);
+    // The gaps between cells are the cells filled inset by half a gap: a stroke of every
+    // edge (each drawn twice) was 5 of the 10 ms Chromium spent rastering a frame on a phone.
+    const scratch = [];
+    byColour.forEach((ids, k) => {
+      if (!ids.length) return;
+      ctx.fillStyle = COLOURS[k];
+      ctx.beginPath();
+      for (const i of ids) polygon(ctx, inset(p.cells[i], GAP / 2, scratch));
+      ctx.fill();
+    });
+    drawPoints(ctx, p.xy, 0, p.n, INK, 2);
+    ctx.restore();
+    const sd = `${(100 * p.spread).toFixed(0)}%`;
+    title(ctx, p.pw > 260 ? `${p.name}: areas vary ${sd}` : `${p.name}: ±${sd}`, p.x0, p.pw);
+    this.#histogram(p, mean);
   }
   /** The areas' histogram under the panel, bars in the cells' colours; the x axis is the legend. */
   #histogram(p, mean) {
