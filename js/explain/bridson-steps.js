@@ -1,6 +1,6 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawEdges, drawGrid, drawPoints, legend } from '../core/draw.js';
-import { ACTIVE, BAD, DIM, OK } from '../core/theme.js';
+import { drawEdges, drawGrid, drawPoints, legend, paint } from '../core/draw.js';
+import { ACTIVE, BAD, BG, DIM, OK } from '../core/theme.js';
 
 const RING = '#48dbfb';
 const WINDOW = '#b392f0';
@@ -21,6 +21,14 @@ export class BridsonSteps extends CanvasElement {
   #k = 30;
   #speed = 8;
   #carry = 0;
+  /**
+   * What stays from step to step, drawn once into a bitmap of the canvas's size: the grid, the
+   * tree's edges and every point's dot, with the points of each new step added on top. A frame
+   * copies it and draws the step's own marks over it. (Redrawing all of it every step was most
+   * of a frame's main-thread time at 60 steps/s: Chromium rasters canvas paths there when it
+   * has no GPU.) Rebuilt when the sampler, the canvas or its transform changes.
+   */
+  #base = null;
   constructor() {
     super();
     this.backButton = this.button('Back', () => this.seek(this.sampler.iterations - 1));
@@ -38,6 +46,7 @@ export class BridsonSteps extends CanvasElement {
   dispose() {
     this.sampler?.free();
     this.sampler = null;
+    this.#base = null;
   }
   #fresh() {
     const { w, h } = this.size;
@@ -90,12 +99,9 @@ export class BridsonSteps extends CanvasElement {
     if (kind === 0) this.animating = false;
   }
   draw() {
-    const s = this.sampler, ctx = this.ctx, { w, h } = this.size, c = s.cellSize;
-    this.clear();
-    drawGrid(ctx, c, w, h, DIM);
+    const s = this.sampler, ctx = this.ctx, { w } = this.size, c = s.cellSize;
     const { positions: P, parents, groups, active: act } = s.views(), n = s.length;
-    drawEdges(ctx, P, parents, groups, 0, n, ['#57606a'], 1);
-    drawPoints(ctx, P, 0, n, '#8b949e', 3);
+    this.#drawBase(P, parents, groups, n);
     // One path for all of them: a fill per point was a fill call per active point a frame.
     drawPoints(ctx, P, 0, act.length, ACTIVE, 3.5, act);
     const last = this.last;
@@ -146,6 +152,35 @@ export class BridsonSteps extends CanvasElement {
       }
     }
     legend(ctx, [[ACTIVE, 'active'], [RING, 'ring r to 2r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']], 4, 4, w - 8);
+  }
+  /** Bring the base bitmap (see `#base`) up to `n` points, and copy it onto the canvas. */
+  #drawBase(P, parents, groups, n) {
+    const { width, height } = this.canvas, t = this.ctx.getTransform();
+    const key = `${width}x${height} ${t.a} ${t.d} ${t.e} ${t.f}`;
+    let b = this.#base;
+    if (!b || b.key !== key || b.sampler !== this.sampler || n < b.n) {
+      const bitmap = b && b.width === width && b.height === height ? b.bitmap
+        : typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(width, height) : Object.assign(document.createElement('canvas'), { width, height });
+      const bctx = bitmap.getContext('2d');
+      bctx.setTransform(1, 0, 0, 1, 0, 0);
+      paint(bctx, width, height, BG);
+      bctx.setTransform(t);
+      drawGrid(bctx, this.sampler.cellSize, this.size.w, this.size.h, DIM);
+      b = this.#base = { key, bitmap, ctx: bctx, width, height, sampler: this.sampler, n: 0 };
+    }
+    if (n > b.n) {
+      drawEdges(b.ctx, P, parents, groups, b.n, n, ['#57606a'], 1);
+      // The new points' dots, and their parents' again, over the new edges (edges lie under
+      // every dot, as when all of it was drawn at once).
+      const ids = [];
+      for (let i = b.n; i < n; i++) { ids.push(i); if (parents[i] >= 0 && parents[i] < b.n) ids.push(parents[i]); }
+      drawPoints(b.ctx, P, 0, ids.length, '#8b949e', 3, ids);
+      b.n = n;
+    }
+    this.ctx.save();
+    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.ctx.drawImage(b.bitmap, 0, 0);
+    this.ctx.restore();
   }
   #report() {
     const s = this.sampler, last = this.last, n = s.length, a = s.views().active.length;

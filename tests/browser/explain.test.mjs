@@ -270,6 +270,43 @@ test('Bridson steps back: Back and the timeline replay to the same state as step
   await context.close();
 });
 
+test('Bridson: the picture built step by step on its cached layer is the one drawn from scratch, and Reset and a resize redraw it (the layer is not stale)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { viewport: { width: 1000, height: 800 } });
+  const name = 'pt-bridson-steps';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  // How many pixels differ (any channel by more than 8) between the canvas now and `a`.
+  const pixels = 'const c = el.canvas; return Array.from(c.getContext("2d").getImageData(0, 0, c.width, c.height).data)';
+  const differ = (a, b) => { let n = 0; for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i] - b[i]) > 8 || Math.abs(a[i + 1] - b[i + 1]) > 8 || Math.abs(a[i + 2] - b[i + 2]) > 8) n++; return n; };
+  // 120 steps one by one (the layer grows a point at a time), then the same step from scratch
+  // (back one and forward again: a fresh sampler, so a fresh layer).
+  await on(page, name, 'el.animating = false; el.seek(0);');
+  const empty = await on(page, name, pixels);
+  await on(page, name, 'for (let i = 0; i < 120; i++) el.step();');
+  const stepped = await on(page, name, pixels);
+  await on(page, name, 'const t = el.sampler.iterations; el.seek(t - 1); el.seek(t);');
+  const fresh = await on(page, name, pixels);
+  assert.equal(stepped.length, fresh.length);
+  const n = differ(stepped, fresh);
+  // Only antialiased edges where a new edge passes a dot drawn before it may differ.
+  assert.ok(n < stepped.length / 4 / 500, `${n} of ${stepped.length / 4} pixels differ`);
+  // Reset: back to the picture of step 0 (no tree left over from the cached layer).
+  assert.ok(differ(empty, stepped) > 1000, 'the grown tree shows');
+  await page.locator(`${name} button`, { hasText: 'Reset' }).click();
+  assert.ok(differ(empty, await on(page, name, pixels)) < empty.length / 4 / 500, 'after Reset, the picture of step 0');
+  // A resize: the layer is rebuilt at the new size, and the picture is still drawn.
+  await on(page, name, 'for (let i = 0; i < 80; i++) el.step();');
+  await page.setViewportSize({ width: 700, height: 800 });
+  await page.waitForFunction((nm) => document.querySelector(nm).canvas.width < 700, name);
+  await page.waitForTimeout(200);
+  const after = await on(page, name, pixels);
+  await on(page, name, 'const t = el.sampler.iterations; el.seek(t - 1); el.seek(t);');
+  const redrawn = await on(page, name, pixels);
+  assert.ok(differ(after, redrawn) < after.length / 4 / 500, 'after a resize the picture is the one drawn from scratch');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('five seeds, three taps on a phone: the regions grow slowly and at least two colours meet (was: full in a second, colours never met)', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { phone: true });
   const name = 'pt-five-seeds';
