@@ -9,7 +9,7 @@ const median = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
 // A radius map from 1.5 to 6 (a smooth 64 × 64 raster), as bench/variable.mjs uses.
 const map = { cols: 64, rows: 64, data: new Float32Array(64 * 64).map((_, k) => 1.5 + 4.5 * (0.5 + 0.5 * Math.sin((k % 64) / 9) * Math.cos((k >> 6) / 7))) };
 const cases = variable
-  ? [[1000, 1000, 'classic', 30, 9], [2000, 2000, 'classic', 30, 5]]
+  ? [[1000, 1000, 'classic', 30, 9], [2000, 2000, 'classic', 30, 5], [2900, 2900, 'classic', 30, 3]]
   : [[1000, 1000, 'classic', 30, 9], [1000, 1000, 'dense', 30, 9], [1000, 1000, 'dense', 5, 9], [3000, 3000, 'classic', 30, 3]];
 for (const [w, h, scheme, k, runs] of cases) {
   const t = [[], []];

@@ -141,7 +141,7 @@ pub struct Sampler {
 /// enough to hide fetching the next one's neighbourhood: measured in wasm at 4000×4000, r = 2,
 /// 9.5% faster; at 1000×1000 (125 K cells) it was 3% slower, and the dense scheme's shorter
 /// steps were slower at both sizes, so they don't.
-const LOOK_AHEAD_CELLS: usize = 1 << 20;
+pub(crate) const LOOK_AHEAD_CELLS: usize = 1 << 20;
 
 /// Where a step's candidates begin, saved for [`Sampler::replay`].
 struct Start {

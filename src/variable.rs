@@ -54,7 +54,7 @@ use crate::candidates::{self, Compass, Gen};
 use crate::frontier::Frontier;
 use crate::grid::Grid;
 use crate::sampler::{
-    NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
+    LOOK_AHEAD_CELLS, NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
 };
 use crate::trace::{Outcome, Tracer};
 use crate::{Error, Options, SeedError, math};
@@ -293,6 +293,8 @@ pub struct VariableSampler<F> {
     parents: Vec<u32>,
     groups: Vec<u32>,
     frontier: Frontier,
+    /// Where the look-ahead's reads go (see [`touch`](VariableSampler::touch)).
+    sink: u32,
     iterations: u64,
     rng: Gen,
 }
@@ -337,7 +339,10 @@ impl<F: RadiusField> VariableSampler<F> {
             radii: Vec::with_capacity(most),
             parents: Vec::with_capacity(most),
             groups: Vec::with_capacity(most),
-            frontier: Frontier::with_capacity(most, false, false),
+            // As the fixed-radius sampler: on a grid past the caches, each step draws the next
+            // step's point early and reads its neighbourhood, so it arrives while this step runs.
+            frontier: Frontier::with_capacity(most, false, cells > LOOK_AHEAD_CELLS),
+            sink: 0,
             iterations: 0,
             rng,
         })
@@ -539,6 +544,30 @@ impl<F: RadiusField> VariableSampler<F> {
         }
     }
 
+    /// Read one cell from each cache line of the cells within `3 r(q)` of point `q` (where its
+    /// candidates and their neighbours lie) and return their sum: the next step's point, so
+    /// those lines arrive while this step computes (wasm has no prefetch instruction).
+    #[inline(never)]
+    fn touch(&self, q: u32) -> u32 {
+        let (x, y) = (
+            self.positions[2 * q as usize],
+            self.positions[2 * q as usize + 1],
+        );
+        let (cx, cy) = self.cell_of(x, y);
+        let w = (3.0 * self.radii[q as usize] * self.inv_cell) as usize + 1;
+        let (x0, x1) = (cx.saturating_sub(w), (cx + w).min(self.cols - 1));
+        let mut sum = 0u32;
+        for j in cy.saturating_sub(w)..=(cy + w).min(self.rows - 1) {
+            let row = &self.cells[j * self.cols..][..=x1];
+            // 16 cells of 4 bytes a 64-byte line.
+            for &c in row[x0..].iter().step_by(16) {
+                sum = sum.wrapping_add(c);
+            }
+            sum = sum.wrapping_add(row[x1]);
+        }
+        sum
+    }
+
     /// Mark the empty cells wholly inside the disc of radius `r` around `(x, y)`: every spot in
     /// them is under `r` from this point, so nothing can go there. Over a fill this writes each
     /// cell about once where the radius is large, and skips where it is small (a cell's
@@ -639,6 +668,9 @@ impl<F: RadiusField> VariableSampler<F> {
         }
         self.iterations += 1;
         let pick = self.frontier.pick(&mut self.rng);
+        if let Some(q) = self.frontier.early(pick) {
+            self.sink = self.touch(q);
+        }
         let parent = self.frontier.point(pick.slot);
         tracer.begin(Some(parent));
         let (px, py) = (

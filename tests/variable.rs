@@ -537,3 +537,27 @@ fn nearest_on_a_torus_agrees_with_brute_force_round_the_seams() {
         "{across} probes whose nearest is across a seam"
     );
 }
+
+/// A grid past 2²⁰ cells, where each step draws the next step's point early and reads its
+/// neighbourhood (as the fixed-radius sampler does): the set still keeps every invariant, and
+/// a hard edge (the radius trebles) is filled on both sides by the gap sweep.
+#[test]
+fn a_large_grid_with_the_look_ahead_keeps_the_pair_rule() {
+    let (w, h) = (1600.0, 900.0); // cells of 1/√2: 2.9 M
+    let raster = Raster::new(w, h, 2, 1, vec![1.0, 3.0]).unwrap();
+    let mut s = Options::new(w, h, 1.0)
+        .seed(21)
+        .raster(raster)
+        .build()
+        .unwrap();
+    let (cols, rows) = s.grid_size();
+    assert!(cols * rows > 1 << 20, "{cols} × {rows} cells");
+    s.fill();
+    assert!(s.is_done());
+    validate_variable(&s);
+    let p = s.positions();
+    let right = (0..s.len()).filter(|&i| p[2 * i] >= w / 2.0).count() as f64;
+    let left = s.len() as f64 - right;
+    // Density goes as 1/r²: about 9× the points where the radius is a third.
+    assert!((7.0..11.0).contains(&(left / right)), "left {left}, right {right}");
+}
