@@ -18,9 +18,10 @@
 //!
 //! The exact test is why the set is maximal and not nearly so: a gap thinner than any square
 //! (where three discs almost meet, or a disc almost reaches an edge) still has a vertex of the
-//! arrangement of circles and edges on its border, and a spot just off that vertex is tried.
+//! arrangement of circles and edges on its border, and a spot just off that vertex is tried
+//! (moved at least 1e-11 r, so "maximal" is to within rounding: the proof allows 1e-9 r).
 //! Before any of it, an empty cell that one disc holds whole is settled from the 3×3 block of
-//! cells around it, which is most of them.
+//! cells around it: about a third of them after classic Bridson at k = 30.
 //!
 //! A seed (group 0, no parent, like the automatic first one) becomes active and Bridson grows
 //! from it; the pass then goes on from the next cell. Squares are clipped to the domain, so its
