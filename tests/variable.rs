@@ -559,5 +559,8 @@ fn a_large_grid_with_the_look_ahead_keeps_the_pair_rule() {
     let right = (0..s.len()).filter(|&i| p[2 * i] >= w / 2.0).count() as f64;
     let left = s.len() as f64 - right;
     // Density goes as 1/r²: about 9× the points where the radius is a third.
-    assert!((7.0..11.0).contains(&(left / right)), "left {left}, right {right}");
+    assert!(
+        (7.0..11.0).contains(&(left / right)),
+        "left {left}, right {right}"
+    );
 }
