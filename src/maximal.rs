@@ -256,11 +256,9 @@ impl Sampler {
             let k = self.gaps.next;
             self.gaps.next += 1;
             let (i, j) = (k % cols, k / cols);
-            // Most empty cells lie wholly in one disc: settled from the 3×3 block's offsets.
-            if self.grid_occupied(i, j) {
-                continue;
-            }
-            if self.grid_cell_covered(i, j) {
+            // An occupied cell is covered (its diagonal is r); so is an empty one that one disc
+            // holds whole, settled from the 3×3 block's offsets (about a third of them).
+            if self.grid_occupied(i, j) || self.grid_cell_covered(i, j) {
                 continue;
             }
             // The cell, clipped to the domain.
