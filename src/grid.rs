@@ -237,8 +237,9 @@ impl Grid {
     /// Whether one point in the 3×3 block around cell `(i, j)` holds the whole cell in its disc
     /// (the cell's farthest corner within `r`, a margin inside against the `f32` offsets): no
     /// spot in the cell is free. Reads only the block's cells and offsets (src/maximal.rs's fast
-    /// path: most empty cells are settled here). A disc that holds the cell has its centre within
-    /// 0.32 cells of it (the cell's diagonal is `r`), so the block is enough.
+    /// path: it settles about a third of the empty cells classic Bridson leaves). A disc that
+    /// holds the cell has its centre within 0.32 cells of it (the cell's diagonal is `r`), so
+    /// the block is enough.
     pub(crate) fn cell_covered(&self, i: usize, j: usize) -> bool {
         // The padding (PAD ≥ 1) holds EMPTY cells, so the block needs no clamping.
         let base = self.slot(i, j) - self.stride - 1;
