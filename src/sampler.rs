@@ -355,9 +355,7 @@ impl Sampler {
     fn step_with(&mut self, start: Option<&mut Start>) -> Step {
         if self.frontier.active().is_empty() {
             if !self.positions.is_empty() {
-                // `cfg!` here, not only where the field is set: so a build without the feature
-                // (the npm wasm) links none of the pass (1.3 KB gzipped).
-                if cfg!(feature = "maximal") && self.maximal {
+                if self.gap_pass() {
                     self.iterations += 1;
                     return self.fill_gap();
                 }
@@ -791,9 +789,8 @@ impl Sampler {
     pub fn is_done(&self) -> bool {
         self.frontier.active().is_empty()
             && !self.positions.is_empty()
-            && !(cfg!(feature = "maximal")
-                && self.maximal
-                && !self.gaps.over(self.grid.cols() * self.grid.rows()))
+            // With the gap-filling pass, once it has settled every cell.
+            && (!self.gap_pass() || self.gaps.over(self.grid.cols() * self.grid.rows()))
     }
 
     /// Whether the set is made maximal ([`Options::maximal`]): the gap-filling pass runs once
@@ -1005,6 +1002,13 @@ impl Sampler {
             self.grid
                 .conflict_before(x, y, self.r2, &self.positions, end)
         }
+    }
+
+    /// `maximal`, known false at compile time without the feature, so a build without it (the
+    /// npm wasm but `poisson-tree/variable`'s) links none of the pass (1.3 KB gzipped).
+    #[inline(always)]
+    fn gap_pass(&self) -> bool {
+        cfg!(feature = "maximal") && self.maximal
     }
 
     /// `wrap`, known false at compile time without the feature, so no torus code is built.
