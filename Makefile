@@ -68,6 +68,7 @@ bench: pkg setup-browser
 	node bench/hero.mjs
 	node bench/pace.mjs
 	node bench/figures.mjs
+	node bench/floor.mjs
 
 size: package
 	@node tools/size.mjs

@@ -60,7 +60,6 @@ export class PoissonTreeElement extends Base {
     Object.assign(this.#layer.style, { position: 'relative', width: '100%', height: '100%', overflow: 'hidden' });
     this.#layer.append(this.#canvas);
     root.append(this.#layer);
-    this.#ctx = this.#canvas.getContext('2d');
     this.#surface = new Surface(this, this.#canvas, this, {
       resize: () => this.#layout(),
       frame: (dt, now) => this.#frame(dt, now),
@@ -69,6 +68,7 @@ export class PoissonTreeElement extends Base {
       wants: () => Boolean(this.#sampler) && !this.#paused && !(this.#state === 'saturated' && (!this.hasAttribute('loop') || this.#reduced())),
       gone: () => this.#teardown(),
     });
+    this.#ctx = this.#surface.ctx;
     this.#canvas.addEventListener('pointerdown', (e) => {
       const rect = this.#canvas.getBoundingClientRect();
       this.addSeeds(e.clientX - rect.left, e.clientY - rect.top);

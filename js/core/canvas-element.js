@@ -55,7 +55,6 @@ export class CanvasElement extends Base {
     Object.assign(box.style, { display: 'flex', flexDirection: 'column', height: '100%' });
     box.append(this.canvas, this.controls, this.status);
     root.append(box);
-    this.ctx = this.canvas.getContext('2d');
     this.surface = new Surface(this, this.canvas, this.canvas, {
       resize: () => this.#resized(),
       frame: (dt, now) => this.#guard(() => this.frame(dt, now)),
@@ -65,6 +64,7 @@ export class CanvasElement extends Base {
       // while scrolling past them made long tasks of 51 to 80 ms (bench/figures.mjs,
       // bench/long.mjs); at 2× none, and their lines stay crisp. The hero keeps 3×.
     }, 2);
+    this.ctx = this.surface.ctx;
   }
 
   get reduced() {

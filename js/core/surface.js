@@ -7,16 +7,29 @@
 //   - visibility: off screen (IntersectionObserver) or in a hidden tab, no frames run;
 //   - going away: the element's own document (it may have been moved into an iframe) unloading
 //     or vanishing stops the loop for good and calls `gone()`;
+//   - the 2D context: one, with the same attributes for every element (CONTEXT below);
 //   - one frame loop: `frame(dt, now)` while `wants()` and visible. Its clock carries over from
 //     frame to frame: restarting it after each frame's work would drop that work's time from
 //     every dt (the hero's pace once ran 15 % slow for it).
 import { backingScale } from './base.js';
+
+/**
+ * The attributes of every element's 2D context. `desynchronized`: the canvas hands its pixels to
+ * the display without a copy for the compositor each frame. Where Chromium composites in software
+ * that copy was the whole backing store (12 MB a frame for a full-screen 3× canvas): a canvas
+ * drawing one short line a frame cost the main thread 3.7 / 6.2 ms (median / p95) a frame on a
+ * 390×844 phone at 3×, and 0.7 / 1.2 ms with it (bench/floor.mjs, which also shows the pixels
+ * reach the screen). It is a hint: browsers without it ignore it.
+ */
+export const CONTEXT = Object.freeze({ desynchronized: true });
 
 export class Surface {
   /** The box in CSS pixels and the backing scale in use (0 × 0 until first measured). */
   w = 0;
   h = 0;
   dpr = 1;
+  /** The canvas's 2D context (its attributes: CONTEXT). */
+  ctx;
   /** Set to an array to collect the main-thread milliseconds of each frame (for the benches). */
   frameTimes = null;
   #host;
@@ -38,6 +51,7 @@ export class Surface {
   constructor(host, canvas, box, on, maxScale = 3) {
     this.#host = host;
     this.#canvas = canvas;
+    this.ctx = canvas.getContext('2d', CONTEXT);
     this.#box = box;
     this.#on = on;
     this.#maxScale = maxScale;

@@ -125,15 +125,19 @@ test('the keyboard plants seeds too: focus the hero, press Enter (was: mouse onl
   await context.close();
 });
 
-test('every canvas on both pages has a role and a label saying what it shows (was: none)', async () => {
+test('every canvas on both pages has a role and a label saying what it shows (was: none), and the lifecycle\'s context', async () => {
   for (const path of ['index.html', 'explain.html']) {
     const { page, context, problems } = await open(env, path);
+    // getContext on a canvas that has one returns it: its attributes are the ones it was made with.
     const labels = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot)
-      .flatMap((e) => [...e.shadowRoot.querySelectorAll('canvas')].map((c) => ({ tag: e.localName, role: c.getAttribute('role'), label: c.getAttribute('aria-label') ?? '' }))));
+      .flatMap((e) => [...e.shadowRoot.querySelectorAll('canvas')].map((c) => ({ tag: e.localName, role: c.getAttribute('role'), label: c.getAttribute('aria-label') ?? '', desynchronized: c.getContext('2d').getContextAttributes().desynchronized }))));
     assert.ok(labels.length >= 1, path);
     for (const l of labels) {
       assert.equal(l.role, 'img', `${path} ${l.tag}`);
       assert.ok(l.label.length > 40, `${path} ${l.tag}: "${l.label}"`);
+      // Made by the Surface (CONTEXT in js/core/surface.js), not by the element: without the
+      // attribute a full-screen canvas costs the main thread a copy of itself every frame.
+      assert.equal(l.desynchronized, true, `${path} ${l.tag}: its own context, not the Surface's`);
     }
     assert.deepEqual(problems, []);
     await context.close();
