@@ -50,10 +50,14 @@ export class CanvasElement extends Base {
     this.status.setAttribute('aria-live', 'polite');
     // A fixed height (two lines, the rest clipped): the figure's size must never depend on the
     // length of its own text, or a longer status would shrink the canvas and re-lay the figure.
-    Object.assign(this.status.style, { font: '14px/1.4 system-ui, sans-serif', color: '#9da7b3', height: '2.8em', overflow: 'hidden', display: 'block' });
+    // Its own box (contain: strict, in a wrapper: a flex item cannot be one), so a new status
+    // lays out that box alone, not the page from its root.
+    Object.assign(this.status.style, { font: '14px/1.4 system-ui, sans-serif', color: '#9da7b3', height: '2.8em', overflow: 'hidden', display: 'block', contain: 'strict' });
+    const statusBox = document.createElement('div');
+    statusBox.append(this.status);
     const box = document.createElement('div');
     Object.assign(box.style, { display: 'flex', flexDirection: 'column', height: '100%' });
-    box.append(this.canvas, this.controls, this.status);
+    box.append(this.canvas, this.controls, statusBox);
     root.append(box);
     this.surface = new Surface(this, this.canvas, this.canvas, {
       resize: () => this.#resized(),
@@ -227,21 +231,43 @@ export class CanvasElement extends Base {
     return b;
   }
 
-  /** A labelled range input; `onInput(value)`. */
-  slider(label, min, max, step, value, onInput) {
+  /**
+   * A labelled range input; `onInput(value)`. `wide`: it takes the row's spare width (a
+   * timeline). Set its value with `setSlider`, which shows the number too.
+   */
+  slider(label, min, max, step, value, onInput, wide = false) {
     const l = document.createElement('label');
     const text = document.createElement('span');
     const input = document.createElement('input');
     Object.assign(input, { type: 'range', min, max, step, value });
     const shown = document.createElement('span');
-    // Wide enough for any value, so the controls never re-wrap as it changes.
-    Object.assign(shown.style, { display: 'inline-block', minWidth: `${String(max).length + 1}ch`, fontVariantNumeric: 'tabular-nums' });
+    // The input and its number each fill a box of a fixed height that their contents cannot
+    // resize (contain: strict), inside a box of the row: moving the thumb or changing the number
+    // then lays out that box alone. Without it Chromium laid out the page from its root for each,
+    // about 2.5 ms of every frame of a playing timeline (bench/figures.mjs). The number's box is
+    // wide enough for any value, so the controls never re-wrap as it changes.
+    const track = document.createElement('span'), holder = document.createElement('span');
+    // (A flex item of the label: a block box already.)
+    Object.assign(track.style, wide ? { flex: '1' } : { width: '8rem' });
+    Object.assign(input.style, { display: 'block', width: '100%', height: '44px', contain: 'strict' });
+    Object.assign(shown.style, { display: 'block', width: `${String(max).length + 1}ch`, height: '1.4em', contain: 'strict', fontVariantNumeric: 'tabular-nums' });
+    track.append(input);
+    holder.append(shown);
     shown.textContent = String(value);
+    // Where `setSlider` finds it.
+    input.shown = shown;
     input.addEventListener('input', () => { shown.textContent = input.value; onInput(Number(input.value)); });
     text.textContent = label;
-    l.append(text, input, shown);
+    l.append(text, track, holder);
+    if (wide) l.style.flex = '1 1 16rem';
     this.controls.append(l);
     return input;
+  }
+
+  /** Move a slider (made by `slider`) to `value`, and show it, without calling its `onInput`. */
+  setSlider(input, value) {
+    input.value = String(value);
+    input.shown.textContent = input.value;
   }
 
   /** Clear the whole canvas (margins included) to the page background. */
