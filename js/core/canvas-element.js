@@ -196,29 +196,25 @@ export class CanvasElement extends Base {
   #flush = 0;
 
   /**
-   * Set the status line. It is a live region (screen readers read each change), so while the
-   * figure animates at most four changes a second reach the page, the last one always; a still
-   * figure (a Step, a Re-roll) shows its text at once.
+   * Set the status line, and run `also` (what else the figure shows that changes with it, as a
+   * timeline's thumb) at the same moment. It is a live region (screen readers read each
+   * change), so while the figure animates at most four changes a second reach the page, the
+   * last one always; a still figure (a Step, a Re-roll) shows its text at once. (Fewer DOM
+   * changes are also fewer frames that lay out and paint: bench/figures.mjs.)
    */
-  say(text) {
-    const now = performance.now();
-    if (!this.animating || now - this.#said >= 250) {
-      // A direct write replaces any flush still scheduled: that flush, firing late, would
-      // otherwise write again right after this one.
+  say(text, also) {
+    const now = performance.now(), write = () => {
       clearTimeout(this.#flush);
       this.#flush = 0;
-      this.#pending = null;
       this.status.textContent = text;
-      this.#said = now;
-      return;
-    }
-    this.#pending = text;
-    this.#flush ||= setTimeout(() => {
-      this.#flush = 0;
-      this.status.textContent = this.#pending;
+      also?.();
       this.#said = performance.now();
-      this.#pending = null;
-    }, 250 - (now - this.#said));
+    };
+    if (!this.animating || now - this.#said >= 250) return write();
+    // The last call's write wins: a direct one replaces any flush still scheduled, which,
+    // firing late, would otherwise write again right after it.
+    this.#pending = write;
+    this.#flush ||= setTimeout(() => this.#pending(), 250 - (now - this.#said));
   }
 
   /** A labelled button. */
@@ -237,7 +233,6 @@ export class CanvasElement extends Base {
    */
   slider(label, min, max, step, value, onInput, wide = false) {
     const l = document.createElement('label');
-    const text = document.createElement('span');
     const input = document.createElement('input');
     Object.assign(input, { type: 'range', min, max, step, value });
     const shown = document.createElement('span');
@@ -257,8 +252,7 @@ export class CanvasElement extends Base {
     // Where `setSlider` finds it.
     input.shown = shown;
     input.addEventListener('input', () => { shown.textContent = input.value; onInput(Number(input.value)); });
-    text.textContent = label;
-    l.append(text, track, holder);
+    l.append(label, track, holder);
     if (wide) l.style.flex = '1 1 16rem';
     this.controls.append(l);
     return input;

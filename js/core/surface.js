@@ -21,7 +21,7 @@ import { backingScale } from './base.js';
  * 390×844 phone at 3×, and 0.7 / 1.2 ms with it (bench/floor.mjs, which also shows the pixels
  * reach the screen). It is a hint: browsers without it ignore it.
  */
-export const CONTEXT = Object.freeze({ desynchronized: true });
+const CONTEXT = { desynchronized: true };
 
 export class Surface {
   /** The box in CSS pixels and the backing scale in use (0 × 0 until first measured). */

@@ -29,14 +29,6 @@ export class BridsonSteps extends CanvasElement {
    * has no GPU.) Rebuilt when the sampler, the canvas or its transform changes.
    */
   #base = null;
-  /**
-   * The parts of the canvas to bring up to date next frame, in device pixels: the squares of
-   * the steps since the last draw, and of the marks on the canvas now (see `#around`). A frame
-   * copies those parts of the base and the legend's strip, not all of it (which was most of
-   * its raster: bench/figures.mjs). `null`: all of it.
-   */
-  #dirty = null;
-  #legendH = 0;
   constructor() {
     super();
     this.backButton = this.button('Back', () => this.seek(this.sampler.iterations - 1));
@@ -81,30 +73,8 @@ export class BridsonSteps extends CanvasElement {
   }
   #one() {
     const s = this.sampler, kind = s.step();
-    const last = this.last = { kind, index: s.lastIndex, active: s.traceActive, candidates: s.traceCandidates };
-    const at = last.active >= 0 ? last.active : kind === 1 ? last.index : -1;
-    last.square = at >= 0 ? this.#around(at) : null;
-    // Past a few squares one copy of everything is as cheap (a seek runs many steps).
-    if (last.square && this.#dirty?.push(last.square) > 8) this.#dirty = null;
+    this.last = { kind, index: s.lastIndex, active: s.traceActive, candidates: s.traceCandidates };
     return kind;
-  }
-  /**
-   * The square around point `i`, in device pixels, that holds all its step changes and draws:
-   * the ring (2r), the new point and its edge (under 2r), a rejected candidate's line to the
-   * point that blocked it (within r of the candidate: 3r), and the 5×5 block around the last
-   * candidate's cell (its far corner 3 cells, 2.13r, past the candidate: 4.13r), with dots
-   * and strokes.
-   *
-   *        +-----------------------+   half side 4.25r + 10: every mark of
-   *        |   . . box . .         |   a step around the active point a
-   *        |       (  ring  )      |
-   *        |      (    a     )     |
-   *        +-----------------------+
-   */
-  #around(i) {
-    // The transform scales x and y alike (t.a = t.d).
-    const P = this.sampler.views().positions, t = this.ctx.getTransform(), half = 4.25 * this.sampler.radius + 10, side = Math.ceil(2 * half * t.a) + 1;
-    return [Math.floor(t.a * (P[2 * i] - half) + t.e), Math.floor(t.a * (P[2 * i + 1] - half) + t.f), side, side];
   }
   /** One sampler step; returns its kind (0 done, 1 accepted, 2 retired). */
   step() {
@@ -129,17 +99,7 @@ export class BridsonSteps extends CanvasElement {
   draw() {
     const s = this.sampler, ctx = this.ctx, { w } = this.size, c = s.cellSize;
     const { positions: P, parents, groups, active: act } = s.views(), n = s.length;
-    const parts = this.#drawBase(P, parents, groups, n), t = ctx.getTransform();
-    ctx.save();
-    if (parts) {
-      // The rest is drawn only inside the parts just copied: outside them the canvas already
-      // shows it, and a dot drawn twice would darken its antialiased rim.
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.beginPath();
-      for (const [x, y, rw, rh] of parts) ctx.rect(x, y, rw, rh);
-      ctx.clip();
-      ctx.setTransform(t);
-    }
+    this.#drawBase(P, parents, groups, n);
     // One path for all of them: a fill per point was a fill call per active point a frame.
     drawPoints(ctx, P, 0, act.length, ACTIVE, 3.5, act);
     const last = this.last;
@@ -189,14 +149,9 @@ export class BridsonSteps extends CanvasElement {
         ctx.lineWidth = 1;
       }
     }
-    this.#legendH = legend(ctx, [[ACTIVE, 'active'], [RING, 'ring r to 2r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']], 4, 4, w - 8);
-    ctx.restore();
-    this.#dirty = last?.square ? [last.square] : [];
+    legend(ctx, [[ACTIVE, 'active'], [RING, 'ring r to 2r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']], 4, 4, w - 8);
   }
-  /**
-   * Bring the base bitmap (see `#base`) up to `n` points, and copy it onto the canvas: all of
-   * it, or the dirty parts and the legend's strip, which it returns.
-   */
+  /** Bring the base bitmap (see `#base`) up to `n` points, and copy it onto the canvas. */
   #drawBase(P, parents, groups, n) {
     const { width, height } = this.canvas, t = this.ctx.getTransform();
     const key = `${width}x${height} ${t.a} ${t.d} ${t.e} ${t.f}`;
@@ -210,7 +165,6 @@ export class BridsonSteps extends CanvasElement {
       bctx.setTransform(t);
       drawGrid(bctx, this.sampler.cellSize, this.size.w, this.size.h, DIM);
       b = this.#base = { key, bitmap, ctx: bctx, width, height, sampler: this.sampler, n: 0 };
-      this.#dirty = null;
     }
     if (n > b.n) {
       drawEdges(b.ctx, P, parents, groups, b.n, n, ['#57606a'], 1);
@@ -221,22 +175,20 @@ export class BridsonSteps extends CanvasElement {
       drawPoints(b.ctx, P, 0, ids.length, '#8b949e', 3, ids);
       b.n = n;
     }
-    const parts = this.#dirty && [...this.#dirty, [0, 0, width, Math.ceil(t.d * (4 + this.#legendH) + t.f) + 1]];
     this.ctx.save();
     this.ctx.setTransform(1, 0, 0, 1, 0, 0);
-    // A source part past the bitmap's edge is clipped to it, and its destination with it.
-    for (const [x, y, rw, rh] of parts ?? [[0, 0, width, height]]) this.ctx.drawImage(b.bitmap, x, y, rw, rh, x, y, rw, rh);
+    this.ctx.drawImage(b.bitmap, 0, 0);
     this.ctx.restore();
-    return parts;
   }
   #report() {
-    const s = this.sampler, last = this.last, n = s.length, a = s.views().active.length;
-    this.setSlider(this.timeline, s.iterations);
-    this.backButton.disabled = s.iterations === 0;
+    const s = this.sampler, last = this.last, n = s.length, a = s.views().active.length, t = s.iterations;
+    this.backButton.disabled = t === 0;
     const tried = last ? last.candidates.length / 4 : 0;
     const what = !last ? 'Press Step, or Play.' : last.kind === 0 ? 'Done: no active point is left, the square is full.'
       : last.active < 0 ? `Step 1 places the first seed, at random.`
         : last.kind === 1 ? `Accepted candidate ${tried} of at most ${s.tries} as point ${last.index}.` : `All ${tried} candidates were too close: point ${last.index} retires.`;
-    this.say(`Step ${s.iterations} of ${this.total}: ${n} points, ${a} active. ${what}`);
+    // The timeline moves with the status: four times a second while playing, as a video's
+    // scrubber does (a thumb moved every frame was a layout and a paint every frame).
+    this.say(`Step ${t} of ${this.total}: ${n} points, ${a} active. ${what}`, () => this.setSlider(this.timeline, t));
   }
 }

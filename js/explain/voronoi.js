@@ -9,6 +9,8 @@ const LEVELS = 24;
 const BINS = 15;
 const MAX_RATIO = 3;
 const GAP = 1.2; // px of background between cells
+/** The histogram and its axis change slowly: a panel redraws them at most this often (ms). */
+const LABELS_MS = 250;
 
 function ramp(t) {
   const u = Math.min(1, Math.max(0, t)) * (RAMP.length - 1), k = Math.min(RAMP.length - 2, Math.floor(u)), f = u - k;
@@ -43,7 +45,7 @@ export class Voronoi extends CanvasElement {
     for (let i = 0; i < 2 * n; i += 2) { white[i] = rnd() * pw; white[i + 1] = rnd() * ph; }
     // Each point drifts on its own small loop: a phase and a speed each, amplitude 0.35 r.
     const phase = Float64Array.from({ length: 2 * n }, () => rnd() * 2 * Math.PI), speed = Float64Array.from({ length: 2 * n }, () => 0.5 + 0.5 * rnd());
-    this.panels = [['random', white, 0], ['Poisson disc', poisson, pw + 8]].map(([name, base, x0]) => ({ name, base, x0, pw, ph, n, amp: 0.35 * r, phase, speed, xy: new Float64Array(2 * n), cells: null, areas: null, spread: 0 }));
+    this.panels = [['random', white, 0], ['Poisson disc', poisson, pw + 8]].map(([name, base, x0]) => ({ name, base, x0, pw, ph, n, amp: 0.35 * r, phase, speed, xy: new Float64Array(2 * n), cells: null, areas: null, spread: 0, labelled: -Infinity }));
     this.#t = 0;
     for (const p of this.panels) this.#move(p);
     this.animating = !this.reduced;
@@ -73,14 +75,18 @@ export class Voronoi extends CanvasElement {
     this.clear();
     for (const p of this.panels) this.#panel(p, false);
   }
-  /** One panel: its cells, points, title and histogram; over its own column cleared first. */
+  /**
+   * One panel: its cells, points, title and histogram; over its own column cleared first. The
+   * histogram (text and all) is redrawn at most every LABELS_MS when `clear`: the cells are
+   * cleared down to 4 px under the panel, above the top tick's number.
+   */
   #panel(p, clear) {
-    const ctx = this.ctx;
+    const ctx = this.ctx, now = performance.now(), labels = !clear || now - p.labelled >= LABELS_MS;
     if (clear) {
       // The column from the middle of the 8 px gap: the other panel's pixels stay as they are.
       const left = p.x0 ? p.x0 - 4 : 0;
       ctx.fillStyle = BG;
-      ctx.fillRect(left, 0, p.x0 ? this.size.w - left : p.pw + 4, this.size.h);
+      ctx.fillRect(left, 0, p.x0 ? this.size.w - left : p.pw + 4, labels ? this.size.h : p.ph + 4);
     }
     const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
     p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
@@ -102,7 +108,10 @@ export class Voronoi extends CanvasElement {
     ctx.restore();
     const sd = `${(100 * p.spread).toFixed(0)}%`;
     title(ctx, p.pw > 260 ? `${p.name}: areas vary ${sd}` : `${p.name}: ±${sd}`, p.x0, p.pw);
-    this.#histogram(p, mean);
+    if (labels) {
+      p.labelled = now;
+      this.#histogram(p, mean);
+    }
   }
   /** The areas' histogram under the panel, bars in the cells' colours; the x axis is the legend. */
   #histogram(p, mean) {

@@ -88,6 +88,31 @@ test('Voronoi: every probed pixel lies in the drawn cell of its brute-force near
   await context.close();
 });
 
+test('Voronoi: each histogram stays on screen while the cells drift, redrawn a few times a second (was: every frame, text and all)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-voronoi';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await page.waitForFunction((n) => document.querySelector(n)?.panels?.[1]?.cells, name);
+  // Every 100 ms for 2 s: each panel's histogram area (its bars, in device pixels from the
+  // context's transform) has pixels lit, and how many times each panel's histogram was drawn.
+  const seen = await on(page, name, `
+    const t = el.ctx.getTransform(), lit = [], times = el.panels.map(() => new Set());
+    const area = (p) => [Math.round(t.a * (p.x0 + 46) + t.e), Math.round(t.d * (p.ph + 12) + t.f), Math.round(t.a * (p.pw - 52)), Math.round(t.d * (el.size.h - p.ph - 62))];
+    return new Promise((done) => {
+      const look = () => {
+        lit.push(el.panels.map((p) => { const d = el.ctx.getImageData(...area(p)).data; let n = 0; for (let i = 0; i < d.length; i += 4) n += d[i] + d[i + 1] + d[i + 2] > 200; return n; }));
+        el.panels.forEach((p, k) => times[k].add(p.labelled));
+      };
+      const id = setInterval(look, 100);
+      setTimeout(() => { clearInterval(id); done({ lit, draws: times.map((s) => s.size), animating: el.animating }); }, 2000);
+    });`);
+  assert.ok(seen.animating, 'the figure drifted throughout');
+  for (const [k, draws] of seen.draws.entries()) assert.ok(draws >= 3 && draws <= 12, `panel ${k}: its histogram drawn ${draws} times in 2 s`);
+  for (const lit of seen.lit) assert.ok(lit.every((n) => n > 200), `lit pixels of the histograms: ${lit}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('the white-noise spectrum averages about 1; the Poisson one is far below 1 near zero', async () => {
   const { page, problems, context } = await open(env, 'explain.html');
   const name = 'pt-spectrum';
@@ -184,6 +209,32 @@ test('a live status changes at most a few times a second while its figure animat
     });`);
   assert.ok(changes.animating, 'the figure animated throughout');
   assert.ok(changes.n >= 2 && changes.n <= 10, `${changes.n} changes in 2 s`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Bridson playing: its timeline moves with the status, a few times a second, and stops on the step shown (was: a layout of the page every frame)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-bridson-steps';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const seen = await on(page, name, `
+    const speed = el.shadowRoot.querySelectorAll('input')[1];
+    speed.value = '60';
+    speed.dispatchEvent(new Event('input'));
+    el.animating = true;
+    return new Promise((done) => {
+      let n = 0;
+      const watch = new MutationObserver(() => n++);
+      watch.observe(el.timeline.shown, { childList: true, characterData: true, subtree: true });
+      setTimeout(() => { watch.disconnect(); const steps = el.sampler.iterations; el.animating = false; done({ n, steps }); }, 2000);
+    });`);
+  assert.ok(seen.steps >= 60, `${seen.steps} steps played`);
+  assert.ok(seen.n >= 2 && seen.n <= 10, `the timeline's number changed ${seen.n} times in 2 s`);
+  // Paused, the last write lands: the thumb and its number are on the sampler's step.
+  await page.waitForTimeout(400);
+  const end = await on(page, name, 'return [el.timeline.value, el.timeline.shown.textContent, String(el.sampler.iterations)]');
+  assert.deepEqual(end, [end[2], end[2], end[2]]);
   assert.deepEqual(problems, []);
   await context.close();
 });
