@@ -20,6 +20,15 @@ const USE = {
   'pt-bridson-steps': async (page, el) => { await el.evaluate((e) => { e.shadowRoot.querySelectorAll('input')[1].value = '60'; e.shadowRoot.querySelectorAll('input')[1].dispatchEvent(new Event('input')); }); await el.locator('button', { hasText: 'Play' }).click(); },
   'pt-five-seeds': async (page, el) => { const b = await el.boundingBox(); for (const fx of [0.2, 0.5, 0.8]) await page.mouse.click(b.x + fx * b.width, b.y + 60); },
 };
+/**
+ * What a reader does again while the whole frame is traced, after the Re-roll / Reset / Clear
+ * click: the figures that go still after it (the five seeds cleared, the spectrum's sums done)
+ * would otherwise be traced still, with no frame to measure.
+ */
+const AGAIN = {
+  'pt-five-seeds': USE['pt-five-seeds'],
+  'pt-spectrum': (page, el) => el.locator('button', { hasText: 'Re-roll' }).click(),
+};
 const CLICK = { 'pt-stipple': 'Restart', 'pt-tiling': 'Re-roll', 'pt-random-vs-poisson': 'Re-roll', 'pt-spectrum': 'Re-roll', 'pt-bridson-steps': 'Reset', 'pt-five-seeds': 'Clear', 'pt-dart-throwing': 'Restart' };
 
 /** Run `during` under a Chromium trace; the main thread's whole-frame durations in ms. */
@@ -71,7 +80,7 @@ try {
       }, [name, CLICK[name]]) : NaN;
       await page.waitForTimeout(500);
       const { t, long } = await page.evaluate((n) => ({ t: document.querySelector(n).surface.frameTimes, long: window.__long }), name);
-      const whole = await frames(context, page, () => page.waitForTimeout(TRACE_MS));
+      const whole = await frames(context, page, async () => { await AGAIN[name]?.(page, el); await page.waitForTimeout(TRACE_MS); });
       rows.push({ device, name, frames: t.length, median: q(t, 0.5), p95: q(t, 0.95), wMedian: q(whole, 0.5), wP95: q(whole, 0.95), long: long.length, click });
       if (long.length) console.log(`${device} ${name}: long tasks of ${long.map((d) => d.toFixed(0)).join(", ")} ms`);
     }

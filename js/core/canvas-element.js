@@ -20,6 +20,9 @@ import { Base, hostStyles } from './base.js';
 import { Surface } from './surface.js';
 import { BG } from './theme.js';
 
+/** The least time between two writes of an animating figure's status (`say`), in ms. */
+export const SAY_MS = 500;
+
 export class CanvasElement extends Base {
   ctx = null;
   /** The figure's coordinates (CSS px at first layout); all its state is in these units. */
@@ -198,9 +201,10 @@ export class CanvasElement extends Base {
   /**
    * Set the status line, and run `also` (what else the figure shows that changes with it, as a
    * timeline's thumb) at the same moment. It is a live region (screen readers read each
-   * change), so while the figure animates at most four changes a second reach the page, the
-   * last one always; a still figure (a Step, a Re-roll) shows its text at once. (Fewer DOM
-   * changes are also fewer frames that lay out and paint: bench/figures.mjs.)
+   * change), so while the figure animates at most two changes a second reach the page (SAY_MS),
+   * the last one always; a still figure (a Step, a Re-roll) shows its text at once. (Fewer DOM
+   * changes are also fewer frames that lay out and paint: at four a second, one frame in 15 did,
+   * and the slowest 5 % of Bridson's frames were those: bench/figures.mjs.)
    */
   say(text, also) {
     const now = performance.now(), write = () => {
@@ -210,11 +214,11 @@ export class CanvasElement extends Base {
       also?.();
       this.#said = performance.now();
     };
-    if (!this.animating || now - this.#said >= 250) return write();
+    if (!this.animating || now - this.#said >= SAY_MS) return write();
     // The last call's write wins: a direct one replaces any flush still scheduled, which,
     // firing late, would otherwise write again right after it.
     this.#pending = write;
-    this.#flush ||= setTimeout(() => this.#pending(), 250 - (now - this.#said));
+    this.#flush ||= setTimeout(() => this.#pending(), SAY_MS - (now - this.#said));
   }
 
   /** A labelled button. */

@@ -187,8 +187,8 @@ export class BridsonSteps extends CanvasElement {
     const what = !last ? 'Press Step, or Play.' : last.kind === 0 ? 'Done: no active point is left, the square is full.'
       : last.active < 0 ? `Step 1 places the first seed, at random.`
         : last.kind === 1 ? `Accepted candidate ${tried} of at most ${s.tries} as point ${last.index}.` : `All ${tried} candidates were too close: point ${last.index} retires.`;
-    // The timeline moves with the status: four times a second while playing, as a video's
-    // scrubber does (a thumb moved every frame was a layout and a paint every frame).
+    // The timeline moves with the status: twice a second while playing, as a video's scrubber
+    // moves on its `timeupdate` (a thumb moved every frame was a layout and a paint every frame).
     this.say(`Step ${t} of ${this.total}: ${n} points, ${a} active. ${what}`, () => this.setSlider(this.timeline, t));
   }
 }

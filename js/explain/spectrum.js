@@ -3,7 +3,8 @@ import { axes, label, legend, ticks } from '../core/draw.js';
 import { DIM } from '../core/theme.js';
 import { mulberry32, Periodogram } from './maths.js';
 
-const BUDGET_MS = 2; // of a frame, for the sums
+// Of a frame, for the sums: with Chromium's own part, a frame of sums stays under 4 ms.
+const BUDGET_MS = 1.5;
 
 const R = 0.05; // radius on the unit square: the peak sits near 1/R = 20 cycles per side
 const F = 32;
@@ -55,7 +56,8 @@ export class Spectrum extends CanvasElement {
       job[2] = to;
       if (to === n) { p.end(); this.#todo.shift(); }
     }
-    if (this.#todo.length) return;
+    // The curves and the chart in a frame of their own, not after a frame's worth of sums.
+    if (this.#todo.length || performance.now() > t0 + 0.1) return;
     this.curves = { poisson: this.#sums.poisson.curve(), white: this.#sums.white.curve(), n: this.#n };
     this.animating = false;
     this.say(`The average of ${SETS} random and ${SETS} Poisson-disc sets of about ${this.#n} points each. Re-roll for new sets.`);

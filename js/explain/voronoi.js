@@ -1,4 +1,4 @@
-import { CanvasElement } from '../core/canvas-element.js';
+import { CanvasElement, SAY_MS } from '../core/canvas-element.js';
 import { axes, drawPoints, inset, polygon, ticks, title } from '../core/draw.js';
 import { BG, INK } from '../core/theme.js';
 import { histogram, mulberry32, spread, voronoi } from './maths.js';
@@ -9,8 +9,13 @@ const LEVELS = 24;
 const BINS = 15;
 const MAX_RATIO = 3;
 const GAP = 1.2; // px of background between cells
-/** The histogram and its axis change slowly: a panel redraws them at most this often (ms). */
-const LABELS_MS = 250;
+/**
+ * The histograms and the status change slowly: both histograms and the status are redrawn
+ * together, once every LABELS_MS (ms), a little over the status's own cadence so that its write
+ * is never put off to a later frame. Such a frame also lays out and paints the status: one frame
+ * in 30, where each on its own cadence made one in five (bench/figures.mjs).
+ */
+const LABELS_MS = SAY_MS + 20;
 
 function ramp(t) {
   const u = Math.min(1, Math.max(0, t)) * (RAMP.length - 1), k = Math.min(RAMP.length - 2, Math.floor(u)), f = u - k;
@@ -30,6 +35,8 @@ export class Voronoi extends CanvasElement {
   #t = 0;
   /** The panel the next frame moves and redraws. */
   #turn = 0;
+  /** When the histograms and the status were last redrawn. */
+  #labelled = -Infinity;
   constructor() {
     super();
     this.playButton();
@@ -59,6 +66,23 @@ export class Voronoi extends CanvasElement {
     this.#turn = 1 - this.#turn;
     this.#move(p);
     this.#panel(p, true);
+    const now = performance.now();
+    if (now - this.#labelled >= LABELS_MS) this.#labels(true, now);
+  }
+  /** The status and both histograms (over their own area, cleared first when `clear`). */
+  #labels(clear, now = performance.now()) {
+    this.#labelled = now;
+    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
+    for (const p of this.panels) {
+      if (clear) {
+        // Under the panel's cells, from 4 px below them (above the top tick's number).
+        const left = p.x0 ? p.x0 - 4 : 0;
+        this.ctx.fillStyle = BG;
+        this.ctx.fillRect(left, p.ph + 4, p.x0 ? this.size.w - left : p.pw + 4, this.size.h - p.ph - 4);
+      }
+      p.labelled = now;
+      this.#histogram(p);
+    }
   }
   /** Drift a panel's points to time #t and recompute its cells. */
   #move(p) {
@@ -69,24 +93,23 @@ export class Voronoi extends CanvasElement {
     }
     Object.assign(p, voronoi(xy, p.n, pw, ph));
     p.spread = spread(p.areas);
-    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
   }
   draw() {
     this.clear();
     for (const p of this.panels) this.#panel(p, false);
+    this.#labels(false);
   }
   /**
-   * One panel: its cells, points, title and histogram; over its own column cleared first. The
-   * histogram (text and all) is redrawn at most every LABELS_MS when `clear`: the cells are
-   * cleared down to 4 px under the panel, above the top tick's number.
+   * One panel: its cells, points and title; over its own column cleared first, down to 4 px
+   * under the cells (the histogram under them is `#labels`').
    */
   #panel(p, clear) {
-    const ctx = this.ctx, now = performance.now(), labels = !clear || now - p.labelled >= LABELS_MS;
+    const ctx = this.ctx;
     if (clear) {
       // The column from the middle of the 8 px gap: the other panel's pixels stay as they are.
       const left = p.x0 ? p.x0 - 4 : 0;
       ctx.fillStyle = BG;
-      ctx.fillRect(left, 0, p.x0 ? this.size.w - left : p.pw + 4, labels ? this.size.h : p.ph + 4);
+      ctx.fillRect(left, 0, p.x0 ? this.size.w - left : p.pw + 4, p.ph + 4);
     }
     const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
     p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
@@ -108,14 +131,10 @@ export class Voronoi extends CanvasElement {
     ctx.restore();
     const sd = `${(100 * p.spread).toFixed(0)}%`;
     title(ctx, p.pw > 260 ? `${p.name}: areas vary ${sd}` : `${p.name}: ±${sd}`, p.x0, p.pw);
-    if (labels) {
-      p.labelled = now;
-      this.#histogram(p, mean);
-    }
   }
   /** The areas' histogram under the panel, bars in the cells' colours; the x axis is the legend. */
-  #histogram(p, mean) {
-    const ctx = this.ctx, x = p.x0 + 46, y = p.ph + 10, w = p.pw - 52, h = this.size.h - p.ph - 10 - 40;
+  #histogram(p) {
+    const mean = (p.pw * p.ph) / p.n, ctx = this.ctx, x = p.x0 + 46, y = p.ph + 10, w = p.pw - 52, h = this.size.h - p.ph - 10 - 40;
     const bins = histogram(Array.from(p.areas, (a) => a / mean), BINS, MAX_RATIO), share = bins.map((b) => b / p.n);
     const yt = ticks(Math.max(0.05, ...share), 2), X = (v) => x + (w * v) / MAX_RATIO, Y = (v) => y + h - (h * v) / yt.at(-1);
     share.forEach((v, k) => {
