@@ -4,7 +4,7 @@ import { DIM } from '../core/theme.js';
 import { mulberry32, Periodogram } from './maths.js';
 
 // Of a frame, for the sums: with Chromium's own part, a frame of sums stays under 4 ms.
-const BUDGET_MS = 1.5;
+const BUDGET_MS = 1;
 
 const R = 0.05; // radius on the unit square: the peak sits near 1/R = 20 cycles per side
 const F = 32;
