@@ -17,8 +17,8 @@ import { backingScale } from './base.js';
  * The attributes of every element's 2D context. `desynchronized`: the canvas hands its pixels to
  * the display without a copy for the compositor each frame. Where Chromium composites in software
  * that copy was the whole backing store (12 MB a frame for a full-screen 3× canvas): a canvas
- * drawing one short line a frame cost the main thread 3.7 / 6.2 ms (median / p95) a frame on a
- * 390×844 phone at 3×, and 0.7 / 1.2 ms with it (bench/floor.mjs, which also shows the pixels
+ * drawing one short line a frame cost the main thread 3.3 / 4.0 ms (median / p95) a frame on a
+ * 390×844 phone at 3×, and 0.7 / 1.0 ms with it (bench/floor.mjs, which also shows the pixels
  * reach the screen). It is a hint: browsers without it ignore it.
  */
 const CONTEXT = { desynchronized: true };

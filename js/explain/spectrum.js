@@ -48,7 +48,9 @@ export class Spectrum extends CanvasElement {
   }
   frame() {
     const t0 = performance.now();
+    let summed = false;
     while (this.#todo.length && performance.now() - t0 < BUDGET_MS) {
+      summed = true;
       const job = this.#todo[0], [p, xy, at] = job, n = xy.length / 2;
       if (at === 0) p.start();
       const to = Math.min(n, at + 8);
@@ -57,7 +59,7 @@ export class Spectrum extends CanvasElement {
       if (to === n) { p.end(); this.#todo.shift(); }
     }
     // The curves and the chart in a frame of their own, not after a frame's worth of sums.
-    if (this.#todo.length || performance.now() > t0 + 0.1) return;
+    if (this.#todo.length || summed) return;
     this.curves = { poisson: this.#sums.poisson.curve(), white: this.#sums.white.curve(), n: this.#n };
     this.animating = false;
     this.say(`The average of ${SETS} random and ${SETS} Poisson-disc sets of about ${this.#n} points each. Re-roll for new sets.`);

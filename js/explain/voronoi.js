@@ -35,8 +35,8 @@ export class Voronoi extends CanvasElement {
   #t = 0;
   /** The panel the next frame moves and redraws. */
   #turn = 0;
-  /** When the histograms and the status were last redrawn. */
-  #labelled = -Infinity;
+  /** When the histograms and the status were last redrawn (performance.now()). */
+  labelled = -Infinity;
   constructor() {
     super();
     this.playButton();
@@ -52,7 +52,7 @@ export class Voronoi extends CanvasElement {
     for (let i = 0; i < 2 * n; i += 2) { white[i] = rnd() * pw; white[i + 1] = rnd() * ph; }
     // Each point drifts on its own small loop: a phase and a speed each, amplitude 0.35 r.
     const phase = Float64Array.from({ length: 2 * n }, () => rnd() * 2 * Math.PI), speed = Float64Array.from({ length: 2 * n }, () => 0.5 + 0.5 * rnd());
-    this.panels = [['random', white, 0], ['Poisson disc', poisson, pw + 8]].map(([name, base, x0]) => ({ name, base, x0, pw, ph, n, amp: 0.35 * r, phase, speed, xy: new Float64Array(2 * n), cells: null, areas: null, spread: 0, labelled: -Infinity }));
+    this.panels = [['random', white, 0], ['Poisson disc', poisson, pw + 8]].map(([name, base, x0]) => ({ name, base, x0, pw, ph, n, amp: 0.35 * r, phase, speed, xy: new Float64Array(2 * n), cells: null, areas: null, spread: 0 }));
     this.#t = 0;
     for (const p of this.panels) this.#move(p);
     this.animating = !this.reduced;
@@ -67,11 +67,11 @@ export class Voronoi extends CanvasElement {
     this.#move(p);
     this.#panel(p, true);
     const now = performance.now();
-    if (now - this.#labelled >= LABELS_MS) this.#labels(true, now);
+    if (now - this.labelled >= LABELS_MS) this.#labels(true, now);
   }
   /** The status and both histograms (over their own area, cleared first when `clear`). */
   #labels(clear, now = performance.now()) {
-    this.#labelled = now;
+    this.labelled = now;
     this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
     for (const p of this.panels) {
       if (clear) {
@@ -80,7 +80,6 @@ export class Voronoi extends CanvasElement {
         this.ctx.fillStyle = BG;
         this.ctx.fillRect(left, p.ph + 4, p.x0 ? this.size.w - left : p.pw + 4, this.size.h - p.ph - 4);
       }
-      p.labelled = now;
       this.#histogram(p);
     }
   }

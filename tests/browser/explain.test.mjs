@@ -94,20 +94,20 @@ test('Voronoi: each histogram stays on screen while the cells drift, redrawn a f
   await page.locator(name).scrollIntoViewIfNeeded();
   await page.waitForFunction((n) => document.querySelector(n)?.panels?.[1]?.cells, name);
   // Every 100 ms for 2 s: each panel's histogram area (its bars, in device pixels from the
-  // context's transform) has pixels lit, and how many times each panel's histogram was drawn.
+  // context's transform) has pixels lit, and how many times the histograms were drawn.
   const seen = await on(page, name, `
-    const t = el.ctx.getTransform(), lit = [], times = el.panels.map(() => new Set());
+    const t = el.ctx.getTransform(), lit = [], times = new Set();
     const area = (p) => [Math.round(t.a * (p.x0 + 46) + t.e), Math.round(t.d * (p.ph + 12) + t.f), Math.round(t.a * (p.pw - 52)), Math.round(t.d * (el.size.h - p.ph - 62))];
     return new Promise((done) => {
       const look = () => {
         lit.push(el.panels.map((p) => { const d = el.ctx.getImageData(...area(p)).data; let n = 0; for (let i = 0; i < d.length; i += 4) n += d[i] + d[i + 1] + d[i + 2] > 200; return n; }));
-        el.panels.forEach((p, k) => times[k].add(p.labelled));
+        times.add(el.labelled);
       };
       const id = setInterval(look, 100);
-      setTimeout(() => { clearInterval(id); done({ lit, draws: times.map((s) => s.size), animating: el.animating }); }, 2000);
+      setTimeout(() => { clearInterval(id); done({ lit, draws: times.size, animating: el.animating }); }, 2000);
     });`);
   assert.ok(seen.animating, 'the figure drifted throughout');
-  for (const [k, draws] of seen.draws.entries()) assert.ok(draws >= 3 && draws <= 12, `panel ${k}: its histogram drawn ${draws} times in 2 s`);
+  assert.ok(seen.draws >= 3 && seen.draws <= 12, `the histograms drawn ${seen.draws} times in 2 s`);
   for (const lit of seen.lit) assert.ok(lit.every((n) => n > 200), `lit pixels of the histograms: ${lit}`);
   assert.deepEqual(problems, []);
   await context.close();
