@@ -7,6 +7,7 @@
 // (ProxyMain::BeginMainFrame: the callbacks, style, paint, and the commit in which the canvases'
 // recorded drawing is rastered, which the callback's own time does not see). Timings are
 // reported, never asserted.
+import { loadavg } from 'node:os';
 import { start, open } from '../tests/browser/helpers.mjs';
 
 const q = (a, p) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.min(s.length - 1, Math.floor(p * s.length))] : NaN; };
@@ -90,7 +91,9 @@ try {
 } finally {
   await env.close();
 }
-console.log('main-thread ms per frame (the frame callback, and the whole frame from a trace), long tasks (> 50 ms) while in use, Chromium headless');
+// The machine's load beside the table: on a shared 2-core VM the tail of the whole frame moves
+// with it (a p95 of 2.5 ms quiet was 3.6 to 5 ms with another tenant busy, same code).
+console.log(`main-thread ms per frame (the frame callback, and the whole frame from a trace), long tasks (> 50 ms) while in use, Chromium headless; load average ${loadavg().map((v) => v.toFixed(2)).join(' ')}`);
 console.log('| viewport | element | frames | callback median | callback p95 | whole frame median | whole frame p95 | long tasks | Re-roll/Reset click (ms) |');
 console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
 for (const r of rows) console.log(`| ${r.device} | ${r.name} | ${r.frames} | ${f(r.median)} | ${f(r.p95)} | ${f(r.wMedian)} | ${f(r.wP95)} | ${r.long} | ${f(r.click)} |`);

@@ -210,7 +210,8 @@ export class CanvasElement extends Base {
     const now = performance.now(), write = () => {
       clearTimeout(this.#flush);
       this.#flush = 0;
-      this.status.textContent = text;
+      // The same words again would still be a DOM change: a layout and a paint for nothing.
+      if (this.status.textContent !== text) this.status.textContent = text;
       also?.();
       this.#said = performance.now();
     };

@@ -116,7 +116,7 @@ export function polygon(ctx, c) {
  * draws the gaps between them without stroking every edge twice.
  */
 export function inset(c, d, out = []) {
-  const n = c.length / 2;
+  const n = c.length / 2, len = (x, y) => Math.sqrt(x * x + y * y) || 1;
   let area = 0;
   for (let i = 0; i < n; i++) { const j = (i + 1) % n; area += c[2 * i] * c[2 * j + 1] - c[2 * j] * c[2 * i + 1]; }
   const s = area > 0 ? 1 : -1; // inward normal of edge (dx, dy): s·(−dy, dx)
@@ -124,11 +124,13 @@ export function inset(c, d, out = []) {
   for (let i = 0; i < n; i++) {
     const p = (i + n - 1) % n, q = (i + 1) % n, x = c[2 * i], y = c[2 * i + 1];
     let ax = x - c[2 * p], ay = y - c[2 * p + 1], bx = c[2 * q] - x, by = c[2 * q + 1] - y;
-    const la = Math.hypot(ax, ay) || 1, lb = Math.hypot(bx, by) || 1;
+    // sqrt, not Math.hypot (which guards against overflow these sizes never reach): the Voronoi
+    // figure insets every cell 30 times a second, and hypot was a fifth of its frame.
+    const la = len(ax, ay), lb = len(bx, by);
     ax /= la; ay /= la; bx /= lb; by /= lb;
     // The two inward normals, and their sum scaled so each side moves by exactly d.
     const nx = s * (-ay - by), ny = s * (ax + bx), dot = 1 + (ax * bx + ay * by);
-    const k = dot > 1e-9 ? Math.min(4, 1 / Math.sqrt(dot / 2)) * d / Math.hypot(nx, ny) || 0 : 0;
+    const k = dot > 1e-9 ? Math.min(4, 1 / Math.sqrt(dot / 2)) * d / len(nx, ny) : 0;
     out[2 * i] = x + k * nx;
     out[2 * i + 1] = y + k * ny;
   }

@@ -45,9 +45,15 @@ export class Periodogram {
   add(xy, from, to) {
     const { F, re, im } = this, [cx, sx, cy, sy] = this.trig;
     for (let i = from; i < to; i++) {
+      // exp(-2πi f x) for every f from one cos and sin by repeated rotation (two trig calls a
+      // coordinate, not 2F + 1; the error after F turns is a few ulps).
       const ax = -2 * Math.PI * xy[2 * i], ay = -2 * Math.PI * xy[2 * i + 1];
-      for (let f = -F; f <= F; f++) { cx[f + F] = Math.cos(ax * f); sx[f + F] = Math.sin(ax * f); }
-      for (let f = 0; f <= F; f++) { cy[f] = Math.cos(ay * f); sy[f] = Math.sin(ay * f); }
+      const c1 = Math.cos(ax), s1 = Math.sin(ax), d1 = Math.cos(ay), e1 = Math.sin(ay);
+      for (let f = 0, c = 1, s = 0, d = 1, e = 0, t; f <= F; f++) {
+        cx[F + f] = cx[F - f] = c; sx[F + f] = s; sx[F - f] = -s; cy[f] = d; sy[f] = e;
+        t = c * c1 - s * s1; s = c * s1 + s * c1; c = t;
+        t = d * d1 - e * e1; e = d * e1 + e * d1; d = t;
+      }
       for (let fy = 0; fy <= F; fy++) {
         const c = cy[fy], s = sy[fy], row = fy * (2 * F + 1);
         for (let fx = 0; fx <= 2 * F; fx++) {
@@ -93,10 +99,12 @@ export function spread(values) {
 
 /**
  * The Voronoi cells of `n` points `xy` ([x0, y0, x1, y1, ...]) clipped to [0, w] × [0, h]: for
- * each point, its cell as a flat convex polygon [x0, y0, x1, y1, ...], and its area. Each cell starts as the box and is
- * cut by the bisector with each neighbour, nearest cells of a bucket grid first; a point farther
- * than twice the cell's farthest vertex cannot cut it, which ends the search. About O(n) for
- * even sets, O(n log n)-ish for clumped ones.
+ * each point, its cell as a flat convex polygon (a Float64Array [x0, y0, x1, y1, ...]), and its
+ * area. Each cell starts as the box and is cut by the bisector with each neighbour, nearest cells
+ * of a bucket grid first; a point farther than twice the cell's farthest vertex cannot cut it,
+ * which ends the search. About O(n) for even sets, O(n log n)-ish for clumped ones. The cuts
+ * ping-pong between two scratch buffers: the figure recomputes every cell 30 times a second,
+ * and an array per cut made the garbage collector a part of its frames.
  */
 export function voronoi(xy, n, w, h) {
   const g = Math.max(1e-9, Math.sqrt((w * h) / Math.max(1, n))), cols = Math.max(1, Math.ceil(w / g)), rows = Math.max(1, Math.ceil(h / g));
@@ -104,49 +112,58 @@ export function voronoi(xy, n, w, h) {
   const cellOf = (i) => Math.min(rows - 1, Math.max(0, Math.floor(xy[2 * i + 1] / g))) * cols + Math.min(cols - 1, Math.max(0, Math.floor(xy[2 * i] / g)));
   for (let i = 0; i < n; i++) { const c = cellOf(i); next[i] = head[c]; head[c] = i; }
   const cells = new Array(n), areas = new Float64Array(n);
+  // A cell is the box cut by at most n - 1 half-planes: at most n + 3 vertices.
+  let a = new Float64Array(2 * n + 8), b = new Float64Array(a.length);
   for (let i = 0; i < n; i++) {
     const sx = xy[2 * i], sy = xy[2 * i + 1], ci = Math.floor(sx / g), cj = Math.floor(sy / g);
-    let poly = [0, 0, w, 0, w, h, 0, h];
+    a[0] = 0; a[1] = 0; a[2] = w; a[3] = 0; a[4] = w; a[5] = h; a[6] = 0; a[7] = h;
+    let len = 8;
     for (let ring = 0; ; ring++) {
       for (let j = cj - ring; j <= cj + ring; j++) {
         if (j < 0 || j >= rows) continue;
         const edge = j === cj - ring || j === cj + ring;
         for (let k = ci - ring; k <= ci + ring; k += edge ? 1 : 2 * ring) {
-          if (k >= 0 && k < cols) for (let q = head[j * cols + k]; q >= 0; q = next[q]) if (q !== i) poly = cut(poly, sx, sy, xy[2 * q], xy[2 * q + 1]);
+          if (k < 0 || k >= cols) continue;
+          for (let q = head[j * cols + k]; q >= 0; q = next[q]) {
+            if (q === i) continue;
+            const out = cut(a, len, b, sx, sy, xy[2 * q], xy[2 * q + 1]);
+            if (out >= 0) { len = out; const t = a; a = b; b = t; }
+          }
         }
       }
       // Every point not yet seen is at least ring·g away; it cuts nothing if that exceeds twice
       // the farthest vertex (its bisector lies beyond every vertex).
       let far = 0;
-      for (let v = 0; v < poly.length; v += 2) far = Math.max(far, (poly[v] - sx) ** 2 + (poly[v + 1] - sy) ** 2);
+      for (let v = 0; v < len; v += 2) far = Math.max(far, (a[v] - sx) ** 2 + (a[v + 1] - sy) ** 2);
       if (ring * g >= 2 * Math.sqrt(far) || ring > cols + rows) break;
     }
-    cells[i] = poly;
-    let a = 0;
-    for (let v = 0; v < poly.length; v += 2) {
-      const u = (v + 2) % poly.length;
-      a += poly[v] * poly[u + 1] - poly[u] * poly[v + 1];
+    cells[i] = a.slice(0, len);
+    let area = 0;
+    for (let v = 0; v < len; v += 2) {
+      const u = v + 2 < len ? v + 2 : 0;
+      area += a[v] * a[u + 1] - a[u] * a[v + 1];
     }
-    areas[i] = Math.abs(a) / 2;
+    areas[i] = area / 2; // the box is wound positively, and cuts keep the winding
   }
   return { cells, areas };
 }
 
-/** The part of convex polygon `poly` nearer (sx, sy) than (qx, qy) (Sutherland-Hodgman, one plane). */
-function cut(poly, sx, sy, qx, qy) {
+/**
+ * The part of convex polygon `poly` (its first `len` numbers) nearer (sx, sy) than (qx, qy),
+ * into `out` (Sutherland-Hodgman, one plane): the new length, or -1 when nothing is cut off.
+ */
+function cut(poly, len, out, sx, sy, qx, qy) {
   const dx = qx - sx, dy = qy - sy, m = (dx * (sx + qx) + dy * (sy + qy)) / 2;
-  const side = (v) => poly[v] * dx + poly[v + 1] * dy - m; // > 0: nearer q
-  let inside = true;
-  for (let v = 0; v < poly.length; v += 2) if (side(v) > 0) { inside = false; break; }
-  if (inside) return poly;
-  const out = [];
-  for (let v = 0; v < poly.length; v += 2) {
-    const u = (v + 2) % poly.length, a = side(v), b = side(u);
-    if (a <= 0) out.push(poly[v], poly[v + 1]);
-    if ((a <= 0) !== (b <= 0)) {
-      const t = a / (a - b);
-      out.push(poly[v] + t * (poly[u] - poly[v]), poly[v + 1] + t * (poly[u + 1] - poly[v + 1]));
+  let o = 0, cuts = 0, x = poly[len - 2], y = poly[len - 1], sa = x * dx + y * dy - m;
+  for (let v = 0; v < len; v += 2) {
+    const x2 = poly[v], y2 = poly[v + 1], sb = x2 * dx + y2 * dy - m; // > 0: nearer q
+    if ((sa <= 0) !== (sb <= 0)) {
+      cuts++;
+      const t = sa / (sa - sb);
+      out[o++] = x + t * (x2 - x); out[o++] = y + t * (y2 - y);
     }
+    if (sb <= 0) { out[o++] = x2; out[o++] = y2; }
+    x = x2; y = y2; sa = sb;
   }
-  return out;
+  return cuts ? o : -1;
 }

@@ -58,12 +58,16 @@ export class Spectrum extends CanvasElement {
       job[2] = to;
       if (to === n) { p.end(); this.#todo.shift(); }
     }
-    // The curves and the chart in a frame of their own, not after a frame's worth of sums.
+    // The curves and the chart in a frame of their own, not after a frame's worth of sums; the
+    // status in the frame after that: a frame lays out and paints the status or rasters the
+    // chart, never both (together they were the figure's heaviest frame, bench/figures.mjs).
     if (this.#todo.length || summed) return;
-    this.curves = { poisson: this.#sums.poisson.curve(), white: this.#sums.white.curve(), n: this.#n };
+    if (!this.curves) {
+      this.curves = { poisson: this.#sums.poisson.curve(), white: this.#sums.white.curve(), n: this.#n };
+      return this.draw();
+    }
     this.animating = false;
     this.say(`The average of ${SETS} random and ${SETS} Poisson-disc sets of about ${this.#n} points each. Re-roll for new sets.`);
-    this.draw();
   }
   draw() {
     const ctx = this.ctx, { w, h } = this.size, yMax = 2.45; // room above 2 for the legend

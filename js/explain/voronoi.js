@@ -1,4 +1,4 @@
-import { CanvasElement, SAY_MS } from '../core/canvas-element.js';
+import { CanvasElement } from '../core/canvas-element.js';
 import { axes, drawPoints, inset, polygon, ticks, title } from '../core/draw.js';
 import { BG, INK } from '../core/theme.js';
 import { histogram, mulberry32, spread, voronoi } from './maths.js';
@@ -10,12 +10,13 @@ const BINS = 15;
 const MAX_RATIO = 3;
 const GAP = 1.2; // px of background between cells
 /**
- * The histograms and the status change slowly: both histograms and the status are redrawn
- * together, once every LABELS_MS (ms), a little over the status's own cadence so that its write
- * is never put off to a later frame. Such a frame also lays out and paints the status: one frame
- * in 30, where each on its own cadence made one in five (bench/figures.mjs).
+ * The histograms change slowly: both are redrawn together once every LABELS_MS, in a frame that
+ * moves no panel (text and bars on top of a panel's cells made the figure's heaviest frames,
+ * bench/figures.mjs). The status is written only when the figure is drawn whole (layout,
+ * resize): while the cells drift their titles carry the live numbers, and a screen reader is
+ * not read a new sentence twice a second.
  */
-const LABELS_MS = SAY_MS + 20;
+const LABELS_MS = 500;
 
 function ramp(t) {
   const u = Math.min(1, Math.max(0, t)) * (RAMP.length - 1), k = Math.min(RAMP.length - 2, Math.floor(u)), f = u - k;
@@ -62,17 +63,16 @@ export class Voronoi extends CanvasElement {
     // One panel a frame, in turn: each drifts and is redrawn 30 times a second (the drift is
     // slow), so a frame computes and rasters half the figure (bench/figures.mjs: the whole
     // figure a frame cost the main thread 9 to 11 ms, mostly Chromium rastering its paths).
+    const now = performance.now();
+    if (now - this.labelled >= LABELS_MS) return this.#labels(true, now);
     const p = this.panels[this.#turn];
     this.#turn = 1 - this.#turn;
     this.#move(p);
     this.#panel(p, true);
-    const now = performance.now();
-    if (now - this.labelled >= LABELS_MS) this.#labels(true, now);
   }
-  /** The status and both histograms (over their own area, cleared first when `clear`). */
+  /** Both histograms (over their own area, cleared first when `clear`). */
   #labels(clear, now = performance.now()) {
     this.labelled = now;
-    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
     for (const p of this.panels) {
       if (clear) {
         // Under the panel's cells, from 4 px below them (above the top tick's number).
@@ -97,6 +97,7 @@ export class Voronoi extends CanvasElement {
     this.clear();
     for (const p of this.panels) this.#panel(p, false);
     this.#labels(false);
+    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
   }
   /**
    * One panel: its cells, points and title; over its own column cleared first, down to 4 px

@@ -88,7 +88,7 @@ test('Voronoi: every probed pixel lies in the drawn cell of its brute-force near
   await context.close();
 });
 
-test('Voronoi: each histogram stays on screen while the cells drift, redrawn a few times a second (was: every frame, text and all)', async () => {
+test('Voronoi: each histogram stays on screen while the cells drift, redrawn a few times a second (was: every frame, text and all); its live status is not rewritten while they drift', async () => {
   const { page, problems, context } = await open(env, 'explain.html');
   const name = 'pt-voronoi';
   await page.locator(name).scrollIntoViewIfNeeded();
@@ -97,6 +97,9 @@ test('Voronoi: each histogram stays on screen while the cells drift, redrawn a f
   // context's transform) has pixels lit, and how many times the histograms were drawn.
   const seen = await on(page, name, `
     const t = el.ctx.getTransform(), lit = [], times = new Set();
+    let writes = 0;
+    const watch = new MutationObserver((m) => (writes += m.length));
+    watch.observe(el.status, { childList: true, characterData: true, subtree: true });
     const area = (p) => [Math.round(t.a * (p.x0 + 46) + t.e), Math.round(t.d * (p.ph + 12) + t.f), Math.round(t.a * (p.pw - 52)), Math.round(t.d * (el.size.h - p.ph - 62))];
     return new Promise((done) => {
       const look = () => {
@@ -104,10 +107,12 @@ test('Voronoi: each histogram stays on screen while the cells drift, redrawn a f
         times.add(el.labelled);
       };
       const id = setInterval(look, 100);
-      setTimeout(() => { clearInterval(id); done({ lit, draws: times.size, animating: el.animating }); }, 2000);
+      setTimeout(() => { clearInterval(id); watch.disconnect(); done({ lit, draws: times.size, animating: el.animating, writes }); }, 2000);
     });`);
   assert.ok(seen.animating, 'the figure drifted throughout');
   assert.ok(seen.draws >= 3 && seen.draws <= 12, `the histograms drawn ${seen.draws} times in 2 s`);
+  // A screen reader reads a live region's every change: the drifting numbers are the titles'.
+  assert.equal(seen.writes, 0, 'the status was rewritten while the cells drifted');
   for (const lit of seen.lit) assert.ok(lit.every((n) => n > 200), `lit pixels of the histograms: ${lit}`);
   assert.deepEqual(problems, []);
   await context.close();
