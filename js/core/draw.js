@@ -144,15 +144,19 @@ export function inset(c, d, out = []) {
  */
 export function legend(ctx, entries, x, y, width, size = 12) {
   ctx.font = `${size}px system-ui, sans-serif`;
-  const line = size + 8, rows = [[]];
+  const line = size + 8, rows = [[]], room = width - 30, wd = (t) => ctx.measureText(t).width;
   let used = 0;
-  for (const e of entries) {
-    const w = 18 + ctx.measureText(e[1]).width + 12;
-    if (used + w > width && rows.at(-1).length) { rows.push([]); used = 0; }
-    rows.at(-1).push([e, used]);
-    used += w;
+  for (const [colour, text, mark] of entries) {
+    // An entry wider than the legend is broken at spaces into lines of its own, the first with
+    // its mark (on a phone a long entry ran off the figure's edge).
+    const lines = [];
+    for (const word of text.split(' ')) lines.length && wd(`${lines.at(-1)} ${word}`) <= room ? (lines[lines.length - 1] += ` ${word}`) : lines.push(word);
+    const w = 30 + wd(lines[0]);
+    if ((lines[1] || used + w > width) && rows.at(-1).length) { rows.push([]); used = 0; }
+    lines.forEach((t, k) => { if (k) rows.push([]); rows.at(-1).push([[colour, t, k ? 'none' : mark], used]); });
+    used = lines[1] ? width : used + w;
   }
-  const h = rows.length * line + 4, wide = Math.min(width, Math.max(...rows.map((r) => { const [e, at] = r.at(-1); return at + 30 + ctx.measureText(e[1]).width; })));
+  const h = rows.length * line + 4, wide = Math.min(width, Math.max(...rows.map((r) => { const [e, at] = r.at(-1); return at + 30 + wd(e[1]); })));
   ctx.fillStyle = 'rgba(13, 17, 23, 0.82)';
   ctx.fillRect(x, y, wide, h);
   rows.forEach((row, k) => {
@@ -165,7 +169,7 @@ export function legend(ctx, entries, x, y, width, size = 12) {
       if (mark === 'dot') { ctx.arc(mx, cy, 4, 0, Math.PI * 2); ctx.fill(); }
       else if (mark === 'ring') { ctx.arc(mx, cy, 5, 0, Math.PI * 2); ctx.stroke(); }
       else if (mark === 'line') { ctx.moveTo(mx - 7, cy); ctx.lineTo(mx + 7, cy); ctx.stroke(); }
-      else { ctx.strokeRect(mx - 5, cy - 5, 10, 10); }
+      else if (mark === 'box') { ctx.strokeRect(mx - 5, cy - 5, 10, 10); }
       ctx.lineWidth = 1;
       label(ctx, text, mx + 12, cy + size / 2 - 2, INK, 'left', size);
     }
@@ -198,8 +202,11 @@ export function axes(ctx, { x, y, w, h, xTicks, yTicks, X, Y, xTitle, yTitle, xF
   for (const v of xTicks) label(ctx, xFmt(v), X(v), y + h + 16, colour, 'center', 11);
   for (const v of yTicks) label(ctx, yFmt(v), x - 6, Y(v) + 4, colour, 'right', 11);
   label(ctx, xTitle, x + w, y + h + 30, colour, 'right', 11);
+  // The y title just left of the widest tick label, and never nearer the figure's left edge
+  // than its own height (at a fixed 40 px left of the axis the canvas's edge cut it on a phone).
+  const widest = Math.max(0, ...yTicks.map((v) => ctx.measureText(yFmt(v)).width));
   ctx.save();
-  ctx.translate(x - 40, y + h / 2);
+  ctx.translate(Math.max(10, x - 13 - widest), y + h / 2);
   ctx.rotate(-Math.PI / 2);
   label(ctx, yTitle, 0, 0, colour, 'center', 11);
   ctx.restore();

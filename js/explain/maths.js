@@ -45,15 +45,9 @@ export class Periodogram {
   add(xy, from, to) {
     const { F, re, im } = this, [cx, sx, cy, sy] = this.trig;
     for (let i = from; i < to; i++) {
-      // exp(-2πi f x) for every f from one cos and sin by repeated rotation (two trig calls a
-      // coordinate, not 2F + 1; the error after F turns is a few ulps).
       const ax = -2 * Math.PI * xy[2 * i], ay = -2 * Math.PI * xy[2 * i + 1];
-      const c1 = Math.cos(ax), s1 = Math.sin(ax), d1 = Math.cos(ay), e1 = Math.sin(ay);
-      for (let f = 0, c = 1, s = 0, d = 1, e = 0, t; f <= F; f++) {
-        cx[F + f] = cx[F - f] = c; sx[F + f] = s; sx[F - f] = -s; cy[f] = d; sy[f] = e;
-        t = c * c1 - s * s1; s = c * s1 + s * c1; c = t;
-        t = d * d1 - e * e1; e = d * e1 + e * d1; d = t;
-      }
+      for (let f = -F; f <= F; f++) { cx[f + F] = Math.cos(ax * f); sx[f + F] = Math.sin(ax * f); }
+      for (let f = 0; f <= F; f++) { cy[f] = Math.cos(ay * f); sy[f] = Math.sin(ay * f); }
       for (let fy = 0; fy <= F; fy++) {
         const c = cy[fy], s = sy[fy], row = fy * (2 * F + 1);
         for (let fx = 0; fx <= 2 * F; fx++) {

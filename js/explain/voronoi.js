@@ -97,7 +97,9 @@ export class Voronoi extends CanvasElement {
     this.clear();
     for (const p of this.panels) this.#panel(p, false);
     this.#labels(false);
-    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${(100 * this.panels[0].spread).toFixed(0)}% of the mean for random points, ${(100 * this.panels[1].spread).toFixed(0)}% for Poisson-disc points.`);
+    // To the nearest 5 %: the drift moves the titles' exact figures a few points either way.
+    const about = (p) => `about ${5 * Math.round(20 * p.spread)}%`;
+    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${about(this.panels[0])} of the mean for random points, ${about(this.panels[1])} for Poisson-disc points.`);
   }
   /**
    * One panel: its cells, points and title; over its own column cleared first, down to 4 px

@@ -112,15 +112,36 @@ test('legend: wraps its entries within the width, one mark and one label each', 
   assert.deepEqual(texts, [...entries, ...entries].map((e) => e[1]));
 });
 
-test('axes: a tick and a label per value, at the mapped positions, and both titles', () => {
+test('legend: an entry wider than the legend breaks at spaces into lines that fit, its mark on the first (was: it ran off a phone-width figure)', () => {
   const ctx = fakeContext();
-  ctx.save = ctx.restore = ctx.translate = ctx.rotate = () => {};
+  ctx.measureText = (s) => ({ width: 7 * s.length });
+  const text = 'Poisson disc: a hole, then a peak just below 1/r';
+  legend(ctx, [['#fff', 'random', 'line'], ['#0ff', text, 'line']], 0, 0, 150, 12);
+  const lines = ctx.calls.filter(([k]) => k === 'fillText').map(([, t]) => t);
+  assert.equal(lines[0], 'random');
+  assert.ok(lines.length > 2, `broken into lines: ${JSON.stringify(lines)}`);
+  assert.equal(lines.slice(1).join(' '), text, 'every word kept, in order');
+  for (const t of lines) assert.ok(7 * t.length <= 150 - 30, `"${t}" fits`);
+  // Two marks (two strokes of a line mark), not one a line of text.
+  assert.equal(ctx.calls.filter(([k]) => k === 'stroke').length, 2);
+});
+
+test('axes: a tick and a label per value, at the mapped positions, and both titles; the y title just left of the widest tick label (was: cut by the canvas edge)', () => {
+  const ctx = fakeContext();
+  const moved = [];
+  ctx.save = ctx.restore = ctx.rotate = () => {};
+  ctx.translate = (x, y) => moved.push([x, y]);
+  ctx.measureText = (s) => ({ width: 6 * s.length });
   const X = (v) => 10 + v * 100, Y = (v) => 200 - v * 100;
   axes(ctx, { x: 10, y: 100, w: 200, h: 100, xTicks: [0, 1, 2], yTicks: [0, 0.5, 1], X, Y, xTitle: 'darts', yTitle: 'share', yFmt: (v) => `${100 * v}%` });
   const texts = ctx.calls.filter(([k]) => k === 'fillText');
   assert.deepEqual(texts.map(([, t]) => t), ['0', '1', '2', '0%', '50%', '100%', 'darts', 'share']);
   assert.deepEqual(texts.slice(0, 3).map(([, , x]) => x), [10, 110, 210]);
   assert.deepEqual(texts.slice(3, 6).map(([, , , y]) => y), [204, 154, 104]);
+  // At x = 10 there is no room left of the labels: the title keeps 10 px from the edge. At
+  // x = 60, just left of "100%", the widest label (24 wide here), right-aligned 6 left of the axis.
+  axes(ctx, { x: 60, y: 100, w: 200, h: 100, xTicks: [0], yTicks: [0, 0.5, 1], X, Y, xTitle: 'darts', yTitle: 'share', yFmt: (v) => `${100 * v}%` });
+  assert.deepEqual(moved, [[10, 150], [60 - 13 - 24, 150]]);
 });
 
 test('drawGrid with a cell under a pixel draws nothing and returns (was: a cell of 0 looped forever and crashed the tab)', () => {
