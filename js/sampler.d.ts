@@ -77,7 +77,7 @@ export enum StepKind {
   Accepted = 1,
   /** An active point retired; its index is `lastIndex`. */
   Retired = 2,
-  /** With `radii`: the gap sweep looked at part of the grid and found no gap yet; keep stepping. */
+  /** With `radii` or `maximal`: a step of the gap pass found no gap yet; keep stepping. */
   Swept = 3,
 }
 

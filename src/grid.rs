@@ -84,6 +84,11 @@ impl core::fmt::Debug for Near {
 }
 
 impl Near {
+    /// The gathered points: `(x, y)` from the gathering point in cell units, and the index.
+    pub(crate) fn points(&self) -> impl Iterator<Item = (f32, f32, u32)> + '_ {
+        (0..self.len).map(|k| (self.xs[k], self.ys[k], self.ids[k]))
+    }
+
     pub(crate) fn new() -> Near {
         Near {
             xs: [0.0; NEAR_CAP],
@@ -227,66 +232,6 @@ impl Grid {
         let i = ((x * self.inv_cell) as usize).min(self.cols - 1);
         let j = ((y * self.inv_cell) as usize).min(self.rows - 1);
         (i, j)
-    }
-
-    /// Whether cell `(i, j)` holds a point.
-    pub(crate) fn occupied(&self, i: usize, j: usize) -> bool {
-        self.cells[self.slot(i, j)] != EMPTY
-    }
-
-    /// Whether one point in the 3×3 block around cell `(i, j)` holds the whole cell in its disc
-    /// (the cell's farthest corner within `r`, a margin inside against the `f32` offsets): no
-    /// spot in the cell is free. Reads only the block's cells and offsets (src/maximal.rs's fast
-    /// path: it settles about a third of the empty cells classic Bridson leaves). A disc that
-    /// holds the cell has its centre within 0.32 cells of it (the cell's diagonal is `r`), so
-    /// the block is enough.
-    pub(crate) fn cell_covered(&self, i: usize, j: usize) -> bool {
-        // The padding (PAD ≥ 1) holds EMPTY cells, so the block needs no clamping.
-        let base = self.slot(i, j) - self.stride - 1;
-        for dj in 0..3 {
-            for di in 0..3 {
-                let s = base + dj * self.stride + di;
-                if self.cells[s] == EMPTY {
-                    continue;
-                }
-                // The point in cell units from cell (i, j)'s corner.
-                let px = (di as f32 - 1.0) + self.lx[s];
-                let py = (dj as f32 - 1.0) + self.ly[s];
-                let fx = px.abs().max((1.0 - px).abs());
-                let fy = py.abs().max((1.0 - py).abs());
-                // (r / cell)² = 2.
-                if fx * fx + fy * fy < 2.0 * (1.0 - 1e-5) {
-                    return true;
-                }
-            }
-        }
-        false
-    }
-
-    /// The points within `reach` cells (at most `PAD`) of cell `(i, j)`, into `out` as
-    /// `(x, y, index)` with `x`, `y` from the cells' `f32` offsets: within `1e-7` cells of
-    /// the true positions, read from the grid's own rows (no lookups all over `positions`,
-    /// which is what made src/maximal.rs's pass slow).
-    pub(crate) fn near_approx(
-        &self,
-        i: usize,
-        j: usize,
-        reach: usize,
-        out: &mut Vec<(f64, f64, u32)>,
-    ) {
-        let reach = reach.min(PAD);
-        let base = self.slot(i, j) - reach * self.stride - reach;
-        for dj in 0..=2 * reach {
-            for di in 0..=2 * reach {
-                let s = base + dj * self.stride + di;
-                let p = self.cells[s];
-                if p != EMPTY {
-                    let x = ((i + di) as f64 - reach as f64 + f64::from(self.lx[s])) * self.cell;
-                    let y = ((j + dj) as f64 - reach as f64 + f64::from(self.ly[s])) * self.cell;
-                    out.push((x, y, p));
-                }
-            }
-        }
     }
 
     /// Index of cell `(i, j)` (in the grid) in the padded arrays.

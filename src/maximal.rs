@@ -2,290 +2,234 @@
 //! `r` of a sample (no gap where another point would fit).
 //!
 //! Bridson stops when every active point has failed `k` times; at k = 30 that leaves about
-//! 0.13 % of the area uncovered, in small holes. The pass goes over the grid cell by cell. A
-//! cell that holds a point is covered (its diagonal is `r`). An empty one is split, quadtree
-//! fashion, into squares, each one settled in one of three ways:
+//! 0.13 % of the area uncovered, in small holes. The pass finds them from the points, not from
+//! the grid's cells. If some spot of the domain were farther than `r` from every point, the
+//! boundary of the uncovered part would have a vertex: where two circles of radius `r` cross,
+//! where a circle crosses the domain's edge, or a corner of the domain. Each of those is tried:
 //!
 //! ```text
-//!   +-------+-------+   covered: one disc of radius r holds the whole square (its
-//!   |  c    |  c    |            farthest corner within r of a point): nothing fits there
-//!   +---+---+-------+   free:    the square's centre is at least r + (half its diagonal)
-//!   | c | f |  c    |            from every point: the whole square is a gap; a seed goes
-//!   +---+---+-------+            at its centre
-//!   |       |  ...  |   else:    split in four, down to 2^-6 of a cell, where an exact
-//!   +-------+-------+            test settles it (`vertex_gap`)
+//!        \  free  /       circles p and q cross at v; if no third disc holds v, the
+//!         \   ↑  /        spot just off v along the chord's perpendicular (away from
+//!      p   \  v /   q     the chord's midpoint) is outside both, and a seed goes there
+//!           \  /
+//!    edge ---x----x---    a circle crossing an edge: the spot off it into the domain
 //! ```
 //!
-//! The exact test is why the set is maximal and not nearly so: a gap thinner than any square
-//! (where three discs almost meet, or a disc almost reaches an edge) still has a vertex of the
-//! arrangement of circles and edges on its border, and a spot just off that vertex is tried
-//! (moved at least 1e-11 r, so "maximal" is to within rounding: the proof allows 1e-9 r).
-//! Before any of it, an empty cell that one disc holds whole is settled from the 3×3 block of
-//! cells around it: about a third of them after classic Bridson at k = 30.
+//! So the pass visits each point `p` once, in index order, and tries the vertices that belong to
+//! it: the crossings of its circle with each earlier point's within `2r` (each pair once), and
+//! with the domain's edges; then, once every point is visited, the four corners. A vertex inside
+//! a third disc by more than the largest nudge is settled at once (most are); any other is tried
+//! as a seed at each of [`NUDGES`] off it, through the sampler's own exact test (`add_point`),
+//! so "maximal" is to within rounding (a sliver thinner than 1e-11 r may stay; the proof allows
+//! 1e-9 r). Points only ever add cover, so a vertex settled stays settled; a seed (group 0, no
+//! parent, like the automatic first one) becomes active, Bridson grows from it, and its points are
+//! visited in turn. Every point's vertices are tried once: the pass costs about what a point's
+//! neighbours cost to read, about 10 of them.
 //!
-//! A seed (group 0, no parent, like the automatic first one) becomes active and Bridson grows
-//! from it; the pass then goes on from the next cell. Squares are clipped to the domain, so its
-//! edges are covered too. The pass is part of the step: `Step::Swept` while a step's 4096 cells
-//! held no gap, `Step::Done` once the whole grid is settled. tests/maximal.rs proves the result
-//! another way: every Delaunay triangle's circumradius is at most `r`, and every point of the
-//! domain's border is within `r` of a sample.
+//! The pass is part of the step: `Step::Swept` while a step's [`POINTS_A_STEP`] points gave no
+//! gap, `Step::Done` once every point and the corners are settled. tests/maximal.rs proves the
+//! result another way: every Delaunay triangle's circumradius is at most `r`, and every point
+//! of the domain's border is within `r` of a sample.
 
+use crate::grid::Near;
 use crate::math;
-use crate::sampler::{NO_PARENT, Sampler, Step};
-use alloc::vec::Vec;
+use crate::sampler::{NO_PARENT, Point, Sampler, Step};
 
-/// Quadtree depth below a cell before the exact test: squares down to 2⁻⁶ of its side.
-const DEPTH: u32 = 6;
-/// The most cells one step's pass looks at.
-const CELLS_A_STEP: usize = 4096;
-/// How far (× r) a vertex of the arrangement is moved into the free side to be tried: the
-/// first distance whose spot is free wins, so a gap far thinner than the largest is found.
+/// The most points one step's pass visits.
+const POINTS_A_STEP: usize = 1024;
+/// How far (× r) a vertex is moved into the free side to be tried: the first distance whose spot
+/// is free wins, so a gap far thinner than the largest is found.
 const NUDGES: [f64; 3] = [1e-5, 1e-8, 1e-11];
 
-/// The pass's state: the next cell, and the points near the cell being settled (scratch).
+/// How far (× r) a point placed from the gather's `f32` offsets can be from its true position:
+/// a few `f32` ulps of offsets under 4 cells (about 1e-6 cells), with room to spare.
+const SLOP: f64 = 1e-6;
+
+/// Points r apart within 2r of a point number at most 24 (discs of radius r/2 in one of 2.5r):
+/// at most 48 crossings with their circles and 8 with the edges.
+const MOST_VERTICES: usize = 56;
+
+/// A vertex to try, from the point visited, and the way off it.
+type Vertex = ((f64, f64), (f64, f64));
+
+/// The pass's state: the next point to visit, and whether the corners are settled.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Gaps {
     next: usize,
-    near: Vec<Near>,
+    corners: bool,
 }
 
 impl Gaps {
-    /// Whether every cell is settled.
-    pub(crate) fn over(&self, cells: usize) -> bool {
-        self.next >= cells
+    /// Whether the pass is over for a set of `points` points.
+    pub(crate) fn over(&self, points: usize) -> bool {
+        self.next >= points && self.corners
     }
 
     pub(crate) fn clear(&mut self) {
         self.next = 0;
-        self.near.clear();
+        self.corners = false;
     }
 }
 
-/// A rectangle `[x0, x1) × [y0, y1)`.
-type Rect = (f64, f64, f64, f64);
-
-/// A point near the cell: `(x, y)` from the grid's `f32` offsets, within [`SLOP`] of the true
-/// position, and its index (for the true position, where it matters).
-type Near = (f64, f64, u32);
-
-/// How far (× r) a point read from the grid's offsets can be from the true one: 1e-7 cells
-/// (`Grid::near_approx`), with room to spare. The quadtree's verdicts keep this margin, so they
-/// hold for the true positions; the exact test reads the true ones.
-const SLOP: f64 = 1e-6;
-
-/// A spot in the rectangle at least `r` from every point of `near`, or `None` where the
-/// rectangle is covered. `near` is reordered (the set stays), which is how each level keeps
-/// only the discs that reach into its square, without a copy: they are moved to the front.
-fn gap(
-    near: &mut [Near],
-    positions: &[f64],
-    r: f64,
-    (x0, y0, x1, y1): Rect,
-    depth: u32,
-) -> Option<(f64, f64)> {
-    // Sure bounds for the true positions: a disc surely holds a square if its farthest corner
-    // is within r − slop, and surely misses it past r + slop.
-    let (inner, outer) = (r * (1.0 - SLOP), r * (1.0 + SLOP));
-    let (in2, out2) = (inner * inner, outer * outer);
-    let mut m = 0;
-    for k in 0..near.len() {
-        let (px, py, _) = near[k];
-        let dx = (x0 - px).max(px - x1).max(0.0);
-        let dy = (y0 - py).max(py - y1).max(0.0);
-        if dx * dx + dy * dy < out2 {
-            let fx = (px - x0).abs().max((px - x1).abs());
-            let fy = (py - y0).abs().max((py - y1).abs());
-            if fx * fx + fy * fy < in2 {
-                return None;
-            }
-            near.swap(k, m);
-            m += 1;
-        }
-    }
-    // The others are r or more from every spot of the rectangle.
-    let near = &mut near[..m];
-    let (mx, my) = ((x0 + x1) * 0.5, (y0 + y1) * 0.5);
-    let d2 = near
-        .iter()
-        .map(|&(px, py, _)| (px - mx) * (px - mx) + (py - my) * (py - my))
-        .fold(f64::INFINITY, f64::min);
-    let half = 0.5 * math::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));
-    // Free: the centre is so far from every point that the whole rectangle is.
-    if d2 >= (outer + half) * (outer + half) {
-        return Some((mx, my));
-    }
-    if depth == 0 {
-        // The true positions of the few discs left (at most the 25 of the 5×5 block).
-        let mut exact = [(0.0, 0.0); 25];
-        let n = near.len().min(exact.len());
-        for (e, &(_, _, p)) in exact.iter_mut().zip(near.iter()) {
-            *e = (positions[2 * p as usize], positions[2 * p as usize + 1]);
-        }
-        return vertex_gap(&exact[..n], r, (x0, y0, x1, y1));
-    }
-    let quarters = [
-        (x0, y0, mx, my),
-        (mx, y0, x1, my),
-        (x0, my, mx, y1),
-        (mx, my, x1, y1),
-    ];
-    quarters
-        .into_iter()
-        .find_map(|q| gap(near, positions, r, q, depth - 1))
-}
-
-/// The first spot free of every disc (and in the rectangle), moved from the vertex `v` along
-/// `u` (a unit vector) by each of [`NUDGES`] in turn. Out of line: one copy for every vertex.
-#[inline(never)]
-fn nudged(
-    near: &[(f64, f64)],
-    r: f64,
-    (x0, y0, x1, y1): Rect,
-    (vx, vy): (f64, f64),
-    (ux, uy): (f64, f64),
-) -> Option<(f64, f64)> {
-    let r2 = r * r;
-    NUDGES
-        .iter()
-        .map(|&e| (vx + e * r * ux, vy + e * r * uy))
-        .find(|&(x, y)| {
-            x >= x0
-                && x < x1
-                && y >= y0
-                && y < y1
-                && near
-                    .iter()
-                    .all(|&(px, py)| (px - x) * (px - x) + (py - y) * (py - y) >= r2)
-        })
-}
-
-/// The exact test, for a square the quadtree left undecided. The part of the rectangle outside
-/// every disc, if there is any, is bounded by arcs and edges, so its closure holds a vertex of
-/// the arrangement: a corner, a circle meeting an edge, or two circles meeting (one piece of
-/// boundary alone cannot close it). Each vertex in the rectangle is tried, moved a little into
-/// the side outside the circles and inside the rectangle through it:
-///
-/// ```text
-///        \  free  /       two circles meet at v: the free side is along the
-///         \   ↑  /        bisector of their outward normals, which is the
-///    disc  \  v /  disc   chord's perpendicular, away from its midpoint
-///           \  /
-/// ```
-fn vertex_gap(near: &[(f64, f64)], r: f64, rect: Rect) -> Option<(f64, f64)> {
-    let (x0, y0, x1, y1) = rect;
-    let r2 = r * r;
-    let try_at = |v: (f64, f64), u: (f64, f64)| nudged(near, r, rect, v, u);
-    let unit = |x: f64, y: f64| {
-        let n = math::sqrt(x * x + y * y);
-        if n > 0.0 { (x / n, y / n) } else { (0.0, 0.0) }
-    };
-    let h = core::f64::consts::FRAC_1_SQRT_2;
-    let corners = [
-        ((x0, y0), (h, h)),
-        ((x1, y0), (-h, h)),
-        ((x0, y1), (h, -h)),
-        ((x1, y1), (-h, -h)),
-    ];
-    if let Some(p) = corners.into_iter().find_map(|(v, u)| try_at(v, u)) {
-        return Some(p);
-    }
-    for &(px, py) in near {
-        // Where this circle meets each edge: the free side is its outward normal plus the
-        // edge's inward one.
-        for (horizontal, at, inward) in [
-            (true, y0, 1.0),
-            (true, y1, -1.0),
-            (false, x0, 1.0),
-            (false, x1, -1.0),
-        ] {
-            let off = if horizontal { at - py } else { at - px };
-            if off * off >= r2 {
-                continue;
-            }
-            let along = math::sqrt(r2 - off * off);
-            for sign in [-1.0, 1.0] {
-                let (vx, vy) = if horizontal {
-                    (px + sign * along, at)
-                } else {
-                    (at, py + sign * along)
-                };
-                let (nx, ny) = ((vx - px) / r, (vy - py) / r);
-                let u = if horizontal {
-                    unit(nx, ny + inward)
-                } else {
-                    unit(nx + inward, ny)
-                };
-                if let Some(p) = try_at((vx, vy), u) {
-                    return Some(p);
-                }
-            }
-        }
-    }
-    for (k, &(ax, ay)) in near.iter().enumerate() {
-        for &(bx, by) in &near[k + 1..] {
-            let (dx, dy) = (bx - ax, by - ay);
-            let d2 = dx * dx + dy * dy;
-            if d2 >= 4.0 * r2 || d2 == 0.0 {
-                continue;
-            }
-            let (mx, my) = ((ax + bx) * 0.5, (ay + by) * 0.5);
-            let half = math::sqrt((r2 - d2 * 0.25).max(0.0));
-            let (px, py) = unit(-dy, dx);
-            for sign in [-1.0, 1.0] {
-                let v = (mx + sign * half * px, my + sign * half * py);
-                if let Some(p) = try_at(v, (sign * px, sign * py)) {
-                    return Some(p);
-                }
-            }
-        }
-    }
-    None
+/// `(x, y)` scaled to length 1 (or zero).
+fn unit(x: f64, y: f64) -> (f64, f64) {
+    let n = math::sqrt(x * x + y * y);
+    if n > 0.0 { (x / n, y / n) } else { (0.0, 0.0) }
 }
 
 impl Sampler {
-    /// One step of the pass (module docs): a seed in the first gap found within the next 4096
-    /// cells, `Swept` when there was none, `Done` once every cell is settled.
+    /// One step of the pass (module docs): a seed in the first gap found among the next
+    /// [`POINTS_A_STEP`] points' vertices, then the corners; `Swept` when there was none yet,
+    /// `Done` once every point and the corners are settled.
     #[inline(never)]
     pub(crate) fn fill_gap(&mut self) -> Step {
-        let (cols, rows) = self.grid_size();
-        let cells = cols * rows;
-        let (c, r) = (self.cell_size(), self.radius());
-        let (w, h) = (self.width(), self.height());
-        let end = (self.gaps.next + CELLS_A_STEP).min(cells);
-        while self.gaps.next < end {
-            let k = self.gaps.next;
+        let end = self.gaps.next + POINTS_A_STEP;
+        while self.gaps.next < self.len() && self.gaps.next < end {
+            let i = self.gaps.next;
             self.gaps.next += 1;
-            let (i, j) = (k % cols, k / cols);
-            // An occupied cell is covered (its diagonal is r); so is an empty one that one disc
-            // holds whole, settled from the 3×3 block's offsets (about a third of them).
-            if self.grid_occupied(i, j) || self.grid_cell_covered(i, j) {
+            if let Some(p) = self.vertex_gap(i) {
+                // The seed holds that vertex, not necessarily the point's others: visited again.
+                self.gaps.next = i;
+                return Step::Accepted(p);
+            }
+        }
+        if self.gaps.next < self.len() {
+            return Step::Swept;
+        }
+        if !self.gaps.corners {
+            let (w, h) = (self.width(), self.height());
+            let h2 = core::f64::consts::FRAC_1_SQRT_2;
+            for (v, u) in [
+                ((0.0, 0.0), (h2, h2)),
+                ((w, 0.0), (-h2, h2)),
+                ((0.0, h), (h2, -h2)),
+                ((w, h), (-h2, -h2)),
+            ] {
+                if let Some(p) = self.seed_off(v, u) {
+                    // Its points are visited, then the corners again.
+                    return Step::Accepted(p);
+                }
+            }
+            self.gaps.corners = true;
+        }
+        Step::Done
+    }
+
+    /// A seed just off vertex `v` along `u` (a unit vector), at the first of [`NUDGES`] where
+    /// the sampler's exact test takes it (in the domain, `r` from every point).
+    fn seed_off(&mut self, (vx, vy): (f64, f64), (ux, uy): (f64, f64)) -> Option<Point> {
+        let r = self.radius();
+        NUDGES.iter().find_map(|&e| {
+            let index = self
+                .add_point(vx + e * r * ux, vy + e * r * uy, 0, NO_PARENT)
+                .ok()?;
+            self.point(index as usize)
+        })
+    }
+
+    /// The vertices that belong to point `i` (module docs): a seed in the first that is a gap.
+    fn vertex_gap(&mut self, i: usize) -> Option<Point> {
+        let (r, c) = (self.radius(), self.cell_size());
+        let (r2, (w, h)) = (r * r, (self.width(), self.height()));
+        let (px, py) = (self.positions()[2 * i], self.positions()[2 * i + 1]);
+        // Every point within 2r of p (a disc that holds a vertex on p's circle is that near),
+        // as offsets from p: the dense scheme's gather of the 7 × 7 cells around p's.
+        let mut near = Near::new();
+        self.gather(px, py, 4.0 * r2 * (1.0 + 4.0 * SLOP), &mut near);
+        let near = &near;
+        let offset = |(x, y, q): (f32, f32, u32)| (f64::from(x) * c, f64::from(y) * c, q);
+        // A vertex (from p) this deep in a disc has every nudge in it too, whatever the
+        // offsets' error (SLOP r a point, at most 21 SLOP r a crossing, see below): settled.
+        let deep = {
+            let d = r * (1.0 - 2.0 * NUDGES[0] - 25.0 * SLOP);
+            d * d
+        };
+        let held = |(vx, vy): (f64, f64)| {
+            near.points()
+                .map(offset)
+                .any(|(qx, qy, _)| (qx - vx) * (qx - vx) + (qy - vy) * (qy - vy) < deep)
+        };
+        // Vertices this near the domain are tried: a nudge may reach in, and the offsets' error.
+        let slack = (2.0 * NUDGES[0] + 25.0 * SLOP) * r;
+        let inside = |(x, y): (f64, f64)| {
+            x >= -slack - px && x <= w + slack - px && y >= -slack - py && y <= h + slack - py
+        };
+        // Where the circles of p and of q (at `(qx, qy)` from p, d² away) cross: both
+        // crossings, each with the way off it that leaves both discs.
+        let cross = |(qx, qy): (f64, f64), d2: f64| {
+            let half = math::sqrt((r2 - d2 * 0.25).max(0.0));
+            let (nx, ny) = unit(-qy, qx);
+            [-1.0, 1.0].map(|s| {
+                (
+                    (qx * 0.5 + s * half * nx, qy * 0.5 + s * half * ny),
+                    (s * nx, s * ny),
+                )
+            })
+        };
+        let mut tries: [Vertex; MOST_VERTICES] = [((0.0, 0.0), (0.0, 0.0)); MOST_VERTICES];
+        let mut n = 0;
+        // Where p's circle crosses each earlier point's within 2r. Screened from q's offset where
+        // the crossing is not shallow (its error is then at most about 21 SLOP r: the half-chord
+        // is at least r/20); the rest, and every one to try, from q's true position.
+        for (qx, qy, q) in near.points().map(offset) {
+            let d2 = qx * qx + qy * qy;
+            if q as usize > i || d2 >= 4.0 * r2 * (1.0 + 4.0 * SLOP) {
                 continue;
             }
-            // The cell, clipped to the domain.
-            let (x0, y0) = (i as f64 * c, j as f64 * c);
-            let (x1, y1) = ((x0 + c).min(w), (y0 + c).min(h));
-            if x0 >= w || y0 >= h {
+            let shallow = r2 - d2 * 0.25 < r2 / 400.0;
+            if !shallow
+                && cross((qx, qy), d2)
+                    .iter()
+                    .all(|&(v, _)| !inside(v) || held(v))
+            {
                 continue;
             }
-            // Every point that can reach into it: within r (√2 cells) of the cell, so in the
-            // 5×5 block; the others are farther than r from all of it.
-            let mut near = core::mem::take(&mut self.gaps.near);
-            near.clear();
-            self.grid_near_approx(i, j, 2, &mut near);
-            let found = gap(&mut near, self.positions(), r, (x0, y0, x1, y1), DEPTH);
-            self.gaps.near = near;
-            if let Some((x, y)) = found {
-                // Inside the domain by construction (the centre of a clipped rectangle), and at
-                // least r from every point that could be near.
-                if let Ok(index) = self.add_point(x, y, 0, NO_PARENT) {
-                    return Step::Accepted(self.point(index as usize).expect("just added"));
+            let t = (
+                self.positions()[2 * q as usize] - px,
+                self.positions()[2 * q as usize + 1] - py,
+            );
+            let d2 = t.0 * t.0 + t.1 * t.1;
+            if d2 >= 4.0 * r2 {
+                continue;
+            }
+            for (v, u) in cross(t, d2) {
+                if inside(v) && !held(v) {
+                    tries[n] = (v, u);
+                    n += 1;
                 }
             }
         }
-        if self.gaps.over(cells) {
-            Step::Done
-        } else {
-            Step::Swept
+        // Where p's circle crosses the domain's edges: off the crossing, along the circle's
+        // outward normal plus the edge's inward one.
+        for (horizontal, at, inward) in [
+            (true, -py, 1.0),
+            (true, h - py, -1.0),
+            (false, -px, 1.0),
+            (false, w - px, -1.0),
+        ] {
+            if at * at >= r2 {
+                continue;
+            }
+            let along = math::sqrt(r2 - at * at);
+            for sign in [-1.0, 1.0] {
+                let v = if horizontal {
+                    (sign * along, at)
+                } else {
+                    (at, sign * along)
+                };
+                let u = if horizontal {
+                    unit(v.0 / r, v.1 / r + inward)
+                } else {
+                    unit(v.0 / r + inward, v.1 / r)
+                };
+                if inside(v) && !held(v) {
+                    tries[n] = (v, u);
+                    n += 1;
+                }
+            }
         }
+        tries[..n]
+            .iter()
+            .find_map(|&((vx, vy), u)| self.seed_off((px + vx, py + vy), u))
     }
 }

@@ -790,7 +790,7 @@ impl Sampler {
         self.frontier.active().is_empty()
             && !self.positions.is_empty()
             // With the gap-filling pass, once it has settled every cell.
-            && (!self.gap_pass() || self.gaps.over(self.grid.cols() * self.grid.rows()))
+            && (!self.gap_pass() || self.gaps.over(self.len()))
     }
 
     /// Whether the set is made maximal ([`Options::maximal`]): the gap-filling pass runs once
@@ -800,25 +800,10 @@ impl Sampler {
         self.maximal
     }
 
-    pub(crate) fn grid_occupied(&self, i: usize, j: usize) -> bool {
-        self.grid.occupied(i, j)
-    }
-
-    /// Whether one point holds all of empty cell `(i, j)` in its disc (a fast, sure test).
-    pub(crate) fn grid_cell_covered(&self, i: usize, j: usize) -> bool {
-        self.grid.cell_covered(i, j)
-    }
-
-    /// The points within `reach` cells of cell `(i, j)`, into `out`, placed from the grid's
-    /// `f32` offsets (within `1e-7` cells; see `Grid::near_approx`), with their indices.
-    pub(crate) fn grid_near_approx(
-        &self,
-        i: usize,
-        j: usize,
-        reach: usize,
-        out: &mut Vec<(f64, f64, u32)>,
-    ) {
-        self.grid.near_approx(i, j, reach, out);
+    /// The points within `sqrt(max_d2)` of `(x, y)` but the one at it, into `near` (the dense
+    /// scheme's gather: `f32` offsets from `(x, y)` in cells).
+    pub(crate) fn gather(&self, x: f64, y: f64, max_d2: f64, near: &mut crate::grid::Near) {
+        self.grid.gather7(x, y, max_d2, near);
     }
 
     /// Steps that accepted or retired since construction or [`reset`](Sampler::reset).

@@ -130,7 +130,7 @@ fn plain_bridson_leaves_gaps_that_the_proof_finds() {
 
 #[test]
 fn the_pass_is_part_of_the_step_and_seeds_in_group_zero() {
-    // 600² at r = 3: 80 k cells, so some steps of the pass find no gap in their 4096 cells.
+    // 600² at r = 3: about 28 k points, so the pass takes many steps (1024 points a step).
     let mut s = Options::new(600.0, 600.0, 3.0)
         .seed(8)
         .maximal(true)
@@ -150,7 +150,7 @@ fn the_pass_is_part_of_the_step_and_seeds_in_group_zero() {
             _ => {}
         }
     }
-    // (At k = 30 a gap turns up every few dozen cells, so a step of the pass seldom comes back
+    // (At k = 30 a gap turns up every few dozen points, so a step of the pass seldom comes back
     // empty-handed: `Swept` is for steps that do.)
     assert!(s.is_done() && roots > 100, "roots {roots}, swept {swept}");
     validate(&s);
@@ -175,7 +175,8 @@ fn maximal_with_wrap_is_an_error() {
 
 /// Regression (found by the proptest above): a dense set on 156.8 × 179.8 at r = 2.27 left a
 /// sliver 1e-5 wide at the right border, finer than the quadtree's smallest square (2⁻¹⁶ of a
-/// cell then); the exact vertex test at the quadtree's leaves finds it.
+/// cell then; the pass had a quadtree until session 9). The vertex pass finds it at the
+/// crossing of a circle with that border.
 #[test]
 fn a_border_sliver_thinner_than_the_quadtree_is_filled() {
     let (w, h, r) = (156.78568493886286, 179.83323329058646, 2.267649070547553);
@@ -206,4 +207,44 @@ fn one_point_that_covers_the_domain_is_maximal() {
     assert_eq!(not_maximal(s.positions(), 10.0, 10.0, 19.4), None);
     // And one that does not cover it is caught on the border.
     assert!(not_maximal(&[1.0, 1.0], 10.0, 10.0, 5.0).is_some());
+}
+
+/// Holes that only one kind of vertex shows (src/maximal.rs): in a strip 2 high, discs that cross
+/// both edges but not each other leave holes whose every vertex is a circle meeting an edge;
+/// around a lone disc in the middle of a square, the uncovered part's only vertices are the
+/// corners. (Planted bugs that skip either kind pass the random configurations above.)
+#[test]
+fn holes_bounded_by_edges_alone_and_by_corners_alone_are_filled() {
+    for seed in 0..20 {
+        let mut s = Options::new(200.0, 2.0, 5.0)
+            .tries(1)
+            .seed(seed)
+            .maximal(true)
+            .build()
+            .unwrap();
+        for x in [10.0, 40.0, 70.0, 130.0] {
+            s.add_seed(x, 1.0, 0).unwrap();
+        }
+        s.fill();
+        validate(&s);
+        assert_eq!(
+            not_maximal(s.positions(), 200.0, 2.0, 5.0),
+            None,
+            "strip, seed {seed}"
+        );
+        let mut c = Options::new(100.0, 100.0, 45.0)
+            .tries(1)
+            .seed(seed)
+            .maximal(true)
+            .build()
+            .unwrap();
+        c.add_seed(50.0, 50.0, 0).unwrap();
+        c.fill();
+        validate(&c);
+        assert_eq!(
+            not_maximal(c.positions(), 100.0, 100.0, 45.0),
+            None,
+            "lone disc, seed {seed}"
+        );
+    }
 }

@@ -14,9 +14,8 @@ const rows = [
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
   // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
   // 27 KB since session 6: the sampler's JS grew by the radii option's wiring and the one-instance
-  // init() fix (0.3 KB), the Voronoi by inset(). 27.25 KB since session 9: legends that wrap a
-  // long entry and y titles placed by their tick labels, so neither is cut off on a phone.
-  ['poisson-tree/explain', ['explain.js', 'index.js'], 27904, 'the eight figures, with the sampler'],
+  // init() fix (0.3 KB), the Voronoi by inset().
+  ['poisson-tree/explain', ['explain.js', 'index.js'], 27648, 'the eight figures, with the sampler'],
   // The stipple element and the entry above: 30 KB since the latter took maximal sets (was 27).
   ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 30720, '<pt-stipple>, with the variable sampler'],
 ];

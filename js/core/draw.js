@@ -153,7 +153,7 @@ export function legend(ctx, entries, x, y, width, size = 12) {
     for (const word of text.split(' ')) lines.length && wd(`${lines.at(-1)} ${word}`) <= room ? (lines[lines.length - 1] += ` ${word}`) : lines.push(word);
     const w = 30 + wd(lines[0]);
     if ((lines[1] || used + w > width) && rows.at(-1).length) { rows.push([]); used = 0; }
-    lines.forEach((t, k) => { if (k) rows.push([]); rows.at(-1).push([[colour, t, k ? 'none' : mark], used]); });
+    lines.forEach((t, k) => { if (k) rows.push([]); rows.at(-1).push([[colour, t, k ? 0 : mark], used]); });
     used = lines[1] ? width : used + w;
   }
   const h = rows.length * line + 4, wide = Math.min(width, Math.max(...rows.map((r) => { const [e, at] = r.at(-1); return at + 30 + wd(e[1]); })));
@@ -204,7 +204,7 @@ export function axes(ctx, { x, y, w, h, xTicks, yTicks, X, Y, xTitle, yTitle, xF
   label(ctx, xTitle, x + w, y + h + 30, colour, 'right', 11);
   // The y title just left of the widest tick label, and never nearer the figure's left edge
   // than its own height (at a fixed 40 px left of the axis the canvas's edge cut it on a phone).
-  const widest = Math.max(0, ...yTicks.map((v) => ctx.measureText(yFmt(v)).width));
+  const widest = Math.max(...yTicks.map((v) => ctx.measureText(yFmt(v)).width));
   ctx.save();
   ctx.translate(Math.max(10, x - 13 - widest), y + h / 2);
   ctx.rotate(-Math.PI / 2);

@@ -63,16 +63,15 @@ export class Voronoi extends CanvasElement {
     // One panel a frame, in turn: each drifts and is redrawn 30 times a second (the drift is
     // slow), so a frame computes and rasters half the figure (bench/figures.mjs: the whole
     // figure a frame cost the main thread 9 to 11 ms, mostly Chromium rastering its paths).
-    const now = performance.now();
-    if (now - this.labelled >= LABELS_MS) return this.#labels(true, now);
+    if (performance.now() - this.labelled >= LABELS_MS) return this.#labels(true);
     const p = this.panels[this.#turn];
     this.#turn = 1 - this.#turn;
     this.#move(p);
     this.#panel(p, true);
   }
   /** Both histograms (over their own area, cleared first when `clear`). */
-  #labels(clear, now = performance.now()) {
-    this.labelled = now;
+  #labels(clear) {
+    this.labelled = performance.now();
     for (const p of this.panels) {
       if (clear) {
         // Under the panel's cells, from 4 px below them (above the top tick's number).
@@ -98,8 +97,8 @@ export class Voronoi extends CanvasElement {
     for (const p of this.panels) this.#panel(p, false);
     this.#labels(false);
     // To the nearest 5 %: the drift moves the titles' exact figures a few points either way.
-    const about = (p) => `about ${5 * Math.round(20 * p.spread)}%`;
-    this.say(`${this.panels[0].n} points a panel. Cell areas vary by ${about(this.panels[0])} of the mean for random points, ${about(this.panels[1])} for Poisson-disc points.`);
+    const [a, b] = this.panels.map((p) => 5 * Math.round(20 * p.spread));
+    this.say(`${this.panels[0].n} points a panel. Cell areas vary by about ${a}% of the mean for random points, ${b}% for Poisson-disc points.`);
   }
   /**
    * One panel: its cells, points and title; over its own column cleared first, down to 4 px

@@ -359,7 +359,7 @@ pub const GOLDEN_VARIABLE_WRAP_HASH: u64 = 0x1c5c_af57_b4ec_a006;
 /// The maximal-set fixture: `(w, h, r, seed)`, filled with `maximal(true)`, k = 30; the hash of
 /// the classic set, then the dense one. Native and wasm must both give them.
 pub const GOLDEN_MAXIMAL: (f64, f64, f64, u64) = (310.0, 170.0, 3.3, 20261217);
-pub const GOLDEN_MAXIMAL_HASH: [u64; 2] = [0x53b6_867d_0d30_199c, 0x0ee1_a7fd_9247_b70d];
+pub const GOLDEN_MAXIMAL_HASH: [u64; 2] = [0x4387_9720_8a13_1d16, 0xd5c7_4d83_4c36_91fe];
 
 /// The fixture's raster: `(cols, rows, radii)`.
 pub fn golden_raster() -> (usize, usize, Vec<f32>) {
