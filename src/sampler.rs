@@ -789,7 +789,7 @@ impl Sampler {
     pub fn is_done(&self) -> bool {
         self.frontier.active().is_empty()
             && !self.positions.is_empty()
-            // With the gap-filling pass, once it has settled every cell.
+            // With the gap-filling pass, once it has visited every point and the corners.
             && (!self.gap_pass() || self.gaps.over(self.len()))
     }
 

@@ -202,8 +202,8 @@ export function axes(ctx, { x, y, w, h, xTicks, yTicks, X, Y, xTitle, yTitle, xF
   for (const v of xTicks) label(ctx, xFmt(v), X(v), y + h + 16, colour, 'center', 11);
   for (const v of yTicks) label(ctx, yFmt(v), x - 6, Y(v) + 4, colour, 'right', 11);
   label(ctx, xTitle, x + w, y + h + 30, colour, 'right', 11);
-  // The y title just left of the widest tick label, and never nearer the figure's left edge
-  // than its own height (at a fixed 40 px left of the axis the canvas's edge cut it on a phone).
+  // The y title just left of the widest tick label, and at least 10 px from the figure's left
+  // edge (at a fixed 40 px left of the axis the canvas's edge cut it on a phone).
   const widest = Math.max(...yTicks.map((v) => ctx.measureText(yFmt(v)).width));
   ctx.save();
   ctx.translate(Math.max(10, x - 13 - widest), y + h / 2);
