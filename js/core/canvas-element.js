@@ -21,7 +21,7 @@ import { Surface } from './surface.js';
 import { BG } from './theme.js';
 
 /** The least time between two writes of an animating figure's status (`say`), in ms. */
-export const SAY_MS = 500;
+const SAY_MS = 500;
 
 export class CanvasElement extends Base {
   ctx = null;

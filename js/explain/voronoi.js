@@ -36,7 +36,7 @@ export class Voronoi extends CanvasElement {
   #t = 0;
   /** The panel the next frame moves and redraws. */
   #turn = 0;
-  /** When the histograms and the status were last redrawn (performance.now()). */
+  /** When the histograms were last redrawn (performance.now()). */
   labelled = -Infinity;
   constructor() {
     super();
@@ -73,14 +73,19 @@ export class Voronoi extends CanvasElement {
   #labels(clear) {
     this.labelled = performance.now();
     for (const p of this.panels) {
-      if (clear) {
-        // Under the panel's cells, from 4 px below them (above the top tick's number).
-        const left = p.x0 ? p.x0 - 4 : 0;
-        this.ctx.fillStyle = BG;
-        this.ctx.fillRect(left, p.ph + 4, p.x0 ? this.size.w - left : p.pw + 4, this.size.h - p.ph - 4);
-      }
+      // Under the panel's cells, from 4 px below them (above the top tick's number).
+      if (clear) this.#clearColumn(p, p.ph + 4, this.size.h - p.ph - 4);
       this.#histogram(p);
     }
+  }
+  /**
+   * Clear panel `p`'s column, `height` from `top`: from the middle of the 8 px gap between the
+   * panels, so the other panel's pixels stay as they are.
+   */
+  #clearColumn(p, top, height) {
+    const left = p.x0 ? p.x0 - 4 : 0;
+    this.ctx.fillStyle = BG;
+    this.ctx.fillRect(left, top, p.x0 ? this.size.w - left : p.pw + 4, height);
   }
   /** Drift a panel's points to time #t and recompute its cells. */
   #move(p) {
@@ -106,12 +111,7 @@ export class Voronoi extends CanvasElement {
    */
   #panel(p, clear) {
     const ctx = this.ctx;
-    if (clear) {
-      // The column from the middle of the 8 px gap: the other panel's pixels stay as they are.
-      const left = p.x0 ? p.x0 - 4 : 0;
-      ctx.fillStyle = BG;
-      ctx.fillRect(left, 0, p.x0 ? this.size.w - left : p.pw + 4, p.ph + 4);
-    }
+    if (clear) this.#clearColumn(p, 0, p.ph + 4);
     const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
     p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
     // No clip: the cells are cut to the panel already (a clip here cost Chromium one long
