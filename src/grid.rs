@@ -33,6 +33,7 @@ use alloc::{vec, vec::Vec};
 
 #[cfg(test)]
 mod exactness;
+mod lanes;
 
 /// Marks an empty cell (and, in the parent array, "no parent").
 pub const EMPTY: u32 = u32::MAX;
@@ -58,9 +59,9 @@ pub const CELL_LIMIT: u64 = u32::MAX as u64 - 1;
 /// Empty cells around the grid: 3, the dense gather's reach, so no window needs clamping.
 const PAD: usize = 3;
 
-/// The most cells a [`Grid::gather7`] window holds (7 × 7), plus the one slot the branch-free
-/// append writes past the end.
-pub(crate) const NEAR_CAP: usize = 7 * 7 + 1;
+/// The most points a [`Grid::gather7`] window gives (its 7 × 7 cells but the centre), and room
+/// for the `FAR` padding after them that the four-lane tests read.
+pub(crate) const NEAR_CAP: usize = 7 * 7 - 1 + 3;
 
 /// Relative margin of the f32 test: `f32` distances in cell units are good to ~2e-6 relative,
 /// so below `(r/cell)²·(1 − 1e-5)` a pair is surely closer than `r`, at or above
@@ -98,10 +99,32 @@ impl Near {
         }
     }
 
+    /// Whether some gathered point is closer than `sqrt(d2)` to `(x, y)` (cell units, from the
+    /// gathering point), in `f32`.
+    #[inline]
+    pub(crate) fn holds(&self, (x, y): (f32, f32), d2: f32) -> bool {
+        (0..self.len)
+            .step_by(4)
+            .any(|b| self.four(b, (x, y), d2, d2).0 != 0)
+    }
+
+    /// [`lanes::four`] on the gathered points `b..b + 4` (`b` a multiple of 4 below `len`: the
+    /// gather left `FAR` in the slots after the last point up to a multiple of 4).
+    #[inline(always)]
+    fn four(&self, b: usize, c: (f32, f32), lo: f32, hi: f32) -> (u32, u32) {
+        assert!(b + 4 <= NEAR_CAP);
+        // SAFETY: asserted just above.
+        let (xs, ys) = unsafe {
+            (
+                &*(self.xs.as_ptr().add(b) as *const [f32; 4]),
+                &*(self.ys.as_ptr().add(b) as *const [f32; 4]),
+            )
+        };
+        lanes::four(xs, ys, c, lo, hi)
+    }
+
     /// Whether a gathered point is closer than `r` to the candidate at offset `(ox, oy)` from the
-    /// active point (`(x, y)` absolute). `hint` is the point that blocked the previous candidate:
-    /// the dense scheme walks round the circle, and one neighbour blocks an arc spanning several
-    /// candidates, so it is tried first. The answer is the same either way.
+    /// active point (`(x, y)` absolute).
     #[inline]
     pub(crate) fn blocked(
         &self,
@@ -109,24 +132,19 @@ impl Near {
         (ox, oy): (f64, f64),
         (x, y): (f64, f64),
         positions: &[f64],
-        hint: &mut usize,
     ) -> bool {
-        let (cx, cy) = ((ox * grid.inv_cell) as f32, (oy * grid.inv_cell) as f32);
-        let d2 = |i: usize| {
-            let (dx, dy) = (self.xs[i] - cx, self.ys[i] - cy);
-            dx * dx + dy * dy
-        };
-        if *hint < self.len && d2(*hint) < grid.lo {
-            return true;
-        }
+        let c = ((ox * grid.inv_cell) as f32, (oy * grid.inv_cell) as f32);
+        // Four at a time (grid/lanes.rs), in the gather's order. Trying first the point that
+        // blocked the previous candidate (one neighbour blocks an arc of the walk) paid while
+        // this was a scalar loop; with four lanes it cost more than it saved (wasm 0.93 → 0.85×
+        // the old time at k = 10 without it, and 120 B).
         let mut unsure = false;
-        for i in 0..self.len {
-            let d = d2(i);
-            if d < grid.lo {
-                *hint = i;
+        for b in (0..self.len).step_by(4) {
+            let (sure, maybe) = self.four(b, c, grid.lo, grid.hi);
+            if sure != 0 {
                 return true;
             }
-            unsure |= d < grid.hi;
+            unsure |= maybe != 0;
         }
         // The exact test over this list, not the grid's 5×5 block: the list is in cache, and
         // the grid's version measured 5 % slower for the dense scheme (same answers).
@@ -197,7 +215,7 @@ impl Grid {
         let side = |n: f64| usize::try_from(n as u64).ok()?.checked_add(2 * PAD);
         side(cols)
             .zip(side(rows))
-            .and_then(|(c, r)| c.checked_mul(r))
+            .and_then(|(c, r)| c.checked_mul(r)?.checked_add(1))
             .filter(|n| n.checked_mul(12).is_some())
             .ok_or(Error::OutOfMemory(usize::MAX))
     }
@@ -207,7 +225,8 @@ impl Grid {
         let (cell, cols, rows) = Grid::shape(width, height, radius, max_cells)?;
         let (cols, rows) = (cols as usize, rows as usize);
         let stride = cols + 2 * PAD;
-        let n = stride * (rows + 2 * PAD);
+        // One slot past the last row: gather7's eighth column there.
+        let n = stride * (rows + 2 * PAD) + 1;
         let rc2 = (radius / cell) * (radius / cell);
         Ok(Grid {
             cells: vec![EMPTY; n],
@@ -270,48 +289,57 @@ impl Grid {
     /// candidates then test only this list.
     #[inline]
     pub(crate) fn gather7(&self, x: f64, y: f64, max_d2: f64, near: &mut Near) {
-        const W: usize = 7;
+        // A row is read 8 cells wide, two 4-lane ops (grid/row.rs): the window's 7 and one past
+        // it, whose bit is dropped. That eighth may be the next row's padding, and the arrays
+        // have one slot more at the end for the last row's.
         let (i, j) = self.cell_of(x, y);
         let (px, py) = self.local(x, y, i, j);
         let max = (max_d2 * self.inv_cell * self.inv_cell * (1.0 + MARGIN)) as f32;
         let st = self.stride;
         // The window's top-left cell: 3 up and 3 left of (i, j), inside the padding.
         let origin = self.slot(i, j) - 3 * st - 3;
-        let centre = origin + 3 * st + 3;
         assert!(
-            origin + (W - 1) * st + W <= self.lx.len()
+            origin + 6 * st + 8 <= self.lx.len()
                 && self.ly.len() == self.lx.len()
                 && self.cells.len() == self.lx.len()
         );
-        let cols: [f32; W] = core::array::from_fn(|k| k as f32 - 3.0 - px);
+        let cols: [f32; 8] = core::array::from_fn(|k| k as f32 - 3.0 - px);
+        let (mut ox, mut oy) = ([0.0; 8], [0.0; 8]);
         let mut len = 0;
-        for row in 0..W {
+        for row in 0..7 {
             let from = origin + row * st;
             // SAFETY: asserted above: every row of the window is inside the arrays.
             let (rx, ry, ids) = unsafe {
                 (
-                    &*(self.lx.as_ptr().add(from) as *const [f32; W]),
-                    &*(self.ly.as_ptr().add(from) as *const [f32; W]),
-                    &*(self.cells.as_ptr().add(from) as *const [u32; W]),
+                    &*(self.lx.as_ptr().add(from) as *const [f32; 8]),
+                    &*(self.ly.as_ptr().add(from) as *const [f32; 8]),
+                    &*(self.cells.as_ptr().add(from) as *const [u32; 8]),
                 )
             };
-            let dyb = row as f32 - 3.0 - py;
-            // Two passes: the fixed-width distances vectorise; the append is branch-free.
-            let (mut keep, mut ox, mut oy) = ([false; W], [0.0; W], [0.0; W]);
-            for k in 0..W {
-                (ox[k], oy[k]) = (rx[k] + cols[k], ry[k] + dyb);
-                keep[k] = ox[k] * ox[k] + oy[k] * oy[k] < max && from + k != centre;
+            let dy = row as f32 - 3.0 - py;
+            let mut keep = lanes::row((rx, ry), &cols, dy, max, (&mut ox, &mut oy)) & 0x7f;
+            if row == 3 {
+                // The centre cell: the point at (x, y) itself.
+                keep &= !(1 << 3);
             }
-            for k in 0..W {
-                // Always write, advance only when kept.
-                // SAFETY: at most 48 cells are kept before the last write, and NEAR_CAP = 50.
+            // About 3 of a row's cells are kept: a loop over the set bits costs less than
+            // writing all seven (measured, and the branch is cheap at these counts).
+            while keep != 0 {
+                let k = keep.trailing_zeros() as usize;
+                keep &= keep - 1;
+                // SAFETY: k < 7, and at most 48 cells are kept (NEAR_CAP).
                 unsafe {
-                    *near.xs.get_unchecked_mut(len) = ox[k];
-                    *near.ys.get_unchecked_mut(len) = oy[k];
-                    *near.ids.get_unchecked_mut(len) = ids[k];
+                    *near.xs.get_unchecked_mut(len) = *ox.get_unchecked(k);
+                    *near.ys.get_unchecked_mut(len) = *oy.get_unchecked(k);
+                    *near.ids.get_unchecked_mut(len) = *ids.get_unchecked(k);
                 }
-                len += usize::from(keep[k]);
+                len += 1;
             }
+        }
+        // Pad to a multiple of 4 with points that are nowhere, for the four-lane tests.
+        for k in len..len + 3 {
+            near.xs[k] = FAR;
+            near.ys[k] = FAR;
         }
         near.len = len;
     }

@@ -10,9 +10,15 @@ pub(crate) fn sqrt(x: f64) -> f64 {
 
 #[cfg(feature = "std")]
 #[inline(always)]
+pub(crate) fn sqrtf(x: f32) -> f32 {
+    x.sqrt()
+}
+
+#[cfg(feature = "std")]
+#[inline(always)]
 pub(crate) fn ceil(x: f64) -> f64 {
     x.ceil()
 }
 
 #[cfg(not(feature = "std"))]
-pub(crate) use libm::{ceil, sqrt};
+pub(crate) use libm::{ceil, sqrt, sqrtf};

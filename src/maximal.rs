@@ -19,12 +19,15 @@
 //! it: the crossings of its circle with each earlier point's within `2r` (each pair once), and
 //! with the domain's edges; then, once every point is visited, the four corners. A vertex inside
 //! a third disc by more than the largest nudge is settled at once (most are); any other is tried
-//! as a seed at each of [`NUDGES`] off it, through the sampler's own exact test (`add_point`),
+//! as a seed at each of [`NUDGES`] off it, through the sampler's own exact test (`add_point`'s),
 //! so "maximal" is to within rounding (a sliver thinner than 1e-11 r may stay; the proof allows
-//! 1e-9 r). Points only ever add cover, so a vertex settled stays settled; a seed (group 0, no
-//! parent, like the automatic first one) becomes active, Bridson grows from it, and its points are
-//! visited in turn. Every point's vertices are tried once: the pass costs about what a point's
-//! neighbours cost to read, about 10 of them.
+//! 1e-9 r). Points only ever add cover, so a vertex settled stays settled. A seed (group 0, no
+//! parent, like the automatic first one) is not made active: Bridson leaves slivers, where a
+//! seed's `k` candidates almost never fit (at 1000², r = 2: 251 children from 18,218 seeds at
+//! k = 30, 1,299 from 40,652 at k = 5), and they cost more than the pass's own visit. The seed
+//! is a later point, visited in turn, and a gap left beside it gets a seed of its own. Every
+//! point's vertices are tried once: the pass costs about what a point's neighbours cost to read,
+//! about 10 of them.
 //!
 //! The pass is part of the step: `Step::Swept` while a step's [`POINTS_A_STEP`] points gave no
 //! gap, `Step::Done` once every point and the corners are settled. tests/maximal.rs proves the
@@ -33,13 +36,18 @@
 
 use crate::grid::Near;
 use crate::math;
-use crate::sampler::{NO_PARENT, Point, Sampler, Step};
+use crate::sampler::{Point, Sampler, Step};
 
 /// The most points one step's pass visits.
 const POINTS_A_STEP: usize = 1024;
 /// How far (× r) a vertex is moved into the free side to be tried: the first distance whose spot
 /// is free wins, so a gap far thinner than the largest is found.
 const NUDGES: [f64; 3] = [1e-5, 1e-8, 1e-11];
+
+/// How deep (× r) in a disc the `f32` screen must find a vertex to call it settled: far more than
+/// the largest nudge plus the screen's error (see `vertex_gap`); a vertex less deep is tried
+/// exactly, which only costs time.
+const DEEP: f64 = 2e-4;
 
 /// How far (× r) a point placed from the gather's `f32` offsets can be from its true position:
 /// a few `f32` ulps of offsets under 4 cells (about 1e-6 cells), with room to spare.
@@ -119,12 +127,9 @@ impl Sampler {
     /// the sampler's exact test takes it (in the domain, `r` from every point).
     fn seed_off(&mut self, (vx, vy): (f64, f64), (ux, uy): (f64, f64)) -> Option<Point> {
         let r = self.radius();
-        NUDGES.iter().find_map(|&e| {
-            let index = self
-                .add_point(vx + e * r * ux, vy + e * r * uy, 0, NO_PARENT)
-                .ok()?;
-            self.point(index as usize)
-        })
+        NUDGES
+            .iter()
+            .find_map(|&e| self.add_settled(vx + e * r * ux, vy + e * r * uy))
     }
 
     /// The vertices that belong to point `i` (module docs): a seed in the first that is a gap.
@@ -134,26 +139,25 @@ impl Sampler {
         let (px, py) = (self.positions()[2 * i], self.positions()[2 * i + 1]);
         // Every point within 2r of p (a disc that holds a vertex on p's circle is that near),
         // as offsets from p: the dense scheme's gather of the 7 × 7 cells around p's.
+        let reach = 4.0 * r2 * (1.0 + 4.0 * SLOP);
         let mut near = Near::new();
-        self.gather(px, py, 4.0 * r2 * (1.0 + 4.0 * SLOP), &mut near);
+        self.gather(px, py, reach, &mut near);
         let near = &near;
-        let offset = |(x, y, q): (f32, f32, u32)| (f64::from(x) * c, f64::from(y) * c, q);
-        // A vertex (from p) this deep in a disc has every nudge in it too, whatever the
-        // offsets' error (SLOP r a point, at most 21 SLOP r a crossing, see below): settled.
-        let deep = {
-            let d = r * (1.0 - 2.0 * NUDGES[0] - 25.0 * SLOP);
-            d * d
+        // The screen works as the gather does, in cell units and `f32`. A vertex it finds
+        // DEEP r inside a disc has every nudge in that disc, whatever its error: the offsets'
+        // (SLOP r a point, at most 21 SLOP r a crossing, see below) and the f32 arithmetic's
+        // (under 1e-5 r), 3e-5 r in all against DEEP's 2e-4 r. Likewise one DEEP r off the
+        // domain has every nudge off it.
+        let rc = r / c;
+        let (rc2, reach_c) = ((rc * rc) as f32, (reach / (c * c)) as f32);
+        let deep = (rc * (1.0 - DEEP)) * (rc * (1.0 - DEEP));
+        let slack = DEEP * rc;
+        let (x0, x1) = ((-px / c - slack) as f32, ((w - px) / c + slack) as f32);
+        let (y0, y1) = ((-py / c - slack) as f32, ((h - py) / c + slack) as f32);
+        let settled = |(x, y): (f32, f32)| {
+            x < x0 || x > x1 || y < y0 || y > y1 || near.holds((x, y), deep as f32)
         };
-        let held = |(vx, vy): (f64, f64)| {
-            near.points()
-                .map(offset)
-                .any(|(qx, qy, _)| (qx - vx) * (qx - vx) + (qy - vy) * (qy - vy) < deep)
-        };
-        // Vertices this near the domain are tried: a nudge may reach in, and the offsets' error.
-        let slack = (2.0 * NUDGES[0] + 25.0 * SLOP) * r;
-        let inside = |(x, y): (f64, f64)| {
-            x >= -slack - px && x <= w + slack - px && y >= -slack - py && y <= h + slack - py
-        };
+        let cells = |(x, y): (f64, f64)| ((x / c) as f32, (y / c) as f32);
         // Where the circles of p and of q (at `(qx, qy)` from p, d² away) cross: both
         // crossings, each with the way off it that leaves both discs.
         let cross = |(qx, qy): (f64, f64), d2: f64| {
@@ -171,18 +175,19 @@ impl Sampler {
         // Where p's circle crosses each earlier point's within 2r. Screened from q's offset where
         // the crossing is not shallow (its error is then at most about 21 SLOP r: the half-chord
         // is at least r/20); the rest, and every one to try, from q's true position.
-        for (qx, qy, q) in near.points().map(offset) {
+        for (qx, qy, q) in near.points() {
             let d2 = qx * qx + qy * qy;
-            if q as usize > i || d2 >= 4.0 * r2 * (1.0 + 4.0 * SLOP) {
+            if q as usize > i || d2 >= reach_c {
                 continue;
             }
-            let shallow = r2 - d2 * 0.25 < r2 / 400.0;
-            if !shallow
-                && cross((qx, qy), d2)
-                    .iter()
-                    .all(|&(v, _)| !inside(v) || held(v))
-            {
-                continue;
+            // The crossings are q/2 ± half · (-qy, qx)/|q|, half² = rc² - d²/4.
+            let e = rc2 - 0.25 * d2;
+            if e >= rc2 / 400.0 {
+                let k = math::sqrtf(e / d2);
+                let (ax, ay) = (0.5 * qx, 0.5 * qy);
+                if settled((ax - k * qy, ay + k * qx)) && settled((ax + k * qy, ay - k * qx)) {
+                    continue;
+                }
             }
             let t = (
                 self.positions()[2 * q as usize] - px,
@@ -193,7 +198,7 @@ impl Sampler {
                 continue;
             }
             for (v, u) in cross(t, d2) {
-                if inside(v) && !held(v) {
+                if !settled(cells(v)) {
                     tries[n] = (v, u);
                     n += 1;
                 }
@@ -222,7 +227,7 @@ impl Sampler {
                 } else {
                     unit(v.0 / r + inward, v.1 / r)
                 };
-                if inside(v) && !held(v) {
+                if !settled(cells(v)) {
                     tries[n] = (v, u);
                     n += 1;
                 }

@@ -466,14 +466,13 @@ impl Sampler {
             self.grid.gather7(px, py, max_d2, &mut self.near);
         }
         let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, self.radius, self.tries);
-        let mut hint = 0;
         while let Some((ox, oy)) = walk.current() {
             let (x, y) = (px + ox, py + oy);
             let near = &self.near;
             // The gathered points test the candidate where it is (off the domain, on a seam
             // step); across the edges it is tested once it passed, and placed inside.
             if self.fits((px, py), (x, y), interior || seam, |s| {
-                near.blocked(&s.grid, (ox, oy), (x, y), &s.positions, &mut hint)
+                near.blocked(&s.grid, (ox, oy), (x, y), &s.positions)
             }) && !(seam && self.seam_blocked(x, y))
             {
                 let group = self.groups[parent as usize];
@@ -642,6 +641,13 @@ impl Sampler {
         }
         self.frontier.forget_pick();
         Ok(self.push(x, y, parent, group, (0.0, 0.0)).index)
+    }
+
+    /// A seed of the gap pass at `(x, y)`, if it is in bounds and `r` from every point (the
+    /// exact test of [`add_point`](Sampler::add_point)): group 0, no parent, and not active.
+    pub(crate) fn add_settled(&mut self, x: f64, y: f64) -> Option<Point> {
+        (self.in_bounds(x, y) && self.conflict(x, y, EMPTY).is_none())
+            .then(|| self.store(x, y, NO_PARENT, 0))
     }
 
     /// Does nothing, and is kept so that code written for earlier versions builds: a sampler
@@ -1030,12 +1036,18 @@ impl Sampler {
     /// Append a point and make it active; `heading` is the dense scheme's start direction
     /// (`(0, 0)`: a random one at its first pick).
     fn push(&mut self, x: f64, y: f64, parent: u32, group: u32, heading: (f64, f64)) -> Point {
+        let p = self.store(x, y, parent, group);
+        self.frontier.add(p.index, heading);
+        p
+    }
+
+    /// A new point, not active (the gap pass's seeds).
+    fn store(&mut self, x: f64, y: f64, parent: u32, group: u32) -> Point {
         let index = self.parents.len() as u32;
         self.positions.extend_from_slice(&[x, y]);
         self.parents.push(parent);
         self.groups.push(group);
         self.grid.insert(x, y, index);
-        self.frontier.add(index, heading);
         Point {
             index,
             x,

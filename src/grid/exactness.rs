@@ -197,8 +197,7 @@ fn the_dense_check_is_exact_near_r() {
                 b.place_near(x + e * c, y + e * s);
             }
             b.grid.gather7(px, py, max_d2, &mut near);
-            let mut hint = (rng.next_u32() as usize) % (near.len + 1);
-            let got = near.blocked(&b.grid, (ox, oy), (x, y), &b.positions, &mut hint);
+            let got = near.blocked(&b.grid, (ox, oy), (x, y), &b.positions);
             b.verdict((x, y), got, || {
                 format!("active ({px:e}, {py:e}), candidate ({x:e}, {y:e})")
             });

@@ -359,7 +359,7 @@ pub const GOLDEN_VARIABLE_WRAP_HASH: u64 = 0x1c5c_af57_b4ec_a006;
 /// The maximal-set fixture: `(w, h, r, seed)`, filled with `maximal(true)`, k = 30; the hash of
 /// the classic set, then the dense one. Native and wasm must both give them.
 pub const GOLDEN_MAXIMAL: (f64, f64, f64, u64) = (310.0, 170.0, 3.3, 20261217);
-pub const GOLDEN_MAXIMAL_HASH: [u64; 2] = [0x4387_9720_8a13_1d16, 0xd5c7_4d83_4c36_91fe];
+pub const GOLDEN_MAXIMAL_HASH: [u64; 2] = [0x467a_e6f2_52b7_990d, 0xd5c7_4d83_4c36_91fe];
 
 /// The fixture's raster: `(cols, rows, radii)`.
 pub fn golden_raster() -> (usize, usize, Vec<f32>) {
