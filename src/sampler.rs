@@ -129,7 +129,7 @@ pub struct Sampler {
     sink: f32,
     iterations: u64,
     rng: candidates::Gen,
-    /// Scratch for the step: the points near the active point (boxed: 600 bytes, reused).
+    /// Scratch for the step: the points near the active point (boxed: 620 bytes, reused).
     near: Box<Near>,
     /// Whether the gap-filling pass runs when the active list empties (`Options::maximal`).
     maximal: bool,
