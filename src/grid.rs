@@ -289,7 +289,7 @@ impl Grid {
     /// candidates then test only this list.
     #[inline]
     pub(crate) fn gather7(&self, x: f64, y: f64, max_d2: f64, near: &mut Near) {
-        // A row is read 8 cells wide, two 4-lane ops (grid/row.rs): the window's 7 and one past
+        // A row is read 8 cells wide, two 4-lane ops (grid/lanes.rs): the window's 7 and one past
         // it, whose bit is dropped. That eighth may be the next row's padding, and the arrays
         // have one slot more at the end for the last row's.
         let (i, j) = self.cell_of(x, y);

@@ -150,13 +150,12 @@ impl Sampler {
         // domain has every nudge off it.
         let rc = r / c;
         let (rc2, reach_c) = ((rc * rc) as f32, (reach / (c * c)) as f32);
-        let deep = (rc * (1.0 - DEEP)) * (rc * (1.0 - DEEP));
+        let deep = ((rc * (1.0 - DEEP)) * (rc * (1.0 - DEEP))) as f32;
         let slack = DEEP * rc;
         let (x0, x1) = ((-px / c - slack) as f32, ((w - px) / c + slack) as f32);
         let (y0, y1) = ((-py / c - slack) as f32, ((h - py) / c + slack) as f32);
-        let settled = |(x, y): (f32, f32)| {
-            x < x0 || x > x1 || y < y0 || y > y1 || near.holds((x, y), deep as f32)
-        };
+        let settled =
+            |(x, y): (f32, f32)| x < x0 || x > x1 || y < y0 || y > y1 || near.holds((x, y), deep);
         let cells = |(x, y): (f64, f64)| ((x / c) as f32, (y / c) as f32);
         // Where the circles of p and of q (at `(qx, qy)` from p, d² away) cross: both
         // crossings, each with the way off it that leaves both discs.

@@ -633,21 +633,27 @@ impl Sampler {
         if parent != NO_PARENT && parent as usize >= self.len() {
             return Err(SeedError::NoSuchParent);
         }
-        if !self.in_bounds(x, y) {
-            return Err(SeedError::OutOfBounds);
-        }
-        if let Some(j) = self.conflict(x, y, EMPTY) {
-            return Err(SeedError::TooClose(j));
-        }
+        self.admits(x, y)?;
         self.frontier.forget_pick();
         Ok(self.push(x, y, parent, group, (0.0, 0.0)).index)
     }
 
-    /// A seed of the gap pass at `(x, y)`, if it is in bounds and `r` from every point (the
-    /// exact test of [`add_point`](Sampler::add_point)): group 0, no parent, and not active.
+    /// A seed of the gap pass at `(x, y)`, if [`admits`](Sampler::admits) says yes: group 0, no
+    /// parent, and not active.
     pub(crate) fn add_settled(&mut self, x: f64, y: f64) -> Option<Point> {
-        (self.in_bounds(x, y) && self.conflict(x, y, EMPTY).is_none())
-            .then(|| self.store(x, y, NO_PARENT, 0))
+        self.admits(x, y).ok()?;
+        Some(self.store(x, y, NO_PARENT, 0))
+    }
+
+    /// The exact test of a point placed from outside a step: in bounds, and `r` from every point.
+    fn admits(&self, x: f64, y: f64) -> Result<(), SeedError> {
+        if !self.in_bounds(x, y) {
+            return Err(SeedError::OutOfBounds);
+        }
+        match self.conflict(x, y, EMPTY) {
+            Some(j) => Err(SeedError::TooClose(j)),
+            None => Ok(()),
+        }
     }
 
     /// Does nothing, and is kept so that code written for earlier versions builds: a sampler
