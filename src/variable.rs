@@ -7,10 +7,11 @@
 //!
 //! ```text
 //!   grid cell = r_min/√2 (one point a cell, as every pair is ≥ r_min apart)
-//!   a candidate q checks every cell within max(r(q), r_max) of it:
+//!   a candidate q checks every cell within reach = max(r(q), R) of it, R the largest
+//!   radius of any disc that reaches into q's cell (kept per cell as it is placed):
 //!
-//!      . . . . . . .      w = ceil(reach / cell) cells each side
-//!      . . . . . . .      (r_max = 2 r_min: w = 3, a 7×7 block)
+//!      . . . . . . .      the cells that can hold a point within reach,
+//!      . . . . . . .      nearest first (`variable/rings.rs`)
 //!      . . . q . . .
 //!      . . . . . . .      a point s there blocks q if |qs| < max(r(q), r(s))
 //! ```
@@ -50,6 +51,8 @@
 //! # Ok::<(), poisson_tree::Error>(())
 //! ```
 
+mod rings;
+
 use crate::candidates::{self, Compass, Gen};
 use crate::frontier::Frontier;
 use crate::grid::Grid;
@@ -61,13 +64,16 @@ use crate::{Error, Options, SeedError, math};
 use alloc::vec;
 use alloc::vec::Vec;
 use rand::{Rng, SeedableRng};
+use rings::Rings;
 
 /// A cell with no point.
 const EMPTY: u32 = u32::MAX;
 /// A cell with no point that lies wholly inside some point's disc: nothing can go there.
 const COVERED: u32 = u32::MAX - 1;
-/// Cells a side of a block, the unit of `block_r` (the largest radius placed in each block).
-const BLOCK: usize = 8;
+/// The steps of a cell's reach code (see `VariableSampler::reach`): `r_max` in 255 steps.
+const REACH_STEPS: f64 = 255.0;
+/// The points a step remembers as having blocked its earlier candidates, tried first.
+const KNOWN: usize = 4;
 /// The most cells one step's gap sweep looks at.
 const SWEEP: usize = 4096;
 
@@ -284,10 +290,13 @@ pub struct VariableSampler<F> {
     cells: Vec<u32>,
     /// The gap sweep's next cell (see the module docs); `cells.len()` when it is over.
     sweep: usize,
-    /// The largest radius placed in each `BLOCK × BLOCK` block of cells (0: none): a candidate
-    /// need look only as far as the largest radius near it, not `r_max` (1/64 of a cell each).
-    block_r: Vec<f64>,
-    block_cols: usize,
+    /// Per cell, a bound on the largest radius of any point whose disc reaches into it, in
+    /// steps of `reach_unit` (0: none), rounded up: a candidate there is within that point's
+    /// radius of it, so the candidate need look only that far, not `r_max` (one byte a cell).
+    reach: Vec<u8>,
+    reach_unit: f64,
+    /// The blocker's rings as flat offsets, for searches away from the edges.
+    rings: Rings,
     positions: Vec<f64>,
     radii: Vec<f64>,
     parents: Vec<u32>,
@@ -312,7 +321,7 @@ impl<F: RadiusField> VariableSampler<F> {
         // Taken once, as the fixed-radius sampler does: if it fits, the arrays below fit.
         let need = cells
             .saturating_mul(4)
-            .saturating_add((cells / (BLOCK * BLOCK) + cols + rows + 1).saturating_mul(8))
+            .saturating_add(cells)
             .saturating_add(most.saturating_mul(2 * 8 + 8 + 4 + 4 + 4));
         Vec::<u8>::new()
             .try_reserve_exact(need)
@@ -333,8 +342,11 @@ impl<F: RadiusField> VariableSampler<F> {
             rows,
             cells: vec![EMPTY; cells],
             sweep: 0,
-            block_r: vec![0.0; cols.div_ceil(BLOCK) * rows.div_ceil(BLOCK)],
-            block_cols: cols.div_ceil(BLOCK),
+            reach: vec![0; cells],
+            // As far as a reach of r_max needs (see `blocker`), and a cell more.
+            rings: Rings::new(cols, (r_max / cell) as usize + 2),
+            // A hair over r_max / 255, so that 255 steps are ≥ r_max after rounding.
+            reach_unit: r_max * (1.0 + 1e-9) / REACH_STEPS,
             positions: Vec::with_capacity(2 * most),
             radii: Vec::with_capacity(most),
             parents: Vec::with_capacity(most),
@@ -418,47 +430,49 @@ impl<F: RadiusField> VariableSampler<F> {
             .find_map(|(_, dx, dy)| self.blocker(x + dx, y + dy, r))
     }
 
+    /// Whether point `s` is too close to `(x, y)` with radius `r`, by the pair rule.
+    #[inline(always)]
+    fn blocks(&self, s: u32, x: f64, y: f64, r: f64) -> bool {
+        let (sx, sy) = (
+            self.positions[2 * s as usize],
+            self.positions[2 * s as usize + 1],
+        );
+        let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
+        let rs = self.radii[s as usize];
+        d2 < (r * r).max(rs * rs)
+    }
+
     /// The first point that `(x, y)` with radius `r` would be too close to, by the pair rule.
-    /// Rings of cells outward from `(x, y)`'s own, so that the point that rejects a candidate
-    /// (nearly always a near one) is met within the first rings, not half-way through a
-    /// `(2w+1)²` block; the rings stop where they are farther than the reach.
+    /// Nearest cells first, so that the point that rejects a candidate (nearly always a near
+    /// one) is met early, and no farther than the reach: away from the edges a prefix of one
+    /// list of offsets (`variable/rings.rs`), near them rings of cells clipped to the grid.
     /// Out of line: the step, the seeds and the sweep share one copy (the `.wasm` size).
     #[inline(never)]
     fn blocker(&self, x: f64, y: f64, r: f64) -> Option<u32> {
-        // First as far as the candidate's own radius, where nearly every rejection is found;
-        // then, only for a candidate still clear, out to the largest radius near it.
-        let mut reach = r;
-        let mut widened = false;
         let (cx, cy) = self.cell_of(x, y);
-        let r2 = r * r;
-        let test = |i: usize, j: usize| -> Option<u32> {
-            let s = self.cells[j * self.cols + i];
-            if s >= COVERED {
-                return None;
-            }
-            let (sx, sy) = (
-                self.positions[2 * s as usize],
-                self.positions[2 * s as usize + 1],
-            );
-            let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
-            let rs = self.radii[s as usize];
-            (d2 < r2.max(rs * rs)).then_some(s)
+        // A point s blocks when |qs| < max(r, r(s)): within r, or within r(s) when its disc
+        // reaches into this cell, and the cell's reach bounds every such r(s).
+        let reach = r.max(f64::from(self.reach[cy * self.cols + cx]) * self.reach_unit);
+        let test = |k: usize| -> Option<u32> {
+            let s = self.cells[k];
+            (s < COVERED && self.blocks(s, x, y, r)).then_some(s)
         };
-        if let Some(s) = test(cx, cy) {
+        let (last_col, last_row) = (self.cols - 1, self.rows - 1);
+        let t = reach * self.inv_cell;
+        if let Some((offsets, far)) = self.rings.within(t * t) {
+            if cx >= far && cx + far <= last_col && cy >= far && cy + far <= last_row {
+                let k = cy * self.cols + cx;
+                return offsets.iter().find_map(|&o| test(k.wrapping_add_signed(o)));
+            }
+        }
+        if let Some(s) = test(cy * self.cols + cx) {
             return Some(s);
         }
-        let (last_col, last_row) = (self.cols - 1, self.rows - 1);
-        let far = self.cols.max(self.rows);
-        let mut m = 1;
-        while m <= far {
+        // Near an edge, or past the list: rings of cells one at a time, clipped to the grid.
+        for m in 1..=self.cols.max(self.rows) {
             // Every cell of ring m is at least (m - 1) cells from (x, y).
             if (m - 1) as f64 * self.cell >= reach {
-                if widened {
-                    break;
-                }
-                widened = true;
-                reach = reach.max(self.near_r(x, y));
-                continue;
+                break;
             }
             let (x0, x1) = (cx.saturating_sub(m), (cx + m).min(last_col));
             // The ring's top and bottom rows, where they are on the grid.
@@ -467,7 +481,7 @@ impl<F: RadiusField> VariableSampler<F> {
                 .flatten()
             {
                 for i in x0..=x1 {
-                    if let Some(s) = test(i, j) {
+                    if let Some(s) = test(j * self.cols + i) {
                         return Some(s);
                     }
                 }
@@ -479,41 +493,13 @@ impl<F: RadiusField> VariableSampler<F> {
                 .flatten()
             {
                 for j in y0..=y1 {
-                    if let Some(s) = test(i, j) {
+                    if let Some(s) = test(j * self.cols + i) {
                         return Some(s);
                     }
                 }
             }
-            m += 1;
         }
         None
-    }
-
-    /// The largest radius of any point within `r_seen` of `(x, y)` (or more: whole blocks).
-    #[inline]
-    fn near_r(&self, x: f64, y: f64) -> f64 {
-        let per = self.inv_cell * (1.0 / BLOCK as f64);
-        let (bx0, bx1) = (
-            ((x - self.r_seen) * per).max(0.0) as usize,
-            ((x + self.r_seen) * per) as usize,
-        );
-        let (by0, by1) = (
-            ((y - self.r_seen) * per).max(0.0) as usize,
-            ((y + self.r_seen) * per) as usize,
-        );
-        let brows = self.block_r.len() / self.block_cols;
-        // A torus's image past the right edge can start past the last block: none to look at.
-        let bx1 = bx1.min(self.block_cols - 1);
-        if bx0 > bx1 {
-            return 0.0;
-        }
-        let mut most = 0.0f64;
-        for j in by0..=by1.min(brows - 1) {
-            for &v in &self.block_r[j * self.block_cols..][bx0..=bx1] {
-                most = most.max(v);
-            }
-        }
-        most
     }
 
     #[inline]
@@ -532,8 +518,6 @@ impl<F: RadiusField> VariableSampler<F> {
         self.groups.push(group);
         self.frontier.add(index, (0.0, 0.0));
         self.r_seen = self.r_seen.max(r);
-        let b = (cy / BLOCK) * self.block_cols + cx / BLOCK;
-        self.block_r[b] = self.block_r[b].max(r);
         self.cover(x, y, r);
         Point {
             index,
@@ -571,26 +555,35 @@ impl<F: RadiusField> VariableSampler<F> {
     /// Mark the empty cells wholly inside the disc of radius `r` around `(x, y)`: every spot in
     /// them is under `r` from this point, so nothing can go there. Over a fill this writes each
     /// cell about once where the radius is large, and skips where it is small (a cell's
-    /// diagonal is `r_min`): linear in the cells.
+    /// diagonal is `r_min`): linear in the cells. And raise the reach of every cell the disc
+    /// may reach into (its bounding square), which [`blocker`](VariableSampler::blocker) reads.
     fn cover(&mut self, x: f64, y: f64, r: f64) {
         let c = self.cell;
-        let w = math::ceil(r * self.inv_cell) as usize;
-        // A hair inside the disc, against rounding: a cell marked is surely inside.
+        // A hair outside the disc for the reach (a cell it reaches is surely marked), and a
+        // hair inside for the cover (a cell marked is surely inside), against rounding.
+        let out = r * (1.0 + 1e-9);
+        let code = math::ceil(out / self.reach_unit).min(REACH_STEPS) as u8;
         let r2 = r * r * (1.0 - 1e-9);
-        let (cx, cy) = self.cell_of(x, y);
-        for j in cy.saturating_sub(w)..=(cy + w).min(self.rows - 1) {
+        let (i0, j0) = self.cell_of(x - out, y - out);
+        let (i1, j1) = self.cell_of(x + out, y + out);
+        for j in j0..=j1 {
             let (top, bottom) = (j as f64 * c, (j + 1) as f64 * c);
             let dy = (y - top).abs().max((bottom - y).abs());
-            if dy * dy >= r2 {
+            let row = j * self.cols;
+            for reach in &mut self.reach[row + i0..=row + i1] {
+                *reach = (*reach).max(code);
+            }
+            // The cells wholly inside, those whose far side is within h of x: a run of the row.
+            let h2 = r2 - dy * dy;
+            if h2 <= 0.0 {
                 continue;
             }
-            for i in cx.saturating_sub(w)..=(cx + w).min(self.cols - 1) {
-                let (left, right) = (i as f64 * c, (i + 1) as f64 * c);
-                let dx = (x - left).abs().max((right - x).abs());
-                let cell = &mut self.cells[j * self.cols + i];
-                if dx * dx + dy * dy < r2 && *cell == EMPTY {
-                    *cell = COVERED;
-                }
+            let h = math::sqrt(h2);
+            let a = (math::ceil((x - h) * self.inv_cell).max(0.0) as usize).max(i0);
+            let b = (((x + h) * self.inv_cell) as usize).min(i1 + 1);
+            for cell in self.cells[row..][a..b.max(a)].iter_mut() {
+                // Without a branch (it is taken at random): COVERED is EMPTY - 1.
+                *cell -= u32::from(*cell == EMPTY);
             }
         }
     }
@@ -678,6 +671,7 @@ impl<F: RadiusField> VariableSampler<F> {
             self.positions[2 * parent as usize + 1],
         );
         let rp = self.radii[parent as usize];
+        let (mut known, mut seen) = ([0u32; KNOWN], 0usize);
         for _ in 0..self.tries {
             let (dx, dy) = self.compass.annulus(&mut self.rng, rp);
             let (mut x, mut y) = (px + dx, py + dy);
@@ -693,7 +687,23 @@ impl<F: RadiusField> VariableSampler<F> {
                 continue;
             }
             let r = self.r_at(x, y);
+            // The points that blocked this step's earlier candidates, around the same parent,
+            // often block this one: a few distances, not a search. (A plain distance is never
+            // less than the torus's, so a point that blocks here blocks on a torus too.)
+            if !T::DETAIL
+                && known[..seen.min(KNOWN)]
+                    .iter()
+                    .any(|&s| self.blocks(s, x, y, r))
+            {
+                tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
+                continue;
+            }
             match self.blocked(x, y, r) {
+                Some(s) if !T::DETAIL => {
+                    known[seen % KNOWN] = s;
+                    seen += 1;
+                    tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
+                }
                 Some(s) => tracer.tried(
                     x,
                     y,
@@ -828,7 +838,7 @@ impl<F: RadiusField> VariableSampler<F> {
     /// Forget every point; the radius field, options and generator state stay.
     pub fn reset(&mut self) {
         self.cells.fill(EMPTY);
-        self.block_r.fill(0.0);
+        self.reach.fill(0);
         self.sweep = 0;
         self.positions.clear();
         self.radii.clear();
@@ -965,7 +975,8 @@ impl<F: RadiusField> VariableSampler<F> {
     #[must_use]
     pub fn memory_bytes(&self) -> usize {
         self.cells.capacity() * 4
-            + self.block_r.capacity() * 8
+            + self.reach.capacity()
+            + self.rings.bytes()
             + self.positions.capacity() * 8
             + self.radii.capacity() * 8
             + (self.parents.capacity() + self.groups.capacity()) * 4

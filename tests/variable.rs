@@ -323,11 +323,12 @@ fn memory_is_taken_at_build_and_counted() {
         .unwrap();
     let built = s.memory_bytes();
     let (cols, rows) = s.grid_size();
-    // 4 bytes a cell, 8 a block of 8 × 8, 36 a point for Oler's bound at r_min = 2.
+    // 5 bytes a cell (an index, a reach), 36 a point for Oler's bound at r_min = 2, and the
+    // search's offsets: every cell within 6 of the centre one (r_max / cell = 5.7, and one).
     let oler = 2.0 / 3f64.sqrt() * (300.0 / 2.0) * (200.0 / 2.0) + (150.0 + 100.0) + 1.0;
-    let blocks = cols.div_ceil(8) * rows.div_ceil(8);
-    let want = 4 * cols * rows + 8 * blocks + 36 * (oler as usize + 1).min(cols * rows);
-    assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
+    let offsets = 8 * 13 * 13;
+    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + offsets;
+    assert!(built.abs_diff(want) <= 36 + 8 * 13 * 4, "{built} vs {want}");
     s.fill();
     assert_eq!(s.memory_bytes(), built, "no allocation while filling");
 }
