@@ -70,10 +70,12 @@ use rings::Rings;
 const EMPTY: u32 = u32::MAX;
 /// A cell with no point that lies wholly inside some point's disc: nothing can go there.
 const COVERED: u32 = u32::MAX - 1;
+/// A cell with no point, with a hint: `HINT | s`, the disc of point `s` (the last placed of
+/// those) holds the cell's centre, so `s` likely blocks a spot there. Points from `HINT - 2` on
+/// leave no hint. A cell value below `HINT` is a point.
+const HINT: u32 = 1 << 31;
 /// The steps of a cell's reach code (see `VariableSampler::reach`): `r_max` in 255 steps.
 const REACH_STEPS: f64 = 255.0;
-/// The points a step remembers as having blocked its earlier candidates, tried first.
-const KNOWN: usize = 4;
 /// The most cells one step's gap sweep looks at.
 const SWEEP: usize = 4096;
 
@@ -286,7 +288,8 @@ pub struct VariableSampler<F> {
     inv_cell: f64,
     cols: usize,
     rows: usize,
-    /// One point index per cell, or `EMPTY`, or `COVERED` (no point, inside a point's disc).
+    /// One point index per cell, or `EMPTY`, or `COVERED` (no point, inside a point's disc),
+    /// or `HINT | s` (no point, and a point likely to block a spot there).
     cells: Vec<u32>,
     /// The gap sweep's next cell (see the module docs); `cells.len()` when it is over.
     sweep: usize,
@@ -455,7 +458,7 @@ impl<F: RadiusField> VariableSampler<F> {
         let reach = r.max(f64::from(self.reach[cy * self.cols + cx]) * self.reach_unit);
         let test = |k: usize| -> Option<u32> {
             let s = self.cells[k];
-            (s < COVERED && self.blocks(s, x, y, r)).then_some(s)
+            (s < HINT && self.blocks(s, x, y, r)).then_some(s)
         };
         let (last_col, last_row) = (self.cols - 1, self.rows - 1);
         let t = reach * self.inv_cell;
@@ -518,7 +521,7 @@ impl<F: RadiusField> VariableSampler<F> {
         self.groups.push(group);
         self.frontier.add(index, (0.0, 0.0));
         self.r_seen = self.r_seen.max(r);
-        self.cover(x, y, r);
+        self.cover(x, y, r, index);
         Point {
             index,
             x,
@@ -556,8 +559,9 @@ impl<F: RadiusField> VariableSampler<F> {
     /// them is under `r` from this point, so nothing can go there. Over a fill this writes each
     /// cell about once where the radius is large, and skips where it is small (a cell's
     /// diagonal is `r_min`): linear in the cells. And raise the reach of every cell the disc
-    /// may reach into (its bounding square), which [`blocker`](VariableSampler::blocker) reads.
-    fn cover(&mut self, x: f64, y: f64, r: f64) {
+    /// may reach into (its bounding square), which [`blocker`](VariableSampler::blocker) reads,
+    /// and leave point `index` as the hint of the empty cells whose centre the disc holds.
+    fn cover(&mut self, x: f64, y: f64, r: f64, index: u32) {
         let c = self.cell;
         // A hair outside the disc for the reach (a cell it reaches is surely marked), and a
         // hair inside for the cover (a cell marked is surely inside), against rounding.
@@ -566,12 +570,27 @@ impl<F: RadiusField> VariableSampler<F> {
         let r2 = r * r * (1.0 - 1e-9);
         let (i0, j0) = self.cell_of(x - out, y - out);
         let (i1, j1) = self.cell_of(x + out, y + out);
+        let hint = if index < HINT - 2 {
+            HINT | index
+        } else {
+            EMPTY
+        };
         for j in j0..=j1 {
             let (top, bottom) = (j as f64 * c, (j + 1) as f64 * c);
             let dy = (y - top).abs().max((bottom - y).abs());
             let row = j * self.cols;
             for reach in &mut self.reach[row + i0..=row + i1] {
                 *reach = (*reach).max(code);
+            }
+            // The hints, without a branch: the run of cells whose centre the disc holds (to
+            // the nearest cell: a hint need not be exact).
+            let cy = (j as f64 + 0.5) * c - y;
+            let half = math::sqrt((r * r - cy * cy).max(0.0));
+            let ha = (((x - half) * self.inv_cell + 0.5) as usize).clamp(i0, i1 + 1);
+            let hb = (((x + half) * self.inv_cell + 0.5) as usize).clamp(ha, i1 + 1);
+            for cell in &mut self.cells[row..][ha..hb] {
+                let free = *cell >= HINT && *cell != COVERED;
+                *cell = if free { hint } else { *cell };
             }
             // The cells wholly inside, those whose far side is within h of x: a run of the row.
             let h2 = r2 - dy * dy;
@@ -582,17 +601,25 @@ impl<F: RadiusField> VariableSampler<F> {
             let a = (math::ceil((x - h) * self.inv_cell).max(0.0) as usize).max(i0);
             let b = (((x + h) * self.inv_cell) as usize).min(i1 + 1);
             for cell in self.cells[row..][a..b.max(a)].iter_mut() {
-                // Without a branch (it is taken at random): COVERED is EMPTY - 1.
-                *cell -= u32::from(*cell == EMPTY);
+                // Without a branch (it is taken at random).
+                *cell = if *cell >= HINT { COVERED } else { *cell };
             }
         }
     }
 
-    /// Whether `(x, y)` lies in a covered cell: surely too close to some point.
+    /// What the cell of `(x, y)` holds (`COVERED`: surely too close to some point).
     #[inline]
-    fn covered(&self, x: f64, y: f64) -> bool {
+    fn cell_at(&self, x: f64, y: f64) -> u32 {
         let (cx, cy) = self.cell_of(x, y);
-        self.cells[cy * self.cols + cx] == COVERED
+        self.cells[cy * self.cols + cx]
+    }
+
+    /// Whether the hint `c` (a cell's value) names a point that blocks `(x, y)` with radius `r`:
+    /// the exact test, so a hint only saves a search, and on a torus too (a plain distance is
+    /// never less than the torus's).
+    #[inline(always)]
+    fn hinted(&self, c: u32, x: f64, y: f64, r: f64) -> bool {
+        (HINT..COVERED).contains(&c) && self.blocks(c & !HINT, x, y, r)
     }
 
     /// The gap sweep (module docs): up to [`SWEEP`] cells from where it stopped; a seed in the
@@ -603,7 +630,8 @@ impl<F: RadiusField> VariableSampler<F> {
         while self.sweep < end {
             let k = self.sweep;
             self.sweep += 1;
-            if self.cells[k] != EMPTY {
+            let c = self.cells[k];
+            if c < HINT || c == COVERED {
                 continue;
             }
             let (i, j) = (k % self.cols, k / self.cols);
@@ -615,6 +643,9 @@ impl<F: RadiusField> VariableSampler<F> {
                 continue;
             }
             let r = self.r_at(x, y);
+            if self.hinted(c, x, y, r) {
+                continue;
+            }
             if self.blocked(x, y, r).is_none() {
                 tracer.begin(None);
                 tracer.tried(x, y, Outcome::Accepted);
@@ -671,7 +702,6 @@ impl<F: RadiusField> VariableSampler<F> {
             self.positions[2 * parent as usize + 1],
         );
         let rp = self.radii[parent as usize];
-        let (mut known, mut seen) = ([0u32; KNOWN], 0usize);
         for _ in 0..self.tries {
             let (dx, dy) = self.compass.annulus(&mut self.rng, rp);
             let (mut x, mut y) = (px + dx, py + dy);
@@ -682,28 +712,19 @@ impl<F: RadiusField> VariableSampler<F> {
                 tracer.tried(x, y, Outcome::OutOfBounds);
                 continue;
             }
-            if !T::DETAIL && self.covered(x, y) {
+            let c = if T::DETAIL { EMPTY } else { self.cell_at(x, y) };
+            if c == COVERED {
                 tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
                 continue;
             }
             let r = self.r_at(x, y);
-            // The points that blocked this step's earlier candidates, around the same parent,
-            // often block this one: a few distances, not a search. (A plain distance is never
-            // less than the torus's, so a point that blocks here blocks on a torus too.)
-            if !T::DETAIL
-                && known[..seen.min(KNOWN)]
-                    .iter()
-                    .any(|&s| self.blocks(s, x, y, r))
-            {
+            // The cell's hint, a disc that holds its centre, blocks about half of the blocked
+            // candidates that reach here (and four in five of the sweep's spots), no search.
+            if self.hinted(c, x, y, r) {
                 tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
                 continue;
             }
             match self.blocked(x, y, r) {
-                Some(s) if !T::DETAIL => {
-                    known[seen % KNOWN] = s;
-                    seen += 1;
-                    tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
-                }
                 Some(s) => tracer.tried(
                     x,
                     y,
@@ -818,7 +839,7 @@ impl<F: RadiusField> VariableSampler<F> {
                         continue;
                     }
                     let s = self.cells[j as usize * self.cols + i as usize];
-                    if s >= COVERED {
+                    if s >= HINT {
                         continue;
                     }
                     let (sx, sy) = (
