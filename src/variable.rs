@@ -74,6 +74,12 @@ const COVERED: u32 = u32::MAX - 1;
 /// those) holds the cell's centre, so `s` likely blocks a spot there. Points from `HINT - 2` on
 /// leave no hint. A cell value below `HINT` is a point.
 const HINT: u32 = 1 << 31;
+/// Whether a cell with value `c` is open: no point, and not wholly inside a disc.
+#[inline(always)]
+fn open(c: u32) -> bool {
+    c >= HINT && c != COVERED
+}
+
 /// The steps of a cell's reach code (see `VariableSampler::reach`): `r_max` in 255 steps.
 const REACH_STEPS: f64 = 255.0;
 /// The most cells one step's gap sweep looks at.
@@ -277,7 +283,8 @@ pub struct VariableSampler<F> {
     height: f64,
     r_min: f64,
     r_max: f64,
-    /// The largest radius placed so far: the reach of the neighbour test, at most `r_max`.
+    /// The largest radius placed so far, at most `r_max`: how near an edge a candidate on a
+    /// torus must be for its images across it to be tested.
     r_seen: f64,
     tries: u32,
     /// The domain is a torus (see the module docs).
@@ -325,6 +332,7 @@ impl<F: RadiusField> VariableSampler<F> {
         let need = cells
             .saturating_mul(4)
             .saturating_add(cells)
+            .saturating_add(Rings::MOST_BYTES)
             .saturating_add(most.saturating_mul(2 * 8 + 8 + 4 + 4 + 4));
         Vec::<u8>::new()
             .try_reserve_exact(need)
@@ -404,7 +412,9 @@ impl<F: RadiusField> VariableSampler<F> {
     /// [`blocked`](VariableSampler::blocked) on a torus: `(x, y)` itself, then each image of it
     /// across an edge within reach (`r` or the largest radius placed): the grid clamps an image
     /// outside it to the edge cells, and the ring bound still holds there (an image is no
-    /// nearer a ring than its clamped cell is). Sides ≥ `4 r_max`: one image an axis suffices.
+    /// nearer a ring than its clamped cell is), as does the clamped cell's reach (a disc's
+    /// square of cells is clamped to the grid the same way, axis by axis, when it is marked).
+    /// Sides ≥ `4 r_max`: one image an axis suffices.
     #[inline(never)]
     fn blocked_wrapped(&self, x: f64, y: f64, r: f64) -> Option<u32> {
         if let Some(s) = self.blocker(x, y, r) {
@@ -453,9 +463,10 @@ impl<F: RadiusField> VariableSampler<F> {
     #[inline(never)]
     fn blocker(&self, x: f64, y: f64, r: f64) -> Option<u32> {
         let (cx, cy) = self.cell_of(x, y);
+        let k = cy * self.cols + cx;
         // A point s blocks when |qs| < max(r, r(s)): within r, or within r(s) when its disc
         // reaches into this cell, and the cell's reach bounds every such r(s).
-        let reach = r.max(f64::from(self.reach[cy * self.cols + cx]) * self.reach_unit);
+        let reach = r.max(f64::from(self.reach[k]) * self.reach_unit);
         let test = |k: usize| -> Option<u32> {
             let s = self.cells[k];
             (s < HINT && self.blocks(s, x, y, r)).then_some(s)
@@ -464,11 +475,10 @@ impl<F: RadiusField> VariableSampler<F> {
         let t = reach * self.inv_cell;
         if let Some((offsets, far)) = self.rings.within(t * t) {
             if cx >= far && cx + far <= last_col && cy >= far && cy + far <= last_row {
-                let k = cy * self.cols + cx;
                 return offsets.iter().find_map(|&o| test(k.wrapping_add_signed(o)));
             }
         }
-        if let Some(s) = test(cy * self.cols + cx) {
+        if let Some(s) = test(k) {
             return Some(s);
         }
         // Near an edge, or past the list: rings of cells one at a time, clipped to the grid.
@@ -584,13 +594,12 @@ impl<F: RadiusField> VariableSampler<F> {
             }
             // The hints, without a branch: the run of cells whose centre the disc holds (to
             // the nearest cell: a hint need not be exact).
-            let cy = (j as f64 + 0.5) * c - y;
-            let half = math::sqrt((r * r - cy * cy).max(0.0));
+            let oy = (j as f64 + 0.5) * c - y;
+            let half = math::sqrt((r * r - oy * oy).max(0.0));
             let ha = (((x - half) * self.inv_cell + 0.5) as usize).clamp(i0, i1 + 1);
             let hb = (((x + half) * self.inv_cell + 0.5) as usize).clamp(ha, i1 + 1);
             for cell in &mut self.cells[row..][ha..hb] {
-                let free = *cell >= HINT && *cell != COVERED;
-                *cell = if free { hint } else { *cell };
+                *cell = if open(*cell) { hint } else { *cell };
             }
             // The cells wholly inside, those whose far side is within h of x: a run of the row.
             let h2 = r2 - dy * dy;
@@ -631,7 +640,7 @@ impl<F: RadiusField> VariableSampler<F> {
             let k = self.sweep;
             self.sweep += 1;
             let c = self.cells[k];
-            if c < HINT || c == COVERED {
+            if !open(c) {
                 continue;
             }
             let (i, j) = (k % self.cols, k / self.cols);

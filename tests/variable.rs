@@ -324,11 +324,20 @@ fn memory_is_taken_at_build_and_counted() {
     let built = s.memory_bytes();
     let (cols, rows) = s.grid_size();
     // 5 bytes a cell (an index, a reach), 36 a point for Oler's bound at r_min = 2, and the
-    // search's offsets: every cell within 6 of the centre one (r_max / cell = 5.7, and one).
+    // search's list: the cells n = r_max / cell + 2 = 7 each way whose gap from the centre cell,
+    // a² + b² in cells, is under (n - 1)² + 1, an offset (8 bytes natively) each, and its table
+    // (4 + 1 bytes for each key up to that bound and one more).
     let oler = 2.0 / 3f64.sqrt() * (300.0 / 2.0) * (200.0 / 2.0) + (150.0 + 100.0) + 1.0;
-    let offsets = 8 * 13 * 13;
-    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + offsets;
-    assert!(built.abs_diff(want) <= 36 + 8 * 13 * 4, "{built} vs {want}");
+    let n = (8.0 / s.cell_size()) as isize + 2;
+    let gap = |d: isize| (d.abs() - 1).max(0).pow(2);
+    let top = gap(n) + 1;
+    let listed = (-n..=n)
+        .flat_map(|dy| (-n..=n).map(move |dx| gap(dx) + gap(dy)))
+        .filter(|&key| key < top)
+        .count();
+    let list = 8 * listed + 5 * (top as usize + 1);
+    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list;
+    assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
     s.fill();
     assert_eq!(s.memory_bytes(), built, "no allocation while filling");
 }

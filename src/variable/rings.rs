@@ -30,6 +30,10 @@ pub(super) struct Rings {
 }
 
 impl Rings {
+    /// The most bytes a list holds (at `MOST`): what a sampler reserves for it at `build`.
+    pub(super) const MOST_BYTES: usize = (2 * MOST + 1) * (2 * MOST + 1) * size_of::<isize>()
+        + ((MOST - 1) * (MOST - 1) + 2) * (4 + 1);
+
     /// The list for offsets up to `most.min(MOST)` cells each way on a grid `cols` wide.
     pub(super) fn new(cols: usize, most: usize) -> Rings {
         let n = most.min(MOST) as isize;
@@ -121,5 +125,6 @@ mod tests {
         // Keys 0 (the 3 × 3 block) and 1 (the margin against rounding: the next 12 cells).
         assert_eq!(all.len(), 9 + 12);
         assert!(rings.within(1e6).is_none());
+        assert!(Rings::new(cols, 99).bytes() <= Rings::MOST_BYTES);
     }
 }
