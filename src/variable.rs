@@ -467,8 +467,8 @@ impl<F: RadiusField> VariableSampler<F> {
         // A point s blocks when |qs| < max(r, r(s)): within r, or within r(s) when its disc
         // reaches into this cell, and the cell's reach bounds every such r(s).
         let reach = r.max(f64::from(self.reach[k]) * self.reach_unit);
-        let test = |k: usize| -> Option<u32> {
-            let s = self.cells[k];
+        let test = |at: usize| -> Option<u32> {
+            let s = self.cells[at];
             (s < HINT && self.blocks(s, x, y, r)).then_some(s)
         };
         let (last_col, last_row) = (self.cols - 1, self.rows - 1);
