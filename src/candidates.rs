@@ -53,15 +53,18 @@ pub enum Scheme {
     Dense,
 }
 
-/// The ε of the dense scheme: candidates sit at `r·(1 + DENSE_EPSILON)`.
-///
+/// The ε of the dense scheme: candidates sit at `r·(1 + DENSE_EPSILON)`. Their distance to
+/// their own parent, squared, is then `r²(1 + 2ε)`, past the `f32` test's margin (`1e-5` of
+/// `r²`), so the grid's fast test settles the parent; at the former 1e-7 it sent every
+/// candidate it tested on to the exact `f64` test. The sets changed with it, their density did
+/// not (docs/performance.md).
 /// ```
 /// use poisson_tree::{DENSE_EPSILON, Options, Scheme};
 /// let mut s = Options::new(50.0, 50.0, 2.0).scheme(Scheme::Dense).seed(4).build().unwrap();
 /// let (a, b) = (s.next().unwrap(), s.next().unwrap());
 /// assert!(((b.x - a.x).hypot(b.y - a.y) - 2.0 * (1.0 + DENSE_EPSILON)).abs() < 1e-9);
 /// ```
-pub const DENSE_EPSILON: f64 = 1e-7;
+pub const DENSE_EPSILON: f64 = 1e-5;
 
 /// A uniform float in `[0, 1)` from 32 random bits (the resolution is `1/2³²` of the range,
 /// far below a pixel). For the random first seed.

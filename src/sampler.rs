@@ -150,6 +150,14 @@ struct Start {
     heading: Heading,
 }
 
+/// A dense step with at most this many tries left tests each candidate in the grid's 4 × 4
+/// window instead of gathering the 7 × 7 cells around its point first: the gather pays only
+/// over more candidates than such a step tests. The point itself never sends a candidate to the
+/// exact test (`DENSE_EPSILON`). wasm, same-process A/B against the gather on every step:
+/// 0.66–0.73× the time at k = 5, 0.81–0.87× at k = 10, 0.98× at k = 30; 10 here in place of 16
+/// gave 0.98–0.99× at k = 30, 30 gave 1.15–1.17× (the long walks of retiring points).
+const DIRECT_TRIES: u32 = 16;
+
 /// `v` if it is below `edge` (> 0), else the float just below `edge`. `u · edge` with `u < 1`
 /// rounds below `edge` for every normal `edge` (`u ≤ 1 − 2⁻³²`, far more than an ulp), but for a
 /// subnormal one it can round up to `edge` itself, outside `[0, edge)`.
@@ -445,8 +453,9 @@ impl Sampler {
         Step::Retired(parent)
     }
 
-    /// Dense: the point's walk of candidates (scheme/dense.rs), tested against the few points
-    /// near it gathered once.
+    /// Dense: the point's walk of candidates (scheme/dense.rs). A step with more than
+    /// [`DIRECT_TRIES`] tries left tests them against the few points near it, gathered once;
+    /// one with fewer (every step when `k` ≤ 16) tests each in the grid, as classic does.
     #[inline(always)]
     fn step_dense(
         &mut self,
@@ -457,34 +466,48 @@ impl Sampler {
         seam: bool,
     ) -> Step {
         let h = self.frontier.heading(pick.slot);
-        if h.spent < self.tries {
-            // A point that can reject a candidate (r(1+ε) from p) lies within r(2+ε) of p, at
-            // most 3 cells away. Gather those (~10) once; each candidate then tests that list,
-            // not 25 cells. The 1e-9 margin keeps it conservative.
+        let left = self.tries.saturating_sub(h.spent);
+        // A seam step's candidates may lie off the domain, where the grid has no cells: those
+        // steps always gather.
+        let direct = !seam && left <= DIRECT_TRIES;
+        if !direct && left != 0 {
+            // A point that can reject a candidate lies within r(2+ε) of p, at most 3 cells away.
+            // Gather those (~10) once; each candidate then tests that list, not 16 cells. The
+            // 1e-9 margin keeps it conservative.
             let reach = 2.0 + DENSE_EPSILON;
             let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
             self.grid.gather7(px, py, max_d2, &mut self.near);
         }
         let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, self.radius, self.tries);
+        let mut found = None;
         while let Some((ox, oy)) = walk.current() {
             let (x, y) = (px + ox, py + oy);
             let near = &self.near;
             // The gathered points test the candidate where it is (off the domain, on a seam
             // step); across the edges it is tested once it passed, and placed inside.
             if self.fits((px, py), (x, y), interior || seam, |s| {
-                near.blocked(&s.grid, (ox, oy), (x, y), &s.positions)
+                if direct {
+                    s.grid.blocked(x, y, &s.positions)
+                } else {
+                    near.blocked(&s.grid, (ox, oy), (x, y), &s.positions)
+                }
             }) && !(seam && self.seam_blocked(x, y))
             {
-                let group = self.groups[parent as usize];
-                let (x, y) = self.wrapped(x, y, seam);
-                let child = self.push(x, y, parent, group, walk.u);
-                let next = walk.accepted(&self.compass, &mut self.rng);
-                self.frontier.set_heading(pick.slot, next);
-                return Step::Accepted(child);
+                found = Some((x, y));
+                break;
             }
             walk.miss(&self.rotation);
         }
-        Step::Retired(parent)
+        // Accepted once, after the loop: with the push inside it, the wasm was 86 B larger.
+        let Some((x, y)) = found else {
+            return Step::Retired(parent);
+        };
+        let group = self.groups[parent as usize];
+        let (x, y) = self.wrapped(x, y, seam);
+        let child = self.push(x, y, parent, group, walk.u);
+        let next = walk.accepted(&self.compass, &mut self.rng);
+        self.frontier.set_heading(pick.slot, next);
+        Step::Accepted(child)
     }
 
     /// Report the step just taken to `tracer`: regenerate its candidates from `start` and give

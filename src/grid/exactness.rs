@@ -2,6 +2,7 @@
 //! points at `r(1 + δ)` from a candidate (|δ| log-uniform from 1e-12 to 1e-4, either sign, so
 //! every case of the "unsure" band is hit), at cell edges, corners and half-cell lines, on small
 //! and on huge coordinates, and requires `Grid::blocked` (classic) and `Near::blocked` (dense)
+//! (and `Grid::blocked` on dense candidates, which steps with few tries left test in the grid)
 //! to say "blocked" exactly when some point is closer than `r` by the f64 test
 //! `dx² + dy² < r²` on the stored positions.
 
@@ -198,6 +199,12 @@ fn the_dense_check_is_exact_near_r() {
             }
             b.grid.gather7(px, py, max_d2, &mut near);
             let got = near.blocked(&b.grid, (ox, oy), (x, y), &b.positions);
+            // A step with few tries left tests its candidates in the grid (p in it) instead.
+            let direct = b.grid.blocked(x, y, &b.positions);
+            assert_eq!(
+                direct, got,
+                "grid and gathered list differ at ({x:e}, {y:e})"
+            );
             b.verdict((x, y), got, || {
                 format!("active ({px:e}, {py:e}), candidate ({x:e}, {y:e})")
             });

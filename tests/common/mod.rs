@@ -9,7 +9,7 @@ use std::collections::HashMap;
 /// The determinism fixture: both the native test and the wasm test (in node) must produce
 /// `GOLDEN_HASH` from it. Change the algorithm on purpose, and this value changes with it.
 pub const GOLDEN: (f64, f64, f64, u64) = (300.0, 200.0, 7.0, 20261213);
-pub const GOLDEN_HASH: u64 = 0x8803_6d1f_be1d_5105;
+pub const GOLDEN_HASH: u64 = 0x3a5e_8e83_9015_a569;
 
 /// The non-crossing path (classic with `non_crossing(true)`), three seeds in three groups, filled.
 pub const GOLDEN_NON_CROSSING: (f64, f64, f64, u64) = (240.0, 160.0, 4.0, 20261216);
@@ -359,7 +359,7 @@ pub const GOLDEN_VARIABLE_WRAP_HASH: u64 = 0x1c5c_af57_b4ec_a006;
 /// The maximal-set fixture: `(w, h, r, seed)`, filled with `maximal(true)`, k = 30; the hash of
 /// the classic set, then the dense one. Native and wasm must both give them.
 pub const GOLDEN_MAXIMAL: (f64, f64, f64, u64) = (310.0, 170.0, 3.3, 20261217);
-pub const GOLDEN_MAXIMAL_HASH: [u64; 2] = [0x467a_e6f2_52b7_990d, 0xd5c7_4d83_4c36_91fe];
+pub const GOLDEN_MAXIMAL_HASH: [u64; 2] = [0x467a_e6f2_52b7_990d, 0x4b4c_13af_5d06_11d3];
 
 /// The fixture's raster: `(cols, rows, radii)`.
 pub fn golden_raster() -> (usize, usize, Vec<f32>) {
