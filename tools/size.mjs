@@ -1,8 +1,10 @@
 // `make size`: gzipped sizes of what a page downloads for each entry, from the npm package as
-// built in dist/ (gzip -9 via node's zlib, file by file, as a server sends them).
+// built in dist/ (gzip -9 via node's zlib, file by file, as a server sends them). Exits 1 when
+// an entry is over its budget. `measure(dir)` is the same for the tests (the installed package).
 import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
-const gz = (f) => gzipSync(readFileSync(`dist/${f}`), { level: 9 }).length;
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 const rows = [
   ['poisson-tree', ['index.js'], 16384, 'the sampler, wasm inlined (zero configuration)'],
@@ -19,12 +21,18 @@ const rows = [
   // The stipple element and the entry above: 30 KB since the latter took maximal sets (was 27).
   ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 30720, '<pt-stipple>, with the variable sampler'],
 ];
-let over = 0;
-for (const [name, files, budget, what] of rows) {
-  const n = files.reduce((a, f) => a + gz(f), 0);
-  const ok = n <= budget;
-  over += !ok;
-  console.log(`${name.padEnd(22)}${kb(n)} (${n} B; budget ${budget / 1024} KB${ok ? '' : ', OVER'})  ${files.join(' + ')}: ${what}`);
+/** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
+export function measure(dir = 'dist') {
+  const gz = (f) => gzipSync(readFileSync(join(dir, f)), { level: 9 }).length;
+  return rows.map(([name, files, budget, what]) => ({ name, files, bytes: files.reduce((a, f) => a + gz(f), 0), budget, what }));
 }
-console.log(`${'wasm alone'.padEnd(22)}${kb(gz('poisson_tree_bg.wasm'))}`);
-if (over) process.exit(1);
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const entries = measure();
+  for (const { name, files, bytes, budget, what } of entries) {
+    const ok = bytes <= budget;
+    console.log(`${name.padEnd(22)}${kb(bytes)} (${bytes} B; budget ${budget / 1024} KB${ok ? '' : ', OVER'})  ${files.join(' + ')}: ${what}`);
+  }
+  console.log(`${'wasm alone'.padEnd(22)}${kb(gzipSync(readFileSync('dist/poisson_tree_bg.wasm'), { level: 9 }).length)}`);
+  if (entries.some((e) => e.bytes > e.budget)) process.exit(1);
+}

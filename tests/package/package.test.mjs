@@ -2,7 +2,8 @@
 // loaded the way each environment loads it, with its default configuration: node (both
 // entries, the README's examples, a server-side import), tsc, a page with no bundler (relative
 // paths and an import map), Vite's dev server and build, webpack 5, esbuild and Rollup 4. Each
-// page must draw and keep a clean console. One install, one browser, for every case.
+// page must draw and keep a clean console. One install, one browser, for every case. And each
+// entry's gzipped size, against its budget and against what the READMEs say.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -13,6 +14,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { serve, CSP } from '../../tools/serve.mjs';
 import { FLAGS } from '../browser/helpers.mjs';
+import { measure } from '../../tools/size.mjs';
 
 const repo = resolve(fileURLToPath(new URL('../..', import.meta.url)));
 const tarball = readdirSync(repo).find((f) => /^poisson-tree-.*\.tgz$/.test(f));
@@ -123,6 +125,23 @@ test('the READMEs\' JavaScript examples run as pasted, against the installed tar
     // Each prints the number of points first.
     assert.ok(Number(out.match(/\d+/)?.[0]) > 1000, `block ${i} printed ${JSON.stringify(out)}`);
   }
+});
+
+test('every entry of the installed package is within its size budget, and the READMEs give each size as measured (was: the npm README said 11.7 KB for 13.3)', () => {
+  const entries = measure(join(dir, 'node_modules/poisson-tree'));
+  assert.deepEqual(entries.filter((e) => e.bytes > e.budget).map((e) => `${e.name}: ${e.bytes} B, budget ${e.budget}`), []);
+  // Within 0.1 KB: a toolchain's few bytes may move a rounding, a stale figure is off by more.
+  const near = (kb, e) => Math.abs(kb - e.bytes / 1024) <= 0.1;
+  const readme = readFileSync(join(repo, 'README.md'), 'utf8');
+  for (const e of entries) {
+    const row = readme.match(new RegExp(`^\\| \`${e.name}\` \\| ([\\d.]+) KB \\|`, 'm'));
+    assert.ok(row, `README.md's table of entries has no row for ${e.name}`);
+    assert.ok(near(Number(row[1]), e), `README.md gives ${e.name} ${row[1]} KB; it is ${(e.bytes / 1024).toFixed(1)} KB`);
+  }
+  // The npm README names sizes in its prose: each must be some entry's.
+  const npm = [...readFileSync(join(repo, 'js/README.md'), 'utf8').matchAll(/([\d.]+) KB/g)].map((m) => Number(m[1]));
+  assert.ok(npm.length >= 3, 'js/README.md quotes fewer sizes than it did');
+  for (const kb of npm) assert.ok(entries.some((e) => near(kb, e)), `js/README.md says ${kb} KB, which no entry is`);
 });
 
 test('node: poissonDisc() straight after the import, no init, no path (was: "fetch failed" from await init())', () => {
