@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
+const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 const rows = [
   ['poisson-tree', ['index.js'], 16384, 'the sampler, wasm inlined (zero configuration)'],
@@ -23,8 +24,7 @@ const rows = [
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
 export function measure(dir = 'dist') {
-  const gz = (f) => gzipSync(readFileSync(join(dir, f)), { level: 9 }).length;
-  return rows.map(([name, files, budget, what]) => ({ name, files, bytes: files.reduce((a, f) => a + gz(f), 0), budget, what }));
+  return rows.map(([name, files, budget, what]) => ({ name, files, bytes: files.reduce((a, f) => a + gzipped(join(dir, f)), 0), budget, what }));
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
@@ -33,6 +33,6 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     const ok = bytes <= budget;
     console.log(`${name.padEnd(22)}${kb(bytes)} (${bytes} B; budget ${budget / 1024} KB${ok ? '' : ', OVER'})  ${files.join(' + ')}: ${what}`);
   }
-  console.log(`${'wasm alone'.padEnd(22)}${kb(gzipSync(readFileSync('dist/poisson_tree_bg.wasm'), { level: 9 }).length)}`);
+  console.log(`${'wasm alone'.padEnd(22)}${kb(gzipped('dist/poisson_tree_bg.wasm'))}`);
   if (entries.some((e) => e.bytes > e.budget)) process.exit(1);
 }
