@@ -138,10 +138,14 @@ test('every entry of the installed package is within its size budget, and the RE
     assert.ok(row, `README.md's table of entries has no row for ${e.name}`);
     assert.ok(near(Number(row[1]), e), `README.md gives ${e.name} ${row[1]} KB; it is ${(e.bytes / 1024).toFixed(1)} KB`);
   }
-  // The npm README names sizes in its prose: each must be some entry's.
-  const npm = [...readFileSync(join(repo, 'js/README.md'), 'utf8').matchAll(/([\d.]+) KB/g)].map((m) => Number(m[1]));
-  assert.ok(npm.length >= 3, 'js/README.md quotes fewer sizes than it did');
-  for (const kb of npm) assert.ok(entries.some((e) => near(kb, e)), `js/README.md says ${kb} KB, which no entry is`);
+  // Sizes named in prose, the npm README's and README.md's opening paragraph (the rest of it
+  // also names budgets and past sizes): each must be some entry's.
+  const prose = [['js/README.md', readFileSync(join(repo, 'js/README.md'), 'utf8'), 3], ['README.md', readme.split(/^## /m)[0], 1]];
+  for (const [file, text, least] of prose) {
+    const sizes = [...text.matchAll(/([\d.]+) KB/g)].map((m) => Number(m[1]));
+    assert.ok(sizes.length >= least, `${file} quotes fewer sizes than it did`);
+    for (const kb of sizes) assert.ok(entries.some((e) => near(kb, e)), `${file} says ${kb} KB, which no entry is`);
+  }
 });
 
 test('node: poissonDisc() straight after the import, no init, no path (was: "fetch failed" from await init())', () => {
