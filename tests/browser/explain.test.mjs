@@ -331,34 +331,40 @@ test('Bridson: the picture built step by step on its cached layer is the one dra
   const name = 'pt-bridson-steps';
   await page.locator(name).scrollIntoViewIfNeeded();
   await ready(page, name);
-  // How many pixels differ (any channel by more than 8) between the canvas now and `a`.
-  const pixels = 'const c = el.canvas; return Array.from(c.getContext("2d").getImageData(0, 0, c.width, c.height).data)';
-  const differ = (a, b) => { let n = 0; for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i] - b[i]) > 8 || Math.abs(a[i + 1] - b[i + 1]) > 8 || Math.abs(a[i + 2] - b[i + 2]) > 8) n++; return n; };
+  // The canvas's pixels, kept in the page under `key` (a picture is megabytes: it stays there),
+  // and how many pixels differ (any channel by more than 8) between two kept pictures.
+  const snap = (key) => on(page, name, 'const c = el.canvas; const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data; (window.px ??= {})[a] = d; return d.length / 4', key);
+  const differ = (a, b) => page.evaluate(([a, b]) => {
+    const [p, q] = [window.px[a], window.px[b]];
+    if (p.length !== q.length) throw new Error(`${a} and ${b} differ in size`);
+    let n = 0; for (let i = 0; i < p.length; i += 4) if (Math.abs(p[i] - q[i]) > 8 || Math.abs(p[i + 1] - q[i + 1]) > 8 || Math.abs(p[i + 2] - q[i + 2]) > 8) n++; return n;
+  }, [a, b]);
   // 120 steps one by one (the layer grows a point at a time), then the same step from scratch
   // (back one and forward again: a fresh sampler, so a fresh layer).
   await on(page, name, 'el.animating = false; el.seek(0);');
-  const empty = await on(page, name, pixels);
+  const size = await snap('empty');
   await on(page, name, 'for (let i = 0; i < 120; i++) el.step();');
-  const stepped = await on(page, name, pixels);
+  assert.equal(await snap('stepped'), size);
   await on(page, name, 'const t = el.sampler.iterations; el.seek(t - 1); el.seek(t);');
-  const fresh = await on(page, name, pixels);
-  assert.equal(stepped.length, fresh.length);
-  const n = differ(stepped, fresh);
+  assert.equal(await snap('fresh'), size);
+  const n = await differ('stepped', 'fresh');
   // Only antialiased edges where a new edge passes a dot drawn before it may differ.
-  assert.ok(n < stepped.length / 4 / 500, `${n} of ${stepped.length / 4} pixels differ`);
+  assert.ok(n < size / 500, `${n} of ${size} pixels differ`);
   // Reset: back to the picture of step 0 (no tree left over from the cached layer).
-  assert.ok(differ(empty, stepped) > 1000, 'the grown tree shows');
+  assert.ok(await differ('empty', 'stepped') > 1000, 'the grown tree shows');
   await page.locator(`${name} button`, { hasText: 'Reset' }).click();
-  assert.ok(differ(empty, await on(page, name, pixels)) < empty.length / 4 / 500, 'after Reset, the picture of step 0');
+  await snap('reset');
+  assert.ok(await differ('empty', 'reset') < size / 500, 'after Reset, the picture of step 0');
   // A resize: the layer is rebuilt at the new size, and the picture is still drawn.
   await on(page, name, 'for (let i = 0; i < 80; i++) el.step();');
   await page.setViewportSize({ width: 700, height: 800 });
   await page.waitForFunction((nm) => document.querySelector(nm).canvas.width < 700, name);
   await page.waitForTimeout(200);
-  const after = await on(page, name, pixels);
+  const smaller = await snap('after');
+  assert.ok(smaller < size, `${smaller} pixels after the resize, ${size} before`);
   await on(page, name, 'const t = el.sampler.iterations; el.seek(t - 1); el.seek(t);');
-  const redrawn = await on(page, name, pixels);
-  assert.ok(differ(after, redrawn) < after.length / 4 / 500, 'after a resize the picture is the one drawn from scratch');
+  await snap('redrawn');
+  assert.ok(await differ('after', 'redrawn') < smaller / 500, 'after a resize the picture is the one drawn from scratch');
   assert.deepEqual(problems, []);
   await context.close();
 });
