@@ -132,7 +132,7 @@ export const MESSAGES = [
   null, // 8, out of memory: pt_check allocates nothing, and oom() says it where it can happen
   'the radius raster must hold cols x rows finite numbers > 0 (cols, rows >= 1)',
   'radii is not in this build; import "poisson-tree/variable" for it (the variable radius is in its own entry)',
-  'a variable radius works with the classic scheme, without nonCrossing, for now',
+  'a variable radius works without nonCrossing, for now (either scheme)',
   null, // 12, maxRadius out of range: the raster gives it, so it cannot come
   'maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)',
 ];
@@ -175,11 +175,11 @@ export class Sampler {
     const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
     const maximal = o.maximal === undefined ? false : bool(o.maximal, 'maximal');
     if (variable) {
-      if (scheme === 'dense' || nonCrossing) throw new Error(MESSAGES[UNSUPPORTED - 1]);
+      if (nonCrossing) throw new Error(MESSAGES[UNSUPPORTED - 1]);
       if (maximal) throw new Error(MESSAGES[MAXIMAL - 1]);
       // Only "poisson-tree/variable" provides it (its own .wasm and js/radii.js).
       if (!source.radii || typeof wasm.pt_buffer !== 'function') throw new Error(MESSAGES[NOT_BUILT - 1]);
-      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy(), wrap);
+      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy(), wrap, scheme === 'dense');
     } else {
       const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);
       if (code) throw new Error(MESSAGES[code - 1]);

@@ -162,6 +162,8 @@ impl Rotation {
     /// Without `f64::sin_cos`: the platform's libm may differ by an ulp between native and
     /// wasm (breaking seed-for-seed determinism) and links 7 KB into the `.wasm`. Instead, a
     /// Taylor series for `θ/256` (error below 1e-19) and 8 angle doublings (error ~1e-14).
+    /// Out of line where two samplers use it (the `variable` build): one copy in the `.wasm`.
+    #[cfg_attr(feature = "variable", inline(never))]
     pub(crate) fn new(tries: u32) -> Rotation {
         let a = core::f64::consts::TAU / f64::from(tries) / 256.0;
         let a2 = a * a;

@@ -43,7 +43,7 @@ pub enum Error {
     /// A [`Raster`](crate::Raster) whose data is not `cols × rows` long (both ≥ 1), or holds a
     /// value that is not a finite number > 0.
     Raster,
-    /// Variable radius with `non_crossing` or the dense scheme: not built yet.
+    /// Variable radius with `non_crossing`: not built yet.
     VariableUnsupported,
     /// A variable radius (`radii`) asked of a `.wasm` built without the `variable` feature
     /// (the npm package's `poisson-tree` and `poisson-tree/slim`: it is in `poisson-tree/variable`).
@@ -88,7 +88,7 @@ impl Error {
                 "the radius raster must hold cols x rows finite numbers > 0 (cols, rows >= 1)"
             }
             Error::VariableUnsupported => {
-                "a variable radius works with the classic scheme, without nonCrossing, for now"
+                "a variable radius works without nonCrossing, for now (either scheme)"
             }
             Error::VariableNotBuilt => {
                 "radii is not in this build; import \"poisson-tree/variable\" for it (the variable radius is in its own entry)"

@@ -27,7 +27,14 @@
 //!
 //! The step API is the fixed-radius sampler's: [`step`](VariableSampler::step),
 //! [`step_traced`](VariableSampler::step_traced), [`fill`](VariableSampler::fill), seeds with
-//! groups, parents. Classic scheme only, without `non_crossing` (not built yet).
+//! groups, parents; without `non_crossing` (not built yet).
+//!
+//! **Schemes.** Both of the fixed radius's: classic, candidates uniform by area in
+//! `[r(p), 2r(p))`, each drawn afresh; and dense ([`Scheme::Dense`]), candidates at
+//! `r(p)(1 + ε)`, one turn of `2π/k` apart, with the stateful heading (`scheme/dense.rs`). Dense
+//! candidates hug the point's disc, so its sets are about 30 % larger (in points) for the same
+//! field and come faster per point: the like of poisson-disk-sampling's variable mode, which puts
+//! its candidates on the circle of the parent's radius (docs/performance.md).
 //!
 //! **Tiling.** With [`Options::wrap`] the domain is a torus, as for a fixed radius: distances are
 //! the shortest way round, candidates that leave one side come in at the other, and the set
@@ -53,12 +60,13 @@
 
 mod rings;
 
-use crate::candidates::{self, Compass, Gen};
-use crate::frontier::Frontier;
+use crate::candidates::{self, Compass, Gen, Rotation, Scheme};
+use crate::frontier::{Frontier, Heading};
 use crate::grid::Grid;
 use crate::sampler::{
     LOOK_AHEAD_CELLS, NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
 };
+use crate::scheme::{classic, dense};
 use crate::trace::{Outcome, Tracer};
 use crate::{Error, Options, SeedError, math};
 use alloc::vec;
@@ -74,6 +82,45 @@ const COVERED: u32 = u32::MAX - 1;
 /// those) holds the cell's centre, so `s` likely blocks a spot there. Points from `HINT - 2` on
 /// leave no hint. A cell value below `HINT` is a point.
 const HINT: u32 = 1 << 31;
+/// One step's candidates, in either scheme. One loop drives both, so the candidate's tests are
+/// in the `.wasm` once (a loop per scheme was 480 B larger, gzipped).
+enum Tries {
+    Classic(classic::Candidates),
+    /// The walk, and whether its current candidate was tried (and missed).
+    Dense(dense::Walk, bool),
+}
+
+impl Tries {
+    /// The next candidate's offset from the active point, or `None` when the tries are spent.
+    #[inline(never)]
+    fn next(
+        &mut self,
+        compass: &Compass,
+        rng: &mut Gen,
+        rotation: &Rotation,
+        r: f64,
+    ) -> Option<(f64, f64)> {
+        match self {
+            Tries::Classic(c) => c.next(compass, rng, r),
+            Tries::Dense(walk, tried) => {
+                if *tried {
+                    walk.miss(rotation);
+                }
+                *tried = true;
+                walk.current()
+            }
+        }
+    }
+
+    /// The last candidate was accepted: the child's heading, and the point's next (dense).
+    fn accepted(&self, compass: &Compass, rng: &mut Gen) -> ((f64, f64), Option<Heading>) {
+        match self {
+            Tries::Classic(_) => ((0.0, 0.0), None),
+            Tries::Dense(walk, _) => (walk.u, Some(walk.accepted(compass, rng))),
+        }
+    }
+}
+
 /// Whether a cell with value `c` is open: no point, and not wholly inside a disc.
 #[inline(always)]
 fn open(c: u32) -> bool {
@@ -243,7 +290,7 @@ impl<F> core::fmt::Debug for VariableSampler<F> {
 impl<F: RadiusField> VariableOptions<F> {
     /// Check the options ([`Options::check`] with `radius = r_min`, then [`Error::RadiusRange`]
     /// unless `r_min ≤ r_max ≤ MAX_RADIUS`, [`Error::Wrap`] with `wrap` on a side under
-    /// `4 × r_max`, [`Error::VariableUnsupported`] with `non_crossing` or the dense scheme,
+    /// `4 × r_max`, [`Error::VariableUnsupported`] with `non_crossing`,
     /// [`Error::Maximal`] with `maximal`) and build, seeded as [`Options::build`] is.
     pub fn build(self) -> Result<VariableSampler<F>, Error> {
         #[cfg(feature = "getrandom")]
@@ -264,7 +311,7 @@ impl<F: RadiusField> VariableOptions<F> {
         if o.wrap && (o.width < 4.0 * self.r_max || o.height < 4.0 * self.r_max) {
             return Err(Error::Wrap);
         }
-        if o.non_crossing || o.scheme != candidates::Scheme::Classic {
+        if o.non_crossing {
             return Err(Error::VariableUnsupported);
         }
         if o.maximal {
@@ -287,6 +334,9 @@ pub struct VariableSampler<F> {
     /// torus must be for its images across it to be tested.
     r_seen: f64,
     tries: u32,
+    scheme: Scheme,
+    /// The dense scheme's turn from one candidate to the next.
+    rotation: Rotation,
     /// The domain is a torus (see the module docs).
     wrap: bool,
     field: F,
@@ -328,12 +378,17 @@ impl<F: RadiusField> VariableSampler<F> {
             .ok_or(Error::OutOfMemory(usize::MAX))?;
         // Every pair is ≥ r_min apart: at most Oler's bound for r_min (or one a cell).
         let most = max_points(o.width, o.height, o.radius, cells);
-        // Taken once, as the fixed-radius sampler does: if it fits, the arrays below fit.
+        // Taken once, as the fixed-radius sampler does: if it fits, the arrays below fit. The
+        // frontier's active list and (dense) headings are its own count.
+        let dense = o.scheme == Scheme::Dense;
+        let [active, headings] = Frontier::bytes_for(most, dense);
         let need = cells
             .saturating_mul(4)
             .saturating_add(cells)
             .saturating_add(Rings::MOST_BYTES)
-            .saturating_add(most.saturating_mul(2 * 8 + 8 + 4 + 4 + 4));
+            .saturating_add(most.saturating_mul(2 * 8 + 8 + 4 + 4))
+            .saturating_add(active)
+            .saturating_add(headings);
         Vec::<u8>::new()
             .try_reserve_exact(need)
             .map_err(|_| Error::OutOfMemory(need))?;
@@ -344,6 +399,8 @@ impl<F: RadiusField> VariableSampler<F> {
             r_max,
             r_seen: o.radius,
             tries: o.tries,
+            scheme: o.scheme,
+            rotation: Rotation::new(o.tries),
             wrap: o.wrap,
             field,
             compass: Compass::new(),
@@ -364,7 +421,7 @@ impl<F: RadiusField> VariableSampler<F> {
             groups: Vec::with_capacity(most),
             // As the fixed-radius sampler: on a grid past the caches, each step draws the next
             // step's point early and reads its neighbourhood, so it arrives while this step runs.
-            frontier: Frontier::with_capacity(most, false, cells > LOOK_AHEAD_CELLS),
+            frontier: Frontier::with_capacity(most, dense, !dense && cells > LOOK_AHEAD_CELLS),
             sink: 0,
             iterations: 0,
             rng,
@@ -521,7 +578,15 @@ impl<F: RadiusField> VariableSampler<F> {
     }
 
     #[inline(never)]
-    fn push(&mut self, x: f64, y: f64, r: f64, parent: u32, group: u32) -> Point {
+    fn push(
+        &mut self,
+        x: f64,
+        y: f64,
+        r: f64,
+        parent: u32,
+        group: u32,
+        heading: (f64, f64),
+    ) -> Point {
         let index = self.parents.len() as u32;
         let (cx, cy) = self.cell_of(x, y);
         self.cells[cy * self.cols + cx] = index;
@@ -529,7 +594,7 @@ impl<F: RadiusField> VariableSampler<F> {
         self.radii.push(r);
         self.parents.push(parent);
         self.groups.push(group);
-        self.frontier.add(index, (0.0, 0.0));
+        self.frontier.add(index, heading);
         self.r_seen = self.r_seen.max(r);
         self.cover(x, y, r, index);
         Point {
@@ -658,7 +723,7 @@ impl<F: RadiusField> VariableSampler<F> {
             if self.blocked(x, y, r).is_none() {
                 tracer.begin(None);
                 tracer.tried(x, y, Outcome::Accepted);
-                return Step::Accepted(self.push(x, y, r, NO_PARENT, 0));
+                return Step::Accepted(self.push(x, y, r, NO_PARENT, 0, (0.0, 0.0)));
             }
         }
         if self.sweep < self.cells.len() {
@@ -697,7 +762,7 @@ impl<F: RadiusField> VariableSampler<F> {
             tracer.begin(None);
             tracer.tried(x, y, Outcome::Accepted);
             let r = self.r_at(x, y);
-            return Step::Accepted(self.push(x, y, r, NO_PARENT, 0));
+            return Step::Accepted(self.push(x, y, r, NO_PARENT, 0, (0.0, 0.0)));
         }
         self.iterations += 1;
         let pick = self.frontier.pick(&mut self.rng);
@@ -711,44 +776,69 @@ impl<F: RadiusField> VariableSampler<F> {
             self.positions[2 * parent as usize + 1],
         );
         let rp = self.radii[parent as usize];
-        for _ in 0..self.tries {
-            let (dx, dy) = self.compass.annulus(&mut self.rng, rp);
-            let (mut x, mut y) = (px + dx, py + dy);
-            if self.torus() {
-                (x, y) = (fold(x, self.width), fold(y, self.height));
-            }
-            if !self.in_bounds(x, y) {
-                tracer.tried(x, y, Outcome::OutOfBounds);
-                continue;
-            }
-            let c = if T::DETAIL { EMPTY } else { self.cell_at(x, y) };
-            if c == COVERED {
-                tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
-                continue;
-            }
-            let r = self.r_at(x, y);
-            // The cell's hint, a disc that holds its centre, blocks about half of the blocked
-            // candidates that reach here (and four in five of the sweep's spots), no search.
-            if self.hinted(c, x, y, r) {
-                tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
-                continue;
-            }
-            match self.blocked(x, y, r) {
-                Some(s) => tracer.tried(
-                    x,
-                    y,
-                    Outcome::TooClose(if T::DETAIL { s } else { NO_PARENT }),
-                ),
-                None => {
-                    tracer.tried(x, y, Outcome::Accepted);
-                    let group = self.groups[parent as usize];
-                    self.frontier.grew(pick);
-                    return Step::Accepted(self.push(x, y, r, parent, group));
+        let group = self.groups[parent as usize];
+        let mut tries = if self.scheme == Scheme::Dense {
+            let h = self.frontier.heading(pick.slot);
+            Tries::Dense(
+                dense::Walk::start(&self.compass, &mut self.rng, h, rp, self.tries),
+                false,
+            )
+        } else {
+            Tries::Classic(classic::Candidates::new(self.tries))
+        };
+        while let Some((dx, dy)) = tries.next(&self.compass, &mut self.rng, &self.rotation, rp) {
+            if let Some((x, y, r)) = self.candidate(tracer, px + dx, py + dy) {
+                let (heading, next) = tries.accepted(&self.compass, &mut self.rng);
+                let child = self.push(x, y, r, parent, group, heading);
+                if let Some(next) = next {
+                    self.frontier.set_heading(pick.slot, next);
                 }
+                self.frontier.grew(pick);
+                return Step::Accepted(child);
             }
         }
         self.frontier.retire(pick);
         Step::Retired(parent)
+    }
+
+    /// A candidate at `(x, y)`: brought into the domain on a torus, tested, and reported to
+    /// `tracer`; where it goes and its radius if it keeps the pair rule.
+    #[inline(always)]
+    fn candidate<T: Tracer>(&self, tracer: &mut T, x: f64, y: f64) -> Option<(f64, f64, f64)> {
+        let (mut x, mut y) = (x, y);
+        if self.torus() {
+            (x, y) = (fold(x, self.width), fold(y, self.height));
+        }
+        if !self.in_bounds(x, y) {
+            tracer.tried(x, y, Outcome::OutOfBounds);
+            return None;
+        }
+        let c = if T::DETAIL { EMPTY } else { self.cell_at(x, y) };
+        if c == COVERED {
+            tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
+            return None;
+        }
+        let r = self.r_at(x, y);
+        // The cell's hint, a disc that holds its centre, blocks about half of the blocked
+        // candidates that reach here (and four in five of the sweep's spots), no search.
+        if self.hinted(c, x, y, r) {
+            tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
+            return None;
+        }
+        match self.blocked(x, y, r) {
+            Some(s) => {
+                tracer.tried(
+                    x,
+                    y,
+                    Outcome::TooClose(if T::DETAIL { s } else { NO_PARENT }),
+                );
+                None
+            }
+            None => {
+                tracer.tried(x, y, Outcome::Accepted);
+                Some((x, y, r))
+            }
+        }
     }
 
     /// Step until `n` more points are accepted or the sampler is done; how many were.
@@ -782,7 +872,7 @@ impl<F: RadiusField> VariableSampler<F> {
             return Err(SeedError::TooClose(s));
         }
         self.frontier.forget_pick();
-        Ok(self.push(x, y, r, parent, group).index)
+        Ok(self.push(x, y, r, parent, group, (0.0, 0.0)).index)
     }
 
     /// Run up to `n` iterations (or until done); how many points were accepted.
@@ -959,10 +1049,10 @@ impl<F: RadiusField> VariableSampler<F> {
         self.tries
     }
 
-    /// Always [`Scheme::Classic`](crate::Scheme::Classic): candidates uniform by area in the annulus.
+    /// The candidate scheme (see the module docs).
     #[must_use]
     pub fn scheme(&self) -> candidates::Scheme {
-        candidates::Scheme::Classic
+        self.scheme
     }
 
     /// Always `false` (not built for variable radius yet).

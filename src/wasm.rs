@@ -121,7 +121,7 @@ impl JsSampler {
     /// What the core says about these options: 0 fine, else the code of the [`Error`] (1
     /// width, 2 height, 3 radius, 4 tries, 5 too many cells, 6 wrap on too small a domain, 7
     /// wrap in a build without it, 8 out of memory, 9 a bad radius raster, 10 a raster in a
-    /// build without `variable`, 11 a raster with nonCrossing or dense, 12 r_max < r_min, 13
+    /// build without `variable`, 11 a raster with nonCrossing, 12 r_max < r_min, 13
     /// maximal with wrap or in a build without it),
     /// whose message the wrapper throws. Numbers only: nothing crosses as a `JsValue`, so the
     /// `.wasm` and the glue carry no externref or string machinery.
@@ -356,7 +356,7 @@ fn code(e: Error) -> u32 {
         Error::OutOfMemory(_) => 8,
         Error::Raster => 9,
         Error::VariableNotBuilt => 10,
-        // JS refuses nonCrossing and dense with a raster itself, with this code's text.
+        // JS refuses nonCrossing with a raster itself, with this code's text.
         Error::VariableUnsupported => 11,
         // JS takes r_max from the raster: this cannot come.
         Error::RadiusRange(_) => 12,
@@ -495,7 +495,7 @@ pub unsafe extern "C" fn pt_buffer_free(data: *mut f32, n: u32) {
 #[cfg(feature = "variable")]
 /// A sampler whose radius is the `cols × rows` raster at `data` (`pt_buffer(n)`, checked by
 /// `pt_check_raster`), stretched over the domain; it takes the buffer, whatever the outcome.
-/// Its address, or null when it does not fit in memory.
+/// `scheme`: 0 classic, 1 dense. Its address, or null when it does not fit in memory.
 ///
 /// # Safety
 /// As `pt_buffer_free`.
@@ -510,6 +510,7 @@ pub unsafe extern "C" fn pt_create_raster(
     data: *mut f32,
     n: u32,
     wrap: u32,
+    scheme: u32,
 ) -> *mut JsSampler {
     // SAFETY: the caller's contract: that Vec's parts, now ours.
     let data = unsafe { Vec::from_raw_parts(data, n as usize, n as usize) };
@@ -519,6 +520,11 @@ pub unsafe extern "C" fn pt_create_raster(
             let sampler = Options::new(width, height, raster.min())
                 .tries(tries)
                 .wrap(wrap != 0)
+                .scheme(if scheme == 1 {
+                    Scheme::Dense
+                } else {
+                    Scheme::Classic
+                })
                 .raster(raster)
                 .build_seeded(seed)?;
             Ok(Inner::Variable(sampler))

@@ -121,15 +121,18 @@ fn reset_starts_over_with_fresh_randomness_and_no_growth() {
 #[test]
 fn golden_hash_of_a_variable_radius_set() {
     let (w, h, seed) = common::GOLDEN_VARIABLE;
-    for (wrap, want) in [
-        (false, common::GOLDEN_VARIABLE_HASH),
-        (true, common::GOLDEN_VARIABLE_WRAP_HASH),
+    for (scheme, wrap, want) in [
+        (Scheme::Classic, false, common::GOLDEN_VARIABLE_HASH),
+        (Scheme::Classic, true, common::GOLDEN_VARIABLE_WRAP_HASH),
+        (Scheme::Dense, false, common::GOLDEN_VARIABLE_DENSE_HASH[0]),
+        (Scheme::Dense, true, common::GOLDEN_VARIABLE_DENSE_HASH[1]),
     ] {
         let (cols, rows, data) = common::golden_raster();
         let raster = poisson_tree::Raster::new(w, h, cols, rows, data).unwrap();
         let mut s = Options::new(w, h, raster.min())
             .seed(seed)
             .wrap(wrap)
+            .scheme(scheme)
             .raster(raster)
             .build()
             .unwrap();
@@ -137,7 +140,7 @@ fn golden_hash_of_a_variable_radius_set() {
         common::validate_variable(&s);
         let got =
             hash(s.positions(), s.parents(), s.groups()) ^ hash(s.radii(), &[], &[]).rotate_left(7);
-        assert_eq!(got, want, "wrap {wrap}: got {got:#x}");
+        assert_eq!(got, want, "{scheme:?}, wrap {wrap}: got {got:#x}");
     }
 }
 

@@ -1,10 +1,20 @@
 //! Variable radius: the pair rule (every two points ≥ max(r(p), r(q)) apart) over random
 //! fields, rasters, seeds and groups; each point's radius is the field's there; the density
 //! follows the field; the step API and errors; on a torus, the 3×3 tiling across the seams.
+//! Both schemes throughout: classic (candidates uniform by area in `[r(p), 2r(p))`) and dense
+//! (candidates at `r(p)(1 + ε)`, round the point).
 mod common;
 use common::{Radius, Set, validate_set, validate_variable};
-use poisson_tree::{Error, NO_PARENT, Options, Outcome, Raster, SeedError, Step, Trace};
+use poisson_tree::{Error, NO_PARENT, Options, Outcome, Raster, Scheme, SeedError, Step, Trace};
 use proptest::prelude::*;
+
+fn scheme(dense: bool) -> Scheme {
+    if dense {
+        Scheme::Dense
+    } else {
+        Scheme::Classic
+    }
+}
 
 /// A smooth field between lo and hi: a few waves, so that it varies in both directions.
 fn wave(w: f64, h: f64, lo: f64, hi: f64, phase: f64) -> impl Fn(f64, f64) -> f64 {
@@ -26,10 +36,12 @@ proptest! {
         seed in any::<u64>(),
         phase in 0.0f64..6.0,
         seeds in proptest::collection::vec((0.0f64..1.0, 0.0f64..1.0, 0u32..4), 0..6),
+        dense in any::<bool>(),
     ) {
         let r_max = r_min * ratio;
         let field = wave(w, h, r_min, r_max, phase);
-        let mut s = Options::new(w, h, r_min).tries(k).seed(seed).variable(r_max, &field).build().unwrap();
+        let mut s = Options::new(w, h, r_min).tries(k).seed(seed).scheme(scheme(dense)).variable(r_max, &field).build().unwrap();
+        prop_assert_eq!(s.scheme(), scheme(dense));
         for (x, y, g) in seeds {
             let _ = s.add_seed(x * w, y * h, g);
         }
@@ -51,10 +63,11 @@ proptest! {
         h in 20.0f64..300.0,
         values in proptest::collection::vec(1.0f32..12.0, 144),
         seed in any::<u64>(),
+        dense in any::<bool>(),
     ) {
         let data = values[..cols * rows].to_vec();
         let raster = Raster::new(w, h, cols, rows, data.clone()).unwrap();
-        let mut s = Options::new(w, h, raster.min()).seed(seed).raster(raster).build().unwrap();
+        let mut s = Options::new(w, h, raster.min()).seed(seed).scheme(scheme(dense)).raster(raster).build().unwrap();
         s.fill();
         validate_variable(&s);
         for i in 0..s.len() {
@@ -163,9 +176,16 @@ fn seeds_and_groups_keep_the_pair_rule() {
 
 #[test]
 fn a_traced_step_reports_candidates_in_the_parents_annulus() {
+    for dense in [false, true] {
+        traced_steps(scheme(dense));
+    }
+}
+
+fn traced_steps(scheme: Scheme) {
     let field = wave(200.0, 200.0, 2.0, 7.0, 1.0);
     let mut s = Options::new(200.0, 200.0, 2.0)
         .seed(5)
+        .scheme(scheme)
         .variable(7.0, &field)
         .build()
         .unwrap();
@@ -185,6 +205,11 @@ fn a_traced_step_reports_candidates_in_the_parents_annulus() {
             assert!(
                 d >= ra * (1.0 - 1e-12) && d < 2.0 * ra,
                 "candidate {d} from a point of radius {ra}"
+            );
+            // Dense: at r(p)(1 + ε), hugging the point's disc.
+            assert!(
+                scheme == Scheme::Classic || (d / ra - 1.0).abs() < 1e-4,
+                "dense candidate {d} from a point of radius {ra}"
             );
         }
         if let Step::Accepted(p) = step {
@@ -340,6 +365,22 @@ fn memory_is_taken_at_build_and_counted() {
     assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
     s.fill();
     assert_eq!(s.memory_bytes(), built, "no allocation while filling");
+    // Dense: the same, and a heading (a direction and a count, 24 bytes) per possible point.
+    let raster = Raster::new(300.0, 200.0, 2, 1, vec![2.0, 8.0]).unwrap();
+    let mut d = Options::new(300.0, 200.0, 2.0)
+        .seed(2)
+        .scheme(Scheme::Dense)
+        .raster(raster)
+        .build()
+        .unwrap();
+    let dense = d.memory_bytes();
+    assert_eq!(dense, built + 24 * (oler as usize + 1).min(cols * rows));
+    d.fill();
+    assert_eq!(
+        d.memory_bytes(),
+        dense,
+        "no allocation while filling (dense)"
+    );
 }
 
 #[test]
@@ -416,13 +457,14 @@ proptest! {
         phase in 0.0f64..6.0,
         smooth in any::<bool>(),
         seeds in proptest::collection::vec((0.0f64..1.0, 0.0f64..1.0, 0u32..4), 0..6),
+        dense in any::<bool>(),
     ) {
         let r_max = r_min * ratio;
         let (w, h) = (wx * r_max, hx * r_max);
         let f = periodic(w, h, r_min, r_max, phase);
         let g = wave(w, h, r_min, r_max, phase);
         let field = move |x: f64, y: f64| if smooth { f(x, y) } else { g(x, y) };
-        let mut s = Options::new(w, h, r_min).tries(k).seed(seed).wrap(true).variable(r_max, field).build().unwrap();
+        let mut s = Options::new(w, h, r_min).tries(k).seed(seed).scheme(scheme(dense)).wrap(true).variable(r_max, field).build().unwrap();
         for (x, y, g) in seeds {
             let _ = s.add_seed(x * w, y * h, g);
         }
@@ -439,12 +481,13 @@ proptest! {
         wx in 4.0f64..12.0,
         hx in 4.0f64..12.0,
         seed in any::<u64>(),
+        dense in any::<bool>(),
     ) {
         let data = values[..cols * rows].to_vec();
         let r_max = f64::from(data.iter().copied().fold(0.0f32, f32::max));
         let (w, h) = (wx * r_max, hx * r_max);
         let raster = Raster::new(w, h, cols, rows, data).unwrap();
-        let mut s = Options::new(w, h, raster.min()).seed(seed).wrap(true).raster(raster).build().unwrap();
+        let mut s = Options::new(w, h, raster.min()).seed(seed).scheme(scheme(dense)).wrap(true).raster(raster).build().unwrap();
         s.fill();
         validate_variable(&s);
     }

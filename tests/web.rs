@@ -348,16 +348,18 @@ fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
 }
 
 /// A variable radius in wasm (a raster written into `pt_buffer`, taken by `pt_create_raster`)
-/// gives the native set, radii included, on the box and on the torus.
+/// gives the native set, radii included, on the box and on the torus, in both schemes.
 #[wasm_bindgen_test]
 fn a_variable_radius_set_in_wasm_equals_the_native_one() {
     use poisson_tree::wasm::{pt_buffer, pt_check_raster, pt_create_raster};
     let (w, h, seed) = common::GOLDEN_VARIABLE;
     let (cols, rows, data) = common::golden_raster();
     let n = data.len() as u32;
-    for (wrap, want) in [
-        (0, common::GOLDEN_VARIABLE_HASH),
-        (1, common::GOLDEN_VARIABLE_WRAP_HASH),
+    for (scheme, wrap, want) in [
+        (0, 0, common::GOLDEN_VARIABLE_HASH),
+        (0, 1, common::GOLDEN_VARIABLE_WRAP_HASH),
+        (1, 0, common::GOLDEN_VARIABLE_DENSE_HASH[0]),
+        (1, 1, common::GOLDEN_VARIABLE_DENSE_HASH[1]),
     ] {
         let buf = pt_buffer(n);
         assert!(!buf.is_null());
@@ -369,7 +371,20 @@ fn a_variable_radius_set_in_wasm_equals_the_native_one() {
             0
         );
         // SAFETY: pt_create_raster takes the buffer.
-        let s = unsafe { pt_create_raster(w, h, 30, seed, cols as u32, rows as u32, buf, n, wrap) };
+        let s = unsafe {
+            pt_create_raster(
+                w,
+                h,
+                30,
+                seed,
+                cols as u32,
+                rows as u32,
+                buf,
+                n,
+                wrap,
+                scheme,
+            )
+        };
         assert!(!s.is_null());
         // SAFETY: a live sampler, owned by nobody else.
         let mut s = unsafe { Box::from_raw(s) };
@@ -378,6 +393,7 @@ fn a_variable_radius_set_in_wasm_equals_the_native_one() {
         let st = state(&mut s);
         let radii: Vec<f64> = read(st[slot("radiiAt")], st[slot("length")]);
         assert_eq!(st[slot("wrap")], f64::from(wrap));
+        assert_eq!(st[slot("dense")], f64::from(scheme));
         assert_eq!(
             common::hash(&p, &q, &g) ^ common::hash(&radii, &[], &[]).rotate_left(7),
             want

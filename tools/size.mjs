@@ -12,15 +12,17 @@ const rows = [
   ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], 12288, 'the sampler, the .wasm fetched beside it'],
   // The modes beyond the peers, in their own entry so the others do not carry them: the variable
   // radius (in "poisson-tree" it took that entry from 12.9 to 19.3 KB) with wrap, and since
-  // session 7 maximal sets (2.6 KB of it): 25 KB, was 22.
-  ['poisson-tree/variable', ['variable.js'], 25600, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
+  // session 7 maximal sets (2.6 KB of it): 25 KB, was 22. 26 KB since session 14: the variable
+  // radius takes the dense scheme too (0.8 KB).
+  ['poisson-tree/variable', ['variable.js'], 26624, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
   // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
   // 27 KB since session 6: the sampler's JS grew by the radii option's wiring and the one-instance
   // init() fix (0.3 KB), the Voronoi by inset().
   ['poisson-tree/explain', ['explain.js', 'index.js'], 27648, 'the eight figures, with the sampler'],
-  // The stipple element and the entry above: 30 KB since the latter took maximal sets (was 27).
-  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 30720, '<pt-stipple>, with the variable sampler'],
+  // The stipple element and the entry above: 30 KB since the latter took maximal sets (was 27),
+  // 31 KB since it took the dense scheme.
+  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 31744, '<pt-stipple>, with the variable sampler'],
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
 export function measure(dir = 'dist') {

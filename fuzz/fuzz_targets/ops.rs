@@ -41,7 +41,8 @@ struct Input {
     wrap: bool,
     /// The gap-filling pass (not with wrap: that is an error, which the build also exercises).
     maximal: bool,
-    /// A variable radius: six radii from r to 4r (of the other settings, only `wrap` applies).
+    /// A variable radius: six radii from r to 4r (of the other settings, `wrap` and `dense`
+    /// apply).
     radii: Option<[u8; 6]>,
     ops: Vec<Op>,
 }
@@ -123,7 +124,8 @@ fuzz_target!(|input: Input| {
     if let Some(radii) = input.radii {
         let data = radii.iter().map(|&v| (r * (1.0 + 3.0 * f64::from(v) / 255.0)) as f32).collect();
         let Ok(raster) = Raster::new(w, h, 3, 2, data) else { return };
-        let built = Options::new(w, h, raster.min()).tries(tries).seed(input.seed).wrap(input.wrap).raster(raster).build();
+        let scheme = if input.dense { Scheme::Dense } else { Scheme::Classic };
+        let built = Options::new(w, h, raster.min()).tries(tries).seed(input.seed).wrap(input.wrap).scheme(scheme).raster(raster).build();
         let Ok(mut s) = built else { return };
         run!(s, input.ops, w, h, common::validate_variable);
         return;

@@ -31,8 +31,11 @@ pub(crate) struct Walk {
 impl Walk {
     /// Where a step's candidates start. A point picked for the first time turns the direction it
     /// grew in by up to ±120° (a third of the circle each side), or, for a seed, takes a random
-    /// one; a point picked again goes on from where it stopped.
-    #[inline(always)]
+    /// one; a point picked again goes on from where it stopped. Once a step, not a candidate:
+    /// out of line where two samplers use it (the `variable` build), so they share one copy in
+    /// the `.wasm`; inlined where one does (smaller there).
+    #[cfg_attr(feature = "variable", inline(never))]
+    #[cfg_attr(not(feature = "variable"), inline(always))]
     pub(crate) fn start(
         compass: &Compass,
         rng: &mut Gen,
@@ -70,8 +73,9 @@ impl Walk {
     }
 
     /// The point's heading once the current candidate was accepted: on by 60° and a jitter of
-    /// up to one rotation, a sixth of `k` (and the accepted try) spent.
-    #[inline(always)]
+    /// up to one rotation, a sixth of `k` (and the accepted try) spent. Inlined or not as `start`.
+    #[cfg_attr(feature = "variable", inline(never))]
+    #[cfg_attr(not(feature = "variable"), inline(always))]
     pub(crate) fn accepted(&self, compass: &Compass, rng: &mut Gen) -> Heading {
         let jitter = compass.unit_vector(rng.next_u32() / self.tries);
         Heading {

@@ -355,6 +355,8 @@ pub const GOLDEN_VARIABLE: (f64, f64, u64) = (260.0, 180.0, 20261217);
 pub const GOLDEN_VARIABLE_HASH: u64 = 0x3f9e_de75_d2d6_b0d3;
 /// The same fixture on a torus (`wrap`).
 pub const GOLDEN_VARIABLE_WRAP_HASH: u64 = 0x1c5c_af57_b4ec_a006;
+/// The same fixture with the dense scheme, on the box and on the torus.
+pub const GOLDEN_VARIABLE_DENSE_HASH: [u64; 2] = [0x4a83_ba1e_faca_4428, 0x7700_f1b3_29de_89d0];
 
 /// The maximal-set fixture: `(w, h, r, seed)`, filled with `maximal(true)`, k = 30; the hash of
 /// the classic set, then the dense one. Native and wasm must both give them.

@@ -56,6 +56,39 @@ test('radii: a radius raster keeps the pair rule (validate), each point takes it
   halves.free();
 });
 
+test('radii with scheme "dense": the pair rule (validate), candidates on the parent\'s circle, a denser set than classic\'s, seeds and stepping as classic', () => {
+  const cols = 40, rows = 20, data = new Float32Array(cols * rows);
+  for (let j = 0; j < rows; j++) for (let i = 0; i < cols; i++) data[j * cols + i] = 2 + 6 * (i / cols) * (j / rows);
+  for (const seed of [1, 2, 3]) {
+    const o = { width: 300, height: 150, radii: { data, cols, rows }, tries: 10, seed };
+    const dense = new Sampler({ ...o, scheme: 'dense' }), classic = new Sampler(o);
+    assert.equal(dense.scheme, 'dense');
+    dense.addSeed(20, 20, 4);
+    dense.fill();
+    classic.fill();
+    validate(dense);
+    assert.ok(new Set(dense.groups).has(4));
+    // Each child at r(parent)(1 + ε) from its parent (classic children lie anywhere in [r, 2r)).
+    const P = dense.positions, R = dense.radii, parents = dense.parents;
+    for (let i = 0; i < dense.length; i++) {
+      const p = parents[i];
+      if (p < 0) continue;
+      const d = Math.hypot(P[2 * i] - P[2 * p], P[2 * i + 1] - P[2 * p + 1]);
+      assert.ok(Math.abs(d / R[p] - 1) < 1e-4, `child ${i} at ${d} from a parent of radius ${R[p]}`);
+    }
+    assert.ok(dense.length > 1.15 * classic.length, `dense ${dense.length}, classic ${classic.length}`);
+    dense.free(); classic.free();
+  }
+  // Stepping one by one gives fill()'s set, gap sweep included.
+  const radii = { data: [2, 8], cols: 2, rows: 1 };
+  const a = new Sampler({ width: 300, height: 150, radii, seed: 3, scheme: 'dense' }), b = new Sampler({ width: 300, height: 150, radii, seed: 3, scheme: 'dense' });
+  a.fill();
+  while (b.step() !== StepKind.Done);
+  assert.deepEqual(b.positions, a.positions);
+  validate(a);
+  a.free(); b.free();
+});
+
 test('radii from an image: dark pixels get min, light ones max, through gamma; transparent counts as white', () => {
   const px = new Uint8ClampedArray([0, 0, 0, 255, 255, 255, 255, 255, 128, 128, 128, 255, 0, 0, 0, 0]);
   const image = { width: 4, height: 1, data: px };
@@ -82,9 +115,10 @@ test('radii: bad input throws an Error that says what to give, and the sampler i
     [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 3, max: 1 } }, /0 < min <= max/],
     [{ radii: { image: { width: 2, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2 } }, /4 \* width \* height/],
     [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2, gamma: 0 } }, /gamma must be/],
-    [{ radii: { data, cols: 2, rows: 1 }, nonCrossing: true }, /classic scheme, without nonCrossing/],
+    [{ radii: { data, cols: 2, rows: 1 }, nonCrossing: true }, /without nonCrossing/],
     [{ radii: { data: [2, 30], cols: 2, rows: 1 }, wrap: true }, /4 x the largest radius/],
-    [{ radii: { data, cols: 2, rows: 1 }, scheme: 'dense' }, /classic scheme/],
+    [{ radii: { data, cols: 2, rows: 1 }, scheme: 'dense', nonCrossing: true }, /without nonCrossing/],
+    [{ radii: { data, cols: 2, rows: 1 }, scheme: 'round' }, /must be "classic" or "dense"/],
     [{ radii: { data: [1e-3], cols: 1, rows: 1 } }, /radius too small/],
   ];
   for (const [o, message] of cases) assert.throws(() => new Sampler({ width: 100, height: 100, seed: 1, ...o }), message, JSON.stringify(o));
