@@ -78,8 +78,14 @@ test('clicks plant their own colours, side by side, and no edges cross', async (
   const { page, problems, context } = await open(env, 'index.html');
   await ready(page);
   await hero(page, `el.setAttribute('line-width', '3')`);
-  const clicks = [[150, 130], [800, 420]];
+  // Paused while the clicks land, at spots the first tree has not reached (was: on a loaded
+  // machine it could grow over a spot before the click, which then placed one seed).
+  const grown = await hero(page, `el.pause(); return Array.from(el.sampler.positions)`);
+  const clear = ([x, y]) => grown.every((v, i) => i % 2 || Math.hypot(v - x, grown[i + 1] - y) > 40);
+  const clicks = [[[150, 130], [800, 420]], [[150, 420], [800, 130]], [[450, 130], [1000, 420]], [[450, 420], [1000, 130]]].find((pair) => pair.every(clear));
+  assert.ok(clicks, 'two spots clear of the first tree');
   for (const [x, y] of clicks) await page.mouse.click(x, y);
+  await hero(page, `el.play()`);
   await page.waitForTimeout(500); // a few frames
   const near = [];
   for (const [x, y] of clicks) near.push(await coloursNear(page, x, y, 12));
