@@ -33,8 +33,8 @@
 //! `[r(p), 2r(p))`, each drawn afresh; and dense ([`Scheme::Dense`]), candidates at
 //! `r(p)(1 + ε)`, one turn of `2π/k` apart, with the stateful heading (`scheme/dense.rs`). Dense
 //! candidates hug the point's disc, so its sets are about 30 % larger (in points) for the same
-//! field and come faster per point: the like of poisson-disk-sampling's variable mode, which puts
-//! its candidates on the circle of the parent's radius (docs/performance.md).
+//! field, at about classic's cost a point: the like of poisson-disk-sampling's variable mode,
+//! which puts its candidates on the circle of the parent's radius (docs/performance.md).
 //!
 //! **Tiling.** With [`Options::wrap`] the domain is a torus, as for a fixed radius: distances are
 //! the shortest way round, candidates that leave one side come in at the other, and the set
