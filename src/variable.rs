@@ -61,7 +61,7 @@
 mod rings;
 
 use crate::candidates::{self, Compass, Gen, Rotation, Scheme};
-use crate::frontier::{Frontier, Heading};
+use crate::frontier::Frontier;
 use crate::grid::Grid;
 use crate::sampler::{
     LOOK_AHEAD_CELLS, NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
@@ -82,45 +82,6 @@ const COVERED: u32 = u32::MAX - 1;
 /// those) holds the cell's centre, so `s` likely blocks a spot there. Points from `HINT - 2` on
 /// leave no hint. A cell value below `HINT` is a point.
 const HINT: u32 = 1 << 31;
-/// One step's candidates, in either scheme. One loop drives both, so the candidate's tests are
-/// in the `.wasm` once (a loop per scheme was 480 B larger, gzipped).
-enum Tries {
-    Classic(classic::Candidates),
-    /// The walk, and whether its current candidate was tried (and missed).
-    Dense(dense::Walk, bool),
-}
-
-impl Tries {
-    /// The next candidate's offset from the active point, or `None` when the tries are spent.
-    #[inline(never)]
-    fn next(
-        &mut self,
-        compass: &Compass,
-        rng: &mut Gen,
-        rotation: &Rotation,
-        r: f64,
-    ) -> Option<(f64, f64)> {
-        match self {
-            Tries::Classic(c) => c.next(compass, rng, r),
-            Tries::Dense(walk, tried) => {
-                if *tried {
-                    walk.miss(rotation);
-                }
-                *tried = true;
-                walk.current()
-            }
-        }
-    }
-
-    /// The last candidate was accepted: the child's heading, and the point's next (dense).
-    fn accepted(&self, compass: &Compass, rng: &mut Gen) -> ((f64, f64), Option<Heading>) {
-        match self {
-            Tries::Classic(_) => ((0.0, 0.0), None),
-            Tries::Dense(walk, _) => (walk.u, Some(walk.accepted(compass, rng))),
-        }
-    }
-}
-
 /// Whether a cell with value `c` is open: no point, and not wholly inside a disc.
 #[inline(always)]
 fn open(c: u32) -> bool {
@@ -777,24 +738,29 @@ impl<F: RadiusField> VariableSampler<F> {
         );
         let rp = self.radii[parent as usize];
         let group = self.groups[parent as usize];
-        let mut tries = if self.scheme == Scheme::Dense {
+        // A loop for each scheme, each testing its candidates with `candidate`: one loop over an
+        // enum of both was 440 B smaller, but its call a candidate cost classic 5-9 % in wasm.
+        if self.scheme == Scheme::Dense {
+            // The walk round the point (scheme/dense.rs).
             let h = self.frontier.heading(pick.slot);
-            Tries::Dense(
-                dense::Walk::start(&self.compass, &mut self.rng, h, rp, self.tries),
-                false,
-            )
-        } else {
-            Tries::Classic(classic::Candidates::new(self.tries))
-        };
-        while let Some((dx, dy)) = tries.next(&self.compass, &mut self.rng, &self.rotation, rp) {
-            if let Some((x, y, r)) = self.candidate(tracer, px + dx, py + dy) {
-                let (heading, next) = tries.accepted(&self.compass, &mut self.rng);
-                let child = self.push(x, y, r, parent, group, heading);
-                if let Some(next) = next {
+            let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, rp, self.tries);
+            while let Some((dx, dy)) = walk.current() {
+                if let Some((x, y, r)) = self.candidate(tracer, px + dx, py + dy) {
+                    let child = self.push(x, y, r, parent, group, walk.u);
+                    let next = walk.accepted(&self.compass, &mut self.rng);
                     self.frontier.set_heading(pick.slot, next);
+                    self.frontier.grew(pick);
+                    return Step::Accepted(child);
                 }
-                self.frontier.grew(pick);
-                return Step::Accepted(child);
+                walk.miss(&self.rotation);
+            }
+        } else {
+            let mut tries = classic::Candidates::new(self.tries);
+            while let Some((dx, dy)) = tries.next(&self.compass, &mut self.rng, rp) {
+                if let Some((x, y, r)) = self.candidate(tracer, px + dx, py + dy) {
+                    self.frontier.grew(pick);
+                    return Step::Accepted(self.push(x, y, r, parent, group, (0.0, 0.0)));
+                }
             }
         }
         self.frontier.retire(pick);

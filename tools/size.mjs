@@ -12,9 +12,10 @@ const rows = [
   ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], 12288, 'the sampler, the .wasm fetched beside it'],
   // The modes beyond the peers, in their own entry so the others do not carry them: the variable
   // radius (in "poisson-tree" it took that entry from 12.9 to 19.3 KB) with wrap, and since
-  // session 7 maximal sets (2.6 KB of it): 25 KB, was 22. 26 KB since session 14: the variable
-  // radius takes the dense scheme too (0.8 KB).
-  ['poisson-tree/variable', ['variable.js'], 26624, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
+  // session 7 maximal sets (2.6 KB of it): 25 KB, was 22. 26.5 KB since session 14: the
+  // variable radius takes the dense scheme too (1.2 KB: a candidate loop for each scheme, as one
+  // loop over both was 5-9 % slower for classic in wasm).
+  ['poisson-tree/variable', ['variable.js'], 27136, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
   // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
   // 27 KB since session 6: the sampler's JS grew by the radii option's wiring and the one-instance
