@@ -43,8 +43,8 @@ function raster(v, out) {
   return [cols, rows];
 }
 
-/** The sampler's address for `radii` (src/wasm.rs `pt_create_raster`), or an Error. */
-export function create(wasm, radii, width, height, tries, seed, wrap, dense) {
+/** The sampler's address for `radii` (src/wasm.rs `pt_create_raster`; `scheme` 0 classic, 1 dense), or an Error. */
+export function create(wasm, radii, width, height, tries, seed, wrap, scheme) {
   let at = 0, n = 0;
   try {
     const [cols, rows] = raster(radii, (len) => {
@@ -56,7 +56,7 @@ export function create(wasm, radii, width, height, tries, seed, wrap, dense) {
     if (code) throw new Error(MESSAGES[code - 1]);
     const buf = at;
     at = 0; // taken, whatever comes of it
-    return wasm.pt_create_raster(width, height, tries, seed, cols, rows, buf, n, wrap, dense) || oom('a sampler of this width, height and smallest radius');
+    return wasm.pt_create_raster(width, height, tries, seed, cols, rows, buf, n, wrap, scheme) || oom('a sampler of this width, height and smallest radius');
   } finally {
     if (at) wasm.pt_buffer_free(at, n);
   }

@@ -179,7 +179,7 @@ export class Sampler {
       if (maximal) throw new Error(MESSAGES[MAXIMAL - 1]);
       // Only "poisson-tree/variable" provides it (its own .wasm and js/radii.js).
       if (!source.radii || typeof wasm.pt_buffer !== 'function') throw new Error(MESSAGES[NOT_BUILT - 1]);
-      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy(), wrap, scheme === 'dense');
+      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy(), wrap, scheme === 'dense' ? 1 : 0);
     } else {
       const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);
       if (code) throw new Error(MESSAGES[code - 1]);

@@ -121,16 +121,15 @@ fuzz_target!(|input: Input| {
     if cells > 1e6 && cells <= poisson_tree::MAX_CELLS as f64 {
         return;
     }
+    let scheme = if input.dense { Scheme::Dense } else { Scheme::Classic };
     if let Some(radii) = input.radii {
         let data = radii.iter().map(|&v| (r * (1.0 + 3.0 * f64::from(v) / 255.0)) as f32).collect();
         let Ok(raster) = Raster::new(w, h, 3, 2, data) else { return };
-        let scheme = if input.dense { Scheme::Dense } else { Scheme::Classic };
         let built = Options::new(w, h, raster.min()).tries(tries).seed(input.seed).wrap(input.wrap).scheme(scheme).raster(raster).build();
         let Ok(mut s) = built else { return };
         run!(s, input.ops, w, h, common::validate_variable);
         return;
     }
-    let scheme = if input.dense { Scheme::Dense } else { Scheme::Classic };
     let built = Options::new(w, h, r)
         .tries(tries)
         .seed(input.seed)
