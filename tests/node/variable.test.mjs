@@ -16,17 +16,20 @@ test('every export js/radii.js calls exists in poisson-tree/variable\'s .wasm', 
   assert.deepEqual(names.filter((n) => typeof wasm[n] !== 'function'), []);
 });
 
-test('a step of the gap sweep is StepKind.Swept, and stepping one by one ends Done with the same set as fill()', () => {
+test('a step of the gap sweep is StepKind.Swept, and stepping one by one ends Done with the same set as fill(), in both schemes', () => {
   const radii = { data: [2, 8], cols: 2, rows: 1 };
-  const a = new Sampler({ width: 300, height: 150, radii, seed: 3 }), b = new Sampler({ width: 300, height: 150, radii, seed: 3 });
-  a.fill();
-  const kinds = new Set();
-  for (let k; (k = b.step()) !== StepKind.Done;) kinds.add(k);
-  assert.ok(kinds.has(StepKind.Swept) && kinds.has(StepKind.Accepted) && kinds.has(StepKind.Retired), [...kinds].join());
-  assert.deepEqual(b.positions, a.positions);
-  assert.ok(a.isDone && b.isDone);
-  validate(a);
-  a.free(); b.free();
+  for (const scheme of ['classic', 'dense']) {
+    const o = { width: 300, height: 150, radii, seed: 3, scheme };
+    const a = new Sampler(o), b = new Sampler(o);
+    a.fill();
+    const kinds = new Set();
+    for (let k; (k = b.step()) !== StepKind.Done;) kinds.add(k);
+    assert.ok(kinds.has(StepKind.Swept) && kinds.has(StepKind.Accepted) && kinds.has(StepKind.Retired), `${scheme}: ${[...kinds].join()}`);
+    assert.deepEqual(b.positions, a.positions, scheme);
+    assert.ok(a.isDone && b.isDone, scheme);
+    validate(a);
+    a.free(); b.free();
+  }
 });
 
 test('radii: a radius raster keeps the pair rule (validate), each point takes its pixel\'s radius, and the density follows it', () => {
@@ -56,7 +59,7 @@ test('radii: a radius raster keeps the pair rule (validate), each point takes it
   halves.free();
 });
 
-test('radii with scheme "dense": the pair rule (validate), candidates on the parent\'s circle, a denser set than classic\'s, seeds and stepping as classic', () => {
+test('radii with scheme "dense": the pair rule (validate), candidates on the parent\'s circle, a denser set than classic\'s, seeds in groups', () => {
   const cols = 40, rows = 20, data = new Float32Array(cols * rows);
   for (let j = 0; j < rows; j++) for (let i = 0; i < cols; i++) data[j * cols + i] = 2 + 6 * (i / cols) * (j / rows);
   for (const seed of [1, 2, 3]) {
@@ -79,14 +82,6 @@ test('radii with scheme "dense": the pair rule (validate), candidates on the par
     assert.ok(dense.length > 1.15 * classic.length, `dense ${dense.length}, classic ${classic.length}`);
     dense.free(); classic.free();
   }
-  // Stepping one by one gives fill()'s set, gap sweep included.
-  const radii = { data: [2, 8], cols: 2, rows: 1 };
-  const a = new Sampler({ width: 300, height: 150, radii, seed: 3, scheme: 'dense' }), b = new Sampler({ width: 300, height: 150, radii, seed: 3, scheme: 'dense' });
-  a.fill();
-  while (b.step() !== StepKind.Done);
-  assert.deepEqual(b.positions, a.positions);
-  validate(a);
-  a.free(); b.free();
 });
 
 test('radii from an image: dark pixels get min, light ones max, through gamma; transparent counts as white', () => {
