@@ -4,7 +4,7 @@
 // buffer in wasm memory (`pt_buffer`), checked there (`pt_check_raster`, the core's codes) and
 // taken by `pt_create_raster`, which owns the buffer from then on; on any error before that, the
 // buffer is given back (`pt_buffer_free`).
-import { count, fail, MESSAGES, number, oom, view } from './sampler.js';
+import { count, fail, MESSAGES, number, oom, TOO_MANY_CELLS, view } from './sampler.js';
 
 /**
  * The `radii` option, written as f32 radii into `out(n)` (a view of wasm memory it returns):
@@ -53,6 +53,8 @@ export function create(wasm, radii, width, height, tries, seed, wrap, scheme) {
       return view(Float32Array, at, n);
     });
     const code = wasm.pt_check_raster(width, height, tries, cols, rows, at, n, wrap);
+    // The grid's cell is the smallest radius's: say which radius, and what to raise.
+    if (code === TOO_MANY_CELLS) fail('radii', 'has a smallest radius too small for this width and height: the grid of cells of smallest radius/sqrt(2) would exceed its cap (8388608 cells); raise the smallest radius (radii.min) or use a smaller width and height');
     if (code) throw new Error(MESSAGES[code - 1]);
     const buf = at;
     at = 0; // taken, whatever comes of it

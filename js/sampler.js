@@ -136,8 +136,8 @@ export const MESSAGES = [
   null, // 12, maxRadius out of range: the raster gives it, so it cannot come
   'maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)',
 ];
-/** `pt_check` codes the wrapper throws itself, with a raster (js/radii.js). */
-export const UNSUPPORTED = 11, NOT_BUILT = 10, MAXIMAL = 13;
+/** `pt_check` codes the wrapper throws itself or words for a raster (js/radii.js). */
+export const UNSUPPORTED = 11, NOT_BUILT = 10, MAXIMAL = 13, TOO_MANY_CELLS = 5;
 
 /**
  * `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false, maximal = false })`,

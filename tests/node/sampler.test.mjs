@@ -4,6 +4,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { initSync, Sampler, StepKind } from '../../js/index.js';
 import { validate } from './validate.mjs';
+import { MAXIMAL, MESSAGES, NOT_BUILT, TOO_MANY_CELLS, UNSUPPORTED } from '../../js/sampler.js';
 
 const wasm = initSync();
 const ok = { width: 300, height: 200, radius: 6, seed: 1 };
@@ -79,6 +80,11 @@ function throwsNaming(f, name) {
   assert.ok(!(err instanceof WebAssembly.RuntimeError), `a wasm trap: ${err}`);
   assert.match(err.message, new RegExp(name), `message "${err.message}" should name ${name}`);
 }
+
+test('the codes js/ names itself index the messages they mean (MESSAGES follows the core\'s code order: tests/errors.rs)', () => {
+  const named = { [TOO_MANY_CELLS]: /^radius too small/, [NOT_BUILT]: /^radii is not in this build/, [UNSUPPORTED]: /without nonCrossing/, [MAXIMAL]: /^maximal works/ };
+  for (const [code, text] of Object.entries(named)) assert.match(MESSAGES[code - 1], text, `code ${code}`);
+});
 
 test('bad constructor options throw readable Errors', () => {
   for (const v of [undefined, null, 5, 'x']) throwsNaming(() => new Sampler(v), 'options');

@@ -114,7 +114,8 @@ test('radii: bad input throws an Error that says what to give, and the sampler i
     [{ radii: { data: [2, 30], cols: 2, rows: 1 }, wrap: true }, /4 x the largest radius/],
     [{ radii: { data, cols: 2, rows: 1 }, scheme: 'dense', nonCrossing: true }, /without nonCrossing/],
     [{ radii: { data, cols: 2, rows: 1 }, scheme: 'round' }, /must be "classic" or "dense"/],
-    [{ radii: { data: [1e-3], cols: 1, rows: 1 } }, /radius too small/],
+    // The cap's message names the smallest radius and what to raise (was: the fixed radius's words).
+    [{ radii: { data: [1e-3], cols: 1, rows: 1 } }, /radii has a smallest radius too small .* raise the smallest radius \(radii.min\)/],
   ];
   for (const [o, message] of cases) assert.throws(() => new Sampler({ width: 100, height: 100, seed: 1, ...o }), message, JSON.stringify(o));
 });
