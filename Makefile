@@ -40,6 +40,8 @@ lint: setup
 test-native: setup
 	cargo test --profile test-native --features serde
 
+# Without `bands`: the plain grid in wasm (as poisson-tree/slim ships it); tests/node checks the
+# banded wasm of poisson-tree against the large grid's golden hash.
 test-wasm: setup
 	cargo test --target wasm32-unknown-unknown --test web --no-default-features --features std,small-alloc,wrap,variable,maximal
 

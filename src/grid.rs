@@ -23,7 +23,9 @@
 //! `(r/cell)²(1 − 1e-5)` and "surely not" above `(r/cell)²(1 + 1e-5)`; only in between (rare)
 //! does the exact `f64` test on the stored positions decide, so answers are exactly those of
 //! an all-`f64` grid at 12 bytes a cell instead of 20. The grid is padded by 3 empty cells on
-//! each side, so no window needs bounds checks. The cell is shrunk by a relative 1e-12, so two
+//! each side, so no window needs bounds checks; a large grid is held in vertical bands, each
+//! with copies of its neighbours' 3 nearest columns (`BAND`), so a window's rows share memory
+//! pages (13 bytes a cell then, at most 15). The cell is shrunk by a relative 1e-12, so two
 //! points in one cell are always closer than `r` and the distance test alone keeps "one point
 //! per cell" true.
 
@@ -31,6 +33,8 @@ use crate::Error;
 use crate::math;
 use alloc::{vec, vec::Vec};
 
+#[cfg(all(test, feature = "bands"))]
+mod bands;
 #[cfg(test)]
 mod exactness;
 mod lanes;
@@ -58,6 +62,35 @@ pub const CELL_LIMIT: u64 = u32::MAX as u64 - 1;
 
 /// Empty cells around the grid: 3, the dense gather's reach, so no window needs clamping.
 const PAD: usize = 3;
+
+/// Whether large grids are held in bands (the `bands` feature, default; `poisson-tree/slim`
+/// goes without, for its size budget).
+const BANDED: bool = cfg!(feature = "bands");
+
+/// A grid of more than this many cells is held in vertical bands of `BAND` columns (below),
+/// unless that takes over 5/4 of its memory (a narrow grid); a smaller one is one band, row by
+/// row, as without the feature. In wasm, same process, medians, r = 2: banded, 0.79–0.88× the
+/// time at 4000² and 0.90–0.98× at 1920×1080; at 1000², where the plain layout's pages already
+/// fit the TLB, banding measured no gain (docs/performance.md, session 15).
+const BANDED_CELLS: usize = 1 << 19;
+
+/// Columns of a band. Each band also keeps copies of its neighbours' nearest 3 columns (where a
+/// one-band grid has its padding), so every window a test reads lies inside one band, whose
+/// rows are `BAND + 6` cells, 280 bytes an array: a 4 KB page holds 14 rows of a band, and a
+/// window's rows share pages. In a grid of whole rows, each row of a window sat on its own page,
+/// and at 4000² the sampler spent a sixth of its time in TLB misses (natively, huge pages gave
+/// 0.83× the time).
+///
+/// ```text
+///            band b − 1                          band b
+///   ┌───┬─────── 64 of its own ───────┬───┐
+///   │ 3 │                             │ 3 │ ← copies of band b's first 3 columns
+///   └───┴─────────────────────────────┴───┘
+///                                   ┌───┬─────── 64 of its own ───────┬───┐
+///     copies of b − 1's last 3 →    │ 3 │                             │ 3 │
+///                                   └───┴─────────────────────────────┴───┘
+/// ```
+const BAND: usize = 64;
 
 /// The most points a [`Grid::gather7`] window gives (its 7 × 7 cells but the centre), and room
 /// for the `FAR` padding after them that the four-lane tests read.
@@ -176,7 +209,10 @@ pub(crate) struct Grid {
     /// hot check reads. `f32`, so a cell costs 8 bytes there and a SIMD op tests 4 cells.
     lx: Vec<f32>,
     ly: Vec<f32>,
+    /// Cells from a row of a band to the next: `BAND + 6`, or `cols + 6` for one band.
     stride: usize,
+    /// Cells from a column to its copy in the next band (0 for one band).
+    shift: usize,
     cols: usize,
     rows: usize,
     inv_cell: f64,
@@ -216,27 +252,51 @@ impl Grid {
         max_cells: u64,
     ) -> Result<usize, Error> {
         let (_, cols, rows) = Grid::shape(width, height, radius, max_cells)?;
-        let side = |n: f64| usize::try_from(n as u64).ok()?.checked_add(2 * PAD);
+        let side = |n: f64| usize::try_from(n as u64).ok();
         side(cols)
             .zip(side(rows))
-            .and_then(|(c, r)| c.checked_mul(r)?.checked_add(1))
+            .and_then(|(c, r)| {
+                let (bands, stride) = Grid::layout(c, r);
+                bands
+                    .checked_mul(stride)?
+                    .checked_mul(r.checked_add(2 * PAD)?)?
+                    .checked_add(1)
+            })
             .filter(|n| n.checked_mul(12).is_some())
             .ok_or(Error::OutOfMemory(usize::MAX))
+    }
+
+    /// Bands and stride for a grid of `cols × rows` (`rows ≥ 1`). The arrays hold
+    /// `bands · stride · (rows + 6) + 1` cells: one slot past the last band, for gather7's eighth
+    /// column there.
+    fn layout(cols: usize, rows: usize) -> (usize, usize) {
+        let bands = cols.div_ceil(BAND);
+        // Banded when large, and when a row of all the bands (each with its copies, the last one
+        // partly empty) is at most 5/4 of a plain row: a grid 65 columns wide stays plain, where
+        // two bands would double its memory. (In u64: no overflow on 32-bit targets.)
+        let wide = 4 * bands as u64 * (BAND + 2 * PAD) as u64 <= 5 * (cols + 2 * PAD) as u64;
+        if BANDED && cols > BANDED_CELLS / rows && wide {
+            (bands, BAND + 2 * PAD)
+        } else {
+            (1, cols + 2 * PAD)
+        }
     }
 
     /// The grid; `cells_for` must have said yes to the same arguments.
     pub(crate) fn new(width: f64, height: f64, radius: f64, max_cells: u64) -> Result<Grid, Error> {
         let (cell, cols, rows) = Grid::shape(width, height, radius, max_cells)?;
         let (cols, rows) = (cols as usize, rows as usize);
-        let stride = cols + 2 * PAD;
-        // One slot past the last row: gather7's eighth column there.
-        let n = stride * (rows + 2 * PAD) + 1;
+        let (bands, stride) = Grid::layout(cols, rows);
+        let band = stride * (rows + 2 * PAD);
+        // `cells_for` said yes to these: no overflow.
+        let n = bands * band + 1;
         let rc2 = (radius / cell) * (radius / cell);
         Ok(Grid {
             cells: vec![EMPTY; n],
             lx: vec![FAR; n],
             ly: vec![FAR; n],
             stride,
+            shift: if bands > 1 { band - BAND } else { 0 },
             cols,
             rows,
             inv_cell: 1.0 / cell,
@@ -260,7 +320,15 @@ impl Grid {
     /// Index of cell `(i, j)` (in the grid) in the padded arrays.
     #[inline]
     fn slot(&self, i: usize, j: usize) -> usize {
-        (j + PAD) * self.stride + i + PAD
+        debug_assert!(i < self.cols && j < self.rows);
+        // Band `i / BAND` begins `shift` cells on from where the one before it would have
+        // continued (a shift, BAND being a power of two; `shift` is 0 for one band).
+        let first = if BANDED {
+            i + PAD + i / BAND * self.shift
+        } else {
+            i + PAD
+        };
+        first + (j + PAD) * self.stride
     }
 
     /// Offset of `(x, y)` inside cell `(i, j)`, in cell units.
@@ -275,11 +343,30 @@ impl Grid {
     #[inline]
     pub(crate) fn insert(&mut self, x: f64, y: f64, index: u32) {
         let (i, j) = self.cell_of(x, y);
-        let s = self.slot(i, j);
         let (fx, fy) = self.local(x, y, i, j);
-        self.cells[s] = index;
-        self.lx[s] = fx;
-        self.ly[s] = fy;
+        self.set(i, j, (index, fx, fy));
+    }
+
+    /// Write cell `(i, j)`: in its band, and in the neighbour band that keeps a copy of it.
+    #[inline]
+    fn set(&mut self, i: usize, j: usize, (index, fx, fy): (u32, f32, f32)) {
+        let s = self.slot(i, j);
+        (self.cells[s], self.lx[s], self.ly[s]) = (index, fx, fy);
+        // One band (`shift` 0) keeps no copies: a branch, so those grids pay nothing more.
+        if !BANDED || self.shift == 0 {
+            return;
+        }
+        // The copy's slot: `shift` cells back (one of a band's first 3 columns) or on (its last
+        // 3). Before the first band the difference wraps below 0, and after the last the sum
+        // passes the arrays' end (by 3 rows and more): no copy there.
+        let copy = match i % BAND {
+            c if c < PAD => s.wrapping_sub(self.shift),
+            c if c >= BAND - PAD => s.wrapping_add(self.shift),
+            _ => return,
+        };
+        if copy < self.cells.len() {
+            (self.cells[copy], self.lx[copy], self.ly[copy]) = (index, fx, fy);
+        }
     }
 
     pub(crate) fn clear(&mut self) {
@@ -346,22 +433,6 @@ impl Grid {
             near.ys[k] = FAR;
         }
         near.len = len;
-    }
-
-    /// Read one value from each cache line of the 7×7 cells around `(x, y)` (in bounds), and
-    /// return their sum: a step calls this for the next step's active point, so those lines
-    /// arrive while the current step computes (wasm has no prefetch instruction).
-    #[inline]
-    pub(crate) fn touch(&self, x: f64, y: f64) -> f32 {
-        let (i, j) = self.cell_of(x, y);
-        let origin = self.slot(i, j) - 3 * self.stride - 3;
-        let mut sum = 0.0;
-        for row in 0..7 {
-            let from = origin + row * self.stride;
-            // Columns -3 and +3: 28 bytes apart, so every line of the row's 7 cells.
-            sum += self.lx[from] + self.lx[from + 6] + self.ly[from] + self.ly[from + 6];
-        }
-        sum
     }
 
     /// Whether a point closer than `sqrt(r2)` is stored near `(x, y)` (in bounds): the classic
@@ -539,8 +610,8 @@ impl Grid {
         let (i0, i1) = (i.saturating_sub(reach), (i + reach).min(self.cols - 1));
         let (j0, j1) = (j.saturating_sub(reach), (j + reach).min(self.rows - 1));
         for row in j0..=j1 {
-            let base = (row + PAD) * self.stride + PAD;
-            for &p in &self.cells[base + i0..=base + i1] {
+            for i in i0..=i1 {
+                let p = self.cells[self.slot(i, row)];
                 if p != EMPTY && f(p) {
                     return Some(p);
                 }
@@ -616,7 +687,8 @@ impl Grid {
         self.rows
     }
 
-    /// Bytes held by the grid: 12 per cell (index and two `f32` offsets), padding included.
+    /// Bytes held by the grid: 12 per cell (index and two `f32` offsets), padding and a banded
+    /// grid's copies included.
     pub(crate) fn bytes(&self) -> usize {
         (self.cells.len() + self.lx.len() + self.ly.len()) * 4
     }

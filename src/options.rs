@@ -148,9 +148,9 @@ impl Options {
     }
 
     /// The cap on grid cells, [`MAX_CELLS`] (2²³) unless raised: from 1 to [`CELL_LIMIT`]
-    /// (2³² − 2). The default keeps a sampler's grid within 96 MiB, right for wasm memory (the
+    /// (2³² − 2). The default keeps a sampler's grid within 120 MiB, right for wasm memory (the
     /// npm package keeps it); a native program that wants tens of millions of points raises it.
-    /// A sampler takes all its memory when it is built: about 12 bytes a cell and 28 bytes for
+    /// A sampler takes all its memory when it is built: about 13 bytes a cell and 28 bytes for
     /// each point the domain could hold (`docs/performance.md` has the measured cost per point),
     /// in one allocation, so a cap too high for the machine is an
     /// [`Error::OutOfMemory`] from [`build`](Options::build), never a failure later.

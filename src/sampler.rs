@@ -123,10 +123,8 @@ pub struct Sampler {
     positions: Vec<f64>,
     parents: Vec<u32>,
     groups: Vec<u32>,
-    /// The active list, the dense headings and the look-ahead pick (frontier.rs).
+    /// The active list and the dense headings (frontier.rs).
     frontier: Frontier,
-    /// Where the early look at the next pick's neighbourhood goes, so it is not optimised away.
-    sink: f32,
     iterations: u64,
     rng: candidates::Gen,
     /// Scratch for the step: the points near the active point (boxed: 620 bytes, reused).
@@ -136,12 +134,6 @@ pub struct Sampler {
     /// The pass's progress (src/maximal.rs).
     pub(crate) gaps: crate::maximal::Gaps,
 }
-
-/// Grids above this many cells (12 MiB) outgrow the caches, and a classic step is long
-/// enough to hide fetching the next one's neighbourhood: measured in wasm at 4000×4000, r = 2,
-/// 9.5% faster; at 1000×1000 (125 K cells) it was 3% slower, and the dense scheme's shorter
-/// steps were slower at both sizes, so they don't.
-pub(crate) const LOOK_AHEAD_CELLS: usize = 1 << 20;
 
 /// Where a step's candidates begin, saved for [`Sampler::replay`].
 struct Start {
@@ -288,8 +280,6 @@ impl Sampler {
             .try_reserve_exact(need)
             .map_err(|_| Error::OutOfMemory(need))?;
         let grid = Grid::new(o.width, o.height, o.radius, o.max_cells)?;
-        let look_ahead =
-            o.scheme == Scheme::Classic && grid.cols() * grid.rows() > LOOK_AHEAD_CELLS;
         Ok(Sampler {
             width: o.width,
             height: o.height,
@@ -305,8 +295,9 @@ impl Sampler {
             positions: Vec::with_capacity(2 * most),
             parents: Vec::with_capacity(most),
             groups: Vec::with_capacity(most),
-            frontier: Frontier::with_capacity(most, dense, look_ahead),
-            sink: 0.0,
+            // No look-ahead (the variable sampler's): on the banded grid (grid.rs) reading the
+            // next pick's neighbourhood early made classic slower, 1.05–1.09× the time at 4000².
+            frontier: Frontier::with_capacity(most, dense, false),
             iterations: 0,
             rng,
             near: Box::new(Near::new()),
@@ -376,10 +367,6 @@ impl Sampler {
         }
         self.iterations += 1;
         let pick = self.frontier.pick(&mut self.rng);
-        if let Some(q) = self.frontier.early(pick) {
-            let (qx, qy) = self.xy(q);
-            self.sink = self.grid.touch(qx, qy);
-        }
         let parent = self.frontier.point(pick.slot);
         if let Some(start) = start {
             start.rng = self.rng.clone();
@@ -969,7 +956,8 @@ impl Sampler {
     }
 
     /// Bytes held by the grid and the point arrays (their capacity), the memory that scales with
-    /// the canvas: all of it taken when the sampler is built (12 bytes a cell, and 28 a point,
+    /// the canvas: all of it taken when the sampler is built (12 bytes a cell, 13 to 15 in a
+    /// grid of over 2¹⁹ cells, which is banded: src/grid.rs; and 28 a point,
     /// 44 dense, for the most points the domain can hold), so it never changes. Bounded by the
     /// grid cap: see [`MAX_CELLS`](crate::MAX_CELLS).
     ///

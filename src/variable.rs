@@ -59,12 +59,14 @@
 //! ```
 
 mod rings;
+#[cfg(test)]
+mod tests;
 
 use crate::candidates::{self, Compass, Gen, Rotation, Scheme};
 use crate::frontier::Frontier;
 use crate::grid::Grid;
 use crate::sampler::{
-    LOOK_AHEAD_CELLS, NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
+    NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
 };
 use crate::scheme::{classic, dense};
 use crate::trace::{Outcome, Tracer};
@@ -73,6 +75,13 @@ use alloc::vec;
 use alloc::vec::Vec;
 use rand::{Rng, SeedableRng};
 use rings::Rings;
+
+/// Grids above this many cells (12 MiB) outgrow the caches, and a classic step is long enough
+/// to hide fetching the next one's neighbourhood: the step draws its next pick early and reads
+/// the cells around it (`touch`). Measured for the fixed radius's grid in wasm at 4000², r = 2,
+/// 9.5 % faster when it was laid out row by row; that grid is banded now (src/grid.rs) and
+/// goes without.
+const LOOK_AHEAD_CELLS: usize = 1 << 20;
 
 /// A cell with no point.
 const EMPTY: u32 = u32::MAX;

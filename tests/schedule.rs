@@ -1,13 +1,45 @@
 //! What the trace says about the step's schedule: the active point is picked uniformly from the
-//! active list (on small grids and on the look-ahead path of large ones), and every point
-//! retires only after exactly its quota of candidates, in both schemes.
+//! active list (on small grids, on large banded ones, and on the variable sampler's look-ahead
+//! path), and every point retires only after exactly its quota of candidates, in both schemes.
 //!
 //! The statistics use fixed seeds, so each test is deterministic; the thresholds are set so that
 //! a correct sampler would fail them with probability under about 1e-6 per statistic (chi-square
 //! with 19 degrees of freedom above 60; normal z-scores beyond ±5).
 mod common;
-use common::{TestRng, validate};
+use common::{TestRng, validate, validate_variable};
+use poisson_tree::variable::{RadiusField, VariableSampler};
 use poisson_tree::{Options, Outcome, Sampler, Scheme, Step, Trace};
+
+/// The two samplers, as `picks` steps them.
+trait Traced {
+    fn active(&self) -> &[u32];
+    fn step_traced(&mut self, t: &mut Trace) -> Step;
+    fn validate(&self);
+}
+
+impl Traced for Sampler {
+    fn active(&self) -> &[u32] {
+        Sampler::active(self)
+    }
+    fn step_traced(&mut self, t: &mut Trace) -> Step {
+        Sampler::step_traced(self, t)
+    }
+    fn validate(&self) {
+        validate(self);
+    }
+}
+
+impl<F: RadiusField> Traced for VariableSampler<F> {
+    fn active(&self) -> &[u32] {
+        VariableSampler::active(self)
+    }
+    fn step_traced(&mut self, t: &mut Trace) -> Step {
+        VariableSampler::step_traced(self, t)
+    }
+    fn validate(&self) {
+        validate_variable(self);
+    }
+}
 
 /// One traced step's pick: the slot of the active list it used, and the list's length then.
 struct Pick {
@@ -18,7 +50,7 @@ struct Pick {
     refilled: Option<usize>,
 }
 
-fn picks(mut s: Sampler, steps: usize) -> Vec<Pick> {
+fn picks(mut s: impl Traced, steps: usize) -> Vec<Pick> {
     let mut t = Trace::default();
     let mut out = Vec::new();
     let mut refilled = None;
@@ -43,7 +75,7 @@ fn picks(mut s: Sampler, steps: usize) -> Vec<Pick> {
             _ => None,
         };
     }
-    validate(&s);
+    s.validate();
     out
 }
 
@@ -109,14 +141,22 @@ fn the_active_point_is_picked_uniformly() {
     }
 }
 
-/// 1500² at r = 2 is 1.1 M cells, past the look-ahead threshold (2²⁰): the classic step draws
-/// the next pick one step early there.
+/// 1500² at r = 2 is 1.1 M cells: the fixed radius's grid is banded there (over 2¹⁹ cells), and
+/// the variable sampler's classic step (past 2²⁰) draws the next pick one step early.
 #[test]
-fn the_look_ahead_pick_is_uniform_too() {
+fn the_pick_is_uniform_on_a_banded_grid_and_with_the_look_ahead() {
     let s = Options::new(1500.0, 1500.0, 2.0).seed(4).build().unwrap();
     let (cols, rows) = s.grid_size();
     assert!(cols * rows > 1 << 20);
-    assert_uniform(&picks(s, 80_000), "classic with look-ahead");
+    assert_uniform(&picks(s, 80_000), "classic on a banded grid");
+    let v = Options::new(1500.0, 1500.0, 2.0)
+        .seed(4)
+        .variable(3.0, |x: f64, _| if x < 750.0 { 2.0 } else { 3.0 })
+        .build()
+        .unwrap();
+    let (cols, rows) = v.grid_size();
+    assert!(cols * rows > 1 << 20);
+    assert_uniform(&picks(v, 80_000), "variable, classic, with look-ahead");
 }
 
 /// Replays the dense scheme's budget from the trace: each rejected candidate costs one try, each

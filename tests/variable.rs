@@ -592,7 +592,7 @@ fn nearest_on_a_torus_agrees_with_brute_force_round_the_seams() {
 }
 
 /// A grid past 2²⁰ cells, where each step draws the next step's point early and reads its
-/// neighbourhood (as the fixed-radius sampler does): the set still keeps every invariant, and
+/// neighbourhood (the fixed radius's banded grid goes without): the set still keeps every invariant, and
 /// a hard edge (the radius trebles) is filled on both sides by the gap sweep.
 #[test]
 fn a_large_grid_with_the_look_ahead_keeps_the_pair_rule() {

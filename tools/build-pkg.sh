@@ -30,8 +30,8 @@ build() {
 }
 rm -rf pkg
 mkdir pkg
-build std,small-alloc,wrap target/pkg-wrap.wasm
+build std,small-alloc,wrap,bands target/pkg-wrap.wasm
 node tools/inline-wasm.mjs target/pkg-wrap.wasm pkg/poisson_tree_bytes.js
-build std,small-alloc,wrap,variable,maximal target/pkg-variable.wasm
+build std,small-alloc,wrap,variable,maximal,bands target/pkg-variable.wasm
 node tools/inline-wasm.mjs target/pkg-variable.wasm pkg/poisson_tree_variable_bytes.js
 build std,small-alloc pkg/poisson_tree_bg.wasm

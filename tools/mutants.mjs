@@ -15,18 +15,18 @@ import { readFileSync, writeFileSync } from 'node:fs';
 const MUTANTS = [
   {
     what: 'the active point is picked with `below(n - 1)` (the last slot is never picked)',
-    file: 'src/sampler.rs',
-    edits: [['candidates::below(&mut self.rng, n)\n', 'candidates::below(&mut self.rng, n - 1)\n']],
+    file: 'src/frontier.rs',
+    edits: [['            candidates::below(rng, n)\n', '            candidates::below(rng, n - 1)\n']],
   },
   {
-    what: 'the look-ahead forgets that `swap_remove` moved the last active point',
-    file: 'src/sampler.rs',
-    edits: [['            Step::Retired(_) if ahead == n - 1 => slot as u32,\n', '']],
+    what: 'the look-ahead (the variable sampler\'s) forgets that `swap_remove` moved the last active point',
+    file: 'src/frontier.rs',
+    edits: [['        } else if pick.ahead == n - 1 {\n            pick.slot as u32\n', '']],
   },
   {
     what: 'dense retires after k − 1 tries, in both step and replay',
-    file: 'src/sampler.rs',
-    edits: [['while spent < self.tries {', 'while spent + 1 < self.tries {', 2]],
+    file: 'src/scheme/dense.rs',
+    edits: [['(self.spent < self.tries).then_some(', '(self.spent + 1 < self.tries).then_some(']],
   },
   {
     what: 'the f32 "unsure" band narrowed from 1e-5 to 1e-8',
@@ -53,6 +53,16 @@ const MUTANTS = [
     file: 'src/sampler.rs',
     edits: [['self.grid.find_near(mx, my, 5, |b| {', 'self.grid.find_near(mx, my, 3, |b| {']],
     equivalent: true,
+  },
+  {
+    what: 'a banded grid does not write the copy of a column next to a band\'s edge',
+    file: 'src/grid.rs',
+    edits: [['            (self.cells[copy], self.lx[copy], self.ly[copy]) = (index, fx, fy);\n', '']],
+  },
+  {
+    what: 'a banded grid copies a band\'s last 2 columns to the next band, not 3',
+    file: 'src/grid.rs',
+    edits: [['            c if c >= BAND - PAD => s.wrapping_add(self.shift),', '            c if c > BAND - PAD => s.wrapping_add(self.shift),']],
   },
   {
     what: '`segments_cross` checks one orientation only',

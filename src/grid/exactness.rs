@@ -43,6 +43,18 @@ fn at_cell(rng: &mut Gen, i: usize, cell: f64) -> f64 {
     (i as f64 + f) * cell
 }
 
+/// A column of the grid in `lo..cols - hi`: half the time within 3 of a band's edge (where a
+/// window reads a neighbour band's copies, src/grid.rs `BAND`), else anywhere.
+fn column(rng: &mut Gen, grid: &Grid, lo: usize, hi: usize) -> usize {
+    let span = grid.cols.saturating_sub(lo + hi).max(1) as u64;
+    let any = lo + (rng.next_u64() % span) as usize;
+    if grid.shift == 0 || rng.next_u32() & 1 == 0 {
+        return any;
+    }
+    let edge = any / BAND * BAND + (rng.next_u64() % 7) as usize;
+    edge.saturating_sub(3).clamp(lo, lo + span as usize - 1)
+}
+
 fn angle(rng: &mut Gen) -> (f64, f64) {
     let a = unit(rng) * core::f64::consts::TAU;
     (a.cos(), a.sin())
@@ -122,8 +134,7 @@ impl Bench {
     fn clear(&mut self) {
         for q in self.positions.chunks(2) {
             let (i, j) = self.grid.cell_of(q[0], q[1]);
-            let s = self.grid.slot(i, j);
-            (self.grid.cells[s], self.grid.lx[s], self.grid.ly[s]) = (EMPTY, FAR, FAR);
+            self.grid.set(i, j, (EMPTY, FAR, FAR));
         }
         self.positions.clear();
     }
@@ -137,7 +148,7 @@ fn the_classic_check_is_exact_near_r() {
         let mut b = Bench::new(dom);
         let (r, cell) = (dom.2, b.grid.cell);
         for _ in 0..100_000 {
-            let i = (rng.next_u64() % b.grid.cols as u64) as usize;
+            let i = column(&mut rng, &b.grid, 0, 0);
             let j = (rng.next_u64() % b.grid.rows as u64) as usize;
             let (x, y) = (at_cell(&mut rng, i, cell), at_cell(&mut rng, j, cell));
             if !b.inside(x, y) {
@@ -175,7 +186,7 @@ fn the_dense_check_is_exact_near_r() {
         let max_d2 = b.grid.r2 * reach * reach * (1.0 + 1e-9);
         for _ in 0..100_000 {
             // The active point, 3 cells inside every edge so its candidates are in bounds.
-            let i = 3 + (rng.next_u64() % (b.grid.cols as u64 - 6).max(1)) as usize;
+            let i = column(&mut rng, &b.grid, 3, 3);
             let j = 3 + (rng.next_u64() % (b.grid.rows as u64 - 6).max(1)) as usize;
             let (px, py) = (at_cell(&mut rng, i, cell), at_cell(&mut rng, j, cell));
             if !b.place(px, py) {

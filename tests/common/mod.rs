@@ -17,10 +17,11 @@ pub const GOLDEN_NON_CROSSING_SEEDS: [(f64, f64, u32); 3] =
     [(60.0, 50.0, 1), (180.0, 40.0, 2), (120.0, 120.0, 3)];
 pub const GOLDEN_NON_CROSSING_HASH: u64 = 0xe453_2290_cfec_3e53;
 
-/// A grid past the look-ahead threshold (2 M cells), run for its first `.4` points: the
-/// classic scheme's early-pick path, which the small fixture does not take.
+/// A banded grid (2 M cells, past 2¹⁹: src/grid.rs `BAND`), run for its first `.4` points: the
+/// layout the small fixture does not take. (Until the grid was banded, this path looked ahead,
+/// which drew one more number a step: 0xb71c_5e1b_b447_fd61.)
 pub const GOLDEN_LARGE: (f64, f64, f64, u64, u32) = (2000.0, 2000.0, 2.0, 7, 20_000);
-pub const GOLDEN_LARGE_HASH: u64 = 0xb71c_5e1b_b447_fd61;
+pub const GOLDEN_LARGE_HASH: u64 = 0xf903_ad1c_a3b6_76d7;
 
 /// FNV-1a over the positions' bits, the parents and the groups.
 pub fn hash(positions: &[f64], parents: &[u32], groups: &[u32]) -> u64 {

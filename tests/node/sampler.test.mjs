@@ -86,6 +86,26 @@ test('the codes js/ names itself index the messages they mean (MESSAGES follows 
   for (const [code, text] of Object.entries(named)) assert.match(MESSAGES[code - 1], text, `code ${code}`);
 });
 
+/** tests/common/mod.rs `hash`: FNV-1a 64 over each value as 8 little-endian bytes (positions as f64 bits, parents and groups as u64). */
+const fnv = (positions, parents, groups) => {
+  const P = 0x100000001b3n, M = (1n << 64n) - 1n, b = new DataView(new ArrayBuffer(8));
+  let h = 0xcbf29ce484222325n;
+  const eat = () => { for (let i = 0; i < 8; i++) h = ((h ^ BigInt(b.getUint8(i))) * P) & M; };
+  for (const v of positions) { b.setFloat64(0, v, true); eat(); }
+  for (const v of [...parents, ...groups]) { b.setBigUint64(0, BigInt(v >>> 0), true); eat(); }
+  return h;
+};
+
+test('the inlined wasm, whose large grids are banded, gives the native build\'s golden large set (tests/common/mod.rs GOLDEN_LARGE; the Rust wasm test runs without bands)', () => {
+  const src = readFileSync(new URL('../common/mod.rs', import.meta.url), 'utf8');
+  const [, w, h, r, sd, n] = src.match(/GOLDEN_LARGE: \(f64, f64, f64, u64, u32\) = \(([\d.]+), ([\d.]+), ([\d.]+), (\d+), ([\d_]+)\);/);
+  const want = BigInt(src.match(/GOLDEN_LARGE_HASH: u64 = (0x[0-9a-f_]+);/)[1].replaceAll('_', ''));
+  const s = new Sampler({ width: Number(w), height: Number(h), radius: Number(r), seed: Number(sd) });
+  assert.equal(s.stepPoints(Number(n.replaceAll('_', ''))), Number(n.replaceAll('_', '')));
+  assert.equal(fnv(s.positions, s.parents, s.groups), want);
+  s.free();
+});
+
 test('bad constructor options throw readable Errors', () => {
   for (const v of [undefined, null, 5, 'x']) throwsNaming(() => new Sampler(v), 'options');
   for (const key of ['width', 'height', 'radius']) {
