@@ -76,7 +76,7 @@ use alloc::vec::Vec;
 use rand::{Rng, SeedableRng};
 use rings::Rings;
 
-/// Grids above this many cells (12 MiB) outgrow the caches, and a classic step is long enough
+/// Grids above this many cells outgrow the caches, and a classic step is long enough
 /// to hide fetching the next one's neighbourhood: the step draws its next pick early and reads
 /// the cells around it (`touch`). Measured for the fixed radius's grid in wasm at 4000², r = 2,
 /// 9.5 % faster when it was laid out row by row; that grid is banded now (src/grid.rs) and
