@@ -1,6 +1,7 @@
 //! The frontier: the active list (the points that may still grow), the dense scheme's heading
-//! for each of its entries, and the classic look-ahead pick. The sampler asks it which point a
-//! step grows and tells it what the step did; it holds indices only, never positions.
+//! for each of its entries, and the classic look-ahead pick (the variable sampler's). A sampler
+//! asks it which point a step grows and tells it what the step did; it holds indices only,
+//! never positions.
 
 use alloc::vec::Vec;
 
@@ -32,7 +33,8 @@ pub(crate) struct Frontier {
     /// Dense only: one per entry of `active`, in the same order.
     headings: Vec<Heading>,
     dense: bool,
-    /// Whether steps draw the next step's pick early (large classic grids: see the sampler).
+    /// Whether steps draw the next step's pick early (the variable sampler's large classic grids:
+    /// `LOOK_AHEAD_CELLS` in src/variable.rs; the fixed radius's banded grid goes without).
     look_ahead: bool,
     /// The slot the next step picks, drawn one step early.
     ahead: u32,
