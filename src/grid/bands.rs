@@ -45,14 +45,7 @@ fn every_window_of_a_banded_grid_holds_the_cells_it_covers() {
     };
     for _ in 0..20_000 {
         // Half the centres within 3 columns of a band's edge, the rest anywhere.
-        let i = if rng.next_u32() & 1 == 0 {
-            let edge = (rng.next_u64() % g.cols.div_ceil(BAND) as u64) as usize * BAND;
-            (edge + (rng.next_u64() % 7) as usize)
-                .saturating_sub(3)
-                .min(g.cols - 1)
-        } else {
-            (rng.next_u64() % g.cols as u64) as usize
-        };
+        let i = super::exactness::column(&mut rng, &g, 0, 0);
         let j = (rng.next_u64() % g.rows as u64) as usize;
         let centre = g.slot(i, j);
         let eighth = centre + 3 * g.stride + 4;

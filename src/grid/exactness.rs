@@ -45,7 +45,7 @@ fn at_cell(rng: &mut Gen, i: usize, cell: f64) -> f64 {
 
 /// A column of the grid in `lo..cols - hi`: half the time within 3 of a band's edge (where a
 /// window reads a neighbour band's copies, src/grid.rs `BAND`), else anywhere.
-fn column(rng: &mut Gen, grid: &Grid, lo: usize, hi: usize) -> usize {
+pub(super) fn column(rng: &mut Gen, grid: &Grid, lo: usize, hi: usize) -> usize {
     let span = grid.cols.saturating_sub(lo + hi).max(1) as u64;
     let any = lo + (rng.next_u64() % span) as usize;
     if grid.shift == 0 || rng.next_u32() & 1 == 0 {
