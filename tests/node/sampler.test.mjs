@@ -98,10 +98,11 @@ const fnv = (positions, parents, groups) => {
 
 test('the inlined wasm, whose large grids are banded, gives the native build\'s golden large set (tests/common/mod.rs GOLDEN_LARGE; the Rust wasm test runs without bands)', () => {
   const src = readFileSync(new URL('../common/mod.rs', import.meta.url), 'utf8');
-  const [, w, h, r, sd, n] = src.match(/GOLDEN_LARGE: \(f64, f64, f64, u64, u32\) = \(([\d.]+), ([\d.]+), ([\d.]+), (\d+), ([\d_]+)\);/);
+  const fixture = src.match(/GOLDEN_LARGE: \(f64, f64, f64, u64, u32\) = \(([\d.]+), ([\d.]+), ([\d.]+), (\d+), ([\d_]+)\);/);
+  const [w, h, r, sd, n] = fixture.slice(1).map((v) => Number(v.replaceAll('_', '')));
   const want = BigInt(src.match(/GOLDEN_LARGE_HASH: u64 = (0x[0-9a-f_]+);/)[1].replaceAll('_', ''));
-  const s = new Sampler({ width: Number(w), height: Number(h), radius: Number(r), seed: Number(sd) });
-  assert.equal(s.stepPoints(Number(n.replaceAll('_', ''))), Number(n.replaceAll('_', '')));
+  const s = new Sampler({ width: w, height: h, radius: r, seed: sd });
+  assert.equal(s.stepPoints(n), n);
   assert.equal(fnv(s.positions, s.parents, s.groups), want);
   s.free();
 });
