@@ -754,7 +754,8 @@ impl<F: RadiusField> VariableSampler<F> {
             let h = self.frontier.heading(pick.slot);
             let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, rp, self.tries);
             while let Some((dx, dy)) = walk.current() {
-                if let Some((x, y, r)) = self.candidate(tracer, px + dx, py + dy) {
+                if let Some((x, y, r)) = self.candidate(tracer, parent, (dx, dy), px + dx, py + dy)
+                {
                     let child = self.push(x, y, r, parent, group, walk.u);
                     let next = walk.accepted(&self.compass, &mut self.rng);
                     self.frontier.set_heading(pick.slot, next);
@@ -766,7 +767,8 @@ impl<F: RadiusField> VariableSampler<F> {
         } else {
             let mut tries = classic::Candidates::new(self.tries);
             while let Some((dx, dy)) = tries.next(&self.compass, &mut self.rng, rp) {
-                if let Some((x, y, r)) = self.candidate(tracer, px + dx, py + dy) {
+                if let Some((x, y, r)) = self.candidate(tracer, parent, (dx, dy), px + dx, py + dy)
+                {
                     self.frontier.grew(pick);
                     return Step::Accepted(self.push(x, y, r, parent, group, (0.0, 0.0)));
                 }
@@ -779,7 +781,14 @@ impl<F: RadiusField> VariableSampler<F> {
     /// A candidate at `(x, y)`: brought into the domain on a torus, tested, and reported to
     /// `tracer`; where it goes and its radius if it keeps the pair rule.
     #[inline(always)]
-    fn candidate<T: Tracer>(&self, tracer: &mut T, x: f64, y: f64) -> Option<(f64, f64, f64)> {
+    fn candidate<T: Tracer>(
+        &self,
+        tracer: &mut T,
+        parent: u32,
+        (dx, dy): (f64, f64),
+        x: f64,
+        y: f64,
+    ) -> Option<(f64, f64, f64)> {
         let (mut x, mut y) = (x, y);
         if self.torus() {
             (x, y) = (fold(x, self.width), fold(y, self.height));
@@ -794,6 +803,12 @@ impl<F: RadiusField> VariableSampler<F> {
             return None;
         }
         let r = self.r_at(x, y);
+        // The parent first, with no search: the candidate is at least r(p) from it, so it is
+        // too close when nearer than its own radius (uphill, where the radius grows).
+        if dx * dx + dy * dy < r * r {
+            tracer.tried(x, y, Outcome::TooClose(parent));
+            return None;
+        }
         // The cell's hint, a disc that holds its centre, blocks about half of the blocked
         // candidates that reach here (and four in five of the sweep's spots), no search.
         if self.hinted(c, x, y, r) {

@@ -211,6 +211,22 @@ fn traced_steps(scheme: Scheme) {
                 scheme == Scheme::Classic || (d / ra - 1.0).abs() < 1e-4,
                 "dense candidate {d} from a point of radius {ra}"
             );
+            // A candidate reported too close to a point is, by the pair rule (the parent is
+            // tested first, without a search: those uphill of it).
+            if let Outcome::TooClose(j) = c.outcome {
+                let (jx, jy, rj) = (
+                    s.positions()[2 * j as usize],
+                    s.positions()[2 * j as usize + 1],
+                    s.radii()[j as usize],
+                );
+                let rc = field(c.x, c.y).clamp(2.0, 7.0);
+                let d2 = (c.x - jx).powi(2) + (c.y - jy).powi(2);
+                assert!(
+                    d2 < (rc * rc).max(rj * rj) * (1.0 + 1e-9),
+                    "candidate reported too close to point {j}, {} away (radii {rc}, {rj})",
+                    d2.sqrt()
+                );
+            }
         }
         if let Step::Accepted(p) = step {
             let last = t.tried.last().unwrap();
