@@ -84,6 +84,21 @@ const MUTANTS = [
     file: 'src/sampler.rs',
     edits: [['x >= 0.0 && x < self.width && y >= 0.0', 'x >= 0.0 && x <= self.width && y >= 0.0']],
   },
+  {
+    what: 'variable radius: the parent turns away candidates under 1.5 r(c)² from it, not r(c)²',
+    file: 'src/variable.rs',
+    edits: [['        if dx * dx + dy * dy < r * r {\n', '        if dx * dx + dy * dy < 1.5 * r * r {\n']],
+  },
+  {
+    what: 'variable radius: the cover marks one cell past the end of each row\'s run',
+    file: 'src/variable.rs',
+    edits: [['let b = (((x + h) * self.inv_cell) as usize).min(i1 + 1);', 'let b = (((x + h) * self.inv_cell) as usize + 1).min(i1 + 1);']],
+  },
+  {
+    what: 'variable radius: a cell\'s reach is rounded down, not up',
+    file: 'src/variable.rs',
+    edits: [['let code = math::ceil(out / self.reach_unit).min(REACH_STEPS) as u8;', 'let code = (out / self.reach_unit).min(REACH_STEPS) as u8;']],
+  },
 ];
 
 const GOLDEN = /golden_hash/;

@@ -1,4 +1,5 @@
-//! White-box tests of the variable sampler's private machinery: the look-ahead's early pick
+//! White-box tests of the variable sampler's private machinery: what the grid's cells say
+//! after a fill (points, hints, covered cells, reach bytes), and the look-ahead's early pick
 //! (the frontier's, which only this sampler's large classic grids take).
 
 use super::*;
@@ -65,4 +66,91 @@ fn after_a_retirement_the_early_pick_is_the_point_used_next() {
         kept > 10_000 && moved > 20,
         "{kept} kept, {moved} of them moved"
     );
+}
+
+/// After a fill, in both schemes and on a torus too, each cell says what the module docs say:
+/// a point index names a point that lies in the cell (and every point is in its cell); a hint
+/// names a point that exists; a covered cell lies wholly inside some point's disc (its four
+/// corners do, and the disc is convex), so no spot that could take a point is turned away at a
+/// glance; and every cell that a disc reaches into keeps a reach of at least that disc's
+/// radius, so no search stops short of a point that could block. Only the first is seen by the
+/// pair rule: a cell marked covered by mistake thins the set without breaking it.
+#[test]
+fn every_cells_mark_holds_after_a_fill() {
+    let field = |x: f64, y: f64| 4.5 + 2.5 * (x / 17.0).sin() * (y / 23.0).cos();
+    for (scheme, wrap) in [
+        (Scheme::Classic, false),
+        (Scheme::Dense, false),
+        (Scheme::Classic, true),
+    ] {
+        let mut s = Options::new(150.0, 110.0, 2.0)
+            .seed(9)
+            .scheme(scheme)
+            .wrap(wrap)
+            .variable(7.0, field)
+            .build()
+            .unwrap();
+        s.fill();
+        let (n, cell, cols) = (s.len(), s.cell, s.cols);
+        let p = |i: usize| (s.positions[2 * i], s.positions[2 * i + 1], s.radii[i]);
+        for i in 0..n {
+            let (x, y, _) = p(i);
+            let (cx, cy) = s.cell_of(x, y);
+            assert_eq!(
+                s.cells[cy * cols + cx],
+                i as u32,
+                "point {i} is not in its cell"
+            );
+        }
+        let (mut covered, mut hints, mut reached) = (0, 0, 0);
+        for (k, &c) in s.cells.iter().enumerate() {
+            let (i, j) = ((k % cols) as f64, (k / cols) as f64);
+            if c < HINT {
+                let (x, y, _) = p(c as usize);
+                assert!(
+                    (c as usize) < n && s.cell_of(x, y) == (k % cols, k / cols),
+                    "cell {k} names point {c}, which is elsewhere"
+                );
+            } else if c == COVERED {
+                covered += 1;
+                let corners = [(i, j), (i + 1.0, j), (i, j + 1.0), (i + 1.0, j + 1.0)];
+                assert!(
+                    (0..n).any(|q| {
+                        let (x, y, r) = p(q);
+                        corners
+                            .iter()
+                            .all(|&(a, b)| (a * cell - x).hypot(b * cell - y) < r)
+                    }),
+                    "cell {k} is marked covered, but no disc holds it"
+                );
+            } else if c != EMPTY {
+                hints += 1;
+                assert!(
+                    ((c & !HINT) as usize) < n,
+                    "cell {k} hints at point {}",
+                    c & !HINT
+                );
+            }
+        }
+        for q in 0..n {
+            let (x, y, r) = p(q);
+            for (k, &reach) in s.reach.iter().enumerate() {
+                let (i, j) = ((k % cols) as f64 * cell, (k / cols) as f64 * cell);
+                // The cell's spot nearest the point.
+                let (nx, ny) = (x.clamp(i, i + cell), y.clamp(j, j + cell));
+                if (nx - x).hypot(ny - y) < r {
+                    reached += 1;
+                    assert!(
+                        f64::from(reach) * s.reach_unit >= r,
+                        "cell {k} keeps a reach of {} under point {q}'s radius {r}",
+                        f64::from(reach) * s.reach_unit
+                    );
+                }
+            }
+        }
+        assert!(
+            n > 300 && covered > 1000 && hints > 100 && reached > 10 * n,
+            "{scheme:?}, wrap {wrap}: {n} points, {covered} covered, {hints} hints, {reached} reached"
+        );
+    }
 }
