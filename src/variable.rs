@@ -754,8 +754,7 @@ impl<F: RadiusField> VariableSampler<F> {
             let h = self.frontier.heading(pick.slot);
             let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, rp, self.tries);
             while let Some((dx, dy)) = walk.current() {
-                if let Some((x, y, r)) = self.candidate(tracer, parent, (dx, dy), px + dx, py + dy)
-                {
+                if let Some((x, y, r)) = self.candidate(tracer, parent, (px, py), (dx, dy)) {
                     let child = self.push(x, y, r, parent, group, walk.u);
                     let next = walk.accepted(&self.compass, &mut self.rng);
                     self.frontier.set_heading(pick.slot, next);
@@ -767,8 +766,7 @@ impl<F: RadiusField> VariableSampler<F> {
         } else {
             let mut tries = classic::Candidates::new(self.tries);
             while let Some((dx, dy)) = tries.next(&self.compass, &mut self.rng, rp) {
-                if let Some((x, y, r)) = self.candidate(tracer, parent, (dx, dy), px + dx, py + dy)
-                {
+                if let Some((x, y, r)) = self.candidate(tracer, parent, (px, py), (dx, dy)) {
                     self.frontier.grew(pick);
                     return Step::Accepted(self.push(x, y, r, parent, group, (0.0, 0.0)));
                 }
@@ -778,18 +776,18 @@ impl<F: RadiusField> VariableSampler<F> {
         Step::Retired(parent)
     }
 
-    /// A candidate at `(x, y)`: brought into the domain on a torus, tested, and reported to
-    /// `tracer`; where it goes and its radius if it keeps the pair rule.
+    /// The candidate at offset `(dx, dy)` from `parent` (at `(px, py)`): brought into the
+    /// domain on a torus, tested, and reported to `tracer`; where it goes and its radius if it
+    /// keeps the pair rule.
     #[inline(always)]
     fn candidate<T: Tracer>(
         &self,
         tracer: &mut T,
         parent: u32,
+        (px, py): (f64, f64),
         (dx, dy): (f64, f64),
-        x: f64,
-        y: f64,
     ) -> Option<(f64, f64, f64)> {
-        let (mut x, mut y) = (x, y);
+        let (mut x, mut y) = (px + dx, py + dy);
         if self.torus() {
             (x, y) = (fold(x, self.width), fold(y, self.height));
         }
