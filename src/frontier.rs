@@ -14,6 +14,26 @@ pub(crate) struct Heading {
     pub(crate) u: (f64, f64),
     /// Tries used so far, out of `k`.
     pub(crate) spent: u32,
+    /// The direction the point grew in from its parent, in 1/32767ths (`[0, 0]` for a seed
+    /// or a point added with [`Sampler::add_point`](crate::Sampler::add_point)): what the
+    /// fixed-radius dense step tests candidates against before the grid ([`Behind`] in
+    /// src/scheme/dense.rs). Four bytes that were padding.
+    ///
+    /// [`Behind`]: crate::scheme::dense::Behind
+    pub(crate) back: [i16; 2],
+}
+
+impl Heading {
+    /// A point's state before its first pick: it grew in direction `u` (a unit vector, or
+    /// `(0, 0)` for a seed).
+    pub(crate) fn new(u: (f64, f64)) -> Heading {
+        // Truncated: off by under 1/32767 a component, which `BEHIND`'s margin covers.
+        Heading {
+            u,
+            spent: 0,
+            back: [(u.0 * 32767.0) as i32 as i16, (u.1 * 32767.0) as i32 as i16],
+        }
+    }
 }
 
 /// No early pick: the next step draws its active point itself.
@@ -151,10 +171,7 @@ impl Frontier {
     #[inline(always)]
     pub(crate) fn add(&mut self, index: u32, heading: (f64, f64)) {
         if self.dense {
-            self.headings.push(Heading {
-                u: heading,
-                spent: 0,
-            });
+            self.headings.push(Heading::new(heading));
         }
         self.active.push(index);
     }

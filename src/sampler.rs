@@ -339,10 +339,7 @@ impl Sampler {
         let mut start = Start {
             rng: self.rng.clone(),
             parent: NO_PARENT,
-            heading: Heading {
-                u: (0.0, 0.0),
-                spent: 0,
-            },
+            heading: Heading::new((0.0, 0.0)),
         };
         let step = self.step_with(Some(&mut start));
         self.replay(&start, step, tracer);
@@ -465,6 +462,9 @@ impl Sampler {
             let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
             self.grid.gather7(px, py, max_d2, &mut self.near);
         }
+        // The parent's arc, tested before the grid (scheme/dense.rs); a gathered step's list
+        // holds the parent already, and there the test measured no gain (k = 30 and 60).
+        let behind = dense::Behind::new(h, self.radius);
         let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, self.radius, self.tries);
         let mut found = None;
         while let Some((ox, oy)) = walk.current() {
@@ -474,7 +474,7 @@ impl Sampler {
             // step); across the edges it is tested once it passed, and placed inside.
             if self.fits((px, py), (x, y), interior || seam, |s| {
                 if direct {
-                    s.grid.blocked(x, y, &s.positions)
+                    behind.blocks((ox, oy)) || s.grid.blocked(x, y, &s.positions)
                 } else {
                     near.blocked(&s.grid, (ox, oy), (x, y), &s.positions)
                 }

@@ -82,6 +82,21 @@ fn golden_hash_of_a_large_grid_matches_the_wasm_build() {
     assert_eq!(got, GOLDEN_LARGE_HASH, "got {got:#x}");
 }
 
+#[test]
+fn golden_hash_of_dense_with_few_tries_matches_the_wasm_build() {
+    let (w, h, r, seed, k) = common::GOLDEN_FEW_TRIES;
+    let mut s = Options::new(w, h, r)
+        .seed(seed)
+        .tries(k)
+        .scheme(Scheme::Dense)
+        .build()
+        .unwrap();
+    s.fill();
+    validate(&s);
+    let got = digest(&s);
+    assert_eq!(got, common::GOLDEN_FEW_TRIES_HASH, "got {got:#x}");
+}
+
 /// The non-crossing path (the element's default) pinned too: its output must not drift, and the
 /// wasm build must reproduce it (`tests/web.rs`).
 #[test]

@@ -17,8 +17,20 @@ fn raw(w: f64, h: f64, r: f64, seed: u64, scheme: u32) -> Box<Raw> {
 
 /// What `pt_create` made, owned here (dropped as `pt_free` would).
 fn made(w: f64, h: f64, r: f64, seed: u64, scheme: u32, non_crossing: u32) -> Box<Raw> {
-    assert_eq!(Raw::check(w, h, r, 30, false, false), 0);
-    let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, non_crossing, 0, 0);
+    made_with(w, h, r, 30, seed, scheme, non_crossing)
+}
+
+fn made_with(
+    w: f64,
+    h: f64,
+    r: f64,
+    tries: u32,
+    seed: u64,
+    scheme: u32,
+    non_crossing: u32,
+) -> Box<Raw> {
+    assert_eq!(Raw::check(w, h, r, tries, false, false), 0);
+    let s = poisson_tree::wasm::pt_create(w, h, r, tries, seed, scheme, non_crossing, 0, 0);
     assert!(!s.is_null(), "a small sampler fits");
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     unsafe { Box::from_raw(s) }
@@ -281,6 +293,15 @@ fn nearest_spans_form_the_voronoi_map() {
     let wide = poisson_tree::wasm::SPAN + 100;
     let _ = s.nearest_span(0, 0, wide, wide, 1);
     assert!(s.row_capacity() <= poisson_tree::wasm::SPAN as usize);
+}
+
+#[wasm_bindgen_test]
+fn determinism_hash_of_dense_with_few_tries_equals_the_native_one() {
+    let (w, h, r, seed, k) = common::GOLDEN_FEW_TRIES;
+    let mut s = made_with(w, h, r, k, seed, DENSE, 0);
+    s.fill();
+    let (p, q, g) = snapshot(&mut s);
+    assert_eq!(common::hash(&p, &q, &g), common::GOLDEN_FEW_TRIES_HASH);
 }
 
 #[wasm_bindgen_test]

@@ -99,6 +99,16 @@ const MUTANTS = [
     file: 'src/variable.rs',
     edits: [['let code = math::ceil(out / self.reach_unit).min(REACH_STEPS) as u8;', 'let code = (out / self.reach_unit).min(REACH_STEPS) as u8;']],
   },
+  {
+    what: 'dense: the parent test loses its margin (the truncated direction may block a candidate r or more from the parent)',
+    file: 'src/scheme/dense.rs',
+    edits: [[' - 1.0 - 1e-4;', ' - 1.0;']],
+  },
+  {
+    what: 'dense: a point keeps the direction it grew in negated (the parent test looks ahead, not behind)',
+    file: 'src/frontier.rs',
+    edits: [['back: [(u.0 * 32767.0) as i32 as i16, (u.1 * 32767.0) as i32 as i16],', 'back: [(-u.0 * 32767.0) as i32 as i16, (-u.1 * 32767.0) as i32 as i16],']],
+  },
 ];
 
 const GOLDEN = /golden_hash/;

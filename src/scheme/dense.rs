@@ -3,6 +3,8 @@
 //! candidates sit at `r(1 + ε)`, one rotation apart; an accepted child sends the heading on by
 //! 60° and a jitter, and spends a sixth of `k`.
 
+#[cfg(test)]
+use core::f64::consts::TAU;
 use rand::Rng;
 
 use crate::candidates::{Compass, DENSE_EPSILON, Gen, Rotation};
@@ -17,6 +19,47 @@ fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
     (x * c - y * s, x * s + y * c)
 }
 
+/// A candidate's test against its point's own parent, before the grid (a fixed radius). A point
+/// `p` grew from its parent `g` along the unit vector `w` ([`Heading::back`]), so
+/// `g = p − d·w` with `d = r(1 + ε)`, and a candidate `c = p + o` (`|o| = d`) lies within `r`
+/// of `g` exactly when `o·w` is below `d·BEHIND`:
+///
+/// ```text
+///          c         |c − g|² = |o + d·w|² = 2d² + 2d (o·w) < r²
+///       o /            ⟺  o·w < d (r²/2d² − 1) = d · BEHIND (less a margin)
+///        /
+///  g ─── p           the candidates g blocks: an arc of ±60° round −w, a third of the
+///   d·w              circle, which most points' walks cross; there the grid goes untested
+/// ```
+///
+/// The margin, 1e-4 of `d`, covers `w` truncated to 1/32767ths (4.4e-5 at most) and the
+/// rounding of positions on any domain under 10¹⁰ r across (a grid that wide would take a
+/// terabyte), so `blocks` holds only where the grid test would: the sets are the same.
+pub(crate) struct Behind {
+    /// `w` in 1/32767ths, as floats; `(0, 0)` when the parent is not known (a seed).
+    back: (f64, f64),
+    /// `d · BEHIND`, in the same units.
+    limit: f64,
+}
+
+/// `r²/2d² − 1` for `d = r(1 + ε)`, less the margin.
+const BEHIND: f64 = 1.0 / (2.0 * (1.0 + DENSE_EPSILON) * (1.0 + DENSE_EPSILON)) - 1.0 - 1e-4;
+
+impl Behind {
+    pub(crate) fn new(h: Heading, radius: f64) -> Behind {
+        Behind {
+            back: (f64::from(h.back[0]), f64::from(h.back[1])),
+            limit: radius * (1.0 + DENSE_EPSILON) * 32767.0 * BEHIND,
+        }
+    }
+
+    /// Whether the parent surely blocks the candidate at offset `o` from the point.
+    #[inline(always)]
+    pub(crate) fn blocks(&self, (ox, oy): (f64, f64)) -> bool {
+        ox * self.back.0 + oy * self.back.1 < self.limit
+    }
+}
+
 /// The candidates of one dense step: from the point's heading, turning by one rotation a miss,
 /// until its `k` tries are spent.
 pub(crate) struct Walk {
@@ -26,6 +69,8 @@ pub(crate) struct Walk {
     pub(crate) spent: u32,
     tries: u32,
     d: f64,
+    /// The point's [`Heading::back`], carried to the heading it leaves.
+    back: [i16; 2],
 }
 
 impl Walk {
@@ -56,6 +101,7 @@ impl Walk {
             spent: h.spent,
             tries,
             d: radius * (1.0 + DENSE_EPSILON),
+            back: h.back,
         }
     }
 
@@ -81,6 +127,65 @@ impl Walk {
         Heading {
             u: rotate(rotate(self.u, SIXTY_DEGREES), jitter),
             spent: self.spent + self.tries / 6 + 1,
+            back: self.back,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::candidates::unit;
+    use rand::SeedableRng;
+
+    /// `Behind::blocks` against the exact test, near the arc's edge (60° from `−w`), where
+    /// `w`'s truncation and the rounding of far-off positions matter: it never blocks what is
+    /// `r` or more from the parent, and blocks all that is clearly nearer.
+    #[test]
+    fn the_parent_test_blocks_only_what_is_nearer_than_r() {
+        let mut rng = Gen::seed_from_u64(11);
+        let (mut near_edge, mut blocked) = (0, 0);
+        for i in 0..200_000 {
+            let r = [0.5, 2.0, 7.0][i % 3];
+            let d = r * (1.0 + DENSE_EPSILON);
+            // The parent anywhere up to 10⁷ out, the point grown from it along `w`.
+            let (g, a) = (
+                (unit(&mut rng) * 1e7, unit(&mut rng) * 1e7),
+                unit(&mut rng) * TAU,
+            );
+            let w = (a.cos(), a.sin());
+            let p = (g.0 + w.0 * d, g.1 + w.1 * d);
+            // A candidate at θ from `−w`: within 2e-3 rad of the edge, or anywhere.
+            let edge = core::f64::consts::FRAC_PI_3;
+            let theta = if i % 2 == 0 {
+                edge + (unit(&mut rng) - 0.5) * 4e-3
+            } else {
+                unit(&mut rng) * TAU
+            };
+            let v = (
+                -w.0 * theta.cos() + w.1 * theta.sin(),
+                -w.1 * theta.cos() - w.0 * theta.sin(),
+            );
+            let o = (v.0 * d, v.1 * d);
+            let c = (p.0 + o.0, p.1 + o.1);
+            let (dx, dy) = (g.0 - c.0, g.1 - c.1);
+            let nearer = dx * dx + dy * dy < r * r;
+            let behind = Behind::new(Heading::new(w), r);
+            let says = behind.blocks(o);
+            assert!(
+                !says || nearer,
+                "blocked at {theta} rad, {} from the parent (r = {r})",
+                (dx * dx + dy * dy).sqrt()
+            );
+            let clear = theta.cos() > (edge - 1e-3).cos();
+            assert!(says || !clear, "missed at {theta} rad (r = {r})");
+            near_edge += usize::from((theta - edge).abs() < 1e-4);
+            blocked += usize::from(says);
+        }
+        // Enough of each case to mean something: the edge itself, and the third blocked.
+        assert!(
+            near_edge > 4_000 && blocked > 70_000,
+            "{near_edge} at the edge, {blocked} blocked"
+        );
     }
 }

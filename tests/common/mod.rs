@@ -23,6 +23,12 @@ pub const GOLDEN_NON_CROSSING_HASH: u64 = 0xe453_2290_cfec_3e53;
 pub const GOLDEN_LARGE: (f64, f64, f64, u64, u32) = (2000.0, 2000.0, 2.0, 7, 20_000);
 pub const GOLDEN_LARGE_HASH: u64 = 0xf903_ad1c_a3b6_76d7;
 
+/// Dense at k = 5, so that every step tests its candidates one by one in the grid's window,
+/// after the parent test (src/scheme/dense.rs, `Behind`): the path the k = 30 fixture takes only
+/// for a point's last 16 tries.
+pub const GOLDEN_FEW_TRIES: (f64, f64, f64, u64, u32) = (300.0, 200.0, 3.0, 20261222, 5);
+pub const GOLDEN_FEW_TRIES_HASH: u64 = 0x3c2f_3d27_05e7_9906;
+
 /// FNV-1a over the positions' bits, the parents and the groups.
 pub fn hash(positions: &[f64], parents: &[u32], groups: &[u32]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
