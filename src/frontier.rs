@@ -23,6 +23,9 @@ pub(crate) struct Heading {
     pub(crate) back: [i16; 2],
 }
 
+// `back` took what was padding: a dense point's memory is as docs/performance.md (Memory) says.
+const _: () = assert!(size_of::<Heading>() == 24);
+
 impl Heading {
     /// A point's state before its first pick: it grew in direction `u` (a unit vector, or
     /// `(0, 0)` for a seed).
