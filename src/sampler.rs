@@ -462,10 +462,10 @@ impl Sampler {
             let max_d2 = self.r2 * reach * reach * (1.0 + 1e-9);
             self.grid.gather7(px, py, max_d2, &mut self.near);
         }
+        let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, self.radius, self.tries);
         // The parent's arc, tested before the grid (scheme/dense.rs); a gathered step's list
         // holds the parent already, and there the test measured no gain (k = 30 and 60).
-        let behind = dense::Behind::new(h, self.radius);
-        let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, self.radius, self.tries);
+        let behind = walk.behind();
         let mut found = None;
         while let Some((ox, oy)) = walk.current() {
             let (x, y) = (px + ox, py + oy);

@@ -46,10 +46,11 @@ pub(crate) struct Behind {
 const BEHIND: f64 = 1.0 / (2.0 * (1.0 + DENSE_EPSILON) * (1.0 + DENSE_EPSILON)) - 1.0 - 1e-4;
 
 impl Behind {
-    pub(crate) fn new(h: Heading, radius: f64) -> Behind {
+    /// For a point that grew along `back` ([`Heading::back`]), whose candidates sit `d` out.
+    fn new(back: [i16; 2], d: f64) -> Behind {
         Behind {
-            back: (f64::from(h.back[0]), f64::from(h.back[1])),
-            limit: radius * (1.0 + DENSE_EPSILON) * 32767.0 * BEHIND,
+            back: (f64::from(back[0]), f64::from(back[1])),
+            limit: d * 32767.0 * BEHIND,
         }
     }
 
@@ -103,6 +104,12 @@ impl Walk {
             d: radius * (1.0 + DENSE_EPSILON),
             back: h.back,
         }
+    }
+
+    /// The parent's test for this walk's candidates (a fixed radius; [`Behind`]).
+    #[inline(always)]
+    pub(crate) fn behind(&self) -> Behind {
+        Behind::new(self.back, self.d)
     }
 
     /// The current candidate's offset from the active point, or `None` when the tries are spent.
@@ -170,7 +177,7 @@ mod tests {
             let c = (p.0 + o.0, p.1 + o.1);
             let (dx, dy) = (g.0 - c.0, g.1 - c.1);
             let nearer = dx * dx + dy * dy < r * r;
-            let behind = Behind::new(Heading::new(w), r);
+            let behind = Behind::new(Heading::new(w).back, d);
             let says = behind.blocks(o);
             assert!(
                 !says || nearer,
