@@ -19,11 +19,13 @@ const rows = [
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
   // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
   // 27 KB since session 6: the sampler's JS grew by the radii option's wiring and the one-instance
-  // init() fix (0.3 KB), the Voronoi by inset().
-  ['poisson-tree/explain', ['explain.js', 'index.js'], 27648, 'the eight figures, with the sampler'],
+  // init() fix (0.3 KB), the Voronoi by inset(). 27.5 KB since session 18: each figure's status
+  // line takes the height its longest text needs at its width (0.45 KB; on a phone five
+  // statuses had been cut off after two lines).
+  ['poisson-tree/explain', ['explain.js', 'index.js'], 28160, 'the eight figures, with the sampler'],
   // The stipple element and the entry above: 30 KB since the latter took maximal sets (was 27),
-  // 31 KB since it took the dense scheme.
-  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 31744, '<pt-stipple>, with the variable sampler'],
+  // 31 KB since it took the dense scheme, 31.5 KB since its status line's height (above).
+  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 32256, '<pt-stipple>, with the variable sampler'],
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
 export function measure(dir = 'dist') {

@@ -22,8 +22,18 @@ import { BG } from './theme.js';
 
 /** The least time between two writes of an animating figure's status (`say`), in ms. */
 const SAY_MS = 500;
+/** What the base itself may say: a failed load, a size it cannot draw at (`#guard`). */
+const UNLOADED = 'The sampler could not be loaded.';
+const unfit = (w, h) => `This figure cannot be drawn at ${w}×${h} px.`;
+const BASE_STATUS = [UNLOADED, unfit(88888, 88888)];
 
 export class CanvasElement extends Base {
+  /**
+   * A figure's status texts at their longest (each message it says, its numbers at their
+   * widest). The status line takes the height the longest needs at the figure's width, so a
+   * phone shows every word, and the canvas's height still never depends on what it says now.
+   */
+  static status = [];
   ctx = null;
   /** The figure's coordinates (CSS px at first layout); all its state is in these units. */
   size = { w: 0, h: 0 };
@@ -51,10 +61,10 @@ export class CanvasElement extends Base {
     this.status = document.createElement('output');
     this.status.setAttribute('part', 'status');
     this.status.setAttribute('aria-live', 'polite');
-    // A fixed height (two lines, the rest clipped): the figure's size must never depend on the
-    // length of its own text, or a longer status would shrink the canvas and re-lay the figure.
-    // Its own box (contain: strict, in a wrapper: a flex item cannot be one), so a new status
-    // lays out that box alone, not the page from its root.
+    // A height set by the width (`#reserve`), never by the text of the moment: a status that
+    // grew a line at each new text would shrink the canvas as the figure plays. Its own box
+    // (contain: strict, in a wrapper: a flex item cannot be one), so a new status lays out
+    // that box alone, not the page from its root.
     Object.assign(this.status.style, { font: '14px/1.4 system-ui, sans-serif', color: '#9da7b3', height: '2.8em', overflow: 'hidden', display: 'block', contain: 'strict' });
     const statusBox = document.createElement('div');
     statusBox.append(this.status);
@@ -108,7 +118,7 @@ export class CanvasElement extends Base {
       if (this.isConnected) this.surface.measure(true);
     }, (e) => {
       console.error(`<${this.localName}>: could not load the sampler`, e);
-      this.status.textContent = 'The sampler could not be loaded.';
+      this.status.textContent = UNLOADED;
       this.dispatchEvent(new ErrorEvent('error', { error: e, message: `could not load the sampler: ${e?.message ?? e}` }));
     });
   }
@@ -120,7 +130,7 @@ export class CanvasElement extends Base {
   }
 
   #resized() {
-    if (!this.Sampler) return;
+    if (!this.Sampler || this.#reserve()) return;
     const { w, h } = this.surface;
     if (!this.size.w) {
       this.size = { w, h };
@@ -130,6 +140,21 @@ export class CanvasElement extends Base {
     }
     this.#fitTo();
     if (!this.#broken) this.#guard(() => this.draw());
+  }
+
+  /**
+   * Give the status line the height the longest of its texts (`static status`, the base's, and
+   * the one shown) takes at its width, measured on a hidden copy of it (its part and font, so a
+   * page's `::part(status)` counts). When that moved the canvas, the canvas is measured again,
+   * and that `resize` lays out or draws: true, nothing is left to do here.
+   */
+  #reserve() {
+    const st = this.status, probe = st.cloneNode();
+    Object.assign(probe.style, { position: 'absolute', visibility: 'hidden', height: 'auto', contain: 'none', width: `${st.clientWidth}px` });
+    this.shadowRoot.append(probe);
+    const height = `${Math.max(...[...BASE_STATUS, ...this.constructor.status, st.textContent].map((t) => ((probe.textContent = t), probe.offsetHeight)))}px`;
+    probe.remove();
+    return st.style.height !== height && ((st.style.height = height), this.surface.measure());
   }
 
   /** Scale and centre the model in the canvas. */
@@ -172,7 +197,7 @@ export class CanvasElement extends Base {
     } catch (e) {
       this.#animating = false;
       this.clear();
-      this.status.textContent = `This figure cannot be drawn at ${this.size.w}×${this.size.h} px.`;
+      this.status.textContent = unfit(this.size.w, this.size.h);
       if (this.#broken !== e.message) console.warn(`<${this.localName}>: ${e.message}`);
       this.#broken = e.message;
       this.size = { w: 0, h: 0 };
@@ -211,7 +236,14 @@ export class CanvasElement extends Base {
       clearTimeout(this.#flush);
       this.#flush = 0;
       // The same words again would still be a DOM change: a layout and a paint for nothing.
-      if (this.status.textContent !== text) this.status.textContent = text;
+      if (this.status.textContent !== text) {
+        this.status.textContent = text;
+        // Longer than `static status` allowed for (a message with a URL in it): the line grows
+        // to show all of it, and the canvas, a line shorter, is redrawn (never re-laid) when
+        // its ResizeObserver sees that.
+        const st = this.status;
+        if (st.scrollHeight > st.clientHeight + 1) st.style.height = `${st.scrollHeight}px`;
+      }
       also?.();
       this.#said = performance.now();
     };

@@ -6,12 +6,20 @@ const RING = '#48dbfb';
 const WINDOW = '#b392f0';
 const SEED = 3;
 
+/** The status: step `t` of `total`, `n` points, `a` active, and what the step did (below). */
+const said = (t, total, n, a, what) => `Step ${t} of ${total}: ${n} points, ${a} active. ${what}`;
+const accepted = (tried, k, index) => `Accepted candidate ${tried} of at most ${k} as point ${index}.`;
+const retired = (tried, index) => `All ${tried} candidates were too close: point ${index} retires.`;
+const DONE = 'Done: no active point is left, the square is full.';
+
 /**
  * 4. Bridson, step by step: the grid, the active list, the annulus, each candidate and the
  * block of cells it is checked against. Steps go forward and back, or scrub the timeline: the
  * sampler is deterministic for its seed, so going back is replaying from the start to step t.
  */
 export class BridsonSteps extends CanvasElement {
+  // k is at most 60 (its slider).
+  static status = [DONE, accepted(88, 88, 88888), retired(88, 88888)].map((what) => said(888888, 888888, 88888, 88888, what));
   static label = "Bridson's algorithm step by step: the background grid, the active points, the annulus between r and 2r around the chosen active point, each candidate accepted or rejected, and the block of cells a candidate is checked against.";
   sampler = null;
   /** Steps in the whole run (saturation), counted once per layout. */
@@ -184,11 +192,11 @@ export class BridsonSteps extends CanvasElement {
     const s = this.sampler, last = this.last, n = s.length, a = s.views().active.length, t = s.iterations;
     this.backButton.disabled = t === 0;
     const tried = last ? last.candidates.length / 4 : 0;
-    const what = !last ? 'Press Step, or Play.' : last.kind === 0 ? 'Done: no active point is left, the square is full.'
+    const what = !last ? 'Press Step, or Play.' : last.kind === 0 ? DONE
       : last.active < 0 ? `Step 1 places the first seed, at random.`
-        : last.kind === 1 ? `Accepted candidate ${tried} of at most ${s.tries} as point ${last.index}.` : `All ${tried} candidates were too close: point ${last.index} retires.`;
+        : last.kind === 1 ? accepted(tried, s.tries, last.index) : retired(tried, last.index);
     // The timeline moves with the status: twice a second while playing, as a video's scrubber
     // moves on its `timeupdate` (a thumb moved every frame was a layout and a paint every frame).
-    this.say(`Step ${t} of ${this.total}: ${n} points, ${a} active. ${what}`, () => this.setSlider(this.timeline, t));
+    this.say(said(t, this.total, n, a, what), () => this.setSlider(this.timeline, t));
   }
 }

@@ -10,12 +10,18 @@ const MISS_MS = 900;
 /** The rejection rate is over the last WINDOW darts. */
 const WINDOW = 100;
 
+/** The status: the darts so far (thrown, kept, % of the last WINDOW missed, tests), and Bridson's run. */
+const said = (darts, kept, missed, tests, points, candidates) => `${darts} darts, ${kept} kept, ${missed.toFixed(0)}% of the last ${WINDOW} missed; ${tests} distance tests. ` +
+  `Bridson fills this square with ${points} points after ${candidates} candidates, each tested against the points of at most 16 cells.`;
+
 /**
  * 2. Dart throwing, live: a random dart, tested against every point so far, kept if it is at
  * least r clear. Misses flash red; beside it, the rejection rate and the points so far (as a
  * share of what Bridson places in the same square) against the darts thrown.
  */
 export class DartThrowing extends CanvasElement {
+  // At most 100 darts a point Bridson places (`frame` stops there), each tested against all kept.
+  static status = [said(888888, 8888, 100, 888888888, 8888, 888888)];
   static label = 'Dart throwing: random darts land one after another; a dart closer than r to a kept point is rejected and flashes red, more and more often as the square fills. A chart beside it plots the rejection rate and the points kept against the darts thrown.';
   stats = { attempts: 0, accepted: 0, checks: 0 };
   bridson = null;
@@ -117,7 +123,6 @@ export class DartThrowing extends CanvasElement {
   }
   #report() {
     const b = this.bridson, st = this.stats;
-    this.say(`${st.attempts} darts, ${st.accepted} kept, ${(100 * this.rejectionRate).toFixed(0)}% of the last ${WINDOW} missed; ${st.checks} distance tests. ` +
-      `Bridson fills this square with ${b.points} points after ${b.candidates} candidates, each tested against the points of at most 16 cells.`);
+    this.say(said(st.attempts, st.accepted, 100 * this.rejectionRate, st.checks, b.points, b.candidates));
   }
 }

@@ -7,8 +7,16 @@ import { DIM, PALETTE } from '../core/theme.js';
 const FILL_S = 24;
 const RING_MS = 700;
 
+/** The statuses: before a click, a click with no room, growing (`n` points, `colours`, `active`), full. */
+const START = 'Click or tap to plant five seeds; each click is a new colour.';
+const FULL = 'The canvas is full: press Clear to start again.';
+const NO_ROOM = 'No room there: every spot within r of a point is taken. Try a dark area.';
+const growing = (n, colours, active) => `${n} points in ${colours} colour${colours === 1 ? '' : 's'}; ${active} still active at the growing edges.`;
+const full = (n, colours) => `Full: ${n} points in ${colours} colours. Click anywhere for a ring; Clear starts over.`;
+
 /** 5. The hero's click on a small canvas with the grid visible, slowly enough to watch regions meet. */
 export class FiveSeeds extends CanvasElement {
+  static status = [START, FULL, NO_ROOM, growing(88888, 888, 8888), full(88888, 888)];
   static label = 'Five seeds in a cross per click or Enter, each a new colour; the coloured regions grow slowly until they meet at a border, never merging. Focus it and press Enter to plant at a random spot.';
   sampler = null;
   /** Colours planted (clicks that placed at least one seed). */
@@ -36,7 +44,7 @@ export class FiveSeeds extends CanvasElement {
     this.colours = 0;
     this.#rings = [];
     this.animating = false;
-    this.say('Click or tap to plant five seeds; each click is a new colour.');
+    this.say(START);
   }
   /** Points per second: the figure fills in about FILL_S seconds. */
   get pace() {
@@ -50,7 +58,7 @@ export class FiveSeeds extends CanvasElement {
     const placed = plantCross(s, x, y, group);
     if (placed === 0) {
       this.#rings.push([x, y, PALETTE[group % PALETTE.length], performance.now()]);
-      this.say(s.isDone ? 'The canvas is full: press Clear to start again.' : 'No room there: every spot within r of a point is taken. Try a dark area.');
+      this.say(s.isDone ? FULL : NO_ROOM);
     } else {
       this.#group = group;
       this.colours++;
@@ -91,7 +99,6 @@ export class FiveSeeds extends CanvasElement {
   }
   #report() {
     const s = this.sampler;
-    this.say(s.isDone ? `Full: ${s.length} points in ${this.colours} colours. Click anywhere for a ring; Clear starts over.`
-      : `${s.length} points in ${this.colours} colour${this.colours === 1 ? '' : 's'}; ${s.views().active.length} still active at the growing edges.`);
+    this.say(s.isDone ? full(s.length, this.colours) : growing(s.length, this.colours, s.views().active.length));
   }
 }

@@ -4,6 +4,9 @@ import { ACTIVE, BAD, DIM, INK } from '../core/theme.js';
 
 const DISC = '#48dbfb';
 
+/** The status: how far the cell's farthest spot is, in units of r. */
+const said = (far) => `The farthest spot of the cell is ${far.toFixed(2)} r from the point: never more than r, so no second point can share the cell.`;
+
 /**
  * 3. Why the cells are r/√2 wide: a cell's diagonal is then exactly r, so a point anywhere in a
  * cell is within r of every spot of it and no second point fits. A point wanders through the
@@ -18,6 +21,7 @@ const DISC = '#48dbfb';
  *      +------+
  */
 export class GridCell extends CanvasElement {
+  static status = [said(0.88)];
   static label = 'One grid cell r over root 2 wide, its diagonal marked r. A point moves inside it with its disc of radius r, which always covers the whole cell; a line to the farthest spot of the cell is never longer than r.';
   /** The point, in units of the cell from its top-left corner (0 to 1 on each axis). */
   point = [0.3, 0.35];
@@ -67,7 +71,7 @@ export class GridCell extends CanvasElement {
     const [u, v] = this.point;
     // In units of the cell the farthest corner is at hypot(max(u, 1-u), max(v, 1-v)); r = √2 cells.
     this.farthest = Math.hypot(Math.max(u, 1 - u), Math.max(v, 1 - v)) / Math.SQRT2;
-    this.say(`The farthest spot of the cell is ${this.farthest.toFixed(2)} r from the point: never more than r, so no second point can share the cell.`);
+    this.say(said(this.farthest));
   }
   draw() {
     const ctx = this.ctx, { w, h } = this.size, { c, x0, y0, wide } = this.#geo, r = c * Math.SQRT2;

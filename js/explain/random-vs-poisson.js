@@ -3,8 +3,12 @@ import { drawPoints, title } from '../core/draw.js';
 import { DIM, INK } from '../core/theme.js';
 import { mulberry32 } from './maths.js';
 
+/** The status: `n` points a panel, at radius `r` px. */
+const said = (n, r) => `${n} points in each panel. On the right no two are closer than r = ${r.toFixed(1)} px.`;
+
 /** 1. The same number of points, white noise left and Poisson right. */
 export class RandomVsPoisson extends CanvasElement {
+  static status = [said(88888, 88.8)];
   static label = 'Two panels with the same number of points: on the left uniformly random points, which clump and leave gaps; on the right a Poisson-disc set, evenly spread.';
   counts = { random: 0, poisson: 0 };
   #roll = 1;
@@ -24,7 +28,7 @@ export class RandomVsPoisson extends CanvasElement {
     for (let i = 0; i < 2 * n; i += 2) { random[i] = rnd() * half; random[i + 1] = rnd() * h; }
     this.#sets = { half, r, n, poisson, random };
     this.counts = { random: n, poisson: n };
-    this.say(`${n} points in each panel. On the right no two are closer than r = ${r.toFixed(1)} px.`);
+    this.say(said(n, r));
   }
   draw() {
     const { w, h } = this.size, { half, n, poisson, random } = this.#sets, ctx = this.ctx;

@@ -12,12 +12,17 @@ const SETS = 4;
 const WHITE = '#8b949e';
 const BLUE = '#48dbfb';
 
+/** The status once the spectra are summed: sets of about `n` points. */
+const said = (n) => `The average of ${SETS} random and ${SETS} Poisson-disc sets of about ${n} points each. Re-roll for new sets.`;
+const SUMMING = 'Computing the spectra…';
+
 /**
  * 7. The radially averaged power spectrum of Poisson-disc and white-noise sets on the unit
  * square. The sums take about 50 ms in all; a (re-)roll spreads them over frames, BUDGET_MS a
  * frame, so the page never stalls on them.
  */
 export class Spectrum extends CanvasElement {
+  static status = [said(88888), SUMMING];
   static label = 'Radially averaged power spectra against frequency: random points give a flat line at 1; Poisson-disc points have almost no power at low frequencies and a peak near 1 over r.';
   /** { poisson, white, n } once every set is in; null while rolling. */
   curves = null;
@@ -43,7 +48,7 @@ export class Spectrum extends CanvasElement {
       this.#todo.push([this.#sums.poisson, xy, 0], [this.#sums.white, white, 0]);
       this.#n = n;
     }
-    this.say('Computing the spectra…');
+    this.say(SUMMING);
     this.animating = true;
   }
   frame() {
@@ -67,7 +72,7 @@ export class Spectrum extends CanvasElement {
       return this.draw();
     }
     this.animating = false;
-    this.say(`The average of ${SETS} random and ${SETS} Poisson-disc sets of about ${this.#n} points each. Re-roll for new sets.`);
+    this.say(said(this.#n));
   }
   draw() {
     const ctx = this.ctx, { w, h } = this.size, yMax = 2.45; // room above 2 for the legend

@@ -32,6 +32,9 @@ export function scene(width, height) {
   return { data, width, height };
 }
 
+/** The status while it grows and once full: `n` dots, radii `min` to `max` px. */
+const said = (n, done, min, max) => `${n} dots${done ? '' : ' so far'}; the radius runs from ${min.toFixed(1)} px where the picture is darkest to ${max.toFixed(1)} px where it is lightest.`;
+
 /**
  * Stippling: dots placed by a variable-radius Poisson-disc sampler (poisson-tree/variable's
  * `radii` from an image), growing live: dark where the radius is small, so the dots are dense,
@@ -41,6 +44,8 @@ export function scene(width, height) {
  * it stipples `scene()`.
  */
 export class Stipple extends CanvasElement {
+  // Not the messages about an image that failed, which name its URL: their line grows to fit.
+  static status = [said(888888, false, 88.8, 88.8)];
   static label = 'A stippled picture: black dots on paper, dense where the picture is dark and sparse where it is light, placed as a Poisson-disc set whose radius follows the picture\'s brightness; it grows from a few seeds until the paper is full.';
   static load = loadVariable;
   static observedAttributes = ['src'];
@@ -155,7 +160,7 @@ export class Stipple extends CanvasElement {
   }
   #report() {
     const s = this.#sampler, { min, max } = this.art;
-    this.say(`${s.length} dots${s.isDone ? '' : ' so far'}; the radius runs from ${min.toFixed(1)} px where the picture is darkest to ${max.toFixed(1)} px where it is lightest.`);
+    this.say(said(s.length, s.isDone, min, max));
   }
   dispose() {
     this.#sampler?.free();

@@ -5,12 +5,17 @@ import { voronoi } from './maths.js';
 
 const SEAM = '#feca57';
 
+/** The status: the tile made on a torus (`n` points, radius `r` px), or without (`close` pairs too close). */
+const wrapped = (n, r) => `One tile of ${n} points made with wrap: true, repeated 3×3. No two points anywhere are closer than r = ${r.toFixed(1)} px, across the seams too.`;
+const unwrapped = (close) => `The same tile made without wrap: ${close} pairs closer than r across the seams (circled), and gaps where the edges did not know about each other.`;
+
 /**
  * 8. A texture that tiles: one Poisson-disc tile made on a torus (`wrap: true`), repeated 3×3,
  * with the Voronoi cells of the repeated points. With wrap off, the same tiling shows its
  * seams: points closer than r across them (marked) and gaps along them.
  */
 export class Tiling extends CanvasElement {
+  static status = [wrapped(8888, 88.8), unwrapped(8888)];
   static label = 'One square tile of Poisson-disc points repeated three by three, with the Voronoi cells of all the points. Made on a torus, the tiles join without seams; with wrap off, pairs of points too close together appear along the tile borders.';
   /** Whether the tile is made on a torus; and pairs closer than r across its seams, as drawn. */
   wrap = true;
@@ -43,8 +48,7 @@ export class Tiling extends CanvasElement {
     this.#tile = { side, r, n, xy, close, cells: voronoi(xy, 9 * n, 3 * side, 3 * side).cells };
     this.wrapButton.textContent = `Wrap: ${this.wrap ? 'on' : 'off'}`;
     this.wrapButton.setAttribute('aria-pressed', String(this.wrap));
-    this.say(this.wrap ? `One tile of ${n} points made with wrap: true, repeated 3×3. No two points anywhere are closer than r = ${r.toFixed(1)} px, across the seams too.`
-      : `The same tile made without wrap: ${this.tooClose} pairs closer than r across the seams (circled), and gaps where the edges did not know about each other.`);
+    this.say(this.wrap ? wrapped(n, r) : unwrapped(this.tooClose));
   }
   draw() {
     const ctx = this.ctx, { side, n, xy, close, cells } = this.#tile, { w, h } = this.size;

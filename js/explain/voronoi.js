@@ -25,12 +25,16 @@ function ramp(t) {
 const COLOURS = Array.from({ length: LEVELS }, (_, k) => ramp((k + 0.5) / LEVELS));
 const COLOUR_MAX = 2; // area ÷ mean at the ramp's end
 
+/** The status: `n` points a panel, the spread of the cell areas (% of the mean) in each. */
+const said = (n, a, b) => `${n} points a panel. Cell areas vary by about ${a}% of the mean for random points, ${b}% for Poisson-disc points.`;
+
 /**
  * 6. The Voronoi cells of drifting points, white noise beside Poisson disc, each cell coloured by
  * its area; under each panel the histogram of the areas in the same colours (its axis is the
  * colour legend). The cells are exact polygons (maths.js), drawn as paths: sharp at any size.
  */
 export class Voronoi extends CanvasElement {
+  static status = [said(88888, 888, 888)];
   static label = 'Voronoi cells of slowly drifting points: random points on the left, Poisson-disc points on the right, each cell coloured by its area, with a histogram of the cell areas under each panel. The random cells vary widely; the Poisson cells are nearly equal.';
   panels = [];
   #t = 0;
@@ -103,7 +107,7 @@ export class Voronoi extends CanvasElement {
     this.#labels(false);
     // To the nearest 5 %: the drift moves the titles' exact figures a few points either way.
     const [a, b] = this.panels.map((p) => 5 * Math.round(20 * p.spread));
-    this.say(`${this.panels[0].n} points a panel. Cell areas vary by about ${a}% of the mean for random points, ${b}% for Poisson-disc points.`);
+    this.say(said(this.panels[0].n, a, b));
   }
   /**
    * One panel: its cells, points and title; over its own column cleared first, down to 4 px

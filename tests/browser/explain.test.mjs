@@ -200,6 +200,42 @@ test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never res
   await context.close();
 });
 
+test('no status is cut off, on a 320 px or a 390 px phone or at 1440 px, and a new status never moves its canvas (was: at 390 px five statuses ended after two lines, "Bridson fills this square with")', async () => {
+  const views = [{ viewport: { width: 320, height: 640 } }, { phone: true }, { viewport: { width: 1440, height: 900 } }];
+  await Promise.all(views.map(async (view) => {
+    const { page, problems, context } = await open(env, 'explain.html', view);
+    const where = JSON.stringify(view);
+    let changed = 0;
+    for (const name of NAMES) {
+      await page.locator(name).scrollIntoViewIfNeeded();
+      await ready(page, name);
+      // Every text the status shows from here on, as it shows it: cut off or not, and the
+      // canvas's height then.
+      await on(page, name, `
+        const look = () => ({ text: el.status.textContent, cut: el.status.scrollHeight > el.status.clientHeight + 1, h: el.canvas.getBoundingClientRect().height, laid: el.size.h });
+        el.seen = [look()];
+        new MutationObserver(() => el.seen.push(look())).observe(el.status, { childList: true, characterData: true, subtree: true });`);
+      // What a reader does: each button once, a tap on the canvas, a moment to watch.
+      const buttons = page.locator(`${name} button`);
+      for (let i = 0; i < await buttons.count(); i++) if (await buttons.nth(i).isEnabled()) await buttons.nth(i).click();
+      const box = await page.locator(name).boundingBox();
+      await page.mouse.click(box.x + box.width / 2, box.y + box.height / 3);
+      await page.waitForTimeout(700);
+      const seen = await on(page, name, 'return [...el.seen, { text: el.status.textContent, cut: el.status.scrollHeight > el.status.clientHeight + 1, h: el.canvas.getBoundingClientRect().height, laid: el.size.h }]');
+      changed += seen.some((s) => s.text !== seen[0].text);
+      for (const s of seen) {
+        assert.ok(!s.cut, `${where} ${name}: "${s.text}" is cut off`);
+        // Moved, or laid out for a canvas it no longer has: a text longer than its static
+        // status allowed for, whose line grew after the figure was laid out.
+        assert.ok(s.h === seen[0].h && Math.round(s.h) === s.laid, `${where} ${name}: the canvas moved for "${s.text}" (${s.h} px, laid out at ${s.laid}; is its longest text missing from its static status?)`);
+      }
+    }
+    assert.ok(changed >= 6, `${where}: only ${changed} statuses changed as they were used`);
+    assert.deepEqual(problems, [], where);
+    await context.close();
+  }));
+});
+
 test('a live status changes at most a few times a second while its figure animates (was: every frame)', async () => {
   const { page, problems, context } = await open(env, 'explain.html');
   const name = 'pt-dart-throwing';
