@@ -50,7 +50,11 @@ export class GridCell extends CanvasElement {
     const [x, y] = this.at(e), { c, x0, y0 } = this.#geo;
     const u = (x - x0) / c - 2, v = (y - y0) / c - 2;
     if (u < -0.5 || u > 1.5 || v < -0.5 || v > 1.5) return;
-    this.#follow = true;
+    // A mouse (or a hovering pen) holds the point while it is over the cell. A finger lifts as
+    // soon as it taps, and the point would be gone along its path at once: a tap pauses the
+    // figure instead, and Play lets the point move on.
+    if (e.pointerType === 'touch') this.animating = false;
+    else this.#follow = true;
     this.point = [Math.min(1, Math.max(0, u)), Math.min(1, Math.max(0, v))];
     this.#measure();
     this.draw();

@@ -477,6 +477,25 @@ test('the grid cell: its diagonal is r, and the farthest spot of the cell from t
   await context.close();
 });
 
+test('the grid cell on a phone: a tap places the point, and it stays there until Play (was: gone along its path at once)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-grid-cell';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const [x, y] = await on(page, name, 'return el.client(el.cell.x + 0.9 * el.cell.size, el.cell.y + 0.1 * el.cell.size)');
+  await page.touchscreen.tap(x, y);
+  await page.waitForTimeout(600);
+  const held = await on(page, name, 'return { p: el.point, far: el.farthest, playing: el.animating, text: el.status.textContent }');
+  assert.ok(Math.abs(held.p[0] - 0.9) < 0.02 && Math.abs(held.p[1] - 0.1) < 0.02, JSON.stringify(held));
+  assert.ok(!held.playing && Math.abs(held.far - Math.hypot(0.9, 0.9) / Math.SQRT2) < 0.02 && held.text.includes(held.far.toFixed(2)), JSON.stringify(held));
+  await page.locator(`${name} button`, { hasText: 'Play' }).tap();
+  await page.waitForTimeout(400);
+  const moved = await on(page, name, 'return el.point');
+  assert.ok(Math.hypot(moved[0] - 0.9, moved[1] - 0.1) > 0.01, `Play did not move the point on: ${moved}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('the five-seed figure plants from the keyboard: focus it, Enter or Space plants a cross in a new colour (was: pointer only)', async () => {
   const { page, problems, context } = await open(env, 'explain.html');
   const name = 'pt-five-seeds';
