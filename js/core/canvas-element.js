@@ -33,7 +33,7 @@ export class CanvasElement extends Base {
    * widest). The status line takes the height the longest needs at the figure's width, so a
    * phone shows every word, and the canvas's height still never depends on what it says now.
    */
-  static status = [];
+  static statuses = [];
   ctx = null;
   /** The figure's coordinates (CSS px at first layout); all its state is in these units. */
   size = { w: 0, h: 0 };
@@ -143,7 +143,7 @@ export class CanvasElement extends Base {
   }
 
   /**
-   * Give the status line the height the longest of its texts (`static status`, the base's, and
+   * Give the status line the height the longest of its texts (`static statuses`, the base's, and
    * the one shown) takes at its width, measured on a hidden copy of it (its part and font, so a
    * page's `::part(status)` counts). When that moved the canvas, the canvas is measured again,
    * and that `resize` lays out or draws: true, nothing is left to do here.
@@ -152,7 +152,7 @@ export class CanvasElement extends Base {
     const st = this.status, probe = st.cloneNode();
     Object.assign(probe.style, { position: 'absolute', visibility: 'hidden', height: 'auto', contain: 'none', width: `${st.clientWidth}px` });
     this.shadowRoot.append(probe);
-    const height = `${Math.max(...[...BASE_STATUS, ...this.constructor.status, st.textContent].map((t) => ((probe.textContent = t), probe.offsetHeight)))}px`;
+    const height = `${Math.max(...[...BASE_STATUS, ...this.constructor.statuses, st.textContent].map((t) => ((probe.textContent = t), probe.offsetHeight)))}px`;
     probe.remove();
     return st.style.height !== height && ((st.style.height = height), this.surface.measure());
   }
@@ -238,7 +238,7 @@ export class CanvasElement extends Base {
       // The same words again would still be a DOM change: a layout and a paint for nothing.
       if (this.status.textContent !== text) {
         this.status.textContent = text;
-        // Longer than `static status` allowed for (a message with a URL in it): the line grows
+        // Longer than `static statuses` allowed for (a message with a URL in it): the line grows
         // to show all of it, and the canvas, a line shorter, is redrawn (never re-laid) when
         // its ResizeObserver sees that.
         const st = this.status;

@@ -19,7 +19,7 @@ const DONE = 'Done: no active point is left, the square is full.';
  */
 export class BridsonSteps extends CanvasElement {
   // k is at most 60 (its slider).
-  static status = [DONE, accepted(88, 88, 88888), retired(88, 88888)].map((what) => said(888888, 888888, 88888, 88888, what));
+  static statuses = [DONE, accepted(88, 88, 88888), retired(88, 88888)].map((what) => said(888888, 888888, 88888, 88888, what));
   static label = "Bridson's algorithm step by step: the background grid, the active points, the annulus between r and 2r around the chosen active point, each candidate accepted or rejected, and the block of cells a candidate is checked against.";
   sampler = null;
   /** Steps in the whole run (saturation), counted once per layout. */

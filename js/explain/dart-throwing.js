@@ -21,7 +21,7 @@ const said = (darts, kept, missed, tests, points, candidates) => `${darts} darts
  */
 export class DartThrowing extends CanvasElement {
   // At most 100 darts a point Bridson places (`frame` stops there), each tested against all kept.
-  static status = [said(888888, 8888, 100, 888888888, 8888, 888888)];
+  static statuses = [said(888888, 8888, 100, 888888888, 8888, 888888)];
   static label = 'Dart throwing: random darts land one after another; a dart closer than r to a kept point is rejected and flashes red, more and more often as the square fills. A chart beside it plots the rejection rate and the points kept against the darts thrown.';
   stats = { attempts: 0, accepted: 0, checks: 0 };
   bridson = null;

@@ -16,7 +16,7 @@ const full = (n, colours) => `Full: ${n} points in ${colours} colours. Click any
 
 /** 5. The hero's click on a small canvas with the grid visible, slowly enough to watch regions meet. */
 export class FiveSeeds extends CanvasElement {
-  static status = [START, FULL, NO_ROOM, growing(88888, 888, 8888), full(88888, 888)];
+  static statuses = [START, FULL, NO_ROOM, growing(88888, 888, 8888), full(88888, 888)];
   static label = 'Five seeds in a cross per click or Enter, each a new colour; the coloured regions grow slowly until they meet at a border, never merging. Focus it and press Enter to plant at a random spot.';
   sampler = null;
   /** Colours planted (clicks that placed at least one seed). */

@@ -21,7 +21,7 @@ const said = (far) => `The farthest spot of the cell is ${far.toFixed(2)} r from
  *      +------+
  */
 export class GridCell extends CanvasElement {
-  static status = [said(0.88)];
+  static statuses = [said(0.88)];
   static label = 'One grid cell r over root 2 wide, its diagonal marked r. A point moves inside it with its disc of radius r, which always covers the whole cell; a line to the farthest spot of the cell is never longer than r.';
   /** The point, in units of the cell from its top-left corner (0 to 1 on each axis). */
   point = [0.3, 0.35];

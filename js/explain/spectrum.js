@@ -22,7 +22,7 @@ const SUMMING = 'Computing the spectra…';
  * frame, so the page never stalls on them.
  */
 export class Spectrum extends CanvasElement {
-  static status = [said(88888), SUMMING];
+  static statuses = [said(88888), SUMMING];
   static label = 'Radially averaged power spectra against frequency: random points give a flat line at 1; Poisson-disc points have almost no power at low frequencies and a peak near 1 over r.';
   /** { poisson, white, n } once every set is in; null while rolling. */
   curves = null;

@@ -15,7 +15,7 @@ const unwrapped = (close) => `The same tile made without wrap: ${close} pairs cl
  * seams: points closer than r across them (marked) and gaps along them.
  */
 export class Tiling extends CanvasElement {
-  static status = [wrapped(8888, 88.8), unwrapped(8888)];
+  static statuses = [wrapped(8888, 88.8), unwrapped(8888)];
   static label = 'One square tile of Poisson-disc points repeated three by three, with the Voronoi cells of all the points. Made on a torus, the tiles join without seams; with wrap off, pairs of points too close together appear along the tile borders.';
   /** Whether the tile is made on a torus; and pairs closer than r across its seams, as drawn. */
   wrap = true;

@@ -34,7 +34,7 @@ const said = (n, a, b) => `${n} points a panel. Cell areas vary by about ${a}% o
  * colour legend). The cells are exact polygons (maths.js), drawn as paths: sharp at any size.
  */
 export class Voronoi extends CanvasElement {
-  static status = [said(88888, 888, 888)];
+  static statuses = [said(88888, 888, 888)];
   static label = 'Voronoi cells of slowly drifting points: random points on the left, Poisson-disc points on the right, each cell coloured by its area, with a histogram of the cell areas under each panel. The random cells vary widely; the Poisson cells are nearly equal.';
   panels = [];
   #t = 0;

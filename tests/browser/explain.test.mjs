@@ -227,7 +227,7 @@ test('no status is cut off, on a 320 px or a 390 px phone or at 1440 px, and a n
         assert.ok(!s.cut, `${where} ${name}: "${s.text}" is cut off`);
         // Moved, or laid out for a canvas it no longer has: a text longer than its static
         // status allowed for, whose line grew after the figure was laid out.
-        assert.ok(s.h === seen[0].h && Math.round(s.h) === s.laid, `${where} ${name}: the canvas moved for "${s.text}" (${s.h} px, laid out at ${s.laid}; is its longest text missing from its static status?)`);
+        assert.ok(s.h === seen[0].h && Math.round(s.h) === s.laid, `${where} ${name}: the canvas moved for "${s.text}" (${s.h} px, laid out at ${s.laid}; is its longest text missing from its static statuses?)`);
       }
     }
     assert.ok(changed >= 6, `${where}: only ${changed} statuses changed as they were used`);
