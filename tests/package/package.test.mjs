@@ -148,7 +148,7 @@ test('every entry of the installed package is within its size budget, and the RE
   }
 });
 
-test('node: poissonDisc() straight after the import, no init, no path (was: "fetch failed" from await init())', () => {
+test('node: poissonDisc() straight after the import, no init, no path (was: "fetch failed" from await init()); the class keeps its name', () => {
   const out = JSON.parse(node('zero.mjs', `
     import { poissonDisc, Sampler } from 'poisson-tree';
     const xy = poissonDisc({ width: 200, height: 100, radius: 5, seed: 3 });
@@ -160,12 +160,18 @@ test('node: poissonDisc() straight after the import, no init, no path (was: "fet
     const filled = s.fill();
     const same = s.positions.every((v, i) => v === xy[i]);
     let err = ''; try { new Sampler({ width: 200, height: 100, radious: 5 }); } catch (e) { err = e.message; }
-    console.log(JSON.stringify({ n, filled, same, bad, err }));`));
+    // What a console shows of it, and the error for a call without new, name the class.
+    let bare = ''; try { Sampler({ width: 200, height: 100, radius: 5 }); } catch (e) { bare = e.message; }
+    const shown = (await import('node:util')).inspect(s);
+    console.log(JSON.stringify({ n, filled, same, bad, err, bare, shown }));`));
   assert.ok(out.n > 200, `only ${out.n} points`);
   assert.equal(out.filled, out.n);
   assert.equal(out.same, true, 'poissonDisc and a seeded Sampler differ');
   assert.equal(out.bad, 0);
   assert.match(out.err, /has no option "radious"/);
+  // Was: "X {}" and "Class constructor X cannot be invoked without 'new'" (the name minified).
+  assert.match(out.shown, /^Sampler /);
+  assert.match(out.bare, /Class constructor Sampler /);
 });
 
 test('node: "poisson-tree/slim" reads its .wasm from disk itself; "poisson-tree/poisson_tree_bg.wasm" resolves', () => {
