@@ -65,7 +65,8 @@ export class CanvasElement extends Base {
     // grew a line at each new text would shrink the canvas as the figure plays. Its own box
     // (contain: strict, in a wrapper: a flex item cannot be one), so a new status lays out
     // that box alone, not the page from its root.
-    Object.assign(this.status.style, { font: '14px/1.4 system-ui, sans-serif', color: '#9da7b3', height: '2.8em', overflow: 'hidden', display: 'block', contain: 'strict' });
+    // A long word (a URL) breaks anywhere rather than run off the right-hand side.
+    Object.assign(this.status.style, { font: '14px/1.4 system-ui, sans-serif', color: '#9da7b3', height: '2.8em', overflow: 'hidden', overflowWrap: 'anywhere', display: 'block', contain: 'strict' });
     const statusBox = document.createElement('div');
     statusBox.append(this.status);
     const box = document.createElement('div');

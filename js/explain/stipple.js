@@ -67,6 +67,7 @@ export class Stipple extends CanvasElement {
   }
   set image(v) {
     this.#image = v;
+    this.#trouble = null;
     this.restart();
   }
   get sampler() {
@@ -89,10 +90,13 @@ export class Stipple extends CanvasElement {
     img.onerror = () => this.#problem(`The image at ${src} could not be loaded.`);
     img.src = src;
   }
-  /** Stop where it is and say what went wrong (progress would overwrite it otherwise). */
+  /** What went wrong with the last `src`, until a picture comes (`image`): the status meanwhile. */
+  #trouble = null;
+  /** Stop where it is and say what went wrong; a redraw (a resize) says it again, not the progress. */
   #problem(text) {
     this.animating = false;
-    this.say(text);
+    this.#trouble = text;
+    this.#report();
   }
   layout() {
     const { w, h } = this.size, pad = 8, pw = w - 2 * pad, ph = h - 2 * pad;
@@ -159,8 +163,8 @@ export class Stipple extends CanvasElement {
     this.drawn = to;
   }
   #report() {
-    const s = this.#sampler, { min, max } = this.art;
-    this.say(said(s.length, s.isDone, min, max));
+    const s = this.#sampler, { min, max } = this.art ?? {};
+    this.say(this.#trouble ?? said(s.length, s.isDone, min, max));
   }
   dispose() {
     this.#sampler?.free();

@@ -212,7 +212,9 @@ test('no status is cut off, on a 320 px or a 390 px phone or at 1440 px, and a n
       // Every text the status shows from here on, as it shows it: cut off or not, and the
       // canvas's height then.
       await on(page, name, `
-        const look = () => ({ text: el.status.textContent, cut: el.status.scrollHeight > el.status.clientHeight + 1, h: el.canvas.getBoundingClientRect().height, laid: el.size.h });
+        const cut = (s) => s.scrollHeight > s.clientHeight + 1 || s.scrollWidth > s.clientWidth + 1;
+        const look = () => ({ text: el.status.textContent, cut: cut(el.status), h: el.canvas.getBoundingClientRect().height, laid: el.size.h });
+        el.look = look;
         el.seen = [look()];
         new MutationObserver(() => el.seen.push(look())).observe(el.status, { childList: true, characterData: true, subtree: true });`);
       // What a reader does: each button once, a tap on the canvas, a moment to watch.
@@ -221,7 +223,7 @@ test('no status is cut off, on a 320 px or a 390 px phone or at 1440 px, and a n
       const box = await page.locator(name).boundingBox();
       await page.mouse.click(box.x + box.width / 2, box.y + box.height / 3);
       await page.waitForTimeout(700);
-      const seen = await on(page, name, 'return [...el.seen, { text: el.status.textContent, cut: el.status.scrollHeight > el.status.clientHeight + 1, h: el.canvas.getBoundingClientRect().height, laid: el.size.h }]');
+      const seen = await on(page, name, 'return [...el.seen, el.look()]');
       changed += seen.some((s) => s.text !== seen[0].text);
       for (const s of seen) {
         assert.ok(!s.cut, `${where} ${name}: "${s.text}" is cut off`);
@@ -522,7 +524,7 @@ test('the tiling figure: with wrap the 3×3 tiling has no pair closer than r; wi
   await context.close();
 });
 
-test('stipple: grows live under the pair rule, dots sized by radius, dense where the picture is dark; an image property re-stipples; a bad src says so', async () => {
+test('stipple: grows live under the pair rule, dots sized by radius, dense where the picture is dark; an image property re-stipples; a bad src says so, all of its URL, and still after a rotation', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { phone: true });
   await page.locator('pt-stipple').scrollIntoViewIfNeeded();
   await ready(page, 'pt-stipple').catch(async (e) => {
@@ -564,8 +566,15 @@ test('stipple: grows live under the pair rule, dots sized by radius, dense where
   await page.waitForTimeout(400);
   const again = await on(page, 'pt-stipple', 'return [el.sampler.isDone, el.sampler.length, el.animating]');
   assert.ok(full[0] && !again[0] && again[1] < full[1] && again[2], `${full} then ${again}`);
-  await on(page, 'pt-stipple', 'el.setAttribute("src", "/no-such-picture.png")');
+  // A long URL, shown whole: the line wraps it and grows to fit (was: cut off at the right).
+  await on(page, 'pt-stipple', 'el.setAttribute("src", "/pictures/of_the_sea/at_dusk/from_the_cliff_above_the_harbour/no_such_picture.png")');
   await page.waitForTimeout(500);
+  const said = await on(page, 'pt-stipple', 'const s = el.status; return { text: s.textContent, cut: s.scrollHeight > s.clientHeight + 1 || s.scrollWidth > s.clientWidth + 1 }');
+  assert.match(said.text, /could not be loaded/);
+  assert.ok(!said.cut, `cut off: ${said.text}`);
+  // The phone turned: the redraw says it again (was: the progress line replaced it).
+  await page.setViewportSize({ width: 844, height: 390 });
+  await page.waitForTimeout(400);
   assert.match(await on(page, 'pt-stipple', 'return el.status.textContent'), /could not be loaded/);
   // The only problem is the 404 asked for.
   assert.deepEqual(problems.filter((p) => !/404/.test(p)), []);
