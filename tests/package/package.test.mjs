@@ -274,6 +274,46 @@ test('a page with "poisson-tree/slim" and no bundler: await init() fetches the .
   await renders(dir, 'slim/index.html', { hero: false, ready: () => document.body.dataset.points > 500 && /await init\(\) first/.test(document.body.dataset.before) });
 });
 
+test('off the main thread: a module worker with "poisson-tree" and one with "poisson-tree/slim", no bundler, under the strict policy; node worker_threads under node 20 and 22', async () => {
+  app('worker', `
+    const run = (src) => new Promise((done) => {
+      const w = new Worker(new URL(src, import.meta.url), { type: 'module' });
+      w.onmessage = (e) => done(e.data);
+      w.onerror = (e) => done({ error: e.message || 'the worker failed' });
+      w.postMessage({ width: 300, height: 200, radius: 5, seed: 1 });
+    });
+    document.body.dataset.result = JSON.stringify(await Promise.all([run('./w-index.js'), run('./w-slim.js')]));`, { html: '' });
+  // What a worker hands back is its own copy: transferable, and not a view of wasm memory.
+  const reply = 'postMessage({ n: xy.length / 2, own: xy.buffer.byteLength === xy.byteLength }, [xy.buffer])';
+  writeFileSync(join(dir, 'worker/w-index.js'), `import { poissonDisc } from '../node_modules/poisson-tree/index.js';
+    onmessage = (e) => { const xy = poissonDisc(e.data); ${reply}; };`);
+  writeFileSync(join(dir, 'worker/w-slim.js'), `import { init, poissonDisc } from '../node_modules/poisson-tree/slim.js';
+    onmessage = async (e) => { await init(); const xy = poissonDisc(e.data); ${reply}; };`);
+  await renders(dir, 'worker/index.html', {
+    hero: false,
+    ready: () => {
+      const r = JSON.parse(document.body.dataset.result ?? 'null');
+      if (r?.some((x) => x.error)) throw new Error(JSON.stringify(r));
+      return r && r[0].n > 500 && r[0].n === r[1].n && r.every((x) => x.own);
+    },
+  });
+  writeFileSync(join(dir, 'wt-worker.mjs'), `import { parentPort } from 'node:worker_threads';
+    import { poissonDisc } from 'poisson-tree';
+    parentPort.on('message', (o) => { const xy = poissonDisc(o); parentPort.postMessage(xy, [xy.buffer]); });`);
+  const out = node('wt.mjs', `
+    import { Worker } from 'node:worker_threads';
+    import { poissonDisc } from 'poisson-tree';
+    const w = new Worker(new URL('./wt-worker.mjs', import.meta.url));
+    w.postMessage({ width: 300, height: 200, radius: 5, seed: 1 });
+    w.once('message', (xy) => {
+      const here = poissonDisc({ width: 300, height: 200, radius: 5, seed: 1 });
+      console.log(xy.length / 2, xy.length === here.length && xy.every((v, i) => v === here[i]));
+      w.terminate();
+    });`);
+  const [n, same] = out.trim().split(' ');
+  assert.ok(Number(n) > 500 && same === 'true', out);
+});
+
 test('a plain page with "poisson-tree/explain" draws a figure, and loads none of it with the hero alone', async () => {
   app('figures', '', { script: '../node_modules/poisson-tree/explain.js', html: '<pt-random-vs-poisson></pt-random-vs-poisson>' });
   writeFileSync(join(dir, 'figures/style.css'), 'pt-random-vs-poisson { display: block; height: 300px; }\n');
