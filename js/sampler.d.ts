@@ -99,6 +99,7 @@ export class Sampler {
   constructor(options: SamplerOptions);
   /** Release the wasm memory; idempotent. Any other use afterwards throws `Sampler was freed`. */
   free(): void;
+  /** `using s = new Sampler(…)` frees it at the end of the block (where the runtime has `Symbol.dispose`). */
   [Symbol.dispose](): void;
   /** One iteration; see `lastIndex` for the point it accepted or retired. */
   step(): StepKind;
@@ -189,4 +190,13 @@ export class Sampler {
   readonly tracing: boolean;
   /** The active point the last traced `step()` picked; -1 for none (or the automatic seed). */
   readonly traceActive: number;
+}
+
+// `Symbol.dispose` declared here as well as in TypeScript's esnext.disposable lib (and
+// @types/node), so that a project whose lib is es2022 or older, with skipLibCheck off, still
+// accepts these types (was: TS2550 in sampler.d.ts). The declarations merge.
+declare global {
+  interface SymbolConstructor {
+    readonly dispose: unique symbol;
+  }
 }

@@ -224,9 +224,15 @@ test('a plain page with "poisson-tree/stipple" stipples (it loads ./variable.js,
   assert.ok(code.includes('./variable.js') && !code.includes('./index.js'), 'stipple.js should import ./variable.js only');
 });
 
-test('tsc --noEmit accepts a typed consumer', () => {
+test('tsc --noEmit accepts a typed consumer, on an older lib too', () => {
   for (const f of ['consumer.ts', 'tsconfig.json']) cpSync(join(repo, 'tests/package', f), join(dir, f));
   execFileSync(process.execPath, [tool('typescript/bin/tsc'), '-p', dir], { cwd: dir, stdio: 'pipe' });
+  // A project on an older lib, without esnext.disposable, and skipLibCheck off (was: TS2550,
+  // "Property 'dispose' does not exist on type 'SymbolConstructor'", in sampler.d.ts).
+  writeFileSync(join(dir, 'older.ts'), `import { Sampler, poissonDisc } from 'poisson-tree';\nimport { Sampler as Variable } from 'poisson-tree/variable';\nimport 'poisson-tree/element';\nimport 'poisson-tree/explain';\nimport 'poisson-tree/stipple';\nexport const n: number = new Sampler({ width: 9, height: 9, radius: 1 }).fill() + poissonDisc({ width: 9, height: 9, radius: 1 }).length + new Variable({ width: 9, height: 9, radius: 1 }).fill();\n`);
+  for (const lib of ['es2022,dom', 'es2020,dom']) {
+    execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', '--lib', lib, 'older.ts'], { cwd: dir, stdio: 'pipe' });
+  }
   writeFileSync(join(dir, 'bad.ts'), `import { Sampler } from 'poisson-tree';\nconst s: string = new Sampler({ width: 1, height: 1, radius: 1 }).positions;\n`);
   assert.throws(() => execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', 'bad.ts'], { cwd: dir, stdio: 'pipe' }), 'the types must reject a wrong use');
 });
