@@ -57,3 +57,9 @@ export async function slim(): Promise<number> {
   await initSlim(new URL('https://cdn.example/poisson_tree_bg.wasm'));
   return new SlimSampler({ width: 10, height: 10, radius: 1 }).fill();
 }
+
+// `using` frees the sampler at the end of the block (the lib here has esnext.disposable).
+export function scoped(): number {
+  using s = new Sampler({ width: 10, height: 10, radius: 1 });
+  return s.fill();
+}
