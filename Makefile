@@ -54,11 +54,13 @@ test-browser: pkg setup-browser
 test-package: package setup-browser
 	node --test --test-concurrency=1 tests/package/
 
-# crates.io readiness: docs build without warnings; the packaged crate builds on its own.
+# crates.io readiness: docs build without warnings; the packaged crate builds on its own, with
+# no std, and on the Rust it declares (rust-version).
 test-crate: setup
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 	cargo publish --dry-run --allow-dirty
 	@tools/no-std.sh
+	@tools/msrv.sh
 
 test: lint test-native test-wasm test-node test-browser test-package test-crate fuzz-smoke
 
