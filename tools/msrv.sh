@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make test-crate`: the crate builds on the Rust it declares (Cargo.toml's `rust-version`), as a
 # project that depends on it builds it: the lib with its default features, with none (no_std +
-# alloc) and with all. The toolchain is fetched once (minimal profile, about 80 MB); where it
+# alloc) and with all. The toolchain is fetched once (minimal profile: 496 MB on disk); where it
 # cannot be fetched, the check is skipped with a message, as the fuzz smoke is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
