@@ -48,7 +48,7 @@ for (const entry of ['index', 'slim', 'variable', 'element', 'explain', 'stipple
   // ascii_only: the inlined wasm's \xNN escapes stay escapes (js/index.js says why).
   // keep_classnames: a user's console shows a `Sampler`, and `Sampler()` without `new` names it
   // (mangled, both said `X`); 0-11 B an entry.
-  const { code } = await minify(chunk.code, { module: true, compress: { passes: 2 }, mangle: { keep_classnames: true }, keep_classnames: true, format: { ascii_only: true } });
+  const { code } = await minify(chunk.code, { module: true, compress: { passes: 2 }, mangle: true, keep_classnames: true, format: { ascii_only: true } });
   writeFileSync(`dist/${entry}.js`, code);
 }
 const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
