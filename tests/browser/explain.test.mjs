@@ -11,6 +11,8 @@ after(async () => env?.close());
 const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling'];
 /** The module that registers a figure: pt-stipple has its own entry (poisson-tree/stipple). */
 const MODULE = (name) => (name === 'pt-stipple' ? '/js/stipple.js' : '/js/explain.js');
+/** Page-side source: whether a status line `s` hides any of its text (either axis). */
+const CUT = '(s) => s.scrollHeight > s.clientHeight + 1 || s.scrollWidth > s.clientWidth + 1';
 const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
 const inked = (page, name) => on(page, name, `
   const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -212,7 +214,7 @@ test('no status is cut off, on a 320 px or a 390 px phone or at 1440 px, and a n
       // Every text the status shows from here on, as it shows it: cut off or not, and the
       // canvas's height then.
       await on(page, name, `
-        const cut = (s) => s.scrollHeight > s.clientHeight + 1 || s.scrollWidth > s.clientWidth + 1;
+        const cut = ${CUT};
         const look = () => ({ text: el.status.textContent, cut: cut(el.status), h: el.canvas.getBoundingClientRect().height, laid: el.size.h });
         el.look = look;
         el.seen = [look()];
@@ -228,7 +230,7 @@ test('no status is cut off, on a 320 px or a 390 px phone or at 1440 px, and a n
       for (const s of seen) {
         assert.ok(!s.cut, `${where} ${name}: "${s.text}" is cut off`);
         // Moved, or laid out for a canvas it no longer has: a text longer than its static
-        // status allowed for, whose line grew after the figure was laid out.
+        // statuses allowed for, whose line grew after the figure was laid out.
         assert.ok(s.h === seen[0].h && Math.round(s.h) === s.laid, `${where} ${name}: the canvas moved for "${s.text}" (${s.h} px, laid out at ${s.laid}; is its longest text missing from its static statuses?)`);
       }
     }
@@ -569,7 +571,7 @@ test('stipple: grows live under the pair rule, dots sized by radius, dense where
   // A long URL, shown whole: the line wraps it and grows to fit (was: cut off at the right).
   await on(page, 'pt-stipple', 'el.setAttribute("src", "/pictures/of_the_sea/at_dusk/from_the_cliff_above_the_harbour/no_such_picture.png")');
   await page.waitForTimeout(500);
-  const said = await on(page, 'pt-stipple', 'const s = el.status; return { text: s.textContent, cut: s.scrollHeight > s.clientHeight + 1 || s.scrollWidth > s.clientWidth + 1 }');
+  const said = await on(page, 'pt-stipple', `return { text: el.status.textContent, cut: (${CUT})(el.status) }`);
   assert.match(said.text, /could not be loaded/);
   assert.ok(!said.cut, `cut off: ${said.text}`);
   // The phone turned: the redraw says it again (was: the progress line replaced it).
