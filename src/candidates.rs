@@ -102,6 +102,9 @@ impl core::fmt::Debug for Compass {
 }
 
 impl Compass {
+    /// The bytes of its table (one allocation).
+    pub(crate) const BYTES: usize = 256 * size_of::<[f64; 2]>();
+
     /// The first quadrant by repeated rotation (error ~64 ulp), the others by exact symmetry.
     pub(crate) fn new() -> Compass {
         let mut table = Box::new([[0.0; 2]; 256]);

@@ -620,61 +620,6 @@ impl Grid {
         None
     }
 
-    /// The stored point nearest to `(x, y)`, any position (ties: lower index). Searches square
-    /// rings of cells outward from the query's (clamped) cell; a point in ring `d` is at least
-    /// `(d - 1)·cell` away, so the search stops once the best distance is within `d·cell`.
-    pub(crate) fn nearest(&self, x: f64, y: f64, positions: &[f64]) -> Option<u32> {
-        if positions.is_empty() {
-            return None;
-        }
-        let clamp = |v: f64, n: usize| {
-            if v.is_nan() {
-                0
-            } else {
-                ((v * self.inv_cell).max(0.0) as usize).min(n - 1)
-            }
-        };
-        let (ci, cj) = (clamp(x, self.cols) as isize, clamp(y, self.rows) as isize);
-        let mut best: Option<(f64, u32)> = None;
-        let consider = |i: isize, j: isize, best: &mut Option<(f64, u32)>| {
-            if i < 0 || j < 0 || i >= self.cols as isize || j >= self.rows as isize {
-                return;
-            }
-            let p = self.cells[self.slot(i as usize, j as usize)];
-            if p == EMPTY {
-                return;
-            }
-            let dx = positions[2 * p as usize] - x;
-            let dy = positions[2 * p as usize + 1] - y;
-            let d2 = dx * dx + dy * dy;
-            if best.is_none_or(|(b, bi)| d2 < b || (d2 == b && p < bi)) {
-                *best = Some((d2, p));
-            }
-        };
-        let last = self.cols.max(self.rows) as isize;
-        for d in 0..=last {
-            // Walk ring d clockwise from its top-left corner, turning every 2d cells: one call
-            // site, so the check is compiled once.
-            let (mut i, mut j, mut di, mut dj) = (ci - d, cj - d, 1, 0);
-            let mut left = 2 * d;
-            for _ in 0..(8 * d).max(1) {
-                consider(i, j, &mut best);
-                (i, j) = (i + di, j + dj);
-                left -= 1;
-                if left == 0 {
-                    (di, dj, left) = (-dj, di, 2 * d);
-                }
-            }
-            if let Some((b, _)) = best {
-                let reach = d as f64 * self.cell;
-                if b <= reach * reach {
-                    break;
-                }
-            }
-        }
-        best.map(|(_, i)| i)
-    }
-
     pub(crate) fn cell_size(&self) -> f64 {
         self.cell
     }
@@ -691,5 +636,25 @@ impl Grid {
     /// grid's copies included.
     pub(crate) fn bytes(&self) -> usize {
         (self.cells.len() + self.lx.len() + self.ly.len()) * 4
+    }
+}
+
+impl crate::nearest::Cells for Grid {
+    fn cols(&self) -> usize {
+        self.cols
+    }
+
+    fn rows(&self) -> usize {
+        self.rows
+    }
+
+    fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
+    #[inline]
+    fn point_in(&self, i: usize, j: usize) -> Option<u32> {
+        let p = self.cells[self.slot(i, j)];
+        (p != EMPTY).then_some(p)
     }
 }

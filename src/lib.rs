@@ -25,10 +25,10 @@
 //! [`Sampler::fill`] and the [`Iterator`] impl wrap it. State is exposed as flat arrays
 //! ([`Sampler::positions`], [`Sampler::parents`], [`Sampler::groups`], [`Sampler::active`]).
 //!
-//! Layout: `options` (the builder and its checks), `sampler` (step, seeds), `grid` (the `r/√2` background grid),
-//! `variable` (a radius that varies over the domain), `candidates` (classic annulus and dense Roberts schemes, the random numbers), `trace` (what a
-//! step did, for the explainer), `geometry`, `error`; `wasm` (wasm32 only) is the one module
-//! that knows about JavaScript.
+//! A radius that varies over the domain is the same [`Sampler`] with another neighbourhood:
+//! [`Options::variable`] (any `Fn(x, y) -> f64`) or [`Options::raster`] give a
+//! `Sampler<Variable<F>>`, with every method above and [`Sampler::radii`]; the pair rule is in
+//! the [`variable`] module.
 
 #![warn(missing_docs)]
 // Without `std` (a default feature) the crate is `no_std` + `alloc`, and its two float
@@ -37,7 +37,18 @@
 
 extern crate alloc;
 
+// Layout (one idea a file; the data flows options → domain + neighbourhood → step → points):
+// options (the builder and its checks), sampler (the one Sampler type and every method but the
+// step), step (Step, Point, the loops around the step), points (the one point store), domain
+// (bounds, torus folding, Oler's bound), memory (the one up-front reservation), nearest (the
+// one nearest-point search), neighbourhood/ (fixed.rs: one radius and its steps; variable.rs:
+// a radius field and its steps; rings.rs: its search order), maximal (the fixed radius's gap
+// pass), grid/ (the r/√2 grid, its lanes, bands and exactness), frontier (the active list and
+// dense headings), candidates + scheme/ (classic annulus and dense Roberts candidates, the
+// random numbers), trace (what a step did), geometry, math, error; heap (the wasm allocator)
+// and wasm (wasm32 only: the one module that knows about JavaScript).
 mod candidates;
+mod domain;
 mod error;
 mod frontier;
 mod geometry;
@@ -46,11 +57,15 @@ mod grid;
 mod heap;
 mod math;
 mod maximal;
+mod memory;
+mod nearest;
+mod neighbourhood;
 mod options;
+mod points;
 mod sampler;
 mod scheme;
+mod step;
 mod trace;
-pub mod variable;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
@@ -58,12 +73,18 @@ pub use candidates::{DENSE_EPSILON, DefaultRng, Scheme};
 pub use error::{Error, SeedError};
 pub use geometry::segments_cross;
 pub use grid::{CELL_LIMIT, MAX_CELLS};
+pub use neighbourhood::{
+    Fixed, Neighbourhood, RadiusField, Raster, Variable, VariableOptions, variable,
+};
 pub use options::{FIXED_SEED, MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
 /// The `rand` this crate uses: its `Rng` trait is what [`Options::build_from_rng`] takes.
 pub use rand;
-pub use sampler::{NO_PARENT, Point, Sampler, Step};
+pub use sampler::Sampler;
+pub use step::{NO_PARENT, Point, Step};
 pub use trace::{NoTrace, Outcome, Trace, Tracer, Tried};
-pub use variable::{RadiusField, Raster, VariableOptions, VariableSampler};
+
+/// The sampler a radius field builds: [`Sampler`] with the [`Variable`] neighbourhood.
+pub type VariableSampler<F> = Sampler<Variable<F>>;
 
 /// The README's Rust examples, compiled and run as doc-tests.
 #[cfg(doctest)]

@@ -34,9 +34,11 @@
 //! result another way: every Delaunay triangle's circumradius is at most `r`, and every point
 //! of the domain's border is within `r` of a sample.
 
+use crate::Sampler;
 use crate::grid::Near;
 use crate::math;
-use crate::sampler::{Point, Sampler, Step};
+use crate::neighbourhood::Fixed;
+use crate::step::{Point, Step};
 
 /// The most points one step's pass visits.
 const POINTS_A_STEP: usize = 1024;
@@ -85,26 +87,26 @@ fn unit(x: f64, y: f64) -> (f64, f64) {
     if n > 0.0 { (x / n, y / n) } else { (0.0, 0.0) }
 }
 
-impl Sampler {
+impl Sampler<Fixed> {
     /// One step of the pass (module docs): a seed in the first gap found among the next
     /// [`POINTS_A_STEP`] points' vertices, then the corners; `Swept` when there was none yet,
     /// `Done` once every point and the corners are settled.
     #[inline(never)]
     pub(crate) fn fill_gap(&mut self) -> Step {
-        let end = self.gaps.next + POINTS_A_STEP;
-        while self.gaps.next < self.len() && self.gaps.next < end {
-            let i = self.gaps.next;
-            self.gaps.next += 1;
+        let end = self.nb.gaps.next + POINTS_A_STEP;
+        while self.nb.gaps.next < self.len() && self.nb.gaps.next < end {
+            let i = self.nb.gaps.next;
+            self.nb.gaps.next += 1;
             if let Some(p) = self.vertex_gap(i) {
                 // The seed holds that vertex, not necessarily the point's others: visited again.
-                self.gaps.next = i;
+                self.nb.gaps.next = i;
                 return Step::Accepted(p);
             }
         }
-        if self.gaps.next < self.len() {
+        if self.nb.gaps.next < self.len() {
             return Step::Swept;
         }
-        if !self.gaps.corners {
+        if !self.nb.gaps.corners {
             let (w, h) = (self.width(), self.height());
             let h2 = core::f64::consts::FRAC_1_SQRT_2;
             for (v, u) in [
@@ -118,7 +120,7 @@ impl Sampler {
                     return Step::Accepted(p);
                 }
             }
-            self.gaps.corners = true;
+            self.nb.gaps.corners = true;
         }
         Step::Done
     }
@@ -141,7 +143,7 @@ impl Sampler {
         // as offsets from p: the dense scheme's gather of the 7 × 7 cells around p's.
         let reach = 4.0 * r2 * (1.0 + 4.0 * SLOP);
         let mut near = Near::new();
-        self.gather(px, py, reach, &mut near);
+        self.nb.grid.gather7(px, py, reach, &mut near);
         let near = &near;
         // The screen works as the gather does, in cell units and `f32`. A vertex it finds
         // DEEP r inside a disc has every nudge in that disc, whatever its error: the offsets'

@@ -7,8 +7,8 @@
 //! with 19 degrees of freedom above 60; normal z-scores beyond ±5).
 mod common;
 use common::{TestRng, validate, validate_variable};
-use poisson_tree::variable::{RadiusField, VariableSampler};
 use poisson_tree::{Options, Outcome, Sampler, Scheme, Step, Trace};
+use poisson_tree::{RadiusField, VariableSampler};
 
 /// The two samplers, as `picks` steps them.
 trait Traced {

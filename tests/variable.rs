@@ -367,7 +367,8 @@ fn memory_is_taken_at_build_and_counted() {
     // 5 bytes a cell (an index, a reach), 36 a point for Oler's bound at r_min = 2, and the
     // search's list: the cells n = r_max / cell + 2 = 7 each way whose gap from the centre cell,
     // a² + b² in cells, is under (n - 1)² + 1, an offset (8 bytes natively) each, and its table
-    // (4 + 1 bytes for each key up to that bound and one more).
+    // (4 + 1 bytes for each key up to that bound and one more); and the candidates' direction
+    // table, 256 directions of 16 bytes.
     let oler = 2.0 / 3f64.sqrt() * (300.0 / 2.0) * (200.0 / 2.0) + (150.0 + 100.0) + 1.0;
     let n = (8.0 / s.cell_size()) as isize + 2;
     let gap = |d: isize| (d.abs() - 1).max(0).pow(2);
@@ -377,7 +378,7 @@ fn memory_is_taken_at_build_and_counted() {
         .filter(|&key| key < top)
         .count();
     let list = 8 * listed + 5 * (top as usize + 1);
-    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list;
+    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list + 4096;
     assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
     s.fill();
     assert_eq!(s.memory_bytes(), built, "no allocation while filling");
@@ -419,11 +420,12 @@ fn nearest_agrees_with_brute_force_and_add_point_keeps_its_parent() {
     let mut k = 0u64;
     for j in 0..40 {
         for i in 0..60 {
-            // Probes over the domain and a little outside it (clamped, as the fixed sampler's).
+            // Probes over the domain and a little outside it: the plain distance from the probe
+            // where it is, as for every sampler (src/nearest.rs).
             let (x, y) = (-10.0 + i as f64 * 4.4, -10.0 + j as f64 * 4.5);
             let got = s.nearest(x, y).unwrap() as usize;
-            let (d, _) = brute(x.clamp(0.0, 240.0), y.clamp(0.0, 160.0));
-            let dg = (p[2 * got] - x.clamp(0.0, 240.0)).hypot(p[2 * got + 1] - y.clamp(0.0, 160.0));
+            let (d, _) = brute(x, y);
+            let dg = (p[2 * got] - x).hypot(p[2 * got + 1] - y);
             assert!(
                 (dg - d).abs() < 1e-9,
                 "({x}, {y}): {got} at {dg}, nearest at {d}"

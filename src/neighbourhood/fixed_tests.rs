@@ -58,9 +58,9 @@ fn the_crossing_search_reaches_every_edge_the_spacing_rules_allow() {
             continue;
         }
         s.reset();
-        s.push(a.0, a.1, NO_PARENT, 0, (0.0, 0.0));
-        s.push(b.0, b.1, 0, 0, (0.0, 0.0));
-        s.push(p.0, p.1, NO_PARENT, 0, (0.0, 0.0));
+        s.push(a.0, a.1, r, NO_PARENT, 0, (0.0, 0.0));
+        s.push(b.0, b.1, r, 0, 0, (0.0, 0.0));
+        s.push(p.0, p.1, r, NO_PARENT, 0, (0.0, 0.0));
         assert_eq!(
             s.crossing(p.0, p.1, c.0, c.1),
             Some(1),

@@ -2,7 +2,7 @@
 //! for stippling and density maps.
 //!
 //! **The pair rule.** Every two points `p`, `q` are at least `max(r(p), r(q))` apart, where
-//! `r(p)` is the radius at `p` when it was placed (kept in [`VariableSampler::radii`]). A point's
+//! `r(p)` is the radius at `p` when it was placed (kept in [`Sampler::radii`]). A point's
 //! candidates lie in `[r(p), 2r(p))` around it, uniform by area, as in classic Bridson.
 //!
 //! ```text
@@ -25,9 +25,8 @@
 //! returns [`Step::Swept`]. The sweep is near-free where the radius is large: placing a point
 //! marks the cells inside its disc, which also rejects candidates there at a glance.
 //!
-//! The step API is the fixed-radius sampler's: [`step`](VariableSampler::step),
-//! [`step_traced`](VariableSampler::step_traced), [`fill`](VariableSampler::fill), seeds with
-//! groups, parents; without `non_crossing` (not built yet).
+//! The step API is every [`Sampler`]'s: `step`, `step_traced`, `fill`, seeds with groups,
+//! parents; without `non_crossing` (not built yet).
 //!
 //! **Schemes.** Both of the fixed radius's: classic, candidates uniform by area in
 //! `[r(p), 2r(p))`, each drawn afresh; and dense ([`Scheme::Dense`]), candidates at
@@ -58,23 +57,22 @@
 //! # Ok::<(), poisson_tree::Error>(())
 //! ```
 
-mod rings;
-#[cfg(test)]
-mod tests;
-
-use crate::candidates::{self, Compass, Gen, Rotation, Scheme};
-use crate::frontier::Frontier;
+use super::rings::Rings;
+use super::{Neighbourhood, sealed};
+use crate::candidates::{self, Gen, Scheme};
+use crate::domain::{below, fold};
 use crate::grid::Grid;
-use crate::sampler::{
-    NO_PARENT, Point, Step, accept, below, fold, iterate, max_points, next_point,
-};
 use crate::scheme::{classic, dense};
+use crate::step::{NO_PARENT, Step};
 use crate::trace::{Outcome, Tracer};
-use crate::{Error, Options, SeedError, math};
+use crate::{Error, Options, Sampler, SeedError, math, memory};
 use alloc::vec;
 use alloc::vec::Vec;
 use rand::{Rng, SeedableRng};
-use rings::Rings;
+
+#[cfg(test)]
+#[path = "variable_tests.rs"]
+mod tests;
 
 /// Grids above this many cells outgrow the caches, and a classic step is long enough
 /// to hide fetching the next one's neighbourhood: the step draws its next pick early and reads
@@ -97,7 +95,7 @@ fn open(c: u32) -> bool {
     c >= HINT && c != COVERED
 }
 
-/// The steps of a cell's reach code (see `VariableSampler::reach`): `r_max` in 255 steps.
+/// The steps of a cell's reach code (see `Variable::reach`): `r_max` in 255 steps.
 const REACH_STEPS: f64 = 255.0;
 /// The most cells one step's gap sweep looks at.
 const SWEEP: usize = 4096;
@@ -130,7 +128,7 @@ impl<F: Fn(f64, f64) -> f64> RadiusField for F {
 /// ```
 #[derive(Debug, Clone)]
 pub struct Raster {
-    cols: usize,
+    pub(crate) cols: usize,
     rows: usize,
     data: Vec<f32>,
     sx: f64,
@@ -208,7 +206,7 @@ impl RadiusField for Raster {
     }
 }
 
-/// How to build a [`VariableSampler`]: [`Options`] (its `radius` is `r_min`) with `r_max` and the
+/// How to build a variable-radius [`Sampler`]: [`Options`] (its `radius` is `r_min`) with `r_max` and the
 /// field. Made by [`Options::variable`] or [`Options::raster`].
 #[must_use]
 #[derive(Clone)]
@@ -246,23 +244,12 @@ impl<F> core::fmt::Debug for VariableOptions<F> {
     }
 }
 
-impl<F> core::fmt::Debug for VariableSampler<F> {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("VariableSampler")
-            .field("size", &(self.width, self.height))
-            .field("radius_range", &(self.r_min, self.r_max))
-            .field("len", &self.parents.len())
-            .field("active", &self.frontier.active().len())
-            .finish_non_exhaustive()
-    }
-}
-
 impl<F: RadiusField> VariableOptions<F> {
     /// Check the options ([`Options::check`] with `radius = r_min`, then [`Error::RadiusRange`]
     /// unless `r_min ≤ r_max ≤ MAX_RADIUS`, [`Error::Wrap`] with `wrap` on a side under
     /// `4 × r_max`, [`Error::VariableUnsupported`] with `non_crossing`,
     /// [`Error::Maximal`] with `maximal`) and build, seeded as [`Options::build`] is.
-    pub fn build(self) -> Result<VariableSampler<F>, Error> {
+    pub fn build(self) -> Result<Sampler<Variable<F>>, Error> {
         #[cfg(feature = "getrandom")]
         let entropy = || getrandom::u64().unwrap_or(crate::FIXED_SEED);
         #[cfg(not(feature = "getrandom"))]
@@ -272,7 +259,7 @@ impl<F: RadiusField> VariableOptions<F> {
     }
 
     /// [`build`](VariableOptions::build) with the generator's seed given.
-    pub fn build_seeded(self, seed: u64) -> Result<VariableSampler<F>, Error> {
+    pub fn build_seeded(self, seed: u64) -> Result<Sampler<Variable<F>>, Error> {
         let o = self.options;
         o.check()?;
         if !(self.r_max >= o.radius && self.r_max <= crate::MAX_RADIUS) {
@@ -287,130 +274,144 @@ impl<F: RadiusField> VariableOptions<F> {
         if o.maximal {
             return Err(Error::Maximal);
         }
-        VariableSampler::new(&o, self.r_max, self.field, Gen::seed_from_u64(seed))
+        Sampler::<Variable<F>>::new(&o, self.r_max, self.field, Gen::seed_from_u64(seed))
     }
 }
 
-/// A Poisson-disc sampler whose radius varies over the domain (see the [`variable`](crate::variable)
-/// module). The same step API and flat arrays as [`Sampler`](crate::Sampler), plus
-/// [`radii`](VariableSampler::radii).
+/// A radius that varies over the domain: the neighbourhood of a [`Sampler`] built from
+/// [`Options::variable`] or [`Options::raster`] (module docs).
 #[derive(Clone)]
-pub struct VariableSampler<F> {
-    width: f64,
-    height: f64,
+pub struct Variable<F> {
+    field: F,
     r_min: f64,
     r_max: f64,
     /// The largest radius placed so far, at most `r_max`: how near an edge a candidate on a
     /// torus must be for its images across it to be tested.
     r_seen: f64,
-    tries: u32,
-    scheme: Scheme,
-    /// The dense scheme's turn from one candidate to the next.
-    rotation: Rotation,
-    /// The domain is a torus (see the module docs).
-    wrap: bool,
-    field: F,
-    compass: Compass,
-    cell: f64,
+    pub(crate) cell: f64,
     inv_cell: f64,
-    cols: usize,
+    pub(crate) cols: usize,
     rows: usize,
     /// One point index per cell, or `EMPTY`, or `COVERED` (no point, inside a point's disc),
     /// or `HINT | s` (no point, and a point likely to block a spot there).
-    cells: Vec<u32>,
+    pub(crate) cells: Vec<u32>,
     /// The gap sweep's next cell (see the module docs); `cells.len()` when it is over.
     sweep: usize,
     /// Per cell, a bound on the largest radius of any point whose disc reaches into it, in
     /// steps of `reach_unit` (0: none), rounded up: a candidate there is within that point's
     /// radius of it, so the candidate need look only that far, not `r_max` (one byte a cell).
-    reach: Vec<u8>,
-    reach_unit: f64,
+    pub(crate) reach: Vec<u8>,
+    pub(crate) reach_unit: f64,
     /// The blocker's rings as flat offsets, for searches away from the edges.
     rings: Rings,
-    positions: Vec<f64>,
+    /// Each point's radius, by point.
     radii: Vec<f64>,
-    parents: Vec<u32>,
-    groups: Vec<u32>,
-    frontier: Frontier,
-    /// Where the look-ahead's reads go (see [`touch`](VariableSampler::touch)).
+    /// Where the look-ahead's reads go (see `touch`).
     sink: u32,
-    iterations: u64,
-    rng: Gen,
 }
 
-impl<F: RadiusField> VariableSampler<F> {
-    fn new(o: &Options, r_max: f64, field: F, rng: Gen) -> Result<Self, Error> {
-        let (cell, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
-        let (cols, rows) = (cols as usize, rows as usize);
-        let cells = cols
-            .checked_mul(rows)
-            .filter(|n| n.checked_mul(4).is_some())
-            .ok_or(Error::OutOfMemory(usize::MAX))?;
-        // Every pair is ≥ r_min apart: at most Oler's bound for r_min (or one a cell).
-        let most = max_points(o.width, o.height, o.radius, cells);
-        // Taken once, as the fixed-radius sampler does: if it fits, the arrays below fit. The
-        // frontier's active list and (dense) headings are its own count.
-        let dense = o.scheme == Scheme::Dense;
-        let [active, headings] = Frontier::bytes_for(most, dense);
-        let need = cells
-            .saturating_mul(4)
-            .saturating_add(cells)
-            .saturating_add(Rings::MOST_BYTES)
-            .saturating_add(most.saturating_mul(2 * 8 + 8 + 4 + 4))
-            .saturating_add(active)
-            .saturating_add(headings);
-        Vec::<u8>::new()
-            .try_reserve_exact(need)
-            .map_err(|_| Error::OutOfMemory(need))?;
-        Ok(VariableSampler {
-            width: o.width,
-            height: o.height,
-            r_min: o.radius,
-            r_max,
-            r_seen: o.radius,
-            tries: o.tries,
-            scheme: o.scheme,
-            rotation: Rotation::new(o.tries),
-            wrap: o.wrap,
-            field,
-            compass: Compass::new(),
-            cell,
-            inv_cell: 1.0 / cell,
-            cols,
-            rows,
-            cells: vec![EMPTY; cells],
-            sweep: 0,
-            reach: vec![0; cells],
-            // As far as a reach of r_max needs (see `blocker`), and a cell more.
-            rings: Rings::new(cols, (r_max / cell) as usize + 2),
-            // A hair over r_max / 255, so that 255 steps are ≥ r_max after rounding.
-            reach_unit: r_max * (1.0 + 1e-9) / REACH_STEPS,
-            positions: Vec::with_capacity(2 * most),
-            radii: Vec::with_capacity(most),
-            parents: Vec::with_capacity(most),
-            groups: Vec::with_capacity(most),
-            // As the fixed-radius sampler: on a grid past the caches, each step draws the next
-            // step's point early and reads its neighbourhood, so it arrives while this step runs.
-            frontier: Frontier::with_capacity(most, dense, !dense && cells > LOOK_AHEAD_CELLS),
-            sink: 0,
-            iterations: 0,
-            rng,
-        })
+impl<F> sealed::Sealed for Variable<F> {}
+
+impl<F: RadiusField> Neighbourhood for Variable<F> {
+    #[inline]
+    fn step(s: &mut Sampler<Self>) -> Step {
+        s.step_with(&mut crate::NoTrace)
     }
 
-    /// The radius at `(x, y)`, clamped to `[r_min, r_max]` (NaN: `r_max`).
-    #[inline]
-    fn r_at(&self, x: f64, y: f64) -> f64 {
-        let v = self.field.radius(x, y);
-        if v <= self.r_min {
-            self.r_min
-        } else if v <= self.r_max {
-            v
-        } else {
-            self.r_max
+    fn step_traced<T: Tracer>(s: &mut Sampler<Self>, tracer: &mut T) -> Step {
+        s.step_with(tracer)
+    }
+
+    fn admits(s: &Sampler<Self>, x: f64, y: f64) -> Result<f64, SeedError> {
+        let r = s.r_at(x, y);
+        match s.blocked(x, y, r) {
+            Some(j) => Err(SeedError::TooClose(j)),
+            None => Ok(r),
         }
     }
 
+    #[inline(never)]
+    fn insert(&mut self, x: f64, y: f64, r: f64, index: u32) {
+        let (cx, cy) = self.cell_of(x, y);
+        self.cells[cy * self.cols + cx] = index;
+        self.radii.push(r);
+        self.r_seen = self.r_seen.max(r);
+        self.cover(x, y, r, index);
+    }
+
+    fn clear(&mut self) {
+        self.cells.fill(EMPTY);
+        self.reach.fill(0);
+        self.sweep = 0;
+        self.radii.clear();
+        self.r_seen = self.r_min;
+    }
+
+    fn bytes(&self) -> usize {
+        self.cells.capacity() * size_of::<u32>()
+            + self.reach.capacity()
+            + self.rings.bytes()
+            + self.radii.capacity() * size_of::<f64>()
+    }
+
+    fn gaps_over(&self, _points: usize) -> bool {
+        self.sweep >= self.cells.len()
+    }
+
+    fn radius(&self) -> f64 {
+        self.r_min
+    }
+
+    fn max_radius(&self) -> f64 {
+        self.r_max
+    }
+
+    fn non_crossing(&self) -> bool {
+        false
+    }
+
+    fn maximal(&self) -> bool {
+        false
+    }
+
+    fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
+    fn grid_size(&self) -> (usize, usize) {
+        (self.cols, self.rows)
+    }
+
+    fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
+        Variable::cell_of(self, x, y)
+    }
+
+    fn nearest(s: &Sampler<Self>, x: f64, y: f64) -> Option<u32> {
+        crate::nearest::nearest(&s.nb, &s.points, &s.domain, x, y)
+    }
+}
+
+impl<F> crate::nearest::Cells for Variable<F> {
+    fn cols(&self) -> usize {
+        self.cols
+    }
+
+    fn rows(&self) -> usize {
+        self.rows
+    }
+
+    fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
+    #[inline]
+    fn point_in(&self, i: usize, j: usize) -> Option<u32> {
+        let s = self.cells[j * self.cols + i];
+        (s < HINT).then_some(s)
+    }
+}
+
+impl<F> Variable<F> {
     #[inline]
     fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
         (
@@ -419,192 +420,11 @@ impl<F: RadiusField> VariableSampler<F> {
         )
     }
 
-    /// `wrap`, known false at compile time without the feature, so no torus code is built.
-    #[inline(always)]
-    fn torus(&self) -> bool {
-        cfg!(feature = "wrap") && self.wrap
-    }
-
-    /// The first point that `(x, y)` (in bounds) with radius `r` would be too close to by the
-    /// pair rule: across the edges too on a torus.
-    #[inline]
-    fn blocked(&self, x: f64, y: f64, r: f64) -> Option<u32> {
-        if self.torus() {
-            self.blocked_wrapped(x, y, r)
-        } else {
-            self.blocker(x, y, r)
-        }
-    }
-
-    /// [`blocked`](VariableSampler::blocked) on a torus: `(x, y)` itself, then each image of it
-    /// across an edge within reach (`r` or the largest radius placed): the grid clamps an image
-    /// outside it to the edge cells, and the ring bound still holds there (an image is no
-    /// nearer a ring than its clamped cell is), as does the clamped cell's reach (a disc's
-    /// square of cells is clamped to the grid the same way, axis by axis, when it is marked).
-    /// Sides ≥ `4 r_max`: one image an axis suffices.
-    #[inline(never)]
-    fn blocked_wrapped(&self, x: f64, y: f64, r: f64) -> Option<u32> {
-        if let Some(s) = self.blocker(x, y, r) {
-            return Some(s);
-        }
-        let reach = r.max(self.r_seen);
-        let shift = |v: f64, side: f64| {
-            if v < reach {
-                side
-            } else if v >= side - reach {
-                -side
-            } else {
-                0.0
-            }
-        };
-        let (sx, sy) = (shift(x, self.width), shift(y, self.height));
-        // Each image once: a zero shift is no image.
-        let images = [
-            (sx != 0.0, sx, 0.0),
-            (sy != 0.0, 0.0, sy),
-            (sx != 0.0 && sy != 0.0, sx, sy),
-        ];
-        images
-            .into_iter()
-            .filter(|&(on, _, _)| on)
-            .find_map(|(_, dx, dy)| self.blocker(x + dx, y + dy, r))
-    }
-
-    /// Whether point `s` is too close to `(x, y)` with radius `r`, by the pair rule.
-    #[inline(always)]
-    fn blocks(&self, s: u32, x: f64, y: f64, r: f64) -> bool {
-        let (sx, sy) = (
-            self.positions[2 * s as usize],
-            self.positions[2 * s as usize + 1],
-        );
-        let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
-        let rs = self.radii[s as usize];
-        d2 < (r * r).max(rs * rs)
-    }
-
-    /// The first point that `(x, y)` with radius `r` would be too close to, by the pair rule.
-    /// Nearest cells first, so that the point that rejects a candidate (nearly always a near
-    /// one) is met early, and no farther than the reach: away from the edges a prefix of one
-    /// list of offsets (`variable/rings.rs`), near them rings of cells clipped to the grid.
-    /// Out of line: the step, the seeds and the sweep share one copy (the `.wasm` size).
-    #[inline(never)]
-    fn blocker(&self, x: f64, y: f64, r: f64) -> Option<u32> {
-        let (cx, cy) = self.cell_of(x, y);
-        let k = cy * self.cols + cx;
-        // A point s blocks when |qs| < max(r, r(s)): within r, or within r(s) when its disc
-        // reaches into this cell, and the cell's reach bounds every such r(s).
-        let reach = r.max(f64::from(self.reach[k]) * self.reach_unit);
-        let test = |at: usize| -> Option<u32> {
-            let s = self.cells[at];
-            (s < HINT && self.blocks(s, x, y, r)).then_some(s)
-        };
-        let (last_col, last_row) = (self.cols - 1, self.rows - 1);
-        let t = reach * self.inv_cell;
-        if let Some((offsets, far)) = self.rings.within(t * t) {
-            if cx >= far && cx + far <= last_col && cy >= far && cy + far <= last_row {
-                return offsets.iter().find_map(|&o| test(k.wrapping_add_signed(o)));
-            }
-        }
-        if let Some(s) = test(k) {
-            return Some(s);
-        }
-        // Near an edge, or past the list: rings of cells one at a time, clipped to the grid.
-        for m in 1..=self.cols.max(self.rows) {
-            // Every cell of ring m is at least (m - 1) cells from (x, y).
-            if (m - 1) as f64 * self.cell >= reach {
-                break;
-            }
-            let (x0, x1) = (cx.saturating_sub(m), (cx + m).min(last_col));
-            // The ring's top and bottom rows, where they are on the grid.
-            for j in [cy.checked_sub(m), (cy + m <= last_row).then_some(cy + m)]
-                .into_iter()
-                .flatten()
-            {
-                for i in x0..=x1 {
-                    if let Some(s) = test(j * self.cols + i) {
-                        return Some(s);
-                    }
-                }
-            }
-            // Its left and right columns, between those rows.
-            let (y0, y1) = (cy.saturating_sub(m - 1), (cy + m - 1).min(last_row));
-            for i in [cx.checked_sub(m), (cx + m <= last_col).then_some(cx + m)]
-                .into_iter()
-                .flatten()
-            {
-                for j in y0..=y1 {
-                    if let Some(s) = test(j * self.cols + i) {
-                        return Some(s);
-                    }
-                }
-            }
-        }
-        None
-    }
-
-    #[inline]
-    fn in_bounds(&self, x: f64, y: f64) -> bool {
-        x >= 0.0 && x < self.width && y >= 0.0 && y < self.height
-    }
-
-    #[inline(never)]
-    fn push(
-        &mut self,
-        x: f64,
-        y: f64,
-        r: f64,
-        parent: u32,
-        group: u32,
-        heading: (f64, f64),
-    ) -> Point {
-        let index = self.parents.len() as u32;
-        let (cx, cy) = self.cell_of(x, y);
-        self.cells[cy * self.cols + cx] = index;
-        self.positions.extend_from_slice(&[x, y]);
-        self.radii.push(r);
-        self.parents.push(parent);
-        self.groups.push(group);
-        self.frontier.add(index, heading);
-        self.r_seen = self.r_seen.max(r);
-        self.cover(x, y, r, index);
-        Point {
-            index,
-            x,
-            y,
-            parent: (parent != NO_PARENT).then_some(parent),
-            group,
-        }
-    }
-
-    /// Read one cell from each cache line of the cells within `3 r(q)` of point `q` (where its
-    /// candidates and their neighbours lie) and return their sum: the next step's point, so
-    /// those lines arrive while this step computes (wasm has no prefetch instruction).
-    #[inline(never)]
-    fn touch(&self, q: u32) -> u32 {
-        let (x, y) = (
-            self.positions[2 * q as usize],
-            self.positions[2 * q as usize + 1],
-        );
-        let (cx, cy) = self.cell_of(x, y);
-        let w = (3.0 * self.radii[q as usize] * self.inv_cell) as usize + 1;
-        let (x0, x1) = (cx.saturating_sub(w), (cx + w).min(self.cols - 1));
-        let mut sum = 0u32;
-        for j in cy.saturating_sub(w)..=(cy + w).min(self.rows - 1) {
-            let row = &self.cells[j * self.cols..][..=x1];
-            // 16 cells of 4 bytes a 64-byte line.
-            for &c in row[x0..].iter().step_by(16) {
-                sum = sum.wrapping_add(c);
-            }
-            sum = sum.wrapping_add(row[x1]);
-        }
-        sum
-    }
-
     /// Mark the empty cells wholly inside the disc of radius `r` around `(x, y)`: every spot in
     /// them is under `r` from this point, so nothing can go there. Over a fill this writes each
     /// cell about once where the radius is large, and skips where it is small (a cell's
     /// diagonal is `r_min`): linear in the cells. And raise the reach of every cell the disc
-    /// may reach into (its bounding square), which [`blocker`](VariableSampler::blocker) reads,
+    /// may reach into (its bounding square), which `blocker` reads,
     /// and leave point `index` as the hint of the empty cells whose centre the disc holds.
     fn cover(&mut self, x: f64, y: f64, r: f64, index: u32) {
         let c = self.cell;
@@ -650,12 +470,225 @@ impl<F: RadiusField> VariableSampler<F> {
             }
         }
     }
+}
+
+impl<F: RadiusField> Sampler<Variable<F>> {
+    fn new(o: &Options, r_max: f64, field: F, rng: Gen) -> Result<Self, Error> {
+        let (cell, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
+        let (cols, rows) = (cols as usize, rows as usize);
+        let cells = cols
+            .checked_mul(rows)
+            .filter(|n| n.checked_mul(4).is_some())
+            .ok_or(Error::OutOfMemory(usize::MAX))?;
+        let domain = crate::domain::Domain {
+            width: o.width,
+            height: o.height,
+            wrap: o.wrap,
+        };
+        // Every pair is ≥ r_min apart: at most Oler's bound for r_min (or one a cell).
+        let most = domain.max_points(o.radius, cells);
+        let dense = o.scheme == Scheme::Dense;
+        let shared = Sampler::<Variable<F>>::parts_bytes(most, dense);
+        let radii = most.saturating_mul(size_of::<f64>());
+        memory::reserve(
+            [4 * cells, cells, Rings::MOST_BYTES, radii]
+                .iter()
+                .chain(&shared),
+        )?;
+        let nb = Variable {
+            field,
+            r_min: o.radius,
+            r_max,
+            r_seen: o.radius,
+            cell,
+            inv_cell: 1.0 / cell,
+            cols,
+            rows,
+            cells: vec![EMPTY; cells],
+            sweep: 0,
+            reach: vec![0; cells],
+            // As far as a reach of r_max needs (see `blocker`), and a cell more.
+            rings: Rings::new(cols, (r_max / cell) as usize + 2),
+            // A hair over r_max / 255, so that 255 steps are ≥ r_max after rounding.
+            reach_unit: r_max * (1.0 + 1e-9) / REACH_STEPS,
+            radii: Vec::with_capacity(most),
+            sink: 0,
+        };
+        // On a grid past the caches, each classic step draws the next step's point early and
+        // reads its neighbourhood, so it arrives while this step runs.
+        Ok(Sampler::parts(
+            o,
+            most,
+            !dense && cells > LOOK_AHEAD_CELLS,
+            rng,
+            nb,
+        ))
+    }
+
+    /// Each point's radius `r(p)`, the one the pair rule uses.
+    #[must_use]
+    pub fn radii(&self) -> &[f64] {
+        &self.nb.radii
+    }
+
+    /// The radius at `(x, y)`, clamped to `[r_min, r_max]` (NaN: `r_max`).
+    #[inline]
+    fn r_at(&self, x: f64, y: f64) -> f64 {
+        let v = self.nb.field.radius(x, y);
+        if v <= self.nb.r_min {
+            self.nb.r_min
+        } else if v <= self.nb.r_max {
+            v
+        } else {
+            self.nb.r_max
+        }
+    }
+
+    /// pair rule: across the edges too on a torus.
+    #[inline]
+    fn blocked(&self, x: f64, y: f64, r: f64) -> Option<u32> {
+        if self.domain.torus() {
+            self.blocked_wrapped(x, y, r)
+        } else {
+            self.blocker(x, y, r)
+        }
+    }
+
+    /// `blocked` on a torus: `(x, y)` itself, then each image of it
+    /// across an edge within reach (`r` or the largest radius placed): the grid clamps an image
+    /// outside it to the edge cells, and the ring bound still holds there (an image is no
+    /// nearer a ring than its clamped cell is), as does the clamped cell's reach (a disc's
+    /// square of cells is clamped to the grid the same way, axis by axis, when it is marked).
+    /// Sides ≥ `4 r_max`: one image an axis suffices.
+    #[inline(never)]
+    fn blocked_wrapped(&self, x: f64, y: f64, r: f64) -> Option<u32> {
+        if let Some(s) = self.blocker(x, y, r) {
+            return Some(s);
+        }
+        let reach = r.max(self.nb.r_seen);
+        let shift = |v: f64, side: f64| {
+            if v < reach {
+                side
+            } else if v >= side - reach {
+                -side
+            } else {
+                0.0
+            }
+        };
+        let (sx, sy) = (shift(x, self.domain.width), shift(y, self.domain.height));
+        // Each image once: a zero shift is no image.
+        let images = [
+            (sx != 0.0, sx, 0.0),
+            (sy != 0.0, 0.0, sy),
+            (sx != 0.0 && sy != 0.0, sx, sy),
+        ];
+        images
+            .into_iter()
+            .filter(|&(on, _, _)| on)
+            .find_map(|(_, dx, dy)| self.blocker(x + dx, y + dy, r))
+    }
+
+    /// Whether point `s` is too close to `(x, y)` with radius `r`, by the pair rule.
+    #[inline(always)]
+    fn blocks(&self, s: u32, x: f64, y: f64, r: f64) -> bool {
+        let (sx, sy) = (
+            self.points.positions[2 * s as usize],
+            self.points.positions[2 * s as usize + 1],
+        );
+        let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
+        let rs = self.nb.radii[s as usize];
+        d2 < (r * r).max(rs * rs)
+    }
+
+    /// The first point that `(x, y)` with radius `r` would be too close to, by the pair rule.
+    /// Nearest cells first, so that the point that rejects a candidate (nearly always a near
+    /// one) is met early, and no farther than the reach: away from the edges a prefix of one
+    /// list of offsets (`variable/rings.rs`), near them rings of cells clipped to the grid.
+    /// Out of line: the step, the seeds and the sweep share one copy (the `.wasm` size).
+    #[inline(never)]
+    fn blocker(&self, x: f64, y: f64, r: f64) -> Option<u32> {
+        let (cx, cy) = self.nb.cell_of(x, y);
+        let k = cy * self.nb.cols + cx;
+        // A point s blocks when |qs| < max(r, r(s)): within r, or within r(s) when its disc
+        // reaches into this cell, and the cell's reach bounds every such r(s).
+        let reach = r.max(f64::from(self.nb.reach[k]) * self.nb.reach_unit);
+        let test = |at: usize| -> Option<u32> {
+            let s = self.nb.cells[at];
+            (s < HINT && self.blocks(s, x, y, r)).then_some(s)
+        };
+        let (last_col, last_row) = (self.nb.cols - 1, self.nb.rows - 1);
+        let t = reach * self.nb.inv_cell;
+        if let Some((offsets, far)) = self.nb.rings.within(t * t) {
+            if cx >= far && cx + far <= last_col && cy >= far && cy + far <= last_row {
+                return offsets.iter().find_map(|&o| test(k.wrapping_add_signed(o)));
+            }
+        }
+        if let Some(s) = test(k) {
+            return Some(s);
+        }
+        // Near an edge, or past the list: rings of cells one at a time, clipped to the grid.
+        for m in 1..=self.nb.cols.max(self.nb.rows) {
+            // Every cell of ring m is at least (m - 1) cells from (x, y).
+            if (m - 1) as f64 * self.nb.cell >= reach {
+                break;
+            }
+            let (x0, x1) = (cx.saturating_sub(m), (cx + m).min(last_col));
+            // The ring's top and bottom rows, where they are on the grid.
+            for j in [cy.checked_sub(m), (cy + m <= last_row).then_some(cy + m)]
+                .into_iter()
+                .flatten()
+            {
+                for i in x0..=x1 {
+                    if let Some(s) = test(j * self.nb.cols + i) {
+                        return Some(s);
+                    }
+                }
+            }
+            // Its left and right columns, between those rows.
+            let (y0, y1) = (cy.saturating_sub(m - 1), (cy + m - 1).min(last_row));
+            for i in [cx.checked_sub(m), (cx + m <= last_col).then_some(cx + m)]
+                .into_iter()
+                .flatten()
+            {
+                for j in y0..=y1 {
+                    if let Some(s) = test(j * self.nb.cols + i) {
+                        return Some(s);
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// Read one cell from each cache line of the cells within `3 r(q)` of point `q` (where its
+    /// candidates and their neighbours lie) and return their sum: the next step's point, so
+    /// those lines arrive while this step computes (wasm has no prefetch instruction).
+    #[inline(never)]
+    fn touch(&self, q: u32) -> u32 {
+        let (x, y) = (
+            self.points.positions[2 * q as usize],
+            self.points.positions[2 * q as usize + 1],
+        );
+        let (cx, cy) = self.nb.cell_of(x, y);
+        let w = (3.0 * self.nb.radii[q as usize] * self.nb.inv_cell) as usize + 1;
+        let (x0, x1) = (cx.saturating_sub(w), (cx + w).min(self.nb.cols - 1));
+        let mut sum = 0u32;
+        for j in cy.saturating_sub(w)..=(cy + w).min(self.nb.rows - 1) {
+            let row = &self.nb.cells[j * self.nb.cols..][..=x1];
+            // 16 cells of 4 bytes a 64-byte line.
+            for &c in row[x0..].iter().step_by(16) {
+                sum = sum.wrapping_add(c);
+            }
+            sum = sum.wrapping_add(row[x1]);
+        }
+        sum
+    }
 
     /// What the cell of `(x, y)` holds (`COVERED`: surely too close to some point).
     #[inline]
     fn cell_at(&self, x: f64, y: f64) -> u32 {
-        let (cx, cy) = self.cell_of(x, y);
-        self.cells[cy * self.cols + cx]
+        let (cx, cy) = self.nb.cell_of(x, y);
+        self.nb.cells[cy * self.nb.cols + cx]
     }
 
     /// Whether the hint `c` (a cell's value) names a point that blocks `(x, y)` with radius `r`:
@@ -669,21 +702,21 @@ impl<F: RadiusField> VariableSampler<F> {
     /// The gap sweep (module docs): up to [`SWEEP`] cells from where it stopped; a seed in the
     /// first gap found, `Swept` when none was, `Done` once the grid is swept.
     #[inline(never)]
-    fn sweep<T: Tracer>(&mut self, tracer: &mut T) -> Step {
-        let end = (self.sweep + SWEEP).min(self.cells.len());
-        while self.sweep < end {
-            let k = self.sweep;
-            self.sweep += 1;
-            let c = self.cells[k];
+    fn sweep_gaps<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        let end = (self.nb.sweep + SWEEP).min(self.nb.cells.len());
+        while self.nb.sweep < end {
+            let k = self.nb.sweep;
+            self.nb.sweep += 1;
+            let c = self.nb.cells[k];
             if !open(c) {
                 continue;
             }
-            let (i, j) = (k % self.cols, k / self.cols);
+            let (i, j) = (k % self.nb.cols, k / self.nb.cols);
             let bits = self.rng.next_u64();
             let (u, v) = (f64::from(bits as u32), f64::from((bits >> 32) as u32));
-            let x = (i as f64 + u * (1.0 / 4_294_967_296.0)) * self.cell;
-            let y = (j as f64 + v * (1.0 / 4_294_967_296.0)) * self.cell;
-            if !self.in_bounds(x, y) {
+            let x = (i as f64 + u * (1.0 / 4_294_967_296.0)) * self.nb.cell;
+            let y = (j as f64 + v * (1.0 / 4_294_967_296.0)) * self.nb.cell;
+            if !self.domain.in_bounds(x, y) {
                 continue;
             }
             let r = self.r_at(x, y);
@@ -696,25 +729,11 @@ impl<F: RadiusField> VariableSampler<F> {
                 return Step::Accepted(self.push(x, y, r, NO_PARENT, 0, (0.0, 0.0)));
             }
         }
-        if self.sweep < self.cells.len() {
+        if self.nb.sweep < self.nb.cells.len() {
             Step::Swept
         } else {
             Step::Done
         }
-    }
-
-    /// One step: pick a random active point `p`, try up to `k` candidates in `[r(p), 2r(p))`,
-    /// accept the first that keeps the pair rule, or retire `p`. The first call on an empty
-    /// sampler places a seed uniformly at random (group 0). With no point active, the gap
-    /// sweep (module docs): a seed in a gap, [`Step::Swept`], or [`Step::Done`].
-    pub fn step(&mut self) -> Step {
-        self.step_traced(&mut crate::NoTrace)
-    }
-
-    /// [`step`](VariableSampler::step), reporting the active point and every candidate to
-    /// `tracer` as it goes.
-    pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
-        self.step_with(tracer)
     }
 
     /// The step, one copy per tracer type (and out of line, so `fill`, `step_points` and the
@@ -722,12 +741,18 @@ impl<F: RadiusField> VariableSampler<F> {
     #[inline(never)]
     fn step_with<T: Tracer>(&mut self, tracer: &mut T) -> Step {
         if self.frontier.active().is_empty() {
-            if !self.positions.is_empty() {
+            if !self.is_empty() {
                 self.iterations += 1;
-                return self.sweep(tracer);
+                return self.sweep_gaps(tracer);
             }
-            let x = below(candidates::unit(&mut self.rng) * self.width, self.width);
-            let y = below(candidates::unit(&mut self.rng) * self.height, self.height);
+            let x = below(
+                candidates::unit(&mut self.rng) * self.domain.width,
+                self.domain.width,
+            );
+            let y = below(
+                candidates::unit(&mut self.rng) * self.domain.height,
+                self.domain.height,
+            );
             self.iterations += 1;
             tracer.begin(None);
             tracer.tried(x, y, Outcome::Accepted);
@@ -737,16 +762,16 @@ impl<F: RadiusField> VariableSampler<F> {
         self.iterations += 1;
         let pick = self.frontier.pick(&mut self.rng);
         if let Some(q) = self.frontier.early(pick) {
-            self.sink = self.touch(q);
+            self.nb.sink = self.touch(q);
         }
         let parent = self.frontier.point(pick.slot);
         tracer.begin(Some(parent));
         let (px, py) = (
-            self.positions[2 * parent as usize],
-            self.positions[2 * parent as usize + 1],
+            self.points.positions[2 * parent as usize],
+            self.points.positions[2 * parent as usize + 1],
         );
-        let rp = self.radii[parent as usize];
-        let group = self.groups[parent as usize];
+        let rp = self.nb.radii[parent as usize];
+        let group = self.points.groups[parent as usize];
         // A loop for each scheme, each testing its candidates with `candidate`: one loop over an
         // enum of both was 440 B smaller, but its call a candidate cost classic 5-9 % in wasm.
         if self.scheme == Scheme::Dense {
@@ -788,10 +813,10 @@ impl<F: RadiusField> VariableSampler<F> {
         (dx, dy): (f64, f64),
     ) -> Option<(f64, f64, f64)> {
         let (mut x, mut y) = (px + dx, py + dy);
-        if self.torus() {
-            (x, y) = (fold(x, self.width), fold(y, self.height));
+        if self.domain.torus() {
+            (x, y) = (fold(x, self.domain.width), fold(y, self.domain.height));
         }
-        if !self.in_bounds(x, y) {
+        if !self.domain.in_bounds(x, y) {
             tracer.tried(x, y, Outcome::OutOfBounds);
             return None;
         }
@@ -827,274 +852,5 @@ impl<F: RadiusField> VariableSampler<F> {
                 Some((x, y, r))
             }
         }
-    }
-
-    /// Step until `n` more points are accepted or the sampler is done; how many were.
-    pub fn step_points(&mut self, n: u32) -> u32 {
-        accept(n, || self.step())
-    }
-
-    /// Step until done; how many points were accepted.
-    pub fn fill(&mut self) -> u32 {
-        self.step_points(u32::MAX)
-    }
-
-    /// A seed at `(x, y)` in `group`, active, with the radius there; refused (nothing changes)
-    /// out of bounds or where the pair rule fails.
-    pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> Result<u32, SeedError> {
-        self.add_point(x, y, group, NO_PARENT)
-    }
-
-    /// [`add_seed`](VariableSampler::add_seed) with a parent (an earlier point, or
-    /// [`NO_PARENT`]), as [`Sampler::add_point`](crate::Sampler::add_point): how a set is
-    /// carried to another sampler with its tree. The pair rule holds; the edge is the caller's.
-    pub fn add_point(&mut self, x: f64, y: f64, group: u32, parent: u32) -> Result<u32, SeedError> {
-        if parent != NO_PARENT && parent as usize >= self.len() {
-            return Err(SeedError::NoSuchParent);
-        }
-        if !self.in_bounds(x, y) {
-            return Err(SeedError::OutOfBounds);
-        }
-        let r = self.r_at(x, y);
-        if let Some(s) = self.blocked(x, y, r) {
-            return Err(SeedError::TooClose(s));
-        }
-        self.frontier.forget_pick();
-        Ok(self.push(x, y, r, parent, group, (0.0, 0.0)).index)
-    }
-
-    /// Run up to `n` iterations (or until done); how many points were accepted.
-    pub fn step_iterations(&mut self, n: u32) -> u32 {
-        iterate(n, || self.step())
-    }
-
-    /// The point nearest to `(x, y)` (clamped to the domain), or `None` when there are none:
-    /// rings of cells outward from `(x, y)`'s cell until the ring is farther than the best
-    /// found. On a torus, the shortest way round: the images of `(x, y)` one period away
-    /// are looked up too, those nearer the domain than the best found.
-    #[must_use]
-    pub fn nearest(&self, x: f64, y: f64) -> Option<u32> {
-        if self.is_empty() {
-            return None;
-        }
-        let (x, y) = (x.clamp(0.0, self.width), y.clamp(0.0, self.height));
-        let mut best = self.nearest_from(x, y, (None, f64::INFINITY));
-        if self.torus() {
-            let (w, h) = (self.width, self.height);
-            for (dx, dy) in [(-w, 0.0), (w, 0.0), (0.0, -h), (0.0, h)]
-                .into_iter()
-                .chain([(-w, -h), (-w, h), (w, -h), (w, h)])
-            {
-                let (ix, iy) = (x + dx, y + dy);
-                // The image's distance to the domain: no point of it is nearer.
-                let gx = (-ix).max(ix - w).max(0.0);
-                let gy = (-iy).max(iy - h).max(0.0);
-                if gx * gx + gy * gy < best.1 {
-                    best = self.nearest_from(ix, iy, best);
-                }
-            }
-        }
-        best.0
-    }
-
-    /// [`nearest`](VariableSampler::nearest)'s ring search from `(x, y)` (in the domain or
-    /// outside it), improving on `best` (an index and its squared distance). Out of line: one
-    /// copy for the point and its images (the `.wasm` size).
-    #[inline(never)]
-    fn nearest_from(&self, x: f64, y: f64, best: (Option<u32>, f64)) -> (Option<u32>, f64) {
-        let (cx, cy) = self.cell_of(x, y);
-        let (mut best, mut best_d2) = best;
-        for ring in 0..self.cols.max(self.rows) {
-            // Every cell of this ring is at least (ring - 1) cells from (x, y).
-            let gap = (ring as f64 - 1.0).max(0.0) * self.cell;
-            if gap * gap > best_d2 {
-                break;
-            }
-            let (x0, x1) = (cx as isize - ring as isize, cx as isize + ring as isize);
-            let (y0, y1) = (cy as isize - ring as isize, cy as isize + ring as isize);
-            for j in y0..=y1 {
-                if j < 0 || j as usize >= self.rows {
-                    continue;
-                }
-                let step = if j == y0 || j == y1 {
-                    1
-                } else {
-                    (x1 - x0).max(1) as usize
-                };
-                for i in (x0..=x1).step_by(step) {
-                    if i < 0 || i as usize >= self.cols {
-                        continue;
-                    }
-                    let s = self.cells[j as usize * self.cols + i as usize];
-                    if s >= HINT {
-                        continue;
-                    }
-                    let (sx, sy) = (
-                        self.positions[2 * s as usize],
-                        self.positions[2 * s as usize + 1],
-                    );
-                    let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
-                    if d2 < best_d2 {
-                        (best, best_d2) = (Some(s), d2);
-                    }
-                }
-            }
-        }
-        (best, best_d2)
-    }
-
-    /// Forget every point; the radius field, options and generator state stay.
-    pub fn reset(&mut self) {
-        self.cells.fill(EMPTY);
-        self.reach.fill(0);
-        self.sweep = 0;
-        self.positions.clear();
-        self.radii.clear();
-        self.parents.clear();
-        self.groups.clear();
-        self.frontier.clear();
-        self.r_seen = self.r_min;
-        self.iterations = 0;
-    }
-
-    /// Flat `[x0, y0, x1, y1, …]`, as [`Sampler::positions`](crate::Sampler::positions).
-    #[must_use]
-    pub fn positions(&self) -> &[f64] {
-        &self.positions
-    }
-
-    /// Each point's radius `r(p)`, the one the pair rule uses.
-    #[must_use]
-    pub fn radii(&self) -> &[f64] {
-        &self.radii
-    }
-
-    /// Each point's parent ([`NO_PARENT`] for seeds).
-    #[must_use]
-    pub fn parents(&self) -> &[u32] {
-        &self.parents
-    }
-
-    /// Each point's group.
-    #[must_use]
-    pub fn groups(&self) -> &[u32] {
-        &self.groups
-    }
-
-    /// The active points' indices.
-    #[must_use]
-    pub fn active(&self) -> &[u32] {
-        self.frontier.active()
-    }
-
-    /// How many points.
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.parents.len()
-    }
-
-    /// Whether there are none.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.parents.is_empty()
-    }
-
-    /// Whether it is saturated: no point active, the gap sweep over, and at least one point.
-    #[must_use]
-    pub fn is_done(&self) -> bool {
-        self.frontier.active().is_empty()
-            && !self.parents.is_empty()
-            && self.sweep >= self.cells.len()
-    }
-
-    /// Steps taken.
-    #[must_use]
-    pub fn iterations(&self) -> u64 {
-        self.iterations
-    }
-
-    /// The domain's width.
-    #[must_use]
-    pub fn width(&self) -> f64 {
-        self.width
-    }
-
-    /// The domain's height.
-    #[must_use]
-    pub fn height(&self) -> f64 {
-        self.height
-    }
-
-    /// The smallest radius, `r_min` (the grid is built for it).
-    #[must_use]
-    pub fn radius(&self) -> f64 {
-        self.r_min
-    }
-
-    /// Candidates tried per step before a point retires.
-    #[must_use]
-    pub fn tries(&self) -> u32 {
-        self.tries
-    }
-
-    /// The candidate scheme (see the module docs).
-    #[must_use]
-    pub fn scheme(&self) -> candidates::Scheme {
-        self.scheme
-    }
-
-    /// Always `false` (not built for variable radius yet).
-    #[must_use]
-    pub fn non_crossing(&self) -> bool {
-        false
-    }
-
-    /// Whether the domain is a torus ([`Options::wrap`]).
-    #[must_use]
-    pub fn wrap(&self) -> bool {
-        self.wrap
-    }
-
-    /// Always `false`: [`Options::maximal`] is for one radius ([`Error::Maximal`] here).
-    #[must_use]
-    pub fn maximal(&self) -> bool {
-        false
-    }
-
-    /// The grid's columns and rows.
-    #[must_use]
-    pub fn grid_size(&self) -> (usize, usize) {
-        (self.cols, self.rows)
-    }
-
-    /// `(r_min, r_max)`.
-    #[must_use]
-    pub fn radius_range(&self) -> (f64, f64) {
-        (self.r_min, self.r_max)
-    }
-
-    /// The grid's cell side, `r_min/√2`.
-    #[must_use]
-    pub fn cell_size(&self) -> f64 {
-        self.cell
-    }
-
-    /// Bytes held: every array at its capacity, which never changes after `build`.
-    #[must_use]
-    pub fn memory_bytes(&self) -> usize {
-        self.cells.capacity() * 4
-            + self.reach.capacity()
-            + self.rings.bytes()
-            + self.positions.capacity() * 8
-            + self.radii.capacity() * 8
-            + (self.parents.capacity() + self.groups.capacity()) * 4
-            + self.frontier.bytes()
-    }
-}
-
-impl<F: RadiusField> Iterator for VariableSampler<F> {
-    type Item = Point;
-    fn next(&mut self) -> Option<Point> {
-        next_point(|| self.step())
     }
 }

@@ -91,24 +91,24 @@ fn every_cells_mark_holds_after_a_fill() {
             .build()
             .unwrap();
         s.fill();
-        let (n, cell, cols) = (s.len(), s.cell, s.cols);
-        let p = |i: usize| (s.positions[2 * i], s.positions[2 * i + 1], s.radii[i]);
+        let (n, cell, cols) = (s.len(), s.nb.cell, s.nb.cols);
+        let p = |i: usize| (s.positions()[2 * i], s.positions()[2 * i + 1], s.radii()[i]);
         for i in 0..n {
             let (x, y, _) = p(i);
-            let (cx, cy) = s.cell_of(x, y);
+            let (cx, cy) = s.nb.cell_of(x, y);
             assert_eq!(
-                s.cells[cy * cols + cx],
+                s.nb.cells[cy * cols + cx],
                 i as u32,
                 "point {i} is not in its cell"
             );
         }
         let (mut covered, mut hints, mut reached) = (0, 0, 0);
-        for (k, &c) in s.cells.iter().enumerate() {
+        for (k, &c) in s.nb.cells.iter().enumerate() {
             let (i, j) = ((k % cols) as f64, (k / cols) as f64);
             if c < HINT {
                 let (x, y, _) = p(c as usize);
                 assert!(
-                    (c as usize) < n && s.cell_of(x, y) == (k % cols, k / cols),
+                    (c as usize) < n && s.nb.cell_of(x, y) == (k % cols, k / cols),
                     "cell {k} names point {c}, which is elsewhere"
                 );
             } else if c == COVERED {
@@ -134,16 +134,16 @@ fn every_cells_mark_holds_after_a_fill() {
         }
         for q in 0..n {
             let (x, y, r) = p(q);
-            for (k, &reach) in s.reach.iter().enumerate() {
+            for (k, &reach) in s.nb.reach.iter().enumerate() {
                 let (i, j) = ((k % cols) as f64 * cell, (k / cols) as f64 * cell);
                 // The cell's spot nearest the point.
                 let (nx, ny) = (x.clamp(i, i + cell), y.clamp(j, j + cell));
                 if (nx - x).hypot(ny - y) < r {
                     reached += 1;
                     assert!(
-                        f64::from(reach) * s.reach_unit >= r,
+                        f64::from(reach) * s.nb.reach_unit >= r,
                         "cell {k} keeps a reach of {} under point {q}'s radius {r}",
-                        f64::from(reach) * s.reach_unit
+                        f64::from(reach) * s.nb.reach_unit
                     );
                 }
             }

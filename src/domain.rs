@@ -1,0 +1,76 @@
+//! The domain: `[0, width) × [0, height)`, or the torus on it (`wrap`). Bounds, folding a
+//! position back into it, and the most points it can hold.
+
+use crate::math;
+
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Domain {
+    pub(crate) width: f64,
+    pub(crate) height: f64,
+    /// The domain is a torus (see [`Options::wrap`](crate::Options::wrap)).
+    pub(crate) wrap: bool,
+}
+
+/// `v` if it is below `edge` (> 0), else the float just below `edge`. `u · edge` with `u < 1`
+/// rounds below `edge` for every normal `edge` (`u ≤ 1 − 2⁻³²`, far more than an ulp), but for a
+/// subnormal one it can round up to `edge` itself, outside `[0, edge)`.
+#[inline]
+pub(crate) fn below(v: f64, edge: f64) -> f64 {
+    if v < edge {
+        v
+    } else {
+        f64::from_bits(edge.to_bits() - 1)
+    }
+}
+
+/// `v`, from at most one period outside `[0, side)`, brought into it (a torus's coordinate).
+#[inline]
+pub(crate) fn fold(v: f64, side: f64) -> f64 {
+    if v < 0.0 {
+        // -tiny + side rounds to side itself: keep it inside.
+        below(v + side, side)
+    } else if v >= side {
+        v - side
+    } else {
+        v
+    }
+}
+
+impl Domain {
+    /// `wrap`, known false at compile time without the feature, so no torus code is built.
+    #[inline(always)]
+    pub(crate) fn torus(&self) -> bool {
+        cfg!(feature = "wrap") && self.wrap
+    }
+
+    #[inline]
+    pub(crate) fn in_bounds(&self, x: f64, y: f64) -> bool {
+        // Written so that NaN fails every comparison and lands out of bounds.
+        x >= 0.0 && x < self.width && y >= 0.0 && y < self.height
+    }
+
+    /// `(x, y)`, from at most one period outside the domain, brought into it. Out of line: on
+    /// a torus only steps near an edge need it.
+    #[inline(never)]
+    pub(crate) fn folded(&self, x: f64, y: f64) -> (f64, f64) {
+        (fold(x, self.width), fold(y, self.height))
+    }
+
+    /// The most points a set with minimum distance `r` can have in the domain, so that a
+    /// sampler can take all the room it will ever need when it is built, and never
+    /// reallocate: Oler's inequality (1961) for points at mutual distance ≥ r in a convex
+    /// region of area A and perimeter P, `N ≤ 2A / (√3 r²) + P / (2r) + 1`, or one per grid
+    /// cell if that is fewer. (On a torus the same bound holds: a set of the torus is one of
+    /// the rectangle, its pairs across the seams only further constrained.)
+    ///
+    /// ```text
+    ///   a saturated set ≈ 0.62 / r² (classic), 0.87 / r² (dense)  ≤  2 / (√3 r²) = 1.155 / r²
+    /// ```
+    pub(crate) fn max_points(&self, r: f64, cells: usize) -> usize {
+        let (a, b) = (self.width / r, self.height / r);
+        let oler = 2.0 / math::sqrt(3.0) * a * b + (a + b) + 1.0;
+        // A hair over, against the rounding of the four operations above; `as` saturates.
+        let n = (oler * (1.0 + 1e-9)) as usize + 1;
+        n.min(cells)
+    }
+}

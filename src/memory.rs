@@ -1,0 +1,34 @@
+//! The one up-front reservation: every allocation a sampler will make, asked for at once.
+//!
+//! If the sum fits, it is freed and the sampler's arrays are carved from the block it leaves
+//! (one thread, and a first-fit free list in wasm, src/heap.rs), so none of them can fail; if
+//! not, [`Error::OutOfMemory`] with the sum, and nothing was allocated. One fallible call
+//! instead of one per array kept the cleanup code of partial failures out of the `.wasm`. The
+//! sum is exact, each allocation rounded to 8 bytes as src/heap.rs rounds it, so a freed
+//! sampler's hole fits the next one of its size: an estimate with slack would not fit, and
+//! memory would grow instead.
+
+use alloc::vec::Vec;
+
+use crate::Error;
+
+/// `bytes` rounded up to the allocator's 8-byte unit (saturating).
+#[inline]
+fn r8(bytes: usize) -> usize {
+    bytes.saturating_add(7) & !7
+}
+
+/// The sum of `parts` (each one allocation), each rounded to 8 bytes, saturating.
+pub(crate) fn total<'a>(parts: impl IntoIterator<Item = &'a usize>) -> usize {
+    parts
+        .into_iter()
+        .fold(0usize, |a, &b| a.saturating_add(r8(b)))
+}
+
+/// Reserve and release [`total`]`(parts)` bytes at once: `Ok` if they fit.
+pub(crate) fn reserve<'a>(parts: impl IntoIterator<Item = &'a usize>) -> Result<(), Error> {
+    let need = total(parts);
+    Vec::<u8>::new()
+        .try_reserve_exact(need)
+        .map_err(|_| Error::OutOfMemory(need))
+}
