@@ -1,10 +1,11 @@
 // The `radii` option (a radius that varies over the domain), for "poisson-tree/variable" only:
-// the entry hands `create` to js/sampler.js, so "poisson-tree" and "poisson-tree/slim" carry
+// the entry hands `create` to js/load.js (which js/sampler.js asks), so "poisson-tree" and "poisson-tree/slim" carry
 // neither this parser nor the variable sampler's wasm. The radii are written straight into a
 // buffer in wasm memory (`pt_buffer`), checked there (`pt_check_raster`, the core's codes) and
 // taken by `pt_create_raster`, which owns the buffer from then on; on any error before that, the
 // buffer is given back (`pt_buffer_free`).
-import { count, fail, MESSAGES, number, oom, TOO_MANY_CELLS, view } from './sampler.js';
+import { count, fail, number } from './check.js';
+import { MESSAGES, oom, TOO_MANY_CELLS, view } from './sampler.js';
 
 /**
  * The `radii` option, written as f32 radii into `out(n)` (a view of wasm memory it returns):

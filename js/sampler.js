@@ -1,15 +1,8 @@
-// The public JS face of the wasm sampler: `init()` / `initSync()`, `Sampler`, `poissonDisc()`.
-//
-// Every argument is checked here, once, so a string, BigInt, null or object where a number
-// belongs throws an Error naming the argument (never a coercion, never a wasm trap); the core
-// checks what only it can (ranges, the cell cap) and its errors are thrown as Errors too.
-// The wasm side (`JsSampler`, src/wasm.rs) takes plain numbers and returns addresses, so the
-// .wasm carries no conversion machinery.
-//
-// Where the wasm comes from is the entry's business, not this file's: js/index.js hands over
-// bytes inlined in the module (zero configuration anywhere), js/slim.js a URL beside itself (the
-// .wasm a separate, streaming-compiled file). Either way `new Sampler()` works with no `init()`
-// wherever the bytes can be had synchronously (inlined, or read from disk in node).
+// The `Sampler` class and `poissonDisc()`: the one file that calls the wasm exports and reads
+// its state block. js/load.js loads the module (`init()` / `initSync()`); js/check.js checks
+// every argument first; the core checks what only it can (ranges, the cell cap) and its errors,
+// by code, are thrown here as Errors too. The wasm side (`JsSampler`, src/wasm.rs) takes plain
+// numbers and returns addresses, so the .wasm carries no conversion machinery.
 //
 // The one rule for arrays: the getters (positions, parents, groups, active, traceCandidates)
 // return copies the caller owns, so no kept, stale or written-to array can reach the sampler
@@ -22,100 +15,17 @@
 //
 // The wasm exports are called directly (js/wasm.js instantiates the module): `pt_x(ptr, ...)`
 // for `JsSampler::x` (src/wasm.rs), the sampler being its address, `#ptr`.
-import { instantiate, instantiateSync } from './wasm.js';
+import { memory, ready, source, wasm } from './load.js';
+import { bool, count, fail, group, number, options, U32_MAX } from './check.js';
 
-let memory = null;
-let wasm = null;
 /** A sampler the program forgot: freed by the garbage collector. */
 const forgotten = new FinalizationRegistry((ptr) => wasm.pt_free(ptr));
-/**
- * Set once by the entry: `{ bytes() }` (sync: bytes or null), `{ input() }` (for init()), and
- * in "poisson-tree/variable" `{ radii(wasm, radii, width, height, tries, seed) }` (js/radii.js).
- */
-let source = null;
-
-/** Called once by the entry module (js/index.js, js/slim.js): where the wasm comes from. */
-export function provide(s) {
-  // Where two entries share this file (the source tree: an explainer page with a figure from
-  // each), the one with `radii` wins until the wasm is loaded: its .wasm does everything the
-  // other's does. (The package's entries are separate bundles, each with its own copy.)
-  if (!source || (s.radii && !source.radii && !wasm)) source = s;
-}
-
-// The first instance stays. Two init() calls at once (two elements each loading), or an
-// initSync() while an init() compiles, would each instantiate the module; had the later one
-// replaced the first, samplers made in between would call into the wrong memory and trap.
-const loaded = (w) => {
-  if (!wasm) {
-    wasm = w;
-    memory = w.memory;
-  }
-  return wasm;
-};
-let pending = null;
-
-/**
- * Instantiate the wasm module (once; later calls resolve to the same exports). With no argument
- * the entry's own source is used; `input` is a URL, a `Response`, bytes or a `WebAssembly.Module`
- * (or `{ module_or_path }`), for a .wasm served from elsewhere (a CDN).
- */
-export default async function init(input) {
-  if (wasm) return wasm;
-  pending ??= instantiate(input === undefined ? source.input() : input?.module_or_path ?? input).then(loaded, (e) => { pending = null; throw e; });
-  return pending;
-}
-
-/** The same, synchronously: `initSync()` (when the entry can read the bytes) or `initSync({ module: bytes })`. */
-export function initSync(input) {
-  if (wasm) return wasm;
-  const module = input === undefined ? source.bytes() : input?.module ?? input;
-  if (!module) fail('initSync()', 'needs the bytes here: initSync({ module: bytes }), or await init()');
-  return loaded(instantiateSync(module));
-}
 
 /** What `step()` did. */
 export const StepKind = Object.freeze({ Done: 0, Accepted: 1, Retired: 2, Swept: 3, 0: 'Done', 1: 'Accepted', 2: 'Retired', 3: 'Swept' });
 
-const U32_MAX = 4294967295;
-export const fail = (name, rule) => { throw new Error(`${name} ${rule}`); };
-export const number = (v, name) => (typeof v === 'number' ? v : fail(name, 'must be a number'));
-/** A count: a whole number >= 0; Infinity and anything past 2^32-1 mean "no limit". */
-export const count = (v, name) => {
-  const n = number(v, name);
-  if (!(n >= 0) || (Number.isFinite(n) && !Number.isInteger(n))) fail(name, 'must be a whole number >= 0 (or Infinity)');
-  return n > U32_MAX ? U32_MAX : n;
-};
-const group = (v) => {
-  if (v === undefined) return 0;
-  if (typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= U32_MAX) return v;
-  return fail('group', 'must be a whole number from 0 to 4294967295');
-};
-const bool = (v, name) => (typeof v === 'boolean' ? v : fail(name, 'must be true or false'));
-const SEED_RULE = 'must be a whole number from 0 to 2^53, or a BigInt from 0 to 2^64-1';
-const seed = (v) => {
-  if (v === undefined || v === null) return undefined;
-  if (typeof v === 'bigint') return v >= 0n && v < 2n ** 64n ? v : fail('seed', SEED_RULE);
-  if (typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= 2 ** 53) return BigInt(v);
-  return fail('seed', SEED_RULE);
-};
 /** Slots of the state block: src/wasm.rs `STATE_SLOTS.len()` (tests/web.rs checks it). */
 const SLOTS = 27;
-const OPTIONS = ['width', 'height', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap', 'maximal'];
-/**
- * The options as data: a null-prototype copy of the object's own enumerable properties, so an
- * inherited `tries` (a polluted Object.prototype) is not the caller's word, a getter runs once,
- * and a misspelt name (`radious`) throws instead of falling back to a default.
- */
-const read = (options) => {
-  const o = Object.create(null);
-  try {
-    for (const k of Object.keys(options)) o[k] = options[k];
-  } catch {
-    fail('options', 'unreadable');
-  }
-  for (const k in o) if (!OPTIONS.includes(k)) fail('options', `has no option "${k}"; the options are ${OPTIONS.join(', ')}`);
-  return o;
-};
 export const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
 export const oom = (what) => fail('out of memory:', `${what} needs ${wasm.pt_last_asked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
@@ -150,41 +60,21 @@ export class Sampler {
   /** Why the sampler cannot be used: freed, or trapped. */
   #dead = 'was freed (free() was called): make a new Sampler';
 
-  constructor(options) {
-    if (!memory) {
-      const bytes = source.bytes();
-      if (!bytes) fail('poisson-tree/slim', 'is not loaded yet: await init() first');
-      initSync({ module: bytes });
-    }
-    if (options === null || typeof options !== 'object') fail('options', 'must be an object like { width, height, radius }');
-    const o = read(options);
-    const width = number(o.width, 'width');
-    const height = number(o.height, 'height');
-    const variable = o.radii !== undefined;
-    if (variable && o.radius !== undefined) fail('options', 'take radius or radii, not both: radii sets the radius everywhere');
-    const radius = variable ? 0 : number(o.radius, 'radius');
-    let tries = o.tries;
-    if (tries === undefined) tries = 30;
-    else if (!(typeof tries === 'number' && Number.isInteger(tries) && tries >= 1 && tries <= 10000)) fail('tries', 'must be an integer from 1 to 10000');
-    const s = seed(o.seed);
-    let scheme = o.scheme;
-    if (scheme === undefined) scheme = 'classic';
-    if (scheme !== 'classic' && scheme !== 'dense') fail('scheme', 'must be "classic" or "dense"');
-    let nonCrossing = o.nonCrossing;
-    nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
-    const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
-    const maximal = o.maximal === undefined ? false : bool(o.maximal, 'maximal');
+  constructor(o) {
+    ready();
+    const { width, height, radius, radii, tries, seed, dense, nonCrossing, wrap, maximal } = options(o);
+    const variable = radii !== undefined;
     if (variable) {
       if (nonCrossing) throw new Error(MESSAGES[UNSUPPORTED - 1]);
       if (maximal) throw new Error(MESSAGES[MAXIMAL - 1]);
       // Only "poisson-tree/variable" provides it (its own .wasm and js/radii.js).
       if (!source.radii || typeof wasm.pt_buffer !== 'function') throw new Error(MESSAGES[NOT_BUILT - 1]);
-      this.#ptr = source.radii(wasm, o.radii, width, height, tries, s ?? entropy(), wrap, scheme === 'dense' ? 1 : 0);
+      this.#ptr = source.radii(wasm, radii, width, height, tries, seed ?? entropy(), wrap, dense ? 1 : 0);
     } else {
       const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);
       if (code) throw new Error(MESSAGES[code - 1]);
       // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-      this.#ptr = wasm.pt_create(width, height, radius, tries, s ?? entropy(), scheme === 'dense' ? 1 : 0, nonCrossing, wrap, maximal) || oom('a sampler of this width, height and radius');
+      this.#ptr = wasm.pt_create(width, height, radius, tries, seed ?? entropy(), dense ? 1 : 0, nonCrossing, wrap, maximal) || oom('a sampler of this width, height and radius');
     }
     forgotten.register(this, this.#ptr, this);
   }

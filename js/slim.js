@@ -4,7 +4,7 @@
 // the file is read from disk on first use. Bundlers that understand `new URL(file,
 // import.meta.url)` (Vite build, webpack 5, Parcel) copy the .wasm; Vite's dev server and
 // esbuild do not, so there use "poisson-tree", which has the bytes inlined.
-import { provide } from './sampler.js';
+import { provide } from './load.js';
 
 // The literal is rewritten to './poisson_tree_bg.wasm' in the package (tools/package.mjs).
 const url = () => new URL('../pkg/poisson_tree_bg.wasm', import.meta.url);
@@ -16,5 +16,6 @@ provide({
   input: () => fs()?.readFileSync(url()) ?? url(),
 });
 
-export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
+export { default as init, initSync } from './load.js';
+export { poissonDisc, Sampler, StepKind } from './sampler.js';
 export { forEachEdge } from './arrays.js';

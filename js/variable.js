@@ -3,12 +3,13 @@
 // its own .wasm, because the variable sampler would take "poisson-tree" past its size budget
 // (docs/performance.md, Size): pages that never vary the radius do not download it.
 import BYTES, { ROT } from '../pkg/poisson_tree_variable_bytes.js';
-import { provide } from './sampler.js';
+import { provide } from './load.js';
 import { create } from './radii.js';
 
 let bytes = null;
 const decode = () => (bytes ??= Uint8Array.from(BYTES, (c) => c.charCodeAt(0) - ROT));
 provide({ bytes: decode, input: decode, radii: create });
 
-export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
+export { default as init, initSync } from './load.js';
+export { poissonDisc, Sampler, StepKind } from './sampler.js';
 export { forEachEdge } from './arrays.js';
