@@ -7,27 +7,40 @@ WASM_OPT := node_modules/binaryen/bin/wasm-opt
 PORT ?= 8080
 FUZZ_SECONDS ?= 1800
 
-.PHONY: help setup setup-browser pkg package demo test test-native test-wasm test-node test-browser test-package test-crate lint bench size picture mutants
+.PHONY: help setup setup-rust setup-node setup-browser pkg package demo test test-slow test-native test-wasm test-node test-browser test-package test-crate lint bench size picture mutants msrv fuzz fuzz-smoke
 
 help:
 	@echo "make demo   build the wasm package and serve the widgets on http://127.0.0.1:$(PORT)/"
-	@echo "make test   every test: fmt, clippy, native, wasm (node), node and browser tests"
+	@echo "make test   every test: fmt, clippy, native, wasm (node), node, browser, package and crate tests (phases timed)"
+	@echo "make test-slow   the long runs: the fuzz smoke, the MSRV build (CI runs it after make test)"
 	@echo "make pkg | package | bench | size | picture | mutants"
 
 setup:
 	@tools/setup.sh
 
+# The three parts of the set-up, which `make test` runs side by side (tools/setup.sh says each).
+setup-rust:
+	@tools/setup.sh rust
+setup-node:
+	@tools/setup.sh node
 setup-browser:
 	@tools/setup.sh browser
 
-# The wasm, its glue and its inlined copy in pkg/ (tools/build-pkg.sh says how).
-pkg: setup
+# The wasm, its glue and its inlined copy in pkg/ (tools/build-pkg.sh says how): built once, and
+# again only when a source it is built from changed (so every phase of a run shares one build).
+PKG_SOURCES := $(shell find src -name '*.rs') Cargo.toml Cargo.lock .cargo/config.toml tools/build-pkg.sh tools/inline-wasm.mjs
+pkg: setup pkg/.built
+pkg/.built: $(PKG_SOURCES)
 	@tools/build-pkg.sh
+	@touch $@
 
-# The npm package: dist/ staged, then npm pack -> poisson-tree-<version>.tgz.
-package: pkg
+# The npm package: dist/ staged, then npm pack -> poisson-tree-<version>.tgz; once a run, as pkg.
+PACKAGE_SOURCES := $(shell find js -type f) tools/package.mjs package.json LICENSE
+package: pkg dist/.packed
+dist/.packed: pkg/.built $(PACKAGE_SOURCES)
 	rm -f poisson-tree-*.tgz
 	node tools/package.mjs
+	@touch $@
 
 demo: pkg
 	node tools/serve.mjs --port $(PORT)
@@ -60,9 +73,20 @@ test-crate: setup
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 	cargo publish --dry-run --allow-dirty
 	@tools/no-std.sh
-	@tools/msrv.sh
 
-test: lint test-native test-wasm test-node test-browser test-package test-crate fuzz-smoke
+# Every test, in timed phases (tools/phases.sh): the set-up's three parts side by side, then the
+# builds, then the suites two at a time, a cargo one beside a node or browser one (the two cores:
+# a browser suite mostly waits on frames).
+test:
+	@tools/phases.sh "setup-rust setup-node setup-browser" "package" "lint test-node" "test-native test-browser" "test-wasm test-package" "test-crate"
+
+# The long runs, which CI also runs (after make test): the fuzz smoke and the declared MSRV.
+test-slow:
+	@tools/phases.sh "setup-rust setup-node" "fuzz-smoke" "msrv"
+
+# The declared rust-version (Cargo.toml): the lib builds on it (tools/msrv.sh fetches it once).
+msrv: setup-rust
+	@tools/msrv.sh
 
 bench: pkg setup-browser
 	node bench/node.mjs
