@@ -59,7 +59,7 @@ export function create(wasm, radii, width, height, tries, seed, wrap, scheme) {
     if (code) throw new Error(MESSAGES[code - 1]);
     const buf = at;
     at = 0; // taken, whatever comes of it
-    return wasm.pt_create_raster(width, height, tries, seed, cols, rows, buf, n, wrap, scheme) || oom('a sampler of this width, height and smallest radius');
+    return wasm.pt_create_raster(width, height, tries, seed, scheme, 0, wrap, 0, cols, rows, buf, n) || oom('a sampler of this width, height and smallest radius');
   } finally {
     if (at) wasm.pt_buffer_free(at, n);
   }

@@ -109,8 +109,6 @@ export class Sampler {
   stepIterations(n: number): number;
   /** Step until done; returns how many points were accepted. */
   fill(): number;
-  /** Does nothing (a sampler has room for every point it can hold from the start); kept for old callers. */
-  reserve(n: number): void;
   /** Forget every point; same options, the generator continues. */
   reset(): void;
   /**

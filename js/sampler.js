@@ -17,6 +17,7 @@
 // for `JsSampler::x` (src/wasm.rs), the sampler being its address, `#ptr`.
 import { memory, ready, source, wasm } from './load.js';
 import { bool, count, fail, group, number, options, U32_MAX } from './check.js';
+import { S, SLOTS } from '../pkg/state.js';
 
 /** A sampler the program forgot: freed by the garbage collector. */
 const forgotten = new FinalizationRegistry((ptr) => wasm.pt_free(ptr));
@@ -24,8 +25,6 @@ const forgotten = new FinalizationRegistry((ptr) => wasm.pt_free(ptr));
 /** What `step()` did. */
 export const StepKind = Object.freeze({ Done: 0, Accepted: 1, Retired: 2, Swept: 3, 0: 'Done', 1: 'Accepted', 2: 'Retired', 3: 'Swept' });
 
-/** Slots of the state block: src/wasm.rs `STATE_SLOTS.len()` (tests/web.rs checks it). */
-const SLOTS = 27;
 export const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
 export const oom = (what) => fail('out of memory:', `${what} needs ${wasm.pt_last_asked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
@@ -74,7 +73,7 @@ export class Sampler {
       const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);
       if (code) throw new Error(MESSAGES[code - 1]);
       // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-      this.#ptr = wasm.pt_create(width, height, radius, tries, seed ?? entropy(), dense ? 1 : 0, nonCrossing, wrap, maximal) || oom('a sampler of this width, height and radius');
+      this.#ptr = wasm.pt_create(width, height, tries, seed ?? entropy(), dense ? 1 : 0, nonCrossing, wrap, maximal, radius) || oom('a sampler of this width, height and radius');
     }
     forgotten.register(this, this.#ptr, this);
   }
@@ -88,8 +87,6 @@ export class Sampler {
   stepIterations(n) { return this.#call('step_iterations', count(n, 'n')) >>> 0; }
   /** Step until done; returns how many points were accepted. */
   fill() { return this.#call('fill') >>> 0; }
-  /** Does nothing: a sampler has room for every point it can hold from the start. Kept for old callers. */
-  reserve(n) { count(n, 'n'); this.#call('state'); }
   /** Forget every point; same options, the generator continues. */
   reset() { this.#call('reset'); }
 
@@ -142,49 +139,49 @@ export class Sampler {
   views() {
     const s = this.#state();
     return {
-      positions: view(Float64Array, s[4], 2 * s[0]),
+      positions: view(Float64Array, s[S.positionsAt], 2 * s[S.length]),
       // -1 (NO_PARENT, 0xFFFFFFFF) for seeds, through an Int32Array.
-      parents: view(Int32Array, s[5], s[0]),
-      groups: view(Uint32Array, s[6], s[0]),
-      active: view(Uint32Array, s[7], s[8]),
+      parents: view(Int32Array, s[S.parentsAt], s[S.length]),
+      groups: view(Uint32Array, s[S.groupsAt], s[S.length]),
+      active: view(Uint32Array, s[S.activeAt], s[S.activeLength]),
       // Each point's radius, with `radii`; null with one radius.
-      radii: s[24] ? view(Float64Array, s[24], s[0]) : null,
+      radii: s[S.radiiAt] ? view(Float64Array, s[S.radiiAt], s[S.length]) : null,
     };
   }
 
-  // The state block by slot (src/wasm.rs `STATE_SLOTS` names them; tests/web.rs checks each
+  // The state block by slot, named by the table generated from src/wasm/state.rs (pkg/state.js;
   // index here against its name there). The getters are documented in sampler.d.ts.
   get positions() { return this.views().positions.slice(); }
   get parents() { return this.views().parents.slice(); }
   get groups() { return this.views().groups.slice(); }
   get active() { return this.views().active.slice(); }
-  get traceCandidates() { const s = this.#state(); return view(Float64Array, s[9], s[10]).slice(); }
-  get length() { return this.#state()[0]; }
-  get lastIndex() { return this.#state()[1]; }
-  get isDone() { return this.#state()[2] === 1; }
-  get iterations() { return this.#state()[3]; }
-  get traceActive() { return this.#state()[11]; }
-  get tracing() { return this.#state()[12] === 1; }
-  get memoryBytes() { return this.#state()[13]; }
-  get width() { return this.#state()[14]; }
-  get height() { return this.#state()[15]; }
-  get radius() { return this.#state()[16]; }
-  get tries() { return this.#state()[17]; }
-  get scheme() { return this.#state()[18] === 1 ? 'dense' : 'classic'; }
-  get nonCrossing() { return this.#state()[19] === 1; }
+  get traceCandidates() { const s = this.#state(); return view(Float64Array, s[S.traceAt], s[S.traceLength]).slice(); }
+  get length() { return this.#state()[S.length]; }
+  get lastIndex() { return this.#state()[S.lastIndex]; }
+  get isDone() { return this.#state()[S.isDone] === 1; }
+  get iterations() { return this.#state()[S.iterations]; }
+  get traceActive() { return this.#state()[S.traceActive]; }
+  get tracing() { return this.#state()[S.tracing] === 1; }
+  get memoryBytes() { return this.#state()[S.memoryBytes]; }
+  get width() { return this.#state()[S.width]; }
+  get height() { return this.#state()[S.height]; }
+  get radius() { return this.#state()[S.radius]; }
+  get tries() { return this.#state()[S.tries]; }
+  get scheme() { return this.#state()[S.dense] === 1 ? 'dense' : 'classic'; }
+  get nonCrossing() { return this.#state()[S.nonCrossing] === 1; }
   /** Whether the domain is a torus (the `wrap` option): the set tiles every width and height. */
-  get wrap() { return this.#state()[23] === 1; }
+  get wrap() { return this.#state()[S.wrap] === 1; }
   /** Each point's radius (a copy), with the `radii` option; null with one `radius`. */
   get radii() { return this.views().radii?.slice() ?? null; }
   /** The largest radius: `radius`, or the raster's largest with `radii` (`radius` is its smallest). */
-  get maxRadius() { return this.#state()[25]; }
+  get maxRadius() { return this.#state()[S.maxRadius]; }
   /** Whether the set is made maximal (the `maximal` option): once Bridson is done, a pass fills every gap where a point still fits. */
-  get maximal() { return this.#state()[26] === 1; }
-  get cellSize() { return this.#state()[20]; }
-  get gridCols() { return this.#state()[21]; }
-  get gridRows() { return this.#state()[22]; }
+  get maximal() { return this.#state()[S.maximal] === 1; }
+  get cellSize() { return this.#state()[S.cellSize]; }
+  get gridCols() { return this.#state()[S.gridCols]; }
+  get gridRows() { return this.#state()[S.gridRows]; }
 
-  /** The state block (src/wasm.rs `state()`), refreshed: one wasm call per read. */
+  /** The state block (src/wasm/state.rs `State`), refreshed: one wasm call per read. */
   #state() { return view(Float64Array, this.#call('state') >>> 0, SLOTS); }
 
   /**

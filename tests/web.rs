@@ -6,6 +6,7 @@
 mod common;
 
 use poisson_tree::wasm::JsSampler as Raw;
+use poisson_tree::wasm::state::State;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 const CLASSIC: u32 = 0;
@@ -30,101 +31,17 @@ fn made_with(
     non_crossing: u32,
 ) -> Box<Raw> {
     assert_eq!(Raw::check(w, h, r, tries, false, false), 0);
-    let s = poisson_tree::wasm::pt_create(w, h, r, tries, seed, scheme, non_crossing, 0, 0);
+    let s = poisson_tree::wasm::pt_create(w, h, tries, seed, scheme, non_crossing, 0, 0, r);
     assert!(!s.is_null(), "a small sampler fits");
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     unsafe { Box::from_raw(s) }
 }
 
 /// The state block, copied (`state()` returns its address in this same memory).
-fn state(s: &mut Raw) -> Vec<f64> {
+fn state(s: &mut Raw) -> State {
     let at = s.state();
-    let n = poisson_tree::wasm::STATE_SLOTS.len();
-    // SAFETY: `state()` returns the address of a live [f64; STATE_SLOTS.len()] inside `s`.
-    unsafe { core::slice::from_raw_parts(at as *const f64, n) }.to_vec()
-}
-
-/// The slot of the state block called `name` (src/wasm.rs `STATE_SLOTS`).
-fn slot(name: &str) -> usize {
-    let slots = poisson_tree::wasm::STATE_SLOTS;
-    slots
-        .iter()
-        .position(|&s| s == name)
-        .unwrap_or_else(|| panic!("no slot {name}"))
-}
-
-#[wasm_bindgen_test]
-fn the_js_module_reads_each_slot_of_the_state_block_by_its_name() {
-    // js/sampler.js reads slots by index: `get width() { return this.#state()[14]; }`, and in
-    // views() and traceCandidates `name: view(Type, s[at], ... s[length])`. Each index must be
-    // the slot of that name in STATE_SLOTS (an array's `name` reads `nameAt`).
-    let js = include_str!("../js/sampler.js");
-    let slots = poisson_tree::wasm::STATE_SLOTS;
-    let index = |s: &str| s.parse::<usize>().expect("a slot index");
-    // The block's length, which the wrapper's view of it takes (was a bare 23: a slot added in
-    // Rust read as undefined in JS).
-    let count = js
-        .split("const SLOTS = ")
-        .nth(1)
-        .expect("const SLOTS in js/sampler.js");
-    assert_eq!(
-        index(&count[..count.find(';').unwrap()]),
-        slots.len(),
-        "const SLOTS"
-    );
-    let mut seen = std::collections::BTreeSet::new();
-    for part in js.split("get ").skip(1) {
-        let name = &part[..part.find('(').unwrap()];
-        if let Some(at) = part.find("this.#state()[") {
-            let rest = &part[at + "this.#state()[".len()..];
-            let i = index(&rest[..rest.find(']').unwrap()]);
-            // `scheme` reads the slot `dense`.
-            let want = if name == "scheme" { "dense" } else { name };
-            if part.find('}').unwrap() > at {
-                assert_eq!(slots[i], want, "get {name} reads slot {i}");
-                seen.insert(i);
-            }
-        }
-    }
-    // The line that reads an array: its two `s[i]` indices, address and length.
-    let pair = |line: &str| -> Vec<usize> {
-        line.split("s[")
-            .skip(1)
-            .map(|p| index(&p[..p.find(']').unwrap()]))
-            .collect()
-    };
-    let line = |starts: &str| {
-        js.lines()
-            .find(|l| l.trim_start().starts_with(starts))
-            .unwrap()
-    };
-    for (starts, at, len) in [
-        ("positions: view(", "positionsAt", "length"),
-        ("parents: view(", "parentsAt", "length"),
-        ("groups: view(", "groupsAt", "length"),
-        ("active: view(", "activeAt", "activeLength"),
-        ("get traceCandidates()", "traceAt", "traceLength"),
-        // `radii: s[at] ? view(Float64Array, s[at], s[length]) : null`.
-        ("radii: s[", "radiiAt", "length"),
-    ] {
-        let idx = pair(line(starts));
-        assert!(
-            idx[..idx.len() - 1].iter().all(|&i| slots[i] == at),
-            "{starts}"
-        );
-        assert_eq!(
-            (slots[idx[0]], slots[*idx.last().unwrap()]),
-            (at, len),
-            "{starts}"
-        );
-        seen.extend(idx);
-    }
-    // Every slot is read, each where its name says.
-    assert_eq!(seen.len(), slots.len(), "slots read: {seen:?}");
-    assert!(
-        js.contains("this.#call('state') >>> 0, SLOTS)"),
-        "the state view takes SLOTS slots"
-    );
+    // SAFETY: `state()` returns the address of the live `State` inside `s`.
+    unsafe { core::ptr::read(at as *const State) }
 }
 
 /// A copy of `n` values of `T` at `at` in wasm memory.
@@ -136,9 +53,9 @@ fn read<T: Copy>(at: f64, n: f64) -> Vec<T> {
 fn snapshot(s: &mut Raw) -> (Vec<f64>, Vec<u32>, Vec<u32>) {
     let st = state(s);
     (
-        read(st[slot("positionsAt")], 2.0 * st[slot("length")]),
-        read(st[slot("parentsAt")], st[slot("length")]),
-        read(st[slot("groupsAt")], st[slot("length")]),
+        read(st.positions_at, 2.0 * st.length),
+        read(st.parents_at, st.length),
+        read(st.groups_at, st.length),
     )
 }
 
@@ -147,32 +64,24 @@ fn constructs_steps_and_fills() {
     let mut s = raw(200.0, 150.0, 5.0, 1, CLASSIC);
     let st = state(&mut s);
     assert_eq!(
-        (
-            st[slot("width")],
-            st[slot("height")],
-            st[slot("radius")],
-            st[slot("tries")]
-        ),
+        (st.width, st.height, st.radius, st.tries),
         (200.0, 150.0, 5.0, 30.0)
     );
     assert_eq!(s.step(), 1);
     assert_eq!(
-        [
-            state(&mut s)[slot("length")],
-            state(&mut s)[slot("lastIndex")]
-        ],
+        [state(&mut s).length, state(&mut s).last_index],
         [1.0, 0.0],
         "one point, the last index 0"
     );
     let n = s.fill();
     let st = state(&mut s);
-    assert_eq!(st[slot("length")], f64::from(n + 1));
-    assert_eq!(st[slot("isDone")], 1.0, "done");
+    assert_eq!(st.length, f64::from(n + 1));
+    assert_eq!(st.is_done, 1.0, "done");
     assert_eq!(s.step(), 0);
-    assert_eq!(state(&mut s)[slot("lastIndex")], -1.0);
+    assert_eq!(state(&mut s).last_index, -1.0);
     assert_eq!(
-        st[slot("iterations")],
-        2.0 * st[slot("length")],
+        st.iterations,
+        2.0 * st.length,
         "2N iterations with the automatic seed"
     );
 }
@@ -189,7 +98,7 @@ fn arrays_hold_a_valid_forest() {
         let d = (pos[2 * i] - pos[2 * p]).hypot(pos[2 * i + 1] - pos[2 * p + 1]);
         assert!((5.0..10.0).contains(&d));
     }
-    assert_eq!(state(&mut s)[slot("activeLength")], 0.0, "nothing active");
+    assert_eq!(state(&mut s).active_length, 0.0, "nothing active");
 }
 
 #[wasm_bindgen_test]
@@ -221,11 +130,11 @@ fn trace_reports_candidates() {
     assert_eq!(s.step(), 1);
     let st = state(&mut s);
     assert_eq!(
-        (st[slot("traceActive")], st[slot("tracing")]),
+        (st.trace_active, st.tracing),
         (0.0, 1.0),
         "active point 0, tracing on"
     );
-    let t: Vec<f64> = read(st[slot("traceAt")], st[slot("traceLength")]);
+    let t: Vec<f64> = read(st.trace_at, st.trace_length);
     assert_eq!(t.len() % 4, 0);
     assert_eq!(t[t.len() - 2], 0.0, "last candidate accepted");
     let (pos, _, _) = snapshot(&mut s);
@@ -255,13 +164,13 @@ fn a_maximal_set_in_wasm_equals_the_native_one() {
         (CLASSIC, common::GOLDEN_MAXIMAL_HASH[0]),
         (DENSE, common::GOLDEN_MAXIMAL_HASH[1]),
     ] {
-        let s = poisson_tree::wasm::pt_create(w, h, r, 30, seed, scheme, 0, 0, 1);
+        let s = poisson_tree::wasm::pt_create(w, h, 30, seed, scheme, 0, 0, 1, r);
         assert!(!s.is_null());
         // SAFETY: a live sampler from pt_create, owned by nobody else.
         let mut s = unsafe { Box::from_raw(s) };
         s.fill();
         let st = state(&mut s);
-        assert_eq!(st[slot("maximal")], 1.0);
+        assert_eq!(st.maximal, 1.0);
         let (p, q, g) = snapshot(&mut s);
         assert_eq!(common::hash(&p, &q, &g), want);
     }
@@ -348,7 +257,7 @@ fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
 #[wasm_bindgen_test]
 fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
     assert_eq!(Raw::check(123.4, 77.7, 2.9, 30, true, false), 0);
-    let s = poisson_tree::wasm::pt_create(123.4, 77.7, 2.9, 30, 11, DENSE, 0, 1, 0);
+    let s = poisson_tree::wasm::pt_create(123.4, 77.7, 30, 11, DENSE, 0, 1, 0, 2.9);
     assert!(!s.is_null());
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     let mut s = unsafe { Box::from_raw(s) };
@@ -398,12 +307,14 @@ fn a_variable_radius_set_in_wasm_equals_the_native_one() {
                 h,
                 30,
                 seed,
+                scheme,
+                0,
+                wrap,
+                0,
                 cols as u32,
                 rows as u32,
                 buf,
                 n,
-                wrap,
-                scheme,
             )
         };
         assert!(!s.is_null());
@@ -412,9 +323,9 @@ fn a_variable_radius_set_in_wasm_equals_the_native_one() {
         s.fill();
         let (p, q, g) = snapshot(&mut s);
         let st = state(&mut s);
-        let radii: Vec<f64> = read(st[slot("radiiAt")], st[slot("length")]);
-        assert_eq!(st[slot("wrap")], f64::from(wrap));
-        assert_eq!(st[slot("dense")], f64::from(scheme));
+        let radii: Vec<f64> = read(st.radii_at, st.length);
+        assert_eq!(st.wrap, f64::from(wrap));
+        assert_eq!(st.dense, f64::from(scheme));
         assert_eq!(
             common::hash(&p, &q, &g) ^ common::hash(&radii, &[], &[]).rotate_left(7),
             want

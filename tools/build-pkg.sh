@@ -35,3 +35,4 @@ node tools/inline-wasm.mjs target/pkg-wrap.wasm pkg/poisson_tree_bytes.js
 build std,small-alloc,wrap,variable,maximal,bands target/pkg-variable.wasm
 node tools/inline-wasm.mjs target/pkg-variable.wasm pkg/poisson_tree_variable_bytes.js
 build std,small-alloc pkg/poisson_tree_bg.wasm
+node tools/state-table.mjs

@@ -92,7 +92,7 @@ test('a second free() is a no-op and any use after free() says it was freed (was
   const freed = { name: 'Error', message: 'Sampler was freed (free() was called): make a new Sampler' };
   const calls = {
     step: () => s.step(), stepPoints: () => s.stepPoints(1), stepIterations: () => s.stepIterations(1), fill: () => s.fill(),
-    reserve: () => s.reserve(1), reset: () => s.reset(), addSeed: () => s.addSeed(1, 1), nearest: () => s.nearest(1, 1),
+    reset: () => s.reset(), addSeed: () => s.addSeed(1, 1), nearest: () => s.nearest(1, 1),
     nearestMap: () => s.nearestMap(1, 1, new Uint32Array(1)), setTracing: () => s.setTracing(true),
   };
   for (const [name, call] of Object.entries(calls)) assert.throws(call, freed, name);

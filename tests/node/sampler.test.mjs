@@ -138,13 +138,11 @@ test('bad method arguments throw, change nothing, and the sampler keeps working'
   for (const v of [-1, 1.5, 2 ** 32, NaN, '1', null, 1n]) throwsNaming(() => s.addSeed(10, 10, v), 'group');
   for (const v of [1, 'true', null]) throwsNaming(() => s.setTracing(v), 'on');
   for (const v of [NaN, -1, 1.5, '3', undefined, null, {}, 3n]) {
-    throwsNaming(() => s.reserve(v), 'n');
     throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'cols');
     throwsNaming(() => s.nearestMap(4, v, new Uint32Array(16)), 'rows');
   }
   for (const v of [0, 1e300, Infinity]) throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'out');
   for (const out of [undefined, null, [], new Float64Array(16), {}]) assert.throws(() => s.nearestMap(4, 4, out), Error);
-  s.reserve(Infinity); // documented: capped at the grid's cell count
   assert.equal(s.length, 0);
   // Documented as accepted: NaN/Infinity/huge positions are "out of bounds"; Infinity/1e300 counts mean "no limit".
   for (const [x, y] of [[NaN, 1], [Infinity, 1], [-0, -1], [1e300, 5]]) assert.equal(s.addSeed(x, y).reason, 'outOfBounds');

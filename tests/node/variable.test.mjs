@@ -206,3 +206,18 @@ test('maximal: refused with wrap, with radii, and when not a boolean, each with 
   assert.throws(() => new Sampler({ width: 100, height: 100, radii: { data: [2, 3], cols: 2, rows: 1 }, maximal: true }), /maximal works with one radius/);
   assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: 1 }), /maximal must be/);
 });
+
+test('nearest of a NaN or infinite coordinate is -1 for one radius and for radii alike (was: an arbitrary index, or 0, for one radius)', () => {
+  const fixed = new Sampler({ width: 200, height: 100, radius: 4, seed: 3 });
+  const varied = new Sampler({ width: 200, height: 100, seed: 3, radii: { data: new Float32Array([4, 8]), cols: 2, rows: 1 } });
+  for (const s of [fixed, varied]) {
+    s.fill();
+    assert.ok(s.length > 100);
+    for (const [x, y] of [[NaN, 5], [5, NaN], [Infinity, 5], [5, -Infinity]]) assert.equal(s.nearest(x, y), -1, `nearest(${x}, ${y})`);
+    // Off the domain: the plain distance from where the probe is.
+    const p = s.positions;
+    const brute = (x, y) => { let best = 0, d = Infinity; for (let i = 0; i < s.length; i++) { const e = Math.hypot(p[2 * i] - x, p[2 * i + 1] - y); if (e < d) [best, d] = [i, e]; } return best; };
+    for (const [x, y] of [[-50, 50], [250, -20], [100, 1e6]]) assert.equal(s.nearest(x, y), brute(x, y), `nearest(${x}, ${y})`);
+    s.free();
+  }
+});

@@ -28,7 +28,10 @@
 static ALLOCATOR: crate::heap::FreeList<crate::heap::Wasm> =
     crate::heap::FreeList::new(crate::heap::Wasm);
 
+pub mod state;
+
 use crate::{Error, NO_PARENT, Options, Outcome, Scheme, SeedError, Step, Trace, Tracer};
+use state::{State, at, flag};
 
 /// The core sampler behind a `JsSampler`: one radius, or a radius raster (`radii` in JS).
 enum Inner {
@@ -59,45 +62,9 @@ pub struct JsSampler {
     /// One span of `nearestMap` (at most [`SPAN`] pixels), which the wrapper copies out span by
     /// span: so the buffer stays at 16 KB whatever the raster, and is never held large.
     row: Vec<u32>,
-    /// What `state()` fills.
-    state: [f64; STATE],
+    /// What `state()` fills (src/wasm/state.rs).
+    state: State,
 }
-
-/// Length of the state block.
-const STATE: usize = STATE_SLOTS.len();
-
-/// The state block's slots, in the order `state()` writes them: the one table of them.
-/// `js/sampler.js` has the same list (`STATE`), which it reads the slots by, and
-/// `tests/web.rs` checks that the two are equal. `…At` are addresses in wasm memory.
-pub const STATE_SLOTS: [&str; 27] = [
-    "length",
-    "lastIndex",
-    "isDone",
-    "iterations",
-    "positionsAt",
-    "parentsAt",
-    "groupsAt",
-    "activeAt",
-    "activeLength",
-    "traceAt",
-    "traceLength",
-    "traceActive",
-    "tracing",
-    "memoryBytes",
-    "width",
-    "height",
-    "radius",
-    "tries",
-    "dense",
-    "nonCrossing",
-    "cellSize",
-    "gridCols",
-    "gridRows",
-    "wrap",
-    "radiiAt",
-    "maxRadius",
-    "maximal",
-];
 
 /// The most pixels one `nearestSpan` call computes.
 pub const SPAN: u32 = 4096;
@@ -140,13 +107,6 @@ impl JsSampler {
             .check()
         {
             Ok(()) => 0,
-            Err(Error::Width(_)) => 1,
-            Err(Error::Height(_)) => 2,
-            Err(Error::Radius(_)) => 3,
-            Err(Error::Tries(_)) => 4,
-            // MaxCells cannot come from JS (it has no max_cells option).
-            Err(Error::TooManyCells(_) | Error::MaxCells(_)) => 5,
-            Err(Error::Wrap) => 6,
             Err(e) => code(e),
         }
     }
@@ -254,56 +214,52 @@ impl JsSampler {
         self.row.as_ptr() as usize
     }
 
-    /// Refresh and return the address of the state block: one f64 per slot of
-    /// [`STATE_SLOTS`], in that order. One export instead of two dozen getters keeps the
-    /// `.wasm` and the glue small; the wrapper's getters read it.
+    /// Refresh and return the address of the state block ([`State`]). One export instead of
+    /// two dozen getters keeps the `.wasm` and the glue small; the wrapper's getters read it.
     pub fn state(&mut self) -> usize {
         let t = self.trace.as_ref();
         let (radii_at, max_radius) = match &self.inner {
             Inner::Fixed(s) => (0.0, s.radius()),
             #[cfg(feature = "variable")]
-            Inner::Variable(s) => (s.radii().as_ptr() as usize as f64, s.radius_range().1),
+            Inner::Variable(s) => (at(s.radii().as_ptr()), s.radius_range().1),
         };
-        let (trace_at, trace_len) = (
-            self.trace_flat.as_ptr() as usize as f64,
-            self.trace_flat.len() as f64,
-        );
-        let trace_active = t.and_then(|t| t.active).map_or(-1.0, f64::from);
-        let tracing = f64::from(u8::from(t.is_some()));
         let last = f64::from(self.last);
+        let (trace_at, trace_length) = (at(self.trace_flat.as_ptr()), self.trace_flat.len() as f64);
+        let trace_active = t.and_then(|t| t.active).map_or(-1.0, f64::from);
+        let tracing = flag(t.is_some());
         self.state = each!(&self.inner, s => {
             let (cols, rows) = s.grid_size();
-            [
-                s.len() as f64,
-                last,
-                f64::from(u8::from(s.is_done())),
-                s.iterations() as f64,
-                s.positions().as_ptr() as usize as f64,
-                s.parents().as_ptr() as usize as f64,
-                s.groups().as_ptr() as usize as f64,
-                s.active().as_ptr() as usize as f64,
-                s.active().len() as f64,
+            State {
+                length: s.len() as f64,
+                last_index: last,
+                is_done: flag(s.is_done()),
+                iterations: s.iterations() as f64,
+                positions_at: at(s.positions().as_ptr()),
+                parents_at: at(s.parents().as_ptr()),
+                groups_at: at(s.groups().as_ptr()),
+                active_at: at(s.active().as_ptr()),
+                active_length: s.active().len() as f64,
                 trace_at,
-                trace_len,
+                trace_length,
                 trace_active,
                 tracing,
-                s.memory_bytes() as f64,
-                s.width(),
-                s.height(),
-                s.radius(),
-                f64::from(s.tries()),
-                f64::from(u8::from(s.scheme() == Scheme::Dense)),
-                f64::from(u8::from(s.non_crossing())),
-                s.cell_size(),
-                cols as f64,
-                rows as f64,
-                f64::from(u8::from(s.wrap())),
+                memory_bytes: s.memory_bytes() as f64,
+                width: s.width(),
+                height: s.height(),
+                radius: s.radius(),
+                tries: f64::from(s.tries()),
+                dense: flag(s.scheme() == Scheme::Dense),
+                non_crossing: flag(s.non_crossing()),
+                cell_size: s.cell_size(),
+                grid_cols: cols as f64,
+                grid_rows: rows as f64,
+                wrap: flag(s.wrap()),
                 radii_at,
                 max_radius,
-                f64::from(u8::from(s.maximal())),
-            ]
+                maximal: flag(s.maximal()),
+            }
         });
-        self.state.as_ptr() as usize
+        core::ptr::from_ref(&self.state) as usize
     }
 
     /// Turn the trace of `step()` on or off; `false`: out of memory (tracing stays off). Room
@@ -414,35 +370,34 @@ pub extern "C" fn pt_check(
 }
 
 /// A sampler for options that passed `pt_check`: its address, or null when it does not fit in
-/// memory (`pt_last_asked` says how much it asked for). `scheme`: 0 classic, 1 dense;
-/// `non_crossing`, `wrap` and `maximal`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none
-/// is given, so the `.wasm` needs no entropy import.
+/// memory (`pt_last_asked` says how much it asked for). The options in the create calls' one
+/// order (`options`), then the radius. `scheme`: 0 classic, 1 dense; `non_crossing`, `wrap` and
+/// `maximal`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none is
+/// given, so the `.wasm` needs no entropy import.
+#[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
 pub extern "C" fn pt_create(
     width: f64,
     height: f64,
-    radius: f64,
     tries: u32,
     seed: u64,
     scheme: u32,
     non_crossing: u32,
     wrap: u32,
     maximal: u32,
+    radius: f64,
 ) -> *mut JsSampler {
-    boxed(|| {
-        Options::new(width, height, radius)
-            .tries(tries)
-            .scheme(if scheme == 1 {
-                Scheme::Dense
-            } else {
-                Scheme::Classic
-            })
-            .non_crossing(non_crossing != 0)
-            .wrap(wrap != 0)
-            .maximal(maximal != 0)
-            .build_seeded(seed)
-            .map(Inner::Fixed)
-    })
+    let o = options(
+        width,
+        height,
+        radius,
+        tries,
+        scheme,
+        non_crossing,
+        wrap,
+        maximal,
+    );
+    boxed(|| o.build_seeded(seed).map(Inner::Fixed))
 }
 
 #[cfg(feature = "variable")]
@@ -495,41 +450,74 @@ pub unsafe extern "C" fn pt_buffer_free(data: *mut f32, n: u32) {
 #[cfg(feature = "variable")]
 /// A sampler whose radius is the `cols × rows` raster at `data` (`pt_buffer(n)`, checked by
 /// `pt_check_raster`), stretched over the domain; it takes the buffer, whatever the outcome.
-/// `scheme`: 0 classic, 1 dense. Its address, or null when it does not fit in memory.
+/// The options in `pt_create`'s order, then the raster. Its address, or null when it does not
+/// fit in memory.
 ///
 /// # Safety
 /// As `pt_buffer_free`.
+#[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn pt_create_raster(
     width: f64,
     height: f64,
     tries: u32,
     seed: u64,
+    scheme: u32,
+    non_crossing: u32,
+    wrap: u32,
+    maximal: u32,
     cols: u32,
     rows: u32,
     data: *mut f32,
     n: u32,
-    wrap: u32,
-    scheme: u32,
 ) -> *mut JsSampler {
     // SAFETY: the caller's contract: that Vec's parts, now ours.
     let data = unsafe { Vec::from_raw_parts(data, n as usize, n as usize) };
-    {
-        boxed(|| {
-            let raster = crate::Raster::new(width, height, cols as usize, rows as usize, data)?;
-            let sampler = Options::new(width, height, raster.min())
-                .tries(tries)
-                .wrap(wrap != 0)
-                .scheme(if scheme == 1 {
-                    Scheme::Dense
-                } else {
-                    Scheme::Classic
-                })
-                .raster(raster)
-                .build_seeded(seed)?;
-            Ok(Inner::Variable(sampler))
-        })
+    boxed(|| {
+        let raster = crate::Raster::new(width, height, cols as usize, rows as usize, data)?;
+        let o = options(
+            width,
+            height,
+            raster.min(),
+            tries,
+            scheme,
+            non_crossing,
+            wrap,
+            maximal,
+        );
+        Ok(Inner::Variable(o.raster(raster).build_seeded(seed)?))
+    })
+}
+
+/// The `scheme` argument of the create calls: 1 dense, else classic.
+fn scheme(code: u32) -> Scheme {
+    if code == 1 {
+        Scheme::Dense
+    } else {
+        Scheme::Classic
     }
+}
+
+/// The options every create call takes first, in one order (`width, height, tries, seed,
+/// scheme, non_crossing, wrap, maximal`), the radius or the raster after them; the seed is
+/// given to `build_seeded`.
+#[allow(clippy::too_many_arguments)]
+fn options(
+    width: f64,
+    height: f64,
+    radius: f64,
+    tries: u32,
+    scheme_code: u32,
+    non_crossing: u32,
+    wrap: u32,
+    maximal: u32,
+) -> Options {
+    Options::new(width, height, radius)
+        .tries(tries)
+        .scheme(scheme(scheme_code))
+        .non_crossing(non_crossing != 0)
+        .wrap(wrap != 0)
+        .maximal(maximal != 0)
 }
 
 /// A new `JsSampler` around what `make` builds, boxed: its address, or null when that fails
@@ -550,7 +538,7 @@ fn boxed(make: impl FnOnce() -> Result<Inner, Error>) -> *mut JsSampler {
         trace: None,
         trace_flat: Vec::new(),
         row: Vec::new(),
-        state: [0.0; STATE],
+        state: State::default(),
     });
     Box::into_raw(slot.into_boxed_slice()).cast()
 }
