@@ -4,6 +4,16 @@
 //! keeps each point's parent, so the accepted points form a spanning forest: draw each point
 //! with a line from its parent and the sampler grows a visible tree.
 //!
+//! The whole set in one line ([`Options`] holds every setting, checked once at `build`):
+//!
+//! ```
+//! let points: Vec<[f64; 2]> = poisson_tree::Options::new(640.0, 360.0, 8.0).seed(7).points()?;
+//! # assert!(points.len() > 1000);
+//! # Ok::<(), poisson_tree::Error>(())
+//! ```
+//!
+//! Or one step at a time, with seeds, groups and the tree:
+//!
 //! ```
 //! use poisson_tree::{Options, Step};
 //!
@@ -24,6 +34,16 @@
 //! The step is the primitive; [`Sampler::step_points`], [`Sampler::step_iterations`],
 //! [`Sampler::fill`] and the [`Iterator`] impl wrap it. State is exposed as flat arrays
 //! ([`Sampler::positions`], [`Sampler::parents`], [`Sampler::groups`], [`Sampler::active`]).
+//!
+//! **Cargo features.** `std` (default; without it the crate is `no_std` + `alloc`), `getrandom`
+//! (default: entropy for a sampler built without [`Options::seed`]; without it such a sampler
+//! uses [`FIXED_SEED`], so it gives the same points every run), `wrap` (default:
+//! [`Options::wrap`]; without it [`Error::WrapNotBuilt`]), `maximal` (default:
+//! [`Options::maximal`]; without it [`Error::Maximal`]), `bands` (default: large grids in
+//! vertical bands, faster on big canvases, the same points), `variable` (default: the wasm
+//! binding's `radii`; [`Options::variable`] is always there), `serde` (`Serialize` and
+//! `Deserialize` for [`Options`], [`Point`], [`Scheme`]), `small-alloc` (the wasm build's own
+//! allocator; off for a library's users).
 //!
 //! A radius that varies over the domain is the same [`Sampler`] with another neighbourhood:
 //! [`Options::variable`] (any `Fn(x, y) -> f64`) or [`Options::raster`] give a

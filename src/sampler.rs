@@ -267,6 +267,34 @@ impl<N: Neighbourhood> Sampler<N> {
         &self.points.positions
     }
 
+    /// Positions as `[x, y]` pairs: the same memory as [`positions`](Sampler::positions).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.add_seed(3.0, 4.0, 0).unwrap();
+    /// s.add_seed(30.0, 40.0, 0).unwrap();
+    /// assert_eq!(s.positions_xy(), &[[3.0, 4.0], [30.0, 40.0]]);
+    /// ```
+    #[must_use]
+    pub fn positions_xy(&self) -> &[[f64; 2]] {
+        let flat = &self.points.positions;
+        // SAFETY: `[f64; 2]` has `f64`'s alignment and twice its size, and `flat` holds two
+        // values a point, so its first `len / 2` pairs are exactly its elements.
+        unsafe { core::slice::from_raw_parts(flat.as_ptr().cast::<[f64; 2]>(), flat.len() / 2) }
+    }
+
+    /// The points placed so far, in order, without stepping (the [`Iterator`] impl steps).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.fill();
+    /// assert_eq!(s.points().count(), s.len());
+    /// assert!(s.points().all(|p| p.parent.is_none_or(|q| q < p.index)));
+    /// ```
+    pub fn points(&self) -> impl ExactSizeIterator<Item = Point> + '_ {
+        (0..self.len()).map(|i| self.points.get(i).expect("i < len"))
+    }
+
     /// Parent index of each point; [`NO_PARENT`] for seeds. A parent's index is always
     /// smaller than its child's, so the edges form a forest.
     ///

@@ -28,6 +28,11 @@ build() {
     --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
     --strip-debug --strip-producers --strip-target-features target/pkg.wasm -o "$2"
 }
+# `tools/build-pkg.sh one FEATURES OUT`: just that build (tools/feature-sizes.sh).
+if [ "${1:-}" = one ]; then
+  build "$2" "$3"
+  exit 0
+fi
 rm -rf pkg
 mkdir pkg
 build std,small-alloc,wrap,bands target/pkg-wrap.wasm

@@ -28,7 +28,7 @@ fi
 
 # The wasm tests' runner must equal the wasm-bindgen crate in Cargo.lock (its schema version is
 # checked). Only the runner, and without TLS (the default feature, which builds aws-lc-rs from C
-# to download browser drivers the node runner never needs): a third of the time to install.
+# to download browser drivers the node runner never needs): 150 crates, none of them C.
 want=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
 have=$(wasm-bindgen-test-runner --version 2>/dev/null | awk '{ print $2 }' || true)
 if [ "$have" != "$want" ]; then
