@@ -378,7 +378,8 @@ fn memory_is_taken_at_build_and_counted() {
         .filter(|&key| key < top)
         .count();
     let list = 8 * listed + 5 * (top as usize + 1);
-    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list + 4096;
+    // The raster's two values count too (4 bytes each).
+    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list + 4096 + 8;
     assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
     s.fill();
     assert_eq!(s.memory_bytes(), built, "no allocation while filling");
@@ -634,4 +635,16 @@ fn a_large_grid_with_the_look_ahead_keeps_the_pair_rule() {
         (7.0..11.0).contains(&(left / right)),
         "left {left}, right {right}"
     );
+}
+
+/// `memory_bytes` counts the radius raster the sampler holds (was: a 16384² raster held 1 GiB
+/// and `memory_bytes` said 2.08 MB).
+#[test]
+fn memory_bytes_counts_the_radius_raster() {
+    let (cols, rows) = (4096, 4096);
+    let raster = Raster::new(100.0, 100.0, cols, rows, vec![2.0; cols * rows]).unwrap();
+    let small = Raster::new(100.0, 100.0, 1, 1, vec![2.0]).unwrap();
+    let o = Options::new(100.0, 100.0, 2.0).seed(1);
+    let (big, one) = (o.raster(raster).build().unwrap(), o.raster(small).build().unwrap());
+    assert_eq!(big.memory_bytes() - one.memory_bytes(), 4 * (cols * rows - 1), "64 MiB of radii");
 }

@@ -105,6 +105,12 @@ const SWEEP: usize = 4096;
 pub trait RadiusField {
     /// The radius at `(x, y)`, a point of the domain.
     fn radius(&self, x: f64, y: f64) -> f64;
+
+    /// Heap bytes the field holds, which [`Sampler::memory_bytes`] counts (0 for a closure; a
+    /// [`Raster`]'s values).
+    fn bytes(&self) -> usize {
+        0
+    }
 }
 
 impl<F: Fn(f64, f64) -> f64> RadiusField for F {
@@ -197,6 +203,10 @@ impl Raster {
 }
 
 impl RadiusField for Raster {
+    fn bytes(&self) -> usize {
+        self.data.capacity() * size_of::<f32>()
+    }
+
     #[inline]
     fn radius(&self, x: f64, y: f64) -> f64 {
         // `as` saturates: a NaN or negative coordinate gives 0, one past the end the last pixel.
@@ -348,7 +358,8 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
     }
 
     fn bytes(&self) -> usize {
-        self.cells.capacity() * size_of::<u32>()
+        self.field.bytes()
+            + self.cells.capacity() * size_of::<u32>()
             + self.reach.capacity()
             + self.rings.bytes()
             + self.radii.capacity() * size_of::<f64>()

@@ -429,7 +429,8 @@ pub unsafe extern "C" fn pt_check_raster(
 pub extern "C" fn pt_buffer(n: u32) -> *mut f32 {
     let mut v: Vec<f32> = Vec::new();
     if v.try_reserve_exact(n as usize).is_err() {
-        asked(Error::OutOfMemory(4 * n as usize));
+        // Saturating: 2^30 floats and more are past what wasm32 can address at all (4 GiB).
+        asked(Error::OutOfMemory((n as usize).saturating_mul(4)));
         return core::ptr::null_mut();
     }
     v.resize(n as usize, 0.0);
