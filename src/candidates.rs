@@ -1,8 +1,8 @@
 //! Where the candidates around an active point come from, and the random numbers behind them.
 //!
 //! Classic Bridson draws each candidate uniformly by *area* in the annulus `r ≤ d < 2r`. One
-//! 64-bit draw gives both coordinates, with no rejection loop (whose 41 % misses were branch
-//! mispredictions) and no libm (`sin`/`cos` may differ by an ulp between native and wasm):
+//! 64-bit draw gives both coordinates, with no rejection loop (whose misses, about 4 in 10,
+//! were branch mispredictions) and no libm (`sin`/`cos` may differ by an ulp between native and wasm):
 //!
 //! ```text
 //!          .-~~~~~~~-.
@@ -129,7 +129,7 @@ impl Compass {
         let [c0, s0] = self.table[(a >> 24) as usize];
         let t = f64::from(a & 0x00ff_ffff) * (core::f64::consts::TAU / 4_294_967_296.0);
         let t2 = t * t;
-        // Horner with reciprocal constants: a division costs ~15 cycles, a product ~4.
+        // Horner with reciprocal constants: a division costs several products.
         let c1 = 1.0 + t2 * (-1.0 / 2.0 + t2 * (1.0 / 24.0));
         let s1 = t * (1.0 + t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0)));
         (c0 * c1 - s0 * s1, s0 * c1 + c0 * s1)
@@ -163,7 +163,7 @@ pub(crate) struct Rotation {
 
 impl Rotation {
     /// Without `f64::sin_cos`: the platform's libm may differ by an ulp between native and
-    /// wasm (breaking seed-for-seed determinism) and links 7 KB into the `.wasm`. Instead, a
+    /// wasm (breaking seed-for-seed determinism) and links kilobytes into the `.wasm`. Instead, a
     /// Taylor series for `θ/256` (error below 1e-19) and 8 angle doublings (error ~1e-14).
     /// Out of line where two samplers use it (the `variable` build): one copy in the `.wasm`.
     #[cfg_attr(feature = "variable", inline(never))]

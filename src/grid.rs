@@ -45,8 +45,8 @@ pub const EMPTY: u32 = u32::MAX;
 /// The most grid cells (`ceil(w/cell) × ceil(h/cell)`, before padding) a sampler may allocate
 /// unless [`Options::max_cells`](crate::Options::max_cells) says otherwise (the wasm build
 /// keeps it). A cell is 12 bytes (its point's index and `f32` offsets), so the grid is at most
-/// 96 MiB (plus padding); points cost 28 bytes each, at most one per cell (in practice 0.31 per
-/// cell classic, 0.44 dense). A 3840×2160 canvas at `r = 2` needs 4.2 M cells.
+/// 96 MiB (plus padding); points cost 28 bytes each, at most one per cell (a saturated set holds
+/// fewer: docs/performance.md, Memory). A 3840×2160 canvas at `r = 2` needs 4.2 M cells.
 ///
 /// ```
 /// use poisson_tree::{Error, MAX_CELLS, Options};
@@ -69,17 +69,15 @@ const BANDED: bool = cfg!(feature = "bands");
 
 /// A grid of more than this many cells is held in vertical bands of `BAND` columns (below),
 /// unless that takes over 5/4 of its memory (a narrow grid); a smaller one is one band, row by
-/// row, as without the feature. In wasm, same process, medians, r = 2: banded, 0.79–0.88× the
-/// time at 4000² and 0.90–0.98× at 1920×1080; at 1000², where the plain layout's pages already
-/// fit the TLB, banding measured no gain (docs/performance.md, session 15).
+/// row, as without the feature: where the plain layout's pages already fit the TLB, banding
+/// gains nothing (bench/matrix.mjs; docs/performance.md, Large grids: the banded layout).
 const BANDED_CELLS: usize = 1 << 19;
 
 /// Columns of a band. Each band also keeps copies of its neighbours' nearest 3 columns (where a
 /// one-band grid has its padding), so every window a test reads lies inside one band, whose
 /// rows are `BAND + 6` cells, 280 bytes an array: a 4 KB page holds 14 rows of a band, and a
 /// window's rows share pages. In a grid of whole rows, each row of a window sat on its own page,
-/// and at 4000² the sampler spent a sixth of its time in TLB misses (natively, huge pages gave
-/// 0.83× the time).
+/// and a large grid's time went to TLB misses (docs/performance.md, Large grids).
 ///
 /// ```text
 ///            band b − 1                          band b
@@ -173,8 +171,8 @@ impl Near {
         let c = ((ox * grid.inv_cell) as f32, (oy * grid.inv_cell) as f32);
         // Four at a time (grid/lanes.rs), in the gather's order. Trying first the point that
         // blocked the previous candidate (one neighbour blocks an arc of the walk) paid while
-        // this was a scalar loop; with four lanes it cost more than it saved (wasm 0.93 → 0.85×
-        // the old time at k = 10 without it, and 120 B).
+        // this was a scalar loop; with four lanes it cost more than it saved, in time and bytes
+        // (docs/history.md, session 10).
         let mut unsure = false;
         for b in (0..self.len).step_by(4) {
             let (sure, maybe) = self.four(b, c, grid.lo, grid.hi);
@@ -184,7 +182,7 @@ impl Near {
             unsure |= maybe != 0;
         }
         // The exact test over this list, not the grid's 5×5 block: the list is in cache, and
-        // the grid's version measured 5 % slower for the dense scheme (same answers).
+        // the grid's version was slower for the dense scheme (same answers; docs/history.md).
         unsure
             && self.ids[..self.len].iter().any(|&j| {
                 let (dx, dy) = (

@@ -1,8 +1,8 @@
 //! Maximal sets: after Bridson, a gap-filling pass so that every point of the domain lies within
 //! `r` of a sample (no gap where another point would fit).
 //!
-//! Bridson stops when every active point has failed `k` times; at k = 30 that leaves about
-//! 0.13 % of the area uncovered, in small holes. The pass finds them from the points, not from
+//! Bridson stops when every active point has failed `k` times, which leaves a little of the
+//! area uncovered, in small holes (docs/performance.md, Maximal sets). The pass finds them from the points, not from
 //! the grid's cells. If some spot of the domain were farther than `r` from every point, the
 //! boundary of the uncovered part would have a vertex: where two circles of radius `r` cross,
 //! where a circle crosses the domain's edge, or a corner of the domain. Each of those is tried:

@@ -292,8 +292,8 @@ impl Options {
     /// this crate uses). The sampler's own generator, xoshiro256++ ([`DefaultRng`](crate::DefaultRng)),
     /// takes its 256-bit state from `rng`, so the same state of your generator gives the same
     /// points, and one generator can drive many samplers; the `seed` option is not used. The hot
-    /// loop keeps one concrete generator: a `Sampler` generic over its generator measured 401 B
-    /// more of wasm (2 %), which the size budget does not have.
+    /// loop keeps one concrete generator: a `Sampler` generic over its generator made a larger
+    /// `.wasm` (docs/history.md), which the size budget does not have.
     ///
     /// ```
     /// use poisson_tree::{Options, rand::{SeedableRng, rngs::Xoshiro128PlusPlus}};

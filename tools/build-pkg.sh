@@ -2,9 +2,10 @@
 # `make pkg`: the wasm in pkg/, which the JS sources in js/ import: the .wasm itself
 # (poisson-tree/slim) and inlined in a module (poisson-tree).
 #   release build (the binding is plain extern "C": src/wasm.rs) -> wasm-opt -O3, run to a
-#   fixed point (--converge: 50 B smaller gzipped than one pass, the same speed).
+#   fixed point (--converge: smaller than one pass, the same speed; docs/performance.md, Size).
 # With nightly and rust-src (tools/setup.sh adds it), std is rebuilt with panic=immediate-abort:
-# same code, no panic formatting machinery, ~4 KB gzipped smaller. Otherwise the stable build.
+# same code, no panic formatting machinery, kilobytes smaller (docs/performance.md, Size).
+# Otherwise the stable build.
 # The crate stays a plain rlib for its dependents; the cdylib is asked for here, on the command line.
 set -euo pipefail
 cd "$(dirname "$0")/.."

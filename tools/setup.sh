@@ -20,7 +20,7 @@ for c in rustfmt clippy; do
 done
 
 # Smaller release wasm: nightly can rebuild std with panic=immediate-abort (no panic formatting
-# machinery, about 4 KB gzipped less). Optional: without nightly, `make pkg` uses stable.
+# machinery: docs/performance.md, Size). Optional: without nightly, `make pkg` uses stable.
 if rustup toolchain list | grep -q '^nightly' && ! rustup +nightly component list --installed | grep -q '^rust-src'; then
   say "adding rust-src to nightly (for the size-optimised wasm build)"
   rustup component add rust-src --toolchain nightly || say "no rust-src: make pkg will use stable"

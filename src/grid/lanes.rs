@@ -9,9 +9,9 @@
 //! plain code against this machine's.
 //!
 //! Why by hand: written as arrays, LLVM vectorised the distances but spent more on turning eight
-//! comparisons into `bool`s and appending them than on the arithmetic; the gather took 1,050
-//! instructions a call, and the dense scheme at k = 5 spent over a third of its instructions
-//! there. The candidate test was a scalar loop with an exit in it.
+//! comparisons into `bool`s and appending them than on the arithmetic, and the dense scheme at
+//! low k spent much of its time there (callgrind: docs/history.md, session 10). The candidate
+//! test was a scalar loop with an exit in it.
 
 /// The offsets of a row's eight cells, `lx + cols` and `ly + dy`, in `x` and `y`; returns bit
 /// `k` set where `x[k]² + y[k]² < max`.

@@ -111,8 +111,8 @@ struct Start {
 
 /// A dense step with at most this many tries left tests each candidate in the grid's 4 × 4
 /// window instead of gathering the 7 × 7 cells around its point first: the gather pays only
-/// over more candidates than such a step tests (bench/ab.mjs measured 16 against 10 and 30;
-/// docs/performance.md). The point itself never sends a candidate to the exact test
+/// over more candidates than such a step tests (bench/ab.mjs chose 16 against 10 and 30;
+/// docs/history.md, session 12). The point itself never sends a candidate to the exact test
 /// (`DENSE_EPSILON`).
 const DIRECT_TRIES: u32 = 16;
 
@@ -293,7 +293,7 @@ impl Sampler<Fixed> {
         let mut walk =
             dense::Walk::start(&self.compass, &mut self.rng, h, self.nb.radius, self.tries);
         // The parent's arc, tested before the grid (scheme/dense.rs); a gathered step's list
-        // holds the parent already, and there the test measured no gain (k = 30 and 60).
+        // holds the parent already, and there the test gained nothing (docs/history.md, session 17).
         let behind = walk.behind();
         let mut found = None;
         while let Some((ox, oy)) = walk.current() {
@@ -314,7 +314,7 @@ impl Sampler<Fixed> {
             }
             walk.miss(&self.rotation);
         }
-        // Accepted once, after the loop: with the push inside it, the wasm was 86 B larger.
+        // Accepted once, after the loop: with the push inside it, the wasm was larger.
         let Some((x, y)) = found else {
             return Step::Retired(parent);
         };

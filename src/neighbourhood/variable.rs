@@ -31,9 +31,9 @@
 //! **Schemes.** Both of the fixed radius's: classic, candidates uniform by area in
 //! `[r(p), 2r(p))`, each drawn afresh; and dense ([`Scheme::Dense`]), candidates at
 //! `r(p)(1 + ε)`, one turn of `2π/k` apart, with the stateful heading (`scheme/dense.rs`). Dense
-//! candidates hug the point's disc, so its sets are about 30 % larger (in points) for the same
-//! field, at about classic's cost a point: the like of poisson-disk-sampling's variable mode,
-//! which puts its candidates on the circle of the parent's radius (docs/performance.md).
+//! candidates hug the point's disc, so its sets are larger (in points) for the same field, at
+//! about classic's cost a point: the like of poisson-disk-sampling's variable mode, which puts
+//! its candidates on the circle of the parent's radius (docs/performance.md, Variable radius).
 //!
 //! **Tiling.** With [`Options::wrap`] the domain is a torus, as for a fixed radius: distances are
 //! the shortest way round, candidates that leave one side come in at the other, and the set
@@ -76,9 +76,8 @@ mod tests;
 
 /// Grids above this many cells outgrow the caches, and a classic step is long enough
 /// to hide fetching the next one's neighbourhood: the step draws its next pick early and reads
-/// the cells around it (`touch`). Measured for the fixed radius's grid in wasm at 4000², r = 2,
-/// 9.5 % faster when it was laid out row by row; that grid is banded now (src/grid.rs) and
-/// goes without.
+/// the cells around it (`touch`): faster in wasm for a grid laid out row by row (this one; the
+/// fixed radius's grid is banded and goes without: docs/history.md, sessions 7 and 15).
 const LOOK_AHEAD_CELLS: usize = 1 << 20;
 
 /// A cell with no point.
@@ -784,7 +783,8 @@ impl<F: RadiusField> Sampler<Variable<F>> {
         let rp = self.nb.radii[parent as usize];
         let group = self.points.groups[parent as usize];
         // A loop for each scheme, each testing its candidates with `candidate`: one loop over an
-        // enum of both was 440 B smaller, but its call a candidate cost classic 5-9 % in wasm.
+        // enum of both was smaller, but its call a candidate cost classic time in wasm
+        // (docs/history.md, session 14).
         if self.scheme == Scheme::Dense {
             // The walk round the point (scheme/dense.rs).
             let h = self.frontier.heading(pick.slot);

@@ -4,8 +4,8 @@
 //! its address: numbers in, numbers out, and pointers into wasm memory instead of typed arrays,
 //! so the `.wasm` imports nothing and carries no conversion machinery, and `js/wasm.js`, its
 //! glue, is a few lines. (It was a wasm-bindgen class; its runtime, an externref table, `Rc`
-//! boxes and borrow flags that one trap left set for good, cost about 2 KB of the `.wasm` and
-//! 1.5 KB of glue, while every call crossed as plain numbers anyway.) `js/sampler.js` is the
+//! boxes and borrow flags that one trap left set for good, cost bytes of `.wasm` and glue
+//! (docs/performance.md, Size) while every call crossed as plain numbers anyway.) `js/sampler.js` is the
 //! public face: its `Sampler` checks every argument (a string, `BigInt`, `null` or object where
 //! a number belongs throws an `Error` naming it) before anything reaches this module, and only
 //! ever passes the address `pt_create` returned, until `pt_free`.
@@ -22,7 +22,7 @@
 
 /// The `small-alloc` feature (on in `make pkg`): the crate's own free list (`src/heap.rs`),
 /// which keeps small blocks low and large ones high so that samplers coming and going do not
-/// fragment memory; smaller than dlmalloc by about 6 KB.
+/// fragment memory; smaller than dlmalloc (docs/performance.md, Fragmentation and the allocator).
 #[cfg(feature = "small-alloc")]
 #[global_allocator]
 static ALLOCATOR: crate::heap::FreeList<crate::heap::Wasm> =
