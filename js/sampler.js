@@ -43,7 +43,7 @@ export const MESSAGES = [
   'radii is not in this build; import "poisson-tree/variable" for it (the variable radius is in its own entry)',
   'a variable radius works without nonCrossing, for now (either scheme)',
   null, // 12, maxRadius out of range: the raster gives it, so it cannot come
-  'maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)',
+  'maximal works with one radius, in a build with it (in JS: poisson-tree/variable)',
 ];
 /** `pt_check` codes the wrapper throws itself or words for a raster (js/radii.js). */
 export const UNSUPPORTED = 11, NOT_BUILT = 10, MAXIMAL = 13, TOO_MANY_CELLS = 5;

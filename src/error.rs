@@ -48,8 +48,8 @@ pub enum Error {
     /// A variable radius (`radii`) asked of a `.wasm` built without the `variable` feature
     /// (the npm package's `poisson-tree` and `poisson-tree/slim`: it is in `poisson-tree/variable`).
     VariableNotBuilt,
-    /// [`Options::maximal`](crate::Options::maximal) with `wrap` or a variable radius, or in a
-    /// build without the `maximal` feature.
+    /// [`Options::maximal`](crate::Options::maximal) with a variable radius, or in a build
+    /// without the `maximal` feature.
     Maximal,
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
@@ -94,7 +94,7 @@ impl Error {
                 "radii is not in this build; import \"poisson-tree/variable\" for it (the variable radius is in its own entry)"
             }
             Error::Maximal => {
-                "maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)"
+                "maximal works with one radius, in a build with it (in JS: poisson-tree/variable)"
             }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"

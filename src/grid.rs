@@ -433,6 +433,63 @@ impl Grid {
         near.len = len;
     }
 
+    /// [`gather7`](Grid::gather7) on a torus of sides `side`, for a point near a seam: every
+    /// point within `sqrt(max_d2)` (< half of each side) of `(x, y)` the shortest way round, but
+    /// the one at it, as offsets in cell units. Cold (the maximal pass near seams), so by
+    /// position, not by the `f32` offsets: the window wraps, ±4 cells (a last column or row
+    /// narrower than a cell still leaves 3 whole ones, past `2r`), each cell once.
+    #[cold]
+    pub(crate) fn gather_torus(
+        &self,
+        x: f64,
+        y: f64,
+        max_d2: f64,
+        (w, h): (f64, f64),
+        positions: &[f64],
+        near: &mut Near,
+    ) {
+        let (ci, cj) = self.cell_of(x, y);
+        let span =
+            |c: usize, n: usize| -> (usize, usize) { if n <= 9 { (0, n) } else { (c + n - 4, 9) } };
+        let shortest = |d: f64, side: f64| {
+            if d > 0.5 * side {
+                d - side
+            } else if d < -0.5 * side {
+                d + side
+            } else {
+                d
+            }
+        };
+        let ((i0, ni), (j0, nj)) = (span(ci, self.cols), span(cj, self.rows));
+        let mut len = 0;
+        for dj in 0..nj {
+            let j = (j0 + dj) % self.rows;
+            for di in 0..ni {
+                let i = (i0 + di) % self.cols;
+                let p = self.cells[self.slot(i, j)];
+                if p == EMPTY {
+                    continue;
+                }
+                let dx = shortest(positions[2 * p as usize] - x, w);
+                let dy = shortest(positions[2 * p as usize + 1] - y, h);
+                let d2 = dx * dx + dy * dy;
+                // Points r apart within 2r of one number at most 24: the list never fills.
+                if d2 == 0.0 || d2 > max_d2 || len == NEAR_CAP - 3 {
+                    continue;
+                }
+                near.xs[len] = (dx * self.inv_cell) as f32;
+                near.ys[len] = (dy * self.inv_cell) as f32;
+                near.ids[len] = p;
+                len += 1;
+            }
+        }
+        for k in len..len + 3 {
+            near.xs[k] = FAR;
+            near.ys[k] = FAR;
+        }
+        near.len = len;
+    }
+
     /// Whether a point closer than `sqrt(r2)` is stored near `(x, y)` (in bounds): the classic
     /// scheme's hot path. An occupied centre cell blocks at once; then the 4×4 window that the
     /// candidate's half-cell selects (module docs), middle rows first, 4 cells per `f32` op.

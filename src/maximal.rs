@@ -81,6 +81,17 @@ impl Gaps {
     }
 }
 
+/// A coordinate difference `d` (within a period of 0) the shortest way round a side `side`.
+fn shortest(d: f64, side: f64) -> f64 {
+    if d > 0.5 * side {
+        d - side
+    } else if d < -0.5 * side {
+        d + side
+    } else {
+        d
+    }
+}
+
 /// `(x, y)` scaled to length 1 (or zero).
 fn unit(x: f64, y: f64) -> (f64, f64) {
     let n = math::sqrt(x * x + y * y);
@@ -106,7 +117,8 @@ impl Sampler<Fixed> {
         if self.nb.gaps.next < self.len() {
             return Step::Swept;
         }
-        if !self.nb.gaps.corners {
+        // A torus has no corners (nor edges: `vertex_gap`).
+        if !self.nb.gaps.corners && !self.domain.torus() {
             let (w, h) = (self.width(), self.height());
             let h2 = core::f64::consts::FRAC_1_SQRT_2;
             for (v, u) in [
@@ -120,18 +132,27 @@ impl Sampler<Fixed> {
                     return Step::Accepted(p);
                 }
             }
-            self.nb.gaps.corners = true;
         }
+        self.nb.gaps.corners = true;
         Step::Done
     }
 
     /// A seed just off vertex `v` along `u` (a unit vector), at the first of [`NUDGES`] where
     /// the sampler's exact test takes it (in the domain, `r` from every point).
+    /// On a torus the spot is brought into the domain first (a vertex of a point near a seam
+    /// may lie across it).
     fn seed_off(&mut self, (vx, vy): (f64, f64), (ux, uy): (f64, f64)) -> Option<Point> {
         let r = self.radius();
-        NUDGES
-            .iter()
-            .find_map(|&e| self.add_settled(vx + e * r * ux, vy + e * r * uy))
+        let torus = self.domain.torus();
+        NUDGES.iter().find_map(|&e| {
+            let (x, y) = (vx + e * r * ux, vy + e * r * uy);
+            let (x, y) = if torus {
+                self.domain.folded(x, y)
+            } else {
+                (x, y)
+            };
+            self.add_settled(x, y)
+        })
     }
 
     /// The vertices that belong to point `i` (module docs): a seed in the first that is a gap.
@@ -143,7 +164,21 @@ impl Sampler<Fixed> {
         // as offsets from p: the dense scheme's gather of the 7 × 7 cells around p's.
         let reach = 4.0 * r2 * (1.0 + 4.0 * SLOP);
         let mut near = Near::new();
-        self.nb.grid.gather7(px, py, reach, &mut near);
+        // On a torus, a point within 2.5r of a seam has neighbours across it: those come from
+        // the torus gather, with the offsets the shortest way round.
+        let torus = self.domain.torus();
+        let seam = torus && {
+            let m = 2.5 * r;
+            !(px >= m && px < w - m && py >= m && py < h - m)
+        };
+        if seam {
+            let side = (w, h);
+            self.nb
+                .grid
+                .gather_torus(px, py, reach, side, &self.points.positions, &mut near);
+        } else {
+            self.nb.grid.gather7(px, py, reach, &mut near);
+        }
         let near = &near;
         // The screen works as the gather does, in cell units and `f32`. A vertex it finds
         // DEEP r inside a disc has every nudge in that disc, whatever its error: the offsets'
@@ -154,8 +189,22 @@ impl Sampler<Fixed> {
         let (rc2, reach_c) = ((rc * rc) as f32, (reach / (c * c)) as f32);
         let deep = ((rc * (1.0 - DEEP)) * (rc * (1.0 - DEEP))) as f32;
         let slack = DEEP * rc;
-        let (x0, x1) = ((-px / c - slack) as f32, ((w - px) / c + slack) as f32);
-        let (y0, y1) = ((-py / c - slack) as f32, ((h - py) / c + slack) as f32);
+        // Off the domain is settled, but a torus has no off.
+        let (x0, x1, y0, y1) = if torus {
+            (
+                f32::NEG_INFINITY,
+                f32::INFINITY,
+                f32::NEG_INFINITY,
+                f32::INFINITY,
+            )
+        } else {
+            (
+                (-px / c - slack) as f32,
+                ((w - px) / c + slack) as f32,
+                (-py / c - slack) as f32,
+                ((h - py) / c + slack) as f32,
+            )
+        };
         let settled =
             |(x, y): (f32, f32)| x < x0 || x > x1 || y < y0 || y > y1 || near.holds((x, y), deep);
         let cells = |(x, y): (f64, f64)| ((x / c) as f32, (y / c) as f32);
@@ -190,10 +239,14 @@ impl Sampler<Fixed> {
                     continue;
                 }
             }
-            let t = (
+            let mut t = (
                 self.positions()[2 * q as usize] - px,
                 self.positions()[2 * q as usize + 1] - py,
             );
+            if torus {
+                // The image of q the gather measured: the shortest way round.
+                t = (shortest(t.0, w), shortest(t.1, h));
+            }
             let d2 = t.0 * t.0 + t.1 * t.1;
             if d2 >= 4.0 * r2 {
                 continue;
@@ -206,13 +259,16 @@ impl Sampler<Fixed> {
             }
         }
         // Where p's circle crosses the domain's edges: off the crossing, along the circle's
-        // outward normal plus the edge's inward one.
-        for (horizontal, at, inward) in [
+        // outward normal plus the edge's inward one. A torus has no edges.
+        let edges = if torus { 0 } else { 4 };
+        for &(horizontal, at, inward) in [
             (true, -py, 1.0),
             (true, h - py, -1.0),
             (false, -px, 1.0),
             (false, w - px, -1.0),
-        ] {
+        ][..edges]
+            .iter()
+        {
             if at * at >= r2 {
                 continue;
             }

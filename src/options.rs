@@ -198,8 +198,8 @@ impl Options {
     /// Make the set maximal: once Bridson is done, a gap-filling pass (src/maximal.rs) plants a
     /// seed wherever another point would still fit, so that every point of the domain ends
     /// within `radius` of a sample. Steps of the pass that find no gap return
-    /// [`Step::Swept`](crate::Step::Swept). Not with `wrap` ([`Error::Maximal`]); in a build
-    /// without the `maximal` feature (the npm package's wasm) it is [`Error::Maximal`] too.
+    /// [`Step::Swept`](crate::Step::Swept). With `wrap`, maximal on the torus: no gap across the
+    /// seams either. In a build without the `maximal` feature it is [`Error::Maximal`].
     ///
     /// ```
     /// let mut s = poisson_tree::Options::new(200.0, 100.0, 5.0).seed(3).maximal(true).build()?;
@@ -262,7 +262,7 @@ impl Options {
         if self.wrap && (self.width < 4.0 * self.radius || self.height < 4.0 * self.radius) {
             return Err(Error::Wrap);
         }
-        if self.maximal && (self.wrap || !cfg!(feature = "maximal")) {
+        if self.maximal && !cfg!(feature = "maximal") {
             return Err(Error::Maximal);
         }
         Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())

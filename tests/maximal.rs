@@ -6,7 +6,7 @@
 //! union of intervals on each side). Triangulation by the `delaunator` crate.
 mod common;
 use common::validate;
-use poisson_tree::{Error, Options, Scheme, Step};
+use poisson_tree::{Options, Scheme, Step};
 use proptest::prelude::*;
 
 /// A side of the domain: for a point, its position along the side and its distance from it.
@@ -161,16 +161,75 @@ fn the_pass_is_part_of_the_step_and_seeds_in_group_zero() {
     assert_eq!(not_maximal(s.positions(), 600.0, 600.0, 3.0), None);
 }
 
+/// Why `pos` is not maximal on the torus `w × h` for `r`, if it is not: the set tiled 3 × 3 has
+/// no Delaunay triangle with its circumcentre in the middle tile and a circumradius over `r`
+/// (a torus has no border; every empty circle of radius ≤ w/4, h/4 lies within the tiling).
+fn not_maximal_on_a_torus(pos: &[f64], w: f64, h: f64, r: f64) -> Option<String> {
+    let mut tiled = Vec::with_capacity(9 * pos.len());
+    for (dx, dy) in (-1..=1).flat_map(|i| (-1..=1).map(move |j| (i as f64 * w, j as f64 * h))) {
+        tiled.extend(pos.chunks_exact(2).flat_map(|p| [p[0] + dx, p[1] + dy]));
+    }
+    let pts: Vec<delaunator::Point> = tiled
+        .chunks_exact(2)
+        .map(|p| delaunator::Point { x: p[0], y: p[1] })
+        .collect();
+    let t = delaunator::triangulate(&pts);
+    for tri in t.triangles.chunks_exact(3) {
+        let (a, b, c) = (&pts[tri[0]], &pts[tri[1]], &pts[tri[2]]);
+        let (bx, by, cx, cy) = (b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
+        let d = 2.0 * (bx * cy - by * cx);
+        if d.abs() < 1e-300 {
+            continue;
+        }
+        let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
+        let (ux, uy) = ((cy * b2 - by * c2) / d, (bx * c2 - cx * b2) / d);
+        let (ox, oy) = (a.x + ux, a.y + uy);
+        let radius = ux.hypot(uy);
+        if (0.0..w).contains(&ox) && (0.0..h).contains(&oy) && radius > r * (1.0 + 1e-9) {
+            return Some(format!(
+                "an empty circle of radius {radius} (> r = {r}) centred at ({ox}, {oy})"
+            ));
+        }
+    }
+    None
+}
+
+/// `maximal` with `wrap` (was refused as `Error::Maximal`): maximal on the torus, the seams
+/// included, and still a valid tileable set, in both schemes, on sides that are and are not
+/// whole numbers of cells.
 #[test]
-fn maximal_with_wrap_is_an_error() {
-    assert_eq!(
-        Options::new(100.0, 100.0, 5.0)
-            .wrap(true)
-            .maximal(true)
-            .build()
-            .unwrap_err(),
-        Error::Maximal
-    );
+fn maximal_on_a_torus_leaves_no_gap_across_the_seams() {
+    let mut added = 0;
+    for (w, h, r) in [(100.0, 100.0, 2.0), (123.4, 77.7, 2.9), (40.0, 30.0, 3.5)] {
+        for scheme in [Scheme::Classic, Scheme::Dense] {
+            for seed in 0..3 {
+                let o = Options::new(w, h, r).seed(seed).scheme(scheme).wrap(true);
+                let mut plain = o.build().unwrap();
+                plain.fill();
+                let mut s = o.maximal(true).build().unwrap();
+                s.fill();
+                assert!(s.is_done() && s.maximal() && s.wrap());
+                validate(&s);
+                assert_eq!(
+                    not_maximal_on_a_torus(s.positions(), w, h, r),
+                    None,
+                    "{w} x {h}, r {r}, {scheme:?}, seed {seed}"
+                );
+                // Bridson's set, then the pass's seeds after it.
+                assert_eq!(&s.positions()[..plain.positions().len()], plain.positions());
+                added += s.len() - plain.len();
+            }
+        }
+    }
+    assert!(added > 100, "the pass added {added} points in all");
+    // The check can fail: plain Bridson on a torus leaves gaps it finds.
+    let mut plain = Options::new(100.0, 100.0, 2.0)
+        .seed(1)
+        .wrap(true)
+        .build()
+        .unwrap();
+    plain.fill();
+    assert!(not_maximal_on_a_torus(plain.positions(), 100.0, 100.0, 2.0).is_some());
 }
 
 /// Regression (found by the proptest above): a dense set on 156.8 × 179.8 at r = 2.27 left a

@@ -645,6 +645,13 @@ fn memory_bytes_counts_the_radius_raster() {
     let raster = Raster::new(100.0, 100.0, cols, rows, vec![2.0; cols * rows]).unwrap();
     let small = Raster::new(100.0, 100.0, 1, 1, vec![2.0]).unwrap();
     let o = Options::new(100.0, 100.0, 2.0).seed(1);
-    let (big, one) = (o.raster(raster).build().unwrap(), o.raster(small).build().unwrap());
-    assert_eq!(big.memory_bytes() - one.memory_bytes(), 4 * (cols * rows - 1), "64 MiB of radii");
+    let (big, one) = (
+        o.raster(raster).build().unwrap(),
+        o.raster(small).build().unwrap(),
+    );
+    assert_eq!(
+        big.memory_bytes() - one.memory_bytes(),
+        4 * (cols * rows - 1),
+        "64 MiB of radii"
+    );
 }

@@ -201,8 +201,32 @@ test('maximal: true (this entry only) leaves no gap where a point would fit, bot
   a.free(); b.free();
 });
 
-test('maximal: refused with wrap, with radii, and when not a boolean, each with an Error saying so', () => {
-  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true, wrap: true }), /maximal works with one radius, without wrap/);
+test('maximal with wrap: no gap on the torus, across the seams too (was: refused), both schemes', () => {
+  for (const scheme of ['classic', 'dense']) {
+    const o = { width: 123.4, height: 77.7, radius: 2.9, scheme, wrap: true, seed: 5 };
+    const s = new Sampler({ ...o, maximal: true }), plain = new Sampler(o);
+    s.fill(); plain.fill();
+    assert.ok(s.maximal && s.wrap && s.isDone);
+    validate(s);
+    // Every probe within r of a sample the shortest way round (nearest() measures it so).
+    const torus = (t) => {
+      const P = t.positions, r = t.radius, step = r / 4;
+      let miss = 0;
+      for (let y = step / 2; y < t.height; y += step) for (let x = step / 2; x < t.width; x += step) {
+        const i = t.nearest(x, y);
+        let dx = Math.abs(P[2 * i] - x), dy = Math.abs(P[2 * i + 1] - y);
+        dx = Math.min(dx, t.width - dx); dy = Math.min(dy, t.height - dy);
+        if (Math.hypot(dx, dy) > r) miss++;
+      }
+      return miss;
+    };
+    assert.equal(torus(s), 0, scheme);
+    assert.ok(torus(plain) > 0, `${scheme}: the probe finds plain Bridson's gaps (${torus(plain)})`);
+    s.free(); plain.free();
+  }
+});
+
+test('maximal: refused with radii, and when not a boolean, each with an Error saying so', () => {
   assert.throws(() => new Sampler({ width: 100, height: 100, radii: { data: [2, 3], cols: 2, rows: 1 }, maximal: true }), /maximal works with one radius/);
   assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: 1 }), /maximal must be/);
 });
