@@ -16,9 +16,22 @@
 //!   bottom-first, from a block's start  →    ←  top-first, from a block's end; grows here
 //! ```
 //!
+//! One exception: a reservation. A sampler asks for all its bytes as one block, gives it back,
+//! then makes its arrays (src/sampler.rs); a large block given back before anything else was
+//! asked for is taken for such a reservation, and the next requests, small ones too, are carved
+//! from the end of the hole it left until its bytes are spent. So a sampler lies in one piece,
+//! and freed, leaves a hole its twin fits, wherever it sat, even when memory cannot grow.
+//!
 //! Blocks are multiples of the node size (8 bytes in wasm32) and freed blocks merge with their
 //! neighbours. Every operation walks the free list, which stays short: a sampler is a handful of
 //! allocations, all made when it is built.
+
+// One thread is assumed throughout (the `Sync` below): a threaded wasm build must not get this
+// allocator. As talc's documented wasm setup does, but as an error rather than a silent skip.
+#[cfg(all(target_family = "wasm", target_feature = "atomics"))]
+compile_error!(
+    "src/heap.rs (feature `small-alloc`) is single-threaded: build without `small-alloc` for a wasm target with atomics"
+);
 
 use core::alloc::{GlobalAlloc, Layout};
 use core::cell::UnsafeCell;
@@ -51,6 +64,23 @@ const NODE: usize = size_of::<Free>();
 pub(crate) struct FreeList<G> {
     head: UnsafeCell<*mut Free>,
     grower: G,
+    /// The address of the last block handed out (0: none), to recognise a reservation: a large
+    /// block given back before anything else was asked for (see [`Reserved`]).
+    last: UnsafeCell<usize>,
+    /// The hole a reservation left, while its bytes are being asked for again.
+    reserved: UnsafeCell<Reserved>,
+}
+
+/// A reservation's hole: the free block starting at `start`, from whose end the next `budget`
+/// bytes are carved, small requests too, so that what was reserved as one block is laid out as
+/// one block again (src/sampler.rs asks for a sampler's every byte at once, gives it back, then
+/// makes its arrays). Without this the sampler's small arrays went to the bottom of memory and
+/// left their bytes free at the foot of its hole, where other samplers' small arrays landed;
+/// freed, the sampler then left two holes, neither of which fitted its twin (issue 34).
+#[derive(Clone, Copy)]
+struct Reserved {
+    start: usize,
+    budget: usize,
 }
 
 impl<G> FreeList<G> {
@@ -58,6 +88,11 @@ impl<G> FreeList<G> {
         FreeList {
             head: UnsafeCell::new(null_mut()),
             grower,
+            last: UnsafeCell::new(0),
+            reserved: UnsafeCell::new(Reserved {
+                start: 0,
+                budget: 0,
+            }),
         }
     }
 }
@@ -100,6 +135,17 @@ impl<G: Grow> FreeList<G> {
             if chosen.is_null() {
                 return null_mut();
             }
+            self.carve(chosen, at, size)
+        }
+    }
+
+    /// Hand out `[at, at + size)` of the free block `*link`, which holds it.
+    ///
+    /// # Safety
+    /// `link` points at a link of the well-formed free list; the range lies in its block.
+    unsafe fn carve(&self, chosen: *mut *mut Free, at: usize, size: usize) -> *mut u8 {
+        // SAFETY (whole body): `chosen` links a free block this list owns, holding the range.
+        unsafe {
             // [start, at) stays free, [at, at + size) is the caller's, [at + size, end) is free.
             let b = *chosen;
             let (start, end, next) = (b as usize, b as usize + (*b).size, (*b).next);
@@ -120,12 +166,43 @@ impl<G: Grow> FreeList<G> {
         }
     }
 
-    /// Return `[ptr, ptr + size)` to the list, merged with the free blocks it touches.
+    /// `size` bytes from the end of a reservation's hole while its budget lasts; null (and the
+    /// reservation over) otherwise.
+    ///
+    /// # Safety
+    /// As [`take`](FreeList::take).
+    unsafe fn take_reserved(&self, size: usize, align: usize) -> *mut u8 {
+        // SAFETY (whole body): one thread; every pointer walked is a free block this list owns.
+        unsafe {
+            let r = &mut *self.reserved.get();
+            if r.budget < size {
+                r.budget = 0;
+                return null_mut();
+            }
+            let mut link: *mut *mut Free = self.head.get();
+            while !(*link).is_null() && (*link as usize) < r.start {
+                link = &raw mut (**link).next;
+            }
+            let b = *link;
+            if !b.is_null() && b as usize == r.start {
+                let at = (b as usize + (*b).size).wrapping_sub(size) & !(align - 1);
+                if (*b).size >= size && at >= r.start {
+                    r.budget -= size;
+                    return self.carve(link, at, size);
+                }
+            }
+            r.budget = 0;
+            null_mut()
+        }
+    }
+
+    /// Return `[ptr, ptr + size)` to the list, merged with the free blocks it touches; the
+    /// start of the free block that now holds it.
     ///
     /// # Safety
     /// The range must be unused memory of `size` bytes (a multiple of a node), aligned to a node.
     #[inline(never)]
-    unsafe fn give(&self, ptr: *mut u8, size: usize) {
+    unsafe fn give(&self, ptr: *mut u8, size: usize) -> usize {
         // SAFETY (whole body): `ptr` is ours to write a node into; the list is well formed.
         unsafe {
             let p = ptr as usize;
@@ -145,9 +222,11 @@ impl<G: Grow> FreeList<G> {
             } else if prev as usize + (*prev).size == p {
                 (*prev).size += (*node).size;
                 (*prev).next = (*node).next;
+                return prev as usize;
             } else {
                 (*prev).next = node;
             }
+            p
         }
     }
 
@@ -190,18 +269,34 @@ unsafe impl<G: Grow> GlobalAlloc for FreeList<G> {
         let large = size >= LARGE;
         // SAFETY: the list is only touched here and in `dealloc`.
         unsafe {
-            let p = self.take(size, align, large);
-            if !p.is_null() || !self.more(size, align) {
-                return p;
+            let mut p = self.take_reserved(size, align);
+            if p.is_null() {
+                p = self.take(size, align, large);
             }
-            self.take(size, align, large)
+            if p.is_null() && self.more(size, align) {
+                p = self.take(size, align, large);
+            }
+            *self.last.get() = p as usize;
+            p
         }
     }
 
     #[inline(never)]
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: `ptr` came from `alloc` with this layout, so it spans `block(layout)` bytes.
-        unsafe { self.give(ptr, block(layout)) }
+        let size = block(layout);
+        // SAFETY: `ptr` came from `alloc` with this layout, so it spans `block(layout)` bytes;
+        // one thread, so the cells are ours.
+        unsafe {
+            let start = self.give(ptr, size);
+            // A large block given back before anything else was asked for: a reservation.
+            if size >= LARGE && *self.last.get() == ptr as usize {
+                *self.reserved.get() = Reserved {
+                    start,
+                    budget: size,
+                };
+            }
+            *self.last.get() = 0;
+        }
     }
 }
 
@@ -353,5 +448,109 @@ mod tests {
             used as f64 <= 1.25 * peak as f64,
             "{used} bytes of memory for a peak of {peak}"
         );
+    }
+
+    /// One sampler as src/wasm.rs and src/sampler.rs make it: the binding's box, then every
+    /// byte reserved at once and given back, then the arrays, large and small, in the order
+    /// they are made. Its blocks (the box first); empty if any request failed.
+    fn sampler(heap: &FreeList<&Arena>, cells: usize) -> Vec<(*mut u8, Layout)> {
+        let most = cells / 2 + 7;
+        let l = |size: usize, align: usize| Layout::from_size_align(size, align).unwrap();
+        let arrays = [
+            l(4 * cells, 4), // the grid's cells
+            l(4 * cells, 4), // their x
+            l(4 * cells, 4), // their y
+            l(4096, 8),      // the compass
+            l(16 * most, 8), // positions
+            l(4 * most, 4),  // parents
+            l(4 * most, 4),  // groups
+            l(4 * most, 4),  // the active list
+            l(776, 8),       // the neighbour scratch
+        ];
+        let need: usize = arrays.iter().map(|&a| block(a)).sum();
+        let mut got = Vec::new();
+        // SAFETY: non-zero sizes; the reservation freed at once with its own layout.
+        unsafe {
+            let slot = l(264, 8);
+            let p = heap.alloc(slot);
+            if p.is_null() {
+                return got;
+            }
+            got.push((p, slot));
+            let probe = heap.alloc(l(need, 1));
+            if probe.is_null() {
+                drop_all(heap, &mut got);
+                return got;
+            }
+            heap.dealloc(probe, l(need, 1));
+            for a in arrays {
+                let p = heap.alloc(a);
+                assert!(!p.is_null(), "the reservation fitted, so its arrays must");
+                got.push((p, a));
+            }
+        }
+        got
+    }
+
+    fn drop_all(heap: &FreeList<&Arena>, blocks: &mut Vec<(*mut u8, Layout)>) {
+        for (p, l) in blocks.drain(..) {
+            // SAFETY: each allocated with this layout, freed once.
+            unsafe { heap.dealloc(p, l) };
+        }
+    }
+
+    /// Issue 34 (F2): samplers of one size made until memory is full, with a small block kept
+    /// after each (a trace buffer, say); one of them freed, first, middle or last, and its twin
+    /// made. Below the ceiling memory grows by less than 1 MiB for the twin; at the ceiling the
+    /// twin fits. It failed for the first one: its small arrays left free bytes at the foot of
+    /// its hole, the others' small blocks landed there, and the hole left was too small.
+    #[test]
+    fn a_freed_samplers_hole_fits_its_twin_first_middle_or_last_below_and_at_the_ceiling() {
+        let cells = 700_001;
+        // The ceiling: what nine samplers take, and half a sampler more.
+        let roomy = Arena::new(4096);
+        let probe = FreeList::new(&roomy);
+        for _ in 0..9 {
+            assert!(!sampler(&probe, cells).is_empty());
+            // SAFETY: a non-zero size, kept.
+            assert!(!unsafe { probe.alloc(Layout::from_size_align(16_384, 8).unwrap()) }.is_null());
+        }
+        let full = roomy.used.get() + roomy.used.get() / 18;
+        for ceiling in [false, true] {
+            for which in [0, 4, 8] {
+                let arena = Arena::new(if ceiling { full } else { 4096 });
+                let heap = FreeList::new(&arena);
+                let mut made = Vec::new();
+                loop {
+                    let s = sampler(&heap, cells);
+                    if s.is_empty() || (!ceiling && made.len() == 9) {
+                        break;
+                    }
+                    made.push(s);
+                    // SAFETY: a non-zero size, kept to the end.
+                    assert!(
+                        !unsafe { heap.alloc(Layout::from_size_align(16_384, 8).unwrap()) }
+                            .is_null()
+                    );
+                }
+                assert_eq!(
+                    made.len(),
+                    9,
+                    "the arena holds nine samplers (ceiling: {ceiling})"
+                );
+                let before = arena.used.get() * PAGE;
+                drop_all(&heap, &mut made[which]);
+                let twin = sampler(&heap, cells);
+                let grew = arena.used.get() * PAGE - before;
+                assert!(
+                    !twin.is_empty(),
+                    "sampler {which} freed at the ceiling: its twin does not fit"
+                );
+                assert!(
+                    grew < 1 << 20,
+                    "sampler {which} freed: memory grew by {grew} bytes for its twin"
+                );
+            }
+        }
     }
 }
