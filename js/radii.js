@@ -1,20 +1,21 @@
 // The `radii` option (a radius that varies over the domain), for "poisson-tree/variable" only:
 // the entry hands `create` to js/sampler.js, so "poisson-tree" and "poisson-tree/slim" carry
-// neither this parser nor the variable sampler's wasm. The radii are written straight into a
-// buffer in wasm memory (`pt_buffer`), checked there (`pt_check_raster`, the core's codes) and
-// taken by `pt_create_raster`, which owns the buffer from then on; on any error before that, the
-// buffer is given back (`pt_buffer_free`).
+// neither this parser nor the variable sampler's wasm. The radii are read into a JS array first,
+// and copied into a buffer in wasm memory (`pt_buffer`) only once no user code can run any more:
+// a getter on the caller's data that grew wasm memory would otherwise detach the view being
+// written (issue 34, F10). The buffer is checked there (`pt_check_raster`, the core's codes) and
+// taken by `pt_create_raster`, which owns it from then on; on any error before that, it is given
+// back (`pt_buffer_free`).
 import { count, fail, MESSAGES, number, oom, TOO_MANY_CELLS, view } from './sampler.js';
 
 /**
- * The `radii` option, written as f32 radii into `out(n)` (a view of wasm memory it returns):
- * `{ data, cols, rows }`, radii row-major, or `{ image, min, max, gamma = 1 }`, an ImageData
- * (or `{ data, width, height }` of RGBA bytes) whose dark pixels get `min` and light ones `max`:
- * `r = min + (max - min) * luminance^gamma`, transparent pixels counting as white. Returns
- * `[cols, rows]`.
+ * The `radii` option as f32 radii: `{ data, cols, rows }`, radii row-major, or
+ * `{ image, min, max, gamma = 1 }`, an ImageData (or `{ data, width, height }` of RGBA bytes)
+ * whose dark pixels get `min` and light ones `max`: `r = min + (max - min) * luminance^gamma`,
+ * transparent pixels counting as white. Returns `[cols, rows, radii]` (a Float32Array).
  */
 const RADII_KEYS = [['data', 'cols', 'rows'], ['image', 'min', 'max', 'gamma']];
-function raster(v, out) {
+function raster(v) {
   if (v === null || typeof v !== 'object' || ArrayBuffer.isView(v)) fail('radii', 'must be { data, cols, rows } (radii) or { image, min, max, gamma } (an ImageData)');
   const o = Object.create(null);
   for (const k of Object.keys(v)) o[k] = v[k];
@@ -23,9 +24,9 @@ function raster(v, out) {
   if (!('image' in o)) {
     const cols = count(o.cols, 'radii.cols'), rows = count(o.rows, 'radii.rows'), d = o.data;
     if (!(d instanceof Float32Array || d instanceof Float64Array || Array.isArray(d)) || d.length !== cols * rows || !cols) fail('radii.data', 'must be a Float32Array (or Float64Array, or array) of cols * rows radii, cols and rows >= 1');
-    const buf = out(d.length);
+    const buf = new Float32Array(d.length);
     for (let i = 0; i < d.length; i++) buf[i] = typeof d[i] === 'number' ? d[i] : NaN;
-    return [cols, rows];
+    return [cols, rows, buf];
   }
   const img = o.image;
   if (img === null || typeof img !== 'object' || !(img.data instanceof Uint8ClampedArray || img.data instanceof Uint8Array)) fail('radii.image', 'must be an ImageData (or { data: Uint8ClampedArray of RGBA, width, height })');
@@ -35,23 +36,44 @@ function raster(v, out) {
   if (!(min > 0 && max >= min && Number.isFinite(max))) fail('radii', 'needs min and max with 0 < min <= max, finite');
   const gamma = o.gamma === undefined ? 1 : number(o.gamma, 'radii.gamma');
   if (!(gamma > 0 && Number.isFinite(gamma))) fail('radii.gamma', 'must be a finite number > 0');
-  const buf = out(cols * rows), px = img.data;
+  const buf = new Float32Array(cols * rows), px = img.data, span = max - min, curve = gammaCurve(gamma);
   for (let i = 0, j = 0; i < buf.length; i++, j += 4) {
     const a = px[j + 3] / 255, lum = (0.2126 * px[j] + 0.7152 * px[j + 1] + 0.0722 * px[j + 2]) / 255;
-    buf[i] = min + (max - min) * Math.pow(lum * a + 1 - a, gamma);
+    const v = lum * a + 1 - a;
+    if (curve && v >= DARK) {
+      // Math.pow per pixel cost 350 ns (22 s for 8000²): the table, between its two levels.
+      const t = v * LEVELS, k = t | 0;
+      buf[i] = min + span * (curve[k] + (curve[k + 1] - curve[k]) * (t - k));
+    } else buf[i] = min + span * (curve ? Math.pow(v, gamma) : v);
   }
-  return [cols, rows];
+  return [cols, rows, buf];
+}
+
+/**
+ * `level^gamma` at LEVELS + 1 levels `k / LEVELS` (and once more past the last, so that reading
+ * at white stays inside it); null for gamma 1. Read linearly between two levels, which is
+ * within 2e-6 of `v^gamma` from DARK up for gamma from 0.1 to 10 (the error grows with the
+ * curve's bend, `v^(gamma - 2)`, so the darkest pixels take Math.pow);
+ * tests/node/variable.test.mjs checks it against Math.pow.
+ */
+const LEVELS = 4096, DARK = 1 / 64;
+function gammaCurve(gamma) {
+  if (gamma === 1) return null;
+  const curve = new Float64Array(LEVELS + 2);
+  for (let k = 0; k <= LEVELS; k++) curve[k] = Math.pow(k / LEVELS, gamma);
+  curve[LEVELS + 1] = curve[LEVELS];
+  return curve;
 }
 
 /** The sampler's address for `radii` (src/wasm.rs `pt_create_raster`; `scheme` 0 classic, 1 dense), or an Error. */
 export function create(wasm, radii, width, height, tries, seed, wrap, scheme) {
-  let at = 0, n = 0;
+  // All user code (getters on `radii`, its data, its image) runs in `raster`, before wasm
+  // memory is touched.
+  const [cols, rows, radiiF32] = raster(radii);
+  const n = radiiF32.length;
+  let at = wasm.pt_buffer(n) >>> 0 || oom('a radius raster');
   try {
-    const [cols, rows] = raster(radii, (len) => {
-      n = len;
-      at = wasm.pt_buffer(n) >>> 0 || oom('a radius raster');
-      return view(Float32Array, at, n);
-    });
+    view(Float32Array, at, n).set(radiiF32);
     const code = wasm.pt_check_raster(width, height, tries, cols, rows, at, n, wrap);
     // The grid's cell is the smallest radius's: say which radius, and what to raise.
     if (code === TOO_MANY_CELLS) fail('radii', 'has a smallest radius too small for this width and height: the grid of cells of smallest radius/sqrt(2) would exceed its cap (8388608 cells); raise the smallest radius (radii.min) or use a smaller width and height');

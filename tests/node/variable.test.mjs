@@ -98,6 +98,50 @@ test('radii from an image: dark pixels get min, light ones max, through gamma; t
   s.free();
 });
 
+test('radii from an image with gamma: each radius within 4e-6 of (max - min) of min + (max - min) * v^gamma, for gamma 0.1 to 10, dark, light, coloured and translucent pixels (the table js/radii.js reads instead of Math.pow)', () => {
+  const n = 48, px = new Uint8ClampedArray(4 * n);
+  // Dark levels either side of the table's first, greys, colours, translucency.
+  const pick = [[0, 0, 0, 255], [1, 1, 1, 255], [3, 4, 5, 255], [4, 4, 4, 255], [255, 255, 255, 255], [128, 128, 128, 0], [17, 200, 90, 255]];
+  let seed = 7;
+  const next = () => (seed = (seed * 1103515245 + 12345) % 2147483648) % 256;
+  for (let i = 0; i < n; i++) px.set(i < pick.length ? pick[i] : [next(), next(), next(), next()], 4 * i);
+  const image = { width: n, height: 1, data: px }, min = 2, max = 6;
+  for (const gamma of [0.1, 0.5, 1.4, 2.2, 10]) {
+    const s = new Sampler({ width: 100 * n, height: 100, radii: { image, min, max, gamma }, seed: 2 });
+    s.fill();
+    const P = s.positions, R = s.radii, seen = new Set();
+    for (let i = 0; i < s.length; i++) {
+      const j = 4 * Math.floor(P[2 * i] / 100), a = px[j + 3] / 255;
+      const v = (0.2126 * px[j] + 0.7152 * px[j + 1] + 0.0722 * px[j + 2]) / 255 * a + 1 - a;
+      const want = min + (max - min) * Math.pow(v, gamma);
+      assert.ok(Math.abs(R[i] - want) <= 4e-6 * (max - min), `gamma ${gamma}, pixel ${j / 4} (v ${v}): ${R[i]} vs ${want}`);
+      seen.add(j);
+    }
+    assert.ok(seen.size === n, `every pixel has points (${seen.size} of ${n})`);
+    s.free();
+  }
+});
+
+test('radii: a getter on radii.data that grows wasm memory loses no value (was: the view being written was detached, later values dropped, the raster refused)', () => {
+  let grew = 0;
+  const data = [3, 0, 4, 6];
+  Object.defineProperty(data, 1, {
+    get() {
+      // As many bytes as memory holds: it must grow (any wasm allocation a getter causes could).
+      const before = wasm.memory.buffer.byteLength, n = before >>> 2;
+      wasm.pt_buffer_free(wasm.pt_buffer(n), n);
+      grew = wasm.memory.buffer.byteLength - before;
+      return 5;
+    },
+  });
+  const s = new Sampler({ width: 400, height: 100, radii: { data, cols: 4, rows: 1 }, seed: 3 });
+  assert.ok(grew > 0, 'the getter grew wasm memory');
+  s.fill();
+  const P = s.positions, R = s.radii;
+  for (let i = 0; i < s.length; i++) assert.equal(R[i], [3, 5, 4, 6][Math.floor(P[2 * i] / 100)]);
+  s.free();
+});
+
 test('radii: bad input throws an Error that says what to give, and the sampler is not made', () => {
   const data = new Float32Array([1, 2]);
   const cases = [
@@ -205,4 +249,33 @@ test('maximal: refused with wrap, with radii, and when not a boolean, each with 
   assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true, wrap: true }), /maximal works with one radius, without wrap/);
   assert.throws(() => new Sampler({ width: 100, height: 100, radii: { data: [2, 3], cols: 2, rows: 1 }, maximal: true }), /maximal works with one radius/);
   assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: 1 }), /maximal must be/);
+});
+
+test('radii: reset() then fill() makes a set within 3 % of the first fill\'s size, both schemes (was: only "the digest differs")', () => {
+  for (const scheme of ['classic', 'dense']) {
+    const s = new Sampler({ width: 200, height: 150, radii: { data: [2, 5, 3, 8], cols: 2, rows: 2 }, scheme, seed: 12 });
+    const first = s.fill();
+    s.reset();
+    const again = s.fill();
+    assert.ok(Math.abs(again / first - 1) < 0.03, `${scheme}: ${first} points, then ${again} after reset()`);
+    validate(s);
+    s.free();
+  }
+});
+
+test('radii: a seed at the last float below height or width, on a raster whose rows and columns do not divide the domain, takes the last row\'s or column\'s radius (was: a lookup past the raster, a trap)', () => {
+  const below = (v) => new Float64Array(new BigInt64Array([new BigInt64Array(new Float64Array([v]).buffer)[0] - 1n]).buffer)[0];
+  const cols = 3, rows = 5, data = Float32Array.from({ length: cols * rows }, (_, i) => 1 + i / 4);
+  for (const [w, h] of [[100, 100], [70, 110], [1e3 / 3, 2e3 / 7]]) {
+    const x = below(w), y = below(h);
+    assert.ok(x < w && y < h && below(x) < x);
+    for (const [px, py, want] of [[1, y, data[(rows - 1) * cols]], [x, 1, data[cols - 1]], [x, y, data[rows * cols - 1]]]) {
+      const s = new Sampler({ width: w, height: h, radii: { data, cols, rows }, seed: 1 });
+      const got = s.addSeed(px, py);
+      assert.ok(got.placed, `${w}×${h}: the seed at (${px}, ${py}) was placed`);
+      assert.equal(s.radii[got.index], want, `${w}×${h}: (${px}, ${py})`);
+      assert.ok(s.fill() > 100);
+      s.free();
+    }
+  }
 });
