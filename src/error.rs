@@ -111,7 +111,7 @@ impl fmt::Display for Error {
             | Error::Radius(v)
             | Error::TooManyCells(v)
             | Error::RadiusRange(v) => {
-                write!(f, "{} (got {v})", self.message())
+                write!(f, "{} (got {})", self.message(), Short(*v))
             }
             Error::Tries(v) => write!(f, "{} (got {v})", self.message()),
             Error::MaxCells(v) => write!(f, "{} (got {v})", self.message()),
@@ -127,6 +127,21 @@ impl fmt::Display for Error {
 }
 
 impl core::error::Error for Error {}
+
+/// A number as JavaScript prints it: in full from 1e-6 up to 1e21, with an exponent outside
+/// (`{}` alone wrote 1e300 as 301 digits).
+struct Short(f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a != 0.0 && a.is_finite() && !(1e-6..1e21).contains(&a) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
 
 /// Why [`Sampler::add_seed`](crate::Sampler::add_seed) did not place a seed. Nothing changes
 /// when a seed is refused.

@@ -91,3 +91,41 @@ fn the_js_module_carries_the_core_messages_in_code_order() {
         at += found.unwrap() + quoted.len();
     }
 }
+
+/// Issue 34 (F9): a value is printed short, as JS would (was: 1e300 as 301 digits).
+#[test]
+fn display_prints_the_value_short() {
+    let got = |e: Error| {
+        e.to_string()
+            .rsplit("(got ")
+            .next()
+            .unwrap()
+            .trim_end_matches(')')
+            .to_string()
+    };
+    // The cells 1e300 × 10 at r 1 would need.
+    assert_eq!(
+        got(Options::new(1e300, 10.0, 1.0).build().unwrap_err()),
+        "2.121320343561764e301"
+    );
+    assert_eq!(
+        got(Options::new(10.0, 10.0, 1e300).build().unwrap_err()),
+        "1e300"
+    );
+    assert_eq!(
+        got(Options::new(-2.5, 10.0, 1.0).build().unwrap_err()),
+        "-2.5"
+    );
+    assert_eq!(
+        got(Options::new(10.0, 10.0, 1e-300).build().unwrap_err()),
+        "1e-300"
+    );
+    assert_eq!(
+        got(Options::new(f64::NAN, 10.0, 1.0).build().unwrap_err()),
+        "NaN"
+    );
+    assert_eq!(
+        got(Options::new(10.0, f64::INFINITY, 1.0).build().unwrap_err()),
+        "inf"
+    );
+}
