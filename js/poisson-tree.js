@@ -161,7 +161,11 @@ export class PoissonTreeElement extends Base {
     });
   }
 
-  /** "growing", "saturated", "fading"; "idle" before the first layout, "error" if the wasm failed to load. */
+  /**
+   * "growing", "saturated", "fading"; "idle" before the first layout (no size yet, or the wasm
+   * still loading); "error" if the wasm failed to load or no sampler fits this size (an `error`
+   * event says why; a resize tries again).
+   */
   get state() {
     return this.#state;
   }
@@ -233,8 +237,8 @@ export class PoissonTreeElement extends Base {
     return {
       radius: attr.number(this, 'radius', 8, 1, 500),
       tries: attr.number(this, 'tries', 30, 1, 100, true),
-      speed: attr.number(this, 'speed', 0, 1, 1e7),
-      seed: attr.number(this, 'seed', undefined, 0, Number.MAX_SAFE_INTEGER, true),
+      speed: attr.number(this, 'speed', 0, 1, 1e7, false, 'auto'),
+      seed: attr.number(this, 'seed', undefined, 0, Number.MAX_SAFE_INTEGER, true, 'a random seed'),
       palette: attr.palette(this, 'palette', PALETTE),
       background: attr.colour(this, 'background', BACKGROUND),
       lineWidth: attr.number(this, 'line-width', 1.25, 0.1, 20),
@@ -275,12 +279,10 @@ export class PoissonTreeElement extends Base {
       });
     } catch (e) {
       // A canvas too large for the radius (the grid cap), or for the memory left: stay blank
-      // until resized; out of memory is an error the page may want to hear about.
+      // until resized, and say why in `state` and an event (was: `idle` for good, one warning).
       console.warn(`<poisson-tree>: ${e.message}`);
-      if (e.message.startsWith('out of memory')) {
-        this.#setState('error');
-        this.dispatchEvent(new ErrorEvent('error', { error: e, message: e.message }));
-      }
+      this.#setState('error');
+      this.dispatchEvent(new ErrorEvent('error', { error: e, message: e.message }));
       return;
     }
     if (old && carry(old, this.#sampler)) {

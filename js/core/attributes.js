@@ -8,13 +8,16 @@ export const MAX_LENGTH = 4096;
 /** The most colours a palette may have. */
 export const MAX_COLOURS = 256;
 
-/** A number in [min, max] (integer if asked), or the fallback. */
-export function number(el, name, fallback, min, max, integer = false) {
-  const raw = read(el, name, fallback);
+/**
+ * A number in [min, max] (integer if asked), or the fallback; `shown` is what the warning calls
+ * the fallback where the value is not what it means (`speed`'s 0 is "auto").
+ */
+export function number(el, name, fallback, min, max, integer = false, shown = fallback) {
+  const raw = read(el, name, shown);
   if (raw === null || raw.trim() === '') return fallback;
   const v = Number(raw);
   if (Number.isFinite(v) && v >= min && v <= max && (!integer || Number.isInteger(v))) return v;
-  warn(el, name, raw, `${integer ? 'an integer' : 'a number'} from ${min} to ${max}`, fallback);
+  warn(el, name, raw, `${integer ? 'an integer' : 'a number'} from ${min} to ${max}`, shown);
   return fallback;
 }
 

@@ -95,7 +95,12 @@ test('a bad attribute warns once, however many valid changes follow (was: a warn
   await page.evaluate(() => el.setAttribute('radius', 'still bad'));
   await page.waitForTimeout(100);
   assert.equal(warnings.length, 1, 'a new bad value warns once');
-  assert.match(warnings[0], /ignoring radius="still bad"/);
+  assert.match(warnings[0], /ignoring radius="still bad".*; using 8$/);
+  // Issue 34 (F9): the fallback as it is, not its stand-in value (was: "using undefined", "using 0").
+  await page.evaluate(() => { el.setAttribute('seed', '-1'); el.setAttribute('speed', 'fast'); });
+  await page.waitForTimeout(100);
+  assert.match(warnings[1] ?? '', /ignoring seed="-1".*; using a random seed$/);
+  assert.match(warnings[2] ?? '', /ignoring speed="fast".*; using auto$/);
   await context.close();
 });
 
@@ -118,6 +123,28 @@ test('huge attributes and palettes are refused before parsing (was: setAttribute
   assert.ok(warnings.some((w) => /at most 4096 characters/.test(w) && w.length < 400), warnings.join('\n'));
   assert.ok(warnings.some((w) => /up to 256 CSS colours/.test(w)), warnings.join('\n'));
   assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a canvas too large for its radius says so: state "error" and an error event naming the grid cap; a resize that fits grows (was: "idle" for good, a console warning only)', async () => {
+  const { page, context } = await open(env, 'misuse-cap.html', { body: BODY });
+  const got = await page.evaluate(async () => {
+    const el = document.createElement('poisson-tree');
+    Object.assign(el.style, { display: 'block', width: '3200px', height: '3200px' });
+    el.setAttribute('radius', '1');
+    const events = [];
+    el.addEventListener('error', (e) => events.push(e.message));
+    document.body.append(el);
+    window.el = el;
+    for (let i = 0; i < 300 && !events.length; i++) await new Promise((r) => setTimeout(r, 20));
+    return { events, state: el.state, sampler: el.sampler };
+  });
+  assert.equal(got.state, 'error');
+  assert.equal(got.sampler, null);
+  assert.equal(got.events.length, 1);
+  assert.match(got.events[0], /cells/);
+  await page.evaluate(() => Object.assign(el.style, { width: '300px', height: '200px' }));
+  await page.waitForFunction(() => el.sampler?.length > 0 && el.state === 'growing', null, { timeout: 15000 });
   await context.close();
 });
 
