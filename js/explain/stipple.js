@@ -66,10 +66,16 @@ export class Stipple extends CanvasElement {
     return this.#image;
   }
   set image(v) {
+    this.#picture(v, 'The image given as the image property');
+  }
+  /** Take a picture, saying where it came from (the status names it if it cannot be used). */
+  #picture(v, from) {
     this.#image = v;
+    this.#from = from;
     this.#trouble = null;
     this.restart();
   }
+  #from = '';
   get sampler() {
     return this.#sampler;
   }
@@ -82,7 +88,7 @@ export class Stipple extends CanvasElement {
       const g = c.getContext('2d', { willReadFrequently: true });
       g.drawImage(img, 0, 0);
       try {
-        this.image = g.getImageData(0, 0, c.width, c.height);
+        this.#picture(g.getImageData(0, 0, c.width, c.height), `The image at ${src}`);
       } catch (e) {
         this.#problem(`The image at ${src} cannot be read (is it on another origin?): ${e.message}`);
       }
@@ -104,7 +110,17 @@ export class Stipple extends CanvasElement {
     const min = Math.max(1.2, Math.sqrt(pw * ph) / 360), max = 6 * min;
     const image = this.#image ?? scene(Math.max(2, Math.round(pw / 3)), Math.max(2, Math.round(ph / 3)));
     this.#sampler?.free();
-    const s = (this.#sampler = new this.Sampler({ width: pw, height: ph, radii: { image, min, max, gamma: 1.4 }, seed: 7 }));
+    this.#sampler = this.art = null;
+    let s;
+    try {
+      s = this.#sampler = new this.Sampler({ width: pw, height: ph, radii: { image, min, max, gamma: 1.4 }, seed: 7 });
+    } catch (e) {
+      // Not the base's "cannot be drawn at this size": the picture is at fault, so say which.
+      if (!this.#image) throw e;
+      this.clear();
+      this.#problem(`${this.#from} cannot be stippled: ${e.message}`);
+      return;
+    }
     // A few seeds across the paper, so that the growth reads as the picture filling in.
     for (let k = 0; k < 5; k++) s.addSeed(pw * (0.1 + 0.2 * k), ph * (k % 2 ? 0.3 : 0.7), 0);
     // The expected number of dots: about 0.62 / r² a unit of area, summed over the picture.
@@ -164,7 +180,7 @@ export class Stipple extends CanvasElement {
   }
   #report() {
     const s = this.#sampler, { min, max } = this.art ?? {};
-    this.say(this.#trouble ?? said(s.length, s.isDone, min, max));
+    this.say(this.#trouble ?? (s ? said(s.length, s.isDone, min, max) : ''));
   }
   dispose() {
     this.#sampler?.free();

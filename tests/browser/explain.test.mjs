@@ -526,6 +526,54 @@ test('the tiling figure: with wrap the 3×3 tiling has no pair closer than r; wi
   await context.close();
 });
 
+test('Bridson, stepped one step at a time: each status names the verb, the candidate count and the point index that the trace shows (was: "accepted" and "retires" swapped, unnoticed)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  const name = 'pt-bridson-steps';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const got = await on(page, name, `
+    el.seek(0);
+    const bad = [], seen = { accepted: 0, retired: 0, seed: 0 };
+    for (let i = 0; i < 400 && el.step() !== 0; i++) {
+      const s = el.sampler, T = s.traceCandidates, n = T.length / 4, text = el.status.textContent;
+      const what = text.slice(text.indexOf('active. ') + 8);
+      let want;
+      if (s.traceActive < 0) { want = 'Step 1 places the first seed, at random.'; seen.seed++; }
+      else if (T[4 * (n - 1) + 2] === 0) {
+        // Accepted: the last candidate is the new point, the last one in the set.
+        want = 'Accepted candidate ' + n + ' of at most ' + s.tries + ' as point ' + (s.length - 1) + '.';
+        if (s.lastIndex !== s.length - 1) bad.push('step ' + s.iterations + ': lastIndex ' + s.lastIndex);
+        seen.accepted++;
+      } else {
+        // Retired: every candidate failed; the point is the active one the trace tried around.
+        want = 'All ' + n + ' candidates were too close: point ' + s.traceActive + ' retires.';
+        seen.retired++;
+      }
+      if (what !== want) bad.push('step ' + s.iterations + ': "' + what + '", the trace says "' + want + '"');
+    }
+    return { bad: bad.slice(0, 5), seen };`);
+  assert.deepEqual(got.bad, []);
+  assert.ok(got.seen.seed === 1 && got.seen.accepted > 20 && got.seen.retired > 20, JSON.stringify(got.seen));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('stipple: a bad image property says which image and why, replacing the old status; a good one after it stipples again (was: "cannot be drawn at 600×305 px", or the old status left showing)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  await page.locator('pt-stipple').scrollIntoViewIfNeeded();
+  await ready(page, 'pt-stipple');
+  const status = () => on(page, 'pt-stipple', 'return el.status.textContent');
+  assert.match(await status(), /dots/);
+  await on(page, 'pt-stipple', 'el.image = { width: NaN, height: 2, data: new Uint8ClampedArray(8) }');
+  assert.match(await status(), /^The image given as the image property cannot be stippled: .*width/);
+  await on(page, 'pt-stipple', 'el.image = new ImageData(4, 4)');
+  assert.match(await status(), /dots/);
+  await on(page, 'pt-stipple', 'el.image = { width: 3, height: 2, data: new Uint8ClampedArray(8) }');
+  assert.match(await status(), /^The image given as the image property cannot be stippled: .*4 \* width \* height/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('stipple: grows live under the pair rule, dots sized by radius, dense where the picture is dark; an image property re-stipples; a bad src says so, all of its URL, and still after a rotation', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { phone: true });
   await page.locator('pt-stipple').scrollIntoViewIfNeeded();
