@@ -7,7 +7,7 @@ WASM_OPT := node_modules/binaryen/bin/wasm-opt
 PORT ?= 8080
 FUZZ_SECONDS ?= 1800
 
-.PHONY: help setup setup-browser pkg package demo test test-native test-wasm test-node test-browser test-package test-crate lint bench size picture mutants
+.PHONY: help setup setup-browser pkg package demo test test-native test-wasm test-node test-browser test-package test-crate test-slow lint bench size picture mutants
 
 help:
 	@echo "make demo   build the wasm package and serve the widgets on http://127.0.0.1:$(PORT)/"
@@ -63,6 +63,16 @@ test-crate: setup
 	@tools/msrv.sh
 
 test: lint test-native test-wasm test-node test-browser test-package test-crate fuzz-smoke
+
+# The soak, at 10× `make test`'s counts (issue 34): the invariant sweep (the property tests),
+# the allocator's random churn, and the bad-input matrix through every entry; each says how many
+# cases it ran. Not part of `make test` (minutes).
+SOAK := 10
+test-slow: pkg
+	POISSON_TREE_SOAK=$(SOAK) cargo test --profile test-native --test props --test variable --test maximal -- --nocapture \
+	  invariants_hold the_pair_rule_holds_for a_3x3_tiling_keeps_the_pair_rule a_maximal_set_leaves_no_gap
+	POISSON_TREE_SOAK=$(SOAK) cargo test --profile test-native --lib heap::tests -- --nocapture
+	node tools/soak.mjs --times $(SOAK)
 
 bench: pkg setup-browser
 	node bench/node.mjs

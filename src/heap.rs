@@ -366,7 +366,13 @@ mod tests {
         let heap = FreeList::new(&arena);
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(1);
         let mut live: Vec<(*mut u8, Layout, u8)> = Vec::new();
-        for step in 0..20_000u32 {
+        // `make test-slow` runs it at 10× (POISSON_TREE_SOAK=10).
+        let times: u32 = std::env::var("POISSON_TREE_SOAK")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(1);
+        std::eprintln!("heap churn: {} random operations", 20_000 * times);
+        for step in 0..20_000 * times {
             if live.len() < 40 && (live.is_empty() || rng.next_u32() % 3 != 0) {
                 let size = match rng.next_u32() % 4 {
                     0 => 1 + rng.next_u32() as usize % 64,

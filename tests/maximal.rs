@@ -85,7 +85,7 @@ fn not_maximal(pos: &[f64], w: f64, h: f64, r: f64) -> Option<String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: common::cases("maximal::a_maximal_set_leaves_no_gap", 40), failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn a_maximal_set_leaves_no_gap(
         w in 10.0f64..300.0,

@@ -4,7 +4,7 @@ use poisson_tree::{Options, Scheme};
 use proptest::prelude::*;
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: common::cases("props::invariants_hold", 64), failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn invariants_hold(
         w in 1.0f64..300.0,

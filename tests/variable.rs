@@ -25,7 +25,7 @@ fn wave(w: f64, h: f64, lo: f64, hi: f64, phase: f64) -> impl Fn(f64, f64) -> f6
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: common::cases("variable::the_pair_rule_holds_for_closures, _for_rasters (each)", 48), failure_persistence: None, ..ProptestConfig::default() })]
     #[test]
     fn the_pair_rule_holds_for_closures(
         w in 5.0f64..300.0,
@@ -458,7 +458,7 @@ fn periodic(w: f64, h: f64, lo: f64, hi: f64, phase: f64) -> impl Fn(f64, f64) -
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: common::cases("variable::a_3x3_tiling_keeps_the_pair_rule_across_the_seams", 40), failure_persistence: None, ..ProptestConfig::default() })]
     /// `validate_variable` checks the set tiled 3×3 under wrap: every pair across a seam keeps
     /// the pair rule, and edges are in the parent's annulus the short way round. Sizes no
     /// multiple of the cell; fields periodic or not (the rule holds either way); seeds, groups.

@@ -6,6 +6,17 @@
 use poisson_tree::{NO_PARENT, Options, RadiusField, Sampler, Scheme, VariableSampler};
 use std::collections::HashMap;
 
+/// `n` cases, times `POISSON_TREE_SOAK` (1 unless set; `make test-slow` sets 10), said on stderr
+/// so that a soak reports how many it ran (`--nocapture`).
+pub fn cases(what: &str, n: u32) -> u32 {
+    let times: u32 = std::env::var("POISSON_TREE_SOAK")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1);
+    eprintln!("{what}: {} cases ({n} × {times})", n * times);
+    n * times
+}
+
 /// The determinism fixture: both the native test and the wasm test (in node) must produce
 /// `GOLDEN_HASH` from it. Change the algorithm on purpose, and this value changes with it.
 pub const GOLDEN: (f64, f64, f64, u64) = (300.0, 200.0, 7.0, 20261213);
