@@ -47,6 +47,34 @@ for (const phone of [false, true]) {
     await context.close();
   });
 
+  test(`normal motion: a click on a saturated canvas starts a fresh one from the spot, in the clicked colour, which grows to saturation again ${at} (was: only the reduced-motion test covered it)`, async () => {
+    const { page, context, problems } = await hero('clicks-saturated.html', { seed: '3', speed: '100000' }, { phone });
+    await page.waitForFunction(() => el.state === 'saturated', null, { timeout: 20000 });
+    // Paused, so that the fresh canvas is seen as the click left it (at this pace it would
+    // saturate again within a frame or two); the click itself works the same paused.
+    const before = await page.evaluate(() => (el.pause(), { n: el.sampler.length, cycles: el.cycles }));
+    const box = await page.locator('poisson-tree').boundingBox();
+    const [cx, cy] = [box.width / 3, box.height / 2];
+    await press(page, phone, box.x + cx, box.y + cy);
+    const got = await page.evaluate(() => {
+      const s = el.sampler, P = s.positions;
+      return { state: el.state, n: s.length, first: [P[0], P[1]], parent0: s.parents[0], groups: [...new Set(s.groups)], r: s.radius };
+    });
+    assert.equal(got.state, 'growing', 'growing again');
+    assert.ok(got.n < before.n / 2, `a fresh canvas: ${got.n} points, was ${before.n}`);
+    assert.ok(Math.hypot(got.first[0] - cx, got.first[1] - cy) < 3 * got.r, `the first seed at the click: ${got.first} vs ${[cx, cy]}`);
+    assert.equal(got.parent0, -1);
+    assert.equal(got.groups.length, 1, 'one region: the click');
+    assert.ok(got.groups[0] >= 1, `the click's group, not the automatic seed's 0 (${got.groups})`);
+    await page.evaluate(() => el.play());
+    await page.waitForFunction(() => el.state === 'saturated', null, { timeout: 20000 });
+    const after = await page.evaluate(() => ({ n: el.sampler.length, groups: [...new Set(el.sampler.groups)], cycles: el.cycles }));
+    assert.ok(after.n > 0.9 * before.n, `saturated again: ${after.n} points, was ${before.n}`);
+    assert.deepEqual(after.groups, got.groups);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+
   test(`a click on grown canvas shows a ring and uses no colour ${at} (was: nothing happened)`, async () => {
     const { page, context, problems } = await hero('clicks-grown.html', { seed: '5', speed: '4000' }, { phone });
     // Paused in the same task that sees 500 points: still growing, not yet saturated (a click on

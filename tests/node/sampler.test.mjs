@@ -242,3 +242,47 @@ test('maximal: true in this entry (whose .wasm leaves it out) throws an Error na
   assert.equal(s.maximal, false);
   s.free();
 });
+
+test('reset() then fill() makes a set within 3 % of the first fill\'s size, on the plain grid and the banded one, both schemes (was: only "the digest differs"; a grid keeping stale cells fills far fewer)', () => {
+  // 300×200 at r 2: a plain grid; 800² at r 1.5: 569 k cells, past 2^19, so banded.
+  // (No validate() here: its crossing check is quadratic; the small sets below are validated.)
+  for (const o of [{ width: 300, height: 200, radius: 2 }, { width: 800, height: 800, radius: 1.5 }]) {
+    for (const scheme of ['classic', 'dense']) {
+      const s = new Sampler({ ...o, scheme, seed: 11 });
+      const first = s.fill();
+      s.reset();
+      assert.equal(s.length, 0);
+      const again = s.fill();
+      assert.ok(Math.abs(again / first - 1) < 0.03, `${o.width}×${o.height} ${scheme}: ${first} points, then ${again} after reset()`);
+      s.free();
+    }
+  }
+  const small = new Sampler({ width: 120, height: 80, radius: 4, seed: 3 });
+  small.fill();
+  small.reset();
+  small.fill();
+  validate(small);
+  small.free();
+});
+
+test('carry() after a shrinking resize: the points inside go over in order, each edge whose ends both fit goes with them, and the smaller set grows on under the rules (was: only one browser test)', async () => {
+  const { carry } = await import('../../js/core/carry.js');
+  const from = new Sampler({ width: 300, height: 200, radius: 6, seed: 4, nonCrossing: true });
+  from.fill();
+  const to = new Sampler({ width: 170, height: 110, radius: 6, seed: 5, nonCrossing: true });
+  const P = from.positions, par = from.parents, inside = (i) => P[2 * i] < 170 && P[2 * i + 1] < 110;
+  const kept = [...par.keys()].filter(inside);
+  assert.ok(kept.length > 50 && kept.length < from.length / 2, `${kept.length} of ${from.length} inside`);
+  assert.equal(carry(from, to), kept.length);
+  const Q = to.positions, qpar = to.parents, qg = to.groups, at = new Map(kept.map((i, j) => [i, j]));
+  kept.forEach((i, j) => {
+    assert.deepEqual([Q[2 * j], Q[2 * j + 1], qg[j]], [P[2 * i], P[2 * i + 1], from.groups[i]], `point ${i} carried as ${j}`);
+    const p = par[i];
+    assert.equal(qpar[j], p >= 0 && at.has(p) ? at.get(p) : -1, `point ${i}'s edge`);
+  });
+  assert.ok(kept.some((i) => par[i] >= 0 && at.has(par[i]) && at.get(par[i]) !== par[i]), 'some parent index moved (the case a stale index gets wrong)');
+  validate(to);
+  to.fill();
+  validate(to);
+  from.free(); to.free();
+});
