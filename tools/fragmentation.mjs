@@ -33,10 +33,11 @@ export function interleave({ rounds = 24, lib = inlined } = {}) {
 /**
  * Issue 34's pattern: samplers of one size (2000² at radius 1, 225 MiB each) made until wasm
  * memory is full, with one freed, first, middle or last, and its twin made. `below` of them
- * first, where memory can still grow: how much it grew for each twin. Then the rest up to the
- * 4 GiB ceiling: whether each twin fitted. One fresh process, so nothing else shares the module.
+ * first, where memory can still grow: how much it grew for each twin. Then (`ceiling`) the rest
+ * up to the 4 GiB ceiling: whether each twin fitted. A fresh process for each (nothing else
+ * sharing the module): `below: 0` for the ceiling alone, `ceiling: false` for below alone.
  */
-export function twins({ below = 6, options = { width: 2000, height: 2000, radius: 1, seed: 1 }, lib = inlined } = {}) {
+export function twins({ below = 6, ceiling = true, options = { width: 2000, height: 2000, radius: 1, seed: 1 }, lib = inlined } = {}) {
   const { Sampler } = lib, wasm = lib.initSync();
   const made = [], make = () => new Sampler(options);
   const swap = (i) => {
@@ -51,12 +52,12 @@ export function twins({ below = 6, options = { width: 2000, height: 2000, radius
     }
   };
   for (let i = 0; i < below; i++) made.push(make());
-  const grew = [0, below >> 1, below - 1].map((i) => {
+  const grew = (below ? [0, below >> 1, below - 1] : []).map((i) => {
     const before = wasm.memory.buffer.byteLength;
     const fits = swap(i);
     return { which: i, fits, grew: wasm.memory.buffer.byteLength - before };
   });
-  for (;;) {
+  for (; ceiling;) {
     try {
       made.push(make());
     } catch (e) {
@@ -65,27 +66,26 @@ export function twins({ below = 6, options = { width: 2000, height: 2000, radius
     }
   }
   const n = made.length;
-  const ceiling = [0, n >> 1, n - 1].map((i) => ({ which: i, fits: made[i] !== null && swap(i) }));
+  const at = (ceiling ? [0, n >> 1, n - 1] : []).map((i) => ({ which: i, fits: made[i] !== null && swap(i) }));
   const bytes = wasm.memory.buffer.byteLength;
   for (const s of made) s?.free();
-  return { below: grew, samplers: n, wasm: bytes, ceiling };
+  return { below: grew, samplers: n, wasm: bytes, ceiling: at };
 }
 
 const ALLOCATORS = { heap: 'src/heap.rs (small-alloc)', talc: 'talc (the crate)', dlmalloc: "std's dlmalloc" };
 const mib = (n) => (n / 2 ** 20).toFixed(1) + ' MiB';
 
 /** One allocator's row, run in this (fresh) process on the slim entry with `file` as its .wasm. */
-async function row(file) {
+async function row(file, phase) {
   const lib = await import('../js/slim.js');
   lib.initSync({ module: readFileSync(file) });
-  const frag = interleave({ lib });
-  return { frag, twins: twins({ lib }) };
+  return phase === 'interleave' ? interleave({ lib }) : twins({ lib, below: phase === 'below' ? 6 : 0, ceiling: phase === 'ceiling' });
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   const arg = (name) => process.argv[process.argv.indexOf(name) + 1];
   if (process.argv.includes('--row')) {
-    console.log(JSON.stringify(await row(arg('--row'))));
+    console.log(JSON.stringify(await row(arg('--row'), arg('--phase'))));
     process.exit(0);
   }
   if (process.argv.includes('--twins')) {
@@ -99,14 +99,14 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     const { gzipSync } = await import('node:zlib');
     for (const [name, label] of Object.entries(ALLOCATORS)) {
       const file = `${dir}/${name}.wasm`, bytes = readFileSync(file);
-      const r = JSON.parse(execFileSync(process.execPath, [new URL(import.meta.url).pathname, '--row', file], { encoding: 'utf8', maxBuffer: 1 << 24 }));
-      const below = r.twins.below.map((t) => (t.fits ? mib(t.grew) : 'no')).join(', ');
-      const at = r.twins.ceiling.map((t) => (t.fits ? 'fits' : 'no')).join(', ');
-      console.log(`| ${label} | ${bytes.length} (${gzipSync(bytes, { level: 9 }).length}) | ${mib(r.frag.wasm)} ÷ ${mib(r.frag.peakLive)} = ${r.frag.ratio.toFixed(2)}× | ${below} | ${at} (${r.twins.samplers} samplers) |`);
+      const run = (phase) => JSON.parse(execFileSync(process.execPath, [new URL(import.meta.url).pathname, '--row', file, '--phase', phase], { encoding: 'utf8', maxBuffer: 1 << 24 }));
+      const frag = run('interleave'), below = run('below'), top = run('ceiling');
+      const grown = below.below.map((t) => (t.fits ? mib(t.grew) : 'no')).join(', ');
+      const fits = top.ceiling.map((t) => (t.fits ? 'fits' : 'no')).join(', ');
+      console.log(`| ${label} | ${bytes.length} (${gzipSync(bytes, { level: 9 }).length}) | ${mib(frag.wasm)} ÷ ${mib(frag.peakLive)} = ${frag.ratio.toFixed(2)}× | ${grown} | ${fits} (${top.samplers} samplers) |`);
     }
     process.exit(0);
   }
   const { wasm, peakLive, ratio } = interleave();
-  const mib = (n) => (n / 2 ** 20).toFixed(1) + ' MiB';
   console.log(`wasm memory ${mib(wasm)}, peak live set ${mib(peakLive)}: ${ratio.toFixed(2)}x`);
 }

@@ -1,6 +1,8 @@
 // Plants each bug in MUTANTS into the core, one at a time, runs the native suite
 // (`cargo test --profile test-native --tests`: unit and integration tests; doc-tests are left
-// out for time), and reports which tests caught it. A bug caught only by the golden hashes counts as
+// out for time), and reports which tests caught it. A bug in the JS (js/, which the node and
+// browser tests import as it is, no build) names the test files to run instead (`tests`:
+// node's runner, TAP output; they need `make pkg`, and the browser ones chromium). A bug caught only by the golden hashes counts as
 // missed: those hashes fail on any change of output and are re-recorded whenever the stream
 // changes on purpose. Writes docs/mutants.md; exits 1 if a bug is missed.
 //
@@ -109,11 +111,54 @@ const MUTANTS = [
     file: 'src/frontier.rs',
     edits: [['back: [(u.0 * 32767.0) as i32 as i16, (u.1 * 32767.0) as i32 as i16],', 'back: [(-u.0 * 32767.0) as i32 as i16, (-u.1 * 32767.0) as i32 as i16],']],
   },
+  {
+    what: '`Grid::clear` keeps the old cells (a reset sampler still sees its forgotten points)',
+    file: 'src/grid.rs',
+    edits: [['        self.cells.fill(EMPTY);\n        self.lx.fill(FAR);\n', '        self.lx.fill(FAR);\n']],
+  },
+  {
+    what: 'js/wasm.js without its `if (!input.ok)` check (a 404 for slim\'s .wasm becomes a CompileError)',
+    file: 'js/wasm.js',
+    edits: [["    if (!input.ok) throw new Error(", "    if (false) throw new Error("]],
+    tests: ['tests/node/loading.test.mjs'],
+  },
+  {
+    what: 'the Bridson figure says "accepted" for a retirement and "retires" for an acceptance',
+    file: 'js/explain/bridson-steps.js',
+    edits: [[': last.kind === 1 ? accepted(tried, s.tries, last.index) : retired(tried, last.index);', ': last.kind === 2 ? accepted(tried, s.tries, last.index) : retired(tried, last.index);']],
+    tests: ['tests/browser/explain.test.mjs'],
+  },
+  {
+    what: 'a click on a saturated hero (normal motion) no longer starts a fresh canvas',
+    file: 'js/poisson-tree.js',
+    edits: [["    if (this.#state !== 'growing') {\n      s.reset();", "    if (this.#state === 'fading') {\n      s.reset();"]],
+    tests: ['tests/browser/clicks.test.mjs'],
+  },
+  {
+    what: 'carry() links a carried point to its parent\'s old index (wrong after a shrinking resize)',
+    file: 'js/core/carry.js',
+    edits: [['p >= 0 && moved[p] >= 0 ? moved[p] : undefined', 'p >= 0 && moved[p] >= 0 ? p : undefined']],
+    tests: ['tests/node/sampler.test.mjs'],
+  },
 ];
 
 const GOLDEN = /golden_hash/;
 // A target directory of its own, so the mutated builds never mix with the real ones.
 const env = { ...process.env, CARGO_TARGET_DIR: 'target/mutants' };
+
+/** The JS test files `files` under node's runner: which tests failed (TAP's `not ok`). */
+function runNode(files) {
+  const t0 = Date.now();
+  const r = spawnSync(process.execPath, ['--test', '--test-concurrency=1', '--test-reporter=tap', ...files], {
+    encoding: 'utf8', timeout: 20 * 60 * 1000, maxBuffer: 1 << 28,
+  });
+  const out = `${r.stdout ?? ''}${r.stderr ?? ''}`;
+  const failed = [...out.matchAll(/^\s*not ok \d+ - (.+)$/gm)].map((m) => `${files.join(',')}::${m[1].slice(0, 80)}`)
+    .filter((t) => !/\.test\.mjs$/.test(t.split('::')[1]));
+  return { failed, built: true, timedOut: r.error?.code === 'ETIMEDOUT', seconds: (Date.now() - t0) / 1000, out };
+}
+
+const suite = (m) => (m.tests ? runNode(m.tests) : runSuite());
 
 function runSuite() {
   const t0 = Date.now();
@@ -153,19 +198,24 @@ function plant(m) {
 const pick = process.argv.slice(2).map(Number);
 const chosen = MUTANTS.map((m, i) => ({ ...m, n: i + 1 })).filter((m) => !pick.length || pick.includes(m.n));
 
-console.log('mutants: the unmutated suite first');
-const base = runSuite();
-if (!base.built || base.failed.length) {
-  console.error(base.out.slice(-4000));
-  throw new Error(`the unmutated suite must pass first (failed: ${base.failed.join(', ') || 'build'})`);
+console.log('mutants: the unmutated suites first');
+let base;
+for (const key of new Set(chosen.map((m) => JSON.stringify(m.tests ?? null)))) {
+  const tests = JSON.parse(key), r = tests ? runNode(tests) : runSuite();
+  if (!r.built || r.failed.length) {
+    console.error(r.out.slice(-4000));
+    throw new Error(`the unmutated suite (${tests?.join(' ') ?? 'native'}) must pass first (failed: ${r.failed.join(', ') || 'build'})`);
+  }
+  if (!tests) base = r;
+  console.log(`mutants: baseline ${tests?.join(' ') ?? 'native'} passes in ${r.seconds.toFixed(0)} s`);
 }
-console.log(`mutants: baseline passes in ${base.seconds.toFixed(0)} s`);
+base ??= { seconds: 0 };
 
 const rows = [];
 for (const m of chosen) {
   try {
     plant(m);
-    const r = runSuite();
+    const r = suite(m);
     const other = r.failed.filter((t) => !GOLDEN.test(t));
     const golden = r.failed.filter((t) => GOLDEN.test(t));
     const verdict = !r.built ? 'did not build' : r.timedOut ? 'caught (suite timed out)'
@@ -184,7 +234,8 @@ const md = `# Planted bugs (\`make mutants\`)
 
 \`tools/mutants.mjs\` plants each bug below into the core, one at a time, runs the native suite
 (\`cargo test --profile test-native --tests\`: release optimisation without LTO; unit and
-integration tests, no doc-tests), and lists the tests
+integration tests, no doc-tests), or for a bug in js/ the node or browser test files it names,
+and lists the tests
 that failed. A bug that only the golden hashes catch counts as missed: they fail on any change
 of output and are re-recorded whenever the stream changes on purpose.
 
