@@ -14,18 +14,21 @@ const rows = [
   // radius (in "poisson-tree" it took that entry from 12.9 to 19.3 KB) with wrap, and since
   // session 7 maximal sets (2.6 KB of it): 25 KB, was 22. 26.5 KB since session 14: the
   // variable radius takes the dense scheme too (1.2 KB: a candidate loop for each scheme, as one
-  // loop over both was 5-9 % slower for classic in wasm).
-  ['poisson-tree/variable', ['variable.js'], 27136, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
+  // loop over both was 5-9 % slower for classic in wasm). 27 KB since issue 34: the gamma table
+  // and the raster read into JS before wasm (F7, F10), and the allocator's reservation (F2).
+  ['poisson-tree/variable', ['variable.js'], 27648, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
   ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
   // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
   // 27 KB since session 6: the sampler's JS grew by the radii option's wiring and the one-instance
   // init() fix (0.3 KB), the Voronoi by inset(). 27.5 KB since session 18: each figure's status
   // line takes the height its longest text needs at its width (0.45 KB; on a phone five
-  // statuses had been cut off after two lines).
-  ['poisson-tree/explain', ['explain.js', 'index.js'], 28160, 'the eight figures, with the sampler'],
+  // statuses had been cut off after two lines). 28 KB since issue 34: the allocator's reservation
+  // in the inlined wasm (a freed sampler's twin fits its hole) and the element's messages.
+  ['poisson-tree/explain', ['explain.js', 'index.js'], 28672, 'the eight figures, with the sampler'],
   // The stipple element and the entry above: 30 KB since the latter took maximal sets (was 27),
-  // 31 KB since it took the dense scheme, 31.5 KB since its status line's height (above).
-  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 32256, '<pt-stipple>, with the variable sampler'],
+  // 31 KB since it took the dense scheme, 31.5 KB since its status line's height (above), 32 KB
+  // since issue 34 (the entry above, and naming a bad image).
+  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 32768, '<pt-stipple>, with the variable sampler'],
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
 export function measure(dir = 'dist') {
