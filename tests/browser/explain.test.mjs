@@ -567,7 +567,8 @@ test('stipple: a bad image property says which image and why, replacing the old 
   await on(page, 'pt-stipple', 'el.image = { width: NaN, height: 2, data: new Uint8ClampedArray(8) }');
   assert.match(await status(), /^The image given as the image property cannot be stippled: .*width/);
   await on(page, 'pt-stipple', 'el.image = new ImageData(4, 4)');
-  assert.match(await status(), /dots/);
+  // Growing, the status is written at most twice a second (SAY_MS): wait for it.
+  await page.waitForFunction(() => /dots/.test(document.querySelector('pt-stipple').status.textContent), null, { timeout: 5000 });
   await on(page, 'pt-stipple', 'el.image = { width: 3, height: 2, data: new Uint8ClampedArray(8) }');
   assert.match(await status(), /^The image given as the image property cannot be stippled: .*4 \* width \* height/);
   assert.deepEqual(problems, []);
