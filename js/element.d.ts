@@ -16,7 +16,11 @@ export declare class PoissonTreeElement extends HTMLElement {
   /** The colours in use; group g is drawn in palette[g % palette.length]. Settable. */
   get palette(): string[];
   set palette(v: string[] | string);
-  /** "error": the wasm module failed to load (an `error` event carried the cause). */
+  /**
+   * "idle" until the first layout (no size yet, or the wasm loading); "error": the wasm module
+   * failed to load, or no sampler fits this size (the grid cap, or memory); an `error` event
+   * carried the cause, and a resize tries again.
+   */
   readonly state: 'idle' | 'growing' | 'saturated' | 'fading' | 'error';
   // The attributes, reflected: reading gives the value in use (the default when the attribute is
   // missing or bad); setting writes the attribute; null or undefined removes it.
@@ -59,7 +63,7 @@ export declare class PoissonTreeElement extends HTMLElement {
 export interface PoissonTreeElementEventMap extends HTMLElementEventMap {
   /** The canvas is full: nothing more fits. Bubbles, and is composed. */
   saturated: Event;
-  /** The wasm module failed to load; `error` is the cause. */
+  /** The wasm module failed to load, or no sampler fits this size; `error` is the cause. */
   error: ErrorEvent;
 }
 
