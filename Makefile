@@ -7,7 +7,7 @@ WASM_OPT := node_modules/binaryen/bin/wasm-opt
 PORT ?= 8080
 FUZZ_SECONDS ?= 1800
 
-.PHONY: help setup setup-rust setup-node setup-browser pkg package demo test test-slow test-native test-wasm test-node test-browser test-package test-crate lint bench size picture mutants msrv fuzz fuzz-smoke
+.PHONY: help setup setup-rust setup-node setup-browser pkg package demo test test-slow test-native test-wasm test-node test-browser test-package test-crate lint bench size picture mutants msrv fuzz fuzz-smoke soak
 
 help:
 	@echo "make demo   build the wasm package and serve the widgets on http://127.0.0.1:$(PORT)/"
@@ -80,13 +80,24 @@ test-crate: setup
 test:
 	@tools/phases.sh "setup-rust setup-node setup-browser" "package" "lint test-node" "test-native test-browser" "test-wasm test-package" "test-crate"
 
-# The long runs, which CI also runs (after make test): the fuzz smoke and the declared MSRV.
+# The long runs, which CI also runs (after make test): the fuzz smoke, the declared MSRV and the
+# soak at 10x the counts.
 test-slow:
-	@tools/phases.sh "setup-rust setup-node" "fuzz-smoke" "msrv"
+	@tools/phases.sh "setup-rust setup-node" "package" "fuzz-smoke" "msrv" "soak"
 
 # The declared rust-version (Cargo.toml): the lib builds on it (tools/msrv.sh fetches it once).
 msrv: setup-rust
 	@tools/msrv.sh
+
+# The soak, at 10× `make test`'s counts (issue 34): the invariant sweep (the property tests),
+# the allocator's random churn, and the bad-input matrix through every entry; each says how many
+# cases it ran. Not part of `make test` (minutes).
+SOAK := 10
+soak: pkg
+	POISSON_TREE_SOAK=$(SOAK) cargo test --profile test-native --test props --test variable --test maximal -- --nocapture \
+	  invariants_hold the_pair_rule_holds_for a_3x3_tiling_keeps_the_pair_rule a_maximal_set_leaves_no_gap
+	POISSON_TREE_SOAK=$(SOAK) cargo test --profile test-native --lib heap::tests -- --nocapture
+	node tools/soak.mjs --times $(SOAK)
 
 bench: pkg setup-browser
 	node bench/node.mjs
