@@ -34,12 +34,13 @@ const wasmBeside = {
 
 const VARIABLE = resolve('js/variable.js');
 // The element entries import a sampler entry, kept a separate file: ./index.js, or for
-// pt-stipple (radii) ./variable.js.
-const SHARED = { element: INDEX, explain: INDEX, stipple: VARIABLE };
+// pt-stipple (radii) ./variable.js. (Stipple's bundle also names ./index.js: the figures'
+// default loader imports it dynamically, and pt-stipple, loading ./variable.js, never calls it.)
+const SHARED = { element: [INDEX], explain: [INDEX], stipple: [VARIABLE, INDEX] };
 for (const entry of ['index', 'slim', 'variable', 'element', 'explain', 'stipple']) {
   const bundle = await rollup({
     input: `js/${entry}.js`,
-    external: SHARED[entry] ? [SHARED[entry]] : [],
+    external: SHARED[entry] ?? [],
     plugins: [wasmBeside],
     onwarn: (w) => { throw new Error(w.message); },
   });

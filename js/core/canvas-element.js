@@ -19,6 +19,8 @@ import { paint } from './draw.js';
 import { Base, hostStyles } from './base.js';
 import { Surface } from './surface.js';
 import { BG } from './theme.js';
+import { load, loadFor } from './load.js';
+import { statusHeight } from './status-height.js';
 
 /** The least time between two writes of an animating figure's status (`say`), in ms. */
 const SAY_MS = 500;
@@ -34,6 +36,11 @@ export class CanvasElement extends Base {
    * phone shows every word, and the canvas's height still never depends on what it says now.
    */
   static statuses = [];
+  /**
+   * Where the figure's sampler comes from: "poisson-tree"'s, loaded once per page (load.js), so
+   * that a figure imported alone works; pt-stipple names "poisson-tree/variable"'s.
+   */
+  static load = load;
   ctx = null;
   /** The figure's coordinates (CSS px at first layout); all its state is in these units. */
   size = { w: 0, h: 0 };
@@ -60,6 +67,7 @@ export class CanvasElement extends Base {
     Object.assign(this.controls.style, { display: 'flex', flexWrap: 'wrap', gap: '0.5rem', alignItems: 'center', padding: '0.5rem 0 0.25rem' });
     this.status = document.createElement('output');
     this.status.setAttribute('part', 'status');
+    // Read on a Step, a pause and the end, not while it plays (see `animating`).
     this.status.setAttribute('aria-live', 'polite');
     // A height set by the width (`#reserve`), never by the text of the moment: a status that
     // grew a line at each new text would shrink the canvas as the figure plays. Its own box
@@ -78,6 +86,8 @@ export class CanvasElement extends Base {
       frame: (dt, now) => this.#guard(() => this.frame(dt, now)),
       wants: () => this.#animating,
       gone: () => this.dispose?.(),
+      // A figure laid out for motion lays itself out anew for stillness, and back.
+      motion: () => this.restart(),
       // At most 2× for the figures: on a 3× phone, rastering several full-width figures at 3×
       // while scrolling past them made long tasks of 51 to 80 ms (bench/figures.mjs,
       // bench/long.mjs); at 2× none, and their lines stay crisp. The hero keeps 3×.
@@ -85,8 +95,9 @@ export class CanvasElement extends Base {
     this.ctx = this.surface.ctx;
   }
 
+  /** Whether the reader asked for reduced motion (the surface reads it). */
   get reduced() {
-    return matchMedia('(prefers-reduced-motion: reduce)').matches;
+    return this.surface.reduced;
   }
 
   /** Whether the figure plays (frames run while it is also on screen); a Play/Pause button follows it. */
@@ -95,33 +106,42 @@ export class CanvasElement extends Base {
   }
 
   set animating(on) {
-    this.#animating = Boolean(on);
-    if (this.#play) {
-      this.#play.textContent = on ? 'Pause' : 'Play';
-      this.#play.setAttribute('aria-pressed', String(!on));
-    }
+    on = Boolean(on);
+    const was = this.#animating;
+    this.#animating = on;
+    // A label that says what a press does, and no aria-pressed (which read "Play, pressed" on
+    // a paused figure): one of the two patterns ARIA allows, not both at once.
+    if (this.#play) this.#play.textContent = on ? 'Pause' : 'Play';
+    // While it plays the status changes a few times a second: a screen reader hearing each
+    // would talk over everything. It is read again when the figure stops (a pause, the end).
+    this.status.setAttribute('aria-live', on ? 'off' : 'polite');
+    if (was && !on) this.#announce();
     this.surface.schedule();
+  }
+
+  /**
+   * The figure stopped: its last status now (a write the throttle held back lands at once), and
+   * a polite live region reads it (it reads changes only: the text is emptied and put back).
+   */
+  #announce() {
+    if (this.#flush) this.#pending();
+    const text = this.status.textContent;
+    this.status.textContent = '';
+    queueMicrotask(() => { if (!this.status.textContent) this.status.textContent = text; });
   }
 
   /** The one Play/Pause button of a figure. */
   playButton() {
-    this.#play = this.button('Pause', () => (this.animating = !this.animating));
+    this.#play = this.button('Play', () => (this.animating = !this.animating));
     return this.#play;
   }
 
   connectedCallback() {
     this.surface.connect();
-    // Where the sampler comes from is the figure's: `static load` (explain/index.js gives the
-    // figures "poisson-tree"'s; pt-stipple names "poisson-tree/variable"'s). Not imported
-    // here, so that an entry bundles only the sampler its figures use.
-    this.constructor.load().then((Sampler) => {
+    loadFor(this, this.constructor.load, (Sampler) => {
       this.Sampler = Sampler;
       if (this.isConnected) this.surface.measure(true);
-    }, (e) => {
-      console.error(`<${this.localName}>: could not load the sampler`, e);
-      this.status.textContent = UNLOADED;
-      this.dispatchEvent(new ErrorEvent('error', { error: e, message: `could not load the sampler: ${e?.message ?? e}` }));
-    });
+    }, () => (this.status.textContent = UNLOADED));
   }
 
   disconnectedCallback() {
@@ -145,16 +165,11 @@ export class CanvasElement extends Base {
 
   /**
    * Give the status line the height the longest of its texts (`static statuses`, the base's, and
-   * the one shown) takes at its width, measured on a hidden copy of it (its part and font, so a
-   * page's `::part(status)` counts). When that moved the canvas, the canvas is measured again,
-   * and that `resize` lays out or draws: true, nothing is left to do here.
+   * the one shown) takes at its width (status-height.js). When that moved the canvas, the canvas
+   * is measured again, and that `resize` lays out or draws: true, nothing is left to do here.
    */
   #reserve() {
-    const st = this.status, probe = st.cloneNode();
-    Object.assign(probe.style, { position: 'absolute', visibility: 'hidden', height: 'auto', contain: 'none', width: `${st.clientWidth}px` });
-    this.shadowRoot.append(probe);
-    const height = `${Math.max(...[...BASE_STATUS, ...this.constructor.statuses, st.textContent].map((t) => ((probe.textContent = t), probe.offsetHeight)))}px`;
-    probe.remove();
+    const st = this.status, height = statusHeight(this.shadowRoot, st, [...BASE_STATUS, ...this.constructor.statuses, st.textContent]);
     return st.style.height !== height && ((st.style.height = height), this.surface.measure());
   }
 
@@ -213,11 +228,6 @@ export class CanvasElement extends Base {
 
   /** One animation frame: subclasses override. */
   frame() {}
-
-  /** Ask for frames again (after `animating` or the state changed). */
-  schedule() {
-    this.surface.schedule();
-  }
 
   #said = 0;
   #pending = null;
@@ -287,6 +297,9 @@ export class CanvasElement extends Base {
     track.append(input);
     holder.append(shown);
     shown.textContent = String(value);
+    // The number is for the eye: the slider's own value is read out, and as part of the label's
+    // text it made the slider's name "r 24" (its value read twice, and a name that changes).
+    shown.setAttribute('aria-hidden', 'true');
     // Where `setSlider` finds it.
     input.shown = shown;
     input.addEventListener('input', () => { shown.textContent = input.value; onInput(Number(input.value)); });

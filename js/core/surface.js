@@ -10,7 +10,9 @@
 //   - the 2D context: one, with the same attributes for every element (CONTEXT below);
 //   - one frame loop: `frame(dt, now)` while `wants()` and visible. Its clock carries over from
 //     frame to frame: restarting it after each frame's work would drop that work's time from
-//     every dt (the hero's pace once ran 15 % slow for it).
+//     every dt (the hero's pace once ran 15 % slow for it);
+//   - the reader's motion setting, read here and nowhere else: `reduced`
+//     (prefers-reduced-motion), and `motion()` when it changes.
 import { backingScale } from './base.js';
 
 /**
@@ -40,13 +42,15 @@ export class Surface {
   #last = 0;
   #onScreen = true;
   #offs = [];
-  #maxScale;
+  /** The highest backing scale used, whatever devicePixelRatio is (re-measure after a change). */
+  maxScale;
+  #motion = null;
 
   /**
    * `host`: the element; `canvas`: the canvas it draws on; `box`: the element whose size the
    * canvas takes (the host itself, or the canvas where controls share the host);
-   * `on`: { resize(changed), frame(dt, now), wants(), gone() }; `maxScale`: the highest
-   * backing scale used, whatever devicePixelRatio is.
+   * `on`: { resize(changed), frame(dt, now), wants(), gone(), motion?() }; `maxScale`:
+   * the highest backing scale used, whatever devicePixelRatio is.
    */
   constructor(host, canvas, box, on, maxScale = 3) {
     this.#host = host;
@@ -54,7 +58,7 @@ export class Surface {
     this.ctx = canvas.getContext('2d', CONTEXT);
     this.#box = box;
     this.#on = on;
-    this.#maxScale = maxScale;
+    this.maxScale = maxScale;
   }
 
   /** Start observing (from connectedCallback). */
@@ -64,12 +68,14 @@ export class Surface {
     resize.observe(this.#box);
     const seen = new IntersectionObserver(([e]) => { this.#onScreen = e.isIntersecting; this.schedule(); });
     seen.observe(this.#host);
-    const shown = () => this.schedule();
-    doc.addEventListener('visibilitychange', shown);
+    // Every listener goes with one abort.
+    const off = new AbortController(), o = { signal: off.signal };
+    doc.addEventListener('visibilitychange', () => this.schedule(), o);
+    this.#motion = win?.matchMedia('(prefers-reduced-motion: reduce)');
+    this.#motion?.addEventListener('change', () => this.#on.motion?.(), o);
     // Not for a page kept in the back-forward cache (persisted): it comes back as it was.
-    const unload = (e) => e.persisted || this.#gone();
-    win?.addEventListener('pagehide', unload);
-    this.#offs = [() => resize.disconnect(), () => seen.disconnect(), () => doc.removeEventListener('visibilitychange', shown), () => win?.removeEventListener('pagehide', unload)];
+    win?.addEventListener('pagehide', (e) => e.persisted || this.#gone(), o);
+    this.#offs = [() => resize.disconnect(), () => seen.disconnect(), () => off.abort()];
   }
 
   /** Stop observing and stop the loop (from disconnectedCallback). */
@@ -95,7 +101,7 @@ export class Surface {
     const r = this.#box.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) return false;
     const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
-    const dpr = backingScale(this.#host, w, h, Math.min(this.#maxScale, devicePixelRatio));
+    const dpr = backingScale(this.#host, w, h, Math.min(this.maxScale, devicePixelRatio));
     if (!force && w === this.w && h === this.h && dpr === this.dpr) return false;
     Object.assign(this, { w, h, dpr });
     this.#canvas.width = Math.round(w * dpr);
@@ -103,6 +109,11 @@ export class Surface {
     this.#on.resize();
     this.schedule();
     return true;
+  }
+
+  /** Whether the reader asked for reduced motion (false before `connect`). */
+  get reduced() {
+    return this.#motion?.matches ?? false;
   }
 
   /** Whether frames run now: the element wants them, it is on screen and its tab is shown. */

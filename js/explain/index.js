@@ -1,8 +1,6 @@
 // The explainer's elements, one per figure of the blog post, one file each. Each works alone in
 // a page with the "poisson-tree/explain" entry; each reads the sampler's own state and steps.
 import { define } from '../core/base.js';
-import { CanvasElement } from '../core/canvas-element.js';
-import { load } from '../core/load.js';
 import { RandomVsPoisson } from './random-vs-poisson.js';
 import { DartThrowing } from './dart-throwing.js';
 import { GridCell } from './grid-cell.js';
@@ -11,9 +9,6 @@ import { FiveSeeds } from './five-seeds.js';
 import { Voronoi } from './voronoi.js';
 import { Spectrum } from './spectrum.js';
 import { Tiling } from './tiling.js';
-
-// The figures of this entry load "poisson-tree"'s sampler (pt-stipple, its own entry, overrides).
-CanvasElement.load = load;
 
 /** The explainer's tags and classes. */
 export const EXPLAINERS = [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-grid-cell', GridCell], ['pt-bridson-steps', BridsonSteps],
