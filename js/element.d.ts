@@ -7,7 +7,9 @@ import type { Sampler } from './index.js';
  * `radius` (1-500, 8), `tries` (1-100, 30), `speed` (points per second; default saturates in
  * about 14 s), `seed` (integer), `palette` (CSS colours), `background` (CSS colour or
  * "transparent"), `line-width` (0.1-20, 1.25), `scheme` ("classic" | "dense"), `loop`
- * (boolean), `hold` (seconds, 0-60, 2.5).
+ * (boolean), `hold` (seconds, 0-60, 2.5), `max-pixel-ratio` (1-3, 2), `height` (a CSS length, or
+ * px). CSS custom properties `--pt-background`, `--pt-palette`, `--pt-line-width` apply where
+ * the attribute is missing; under a light colour scheme the default background is transparent.
  */
 export declare class PoissonTreeElement extends HTMLElement {
   static readonly observedAttributes: string[];
@@ -17,7 +19,7 @@ export declare class PoissonTreeElement extends HTMLElement {
   get palette(): string[];
   set palette(v: string[] | string);
   /** "error": the wasm module failed to load (an `error` event carried the cause). */
-  readonly state: 'idle' | 'growing' | 'saturated' | 'fading' | 'error';
+  readonly state: 'idle' | 'growing' | 'saturated' | 'error';
   // The attributes, reflected: reading gives the value in use (the default when the attribute is
   // missing or bad); setting writes the attribute; null or undefined removes it.
   get radius(): number;
@@ -37,6 +39,9 @@ export declare class PoissonTreeElement extends HTMLElement {
   set scheme(v: 'classic' | 'dense' | null | undefined);
   get hold(): number;
   set hold(v: number | string | null | undefined);
+  /** The backing store's most device pixels a CSS pixel (1-3, 2). */
+  get maxPixelRatio(): number;
+  set maxPixelRatio(v: number | string | null | undefined);
   loop: boolean;
   /** Times the canvas saturated since it was attached. */
   readonly cycles: number;
@@ -80,6 +85,8 @@ export interface PoissonTreeAttributes {
   scheme?: 'classic' | 'dense';
   loop?: boolean | '';
   hold?: number | string;
+  'max-pixel-ratio'?: number | string;
+  height?: number | string;
 }
 
 /** What JSX accepts on `<poisson-tree>`: its attributes, and any other attribute as usual. */

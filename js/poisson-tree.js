@@ -6,23 +6,28 @@
 // Attributes: radius (1-500, 8), tries (1-100, 30), speed (points per second; default: saturate
 // in about 14 s), seed (integer), palette (CSS colours), background (CSS colour), line-width
 // (0.1-20, 1.25), scheme ("classic", non-crossing, or "dense"), loop (boolean), hold (seconds a
-// saturated canvas holds before a loop fades it, 0-60, 2.5).
+// saturated canvas holds before a loop fades it, 0-60, 2.5), max-pixel-ratio (the backing
+// store's most device pixels a CSS pixel, 1-3, 2), height (a CSS length, or px: the element's
+// height, for pages whose policy forbids a style attribute).
+// CSS: --pt-background, --pt-palette, --pt-line-width (the attributes win); parts canvas,
+// pause, ring, cursor.
 // API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
-import { load } from './core/load.js';
+import { load, loadFor } from './core/load.js';
 import { colourOf, drawEdges, paint } from './core/draw.js';
-import { freshGroup, plantCross } from './core/seeds.js';
+import { freshGroup, growBudget, plantCross } from './core/seeds.js';
 import { carry } from './core/carry.js';
 import * as attr from './core/attributes.js';
 import { Base, define, hostStyles } from './core/base.js';
 import { Surface } from './core/surface.js';
+import { onTap } from './core/tap.js';
+import { defaultBackground, isLight, LIGHT_PALETTE, PALETTE } from './core/theme.js';
 
-import { BG as BACKGROUND, PALETTE } from './core/theme.js';
 const FADE_MS = 900;
 const FRAME_BUDGET_MS = 6; // stepping stops within a frame after this much time
 const SATURATE_S = 14; // the default pace fills the canvas in about this long
 
 export class PoissonTreeElement extends Base {
-  static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold'];
+  static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold', 'max-pixel-ratio', 'height'];
 
   #canvas;
   #ctx;
@@ -37,13 +42,19 @@ export class PoissonTreeElement extends Base {
   #fresh = true;
   #drawn = 0;
   #group = 0;
-  #state = 'idle'; // growing | saturated | fading
+  #state = 'idle'; // growing | saturated
   #stateSince = 0;
   #cycles = 0;
   #carry = 0;
   #paused = false;
-  #motion = null;
-  #offMotion = null;
+  /** The visible Pause/Play button (WCAG 2.2.2: anything that moves for over 5 s can be paused). */
+  #pause;
+  /** A polite live region: what a plant did ("colour 3 planted", "no room here"). */
+  #said;
+  /** The keyboard's planting spot (CSS px), moved by the arrow keys, and its mark. */
+  #at = null;
+  #mark;
+  #offTheme = null;
 
   /** Set to an array to collect { sample, draw, points } (ms) per growing frame; for benches. */
   frameStats = null;
@@ -55,50 +66,101 @@ export class PoissonTreeElement extends Base {
     this.#canvas = document.createElement('canvas');
     this.#canvas.setAttribute('part', 'canvas');
     // Styles through the CSSOM: allowed under a strict style-src, unlike inline <style>.
-    Object.assign(this.#canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'manipulation' });
+    // The focus ring inside the box: the layer clips what is outside it.
+    Object.assign(this.#canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'manipulation', outlineOffset: '-3px' });
     this.#layer = document.createElement('div');
     Object.assign(this.#layer.style, { position: 'relative', width: '100%', height: '100%', overflow: 'hidden' });
-    this.#layer.append(this.#canvas);
+    this.#pause = document.createElement('button');
+    Object.assign(this.#pause, { type: 'button', textContent: 'Pause' });
+    this.#pause.setAttribute('part', 'pause');
+    this.#pause.setAttribute('aria-label', 'Pause the animation');
+    Object.assign(this.#pause.style, { position: 'absolute', top: '0.5rem', right: '0.5rem', opacity: '0.85' });
+    this.#pause.addEventListener('click', () => (this.#paused ? this.play() : this.pause()));
+    this.#said = document.createElement('div');
+    this.#said.setAttribute('aria-live', 'polite');
+    // Read, not seen (the usual visually-hidden box).
+    Object.assign(this.#said.style, { position: 'absolute', width: '1px', height: '1px', overflow: 'hidden', clipPath: 'inset(50%)', whiteSpace: 'nowrap' });
+    this.#mark = this.#markAt();
+    this.#layer.append(this.#canvas, this.#mark, this.#pause, this.#said);
     root.append(this.#layer);
     this.#surface = new Surface(this, this.#canvas, this, {
       resize: () => this.#layout(),
       frame: (dt, now) => this.#frame(dt, now),
-      // A saturated canvas holds without `loop`, and always under reduced motion (no fading
-      // cycles): no frames until a click or a reset.
-      wants: () => Boolean(this.#sampler) && !this.#paused && !(this.#state === 'saturated' && (!this.hasAttribute('loop') || this.#reduced())),
+      // A saturated canvas holds without `loop`: no frames until a click or a reset. Under
+      // reduced motion no frames at all: each plant grows at once (#growNow), and nothing fades.
+      wants: () => Boolean(this.#sampler) && !this.#paused && !this.#reduced() && !(this.#state === 'saturated' && !this.hasAttribute('loop')),
       gone: () => this.#teardown(),
-    });
+      motion: () => this.reset(),
+    }, 2);
     this.#ctx = this.#surface.ctx;
-    this.#canvas.addEventListener('pointerdown', (e) => {
+    // A tap or a click, not a swipe that starts a scroll (tap.js).
+    onTap(this.#canvas, (e) => {
       const rect = this.#canvas.getBoundingClientRect();
       this.addSeeds(e.clientX - rect.left, e.clientY - rect.top);
     });
-    // From the keyboard: focus the canvas, Enter or Space plants a cross at a random spot.
+    // From the keyboard: focus the canvas, the arrow keys move a planting cursor (its mark shows
+    // where), Enter or Space plants there.
     this.#canvas.tabIndex = 0;
     this.#canvas.setAttribute('role', 'img');
-    this.#canvas.setAttribute('aria-label', 'A tree of evenly spaced points growing from seeds, each region its own colour. Click, tap, or press Enter to plant five seeds in a new colour.');
-    this.#canvas.addEventListener('keydown', (e) => {
-      if (e.key !== 'Enter' && e.key !== ' ') return;
-      e.preventDefault();
-      this.addSeeds(Math.random() * this.#surface.w, Math.random() * this.#surface.h);
-    });
+    this.#canvas.setAttribute('aria-label', 'A tree of evenly spaced points growing from seeds, each region its own colour. Click, tap, or press Enter to plant five seeds in a new colour; the arrow keys move where.');
+    this.#canvas.addEventListener('keydown', (e) => this.#key(e));
+    this.#canvas.addEventListener('blur', () => (this.#mark.hidden = true));
   }
 
   connectedCallback() {
     this.#config = this.#readConfig();
+    this.#sized();
+    this.#surface.maxScale = this.#config.maxPixelRatio;
     this.#surface.connect();
-    this.#motion = matchMedia('(prefers-reduced-motion: reduce)');
-    const onMotion = () => this.reset();
-    this.#motion.addEventListener('change', onMotion);
-    this.#offMotion = () => this.#motion.removeEventListener('change', onMotion);
-    load().then((Sampler) => {
+    // A --pt-* property changed (the host's stylesheet transitions them, discretely, so that a
+    // change fires `transitionend`, by when the new value is the computed one: no polling), or
+    // the colour scheme did: redraw in the new colours.
+    const off = { signal: (this.#offTheme = new AbortController()).signal }, themed = (e) => e.propertyName?.startsWith('--pt-') !== false && this.#themed();
+    this.addEventListener('transitionend', themed, off);
+    matchMedia('(prefers-color-scheme: light)').addEventListener('change', themed, off);
+    loadFor(this, load, (Sampler) => {
       this.#Sampler = Sampler;
       if (this.isConnected) this.#relayout();
-    }, (e) => {
-      console.error('<poisson-tree>: could not load the sampler', e);
-      this.#setState('error');
-      this.dispatchEvent(new ErrorEvent('error', { error: e, message: `could not load the sampler: ${e?.message ?? e}` }));
-    });
+    }, () => this.#setState('error'));
+  }
+
+  /** The mark of the keyboard's planting spot: a ring, shown while the canvas has focus. */
+  #markAt() {
+    const m = document.createElement('div');
+    m.setAttribute('part', 'cursor');
+    m.hidden = true;
+    Object.assign(m.style, { position: 'absolute', width: '24px', height: '24px', margin: '-12px 0 0 -12px', boxSizing: 'border-box', borderRadius: '50%', border: '2px solid currentColor', pointerEvents: 'none', color: '#58a6ff' });
+    return m;
+  }
+
+  /** Arrow keys move the planting spot by 4 radii (1 with Shift); Enter or Space plants there. */
+  #key(e) {
+    const { w, h } = this.#surface, step = (e.shiftKey ? 1 : 4) * this.#config.radius;
+    const move = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
+    if (!move && e.key !== 'Enter' && e.key !== ' ') return;
+    e.preventDefault();
+    this.#at ??= [w / 2, h / 2];
+    if (move) this.#at = [Math.min(w, Math.max(0, this.#at[0] + move[0])), Math.min(h, Math.max(0, this.#at[1] + move[1]))];
+    else this.addSeeds(...this.#at);
+    Object.assign(this.#mark.style, { left: `${this.#at[0]}px`, top: `${this.#at[1]}px` });
+    this.#mark.hidden = false;
+  }
+
+  /** The height this element set on itself (from its `height` attribute), to undo it alone. */
+  #height = '';
+
+  /** The `height` attribute as the element's own height (CSSOM: allowed by a strict style-src). */
+  #sized() {
+    const raw = this.getAttribute('height')?.trim();
+    let h = raw && (/^\d+(\.\d+)?$/.test(raw) ? `${raw}px` : raw);
+    if (h && !CSS.supports('height', h)) {
+      console.warn(`<poisson-tree>: ignoring height="${raw}" (expected a CSS length, or a number of px)`);
+      h = '';
+    }
+    // A height the page set itself stays, unless the attribute asks for another.
+    if (h) this.style.height = h;
+    else if (this.#height && this.style.height === this.#height) this.style.height = '';
+    this.#height = h;
   }
 
   disconnectedCallback() {
@@ -108,8 +170,7 @@ export class PoissonTreeElement extends Base {
   /** Stop the loop, drop the observers and free the sampler (removed, or its document gone). */
   #teardown() {
     this.#surface.disconnect();
-    this.#offMotion?.();
-    this.#offMotion = null;
+    this.#offTheme?.abort();
     this.#sampler?.free();
     this.#sampler = null;
     this.#fresh = true;
@@ -129,6 +190,16 @@ export class PoissonTreeElement extends Base {
     if (['radius', 'tries', 'seed', 'scheme'].includes(name) && before[name] !== c[name]) this.#relayout();
     else if (name === 'background' || name === 'palette' || name === 'line-width') this.#redraw();
     else if (name === 'loop' || name === 'hold') this.#surface.schedule();
+    else if (name === 'height') this.#sized();
+    else if (name === 'max-pixel-ratio') { this.#surface.maxScale = c.maxPixelRatio; this.#surface.measure(); }
+  }
+
+  /** The page's --pt-* properties or its colour scheme changed: redraw in the new colours. */
+  #themed() {
+    if (!this.#config) return;
+    const before = this.#config;
+    this.#config = this.#readConfig();
+    if (['background', 'lineWidth'].some((k) => before[k] !== this.#config[k]) || before.palette.join() !== this.#config.palette.join()) this.#redraw();
   }
 
   /** The live wasm Sampler (read its arrays; do not free it). Null before the module loads. */
@@ -148,7 +219,7 @@ export class PoissonTreeElement extends Base {
   // Attributes reflected as properties: `el.radius = 6` sets the attribute, `el.radius` reads the
   // value in use (the default when the attribute is missing or bad); null or undefined removes it.
   static {
-    const props = { radius: 'radius', tries: 'tries', speed: 'speed', seed: 'seed', background: 'background', lineWidth: 'line-width', scheme: 'scheme', hold: 'hold' };
+    const props = { radius: 'radius', tries: 'tries', speed: 'speed', seed: 'seed', background: 'background', lineWidth: 'line-width', scheme: 'scheme', hold: 'hold', maxPixelRatio: 'max-pixel-ratio' };
     for (const [prop, name] of Object.entries(props)) {
       Object.defineProperty(this.prototype, prop, {
         get() { return (this.#config ?? this.#readConfig())[prop]; },
@@ -161,7 +232,7 @@ export class PoissonTreeElement extends Base {
     });
   }
 
-  /** "growing", "saturated", "fading"; "idle" before the first layout, "error" if the wasm failed to load. */
+  /** "growing" or "saturated" (a loop's fade runs over a new tree, growing); "idle" before the first layout, "error" if the wasm failed to load. */
   get state() {
     return this.#state;
   }
@@ -171,9 +242,10 @@ export class PoissonTreeElement extends Base {
     return this.#cycles;
   }
 
-  /** Clear the canvas and grow a new tree from a random seed. */
+  /** Fade the picture out and grow a new tree from a random seed. */
   reset() {
     if (!this.#sampler) return;
+    this.#fadeOut();
     this.#sampler.reset();
     this.#group = 0;
     this.#begin();
@@ -181,11 +253,17 @@ export class PoissonTreeElement extends Base {
 
   pause() {
     this.#paused = true;
-    this.#surface.schedule();
+    this.#playing();
   }
 
   play() {
     this.#paused = false;
+    this.#playing();
+  }
+
+  #playing() {
+    this.#pause.textContent = this.#paused ? 'Play' : 'Pause';
+    this.#pause.setAttribute('aria-label', `${this.#paused ? 'Play' : 'Pause'} the animation`);
     this.#surface.schedule();
   }
 
@@ -193,13 +271,15 @@ export class PoissonTreeElement extends Base {
    * Five seeds in a small cross at (x, y) (CSS pixels), in a new colour that no point near the
    * spot has; children inherit it. Seeds closer than `radius` to a point are skipped; where none
    * fits (grown canvas), a ring in that colour shows the click and fades, and no colour is used
-   * up. On a saturated canvas the click starts a fresh canvas from that spot. Returns how many
-   * seeds were placed.
+   * up. On a saturated canvas the click starts a fresh canvas from that spot, the old picture
+   * fading out over it. With reduced motion each click grows its region by a fixed share of the
+   * canvas at once (growBudget), so the regions still meet. Returns how many seeds were placed.
    */
   addSeeds(x, y) {
     const s = this.#sampler;
     if (!s || !Number.isFinite(x) || !Number.isFinite(y)) return 0;
     if (this.#state !== 'growing') {
+      this.#fadeOut();
       s.reset();
       this.#begin(false);
     }
@@ -207,12 +287,35 @@ export class PoissonTreeElement extends Base {
     const placed = plantCross(s, x, y, group);
     if (placed === 0) {
       this.#ring(x, y, group);
+      this.#say('No room here: every spot near it is taken.');
       return 0;
     }
     this.#group = group;
-    if (this.#reduced()) this.#finishNow();
+    this.#say(`Colour ${(group % this.#config.palette.length) + 1} planted.`);
+    if (this.#reduced()) this.#growNow();
     else this.#surface.schedule();
     return placed;
+  }
+
+  #say(text) {
+    // The same words twice in a row are still read: the region is emptied first.
+    this.#said.textContent = '';
+    requestAnimationFrame(() => (this.#said.textContent = text));
+  }
+
+  /**
+   * A copy of the picture over the canvas, fading out on the compositor (no frame redraws the
+   * canvas for it), while the new tree draws beneath; at once with reduced motion.
+   */
+  #fadeOut() {
+    if (this.#reduced() || !this.#drawn || !this.#surface.w) return;
+    const old = document.createElement('canvas');
+    Object.assign(old, { width: this.#canvas.width, height: this.#canvas.height });
+    old.setAttribute('part', 'fading');
+    old.getContext('2d').drawImage(this.#canvas, 0, 0);
+    Object.assign(old.style, { position: 'absolute', inset: '0', width: '100%', height: '100%', pointerEvents: 'none' });
+    this.#canvas.after(old);
+    old.animate([{ opacity: 1 }, { opacity: 0 }], { duration: FADE_MS, easing: 'ease-in' }).onfinish = () => old.remove();
   }
 
   /** A ring at (x, y) that grows and fades (only fades, with reduced motion): "no room here". */
@@ -230,21 +333,26 @@ export class PoissonTreeElement extends Base {
   }
 
   #readConfig() {
+    // The attribute, then the page's --pt-* property, then the default: under a light colour
+    // scheme a transparent background, and on a transparent or light one a palette that reads
+    // on light and dark (theme.js).
+    const background = attr.colour(this, 'background', defaultBackground(), '--pt-background');
     return {
       radius: attr.number(this, 'radius', 8, 1, 500),
       tries: attr.number(this, 'tries', 30, 1, 100, true),
       speed: attr.number(this, 'speed', 0, 1, 1e7),
       seed: attr.number(this, 'seed', undefined, 0, Number.MAX_SAFE_INTEGER, true),
-      palette: attr.palette(this, 'palette', PALETTE),
-      background: attr.colour(this, 'background', BACKGROUND),
-      lineWidth: attr.number(this, 'line-width', 1.25, 0.1, 20),
+      palette: attr.palette(this, 'palette', isLight(background) ? LIGHT_PALETTE : PALETTE, '--pt-palette'),
+      background,
+      lineWidth: attr.number(this, 'line-width', 1.25, 0.1, 20, false, '--pt-line-width'),
       scheme: attr.choice(this, 'scheme', ['classic', 'dense']),
       hold: attr.number(this, 'hold', 2.5, 0, 60),
+      maxPixelRatio: attr.number(this, 'max-pixel-ratio', 2, 1, 3),
     };
   }
 
   #reduced() {
-    return this.#motion?.matches ?? false;
+    return this.#surface.reduced;
   }
 
   /**
@@ -256,11 +364,12 @@ export class PoissonTreeElement extends Base {
     const { w, h, dpr } = this.#surface, force = this.#fresh;
     this.#fresh = false;
     const c = this.#config;
+    this.#at = null;
     // A resize keeps the tree (a change of radius, tries, seed or scheme forces a new one): the
     // old arrays are copied, the old sampler freed first (two alive at once would raise wasm
     // memory's high-water mark), and the points that fit carried to the new one.
     const s = this.#sampler;
-    const old = !force && s?.length ? { positions: s.positions, parents: s.parents, groups: s.groups } : null;
+    const old = !force && s?.length ? { positions: s.positions, parents: s.parents, groups: s.groups, width: s.width, height: s.height } : null;
     this.#sampler?.free();
     this.#sampler = null;
     try {
@@ -287,7 +396,7 @@ export class PoissonTreeElement extends Base {
       this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0); // sizing the canvas reset it
       this.#setState('growing');
       this.#redraw();
-      if (this.#reduced()) this.#finishNow();
+      if (this.#reduced()) this.#growNow();
       return;
     }
     this.#group = 0;
@@ -296,8 +405,9 @@ export class PoissonTreeElement extends Base {
 
   /**
    * Start a cycle on the current sampler: clear, then grow from a random seed; or, without
-   * `seed`, wait for the caller's seeds (a click), which then grow (or, with reduced motion,
-   * finish) from there. Filling now would put a random seed first and leave the click no room.
+   * `seed`, wait for the caller's seeds (a click), which then grow from there (with reduced
+   * motion, by a budget at once). Growing now would put a random seed first and leave the click
+   * no room.
    */
   #begin(seed = true) {
     const { w, h, dpr } = this.#surface;
@@ -308,14 +418,16 @@ export class PoissonTreeElement extends Base {
     this.#setState('growing');
     if (!seed) return;
     this.#sampler.step(); // the first step places the random seed
-    if (this.#reduced()) this.#finishNow();
+    if (this.#reduced()) this.#growNow();
     else this.#surface.schedule();
   }
 
-  #finishNow() {
-    this.#sampler.fill();
+  /** Reduced motion: grow a fixed share of the canvas at once (a still picture, no frames). */
+  #growNow() {
+    const s = this.#sampler;
+    s.stepPoints(growBudget(s));
     this.#drawNew();
-    this.#saturated();
+    if (s.isDone) this.#saturated();
   }
 
   #redraw() {
@@ -374,10 +486,7 @@ export class PoissonTreeElement extends Base {
       this.frameStats?.push({ sample: sampled - start, draw: performance.now() - sampled, points: s.length });
       if (s.isDone) this.#saturated();
     } else if (this.#state === 'saturated') {
-      if (now - this.#stateSince > this.#config.hold * 1000) this.#setState('fading');
-    } else if (this.#state === 'fading') {
-      paint(this.#ctx, this.#surface.w, this.#surface.h, this.#config.background, 0.12);
-      if (now - this.#stateSince > FADE_MS) this.reset();
+      if (now - this.#stateSince > this.#config.hold * 1000) this.reset();
     }
   }
 }

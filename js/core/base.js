@@ -15,12 +15,14 @@ let sheet = null;
 
 /** Every element's shadow styles, one theme: the host a block with `hidden` honoured
  * (`:host { display: block }` alone would outrank the browser's `[hidden]` rule), controls
- * styled for the dark page with touch targets of at least 44 px, and visible focus. */
+ * styled for the dark page with touch targets of at least 44 px, and visible focus. The --pt-* properties
+ * transition, discretely, only so that a change to one fires `transitionend` (poisson-tree.js). */
 const STYLES = `
-:host { display: block } :host([hidden]) { display: none }
+:host { display: block; transition: --pt-background 1ms allow-discrete, --pt-palette 1ms allow-discrete, --pt-line-width 1ms allow-discrete }
+:host([hidden]) { display: none }
 button { min-height: 44px; min-width: 44px; padding: 0 1rem; font: 14px system-ui, sans-serif; color: #e6edf3;
   background: #21262d; border: 1px solid #3d444d; border-radius: 6px; cursor: pointer }
-button:hover { background: #30363d }
+button:hover { background: #30363d } button[aria-pressed=true] { background: #1f3a5f; border-color: #58a6ff }
 label { display: inline-flex; align-items: center; gap: 0.4rem; min-height: 44px; color: #e6edf3 }
 input[type=range] { accent-color: #48dbfb; min-height: 44px; margin: 0 }
 button:focus-visible, input:focus-visible, canvas:focus-visible { outline: 2px solid #58a6ff; outline-offset: 2px }`;

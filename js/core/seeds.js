@@ -23,3 +23,12 @@ export function freshGroup(sampler, x, y, last, colours) {
   for (let k = last + 1; k <= last + colours; k++) if (!near.has(k % colours)) return k;
   return last + 1;
 }
+
+/**
+ * The points one plant grows at once under reduced motion: a fifth of what fills the canvas
+ * (about 0.6 points per r² of area), so a still picture shows each new colour growing beside the
+ * old ones, and after a few plants they meet, instead of the first filling everything.
+ */
+export function growBudget(sampler) {
+  return Math.max(1, Math.ceil((0.6 * sampler.width * sampler.height) / sampler.radius ** 2 / 5));
+}

@@ -5,6 +5,11 @@ import { ACTIVE, BAD, BG, DIM, OK } from '../core/theme.js';
 const RING = '#48dbfb';
 const WINDOW = '#b392f0';
 const SEED = 3;
+/** Where the figure opens, as a share of the run: a square part grown, its active front showing. */
+const OPEN_AT = 0.3;
+const RETIRED = '#8b949e';
+/** The legend's entries (the grey of retired points too: a dot no legend named). */
+const LEGEND = [[ACTIVE, 'active'], [RETIRED, 'retired'], [RING, 'ring r to 2r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']];
 
 /** The status: step `t` of `total`, `n` points, `a` active, and what the step did (below). */
 const said = (t, total, n, a, what) => `Step ${t} of ${total}: ${n} points, ${a} active. ${what}`;
@@ -20,7 +25,7 @@ const DONE = 'Done: no active point is left, the square is full.';
 export class BridsonSteps extends CanvasElement {
   // k is at most 60 (its slider).
   static statuses = [DONE, accepted(88, 88, 88888), retired(88, 88888)].map((what) => said(888888, 888888, 88888, 88888, what));
-  static label = "Bridson's algorithm step by step: the background grid, the active points, the annulus between r and 2r around the chosen active point, each candidate accepted or rejected, and the block of cells a candidate is checked against.";
+  static label = "Bridson's algorithm step by step: active points, the ring r to 2r around the chosen one, its candidates accepted or rejected, and the cells checked.";
   sampler = null;
   /** Steps in the whole run (saturation), counted once per layout. */
   total = 0;
@@ -64,7 +69,9 @@ export class BridsonSteps extends CanvasElement {
     this.total = probe.iterations;
     probe.free();
     this.timeline.max = String(this.total);
-    this.seek(0);
+    // Not an empty square: partway, with a step's candidates on it (Reset and the timeline
+    // reach step 0).
+    this.seek(Math.round(OPEN_AT * this.total));
   }
   /** Go to step `t` (0 to total): forward by stepping, back by replaying from the start. */
   seek(t) {
@@ -157,7 +164,7 @@ export class BridsonSteps extends CanvasElement {
         ctx.lineWidth = 1;
       }
     }
-    legend(ctx, [[ACTIVE, 'active'], [RING, 'ring r to 2r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']], 4, 4, w - 8);
+    legend(ctx, LEGEND, 4, 4, w - 8);
   }
   /** Bring the base bitmap (see `#base`) up to `n` points, and copy it onto the canvas. */
   #drawBase(P, parents, groups, n) {
@@ -180,7 +187,7 @@ export class BridsonSteps extends CanvasElement {
       // every dot, as when all of it was drawn at once).
       const ids = [];
       for (let i = b.n; i < n; i++) { ids.push(i); if (parents[i] >= 0 && parents[i] < b.n) ids.push(parents[i]); }
-      drawPoints(b.ctx, P, 0, ids.length, '#8b949e', 3, ids);
+      drawPoints(b.ctx, P, 0, ids.length, RETIRED, 3, ids);
       b.n = n;
     }
     this.ctx.save();

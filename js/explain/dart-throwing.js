@@ -22,7 +22,7 @@ const said = (darts, kept, missed, tests, points, candidates) => `${darts} darts
 export class DartThrowing extends CanvasElement {
   // At most 100 darts a point Bridson places (`frame` stops there), each tested against all kept.
   static statuses = [said(888888, 8888, 100, 888888888, 8888, 888888)];
-  static label = 'Dart throwing: random darts land one after another; a dart closer than r to a kept point is rejected and flashes red, more and more often as the square fills. A chart beside it plots the rejection rate and the points kept against the darts thrown.';
+  static label = 'Dart throwing: darts closer than r to a kept point are rejected, more often as the square fills; a chart plots the rejection rate.';
   stats = { attempts: 0, accepted: 0, checks: 0 };
   bridson = null;
   /** The curve: [darts, rejection rate, points / Bridson's] every 20 darts. */
@@ -59,6 +59,12 @@ export class DartThrowing extends CanvasElement {
     while (s.step() !== 0) candidates += s.traceCandidates.length / 4;
     this.bridson = { points: s.length, iterations: s.iterations, candidates };
     s.free();
+    // Reduced motion: the end state at once, the still picture that teaches (the square as full
+    // as darts get it, the last misses, the whole curve), rather than an empty square.
+    if (this.reduced) {
+      while (!this.spent) this.throw();
+      this.#misses = this.#misses.slice(-60);
+    }
     this.animating = !this.reduced;
     this.#report();
   }
@@ -83,11 +89,14 @@ export class DartThrowing extends CanvasElement {
     while (this.#carry >= 1) { this.#carry--; this.throw(); }
     const now = performance.now();
     while (this.#misses.length && now - this.#misses[0][2] > MISS_MS) this.#misses.shift();
-    // Nearly every dart misses: it has stopped being worth watching.
-    const st = this.stats, most = this.bridson.points;
-    if ((this.rejectionRate >= 0.99 && st.attempts > 20 * most) || st.attempts > 100 * most) this.animating = false;
+    if (this.spent) this.animating = false;
     this.draw();
     this.#report();
+  }
+  /** Nearly every dart misses: it has stopped being worth watching. */
+  get spent() {
+    const st = this.stats, most = this.bridson.points;
+    return (this.rejectionRate >= 0.99 && st.attempts > 20 * most) || st.attempts > 100 * most;
   }
   /** Share of the last WINDOW darts that missed. */
   get rejectionRate() {
@@ -100,7 +109,7 @@ export class DartThrowing extends CanvasElement {
     ctx.strokeRect(0.5, 0.5, side - 1, side - 1);
     drawPoints(ctx, this.#pts, 0, this.#pts.length / 2, INK, 2);
     for (const [x, y, t] of this.#misses) {
-      ctx.globalAlpha = 1 - (now - t) / MISS_MS;
+      ctx.globalAlpha = this.reduced ? 0.7 : Math.max(0, 1 - (now - t) / MISS_MS);
       ctx.strokeStyle = BAD;
       ctx.lineWidth = 1.5;
       ctx.beginPath(); ctx.moveTo(x - 4, y - 4); ctx.lineTo(x + 4, y + 4); ctx.moveTo(x + 4, y - 4); ctx.lineTo(x - 4, y + 4); ctx.stroke();

@@ -1,11 +1,14 @@
 import { CanvasElement } from '../core/canvas-element.js';
 import { drawEdges, drawGrid, label } from '../core/draw.js';
-import { freshGroup, plantCross } from '../core/seeds.js';
+import { freshGroup, growBudget, plantCross } from '../core/seeds.js';
+import { onTap } from '../core/tap.js';
 import { DIM, PALETTE } from '../core/theme.js';
 
 /** How long the figure takes to fill, so that regions planted a second or two apart still meet. */
 const FILL_S = 24;
 const RING_MS = 700;
+/** "No room there" stays this long before the growth's counts replace it. */
+const NO_ROOM_MS = 2500;
 
 /** The statuses: before a click, a click with no room, growing (`n` points, `colours`, `active`), full. */
 const START = 'Click or tap to plant five seeds; each click is a new colour.';
@@ -17,7 +20,7 @@ const full = (n, colours) => `Full: ${n} points in ${colours} colours. Click any
 /** 5. The hero's click on a small canvas with the grid visible, slowly enough to watch regions meet. */
 export class FiveSeeds extends CanvasElement {
   static statuses = [START, FULL, NO_ROOM, growing(88888, 888, 8888), full(88888, 888)];
-  static label = 'Five seeds in a cross per click or Enter, each a new colour; the coloured regions grow slowly until they meet at a border, never merging. Focus it and press Enter to plant at a random spot.';
+  static label = 'Each click, tap or Enter plants five seeds in a new colour; the regions grow until they meet, never merging.';
   sampler = null;
   /** Colours planted (clicks that placed at least one seed). */
   colours = 0;
@@ -25,11 +28,14 @@ export class FiveSeeds extends CanvasElement {
   #carry = 0;
   /** Clicks that found no room: [x, y, colour, start ms], drawn as fading rings. */
   #rings = [];
+  /** Until when (performance.now()) the status keeps saying NO_ROOM. */
+  #noRoom = 0;
   constructor() {
     super();
     this.button('Clear', () => this.restart());
     this.canvas.tabIndex = 0;
-    this.canvas.addEventListener('pointerdown', (e) => this.plant(...this.at(e)));
+    // A tap or a click, not a swipe that starts a scroll (tap.js).
+    onTap(this.canvas, (e) => this.plant(...this.at(e)));
     this.canvas.addEventListener('keydown', (e) => {
       if (e.key !== 'Enter' && e.key !== ' ') return;
       e.preventDefault();
@@ -59,11 +65,15 @@ export class FiveSeeds extends CanvasElement {
     if (placed === 0) {
       this.#rings.push([x, y, PALETTE[group % PALETTE.length], performance.now()]);
       this.say(s.isDone ? FULL : NO_ROOM);
+      this.#noRoom = performance.now() + NO_ROOM_MS;
     } else {
       this.#group = group;
       this.colours++;
     }
-    if (this.reduced) { s.fill(); this.draw(); this.#report(); } else this.animating = true;
+    // Reduced motion: each plant grows a fixed share at once (growBudget), so a still figure
+    // still shows regions meeting after a few plants (filling at once left the first colour
+    // alone on the canvas and every later click no room).
+    if (this.reduced) { if (placed) s.stepPoints(growBudget(s)); this.draw(); if (placed) this.#report(); } else this.animating = true;
     return placed;
   }
   frame(dt) {
@@ -99,6 +109,7 @@ export class FiveSeeds extends CanvasElement {
   }
   #report() {
     const s = this.sampler;
+    if (performance.now() < this.#noRoom && !s.isDone) return;
     this.say(s.isDone ? full(s.length, this.colours) : growing(s.length, this.colours, s.views().active.length));
   }
 }

@@ -1,6 +1,7 @@
 import { CanvasElement } from '../core/canvas-element.js';
 import { drawGrid, drawPoints, label, legend } from '../core/draw.js';
 import { ACTIVE, BAD, DIM, INK } from '../core/theme.js';
+import { onTap } from '../core/tap.js';
 
 const DISC = '#48dbfb';
 
@@ -22,19 +23,23 @@ const said = (far) => `The farthest spot of the cell is ${far.toFixed(2)} r from
  */
 export class GridCell extends CanvasElement {
   static statuses = [said(0.88)];
-  static label = 'One grid cell r over root 2 wide, its diagonal marked r. A point moves inside it with its disc of radius r, which always covers the whole cell; a line to the farthest spot of the cell is never longer than r.';
+  static label = 'A grid cell r over root 2 wide: its diagonal is r, so the disc of radius r around a point in it covers the whole cell.';
   /** The point, in units of the cell from its top-left corner (0 to 1 on each axis). */
   point = [0.3, 0.35];
   /** The farthest spot of the cell from the point, in units of r (≤ 1). */
   farthest = 0;
   #t = 0;
   #follow = false;
+  /** The distance the status shows (the legend says the same, though the point moves on). */
+  #said = 0;
   #geo = null;
   constructor() {
     super();
     this.playButton();
-    this.canvas.addEventListener('pointermove', (e) => this.#pointer(e));
-    this.canvas.addEventListener('pointerdown', (e) => this.#pointer(e));
+    // A mouse (or a hovering pen) moves the point by hovering; a tap or click places it (a swipe
+    // that starts a scroll does not: tap.js).
+    this.canvas.addEventListener('pointermove', (e) => e.pointerType !== 'touch' && this.#pointer(e));
+    onTap(this.canvas, (e) => this.#pointer(e));
     this.canvas.addEventListener('pointerleave', () => { this.#follow = false; });
   }
   layout() {
@@ -75,7 +80,8 @@ export class GridCell extends CanvasElement {
     const [u, v] = this.point;
     // In units of the cell the farthest corner is at hypot(max(u, 1-u), max(v, 1-v)); r = √2 cells.
     this.farthest = Math.hypot(Math.max(u, 1 - u), Math.max(v, 1 - v)) / Math.SQRT2;
-    this.say(said(this.farthest));
+    const far = this.farthest;
+    this.say(said(far), () => (this.#said = far));
   }
   draw() {
     const ctx = this.ctx, { w, h } = this.size, { c, x0, y0, wide } = this.#geo, r = c * Math.SQRT2;
@@ -108,7 +114,8 @@ export class GridCell extends CanvasElement {
     ctx.restore();
     let [x, y, width] = wide ? [x0 + 5.5 * c, 8, w - x0 - 5.5 * c - 4] : [8, y0 + 5.25 * c, w - 16];
     for (const entry of [[ACTIVE, 'side r/√2, so the diagonal is r', 'line'], [DISC, 'within r of the point: the whole cell', 'ring'],
-      [BAD, `farthest spot: ${this.farthest.toFixed(2)} r, never over r`, 'line']]) y += legend(ctx, [entry], x, y, width, 13) + 4;
-    if (h - y > 30) label(ctx, 'move the pointer over the cell', x + 6, y + 16, '#8b949e');
+      [BAD, `farthest spot: ${this.#said.toFixed(2)} r, never over r`, 'line']]) y += legend(ctx, [entry], x, y, width, 13) + 4;
+    // A phone has no pointer to move over it: it taps.
+    if (h - y > 30) label(ctx, 'tap the cell, or move the pointer over it', x + 6, y + 16, '#8b949e');
   }
 }

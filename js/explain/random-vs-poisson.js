@@ -9,7 +9,7 @@ const said = (n, r) => `${n} points in each panel. On the right no two are close
 /** 1. The same number of points, white noise left and Poisson right. */
 export class RandomVsPoisson extends CanvasElement {
   static statuses = [said(88888, 88.8)];
-  static label = 'Two panels with the same number of points: on the left uniformly random points, which clump and leave gaps; on the right a Poisson-disc set, evenly spread.';
+  static label = 'The same number of points twice: uniformly random points clump and leave gaps; a Poisson-disc set is even.';
   counts = { random: 0, poisson: 0 };
   #roll = 1;
   #sets = null;

@@ -23,7 +23,7 @@ const SUMMING = 'Computing the spectra…';
  */
 export class Spectrum extends CanvasElement {
   static statuses = [said(88888), SUMMING];
-  static label = 'Radially averaged power spectra against frequency: random points give a flat line at 1; Poisson-disc points have almost no power at low frequencies and a peak near 1 over r.';
+  static label = 'Power spectra: random points flat at 1; Poisson-disc points near 0 at low frequencies, peaking near 1 over r.';
   /** { poisson, white, n } once every set is in; null while rolling. */
   curves = null;
   #roll = 1;

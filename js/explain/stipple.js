@@ -46,7 +46,7 @@ const said = (n, done, min, max) => `${n} dots${done ? '' : ' so far'}; the radi
 export class Stipple extends CanvasElement {
   // Not the messages about an image that failed, which name its URL: their line grows to fit.
   static statuses = [said(888888, false, 88.8, 88.8)];
-  static label = 'A stippled picture: black dots on paper, dense where the picture is dark and sparse where it is light, placed as a Poisson-disc set whose radius follows the picture\'s brightness; it grows from a few seeds until the paper is full.';
+  static label = 'A picture stippled by a Poisson-disc set whose radius follows its brightness: dense dots where it is dark.';
   static load = loadVariable;
   static observedAttributes = ['src'];
   #image = null;

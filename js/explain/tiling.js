@@ -16,7 +16,7 @@ const unwrapped = (close) => `The same tile made without wrap: ${close} pairs cl
  */
 export class Tiling extends CanvasElement {
   static statuses = [wrapped(8888, 88.8), unwrapped(8888)];
-  static label = 'One square tile of Poisson-disc points repeated three by three, with the Voronoi cells of all the points. Made on a torus, the tiles join without seams; with wrap off, pairs of points too close together appear along the tile borders.';
+  static label = 'A tile of Poisson-disc points repeated three by three with its Voronoi cells: made with wrap, no seams show.';
   /** Whether the tile is made on a torus; and pairs closer than r across its seams, as drawn. */
   wrap = true;
   tooClose = 0;
@@ -24,7 +24,7 @@ export class Tiling extends CanvasElement {
   #tile = null;
   constructor() {
     super();
-    this.wrapButton = this.button('Wrap: on', () => { this.wrap = !this.wrap; this.restart(); });
+    this.wrapButton = this.button('Wrap', () => { this.wrap = !this.wrap; this.restart(); });
     this.button('Re-roll', () => { this.#roll++; this.restart(); });
   }
   layout() {
@@ -46,7 +46,7 @@ export class Tiling extends CanvasElement {
     }
     this.tooClose = close.length / 2;
     this.#tile = { side, r, n, xy, close, cells: voronoi(xy, 9 * n, 3 * side, 3 * side).cells };
-    this.wrapButton.textContent = `Wrap: ${this.wrap ? 'on' : 'off'}`;
+    // A toggle: a fixed label, its state in aria-pressed (and its look: base.js).
     this.wrapButton.setAttribute('aria-pressed', String(this.wrap));
     this.say(this.wrap ? wrapped(n, r) : unwrapped(this.tooClose));
   }

@@ -35,7 +35,7 @@ const said = (n, a, b) => `${n} points a panel. Cell areas vary by about ${a}% o
  */
 export class Voronoi extends CanvasElement {
   static statuses = [said(88888, 888, 888)];
-  static label = 'Voronoi cells of slowly drifting points: random points on the left, Poisson-disc points on the right, each cell coloured by its area, with a histogram of the cell areas under each panel. The random cells vary widely; the Poisson cells are nearly equal.';
+  static label = 'Voronoi cells of drifting points, coloured by area: random cells vary widely; Poisson-disc cells are nearly equal.';
   panels = [];
   #t = 0;
   /** The panel the next frame moves and redraws. */
@@ -139,7 +139,7 @@ export class Voronoi extends CanvasElement {
   }
   /** The areas' histogram under the panel, bars in the cells' colours; the x axis is the legend. */
   #histogram(p) {
-    const mean = (p.pw * p.ph) / p.n, ctx = this.ctx, x = p.x0 + 46, y = p.ph + 10, w = p.pw - 52, h = this.size.h - p.ph - 10 - 40;
+    const mean = (p.pw * p.ph) / p.n, ctx = this.ctx, x = p.x0 + 46, y = p.ph + 10, w = p.pw - 60, h = this.size.h - p.ph - 10 - 40;
     const bins = histogram(Array.from(p.areas, (a) => a / mean), BINS, MAX_RATIO), share = bins.map((b) => b / p.n);
     const yt = ticks(Math.max(0.05, ...share), 2), X = (v) => x + (w * v) / MAX_RATIO, Y = (v) => y + h - (h * v) / yt.at(-1);
     share.forEach((v, k) => {

@@ -32,17 +32,20 @@ for (const phone of [false, true]) {
 
   test(`reduced motion: a click plants the clicked colour ${at} (was: regrown in the first colour, the cross rejected)`, async () => {
     const { page, context, problems } = await hero('clicks-reduced.html', { seed: '2' }, { reducedMotion: 'reduce', phone });
-    assert.equal(await page.evaluate(() => el.state), 'saturated');
+    // A still picture at once: a share of the canvas grown, no frames running.
+    assert.equal(await page.evaluate(() => el.state), 'growing');
     const box = await page.locator('poisson-tree').boundingBox();
-    await press(page, phone, box.x + box.width / 2, box.y + box.height / 2);
+    // The spot farthest from the first region's seed, where there is room.
+    const [fx, fy] = await page.evaluate(() => { const P = el.sampler.positions, r = el.getBoundingClientRect(); return [P[0] < r.width / 2 ? 0.9 : 0.1, P[1] < r.height / 2 ? 0.9 : 0.1]; });
+    const n0 = await page.evaluate(() => el.sampler.length);
+    await press(page, phone, box.x + fx * box.width, box.y + fy * box.height);
     const got = await page.evaluate(() => {
       const g = [...el.sampler.groups];
-      return { state: el.state, n: g.length, groups: [...new Set(g)], seedsAt0: el.sampler.parents[0] };
+      return { n: g.length, groups: [...new Set(g)], last: g.at(-1) };
     });
-    assert.equal(got.state, 'saturated', 'finished at once');
-    assert.ok(got.n > 300, `${got.n} points`);
-    assert.equal(got.groups.length, 1, 'one region: the click');
-    assert.ok(got.groups[0] >= 1, `the click's group, not the automatic seed's 0 (${got.groups})`);
+    assert.ok(got.n > n0 + 100, `grown at once: ${n0} -> ${got.n} points`);
+    assert.equal(got.groups.length, 2, 'two regions: the first and the click');
+    assert.ok(got.groups.includes(0) && got.groups.some((g) => g >= 1), `the click's group beside the automatic seed's 0 (${got.groups})`);
     assert.deepEqual(problems, []);
     await context.close();
   });
@@ -128,6 +131,11 @@ test('the keyboard plants seeds too: focus the hero, press Enter (was: mouse onl
 test('every canvas on both pages has a role and a label saying what it shows (was: none), and the lifecycle\'s context', async () => {
   for (const path of ['index.html', 'explain.html']) {
     const { page, context, problems } = await open(env, path);
+    // The explainer loads each figure as it nears the viewport: bring each one near.
+    for (const el of await page.locator('main *').evaluateAll((els) => [...new Set(els.map((e) => e.localName).filter((n) => n.startsWith('pt-')))])) {
+      await page.locator(el).first().scrollIntoViewIfNeeded();
+      await page.evaluate((n) => customElements.whenDefined(n), el);
+    }
     // getContext on a canvas that has one returns it: its attributes are the ones it was made with.
     const labels = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot)
       .flatMap((e) => [...e.shadowRoot.querySelectorAll('canvas')].map((c) => ({ tag: e.localName, role: c.getAttribute('role'), label: c.getAttribute('aria-label') ?? '', desynchronized: c.getContext('2d').getContextAttributes().desynchronized }))));

@@ -140,13 +140,14 @@ test('five-seed clicks plant colours; reduced motion means no autoplay; off-scre
   await page.locator('pt-dart-throwing').scrollIntoViewIfNeeded();
   await ready(page, 'pt-dart-throwing');
   await page.waitForTimeout(400);
-  assert.equal(await on(page, 'pt-dart-throwing', 'return el.stats.attempts'), 0, 'no autoplay with reduced motion');
+  assert.equal(await on(page, 'pt-dart-throwing', 'return el.animating'), false, 'no autoplay with reduced motion');
   await page.locator('pt-five-seeds').scrollIntoViewIfNeeded();
   await ready(page, 'pt-five-seeds');
   const box = await page.locator('pt-five-seeds').boundingBox();
   await page.mouse.click(box.x + 100, box.y + 100);
   const s = await on(page, 'pt-five-seeds', 'return { n: el.sampler.length, done: el.sampler.isDone, groups: new Set(el.sampler.groups).size, colours: el.colours }');
-  assert.ok(s.done && s.n > 100 && s.groups === 1 && s.colours === 1, JSON.stringify(s));
+  // Grown by a share at once, not filled: later clicks still have room (pages.test.mjs).
+  assert.ok(!s.done && s.n > 100 && s.groups === 1 && s.colours === 1, JSON.stringify(s));
   await context.close();
 
   const moving = await open(env, 'explain.html');
@@ -185,12 +186,13 @@ test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never res
   await page.locator(name).scrollIntoViewIfNeeded();
   await ready(page, name);
   const step = page.locator(`${name} button`, { hasText: 'Step' });
-  const first = await on(page, name, 'return { s: el.sampler, h: el.canvas.getBoundingClientRect().height }');
+  const first = await on(page, name, 'return { it: el.sampler.iterations, h: el.canvas.getBoundingClientRect().height }');
+  assert.ok(first.it > 10, `the figure opens partway, not empty (step ${first.it})`);
   for (let i = 1; i <= 12; i++) {
     await step.tap();
     await page.waitForTimeout(60); // room for a resize to land, were there one
     const now = await on(page, name, 'return { it: el.sampler.iterations, h: el.canvas.getBoundingClientRect().height, text: el.status.textContent }');
-    assert.equal(now.it, i, `tap ${i}: ${now.text}`);
+    assert.equal(now.it, first.it + i, `tap ${i}: ${now.text}`);
     assert.equal(now.h, first.h, `tap ${i}: the canvas changed height`);
   }
   // Touch targets: every control of every figure at least 44 px each way.
@@ -267,12 +269,13 @@ test('Bridson playing: its timeline moves with the status, a few times a second,
     const speed = el.shadowRoot.querySelectorAll('input')[1];
     speed.value = '60';
     speed.dispatchEvent(new Event('input'));
+    const from = el.sampler.iterations;
     el.animating = true;
     return new Promise((done) => {
       let n = 0;
       const watch = new MutationObserver(() => n++);
       watch.observe(el.timeline.shown, { childList: true, characterData: true, subtree: true });
-      setTimeout(() => { watch.disconnect(); const steps = el.sampler.iterations; el.animating = false; done({ n, steps }); }, 2000);
+      setTimeout(() => { watch.disconnect(); const steps = el.sampler.iterations - from; el.animating = false; done({ n, steps }); }, 2000);
     });`);
   assert.ok(seen.steps >= 60, `${seen.steps} steps played`);
   assert.ok(seen.n >= 2 && seen.n <= 10, `the timeline's number changed ${seen.n} times in 2 s`);
@@ -344,6 +347,7 @@ test('Bridson steps back: Back and the timeline replay to the same state as step
   await page.locator(name).scrollIntoViewIfNeeded();
   await ready(page, name);
   const state = `const s = el.sampler; return { it: s.iterations, xy: Array.from(s.positions).join(), active: Array.from(s.active).join(), text: el.status.textContent }`;
+  await on(page, name, 'el.seek(0)');
   const at = [];
   at[0] = await on(page, name, state);
   for (let i = 1; i <= 12; i++) { await page.locator(`${name} button`, { hasText: 'Step' }).tap(); at[i] = await on(page, name, state); }
@@ -381,7 +385,10 @@ test('Bridson: the picture built step by step on its cached layer is the one dra
   }, [a, b]);
   // 120 steps one by one (the layer grows a point at a time), then the same step from scratch
   // (back one and forward again: a fresh sampler, so a fresh layer).
-  await on(page, name, 'el.animating = false; el.seek(0);');
+  // As the figure opens (partway through the run), then from step 0.
+  await on(page, name, 'el.animating = false;');
+  await snap('opened');
+  await on(page, name, 'el.seek(0);');
   const size = await snap('empty');
   await on(page, name, 'for (let i = 0; i < 120; i++) el.step();');
   assert.equal(await snap('stepped'), size);
@@ -390,11 +397,12 @@ test('Bridson: the picture built step by step on its cached layer is the one dra
   const n = await differ('stepped', 'fresh');
   // Only antialiased edges where a new edge passes a dot drawn before it may differ.
   assert.ok(n < size / 500, `${n} of ${size} pixels differ`);
-  // Reset: back to the picture of step 0 (no tree left over from the cached layer).
+  // Reset: back to the picture it opened with (no tree left over from the cached layer).
   assert.ok(await differ('empty', 'stepped') > 1000, 'the grown tree shows');
+  assert.ok(await differ('opened', 'stepped') > 1000, 'the opening step is another picture');
   await page.locator(`${name} button`, { hasText: 'Reset' }).click();
   await snap('reset');
-  assert.ok(await differ('empty', 'reset') < size / 500, 'after Reset, the picture of step 0');
+  assert.ok(await differ('opened', 'reset') < size / 500, 'after Reset, the picture it opened with');
   // A resize: the layer is rebuilt at the new size, and the picture is still drawn.
   await on(page, name, 'for (let i = 0; i < 80; i++) el.step();');
   await page.setViewportSize({ width: 700, height: 800 });
@@ -519,7 +527,7 @@ test('the tiling figure: with wrap the 3×3 tiling has no pair closer than r; wi
   await page.locator(name).scrollIntoViewIfNeeded();
   await ready(page, name);
   assert.equal(await on(page, name, 'return el.wrap && el.tooClose'), 0);
-  await page.locator(`${name} button`, { hasText: 'Wrap: on' }).click();
+  await page.locator(`${name} button`, { hasText: 'Wrap' }).click();
   const off = await on(page, name, 'return { wrap: el.wrap, close: el.tooClose, pressed: el.wrapButton.getAttribute("aria-pressed") }');
   assert.ok(!off.wrap && off.close > 0 && off.pressed === 'false', JSON.stringify(off));
   assert.deepEqual(problems, []);

@@ -24,15 +24,24 @@ export async function start() {
 /**
  * A new page that records problems: console errors, page errors, requests to other origins.
  * With `body`, `path` is served as that HTML (under the server's CSP) instead of a file of www/.
+ * `colorScheme`: the reader's; `setup(page)`: runs before the page loads (routes, say);
+ * `source`: the page's bundles swapped for the source modules they name (`data-source`), for a
+ * test that reads a module the element uses (wasm memory).
  */
-export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 }, body, phone = false } = {}) {
+export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 }, body, phone = false, colorScheme = 'dark', setup, source = false } = {}) {
   // `phone`: a 390×844 touch screen at DPR 3, as the explainer's readers on phones have.
   const device = phone ? { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true } : { viewport, deviceScaleFactor: 1 };
-  const context = await env.browser.newContext({ ...device, reducedMotion });
+  const context = await env.browser.newContext({ ...device, reducedMotion, colorScheme });
   const page = await context.newPage();
   if (body !== undefined) {
     await page.route(`**/${path}`, (route) =>
       route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body }));
+  }
+  if (source) {
+    await page.route(`**/${path}`, async (route) => {
+      const html = (await (await route.fetch()).text()).replace(/src="[^"]*" data-source="([^"]*)"/g, 'src="$1"');
+      route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body: html });
+    });
   }
   const problems = [];
   const origin = new URL(env.url).origin;
@@ -44,6 +53,7 @@ export async function open(env, path, { reducedMotion = 'no-preference', viewpor
     const u = r.url();
     if (!u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:')) problems.push(`external request: ${u}`);
   });
+  await setup?.(page);
   await page.goto(env.url + path);
   return { page, context, problems };
 }

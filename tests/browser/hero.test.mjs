@@ -128,13 +128,15 @@ test('clicks plant their own colours, side by side, and no edges cross', async (
   await context.close();
 });
 
-test('reduced motion draws the finished tree at once', async () => {
+test('reduced motion draws a still picture at once: a fifth of the canvas grown, and nothing moves after', async () => {
   const { page, problems, context } = await open(env, 'index.html', { reducedMotion: 'reduce' });
   await ready(page);
   const s = await hero(page, `return { state: el.state, done: el.sampler.isDone, n: el.sampler.length }`);
-  assert.equal(s.state, 'saturated');
-  assert.ok(s.done && s.n > 3000);
-  assert.ok((await drawnPixels(page)) > 50000);
+  assert.ok(!s.done && s.n > 1000, JSON.stringify(s));
+  const drawn = await drawnPixels(page);
+  assert.ok(drawn > 20000, `${drawn} pixels drawn`);
+  await page.waitForTimeout(300);
+  assert.equal(await hero(page, 'return el.sampler.length'), s.n, 'no growth over frames');
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -176,12 +178,16 @@ test('a resize keeps the tree: the points inside stay, in order, with their edge
   await page.waitForFunction(() => { const s = document.querySelector('poisson-tree').sampler; return s.width === 600 && s.height === 400; });
   await hero(page, 'el.pause()');
   const after = await hero(page, `const s = el.sampler; return { P: [...s.positions], parents: [...s.parents], n: s.length, state: el.state }`);
-  const inside = [];
-  for (let i = 0; i < before.n; i++) if (before.P[2 * i] < 600 && before.P[2 * i + 1] < 400) inside.push(i);
+  // Centred: the old canvas's centre (450, 300) is the new one's (300, 200).
+  const inside = [], dx = -150, dy = -100;
+  for (let i = 0; i < before.n; i++) {
+    const x = before.P[2 * i] + dx, y = before.P[2 * i + 1] + dy;
+    if (x >= 0 && y >= 0 && x < 600 && y < 400) inside.push(i);
+  }
   assert.ok(inside.length > 500, `${inside.length} points inside`);
   assert.ok(after.n >= inside.length);
   inside.forEach((i, j) => {
-    assert.deepEqual([after.P[2 * j], after.P[2 * j + 1]], [before.P[2 * i], before.P[2 * i + 1]], `point ${i} kept as ${j}`);
+    assert.deepEqual([after.P[2 * j], after.P[2 * j + 1]], [before.P[2 * i] + dx, before.P[2 * i + 1] + dy], `point ${i} kept as ${j}`);
     const p = before.parents[i], at = inside.indexOf(p);
     assert.equal(after.parents[j], p >= 0 && at >= 0 ? at : -1, `the edge of point ${i}`);
   });
@@ -234,7 +240,7 @@ test('pause and play, and the JS API', async () => {
 });
 
 test('soak: 10 loop cycles with flat wasm memory and a clean console', async () => {
-  const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 } });
+  const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 }, source: true });
   await ready(page);
   await hero(page, `el.setAttribute('speed', '200000'); el.setAttribute('hold', '0'); el.setAttribute('loop', '')`);
   const memory = () => page.evaluate(async () => (await import('/js/core/load.js')).wasmMemoryBytes());
