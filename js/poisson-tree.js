@@ -55,6 +55,8 @@ export class PoissonTreeElement extends Base {
   #at = null;
   #mark;
   #offTheme = null;
+  /** The fading copy of the last picture, while it fades. */
+  #fading = null;
 
   /** Set to an array to collect { sample, draw, points } (ms) per growing frame; for benches. */
   frameStats = null;
@@ -308,8 +310,10 @@ export class PoissonTreeElement extends Base {
    * canvas for it), while the new tree draws beneath; at once with reduced motion.
    */
   #fadeOut() {
+    // One copy at most (memory bounded however fast the clicks come): a newer picture replaces it.
+    this.#fading?.remove();
     if (this.#reduced() || !this.#drawn || !this.#surface.w) return;
-    const old = document.createElement('canvas');
+    const old = (this.#fading = document.createElement('canvas'));
     Object.assign(old, { width: this.#canvas.width, height: this.#canvas.height });
     old.setAttribute('part', 'fading');
     old.getContext('2d').drawImage(this.#canvas, 0, 0);

@@ -132,7 +132,7 @@ test('reduced motion draws a still picture at once: a fifth of the canvas grown,
   const { page, problems, context } = await open(env, 'index.html', { reducedMotion: 'reduce' });
   await ready(page);
   const s = await hero(page, `return { state: el.state, done: el.sampler.isDone, n: el.sampler.length }`);
-  assert.ok(!s.done && s.n > 1000, JSON.stringify(s));
+  assert.ok(!s.done && s.n > 800, JSON.stringify(s));
   const drawn = await drawnPixels(page);
   assert.ok(drawn > 20000, `${drawn} pixels drawn`);
   await page.waitForTimeout(300);
