@@ -1,10 +1,20 @@
-// A small static server for the widgets: the pages of www/ at /, the JS sources of js/ at /js/ and
-// the wasm build at /pkg/, on 127.0.0.1.
+// A small static server for the widgets: the pages of www/ at /, the JS sources of js/ at /js/,
+// the wasm build at /pkg/, and the pages' bundles at /pages/, on 127.0.0.1, gzipped for a
+// browser that asks (as a real host would serve them).
 // `node tools/serve.mjs [--port 8080]`; port 0 picks a free one. Also imported by the tests.
+//
+// The pages load what a site using the package would: minified bundles of the same sources,
+// built here with esbuild (rebuilt when a source changes). pages/hero.js is js/element.js;
+// pages/explain.js is www/figures.js, which loads each figure's code as it nears the viewport;
+// the sampler (its wasm inlined) is a chunk of its own, loaded when the first element connects.
+// pages/stipple.js is js/stipple.js alone, with the variable sampler (as the package ships it).
+// Until "poisson-tree/variable" is the main entry, the two samplers must not share a module.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
+import { statSync } from 'node:fs';
 import { extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
 
 const root = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const TYPES = {
@@ -19,6 +29,26 @@ const TYPES = {
 };
 // The strict policy the hero promises to run under; every page gets it.
 export const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:";
+
+const PAGES = { hero: join(root, 'js/element.js'), explain: join(root, 'www/figures.js') };
+/** figures.js's import of ./stipple.js is the other bundle, at run time. */
+const stippleApart = { name: 'stipple-apart', setup: (b) => b.onResolve({ filter: /^\.\/stipple\.js$/ }, () => ({ path: './stipple.js', external: true })) };
+let bundles = null;
+
+/** The pages' bundles: { files: Map(name -> bytes), inputs: [[path, mtime]] }, built if stale. */
+async function pageBundles() {
+  if (bundles && bundles.inputs.every(([f, t]) => { try { return statSync(f).mtimeMs === t; } catch { return false; } })) return bundles;
+  const { build } = await import('esbuild');
+  const common = { bundle: true, format: 'esm', minify: true, write: false, outdir: join(root, 'pages'), metafile: true, target: 'es2022', logLevel: 'silent' };
+  const outs = await Promise.all([
+    build({ ...common, entryPoints: PAGES, splitting: true, chunkNames: 'chunk-[hash]', plugins: [stippleApart] }),
+    build({ ...common, entryPoints: { stipple: join(root, 'js/stipple.js') } }),
+  ]);
+  const files = new Map(outs.flatMap((o) => o.outputFiles).map((f) => [f.path.slice(join(root, 'pages').length + 1), Buffer.from(f.contents)]));
+  const inputs = [...new Set(outs.flatMap((o) => Object.keys(o.metafile.inputs)))].map((f) => [resolve(root, f), statSync(resolve(root, f)).mtimeMs]);
+  bundles = { files, inputs };
+  return bundles;
+}
 
 /** Map a URL path to a file: /pkg/* from pkg/, /js/* from js/, anything else from www/ (or `dirs` given). */
 function locate(urlPath, dirs) {
@@ -42,14 +72,26 @@ export function serve({ port = 8080, dirs, csp = CSP } = {}) {
   const server = createServer(async (req, res) => {
     let file = locate(req.url, map);
     try {
-      if (file && (await stat(file)).isDirectory()) file = join(file, 'index.html');
-      const body = await readFile(file);
+      let body;
+      const page = !dirs && normalize(req.url.split('?')[0]).match(/^\/pages\/([\w-]+\.js)$/);
+      if (page) {
+        body = (await pageBundles()).files.get(page[1]);
+        if (!body) throw new Error('no such bundle');
+        file = page[1];
+      } else {
+        if (file && (await stat(file)).isDirectory()) file = join(file, 'index.html');
+        body = await readFile(file);
+      }
+      const type = TYPES[extname(file)] ?? 'application/octet-stream';
+      // Scripts and wasm (what the pages' weight is), not the HTML a test may rewrite in flight.
+      const gzip = /gzip/.test(req.headers['accept-encoding'] ?? '') && /javascript|wasm/.test(type);
       res.writeHead(200, {
-        'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
+        'content-type': type,
         ...(csp && { 'content-security-policy': csp }),
+        ...(gzip && { 'content-encoding': 'gzip' }),
         'cache-control': 'no-store',
       });
-      res.end(body);
+      res.end(gzip ? gzipSync(body, { level: 9 }) : body);
     } catch {
       res.writeHead(404, { 'content-type': 'text/plain' });
       res.end('not found');

@@ -8,6 +8,14 @@ export const FLAGS = [
   '--disable-sync', '--no-first-run', '--disable-quic', '--headless=new',
 ];
 
+/** Serve `path` with its bundles swapped for the source modules they name (`data-source`). */
+export function sourced(page, path) {
+  return page.route(`**/${path}`, async (route) => {
+    const html = (await (await route.fetch()).text()).replace(/src="[^"]*" data-source="([^"]*)"/g, 'src="$1"');
+    route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body: html });
+  });
+}
+
 export async function start() {
   const { server, url } = await serve({ port: 0 });
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
@@ -37,12 +45,7 @@ export async function open(env, path, { reducedMotion = 'no-preference', viewpor
     await page.route(`**/${path}`, (route) =>
       route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body }));
   }
-  if (source) {
-    await page.route(`**/${path}`, async (route) => {
-      const html = (await (await route.fetch()).text()).replace(/src="[^"]*" data-source="([^"]*)"/g, 'src="$1"');
-      route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body: html });
-    });
-  }
+  if (source) await sourced(page, path);
   const problems = [];
   const origin = new URL(env.url).origin;
   page.on('console', (m) => {

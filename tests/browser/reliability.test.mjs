@@ -21,7 +21,7 @@ async function memory(page) {
 const within = (a, b, pct) => b <= a * (1 + pct / 100);
 
 test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after warm-up', { timeout: 240000 }, async () => {
-  const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 } });
+  const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 }, source: true });
   await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
   await page.evaluate(() => {
     const el = document.querySelector('poisson-tree');
@@ -44,7 +44,8 @@ test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after war
       if (i % 20 === 0) await page.waitForTimeout(30);
     }
     await page.waitForTimeout(100);
-    for (let i = 0; i < clicks; i++) await page.mouse.click(5 + rnd() * 390, 5 + rnd() * 240);
+    // On the canvas, left of the Pause button (top right): a click there would pause the loop.
+    for (let i = 0; i < clicks; i++) await page.mouse.click(5 + rnd() * 300, 5 + rnd() * 240);
     await page.evaluate(() => { const el = document.querySelector('poisson-tree'); el.style.width = '800px'; el.style.height = '450px'; });
   };
   // Warm-up runs the same mix as the measured phase (loop cycles, re-layouts, clicks), so compiled
@@ -86,7 +87,7 @@ test('several instances share a page and grow independently', async () => {
 });
 
 test('creating and removing 200 elements leaves memory flat; a removed element stops and frees', { timeout: 120000 }, async () => {
-  const { page, problems, context } = await open(env, 'index.html');
+  const { page, problems, context } = await open(env, 'index.html', { source: true });
   await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
   const churn = (n) => page.evaluate(async (n) => {
     for (let i = 0; i < n; i++) {
@@ -127,11 +128,12 @@ test('attributes are data: markup and script in values change nothing but a warn
     const evil = ['<img src=x onerror="window.__pwned=true">', '"><script>window.__pwned=true</script>', 'javascript:window.__pwned=true', '${window.__pwned=true}'];
     for (const v of evil) for (const a of ['palette', 'background', 'radius', 'scheme', 'seed']) el.setAttribute(a, v);
     await new Promise((ok) => setTimeout(ok, 200));
-    // The shadow tree is still exactly the element's own: a layer holding the canvas, nothing more.
+    // The shadow tree is still exactly the element's own: a layer holding the canvas, the
+    // keyboard's cursor mark, the Pause button and the live region, nothing more.
     const all = [...el.shadowRoot.querySelectorAll('*')].map((e) => e.localName);
     return { pwned: window.__pwned, all };
   });
-  assert.deepEqual(result, { pwned: false, all: ['div', 'canvas'] });
+  assert.deepEqual(result, { pwned: false, all: ['div', 'canvas', 'div', 'button', 'div'] });
   assert.deepEqual(problems, []);
   await context.close();
 });
