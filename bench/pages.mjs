@@ -2,7 +2,8 @@
 // Fast 3G (562.5 ms RTT, 1.6 Mbps down) and a CPU slowed 4× (CDP), through tools/serve.mjs
 // (gzip, as a host serves them). A bench, not a test: it prints, and fails nothing.
 //
-//   node bench/pages.mjs [runs]      (default 3; medians; needs `make pkg` and Chromium)
+//   node bench/pages.mjs [runs] [load|hero|scroll]   (default 3 runs, every part; medians;
+//                                                    needs `make pkg` and Chromium)
 //
 // For each page: script requests and gzipped bytes before any scroll, DOMContentLoaded, and for
 // the home page the first drawn point; then main-thread tasks over 50 ms while the hero grows
@@ -13,7 +14,8 @@ import { chromium } from 'playwright-core';
 import { serve, CSP } from '../tools/serve.mjs';
 import { FLAGS, sourced } from '../tests/browser/helpers.mjs';
 
-const RUNS = Number(process.argv[2] ?? 3);
+const RUNS = Number(process.argv[2] ?? 3), ONLY = process.argv[3];
+const part = (name) => !ONLY || ONLY === name;
 const PHONE = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true };
 const FAST_3G = { offline: false, latency: 562.5, downloadThroughput: (1.6 * 1024 * 1024 / 8) * 0.9, uploadThroughput: (750 * 1024 / 8) * 0.9 };
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
@@ -100,7 +102,7 @@ async function explainScrolled() {
 const row = (label, runs, keys) => console.log(`${label.padEnd(34)} ${keys.map(([k, unit, digits = 0]) => `${k} ${median(runs.map((r) => r[k])).toFixed(digits)}${unit}`).join('  ')}`);
 
 console.log(`phone 390×844 DPR 3, Fast 3G + 4× CPU, medians of ${RUNS}`);
-for (const path of ['index.html', 'explain.html']) {
+for (const path of part('load') ? ['index.html', 'explain.html'] : []) {
   for (const source of [false, true]) {
     const runs = [];
     for (let i = 0; i < RUNS; i++) runs.push(await load(path, source));
@@ -109,12 +111,12 @@ for (const path of ['index.html', 'explain.html']) {
   }
 }
 console.log('4× CPU, no network throttling');
-for (const source of [false, true]) {
+for (const source of part('hero') ? [false, true] : []) {
   const runs = [];
   for (let i = 0; i < RUNS; i++) runs.push(await heroGrowing(source));
   row(`hero growing 10 s (${source ? 'source' : 'bundles'})`, runs, [['over50', ' tasks > 50 ms'], ['max', ' ms max'], ['points', ' points']]);
 }
-{
+if (part('scroll')) {
   const runs = [];
   for (let i = 0; i < RUNS; i++) runs.push(await explainScrolled());
   row('explainer scrolled through', runs, [['over50', ' tasks > 50 ms'], ['over100', ' > 100 ms'], ['max', ' ms max']]);

@@ -4,11 +4,13 @@
 // `node tools/serve.mjs [--port 8080]`; port 0 picks a free one. Also imported by the tests.
 //
 // The pages load what a site using the package would: minified bundles of the same sources,
-// built here with esbuild (rebuilt when a source changes). pages/hero.js is js/element.js;
-// pages/explain.js is www/figures.js, which loads each figure's code as it nears the viewport;
-// the sampler (its wasm inlined) is a chunk of its own, loaded when the first element connects.
-// pages/stipple.js is js/stipple.js alone, with the variable sampler (as the package ships it).
-// Until "poisson-tree/variable" is the main entry, the two samplers must not share a module.
+// built here with esbuild (rebuilt when a source changes). pages/hero.js is js/element.js in
+// one file, the sampler and its wasm included: one request (each further module level cost the
+// hero page a 562 ms round trip on Fast 3G, bench/pages.mjs). pages/explain.js is
+// www/figures.js, which loads each figure's code as it nears the viewport; the sampler is a
+// chunk of its own, loaded when the first figure connects. pages/stipple.js is js/stipple.js
+// alone, with the variable sampler (as the package ships it): until "poisson-tree/variable"
+// is the main entry, the two samplers must not share a module.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { statSync } from 'node:fs';
@@ -30,7 +32,7 @@ const TYPES = {
 // The strict policy the hero promises to run under; every page gets it.
 export const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:";
 
-const PAGES = { hero: join(root, 'js/element.js'), explain: join(root, 'www/figures.js') };
+
 /** figures.js's import of ./stipple.js is the other bundle, at run time. */
 const stippleApart = { name: 'stipple-apart', setup: (b) => b.onResolve({ filter: /^\.\/stipple\.js$/ }, () => ({ path: './stipple.js', external: true })) };
 let bundles = null;
@@ -41,7 +43,8 @@ async function pageBundles() {
   const { build } = await import('esbuild');
   const common = { bundle: true, format: 'esm', minify: true, write: false, outdir: join(root, 'pages'), metafile: true, target: 'es2022', logLevel: 'silent' };
   const outs = await Promise.all([
-    build({ ...common, entryPoints: PAGES, splitting: true, chunkNames: 'chunk-[hash]', plugins: [stippleApart] }),
+    build({ ...common, entryPoints: { hero: join(root, 'js/element.js') } }),
+    build({ ...common, entryPoints: { explain: join(root, 'www/figures.js') }, splitting: true, chunkNames: 'chunk-[hash]', plugins: [stippleApart] }),
     build({ ...common, entryPoints: { stipple: join(root, 'js/stipple.js') } }),
   ]);
   const files = new Map(outs.flatMap((o) => o.outputFiles).map((f) => [f.path.slice(join(root, 'pages').length + 1), Buffer.from(f.contents)]));
