@@ -41,7 +41,7 @@ let bundles = null;
 async function pageBundles() {
   if (bundles && bundles.inputs.every(([f, t]) => { try { return statSync(f).mtimeMs === t; } catch { return false; } })) return bundles;
   const { build } = await import('esbuild');
-  const common = { bundle: true, format: 'esm', minify: true, write: false, outdir: join(root, 'pages'), metafile: true, target: 'es2022', logLevel: 'silent' };
+  const common = { absWorkingDir: root, bundle: true, format: 'esm', minify: true, write: false, outdir: join(root, 'pages'), metafile: true, target: 'es2022', logLevel: 'silent' };
   const outs = await Promise.all([
     build({ ...common, entryPoints: { hero: join(root, 'js/element.js') } }),
     build({ ...common, entryPoints: { explain: join(root, 'www/figures.js') }, splitting: true, chunkNames: 'chunk-[hash]', plugins: [stippleApart] }),

@@ -3,16 +3,19 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { AxeBuilder } from '@axe-core/playwright';
-import { start, open } from './helpers.mjs';
+import { start, open, defineAll } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
 after(async () => { await env?.close(); });
 
+// The profiles: desktop; phone; phone with reduced motion and a light colour scheme.
+const PROFILES = [{ phone: false }, { phone: true }, { phone: true, reducedMotion: 'reduce', colorScheme: 'light' }];
 for (const path of ['index.html', 'explain.html']) {
-  for (const phone of [false, true]) {
-    test(`axe: no violations on ${path} at ${phone ? '390×844' : '1440×900'}`, async () => {
-      const { page, context, problems } = await open(env, path, { phone, viewport: { width: 1440, height: 900 } });
+  for (const profile of PROFILES) {
+    test(`axe: no violations on ${path} at ${profile.phone ? '390×844' : '1440×900'}${profile.colorScheme ? ', reduced motion, light' : ''}`, async () => {
+      const { page, context, problems } = await open(env, path, { ...profile, viewport: { width: 1440, height: 900 } });
+      await defineAll(page);
       // Let the elements lay out and draw (the hero has a sampler; every figure has a status).
       await page.waitForFunction(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot)
         .every((e) => e.sampler || e.shadowRoot.querySelector('output')?.textContent), null, { timeout: 20000 });

@@ -1,7 +1,7 @@
 // The hero's clicks (issue 11): each is seen, none silently does nothing.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open } from './helpers.mjs';
+import { start, open, defineAll } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -131,11 +131,7 @@ test('the keyboard plants seeds too: focus the hero, press Enter (was: mouse onl
 test('every canvas on both pages has a role and a label saying what it shows (was: none), and the lifecycle\'s context', async () => {
   for (const path of ['index.html', 'explain.html']) {
     const { page, context, problems } = await open(env, path);
-    // The explainer loads each figure as it nears the viewport: bring each one near.
-    for (const el of await page.locator('main *').evaluateAll((els) => [...new Set(els.map((e) => e.localName).filter((n) => n.startsWith('pt-')))])) {
-      await page.locator(el).first().scrollIntoViewIfNeeded();
-      await page.evaluate((n) => customElements.whenDefined(n), el);
-    }
+    await defineAll(page);
     // getContext on a canvas that has one returns it: its attributes are the ones it was made with.
     const labels = await page.evaluate(() => [...document.querySelectorAll('*')].filter((e) => e.shadowRoot)
       .flatMap((e) => [...e.shadowRoot.querySelectorAll('canvas')].map((c) => ({ tag: e.localName, role: c.getAttribute('role'), label: c.getAttribute('aria-label') ?? '', desynchronized: c.getContext('2d').getContextAttributes().desynchronized }))));

@@ -16,6 +16,15 @@ export function sourced(page, path) {
   });
 }
 
+/** The explainer defines each figure as it nears the viewport: bring each near, until defined. */
+export async function defineAll(page) {
+  const names = await page.locator('main *').evaluateAll((els) => [...new Set(els.map((e) => e.localName).filter((n) => n.startsWith('pt-')))]);
+  for (const name of names) {
+    await page.locator(name).first().scrollIntoViewIfNeeded();
+    await page.evaluate((n) => customElements.whenDefined(n), name);
+  }
+}
+
 export async function start() {
   const { server, url } = await serve({ port: 0 });
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
