@@ -34,9 +34,11 @@ const wasmBeside = {
 
 const VARIABLE = resolve('js/variable.js');
 // The element entries import a sampler entry, kept a separate file: ./index.js, or for
-// pt-stipple (radii) ./variable.js. (Stipple's bundle also names ./index.js: the figures'
-// default loader imports it dynamically, and pt-stipple, loading ./variable.js, never calls it.)
+// pt-stipple (radii) ./variable.js. (The figures' default loader imports ./index.js dynamically;
+// in stipple's bundle that import names ./variable.js, a superset, so the entry names one file.
+// pt-stipple loads ./variable.js itself and never calls the default.)
 const SHARED = { element: [INDEX], explain: [INDEX], stipple: [VARIABLE, INDEX] };
+const PATHS = { stipple: { [INDEX]: './variable.js', [VARIABLE]: './variable.js' } };
 for (const entry of ['index', 'slim', 'variable', 'element', 'explain', 'stipple']) {
   const bundle = await rollup({
     input: `js/${entry}.js`,
@@ -44,7 +46,7 @@ for (const entry of ['index', 'slim', 'variable', 'element', 'explain', 'stipple
     plugins: [wasmBeside],
     onwarn: (w) => { throw new Error(w.message); },
   });
-  const { output: [chunk] } = await bundle.generate({ format: 'es', paths: { [INDEX]: './index.js', [VARIABLE]: './variable.js' } });
+  const { output: [chunk] } = await bundle.generate({ format: 'es', paths: PATHS[entry] ?? { [INDEX]: './index.js', [VARIABLE]: './variable.js' } });
   await bundle.close();
   // ascii_only: the inlined wasm's \xNN escapes stay escapes (js/index.js says why).
   // keep_classnames: a user's console shows a `Sampler`, and `Sampler()` without `new` names it
