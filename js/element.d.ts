@@ -7,7 +7,9 @@ import type { Sampler } from './index.js';
  * `radius` (1-500, 8), `tries` (1-100, 30), `speed` (points per second; default saturates in
  * about 14 s), `seed` (integer), `palette` (CSS colours), `background` (CSS colour or
  * "transparent"), `line-width` (0.1-20, 1.25), `scheme` ("classic" | "dense"), `loop`
- * (boolean), `hold` (seconds, 0-60, 2.5).
+ * (boolean), `hold` (seconds, 0-60, 2.5), `max-pixel-ratio` (1-3, 2), `height` (a CSS length, or
+ * px). CSS custom properties `--pt-background`, `--pt-palette`, `--pt-line-width` apply where
+ * the attribute is missing; under a light colour scheme the default background is transparent.
  */
 export declare class PoissonTreeElement extends HTMLElement {
   static readonly observedAttributes: string[];
@@ -21,7 +23,7 @@ export declare class PoissonTreeElement extends HTMLElement {
    * failed to load, or no sampler fits this size (the grid cap, or memory); an `error` event
    * carried the cause, and a resize tries again.
    */
-  readonly state: 'idle' | 'growing' | 'saturated' | 'fading' | 'error';
+  readonly state: 'idle' | 'growing' | 'saturated' | 'error';
   // The attributes, reflected: reading gives the value in use (the default when the attribute is
   // missing or bad); setting writes the attribute; null or undefined removes it.
   get radius(): number;
@@ -41,6 +43,9 @@ export declare class PoissonTreeElement extends HTMLElement {
   set scheme(v: 'classic' | 'dense' | null | undefined);
   get hold(): number;
   set hold(v: number | string | null | undefined);
+  /** The backing store's most device pixels a CSS pixel (1-3, 2). */
+  get maxPixelRatio(): number;
+  set maxPixelRatio(v: number | string | null | undefined);
   loop: boolean;
   /** Times the canvas saturated since it was attached. */
   readonly cycles: number;
@@ -84,6 +89,8 @@ export interface PoissonTreeAttributes {
   scheme?: 'classic' | 'dense';
   loop?: boolean | '';
   hold?: number | string;
+  'max-pixel-ratio'?: number | string;
+  height?: number | string;
 }
 
 /** What JSX accepts on `<poisson-tree>`: its attributes, and any other attribute as usual. */

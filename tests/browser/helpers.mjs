@@ -8,6 +8,23 @@ export const FLAGS = [
   '--disable-sync', '--no-first-run', '--disable-quic', '--headless=new',
 ];
 
+/** Serve `path` with its bundles swapped for the source modules they name (`data-source`). */
+export function sourced(page, path) {
+  return page.route(`**/${path}`, async (route) => {
+    const html = (await (await route.fetch()).text()).replace(/src="[^"]*" data-source="([^"]*)"/g, 'src="$1"');
+    route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body: html });
+  });
+}
+
+/** The explainer defines each figure as it nears the viewport: bring each near, until defined. */
+export async function defineAll(page) {
+  const names = await page.locator('main *').evaluateAll((els) => [...new Set(els.map((e) => e.localName).filter((n) => n.startsWith('pt-')))]);
+  for (const name of names) {
+    await page.locator(name).first().scrollIntoViewIfNeeded();
+    await page.evaluate((n) => customElements.whenDefined(n), name);
+  }
+}
+
 export async function start() {
   const { server, url } = await serve({ port: 0 });
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
@@ -24,16 +41,20 @@ export async function start() {
 /**
  * A new page that records problems: console errors, page errors, requests to other origins.
  * With `body`, `path` is served as that HTML (under the server's CSP) instead of a file of www/.
+ * `colorScheme`: the reader's; `setup(page)`: runs before the page loads (routes, say);
+ * `source`: the page's bundles swapped for the source modules they name (`data-source`), for a
+ * test that reads a module the element uses (wasm memory).
  */
-export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 }, body, phone = false } = {}) {
+export async function open(env, path, { reducedMotion = 'no-preference', viewport = { width: 960, height: 540 }, body, phone = false, colorScheme = 'dark', setup, source = false } = {}) {
   // `phone`: a 390×844 touch screen at DPR 3, as the explainer's readers on phones have.
   const device = phone ? { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true } : { viewport, deviceScaleFactor: 1 };
-  const context = await env.browser.newContext({ ...device, reducedMotion });
+  const context = await env.browser.newContext({ ...device, reducedMotion, colorScheme });
   const page = await context.newPage();
   if (body !== undefined) {
     await page.route(`**/${path}`, (route) =>
       route.fulfill({ contentType: 'text/html', headers: { 'content-security-policy': CSP }, body }));
   }
+  if (source) await sourced(page, path);
   const problems = [];
   const origin = new URL(env.url).origin;
   page.on('console', (m) => {
@@ -44,6 +65,7 @@ export async function open(env, path, { reducedMotion = 'no-preference', viewpor
     const u = r.url();
     if (!u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:')) problems.push(`external request: ${u}`);
   });
+  await setup?.(page);
   await page.goto(env.url + path);
   return { page, context, problems };
 }
