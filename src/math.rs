@@ -1,5 +1,5 @@
 //! The float functions the sampler needs that `core` lacks: std's where there is std, libm's
-//! without it. Both are exact (sqrt is correctly rounded by IEEE 754, ceil has one answer), so a
+//! without it. All are exact (sqrt is correctly rounded by IEEE 754, ceil and floor have one answer), so a
 //! seed gives the same points with and without std; wasm32's std uses the same libm code.
 
 #[cfg(feature = "std")]
@@ -20,5 +20,11 @@ pub(crate) fn ceil(x: f64) -> f64 {
     x.ceil()
 }
 
+#[cfg(feature = "std")]
+#[inline(always)]
+pub(crate) fn floor(x: f64) -> f64 {
+    x.floor()
+}
+
 #[cfg(not(feature = "std"))]
-pub(crate) use libm::{ceil, sqrt, sqrtf};
+pub(crate) use libm::{ceil, floor, sqrt, sqrtf};

@@ -3,6 +3,7 @@
 //! round, the query taken modulo the periods), and a non-finite query has no nearest point.
 
 use crate::domain::Domain;
+use crate::math;
 use crate::points::Points;
 
 /// A grid as the search reads it: its shape, and the point a cell holds.
@@ -31,29 +32,32 @@ pub(crate) fn nearest(
         return from(grid, points, x, y, None).map(|(_, i)| i);
     }
     let (w, h) = (domain.width, domain.height);
-    let (x, y) = (x.rem_euclid(w), y.rem_euclid(h));
-    // rem_euclid may round up to the period itself.
-    let (x, y) = (crate::domain::below(x, w), crate::domain::below(y, h));
+    let (x, y) = (modulo(x, w), modulo(y, h));
     let mut best = from(grid, points, x, y, None);
-    for (dx, dy) in [
-        (-w, 0.0),
-        (w, 0.0),
-        (0.0, -h),
-        (0.0, h),
-        (-w, -h),
-        (-w, h),
-        (w, -h),
-        (w, h),
-    ] {
-        let (ix, iy) = (x + dx, y + dy);
+    // The 8 images one period away, nearer the domain than the best found (a loop, not a list:
+    // the `.wasm` size).
+    for k in 0..9 {
+        let (ix, iy) = (x + (k % 3 - 1) as f64 * w, y + (k / 3 - 1) as f64 * h);
         // The image's distance to the domain: no point of it is nearer.
         let gx = (-ix).max(ix - w).max(0.0);
         let gy = (-iy).max(iy - h).max(0.0);
-        if best.is_none_or(|(b, _)| gx * gx + gy * gy <= b) {
+        if k != 4 && best.is_none_or(|(b, _)| gx * gx + gy * gy <= b) {
             best = from(grid, points, ix, iy, best);
         }
     }
     best.map(|(_, i)| i)
+}
+
+/// `v` modulo `side`, in `[0, side)`: by `floor` (one wasm instruction) rather than `rem_euclid`,
+/// whose `fmod` links over 2 KB into the `.wasm`. Far from the domain the product rounds, and the
+/// result is brought back into `[0, side)`.
+fn modulo(v: f64, side: f64) -> f64 {
+    let m = v - math::floor(v / side) * side;
+    if m < 0.0 {
+        crate::domain::below(m + side, side)
+    } else {
+        crate::domain::below(m, side)
+    }
 }
 
 /// The ring search from `(x, y)` (finite; in the domain or outside it), improving on `best`

@@ -214,8 +214,9 @@ impl<N: Neighbourhood> Sampler<N> {
     }
 
     /// Append a point with radius `r` (the neighbourhood's) and make it active; `heading` is
-    /// the dense scheme's start direction (`(0, 0)`: a random one at its first pick).
-    #[inline]
+    /// the dense scheme's start direction (`(0, 0)`: a random one at its first pick). Out of
+    /// line: the steps' three call sites share one copy (the `.wasm` size; as fast).
+    #[inline(never)]
     pub(crate) fn push(
         &mut self,
         x: f64,
