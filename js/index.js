@@ -4,7 +4,7 @@
 // there for those who prefer to compile off the main thread: `await init()`).
 //
 // pkg/poisson_tree_bytes.js (tools/inline-wasm.mjs) holds the .wasm as a pure-ASCII string, one
-// char per byte, rotated by ROT so that gzip sees few escapes: 0.6 KB more than the .wasm.
+// char per byte, rotated by ROT so that gzip sees few escapes (its cost over the .wasm: docs/performance.md, Size).
 import BYTES, { ROT } from '../pkg/poisson_tree_bytes.js';
 import { provide } from './load.js';
 

@@ -33,7 +33,7 @@ export interface SamplerOptions {
   width: number;
   height: number;
   radius?: number;
-  /** A radius that varies over the domain, instead of `radius`: either scheme (dense packs about 30 % more points), no nonCrossing; with `wrap`, sides of at least 4 × the largest radius. */
+  /** A radius that varies over the domain, instead of `radius`: either scheme (dense packs more points), no nonCrossing; with `wrap`, sides of at least 4 × the largest radius. */
   radii?: Radii;
   /** Candidates per active point, 1 to 10000. Default 30. */
   tries?: number;

@@ -66,7 +66,8 @@ extern crate alloc;
 // pass), grid/ (the r/√2 grid, its lanes, bands and exactness), frontier (the active list and
 // dense headings), candidates + scheme/ (classic annulus and dense Roberts candidates, the
 // random numbers), trace (what a step did), geometry, math, error; heap (the wasm allocator)
-// and wasm (wasm32 only: the one module that knows about JavaScript).
+// and wasm/ (wasm32 only: mod.rs, the one module that knows about JavaScript; state.rs, the
+// state block JS reads).
 mod candidates;
 mod domain;
 mod error;

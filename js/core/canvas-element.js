@@ -89,7 +89,7 @@ export class CanvasElement extends Base {
       // A figure laid out for motion lays itself out anew for stillness, and back.
       motion: () => this.restart(),
       // At most 2× for the figures: on a 3× phone, rastering several full-width figures at 3×
-      // while scrolling past them made long tasks of 51 to 80 ms (bench/figures.mjs,
+      // while scrolling past them made long tasks (bench/figures.mjs,
       // bench/long.mjs); at 2× none, and their lines stay crisp. The hero keeps 3×.
     }, 2);
     this.ctx = this.surface.ctx;
@@ -239,8 +239,8 @@ export class CanvasElement extends Base {
    * timeline's thumb) at the same moment. It is a live region (screen readers read each
    * change), so while the figure animates at most two changes a second reach the page (SAY_MS),
    * the last one always; a still figure (a Step, a Re-roll) shows its text at once. (Fewer DOM
-   * changes are also fewer frames that lay out and paint: at four a second, one frame in 15 did,
-   * and the slowest 5 % of Bridson's frames were those: bench/figures.mjs.)
+   * changes are also fewer frames that lay out and paint, and those were the slowest of
+   * Bridson's frames: bench/figures.mjs.)
    */
   say(text, also) {
     const now = performance.now(), write = () => {
@@ -287,7 +287,7 @@ export class CanvasElement extends Base {
     // The input and its number each fill a box of a fixed height that their contents cannot
     // resize (contain: strict), inside a box of the row: moving the thumb or changing the number
     // then lays out that box alone. Without it Chromium laid out the page from its root for each,
-    // about 2.5 ms of every frame of a playing timeline (bench/figures.mjs). The number's box is
+    // a good part of every frame of a playing timeline (bench/figures.mjs). The number's box is
     // wide enough for any value, so the controls never re-wrap as it changes.
     const track = document.createElement('span'), holder = document.createElement('span');
     // (A flex item of the label: a block box already.)

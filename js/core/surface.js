@@ -10,7 +10,7 @@
 //   - the 2D context: one, with the same attributes for every element (CONTEXT below);
 //   - one frame loop: `frame(dt, now)` while `wants()` and visible. Its clock carries over from
 //     frame to frame: restarting it after each frame's work would drop that work's time from
-//     every dt (the hero's pace once ran 15 % slow for it);
+//     every dt (the hero's pace once ran slow for it: bench/pace.mjs);
 //   - the reader's motion setting, read here and nowhere else: `reduced`
 //     (prefers-reduced-motion), and `motion()` when it changes.
 import { backingScale } from './base.js';
@@ -18,10 +18,9 @@ import { backingScale } from './base.js';
 /**
  * The attributes of every element's 2D context. `desynchronized`: the canvas hands its pixels to
  * the display without a copy for the compositor each frame. Where Chromium composites in software
- * that copy was the whole backing store (12 MB a frame for a full-screen 3× canvas): a canvas
- * drawing one short line a frame cost the main thread 3.3 / 4.0 ms (median / p95) a frame on a
- * 390×844 phone at 3×, and 0.7 / 1.0 ms with it (bench/floor.mjs, which also shows the pixels
- * reach the screen). It is a hint: browsers without it ignore it.
+ * that copy was the whole backing store (megabytes a frame for a full-screen canvas): without
+ * the hint a canvas drawing one short line a frame cost the main thread several times as much
+ * (bench/floor.mjs, which also shows the pixels reach the screen; docs/performance.md). It is a hint: browsers without it ignore it.
  */
 const CONTEXT = { desynchronized: true };
 

@@ -18,7 +18,7 @@ const SUMMING = 'Computing the spectra…';
 
 /**
  * 7. The radially averaged power spectrum of Poisson-disc and white-noise sets on the unit
- * square. The sums take about 50 ms in all; a (re-)roll spreads them over frames, BUDGET_MS a
+ * square. The sums take tens of ms in all (bench/figures.mjs); a (re-)roll spreads them over frames, BUDGET_MS a
  * frame, so the page never stalls on them.
  */
 export class Spectrum extends CanvasElement {

@@ -66,7 +66,8 @@ export class Voronoi extends CanvasElement {
     this.#t += dt / 1000;
     // One panel a frame, in turn: each drifts and is redrawn 30 times a second (the drift is
     // slow), so a frame computes and rasters half the figure (bench/figures.mjs: the whole
-    // figure a frame cost the main thread 9 to 11 ms, mostly Chromium rastering its paths).
+    // figure a frame cost the main thread most of a frame, mostly Chromium rastering its paths:
+    // bench/figures.mjs).
     if (performance.now() - this.labelled >= LABELS_MS) return this.#labels(true);
     const p = this.panels[this.#turn];
     this.#turn = 1 - this.#turn;
@@ -119,11 +120,12 @@ export class Voronoi extends CanvasElement {
     const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
     p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
     // No clip: the cells are cut to the panel already (a clip here cost Chromium one long
-    // task of 50 to 80 ms when the figure came into view on a phone, bench/long.mjs).
+    // task when the figure came into view on a phone, bench/long.mjs).
     ctx.save();
     ctx.translate(p.x0, 0);
     // The gaps between cells are the cells filled inset by half a gap: a stroke of every
-    // edge (each drawn twice) was 5 of the 10 ms Chromium spent rastering a frame on a phone.
+    // edge (each drawn twice) was half of what Chromium spent rastering a frame on a phone
+    // (bench/figures.mjs).
     const scratch = [];
     byColour.forEach((ids, k) => {
       if (!ids.length) return;
