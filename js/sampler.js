@@ -16,7 +16,7 @@
 // The wasm exports are called directly (js/wasm.js instantiates the module): `pt_x(ptr, ...)`
 // for `JsSampler::x` (src/wasm.rs), the sampler being its address, `#ptr`.
 import { memory, ready, source, wasm } from './load.js';
-import { bool, count, fail, group, number, options, U32_MAX } from './check.js';
+import { bool, count, fail, group, number, one, options, show, U32_MAX } from './check.js';
 
 /** A sampler the program forgot: freed by the garbage collector. */
 const forgotten = new FinalizationRegistry((ptr) => wasm.pt_free(ptr));
@@ -46,6 +46,8 @@ export const MESSAGES = [
   null, // 12, maxRadius out of range: the raster gives it, so it cannot come
   'maximal works with one radius, without wrap, in a build with it (in JS: poisson-tree/variable)',
 ];
+/** A code's message with the values it is about: `width must be a finite number > 0 (got -1)`. */
+export const said = (code, width, height, radius) => MESSAGES[code - 1] + (code < 4 ? ` (got ${show([width, height, radius][code - 1])})` : code === 5 || code === 6 ? ` (got ${width} x ${height}, radius ${radius})` : '');
 /** `pt_check` codes the wrapper throws itself or words for a raster (js/radii.js). */
 export const UNSUPPORTED = 11, NOT_BUILT = 10, MAXIMAL = 13, TOO_MANY_CELLS = 5;
 
@@ -60,7 +62,8 @@ export class Sampler {
   /** Why the sampler cannot be used: freed, or trapped. */
   #dead = 'was freed (free() was called): make a new Sampler';
 
-  constructor(o) {
+  constructor(o, ...more) {
+    one('Sampler', [o, ...more]);
     ready();
     const { width, height, radius, radii, tries, seed, dense, nonCrossing, wrap, maximal } = options(o);
     const variable = radii !== undefined;
@@ -72,7 +75,7 @@ export class Sampler {
       this.#ptr = source.radii(wasm, radii, width, height, tries, seed ?? entropy(), wrap, dense ? 1 : 0);
     } else {
       const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);
-      if (code) throw new Error(MESSAGES[code - 1]);
+      if (code) throw new Error(said(code, width, height, radius));
       // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
       this.#ptr = wasm.pt_create(width, height, radius, tries, seed ?? entropy(), dense ? 1 : 0, nonCrossing, wrap, maximal) || oom('a sampler of this width, height and radius');
     }
@@ -100,7 +103,7 @@ export class Sampler {
    * another sampler (a canvas to its new size) with its tree.
    */
   addSeed(x, y, g, parent) {
-    const p = parent === undefined ? U32_MAX : Number.isInteger(parent) && parent >= 0 && parent < this.length ? parent : fail('parent', 'must be the index of an earlier point');
+    const p = parent === undefined ? U32_MAX : Number.isInteger(parent) && parent >= 0 && parent < this.length ? parent : fail('parent', `must be the index of an earlier point (there are ${this.length})`, parent);
     const code = this.#call('add_seed', number(x, 'x'), number(y, 'y'), group(g), p);
     if (code >= 0) return { placed: true, index: code };
     if (code === -1) return { placed: false, reason: 'outOfBounds' };
@@ -117,10 +120,10 @@ export class Sampler {
    */
   nearestMap(cols, rows, out) {
     const c = count(cols, 'cols'), r = count(rows, 'rows');
-    if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', 'must be a Uint32Array of cols * rows (both >= 1)');
+    if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', `must be a Uint32Array of cols * rows = ${c * r} (cols, rows >= 1)`, out?.length ?? out);
     // Bounded work (about a second at the cap), and a buffer of the caller's: one in wasm memory
     // may be the sampler's own array, which the map would overwrite.
-    if (c * r > 16777216) fail('nearestMap', 'maps at most 4096 x 4096 pixels a call: map tiles');
+    if (c * r > 16777216) fail('nearestMap', `maps at most 4096 x 4096 pixels a call: map tiles (got ${c} x ${r})`);
     if (out.buffer === memory.buffer) fail('out', 'must not be a view of wasm memory: pass a new Uint32Array');
     // 4096 pixels a call (src/wasm.rs SPAN): the wasm side never holds more.
     for (let j = 0; j < r; j++) {
@@ -222,7 +225,8 @@ if (Symbol.dispose) Sampler.prototype[Symbol.dispose] = Sampler.prototype.free;
  * The whole set in one call: the same options as `Sampler`, filled, returned as a fresh
  * `Float64Array` `[x0, y0, x1, y1, …]` that the caller owns (a copy: no `free()`, no views).
  */
-export function poissonDisc(options) {
+export function poissonDisc(options, ...more) {
+  one('poissonDisc', [options, ...more]);
   const s = new Sampler(options);
   try {
     s.fill();

@@ -232,7 +232,7 @@ test('wrap: a torus whose set tiles (validate checks across the seams), both sch
   plain.fill();
   assert.throws(() => validate({ positions: plain.positions, parents: plain.parents, groups: plain.groups, length: plain.length, radius: 4, width: 123.4, height: 77.7, wrap: true }), /closer than r|edge/);
   plain.free();
-  assert.throws(() => new Sampler({ width: 10, height: 40, radius: 3, wrap: true }), { message: 'wrap needs width and height of at least 4 x radius (with radii, 4 x the largest radius)' });
+  assert.throws(() => new Sampler({ width: 10, height: 40, radius: 3, wrap: true }), { message: 'wrap needs width and height of at least 4 x radius (with radii, 4 x the largest radius) (got 10 x 40, radius 3)' });
   assert.throws(() => new Sampler({ width: 40, height: 40, radius: 3, wrap: 1 }), { message: /wrap must be true or false/ });
 });
 

@@ -117,7 +117,7 @@ const tool = (rel) => join(repo, 'node_modules', rel);
 test('the READMEs\' JavaScript examples run as pasted, against the installed tarball', () => {
   // The repository's README and the one npm shows (js/README.md).
   const blocks = [...jsBlocks('README.md', 'Quick start'), ...jsBlocks('js/README.md', 'The sampler'),
-    ...jsBlocks('js/README.md', 'A radius that varies, sets that tile, maximal sets')];
+    ...jsBlocks('js/README.md', 'A radius that varies, sets that tile, maximal sets'), ...jsBlocks('js/README.md', 'Coming from poisson-disk-sampling')];
   assert.ok(blocks.length >= 3);
   for (const [i, block] of blocks.entries()) {
     if (/\b(document|window)\b/.test(block)) continue; // a browser block: below
