@@ -8,7 +8,8 @@
 //   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
 //   explain.js  js/explain.js: the eight figures     } either, both and "poisson-tree" has one wasm
 //   stipple.js  js/stipple.js: <pt-stipple>, importing ./variable.js
-// One file gzips smaller than its modules apart and costs one request.
+// One file gzips smaller than its modules apart and costs one request. Each has its source map
+// beside it (entry.js.map, the sources inside, the inlined wasm's text left out).
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { resolve } from 'node:path';
@@ -36,20 +37,32 @@ const VARIABLE = resolve('js/variable.js');
 // The element entries import a sampler entry, kept a separate file: ./index.js, or for
 // pt-stipple (radii) ./variable.js.
 const SHARED = { element: INDEX, explain: INDEX, stipple: VARIABLE };
-for (const entry of ['index', 'slim', 'variable', 'element', 'explain', 'stipple']) {
+const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple'];
+for (const entry of ENTRIES) {
   const bundle = await rollup({
     input: `js/${entry}.js`,
     external: SHARED[entry] ? [SHARED[entry]] : [],
     plugins: [wasmBeside],
     onwarn: (w) => { throw new Error(w.message); },
   });
-  const { output: [chunk] } = await bundle.generate({ format: 'es', paths: { [INDEX]: './index.js', [VARIABLE]: './variable.js' } });
+  // Source maps, sources named as in the repository (js/sampler.js, resolving beside the package's
+  // files): a stack trace under `node --enable-source-maps` or in devtools names the source line.
+  const { output: [chunk] } = await bundle.generate({
+    format: 'es', sourcemap: true, paths: { [INDEX]: './index.js', [VARIABLE]: './variable.js' },
+  });
   await bundle.close();
   // ascii_only: the inlined wasm's \xNN escapes stay escapes (js/index.js says why).
   // keep_classnames: a user's console shows a `Sampler`, and `Sampler()` without `new` names it
   // (mangled, both said `X`); 0-11 B an entry.
-  const { code } = await minify(chunk.code, { module: true, compress: { passes: 2 }, mangle: true, keep_classnames: true, format: { ascii_only: true } });
+  const { code, map } = await minify(chunk.code, {
+    module: true, compress: { passes: 2 }, mangle: true, keep_classnames: true, format: { ascii_only: true },
+    sourceMap: { content: chunk.map, url: `${entry}.js.map`, includeSources: true },
+  });
   writeFileSync(`dist/${entry}.js`, code);
+  // The inlined wasm's text is no source anyone reads: its name stays, its 40 KB do not.
+  const m = JSON.parse(map);
+  m.sourcesContent = m.sources.map((f, i) => (f.startsWith('pkg/') ? null : m.sourcesContent[i]));
+  writeFileSync(`dist/${entry}.js.map`, JSON.stringify(m));
 }
 const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
 for (const f of [...TYPES, 'README.md']) cpSync(`js/${f}`, `dist/${f}`);
@@ -78,7 +91,7 @@ const pkg = {
   },
   // Importing an element entry registers its custom elements; nothing else has side effects.
   sideEffects: ['./element.js', './explain.js', './stipple.js'],
-  files: ['index.js', 'slim.js', 'variable.js', 'element.js', 'explain.js', 'stipple.js', 'poisson_tree_bg.wasm', ...TYPES],
+  files: [...ENTRIES.flatMap((e) => [`${e}.js`, `${e}.js.map`]), 'poisson_tree_bg.wasm', ...TYPES],
 };
 writeFileSync('dist/package.json', JSON.stringify(pkg, null, 2) + '\n');
 const out = execFileSync('npm', ['pack', './dist', '--pack-destination', '.', '--json'], { encoding: 'utf8' });

@@ -174,6 +174,29 @@ test('node: poissonDisc() straight after the import, no init, no path (was: "fet
   assert.match(out.bare, /Class constructor Sampler /);
 });
 
+test('every shipped .js has its source map beside it, with the sources in; under --enable-source-maps a stack trace names the source line (was: the whole minified line)', () => {
+  const pkg = join(dir, 'node_modules/poisson-tree');
+  const shipped = readdirSync(pkg).filter((f) => f.endsWith('.js'));
+  assert.ok(shipped.length >= 6, shipped.join(' '));
+  for (const f of shipped) {
+    assert.ok(readFileSync(join(pkg, f), 'utf8').endsWith(`\n//# sourceMappingURL=${f}.map`), `${f} names no map`);
+    const map = JSON.parse(readFileSync(join(pkg, `${f}.map`), 'utf8'));
+    assert.ok(map.sources.length > 0 && map.sources.every((s) => /^(js|pkg)\//.test(s)), `${f}: ${map.sources}`);
+    // Every source's text is in, but the inlined wasm's (a string no one reads).
+    map.sources.forEach((s, i) => assert.equal(typeof map.sourcesContent[i], s.startsWith('pkg/') ? 'object' : 'string', `${f}: ${s}`));
+  }
+  writeFileSync(join(dir, 'stack.mjs'), `import { Sampler } from 'poisson-tree';
+    try { new Sampler({ width: 10, height: 10, radius: '5' }); } catch (e) { console.log(e.stack); }`);
+  const mapped = execFileSync(process.execPath, ['--enable-source-maps', 'stack.mjs'], { cwd: dir, encoding: 'utf8' });
+  // The line of js/check.js that throws, and of js/sampler.js that called it.
+  const lineOf = (file, text) => readFileSync(join(repo, file), 'utf8').split('\n').findIndex((l) => l.includes(text)) + 1;
+  assert.match(mapped, /radius must be a number \(got "5"\)/);
+  assert.ok(mapped.includes(`js/check.js:${lineOf('js/check.js', 'export const fail = ')}:`), mapped);
+  assert.ok(mapped.includes(`js/sampler.js:${lineOf('js/sampler.js', 'options(o);')}:`), mapped);
+  // Without the flag: the minified file's line 1 (so the map is what names the source).
+  assert.match(execFileSync(process.execPath, ['stack.mjs'], { cwd: dir, encoding: 'utf8' }), /poisson-tree\/index\.js:1:\d+/);
+});
+
 test('node: "poisson-tree/slim" reads its .wasm from disk itself; "poisson-tree/poisson_tree_bg.wasm" resolves', () => {
   const out = node('slim.mjs', `
     import { readFileSync } from 'node:fs';
