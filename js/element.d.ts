@@ -1,3 +1,4 @@
+/// <reference path="./frameworks.d.ts" />
 import type { Sampler } from './index.js';
 
 /**
@@ -82,19 +83,13 @@ export interface PoissonTreeAttributes {
   hold?: number | string;
 }
 
-/** What JSX accepts on `<poisson-tree>`: its attributes, and any other attribute as usual. */
-export type PoissonTreeJSX = PoissonTreeAttributes & Record<string, unknown>;
+/** What JSX accepts on `<poisson-tree>` besides a framework's own (React 19, Preact, Vue, Svelte: frameworks.d.ts). */
+export type PoissonTreeJSX = import('./frameworks.js').PoissonTreeJSXProps;
 
 declare global {
   interface HTMLElementEventMap {
     /** From `<poisson-tree>`: the canvas is full. */
     saturated: Event;
-  }
-  // JSX (React's global JSX namespace, Preact, Solid and others that read it).
-  namespace JSX {
-    interface IntrinsicElements {
-      'poisson-tree': PoissonTreeJSX;
-    }
   }
   interface HTMLElementTagNameMap {
     'poisson-tree': PoissonTreeElement;

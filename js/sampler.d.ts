@@ -1,5 +1,6 @@
-// Types of the sampler's public JS API (js/sampler.js), the same from "poisson-tree",
-// "poisson-tree/slim" and "poisson-tree/variable" (only the last accepts `radii`).
+// Types of the sampler's public JS API (js/sampler.js): "poisson-tree" and "poisson-tree/variable"
+// (the same) take `SamplerOptions`, "poisson-tree/slim" `SlimOptions` (slim.d.ts); each entry's
+// options type holds only what that entry runs.
 
 /** Where a .wasm can come from: a URL, a fetch `Response`, bytes, or a compiled module. */
 export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
@@ -19,7 +20,7 @@ export default function init(input?: { module_or_path: InitInput | Promise<InitI
 export function initSync(input?: { module: SyncInitInput } | SyncInitInput): InitOutput;
 
 /**
- * A radius that varies over the domain ("poisson-tree/variable" only), stretched over it:
+ * A radius that varies over the domain, stretched over it:
  * `{ data, cols, rows }`, radii row-major (`data[row * cols + col]`), or `{ image, min, max,
  * gamma }`: dark pixels get `min`, light ones `max`, `r = min + (max - min) * luminance^gamma`
  * (transparent counts as white). Every two points are at least `max(r(p), r(q))` apart.
@@ -28,33 +29,53 @@ export type Radii =
   | { data: Float32Array | Float64Array | number[]; cols: number; rows: number }
   | { image: ImageData | { data: Uint8ClampedArray | Uint8Array; width: number; height: number }; min: number; max: number; gamma?: number };
 
-/** Options accepted by `new Sampler(options)`: `radius`, or (in "poisson-tree/variable") `radii`. */
-export interface SamplerOptions {
+/** The options every entry takes. */
+interface CommonOptions {
   width: number;
   height: number;
-  radius?: number;
-  /** A radius that varies over the domain, instead of `radius`: either scheme (dense packs about 30 % more points), no nonCrossing; with `wrap`, sides of at least 4 × the largest radius. */
-  radii?: Radii;
   /** Candidates per active point, 1 to 10000. Default 30. */
   tries?: number;
   /** Integer up to 2^53, or a BigInt up to 2^64 - 1. Default: crypto.getRandomValues. */
   seed?: number | bigint | null;
   /** "classic" (Bridson, area-uniform annulus) or "dense" (Roberts, stateful angle). Default "classic". */
   scheme?: 'classic' | 'dense';
+}
+/** One radius: the smallest distance between points. */
+interface OneRadius {
+  radius: number;
+  radii?: undefined;
   /** Reject classic candidates whose edge to the parent would cross an existing edge. */
   nonCrossing?: boolean;
+}
+/** A radius that varies over the domain, instead of `radius`: either scheme (dense packs about 30 % more points), no nonCrossing. */
+interface VaryingRadius {
+  radii: Radii;
+  radius?: undefined;
+  nonCrossing?: false;
+}
+/**
+ * `new Sampler(options)` of "poisson-tree" (and "poisson-tree/variable", the same): `radius`,
+ * or `radii` in its place; `wrap` and `maximal`.
+ */
+export type SamplerOptions = CommonOptions & (OneRadius | VaryingRadius) & {
   /**
    * Make the domain a torus: distances wrap across the edges, so the set tiles seamlessly when
-   * repeated every width and height. Width and height must each be at least 4 × radius. The
-   * non-crossing rule does not apply under wrap; an edge across a seam goes the short way round.
+   * repeated every width and height. Width and height must each be at least 4 × radius (with
+   * `radii`, the largest). The non-crossing rule does not apply under wrap; an edge across a
+   * seam goes the short way round.
    */
   wrap?: boolean;
   /**
    * Make the set maximal: once Bridson is done, a gap-filling pass plants a seed (group 0) wherever
    * another point would still fit, so every spot of the domain ends within `radius` of a sample.
-   * In `poisson-tree/variable` only (the other entries throw, naming it); one radius, no `wrap`.
    */
   maximal?: boolean;
+};
+/** `new Sampler(options)` of "poisson-tree/slim": one radius, both schemes, no `wrap`, `radii` or `maximal`. */
+export interface SlimOptions extends CommonOptions {
+  radius: number;
+  /** Reject classic candidates whose edge to the parent would cross an existing edge. */
+  nonCrossing?: boolean;
 }
 
 /**
@@ -92,11 +113,9 @@ export enum StepKind {
  *
  * A sampler takes all the memory it can ever need when it is made, so only the constructor,
  * `setTracing(true)` and `nearestMap` can run out of memory; they throw an `Error` that says so
- * and change nothing.
+ * and change nothing. Each entry's `Sampler` extends this with its own options.
  */
-export class Sampler {
-  /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false, maximal = false })`. */
-  constructor(options: SamplerOptions);
+export declare abstract class SamplerBase {
   /** Release the wasm memory; idempotent. Any other use afterwards throws `Sampler was freed`. */
   free(): void;
   /** `using s = new Sampler(…)` frees it at the end of the block (where the runtime has `Symbol.dispose`). */
@@ -190,6 +209,12 @@ export class Sampler {
   readonly tracing: boolean;
   /** The active point the last traced `step()` picked; -1 for none (or the automatic seed). */
   readonly traceActive: number;
+}
+
+/** The sampler of "poisson-tree" and "poisson-tree/variable". */
+export declare class Sampler extends SamplerBase {
+  /** `new Sampler({ width, height, radius, tries = 30, seed, scheme = "classic", nonCrossing = false, wrap = false, maximal = false })`, or `radii` for `radius`. */
+  constructor(options: SamplerOptions);
 }
 
 // `Symbol.dispose` declared here as well as in TypeScript's esnext.disposable lib (and

@@ -1,5 +1,3 @@
-// "poisson-tree/variable": "poisson-tree" plus the `radii` option (a radius that varies over
-// the domain), with its own inlined .wasm.
-export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
-export type { InitInput, InitOutput, SyncInitInput, SamplerOptions, SeedResult, Radii } from './sampler.js';
-export { forEachEdge } from './arrays.js';
+// "poisson-tree/variable": "poisson-tree" with its own inlined .wasm, the one with `radii` and
+// `maximal` today; the same types (soon an alias of it).
+export * from './index.js';

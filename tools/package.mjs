@@ -17,6 +17,8 @@ import { rollup } from 'rollup';
 import { minify } from 'terser';
 
 const root = JSON.parse(readFileSync('package.json', 'utf8'));
+const REPO = readFileSync('Cargo.toml', 'utf8').match(/^repository = "(.*)"$/m)?.[1];
+if (!REPO) throw new Error('Cargo.toml has no repository = "..." line');
 const INDEX = resolve('js/index.js');
 rmSync('dist', { recursive: true, force: true });
 mkdirSync('dist');
@@ -64,7 +66,7 @@ for (const entry of ENTRIES) {
   m.sourcesContent = m.sources.map((f, i) => (f.startsWith('pkg/') ? null : m.sourcesContent[i]));
   writeFileSync(`dist/${entry}.js.map`, JSON.stringify(m));
 }
-const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'explain.d.ts'];
+const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'frameworks.d.ts', 'explain.d.ts'];
 for (const f of [...TYPES, 'README.md']) cpSync(`js/${f}`, `dist/${f}`);
 cpSync('pkg/poisson_tree_bg.wasm', 'dist/poisson_tree_bg.wasm');
 cpSync('LICENSE', 'dist/LICENSE');
@@ -76,6 +78,10 @@ const pkg = {
   license: root.license,
   type: 'module',
   engines: root.engines,
+  // The repository is the crate's (Cargo.toml `repository`): one address for both front doors.
+  repository: { type: 'git', url: `git+${REPO}.git` },
+  homepage: `${REPO}#readme`,
+  bugs: { url: `${REPO}/issues` },
   keywords: ['poisson-disc', 'blue-noise', 'bridson', 'sampling', 'wasm', 'custom-element', 'canvas'],
   main: './index.js',
   types: './index.d.ts',

@@ -1,0 +1,70 @@
+// <poisson-tree> in the frameworks' templates, typed: React 19 (`React.JSX`, which @types/react 19
+// reads instead of the global JSX), Preact, Vue 3 (templates through vue-tsc and Vue's JSX),
+// Svelte 5 (`svelte/elements`) and the global JSX namespace (older React, others that read it).
+// Each augments its framework's own table of elements, so there a misspelt attribute (`radus`)
+// is a type error, and the events are typed the way each framework spells them.
+//
+// No framework's types are imported: a project without React (or Vue, Svelte, Preact) loads this
+// file with no error, skipLibCheck off included. Each augmentation takes its framework's host
+// props by looking up that framework's own `div` in the table it augments (an interface may
+// name itself), then puts ours in place of any of the same name.
+import type { PoissonTreeAttributes, PoissonTreeElement } from './element.js';
+
+/** `Div`'s props (a framework's `div`) with `Ours` in place of any of the same name. */
+type Host<Div, Ours> = Omit<Div, keyof Ours> & Ours;
+/** What a framework's table holds under `div`, or nothing (the framework is not installed). */
+type DivOf<Table> = Table extends { div: infer D } ? D : {};
+
+/**
+ * `<poisson-tree>` in React 19 and Preact: its attributes (set as properties), a ref to the
+ * element, and `onsaturated`, in lower case: both add a listener for the event of that name
+ * (`onSaturated` would listen for "Saturated", which never comes, so it is a type error here).
+ * In Next.js, `onsaturated` misses the events after hydration (react#35446): use a ref and
+ * `addEventListener` there (docs/frameworks.md).
+ */
+export interface PoissonTreeJSXProps extends PoissonTreeAttributes {
+  ref?: { current: PoissonTreeElement | null } | ((el: PoissonTreeElement | null) => void | (() => void)) | null;
+  onsaturated?: (event: Event) => void;
+}
+/** `<poisson-tree>` in Vue: its attributes, and `@saturated` (`onSaturated` in Vue's JSX). */
+export interface PoissonTreeVueProps extends PoissonTreeAttributes {
+  onSaturated?: (event: Event) => void;
+}
+/** `<poisson-tree>` in Svelte 5: its attributes, and `onsaturated` (an event attribute). */
+export interface PoissonTreeSvelteProps extends PoissonTreeAttributes {
+  onsaturated?: (event: Event & { currentTarget: EventTarget & PoissonTreeElement }) => void;
+}
+
+declare module 'react' {
+  namespace JSX {
+    interface IntrinsicElements {
+      'poisson-tree': Host<DivOf<IntrinsicElements>, PoissonTreeJSXProps>;
+    }
+  }
+}
+declare module 'preact' {
+  namespace JSX {
+    interface IntrinsicElements {
+      'poisson-tree': Host<DivOf<IntrinsicElements>, PoissonTreeJSXProps>;
+    }
+  }
+}
+// Vue's templates and its JSX read the native elements from @vue/runtime-dom ('vue' re-exports
+// it; an augmentation of 'vue' itself would not reach them).
+declare module '@vue/runtime-dom' {
+  interface IntrinsicElementAttributes {
+    'poisson-tree': Host<DivOf<IntrinsicElementAttributes>, PoissonTreeVueProps>;
+  }
+}
+declare module 'svelte/elements' {
+  interface SvelteHTMLElements {
+    'poisson-tree': Host<DivOf<SvelteHTMLElements>, PoissonTreeSvelteProps>;
+  }
+}
+declare global {
+  namespace JSX {
+    interface IntrinsicElements {
+      'poisson-tree': Host<DivOf<IntrinsicElements>, PoissonTreeJSXProps>;
+    }
+  }
+}

@@ -1,0 +1,34 @@
+// Each entry's options type holds only what that entry runs; radius (or radii) is required.
+import { Sampler, poissonDisc, type SamplerOptions } from 'poisson-tree';
+import { Sampler as Slim, poissonDisc as slimDisc, type SlimOptions } from 'poisson-tree/slim';
+import { Sampler as Variable } from 'poisson-tree/variable';
+
+const raster = { data: [2, 3], cols: 2, rows: 1 };
+export const main: SamplerOptions[] = [
+  { width: 9, height: 9, radius: 1, wrap: true, maximal: true, scheme: 'dense', seed: 1n },
+  { width: 9, height: 9, radii: raster, wrap: true, maximal: true },
+];
+export const slim: SlimOptions = { width: 9, height: 9, radius: 1, nonCrossing: true, scheme: 'dense', tries: 5 };
+new Sampler(main[0]!).free();
+new Variable({ width: 9, height: 9, radii: raster }).free();
+new Slim(slim).free();
+poissonDisc({ width: 9, height: 9, radius: 1 });
+slimDisc({ width: 9, height: 9, radius: 1 });
+// @ts-expect-error radius (or radii) is required
+new Sampler({ width: 9, height: 9 });
+// @ts-expect-error radius is required in slim
+new Slim({ width: 9, height: 9 });
+// @ts-expect-error slim has no wrap
+new Slim({ width: 9, height: 9, radius: 1, wrap: true });
+// @ts-expect-error slim has no radii
+new Slim({ width: 9, height: 9, radii: raster });
+// @ts-expect-error slim has no maximal
+slimDisc({ width: 9, height: 9, radius: 1, maximal: true });
+// @ts-expect-error radius or radii, not both
+new Sampler({ width: 9, height: 9, radius: 1, radii: raster });
+// @ts-expect-error a varying radius takes no nonCrossing
+new Sampler({ width: 9, height: 9, radii: raster, nonCrossing: true });
+// @ts-expect-error a misspelt option
+new Sampler({ width: 9, height: 9, radious: 1 });
+// @ts-expect-error one argument: a seed, not a random generator (poisson-disk-sampling's rng)
+new Sampler({ width: 9, height: 9, radius: 1 }, Math.random);
