@@ -2,13 +2,17 @@
 // reads instead of the global JSX), Preact, Vue 3 (templates through vue-tsc and Vue's JSX),
 // Svelte 5 (`svelte/elements`) and the global JSX namespace (older React, others that read it).
 // Each augments its framework's own table of elements, so there a misspelt attribute (`radus`)
-// is a type error, and the events are typed the way each framework spells them.
+// is a type error, and the events are typed the way each framework spells them. The explainer's
+// figures (`pt-*`, attributes of their own: `<pt-stipple src>` only) are in each table too, but
+// the global JSX, where explain.d.ts has them.
 //
 // No framework's types are imported: a project without React (or Vue, Svelte, Preact) loads this
 // file with no error, skipLibCheck off included. Each augmentation takes its framework's host
 // props by looking up that framework's own `div` in the table it augments (an interface may
 // name itself), then puts ours in place of any of the same name.
 import type { PoissonTreeAttributes, PoissonTreeElement } from './element.js';
+import type { BridsonSteps, DartThrowing, FiveSeeds, GridCell, RandomVsPoisson, Spectrum, Tiling, Voronoi } from './explain.js';
+import type { Stipple } from './stipple.js';
 
 /** `Div`'s props (a framework's `div`) with `Ours` in place of any of the same name. */
 type Host<Div, Ours> = Omit<Div, keyof Ours> & Ours;
@@ -23,7 +27,7 @@ type DivOf<Table> = Table extends { div: infer D } ? D : {};
  * `addEventListener` there (docs/frameworks.md).
  */
 export interface PoissonTreeJSXProps extends PoissonTreeAttributes {
-  ref?: { current: PoissonTreeElement | null } | ((el: PoissonTreeElement | null) => void | (() => void)) | null;
+  ref?: Ref<PoissonTreeElement>;
   onsaturated?: (event: Event) => void;
 }
 /** `<poisson-tree>` in Vue: its attributes, and `@saturated` (`onSaturated` in Vue's JSX). */
@@ -35,10 +39,24 @@ export interface PoissonTreeSvelteProps extends PoissonTreeAttributes {
   onsaturated?: (event: Event & { currentTarget: EventTarget & PoissonTreeElement }) => void;
 }
 
+/** A ref to `E`, as React 19 and Preact take it. */
+type Ref<E> = { current: E | null } | ((el: E | null) => void | (() => void)) | null;
+/** The explainer's figures in React 19 and Preact: no attributes of their own but `<pt-stipple src>`; a ref. */
+type Figure<Div, E> = Host<Div, { ref?: Ref<E> }>;
+
 declare module 'react' {
   namespace JSX {
     interface IntrinsicElements {
       'poisson-tree': Host<DivOf<IntrinsicElements>, PoissonTreeJSXProps>;
+      'pt-random-vs-poisson': Figure<DivOf<IntrinsicElements>, RandomVsPoisson>;
+      'pt-dart-throwing': Figure<DivOf<IntrinsicElements>, DartThrowing>;
+      'pt-grid-cell': Figure<DivOf<IntrinsicElements>, GridCell>;
+      'pt-bridson-steps': Figure<DivOf<IntrinsicElements>, BridsonSteps>;
+      'pt-five-seeds': Figure<DivOf<IntrinsicElements>, FiveSeeds>;
+      'pt-voronoi': Figure<DivOf<IntrinsicElements>, Voronoi>;
+      'pt-spectrum': Figure<DivOf<IntrinsicElements>, Spectrum>;
+      'pt-tiling': Figure<DivOf<IntrinsicElements>, Tiling>;
+      'pt-stipple': Figure<DivOf<IntrinsicElements>, Stipple> & { src?: string };
     }
   }
 }
@@ -46,6 +64,15 @@ declare module 'preact' {
   namespace JSX {
     interface IntrinsicElements {
       'poisson-tree': Host<DivOf<IntrinsicElements>, PoissonTreeJSXProps>;
+      'pt-random-vs-poisson': Figure<DivOf<IntrinsicElements>, RandomVsPoisson>;
+      'pt-dart-throwing': Figure<DivOf<IntrinsicElements>, DartThrowing>;
+      'pt-grid-cell': Figure<DivOf<IntrinsicElements>, GridCell>;
+      'pt-bridson-steps': Figure<DivOf<IntrinsicElements>, BridsonSteps>;
+      'pt-five-seeds': Figure<DivOf<IntrinsicElements>, FiveSeeds>;
+      'pt-voronoi': Figure<DivOf<IntrinsicElements>, Voronoi>;
+      'pt-spectrum': Figure<DivOf<IntrinsicElements>, Spectrum>;
+      'pt-tiling': Figure<DivOf<IntrinsicElements>, Tiling>;
+      'pt-stipple': Figure<DivOf<IntrinsicElements>, Stipple> & { src?: string };
     }
   }
 }
@@ -54,11 +81,29 @@ declare module 'preact' {
 declare module '@vue/runtime-dom' {
   interface IntrinsicElementAttributes {
     'poisson-tree': Host<DivOf<IntrinsicElementAttributes>, PoissonTreeVueProps>;
+    'pt-random-vs-poisson': DivOf<IntrinsicElementAttributes>;
+    'pt-dart-throwing': DivOf<IntrinsicElementAttributes>;
+    'pt-grid-cell': DivOf<IntrinsicElementAttributes>;
+    'pt-bridson-steps': DivOf<IntrinsicElementAttributes>;
+    'pt-five-seeds': DivOf<IntrinsicElementAttributes>;
+    'pt-voronoi': DivOf<IntrinsicElementAttributes>;
+    'pt-spectrum': DivOf<IntrinsicElementAttributes>;
+    'pt-tiling': DivOf<IntrinsicElementAttributes>;
+    'pt-stipple': DivOf<IntrinsicElementAttributes> & { src?: string };
   }
 }
 declare module 'svelte/elements' {
   interface SvelteHTMLElements {
     'poisson-tree': Host<DivOf<SvelteHTMLElements>, PoissonTreeSvelteProps>;
+    'pt-random-vs-poisson': DivOf<SvelteHTMLElements>;
+    'pt-dart-throwing': DivOf<SvelteHTMLElements>;
+    'pt-grid-cell': DivOf<SvelteHTMLElements>;
+    'pt-bridson-steps': DivOf<SvelteHTMLElements>;
+    'pt-five-seeds': DivOf<SvelteHTMLElements>;
+    'pt-voronoi': DivOf<SvelteHTMLElements>;
+    'pt-spectrum': DivOf<SvelteHTMLElements>;
+    'pt-tiling': DivOf<SvelteHTMLElements>;
+    'pt-stipple': DivOf<SvelteHTMLElements> & { src?: string };
   }
 }
 declare global {

@@ -23,6 +23,11 @@ export function Hero() {
 }
 // @ts-expect-error a misspelt attribute is a type error
 export const misspelt = <poisson-tree radus={8} />;
+// The figures: a ref to each one's class, <pt-stipple src>; nothing else of their own.
+import type { BridsonSteps } from 'poisson-tree/explain';
+export const figures = (r: { current: BridsonSteps | null }) => <><pt-bridson-steps ref={r} className="f" /><pt-stipple src="a.png" /><pt-voronoi /></>;
+// @ts-expect-error a figure takes no radius
+export const figure = <pt-voronoi radius={3} />;
 // @ts-expect-error React's habit, onSaturated, would listen for "Saturated": refused
 export const camel = <poisson-tree onSaturated={() => 0} />;
 // @ts-expect-error scheme is "classic" or "dense"

@@ -7,3 +7,6 @@ export const ok: Props = { radius: 8, loop: true, seed: 3, class: 'hero', onsatu
 export const misspelt: Props = { radus: 8 };
 // @ts-expect-error scheme is "classic" or "dense"
 export const scheme: Props = { scheme: 'fast' };
+export const stipple: SvelteHTMLElements['pt-stipple'] = { src: 'a.png', class: 'f' };
+// @ts-expect-error a figure takes no radius
+export const figure: SvelteHTMLElements['pt-voronoi'] = { radius: 3 };
