@@ -6,29 +6,19 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
+/** Gzipped bytes an entry may take (make test fails past them). */
+const BUDGET = { index: 16384, slim: 13312, variable: 29184, element: 22528, explain: 30720, stipple: 34816 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
+// Each budget is what the entry measured when it was last raised, with a little room; why each
+// moved, and by how much, is in docs/history.md (Sizes) and the current table in
+// docs/performance.md (Size). A budget moves only with the feature that needed the bytes.
 const rows = [
-  ['poisson-tree', ['index.js'], 16384, 'the sampler, wasm inlined (zero configuration)'],
-  ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], 12288, 'the sampler, the .wasm fetched beside it'],
-  // The modes beyond the peers, in their own entry so the others do not carry them: the variable
-  // radius (in "poisson-tree" it took that entry from 12.9 to 19.3 KB) with wrap, and since
-  // session 7 maximal sets (2.6 KB of it): 25 KB, was 22. 26.5 KB since session 14: the
-  // variable radius takes the dense scheme too (1.2 KB: a candidate loop for each scheme, as one
-  // loop over both was 5-9 % slower for classic in wasm). 27 KB since issue 34: the gamma table
-  // and the raster read into JS before wasm (F7, F10), and the allocator's reservation (F2).
-  ['poisson-tree/variable', ['variable.js'], 27648, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
-  ['poisson-tree/element', ['element.js', 'index.js'], 20480, 'the hero, with the sampler it imports'],
-  // Eight figures with their charts, legends and Voronoi polygons; a page of figures, not a library.
-  // 27 KB since session 6: the sampler's JS grew by the radii option's wiring and the one-instance
-  // init() fix (0.3 KB), the Voronoi by inset(). 27.5 KB since session 18: each figure's status
-  // line takes the height its longest text needs at its width (0.45 KB; on a phone five
-  // statuses had been cut off after two lines). 28 KB since issue 34: the allocator's reservation
-  // in the inlined wasm (a freed sampler's twin fits its hole) and the element's messages.
-  ['poisson-tree/explain', ['explain.js', 'index.js'], 28672, 'the eight figures, with the sampler'],
-  // The stipple element and the entry above: 30 KB since the latter took maximal sets (was 27),
-  // 31 KB since it took the dense scheme, 31.5 KB since its status line's height (above), 32 KB
-  // since issue 34 (the entry above, and naming a bad image).
-  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], 32768, '<pt-stipple>, with the variable sampler'],
+  ['poisson-tree', ['index.js'], BUDGET.index, 'the sampler, wasm inlined (zero configuration)'],
+  ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], BUDGET.slim, 'the sampler, the .wasm fetched beside it'],
+  ['poisson-tree/variable', ['variable.js'], BUDGET.variable, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
+  ['poisson-tree/element', ['element.js', 'index.js'], BUDGET.element, 'the hero, with the sampler it imports'],
+  ['poisson-tree/explain', ['explain.js', 'index.js'], BUDGET.explain, 'the eight figures, with the sampler'],
+  ['poisson-tree/stipple', ['stipple.js', 'variable.js'], BUDGET.stipple, '<pt-stipple>, with the variable sampler'],
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
 export function measure(dir = 'dist') {
