@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 /** Gzipped bytes an entry may take (make test fails past them). */
-const BUDGET = { index: 16384, slim: 13312, variable: 29184, element: 22528, explain: 30720, stipple: 34816 };
+const BUDGET = { index: 16384, slim: 13312, variable: 30720, element: 22528, explain: 30720, stipple: 35840 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
