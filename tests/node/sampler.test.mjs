@@ -263,18 +263,21 @@ test('reset() then fill() makes a set within 3 % of the first fill\'s size, on t
   small.free();
 });
 
-test('carry() after a shrinking resize: the points inside go over in order, each edge whose ends both fit goes with them, and the smaller set grows on under the rules (was: only one browser test)', async () => {
+test('carry() after a shrinking resize: the points inside the centred window go over in order, each edge whose ends both fit goes with them, and the smaller set grows on under the rules (was: only one browser test)', async () => {
   const { carry } = await import('../../js/core/carry.js');
   const from = new Sampler({ width: 300, height: 200, radius: 6, seed: 4, nonCrossing: true });
   from.fill();
   const to = new Sampler({ width: 170, height: 110, radius: 6, seed: 5, nonCrossing: true });
-  const P = from.positions, par = from.parents, inside = (i) => P[2 * i] < 170 && P[2 * i + 1] < 110;
+  // One colour, so the tree is centred, not scaled: the old centre goes to the new one's.
+  const ox = (170 - 300) / 2, oy = (110 - 200) / 2;
+  const P = from.positions, par = from.parents;
+  const inside = (i) => { const x = P[2 * i] + ox, y = P[2 * i + 1] + oy; return x >= 0 && y >= 0 && x < 170 && y < 110; };
   const kept = [...par.keys()].filter(inside);
   assert.ok(kept.length > 50 && kept.length < from.length / 2, `${kept.length} of ${from.length} inside`);
   assert.equal(carry(from, to), kept.length);
   const Q = to.positions, qpar = to.parents, qg = to.groups, at = new Map(kept.map((i, j) => [i, j]));
   kept.forEach((i, j) => {
-    assert.deepEqual([Q[2 * j], Q[2 * j + 1], qg[j]], [P[2 * i], P[2 * i + 1], from.groups[i]], `point ${i} carried as ${j}`);
+    assert.deepEqual([Q[2 * j], Q[2 * j + 1], qg[j]], [P[2 * i] + ox, P[2 * i + 1] + oy, from.groups[i]], `point ${i} carried as ${j}`);
     const p = par[i];
     assert.equal(qpar[j], p >= 0 && at.has(p) ? at.get(p) : -1, `point ${i}'s edge`);
   });
