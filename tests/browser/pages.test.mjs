@@ -250,7 +250,8 @@ test('a click on a saturated hero fades the old picture over the new trees (was:
     return { old: !!old, running: old?.getAnimations()[0]?.playState, inked, state: el.state, n: el.sampler.length, groups: [...new Set(el.sampler.groups)] };
   });
   assert.ok(got.old && got.running === 'running' && got.inked > 5000, `the old picture fading: ${JSON.stringify(got)}`);
-  assert.ok(got.state === 'growing' && got.groups.length === 1 && got.groups[0] > 0, JSON.stringify(got));
+  // The new tree is one new colour; at this speed it may already have filled the canvas.
+  assert.ok(['growing', 'saturated'].includes(got.state) && got.groups.length === 1 && got.groups[0] > 0, JSON.stringify(got));
   await page.waitForFunction(() => !el.shadowRoot.querySelector('[part=fading]'), null, { timeout: 5000 });
   assert.deepEqual(problems, []);
   await context.close();

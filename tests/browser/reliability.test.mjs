@@ -8,11 +8,19 @@ let env;
 before(async () => (env = await start()));
 after(async () => env?.close());
 
-/** wasm linear memory and the JS heap after a forced garbage collection, in bytes. */
+/**
+ * wasm linear memory and the JS heap after forced garbage collections, in bytes: the least of
+ * three, a frame apart (one collection's reading varied by up to 6 % from run to run: finalizers and
+ * the frame's own garbage, which a leak test must not read as growth).
+ */
 async function memory(page) {
   const cdp = await page.context().newCDPSession(page);
-  await cdp.send('HeapProfiler.collectGarbage');
-  const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+  let usedSize = Infinity;
+  for (let i = 0; i < 3; i++) {
+    await cdp.send('HeapProfiler.collectGarbage');
+    usedSize = Math.min(usedSize, (await cdp.send('Runtime.getHeapUsage')).usedSize);
+    await page.evaluate(() => new Promise(requestAnimationFrame));
+  }
   await cdp.detach();
   const wasm = await page.evaluate(async () => (await import('/js/core/load.js')).wasmMemoryBytes());
   return { wasm, heap: usedSize };
