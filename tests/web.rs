@@ -151,9 +151,10 @@ fn check_gives_each_error_its_code() {
     assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, true, false), 6);
     assert_eq!(Raw::check(10.0, 40.0, 3.0, 30, false, false), 0);
     assert_eq!(Raw::check(3840.0, 2160.0, 2.0, 30, false, false), 0);
-    // maximal: fine on a box, code 13 on a torus.
+    // maximal: fine on a box and on a torus (was 13 there); 13 is for a build without it, which
+    // this one is not (the node tests meet it in poisson-tree, built without).
     assert_eq!(Raw::check(100.0, 100.0, 2.0, 30, false, true), 0);
-    assert_eq!(Raw::check(100.0, 100.0, 2.0, 30, true, true), 13);
+    assert_eq!(Raw::check(100.0, 100.0, 2.0, 30, true, true), 0);
 }
 
 /// A maximal set in wasm (`pt_create`'s `maximal`, the pass in the step) is the native one.
