@@ -67,9 +67,12 @@ test('a swipe over a figure or the hero plants nothing; a tap plants (was: plant
   await swipe(page, b.x + b.width / 2, b.y + 150, 0, -120);
   await page.waitForTimeout(200);
   assert.equal(await on(page, name, 'return el.sampler.length'), 0, 'a scrolling swipe planted');
+  // Where the figure is once the scroll has settled; the tap's click comes after its pointerup.
+  await page.waitForTimeout(300);
   const c = await page.locator(name).boundingBox();
   await page.touchscreen.tap(c.x + c.width / 2, c.y + 120);
-  assert.ok((await on(page, name, 'return el.sampler.length')) >= 1, 'a tap plants');
+  const planted = await page.waitForFunction((n) => document.querySelector(n).sampler.length >= 1, name, { timeout: 5000 }).then(() => true, () => false);
+  assert.ok(planted, 'a tap plants');
   assert.deepEqual(problems, []);
   await context.close();
 
