@@ -75,10 +75,11 @@ test-crate: setup
 	@tools/no-std.sh
 
 # Every test, in timed phases (tools/phases.sh): the set-up's three parts side by side, then the
-# builds, then the suites two at a time, a cargo one beside a node or browser one (the two cores:
-# a browser suite mostly waits on frames).
+# builds, then the suites, a cargo one beside a node one where the two cores allow. The browser
+# suite runs alone: beside the native tests' compile, its frame-timed tests raced (three
+# different ones failed in three runs).
 test:
-	@tools/phases.sh "setup-rust setup-node setup-browser" "package" "lint test-node" "test-native test-browser" "test-wasm test-package" "test-crate"
+	@tools/phases.sh "setup-rust setup-node setup-browser" "package" "lint test-node" "test-native test-package" "test-browser" "test-wasm" "test-crate"
 
 # The long runs, which CI also runs (after make test): the fuzz smoke, the declared MSRV and the
 # soak at 10x the counts.
