@@ -16,6 +16,11 @@ import { oom, said, TOO_MANY_CELLS, view } from './sampler.js';
  * transparent pixels counting as white. Returns `[cols, rows, radii]` (a Float32Array).
  */
 const RADII_KEYS = [['data', 'cols', 'rows'], ['image', 'min', 'max', 'gamma']];
+/** A radius raster holds 32-bit floats: a positive radius past their range rounds to 0 or Infinity. */
+const F32 = 'a 32-bit float, from 1.401298464324817e-45 to 3.4028234663852886e+38';
+const outside = (name, v) => fail(name, `is ${v}, outside what a radius raster holds (${F32}): give a radius in that range`);
+/** Whether `v`, a finite radius > 0, turned into 0 or Infinity as a 32-bit float `r`. */
+const lost = (v, r) => (r === 0 || r === Infinity) && v > 0 && Number.isFinite(v);
 function raster(v) {
   if (v === null || typeof v !== 'object' || ArrayBuffer.isView(v)) fail('radii', 'must be { data, cols, rows } (radii) or { image, min, max, gamma } (an ImageData)', v);
   const o = Object.create(null);
@@ -26,7 +31,11 @@ function raster(v) {
     const cols = count(o.cols, 'radii.cols'), rows = count(o.rows, 'radii.rows'), d = o.data;
     if (!(d instanceof Float32Array || d instanceof Float64Array || Array.isArray(d)) || d.length !== cols * rows || !cols) fail('radii.data', `must be a Float32Array (or Float64Array, or array) of cols * rows radii, cols and rows >= 1 (here ${cols} x ${rows})`, d);
     const buf = new Float32Array(d.length);
-    for (let i = 0; i < d.length; i++) buf[i] = typeof d[i] === 'number' ? d[i] : NaN;
+    for (let i = 0; i < d.length; i++) {
+      const x = typeof d[i] === 'number' ? d[i] : NaN;
+      buf[i] = x;
+      if (lost(x, buf[i])) outside(`radii.data[${i}]`, x);
+    }
     return [cols, rows, buf];
   }
   const img = o.image;
@@ -34,6 +43,7 @@ function raster(v) {
   const cols = count(img.width, 'radii.image.width'), rows = count(img.height, 'radii.image.height');
   if (!cols || !rows || img.data.length !== 4 * cols * rows) fail('radii.image', `must hold 4 * width * height RGBA bytes, width and height >= 1 (got ${img.data.length} bytes for ${cols} x ${rows})`);
   const min = number(o.min, 'radii.min'), max = number(o.max, 'radii.max');
+  for (const [name, v] of [['radii.min', min], ['radii.max', max]]) if (lost(v, Math.fround(v))) outside(name, v);
   if (!(min > 0 && max >= min && Number.isFinite(max))) fail('radii', `needs min and max with 0 < min <= max, finite (got min ${show(min)}, max ${show(max)})`);
   const gamma = o.gamma === undefined ? 1 : number(o.gamma, 'radii.gamma');
   if (!(gamma > 0 && Number.isFinite(gamma))) fail('radii.gamma', 'must be a finite number > 0', gamma);

@@ -318,3 +318,14 @@ test('radii: a seed at the last float below height or width, on a raster whose r
     }
   }
 });
+
+test('radii past what a 32-bit float holds are refused by name and value, with the range (was: "must hold ... finite numbers > 0", and for an image a message about a cols x rows raster never passed)', () => {
+  for (const v of [1e-300, 3.5e38]) {
+    assert.throws(() => new Sampler({ width: 100, height: 100, radii: { data: [2, v], cols: 2, rows: 1 } }), { message: `radii.data[1] is ${v}, outside what a radius raster holds (a 32-bit float, from 1.401298464324817e-45 to 3.4028234663852886e+38): give a radius in that range` });
+  }
+  const image = { data: new Uint8ClampedArray(4 * 4).fill(255), width: 2, height: 2 };
+  assert.throws(() => new Sampler({ width: 100, height: 100, radii: { image, min: 1e-50, max: 3 } }), /^Error: radii\.min is 1e-50, outside what a radius raster holds/);
+  // The range's own ends are radii like any other.
+  const s = new Sampler({ width: 100, height: 100, radii: { data: [2, 3.4e38], cols: 2, rows: 1 }, seed: 1 });
+  s.free();
+});
