@@ -36,6 +36,18 @@ pub(crate) fn fold(v: f64, side: f64) -> f64 {
     }
 }
 
+/// A coordinate difference `d` (within a period of 0) the shortest way round a side `side`.
+#[inline]
+pub(crate) fn shortest(d: f64, side: f64) -> f64 {
+    if d > 0.5 * side {
+        d - side
+    } else if d < -0.5 * side {
+        d + side
+    } else {
+        d
+    }
+}
+
 impl Domain {
     /// `wrap`, known false at compile time without the feature, so no torus code is built.
     #[inline(always)]

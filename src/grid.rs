@@ -451,15 +451,6 @@ impl Grid {
         let (ci, cj) = self.cell_of(x, y);
         let span =
             |c: usize, n: usize| -> (usize, usize) { if n <= 9 { (0, n) } else { (c + n - 4, 9) } };
-        let shortest = |d: f64, side: f64| {
-            if d > 0.5 * side {
-                d - side
-            } else if d < -0.5 * side {
-                d + side
-            } else {
-                d
-            }
-        };
         let ((i0, ni), (j0, nj)) = (span(ci, self.cols), span(cj, self.rows));
         let mut len = 0;
         for dj in 0..nj {
@@ -470,8 +461,8 @@ impl Grid {
                 if p == EMPTY {
                     continue;
                 }
-                let dx = shortest(positions[2 * p as usize] - x, w);
-                let dy = shortest(positions[2 * p as usize + 1] - y, h);
+                let dx = crate::domain::shortest(positions[2 * p as usize] - x, w);
+                let dy = crate::domain::shortest(positions[2 * p as usize + 1] - y, h);
                 let d2 = dx * dx + dy * dy;
                 // Points r apart within 2r of one number at most 24: the list never fills.
                 if d2 == 0.0 || d2 > max_d2 || len == NEAR_CAP - 3 {

@@ -35,6 +35,7 @@
 //! of the domain's border is within `r` of a sample.
 
 use crate::Sampler;
+use crate::domain::shortest;
 use crate::grid::Near;
 use crate::math;
 use crate::neighbourhood::Fixed;
@@ -78,17 +79,6 @@ impl Gaps {
     pub(crate) fn clear(&mut self) {
         self.next = 0;
         self.corners = false;
-    }
-}
-
-/// A coordinate difference `d` (within a period of 0) the shortest way round a side `side`.
-fn shortest(d: f64, side: f64) -> f64 {
-    if d > 0.5 * side {
-        d - side
-    } else if d < -0.5 * side {
-        d + side
-    } else {
-        d
     }
 }
 

@@ -26,25 +26,9 @@ fn not_maximal(pos: &[f64], w: f64, h: f64, r: f64) -> Option<String> {
     // samples is on the border, which the chords below cover exactly (was: "1 points" failed a
     // 10 × 10 domain at r = 19, which one point covers).
     if pts.len() >= 3 {
-        let t = delaunator::triangulate(&pts);
-        for tri in t.triangles.chunks_exact(3) {
-            let (a, b, c) = (&pts[tri[0]], &pts[tri[1]], &pts[tri[2]]);
-            let (bx, by, cx, cy) = (b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
-            let d = 2.0 * (bx * cy - by * cx);
-            if d.abs() < 1e-300 {
-                continue; // collinear: no circle
-            }
-            let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
-            let (ux, uy) = ((cy * b2 - by * c2) / d, (bx * c2 - cx * b2) / d);
-            let (ox, oy) = (a.x + ux, a.y + uy);
-            if (0.0..=w).contains(&ox) && (0.0..=h).contains(&oy) {
-                let radius = ux.hypot(uy);
-                if radius > r + slack {
-                    return Some(format!(
-                        "an empty circle of radius {radius} (> r = {r}) centred at ({ox}, {oy})"
-                    ));
-                }
-            }
+        let inside = |ox: f64, oy: f64| (0.0..=w).contains(&ox) && (0.0..=h).contains(&oy);
+        if let Some(why) = empty_circle(&pts, r, r + slack, inside) {
+            return Some(why);
         }
     }
     // The border: each side covered by the chords of the discs that reach it.
@@ -173,19 +157,31 @@ fn not_maximal_on_a_torus(pos: &[f64], w: f64, h: f64, r: f64) -> Option<String>
         .chunks_exact(2)
         .map(|p| delaunator::Point { x: p[0], y: p[1] })
         .collect();
-    let t = delaunator::triangulate(&pts);
+    let middle = |ox: f64, oy: f64| (0.0..w).contains(&ox) && (0.0..h).contains(&oy);
+    empty_circle(&pts, r, r * (1.0 + 1e-9), middle)
+}
+
+/// A Delaunay triangle of `pts` whose circumcentre satisfies `centre_in` and whose
+/// circumradius is over `most` (r and its slack): the empty circle it bounds, said.
+fn empty_circle(
+    pts: &[delaunator::Point],
+    r: f64,
+    most: f64,
+    centre_in: impl Fn(f64, f64) -> bool,
+) -> Option<String> {
+    let t = delaunator::triangulate(pts);
     for tri in t.triangles.chunks_exact(3) {
         let (a, b, c) = (&pts[tri[0]], &pts[tri[1]], &pts[tri[2]]);
         let (bx, by, cx, cy) = (b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
         let d = 2.0 * (bx * cy - by * cx);
         if d.abs() < 1e-300 {
-            continue;
+            continue; // collinear: no circle
         }
         let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
         let (ux, uy) = ((cy * b2 - by * c2) / d, (bx * c2 - cx * b2) / d);
         let (ox, oy) = (a.x + ux, a.y + uy);
         let radius = ux.hypot(uy);
-        if (0.0..w).contains(&ox) && (0.0..h).contains(&oy) && radius > r * (1.0 + 1e-9) {
+        if centre_in(ox, oy) && radius > most {
             return Some(format!(
                 "an empty circle of radius {radius} (> r = {r}) centred at ({ox}, {oy})"
             ));
