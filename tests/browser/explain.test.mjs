@@ -95,6 +95,9 @@ test('Voronoi: each histogram stays on screen while the cells drift, redrawn a f
   const name = 'pt-voronoi';
   await page.locator(name).scrollIntoViewIfNeeded();
   await page.waitForFunction((n) => document.querySelector(n)?.panels?.[1]?.cells, name);
+  // The status the figure wrote on coming into view may still be waiting on its throttle (SAY_MS,
+  // half a second): let it land before watching for rewrites.
+  await page.waitForTimeout(600);
   // Every 100 ms for 2 s: each panel's histogram area (its bars, in device pixels from the
   // context's transform) has pixels lit, and how many times the histograms were drawn.
   const seen = await on(page, name, `
@@ -571,6 +574,8 @@ test('stipple: a bad image property says which image and why, replacing the old 
   await page.locator('pt-stipple').scrollIntoViewIfNeeded();
   await ready(page, 'pt-stipple');
   const status = () => on(page, 'pt-stipple', 'return el.status.textContent');
+  // Growing, the status is written at most twice a second (SAY_MS): the first may not be there yet.
+  await page.waitForFunction(() => /dots/.test(document.querySelector('pt-stipple').status.textContent), null, { timeout: 5000 });
   assert.match(await status(), /dots/);
   await on(page, 'pt-stipple', 'el.image = { width: NaN, height: 2, data: new Uint8ClampedArray(8) }');
   assert.match(await status(), /^The image given as the image property cannot be stippled: .*width/);
