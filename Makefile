@@ -47,6 +47,7 @@ demo: pkg
 
 lint: setup
 	cargo fmt --check
+	node tools/cycles.mjs
 	cargo clippy --all-targets -- -D warnings
 	cargo clippy --target wasm32-unknown-unknown --lib --test web --no-default-features --features std,small-alloc,wrap,variable,maximal -- -D warnings
 

@@ -4,7 +4,8 @@
 use crate::math;
 
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Domain {
+#[doc(hidden)]
+pub struct Domain {
     pub(crate) width: f64,
     pub(crate) height: f64,
     /// The domain is a torus (see [`Options::wrap`](crate::Options::wrap)).

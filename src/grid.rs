@@ -614,6 +614,26 @@ impl Grid {
         self.conflict_within(x, y, 2, r2, positions, end)
     }
 
+    /// The lowest-indexed point below `end` closer than `r` (`r2 = r²`) to `(x, y)` (in
+    /// bounds), across the edges too on a torus: the exact, cold test of seeds, the trace,
+    /// seam steps and the maximal pass.
+    pub(crate) fn conflict_in(
+        &self,
+        domain: &crate::domain::Domain,
+        x: f64,
+        y: f64,
+        r2: f64,
+        positions: &[f64],
+        end: u32,
+    ) -> Option<u32> {
+        if domain.torus() {
+            let side = (domain.width, domain.height);
+            self.conflict_wrapped((x, y), side, r2, positions, end)
+        } else {
+            self.conflict_before(x, y, r2, positions, end)
+        }
+    }
+
     /// [`conflict_before`](Grid::conflict_before) over the cells within `reach` of `(x, y)`'s
     /// cell (clamped to the grid, so `(x, y)` may lie a little outside it).
     #[inline(never)]

@@ -57,19 +57,23 @@
 
 extern crate alloc;
 
-// Layout (one idea a file; the data flows options → domain + neighbourhood → step → points):
-// options (the builder and its checks), sampler (the one Sampler type and every method but the
-// step), step (Step, Point, the loops around the step), points (the one point store), domain
-// (bounds, torus folding, Oler's bound), memory (the one up-front reservation), nearest (the
-// one nearest-point search), neighbourhood/ (fixed.rs: one radius and its steps; variable.rs:
-// a radius field and its steps; rings.rs: its search order), maximal (the fixed radius's gap
-// pass), grid/ (the r/√2 grid, its lanes, bands and exactness), frontier (the active list and
-// dense headings), candidates + scheme/ (classic annulus and dense Roberts candidates, the
-// random numbers), trace (what a step did), geometry, math, error; heap (the wasm allocator)
-// and wasm/ (wasm32 only: mod.rs, the one module that knows about JavaScript; state.rs, the
-// state block JS reads).
+// Layout (one idea a file; the data flows options → build → driver + neighbourhood → points):
+// options (the settings and their checks), build (checked options into a sampler: the one
+// reservation, then its parts), sampler (the one Sampler type: every method, once), driver (the
+// one step for every neighbourhood, its trace by replay, and the state it drives), step (Step,
+// Point, the loops around the step), points (the one point store), domain (bounds, torus
+// folding, Oler's bound), memory (the one up-front reservation), nearest (the one nearest-point
+// search), neighbourhood/ (the driver's questions; fixed.rs: one radius; variable.rs: a radius
+// field; rings.rs: its search order), maximal (the fixed radius's gap pass: a function of the
+// grid, the points and the domain), grid/ (the r/√2 grid, its lanes, bands and exactness),
+// frontier (the active list and dense headings), candidates + scheme/ (classic annulus and dense
+// Roberts candidates, the random numbers), trace (what a step did), geometry, math, error; heap
+// (the wasm allocator) and wasm/ (wasm32 only: mod.rs, the one module that knows about
+// JavaScript; state.rs, the state block JS reads). No import cycle (`node tools/cycles.mjs`).
+mod build;
 mod candidates;
 mod domain;
+mod driver;
 mod error;
 mod frontier;
 mod geometry;

@@ -19,7 +19,7 @@
 //! it: the crossings of its circle with each earlier point's within `2r` (each pair once), and
 //! with the domain's edges; then, once every point is visited, the four corners. A vertex inside
 //! a third disc by more than the largest nudge is settled at once (most are); any other is tried
-//! as a seed at each of [`NUDGES`] off it, through the sampler's own exact test (`add_point`'s),
+//! as a seed at each of [`NUDGES`] off it, through the exact test a seed gets (`add_point`'s),
 //! so "maximal" is to within rounding (a sliver thinner than 1e-11 r may stay; the proof allows
 //! 1e-9 r). Points only ever add cover, so a vertex settled stays settled. A seed (group 0, no
 //! parent, like the automatic first one) is not made active: Bridson leaves slivers, where a
@@ -34,12 +34,11 @@
 //! result another way: every Delaunay triangle's circumradius is at most `r`, and every point
 //! of the domain's border is within `r` of a sample.
 
-use crate::Sampler;
-use crate::domain::shortest;
-use crate::grid::Near;
+use crate::domain::{Domain, shortest};
+use crate::grid::{Grid, Near};
 use crate::math;
-use crate::neighbourhood::Fixed;
-use crate::step::{Point, Step};
+use crate::points::Points;
+use crate::step::Gap;
 
 /// The most points one step's pass visits.
 const POINTS_A_STEP: usize = 1024;
@@ -88,68 +87,86 @@ fn unit(x: f64, y: f64) -> (f64, f64) {
     if n > 0.0 { (x / n, y / n) } else { (0.0, 0.0) }
 }
 
-impl Sampler<Fixed> {
-    /// One step of the pass (module docs): a seed in the first gap found among the next
-    /// [`POINTS_A_STEP`] points' vertices, then the corners; `Swept` when there was none yet,
-    /// `Done` once every point and the corners are settled.
-    #[inline(never)]
-    pub(crate) fn fill_gap(&mut self) -> Step {
-        let end = self.nb.gaps.next + POINTS_A_STEP;
-        while self.nb.gaps.next < self.len() && self.nb.gaps.next < end {
-            let i = self.nb.gaps.next;
-            self.nb.gaps.next += 1;
-            if let Some(p) = self.vertex_gap(i) {
-                // The seed holds that vertex, not necessarily the point's others: visited again.
-                self.nb.gaps.next = i;
-                return Step::Accepted(p);
-            }
-        }
-        if self.nb.gaps.next < self.len() {
-            return Step::Swept;
-        }
-        // A torus has no corners (nor edges: `vertex_gap`).
-        if !self.nb.gaps.corners && !self.domain.torus() {
-            let (w, h) = (self.width(), self.height());
-            let h2 = core::f64::consts::FRAC_1_SQRT_2;
-            for (v, u) in [
-                ((0.0, 0.0), (h2, h2)),
-                ((w, 0.0), (-h2, h2)),
-                ((0.0, h), (h2, -h2)),
-                ((w, h), (-h2, -h2)),
-            ] {
-                if let Some(p) = self.seed_off(v, u) {
-                    // Its points are visited, then the corners again.
-                    return Step::Accepted(p);
-                }
-            }
-        }
-        self.nb.gaps.corners = true;
-        Step::Done
-    }
+/// What the pass reads: the grid, the points and the domain, and the radius.
+struct Pass<'a> {
+    grid: &'a Grid,
+    points: &'a Points,
+    domain: &'a Domain,
+    r: f64,
+}
 
-    /// A seed just off vertex `v` along `u` (a unit vector), at the first of [`NUDGES`] where
-    /// the sampler's exact test takes it (in the domain, `r` from every point).
-    /// On a torus the spot is brought into the domain first (a vertex of a point near a seam
-    /// may lie across it).
-    fn seed_off(&mut self, (vx, vy): (f64, f64), (ux, uy): (f64, f64)) -> Option<Point> {
-        let r = self.radius();
-        let torus = self.domain.torus();
+/// One step of the pass (module docs): a seed in the first gap found among the next
+/// [`POINTS_A_STEP`] points' vertices, then the corners; `Swept` when there was none yet,
+/// `Done` once every point and the corners are settled. The seed is the caller's to place
+/// (not active).
+#[inline(never)]
+pub(crate) fn step(grid: &Grid, points: &Points, domain: &Domain, r: f64, gaps: &mut Gaps) -> Gap {
+    let pass = Pass {
+        grid,
+        points,
+        domain,
+        r,
+    };
+    let seed = |(x, y)| Gap::Seed((x, y, r), false);
+    let end = gaps.next + POINTS_A_STEP;
+    while gaps.next < points.len() && gaps.next < end {
+        let i = gaps.next;
+        gaps.next += 1;
+        if let Some(at) = pass.vertex_gap(i) {
+            // The seed holds that vertex, not necessarily the point's others: visited again.
+            gaps.next = i;
+            return seed(at);
+        }
+    }
+    if gaps.next < points.len() {
+        return Gap::Swept;
+    }
+    // A torus has no corners (nor edges: `vertex_gap`).
+    if !gaps.corners && !domain.torus() {
+        let (w, h) = (domain.width, domain.height);
+        let h2 = core::f64::consts::FRAC_1_SQRT_2;
+        for (v, u) in [
+            ((0.0, 0.0), (h2, h2)),
+            ((w, 0.0), (-h2, h2)),
+            ((0.0, h), (h2, -h2)),
+            ((w, h), (-h2, -h2)),
+        ] {
+            if let Some(at) = pass.seed_off(v, u) {
+                // Its points are visited, then the corners again.
+                return seed(at);
+            }
+        }
+    }
+    gaps.corners = true;
+    Gap::Done
+}
+
+impl Pass<'_> {
+    /// Where a seed goes just off vertex `v` along `u` (a unit vector): the first of
+    /// [`NUDGES`] where the exact test (a seed's: in the domain, `r` from every point) takes
+    /// it. On a torus the spot is brought into the domain first (a vertex of a point near a
+    /// seam may lie across it).
+    fn seed_off(&self, (vx, vy): (f64, f64), (ux, uy): (f64, f64)) -> Option<(f64, f64)> {
+        let (r, domain) = (self.r, self.domain);
+        let torus = domain.torus();
+        let pos = &self.points.positions;
         NUDGES.iter().find_map(|&e| {
             let (x, y) = (vx + e * r * ux, vy + e * r * uy);
-            let (x, y) = if torus {
-                self.domain.folded(x, y)
-            } else {
-                (x, y)
-            };
-            self.add_settled(x, y)
+            let (x, y) = if torus { domain.folded(x, y) } else { (x, y) };
+            (domain.in_bounds(x, y)
+                && self
+                    .grid
+                    .conflict_in(domain, x, y, r * r, pos, u32::MAX)
+                    .is_none())
+            .then_some((x, y))
         })
     }
 
     /// The vertices that belong to point `i` (module docs): a seed in the first that is a gap.
-    fn vertex_gap(&mut self, i: usize) -> Option<Point> {
-        let (r, c) = (self.radius(), self.cell_size());
-        let (r2, (w, h)) = (r * r, (self.width(), self.height()));
-        let (px, py) = (self.positions()[2 * i], self.positions()[2 * i + 1]);
+    fn vertex_gap(&self, i: usize) -> Option<(f64, f64)> {
+        let (r, c) = (self.r, self.grid.cell_size());
+        let (r2, (w, h)) = (r * r, (self.domain.width, self.domain.height));
+        let (px, py) = self.points.xy(i as u32);
         // Every point within 2r of p (a disc that holds a vertex on p's circle is that near),
         // as offsets from p: the dense scheme's gather of the 7 × 7 cells around p's.
         let reach = 4.0 * r2 * (1.0 + 4.0 * SLOP);
@@ -163,11 +180,10 @@ impl Sampler<Fixed> {
         };
         if seam {
             let side = (w, h);
-            self.nb
-                .grid
+            self.grid
                 .gather_torus(px, py, reach, side, &self.points.positions, &mut near);
         } else {
-            self.nb.grid.gather7(px, py, reach, &mut near);
+            self.grid.gather7(px, py, reach, &mut near);
         }
         let near = &near;
         // The screen works as the gather does, in cell units and `f32`. A vertex it finds
@@ -229,10 +245,8 @@ impl Sampler<Fixed> {
                     continue;
                 }
             }
-            let mut t = (
-                self.positions()[2 * q as usize] - px,
-                self.positions()[2 * q as usize + 1] - py,
-            );
+            let (qx, qy) = self.points.xy(q);
+            let mut t = (qx - px, qy - py);
             if torus {
                 // The image of q the gather measured: the shortest way round.
                 t = (shortest(t.0, w), shortest(t.1, h));

@@ -32,3 +32,12 @@ pub(crate) fn reserve<'a>(parts: impl IntoIterator<Item = &'a usize>) -> Result<
         .try_reserve_exact(need)
         .map_err(|_| Error::OutOfMemory(need))
 }
+
+/// What a neighbourhood will allocate, worked out before anything is: the most points the
+/// domain holds (the point store and the frontier take room for them), the bytes of each of its
+/// own allocations, and whether its frontier picks a step early (frontier.rs).
+pub(crate) struct Plan {
+    pub(crate) most: usize,
+    pub(crate) bytes: [usize; 5],
+    pub(crate) look_ahead: bool,
+}

@@ -1,10 +1,12 @@
-//! How to build a [`Sampler`]: the domain, the radius and the settings, checked once.
+//! The settings of a [`Sampler`](crate::Sampler): the domain, the radius and the options, and
+//! their checks (src/build.rs turns checked options into a sampler).
 
 use crate::candidates::Scheme;
+use crate::error::Error;
 use crate::grid::{CELL_LIMIT, Grid, MAX_CELLS};
-use crate::{Error, Sampler};
-use alloc::vec::Vec;
-use rand::{Rng, SeedableRng};
+
+#[cfg(doc)]
+use crate::Sampler;
 
 /// The largest `tries` (`k`) accepted. One step tries at most this many candidates, so a single
 /// call can never stall a frame.
@@ -212,25 +214,6 @@ impl Options {
         self
     }
 
-    /// The whole set in one call: build, fill, and return the points as `[x, y]` pairs in a
-    /// `Vec` the caller owns. The first point is placed at random (group 0); for seeds, groups
-    /// or the tree, use [`build`](Options::build) and the [`Sampler`].
-    ///
-    /// ```
-    /// let points = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).points()?;
-    /// assert!(points.len() > 200);
-    /// assert!(points.iter().all(|&[x, y]| (0.0..100.0).contains(&x) && (0.0..100.0).contains(&y)));
-    /// # Ok::<(), poisson_tree::Error>(())
-    /// ```
-    pub fn points(self) -> Result<Vec<[f64; 2]>, Error> {
-        let mut s = self.build()?;
-        s.fill();
-        Ok(s.positions()
-            .chunks_exact(2)
-            .map(|p| [p[0], p[1]])
-            .collect())
-    }
-
     /// What [`build`](Options::build) would say about these options, without allocating.
     ///
     /// ```
@@ -266,56 +249,5 @@ impl Options {
             return Err(Error::Maximal);
         }
         Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())
-    }
-
-    /// Check the options (once: the step never validates again) and allocate the grid.
-    ///
-    /// ```
-    /// use poisson_tree::{Error, Options};
-    /// assert!(matches!(Options::new(f64::NAN, 1.0, 1.0).build(), Err(Error::Width(w)) if w.is_nan()));
-    /// assert!(matches!(Options::new(1e6, 1e6, 0.01).build(), Err(Error::TooManyCells(_))));
-    /// assert!(matches!(Options::new(10.0, 10.0, 1.0).tries(0).build(), Err(Error::Tries(0))));
-    /// ```
-    pub fn build(self) -> Result<Sampler, Error> {
-        // No seed: 64 bits of entropy. Should the platform have none (or the crate be built
-        // without the `getrandom` feature), fall back to a fixed seed rather than fail: the
-        // points are still valid, only repeatable.
-        #[cfg(feature = "getrandom")]
-        let entropy = || getrandom::u64().unwrap_or(FIXED_SEED);
-        #[cfg(not(feature = "getrandom"))]
-        let entropy = || FIXED_SEED;
-        self.build_seeded(self.seed.unwrap_or_else(entropy))
-    }
-
-    /// [`build`](Options::build) seeded from a generator of your own: any [`rand::Rng`] (rand
-    /// 0.10's name for what was `RngCore`; [`poisson_tree::rand`](crate::rand) is the version
-    /// this crate uses). The sampler's own generator, xoshiro256++ ([`DefaultRng`](crate::DefaultRng)),
-    /// takes its 256-bit state from `rng`, so the same state of your generator gives the same
-    /// points, and one generator can drive many samplers; the `seed` option is not used. The hot
-    /// loop keeps one concrete generator: a `Sampler` generic over its generator made a larger
-    /// `.wasm` (docs/history.md), which the size budget does not have.
-    ///
-    /// ```
-    /// use poisson_tree::{Options, rand::{SeedableRng, rngs::Xoshiro128PlusPlus}};
-    /// let o = Options::new(100.0, 100.0, 5.0);
-    /// let mut mine = Xoshiro128PlusPlus::seed_from_u64(9);
-    /// let (mut a, mut b) = (o.build_from_rng(&mut mine)?, o.build_from_rng(&mut mine)?);
-    /// assert!(a.fill() > 100 && b.fill() > 100);
-    /// assert_ne!(a.positions(), b.positions()); // mine moved on between the two
-    /// let mut c = o.build_from_rng(&mut Xoshiro128PlusPlus::seed_from_u64(9))?;
-    /// c.fill();
-    /// assert_eq!(a.positions(), c.positions()); // the same state, the same points
-    /// # Ok::<(), poisson_tree::Error>(())
-    /// ```
-    pub fn build_from_rng<R: Rng + ?Sized>(self, rng: &mut R) -> Result<Sampler, Error> {
-        self.check()?;
-        Sampler::with_rng(&self, crate::DefaultRng::from_rng(rng))
-    }
-
-    /// [`build`](Options::build) with the generator's seed given (the wasm binding draws it in
-    /// JS, so the `.wasm` links no entropy source).
-    pub(crate) fn build_seeded(self, seed: u64) -> Result<Sampler, Error> {
-        self.check()?;
-        Sampler::new(&self, seed)
     }
 }

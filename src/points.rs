@@ -13,7 +13,8 @@ use alloc::vec::Vec;
 use crate::step::{NO_PARENT, Point};
 
 #[derive(Debug, Clone)]
-pub(crate) struct Points {
+#[doc(hidden)]
+pub struct Points {
     pub(crate) positions: Vec<f64>,
     pub(crate) parents: Vec<u32>,
     pub(crate) groups: Vec<u32>,

@@ -1,22 +1,17 @@
 //! The sampler: one type for every mode, [`Sampler<N>`](Sampler), generic over its
 //! neighbourhood `N`, the grid that answers "is this candidate free, and with what radius":
-//! [`Fixed`] (one radius; the default) or [`Variable`] (a radius field). What every sampler
-//! shares lives here once: the domain, the point store, the frontier, the generator, and every
-//! method but the step, which each neighbourhood supplies (src/neighbourhood/).
+//! [`Fixed`] (one radius; the default) or [`Variable`] (a radius field). It is the public face
+//! of two parts: the driver (src/driver.rs: the state every sampler shares and the one step)
+//! and the neighbourhood (src/neighbourhood/). Every method is written here once.
 
 use core::fmt;
 
-use crate::candidates::{self, Compass, Rotation, Scheme};
-use crate::domain::Domain;
-use crate::frontier::Frontier;
-use crate::neighbourhood::{Fixed, Neighbourhood};
-use crate::points::Points;
+use crate::candidates::Scheme;
+use crate::driver::Driver;
+use crate::error::SeedError;
+use crate::neighbourhood::{Fixed, Neighbourhood, RadiusField, Variable};
 use crate::step::{NO_PARENT, Point, Step, accept, iterate, next_point};
 use crate::trace::Tracer;
-use crate::{Options, SeedError};
-
-#[cfg(doc)]
-use crate::neighbourhood::Variable;
 
 /// An incremental Bridson sampler over `[0, width) × [0, height)`.
 ///
@@ -39,71 +34,28 @@ use crate::neighbourhood::Variable;
 /// `Sampler<Variable<F>>` ([`Options::variable`], [`Options::raster`]), with the same methods.
 #[derive(Clone)]
 pub struct Sampler<N: Neighbourhood = Fixed> {
-    pub(crate) domain: Domain,
-    pub(crate) tries: u32,
-    pub(crate) scheme: Scheme,
-    /// The dense scheme's turn from one candidate to the next.
-    pub(crate) rotation: Rotation,
-    /// Direction table for candidates (4 KiB).
-    pub(crate) compass: Compass,
-    pub(crate) points: Points,
-    /// The active list and the dense headings (frontier.rs).
-    pub(crate) frontier: Frontier,
-    pub(crate) iterations: u64,
-    pub(crate) rng: candidates::Gen,
-    /// The grid and what else the neighbourhood keeps (src/neighbourhood/).
-    pub(crate) nb: N,
+    /// The domain, the settings, the points, the frontier, the generator and the
+    /// neighbourhood, and the step (src/driver.rs).
+    pub(crate) run: Driver<N>,
 }
 
 impl<N: Neighbourhood> fmt::Debug for Sampler<N> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("Sampler")
-            .field("size", &(self.domain.width, self.domain.height))
-            .field("radius_range", &(self.nb.radius(), self.nb.max_radius()))
-            .field("scheme", &self.scheme)
-            .field("wrap", &self.domain.wrap)
+            .field("size", &(self.run.domain.width, self.run.domain.height))
+            .field(
+                "radius_range",
+                &(self.run.nb.radius(), self.run.nb.max_radius()),
+            )
+            .field("scheme", &self.run.scheme)
+            .field("wrap", &self.run.domain.wrap)
             .field("len", &self.len())
-            .field("active", &self.frontier.active().len())
+            .field("active", &self.run.frontier.active().len())
             .finish_non_exhaustive()
     }
 }
 
 impl<N: Neighbourhood> Sampler<N> {
-    /// The parts every sampler shares, for checked options `o`: room for `most` points.
-    pub(crate) fn parts(
-        o: &Options,
-        most: usize,
-        look_ahead: bool,
-        rng: candidates::Gen,
-        nb: N,
-    ) -> Self {
-        let dense = o.scheme == Scheme::Dense;
-        Sampler {
-            domain: Domain {
-                width: o.width,
-                height: o.height,
-                wrap: o.wrap,
-            },
-            tries: o.tries,
-            scheme: o.scheme,
-            rotation: Rotation::new(o.tries),
-            compass: Compass::new(),
-            points: Points::with_capacity(most),
-            frontier: Frontier::with_capacity(most, dense, look_ahead),
-            iterations: 0,
-            rng,
-            nb,
-        }
-    }
-
-    /// The bytes of the parts every sampler shares, for `most` points, one entry an
-    /// allocation (for `memory::reserve`).
-    pub(crate) fn parts_bytes(most: usize, dense: bool) -> [usize; 6] {
-        let [positions, parents, groups] = Points::bytes_for(most);
-        let [active, headings] = Frontier::bytes_for(most, dense);
-        [positions, parents, groups, active, headings, Compass::BYTES]
-    }
-
     /// One iteration of Bridson's step 2: pick a uniformly random active point, try up to `k`
     /// candidates around it, and accept the first that fits or retire the point. With no points
     /// at all, the first call places a seed uniformly at random instead (group 0). With no
@@ -119,7 +71,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[inline]
     pub fn step(&mut self) -> Step {
-        N::step(self)
+        self.run.step()
     }
 
     /// [`step`](Sampler::step), reporting the active point and every candidate to `tracer`,
@@ -132,7 +84,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// assert_eq!((t.active, t.tried.len()), (None, 1));
     /// ```
     pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
-        N::step_traced(self, tracer)
+        self.run.traced(tracer)
     }
 
     /// Step until `n` more points were accepted or the sampler is done; returns how many were.
@@ -205,38 +157,16 @@ impl<N: Neighbourhood> Sampler<N> {
         if parent != NO_PARENT && parent as usize >= self.len() {
             return Err(SeedError::NoSuchParent);
         }
-        if !self.domain.in_bounds(x, y) {
+        if !self.run.domain.in_bounds(x, y) {
             return Err(SeedError::OutOfBounds);
         }
-        let r = N::admits(self, x, y)?;
-        self.frontier.forget_pick();
-        Ok(self.push(x, y, r, parent, group, (0.0, 0.0)).index)
-    }
-
-    /// Append a point with radius `r` (the neighbourhood's) and make it active; `heading` is
-    /// the dense scheme's start direction (`(0, 0)`: a random one at its first pick). Out of
-    /// line: the steps' three call sites share one copy (the `.wasm` size; as fast).
-    #[inline(never)]
-    pub(crate) fn push(
-        &mut self,
-        x: f64,
-        y: f64,
-        r: f64,
-        parent: u32,
-        group: u32,
-        heading: (f64, f64),
-    ) -> Point {
-        let p = self.store(x, y, r, parent, group);
-        self.frontier.add(p.index, heading);
-        p
-    }
-
-    /// A new point, not active (the gap passes' seeds are, or not, as each decides).
-    #[inline]
-    pub(crate) fn store(&mut self, x: f64, y: f64, r: f64, parent: u32, group: u32) -> Point {
-        let p = self.points.push(x, y, parent, group);
-        self.nb.insert(x, y, r, p.index);
-        p
+        let r = self
+            .run
+            .nb
+            .admits(&self.run.points, &self.run.domain, x, y)?;
+        self.run.frontier.forget_pick();
+        let at = (x, y, r);
+        Ok(self.run.push(at, parent, group, (0.0, 0.0)).index)
     }
 
     /// Forget every point and start over with the same options. The generator is not reseeded,
@@ -250,10 +180,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// assert!(s.is_empty() && !s.is_done() && s.iterations() == 0);
     /// ```
     pub fn reset(&mut self) {
-        self.nb.clear();
-        self.points.clear();
-        self.frontier.clear();
-        self.iterations = 0;
+        self.run.reset();
     }
 
     /// Positions, flat: `[x0, y0, x1, y1, …]`.
@@ -265,7 +192,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn positions(&self) -> &[f64] {
-        &self.points.positions
+        &self.run.points.positions
     }
 
     /// Positions as `[x, y]` pairs: the same memory as [`positions`](Sampler::positions).
@@ -278,7 +205,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn positions_xy(&self) -> &[[f64; 2]] {
-        let flat = &self.points.positions;
+        let flat = &self.run.points.positions;
         // SAFETY: `[f64; 2]` has `f64`'s alignment and twice its size, and `flat` holds two
         // values a point, so its first `len / 2` pairs are exactly its elements.
         unsafe { core::slice::from_raw_parts(flat.as_ptr().cast::<[f64; 2]>(), flat.len() / 2) }
@@ -293,7 +220,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// assert!(s.points().all(|p| p.parent.is_none_or(|q| q < p.index)));
     /// ```
     pub fn points(&self) -> impl ExactSizeIterator<Item = Point> + '_ {
-        (0..self.len()).map(|i| self.points.get(i).expect("i < len"))
+        (0..self.len()).map(|i| self.run.points.get(i).expect("i < len"))
     }
 
     /// Parent index of each point; [`NO_PARENT`] for seeds. A parent's index is always
@@ -307,7 +234,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn parents(&self) -> &[u32] {
-        &self.points.parents
+        &self.run.points.parents
     }
 
     /// Group of each point (a seed's, inherited by its descendants).
@@ -320,7 +247,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn groups(&self) -> &[u32] {
-        &self.points.groups
+        &self.run.points.groups
     }
 
     /// The active list, in its internal order (retiring swaps the last entry into the gap).
@@ -334,7 +261,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn active(&self) -> &[u32] {
-        self.frontier.active()
+        self.run.frontier.active()
     }
 
     /// Point `i`, or `None` past the end.
@@ -348,7 +275,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn point(&self, i: usize) -> Option<Point> {
-        self.points.get(i)
+        self.run.points.get(i)
     }
 
     /// Number of points.
@@ -361,7 +288,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn len(&self) -> usize {
-        self.points.len()
+        self.run.points.len()
     }
 
     /// No points yet.
@@ -374,7 +301,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn is_empty(&self) -> bool {
-        self.points.len() == 0
+        self.run.points.len() == 0
     }
 
     /// Nothing is active, there are points, and no gap pass has work left:
@@ -388,14 +315,16 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn is_done(&self) -> bool {
-        self.frontier.active().is_empty() && !self.is_empty() && self.nb.gaps_over(self.len())
+        self.run.frontier.active().is_empty()
+            && !self.is_empty()
+            && self.run.nb.gaps_over(self.len())
     }
 
     /// Whether the set is made maximal ([`Options::maximal`]): the gap-filling pass runs once
     /// Bridson is done.
     #[must_use]
     pub fn maximal(&self) -> bool {
-        self.nb.maximal()
+        self.run.nb.maximal()
     }
 
     /// Steps that accepted, retired or swept since construction or [`reset`](Sampler::reset).
@@ -408,7 +337,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn iterations(&self) -> u64 {
-        self.iterations
+        self.run.iterations
     }
 
     /// Domain width.
@@ -419,7 +348,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn width(&self) -> f64 {
-        self.domain.width
+        self.run.domain.width
     }
 
     /// Domain height.
@@ -430,7 +359,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn height(&self) -> f64 {
-        self.domain.height
+        self.run.domain.height
     }
 
     /// Minimum distance between points: the radius, or for a variable radius its smallest
@@ -442,7 +371,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn radius(&self) -> f64 {
-        self.nb.radius()
+        self.run.nb.radius()
     }
 
     /// `(r_min, r_max)`: for one radius, `(radius, radius)`.
@@ -453,7 +382,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn radius_range(&self) -> (f64, f64) {
-        (self.nb.radius(), self.nb.max_radius())
+        (self.run.nb.radius(), self.run.nb.max_radius())
     }
 
     /// Candidates per active point (`k`).
@@ -464,7 +393,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn tries(&self) -> u32 {
-        self.tries
+        self.run.tries
     }
 
     /// The candidate scheme.
@@ -475,7 +404,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn scheme(&self) -> Scheme {
-        self.scheme
+        self.run.scheme
     }
 
     /// Whether crossing edges are rejected (always `false` for the dense scheme, which cannot
@@ -487,7 +416,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn non_crossing(&self) -> bool {
-        self.nb.non_crossing()
+        self.run.nb.non_crossing()
     }
 
     /// Whether the domain is a torus ([`Options::wrap`]).
@@ -498,7 +427,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn wrap(&self) -> bool {
-        self.domain.wrap
+        self.run.domain.wrap
     }
 
     /// Side of a grid cell: `radius / √2` (`r_min / √2` for a variable radius), shrunk by a
@@ -511,13 +440,13 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn cell_size(&self) -> f64 {
-        self.nb.cell_size()
+        self.run.nb.cell_size()
     }
 
     /// Grid columns and rows (without padding).
     #[must_use]
     pub fn grid_size(&self) -> (usize, usize) {
-        self.nb.grid_size()
+        self.run.nb.grid_size()
     }
 
     /// Column and row of the grid cell holding `(x, y)`, or `None` out of bounds.
@@ -529,7 +458,10 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn cell_of(&self, x: f64, y: f64) -> Option<(usize, usize)> {
-        self.domain.in_bounds(x, y).then(|| self.nb.cell_of(x, y))
+        self.run
+            .domain
+            .in_bounds(x, y)
+            .then(|| self.run.nb.cell_of(x, y))
     }
 
     /// The point nearest to `(x, y)`, found through the grid by searching rings of cells
@@ -548,7 +480,9 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn nearest(&self, x: f64, y: f64) -> Option<u32> {
-        N::nearest(self, x, y)
+        self.run
+            .nb
+            .nearest(&self.run.points, &self.run.domain, x, y)
     }
 
     /// Bytes held by the grid, the point arrays and the frontier (their capacity), the memory
@@ -566,7 +500,23 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn memory_bytes(&self) -> usize {
-        self.points.bytes() + self.frontier.bytes() + Compass::BYTES + self.nb.bytes()
+        self.run.bytes()
+    }
+}
+
+impl<F: RadiusField> Sampler<Variable<F>> {
+    /// Each point's radius `r(p)`, the one the pair rule uses.
+    ///
+    /// ```
+    /// let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).variable(4.0, |x: f64, _: f64| 2.0 + x / 50.0).build()?;
+    /// s.fill();
+    /// assert_eq!(s.radii().len(), s.len());
+    /// assert!(s.radii().iter().all(|&r| (2.0..=4.0).contains(&r)));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    #[must_use]
+    pub fn radii(&self) -> &[f64] {
+        self.run.nb.radii()
     }
 }
 

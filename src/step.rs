@@ -88,6 +88,17 @@ pub enum Step {
 /// ```
 pub const NO_PARENT: u32 = u32::MAX;
 
+/// What a gap pass's step found ([`Neighbourhood::gap`](crate::Neighbourhood::gap)).
+#[doc(hidden)]
+pub enum Gap {
+    /// A seed at `(x, y)` with radius `r`; active or not, as the pass decides.
+    Seed((f64, f64, f64), bool),
+    /// Part of the set looked at, no gap found yet.
+    Swept,
+    /// The pass is over.
+    Done,
+}
+
 // The three loops that wrap the step, once for every neighbourhood.
 
 /// Step until `n` more points were accepted or it is done; how many were.

@@ -368,7 +368,7 @@ fn memory_is_taken_at_build_and_counted() {
     // search's list: the cells n = r_max / cell + 2 = 7 each way whose gap from the centre cell,
     // a² + b² in cells, is under (n - 1)² + 1, an offset (8 bytes natively) each, and its table
     // (4 + 1 bytes for each key up to that bound and one more); and the candidates' direction
-    // table, 256 directions of 16 bytes.
+    // table, 256 directions of 16 bytes; and the reach codes' scale, 256 radii of 8 bytes.
     let oler = 2.0 / 3f64.sqrt() * (300.0 / 2.0) * (200.0 / 2.0) + (150.0 + 100.0) + 1.0;
     let n = (8.0 / s.cell_size()) as isize + 2;
     let gap = |d: isize| (d.abs() - 1).max(0).pow(2);
@@ -379,7 +379,7 @@ fn memory_is_taken_at_build_and_counted() {
         .count();
     let list = 8 * listed + 5 * (top as usize + 1);
     // The raster's two values count too (4 bytes each).
-    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list + 4096 + 8;
+    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list + 4096 + 2048 + 8;
     assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
     s.fill();
     assert_eq!(s.memory_bytes(), built, "no allocation while filling");

@@ -2,8 +2,9 @@
 //! (The look-ahead's early pick, which only the variable sampler takes: src/variable/tests.rs.)
 
 use super::*;
-use crate::candidates::{Gen, unit};
+use crate::candidates::unit;
 use crate::geometry::segments_cross;
+use rand::SeedableRng;
 
 /// Every crossing the spacing rules allow is found: random edges `a → b` and candidate edges
 /// `p → c` (lengths in `[r, 2r)`, the four points pairwise at least `r` apart) built to cross
@@ -58,11 +59,11 @@ fn the_crossing_search_reaches_every_edge_the_spacing_rules_allow() {
             continue;
         }
         s.reset();
-        s.push(a.0, a.1, r, NO_PARENT, 0, (0.0, 0.0));
-        s.push(b.0, b.1, r, 0, 0, (0.0, 0.0));
-        s.push(p.0, p.1, r, NO_PARENT, 0, (0.0, 0.0));
+        for (at, parent) in [(a, NO_PARENT), (b, 0), (p, NO_PARENT)] {
+            s.run.push((at.0, at.1, r), parent, 0, (0.0, 0.0));
+        }
         assert_eq!(
-            s.crossing(p.0, p.1, c.0, c.1),
+            s.run.nb.crossing(&s.run.points, p, c),
             Some(1),
             "p {p:?} c {c:?} does not find a {a:?} b {b:?}"
         );

@@ -2,7 +2,7 @@
 //! for stippling and density maps.
 //!
 //! **The pair rule.** Every two points `p`, `q` are at least `max(r(p), r(q))` apart, where
-//! `r(p)` is the radius at `p` when it was placed (kept in [`Sampler::radii`]). A point's
+//! `r(p)` is the radius at `p` when it was placed (kept in [`Sampler::radii`](crate::Sampler::radii)). A point's
 //! candidates lie in `[r(p), 2r(p))` around it, uniform by area, as in classic Bridson.
 //!
 //! ```text
@@ -22,20 +22,20 @@
 //! by cell, and tries one random spot in every empty cell that no point's disc wholly covers; a
 //! spot that keeps the pair rule becomes a seed (group 0, no parent, like the automatic first
 //! one) and Bridson grows from it. A step sweeps at most 4096 cells; one that finds no gap
-//! returns [`Step::Swept`]. The sweep is near-free where the radius is large: placing a point
+//! returns [`Step::Swept`](crate::Step::Swept). The sweep is near-free where the radius is large: placing a point
 //! marks the cells inside its disc, which also rejects candidates there at a glance.
 //!
-//! The step API is every [`Sampler`]'s: `step`, `step_traced`, `fill`, seeds with groups,
+//! The step API is every [`Sampler`](crate::Sampler)'s: `step`, `step_traced`, `fill`, seeds with groups,
 //! parents; without `non_crossing` (not built yet).
 //!
 //! **Schemes.** Both of the fixed radius's: classic, candidates uniform by area in
-//! `[r(p), 2r(p))`, each drawn afresh; and dense ([`Scheme::Dense`]), candidates at
+//! `[r(p), 2r(p))`, each drawn afresh; and dense ([`Scheme::Dense`](crate::Scheme::Dense)), candidates at
 //! `r(p)(1 + ε)`, one turn of `2π/k` apart, with the stateful heading (`scheme/dense.rs`). Dense
 //! candidates hug the point's disc, so its sets are larger (in points) for the same field, at
 //! about classic's cost a point: the like of poisson-disk-sampling's variable mode, which puts
 //! its candidates on the circle of the parent's radius (docs/performance.md, Variable radius).
 //!
-//! **Tiling.** With [`Options::wrap`] the domain is a torus, as for a fixed radius: distances are
+//! **Tiling.** With [`Options::wrap`](crate::Options::wrap) the domain is a torus, as for a fixed radius: distances are
 //! the shortest way round, candidates that leave one side come in at the other, and the set
 //! repeated every `width` and `height` keeps the pair rule across the seams (give a radius
 //! field that is periodic too, or the density jumps at the seam; the rule holds either way).
@@ -59,16 +59,24 @@
 
 use super::rings::Rings;
 use super::{Neighbourhood, sealed};
-use crate::candidates::{self, Gen, Scheme};
-use crate::domain::{below, fold};
+use crate::candidates::{Gen, Scheme};
+use crate::domain::{Domain, fold};
+use crate::error::Error;
 use crate::grid::Grid;
-use crate::scheme::{classic, dense};
-use crate::step::{NO_PARENT, Step};
-use crate::trace::{Outcome, Tracer};
-use crate::{Error, Options, Sampler, SeedError, math, memory};
+use crate::math;
+use crate::memory::Plan;
+use crate::options::Options;
+use crate::points::Points;
+use crate::scheme::dense::Behind;
+use crate::step::Gap;
+use crate::trace::Outcome;
+use alloc::boxed::Box;
 use alloc::vec;
 use alloc::vec::Vec;
-use rand::{Rng, SeedableRng};
+use rand::Rng;
+
+#[cfg(doc)]
+use crate::Sampler;
 
 #[cfg(test)]
 #[path = "variable_tests.rs"]
@@ -94,8 +102,9 @@ fn open(c: u32) -> bool {
     c >= HINT && c != COVERED
 }
 
-/// The steps of a cell's reach code (see `Variable::reach`): `r_max` in 255 steps.
-const REACH_STEPS: f64 = 255.0;
+/// The codes of a cell's reach (see `Variable::reach`): 0 (none), then 255 steps of a
+/// geometric scale from `r_min` to `r_max`.
+const REACH_CODES: usize = 256;
 /// The most cells one step's gap sweep looks at.
 const SWEEP: usize = 4096;
 
@@ -220,9 +229,9 @@ impl RadiusField for Raster {
 #[must_use]
 #[derive(Clone)]
 pub struct VariableOptions<F> {
-    options: Options,
-    r_max: f64,
-    field: F,
+    pub(crate) options: Options,
+    pub(crate) r_max: f64,
+    pub(crate) field: F,
 }
 
 impl Options {
@@ -253,40 +262,6 @@ impl<F> core::fmt::Debug for VariableOptions<F> {
     }
 }
 
-impl<F: RadiusField> VariableOptions<F> {
-    /// Check the options ([`Options::check`] with `radius = r_min`, then [`Error::RadiusRange`]
-    /// unless `r_min ≤ r_max ≤ MAX_RADIUS`, [`Error::Wrap`] with `wrap` on a side under
-    /// `4 × r_max`, [`Error::VariableUnsupported`] with `non_crossing`,
-    /// [`Error::Maximal`] with `maximal`) and build, seeded as [`Options::build`] is.
-    pub fn build(self) -> Result<Sampler<Variable<F>>, Error> {
-        #[cfg(feature = "getrandom")]
-        let entropy = || getrandom::u64().unwrap_or(crate::FIXED_SEED);
-        #[cfg(not(feature = "getrandom"))]
-        let entropy = || crate::FIXED_SEED;
-        let seed = self.options.seed.unwrap_or_else(entropy);
-        self.build_seeded(seed)
-    }
-
-    /// [`build`](VariableOptions::build) with the generator's seed given.
-    pub fn build_seeded(self, seed: u64) -> Result<Sampler<Variable<F>>, Error> {
-        let o = self.options;
-        o.check()?;
-        if !(self.r_max >= o.radius && self.r_max <= crate::MAX_RADIUS) {
-            return Err(Error::RadiusRange(self.r_max));
-        }
-        if o.wrap && (o.width < 4.0 * self.r_max || o.height < 4.0 * self.r_max) {
-            return Err(Error::Wrap);
-        }
-        if o.non_crossing {
-            return Err(Error::VariableUnsupported);
-        }
-        if o.maximal {
-            return Err(Error::Maximal);
-        }
-        Sampler::<Variable<F>>::new(&o, self.r_max, self.field, Gen::seed_from_u64(seed))
-    }
-}
-
 /// A radius that varies over the domain: the neighbourhood of a [`Sampler`] built from
 /// [`Options::variable`] or [`Options::raster`] (module docs).
 #[derive(Clone)]
@@ -306,100 +281,30 @@ pub struct Variable<F> {
     pub(crate) cells: Vec<u32>,
     /// The gap sweep's next cell (see the module docs); `cells.len()` when it is over.
     sweep: usize,
-    /// Per cell, a bound on the largest radius of any point whose disc reaches into it, in
-    /// steps of `reach_unit` (0: none), rounded up: a candidate there is within that point's
+    /// The point that blocked the sweep's last blocked spot (`EMPTY`: none yet).
+    last: u32,
+    /// Per cell, a bound on the largest radius of any point whose disc reaches into it, as a
+    /// code into `reach_of` (0: none), rounded up: a candidate there is within that point's
     /// radius of it, so the candidate need look only that far, not `r_max` (one byte a cell).
     pub(crate) reach: Vec<u8>,
-    pub(crate) reach_unit: f64,
+    /// What each reach code stands for: 0, then `r_min` to `r_max` in 255 geometric steps,
+    /// each a hair over its radius. Geometric, not linear: on a linear scale (`r_max / 255` a
+    /// step) every small disc at a ratio of 10⁶ reached as far as 3,900 of its radii, and each
+    /// candidate beside one searched most of the grid (issue 34, F1); on this one a disc's reach
+    /// is at most `(r_max / r_min)^(1/256)` of its radius (5.5 % at 10⁶).
+    pub(crate) reach_of: Box<[f64; REACH_CODES]>,
     /// The blocker's rings as flat offsets, for searches away from the edges.
     rings: Rings,
     /// Each point's radius, by point.
     radii: Vec<f64>,
     /// Where the look-ahead's reads go (see `touch`).
     sink: u32,
+    /// The cells `blocker` read (the white-box tests bound the work with it).
+    #[cfg(test)]
+    pub(crate) visited: core::cell::Cell<u64>,
 }
 
 impl<F> sealed::Sealed for Variable<F> {}
-
-impl<F: RadiusField> Neighbourhood for Variable<F> {
-    #[inline]
-    fn step(s: &mut Sampler<Self>) -> Step {
-        s.step_with(&mut crate::NoTrace)
-    }
-
-    fn step_traced<T: Tracer>(s: &mut Sampler<Self>, tracer: &mut T) -> Step {
-        s.step_with(tracer)
-    }
-
-    fn admits(s: &Sampler<Self>, x: f64, y: f64) -> Result<f64, SeedError> {
-        let r = s.r_at(x, y);
-        match s.blocked(x, y, r) {
-            Some(j) => Err(SeedError::TooClose(j)),
-            None => Ok(r),
-        }
-    }
-
-    #[inline(never)]
-    fn insert(&mut self, x: f64, y: f64, r: f64, index: u32) {
-        let (cx, cy) = self.cell_of(x, y);
-        self.cells[cy * self.cols + cx] = index;
-        self.radii.push(r);
-        self.r_seen = self.r_seen.max(r);
-        self.cover(x, y, r, index);
-    }
-
-    fn clear(&mut self) {
-        self.cells.fill(EMPTY);
-        self.reach.fill(0);
-        self.sweep = 0;
-        self.radii.clear();
-        self.r_seen = self.r_min;
-    }
-
-    fn bytes(&self) -> usize {
-        self.field.bytes()
-            + self.cells.capacity() * size_of::<u32>()
-            + self.reach.capacity()
-            + self.rings.bytes()
-            + self.radii.capacity() * size_of::<f64>()
-    }
-
-    fn gaps_over(&self, _points: usize) -> bool {
-        self.sweep >= self.cells.len()
-    }
-
-    fn radius(&self) -> f64 {
-        self.r_min
-    }
-
-    fn max_radius(&self) -> f64 {
-        self.r_max
-    }
-
-    fn non_crossing(&self) -> bool {
-        false
-    }
-
-    fn maximal(&self) -> bool {
-        false
-    }
-
-    fn cell_size(&self) -> f64 {
-        self.cell
-    }
-
-    fn grid_size(&self) -> (usize, usize) {
-        (self.cols, self.rows)
-    }
-
-    fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
-        Variable::cell_of(self, x, y)
-    }
-
-    fn nearest(s: &Sampler<Self>, x: f64, y: f64) -> Option<u32> {
-        crate::nearest::nearest(&s.nb, &s.points, &s.domain, x, y)
-    }
-}
 
 impl<F> crate::nearest::Cells for Variable<F> {
     fn cols(&self) -> usize {
@@ -419,6 +324,23 @@ impl<F> crate::nearest::Cells for Variable<F> {
         let s = self.cells[j * self.cols + i];
         (s < HINT).then_some(s)
     }
+}
+
+/// The radius each reach code stands for (`Variable::reach_of`): a geometric scale from
+/// `r_min`, a step of `(r_max / r_min)^(1/256)` (eight square roots: `pow` would put its
+/// kilobyte and a half in the `.wasm`), each a hair over, monotone, the last `r_max` and a hair.
+/// A code only bounds a search, so the sets do not depend on the scale's rounding.
+fn reach_codes(r_min: f64, r_max: f64) -> Box<[f64; REACH_CODES]> {
+    let mut table = Box::new([0.0; REACH_CODES]);
+    let top = r_max * (1.0 + 1e-9);
+    let step = (0..8).fold(r_max / r_min, |v, _| math::sqrt(v));
+    let mut b = r_min * (1.0 + 1e-9);
+    for code in &mut table[1..] {
+        *code = b.min(top);
+        b *= step;
+    }
+    table[REACH_CODES - 1] = top;
+    table
 }
 
 impl<F> Variable<F> {
@@ -441,7 +363,11 @@ impl<F> Variable<F> {
         // A hair outside the disc for the reach (a cell it reaches is surely marked), and a
         // hair inside for the cover (a cell marked is surely inside), against rounding.
         let out = r * (1.0 + 1e-9);
-        let code = math::ceil(out / self.reach_unit).min(REACH_STEPS) as u8;
+        // The least code that stands for `out` or more (the last stands for r_max or more).
+        let code = self
+            .reach_of
+            .partition_point(|&b| b < out)
+            .min(REACH_CODES - 1) as u8;
         let r2 = r * r * (1.0 - 1e-9);
         let (i0, j0) = self.cell_of(x - out, y - out);
         let (i1, j1) = self.cell_of(x + out, y + out);
@@ -482,30 +408,42 @@ impl<F> Variable<F> {
     }
 }
 
-impl<F: RadiusField> Sampler<Variable<F>> {
-    fn new(o: &Options, r_max: f64, field: F, rng: Gen) -> Result<Self, Error> {
-        let (cell, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
-        let (cols, rows) = (cols as usize, rows as usize);
-        let cells = cols
-            .checked_mul(rows)
+impl<F: RadiusField> Variable<F> {
+    /// What the neighbourhood for checked options `o` (`radius` is `r_min`) will allocate.
+    pub(crate) fn plan(o: &Options) -> Result<Plan, Error> {
+        let (_, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
+        let cells = (cols as usize)
+            .checked_mul(rows as usize)
             .filter(|n| n.checked_mul(4).is_some())
             .ok_or(Error::OutOfMemory(usize::MAX))?;
-        let domain = crate::domain::Domain {
+        let domain = Domain {
             width: o.width,
             height: o.height,
             wrap: o.wrap,
         };
         // Every pair is ≥ r_min apart: at most Oler's bound for r_min (or one a cell).
         let most = domain.max_points(o.radius, cells);
-        let dense = o.scheme == Scheme::Dense;
-        let shared = Sampler::<Variable<F>>::parts_bytes(most, dense);
-        let radii = most.saturating_mul(size_of::<f64>());
-        memory::reserve(
-            [4 * cells, cells, Rings::MOST_BYTES, radii]
-                .iter()
-                .chain(&shared),
-        )?;
-        let nb = Variable {
+        Ok(Plan {
+            most,
+            bytes: [
+                4 * cells,
+                cells,
+                Rings::MOST_BYTES,
+                most.saturating_mul(size_of::<f64>()),
+                size_of::<[f64; REACH_CODES]>(),
+            ],
+            // On a grid past the caches, each classic step draws the next step's point early
+            // and reads its neighbourhood, so it arrives while this step runs.
+            look_ahead: o.scheme == Scheme::Classic && cells > LOOK_AHEAD_CELLS,
+        })
+    }
+
+    /// The neighbourhood for checked options `o`, with room for `most` points' radii.
+    pub(crate) fn new(o: &Options, r_max: f64, field: F, most: usize) -> Result<Self, Error> {
+        let (cell, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
+        let (cols, rows) = (cols as usize, rows as usize);
+        let cells = cols * rows; // `plan` checked it
+        Ok(Variable {
             field,
             r_min: o.radius,
             r_max,
@@ -516,51 +454,51 @@ impl<F: RadiusField> Sampler<Variable<F>> {
             rows,
             cells: vec![EMPTY; cells],
             sweep: 0,
+            last: EMPTY,
             reach: vec![0; cells],
             // As far as a reach of r_max needs (see `blocker`), and a cell more.
             rings: Rings::new(cols, (r_max / cell) as usize + 2),
-            // A hair over r_max / 255, so that 255 steps are ≥ r_max after rounding.
-            reach_unit: r_max * (1.0 + 1e-9) / REACH_STEPS,
+            reach_of: reach_codes(o.radius, r_max),
             radii: Vec::with_capacity(most),
             sink: 0,
-        };
-        // On a grid past the caches, each classic step draws the next step's point early and
-        // reads its neighbourhood, so it arrives while this step runs.
-        Ok(Sampler::parts(
-            o,
-            most,
-            !dense && cells > LOOK_AHEAD_CELLS,
-            rng,
-            nb,
-        ))
+            #[cfg(test)]
+            visited: core::cell::Cell::new(0),
+        })
     }
 
     /// Each point's radius `r(p)`, the one the pair rule uses.
-    #[must_use]
-    pub fn radii(&self) -> &[f64] {
-        &self.nb.radii
+    pub(crate) fn radii(&self) -> &[f64] {
+        &self.radii
     }
 
     /// The radius at `(x, y)`, clamped to `[r_min, r_max]` (NaN: `r_max`).
     #[inline]
     fn r_at(&self, x: f64, y: f64) -> f64 {
-        let v = self.nb.field.radius(x, y);
-        if v <= self.nb.r_min {
-            self.nb.r_min
-        } else if v <= self.nb.r_max {
+        let v = self.field.radius(x, y);
+        if v <= self.r_min {
+            self.r_min
+        } else if v <= self.r_max {
             v
         } else {
-            self.nb.r_max
+            self.r_max
         }
     }
 
-    /// pair rule: across the edges too on a torus.
+    /// The first point below `end` that `(x, y)` with radius `r` would be too close to, by
+    /// the pair rule: across the edges too on a torus.
     #[inline]
-    fn blocked(&self, x: f64, y: f64, r: f64) -> Option<u32> {
-        if self.domain.torus() {
-            self.blocked_wrapped(x, y, r)
+    fn blocked(
+        &self,
+        pos: &[f64],
+        domain: &Domain,
+        (x, y): (f64, f64),
+        r: f64,
+        end: u32,
+    ) -> Option<u32> {
+        if domain.torus() {
+            self.blocked_wrapped(pos, domain, x, y, r, end)
         } else {
-            self.blocker(x, y, r)
+            self.blocker(pos, x, y, r, end)
         }
     }
 
@@ -571,11 +509,19 @@ impl<F: RadiusField> Sampler<Variable<F>> {
     /// square of cells is clamped to the grid the same way, axis by axis, when it is marked).
     /// Sides ≥ `4 r_max`: one image an axis suffices.
     #[inline(never)]
-    fn blocked_wrapped(&self, x: f64, y: f64, r: f64) -> Option<u32> {
-        if let Some(s) = self.blocker(x, y, r) {
+    fn blocked_wrapped(
+        &self,
+        pos: &[f64],
+        domain: &Domain,
+        x: f64,
+        y: f64,
+        r: f64,
+        end: u32,
+    ) -> Option<u32> {
+        if let Some(s) = self.blocker(pos, x, y, r, end) {
             return Some(s);
         }
-        let reach = r.max(self.nb.r_seen);
+        let reach = r.max(self.r_seen);
         let shift = |v: f64, side: f64| {
             if v < reach {
                 side
@@ -585,7 +531,7 @@ impl<F: RadiusField> Sampler<Variable<F>> {
                 0.0
             }
         };
-        let (sx, sy) = (shift(x, self.domain.width), shift(y, self.domain.height));
+        let (sx, sy) = (shift(x, domain.width), shift(y, domain.height));
         // Each image once: a zero shift is no image.
         let images = [
             (sx != 0.0, sx, 0.0),
@@ -595,40 +541,42 @@ impl<F: RadiusField> Sampler<Variable<F>> {
         images
             .into_iter()
             .filter(|&(on, _, _)| on)
-            .find_map(|(_, dx, dy)| self.blocker(x + dx, y + dy, r))
+            .find_map(|(_, dx, dy)| self.blocker(pos, x + dx, y + dy, r, end))
     }
 
     /// Whether point `s` is too close to `(x, y)` with radius `r`, by the pair rule.
     #[inline(always)]
-    fn blocks(&self, s: u32, x: f64, y: f64, r: f64) -> bool {
-        let (sx, sy) = (
-            self.points.positions[2 * s as usize],
-            self.points.positions[2 * s as usize + 1],
-        );
+    fn blocks(&self, pos: &[f64], s: u32, x: f64, y: f64, r: f64) -> bool {
+        let (sx, sy) = (pos[2 * s as usize], pos[2 * s as usize + 1]);
         let d2 = (sx - x) * (sx - x) + (sy - y) * (sy - y);
-        let rs = self.nb.radii[s as usize];
+        let rs = self.radii[s as usize];
         d2 < (r * r).max(rs * rs)
     }
 
-    /// The first point that `(x, y)` with radius `r` would be too close to, by the pair rule.
-    /// Nearest cells first, so that the point that rejects a candidate (nearly always a near
-    /// one) is met early, and no farther than the reach: away from the edges a prefix of one
-    /// list of offsets (`variable/rings.rs`), near them rings of cells clipped to the grid.
-    /// Out of line: the step, the seeds and the sweep share one copy (the `.wasm` size).
+    /// The first point below `end` that `(x, y)` with radius `r` would be too close to, by the
+    /// pair rule. Nearest cells first, so that the point that rejects a candidate (nearly
+    /// always a near one) is met early, and no farther than the reach: away from the edges a
+    /// prefix of one list of offsets (`variable/rings.rs`), near them rings of cells clipped to
+    /// the grid. Out of line: the step, the seeds and the sweep share one copy (the `.wasm`
+    /// size).
     #[inline(never)]
-    fn blocker(&self, x: f64, y: f64, r: f64) -> Option<u32> {
-        let (cx, cy) = self.nb.cell_of(x, y);
-        let k = cy * self.nb.cols + cx;
+    fn blocker(&self, pos: &[f64], x: f64, y: f64, r: f64, end: u32) -> Option<u32> {
+        let (cx, cy) = self.cell_of(x, y);
+        let k = cy * self.cols + cx;
         // A point s blocks when |qs| < max(r, r(s)): within r, or within r(s) when its disc
         // reaches into this cell, and the cell's reach bounds every such r(s).
-        let reach = r.max(f64::from(self.nb.reach[k]) * self.nb.reach_unit);
+        let reach = r.max(self.reach_of[usize::from(self.reach[k])]);
+        // A cell value below HINT is a point; the trace leaves out those from `end` on.
+        let below = end.min(HINT);
         let test = |at: usize| -> Option<u32> {
-            let s = self.nb.cells[at];
-            (s < HINT && self.blocks(s, x, y, r)).then_some(s)
+            #[cfg(test)]
+            self.visited.set(self.visited.get() + 1);
+            let s = self.cells[at];
+            (s < below && self.blocks(pos, s, x, y, r)).then_some(s)
         };
-        let (last_col, last_row) = (self.nb.cols - 1, self.nb.rows - 1);
-        let t = reach * self.nb.inv_cell;
-        if let Some((offsets, far)) = self.nb.rings.within(t * t) {
+        let (last_col, last_row) = (self.cols - 1, self.rows - 1);
+        let t = reach * self.inv_cell;
+        if let Some((offsets, far)) = self.rings.within(t * t) {
             if cx >= far && cx + far <= last_col && cy >= far && cy + far <= last_row {
                 return offsets.iter().find_map(|&o| test(k.wrapping_add_signed(o)));
             }
@@ -637,9 +585,9 @@ impl<F: RadiusField> Sampler<Variable<F>> {
             return Some(s);
         }
         // Near an edge, or past the list: rings of cells one at a time, clipped to the grid.
-        for m in 1..=self.nb.cols.max(self.nb.rows) {
+        for m in 1..=self.cols.max(self.rows) {
             // Every cell of ring m is at least (m - 1) cells from (x, y).
-            if (m - 1) as f64 * self.nb.cell >= reach {
+            if (m - 1) as f64 * self.cell >= reach {
                 break;
             }
             let (x0, x1) = (cx.saturating_sub(m), (cx + m).min(last_col));
@@ -649,7 +597,7 @@ impl<F: RadiusField> Sampler<Variable<F>> {
                 .flatten()
             {
                 for i in x0..=x1 {
-                    if let Some(s) = test(j * self.nb.cols + i) {
+                    if let Some(s) = test(j * self.cols + i) {
                         return Some(s);
                     }
                 }
@@ -661,7 +609,7 @@ impl<F: RadiusField> Sampler<Variable<F>> {
                 .flatten()
             {
                 for j in y0..=y1 {
-                    if let Some(s) = test(j * self.nb.cols + i) {
+                    if let Some(s) = test(j * self.cols + i) {
                         return Some(s);
                     }
                 }
@@ -670,198 +618,219 @@ impl<F: RadiusField> Sampler<Variable<F>> {
         None
     }
 
-    /// Read one cell from each cache line of the cells within `3 r(q)` of point `q` (where its
-    /// candidates and their neighbours lie) and return their sum: the next step's point, so
-    /// those lines arrive while this step computes (wasm has no prefetch instruction).
-    #[inline(never)]
-    fn touch(&self, q: u32) -> u32 {
-        let (x, y) = (
-            self.points.positions[2 * q as usize],
-            self.points.positions[2 * q as usize + 1],
-        );
-        let (cx, cy) = self.nb.cell_of(x, y);
-        let w = (3.0 * self.nb.radii[q as usize] * self.nb.inv_cell) as usize + 1;
-        let (x0, x1) = (cx.saturating_sub(w), (cx + w).min(self.nb.cols - 1));
-        let mut sum = 0u32;
-        for j in cy.saturating_sub(w)..=(cy + w).min(self.nb.rows - 1) {
-            let row = &self.nb.cells[j * self.nb.cols..][..=x1];
-            // 16 cells of 4 bytes a 64-byte line.
-            for &c in row[x0..].iter().step_by(16) {
-                sum = sum.wrapping_add(c);
-            }
-            sum = sum.wrapping_add(row[x1]);
-        }
-        sum
-    }
-
     /// What the cell of `(x, y)` holds (`COVERED`: surely too close to some point).
     #[inline]
     fn cell_at(&self, x: f64, y: f64) -> u32 {
-        let (cx, cy) = self.nb.cell_of(x, y);
-        self.nb.cells[cy * self.nb.cols + cx]
+        let (cx, cy) = self.cell_of(x, y);
+        self.cells[cy * self.cols + cx]
     }
 
     /// Whether the hint `c` (a cell's value) names a point that blocks `(x, y)` with radius `r`:
     /// the exact test, so a hint only saves a search, and on a torus too (a plain distance is
     /// never less than the torus's).
     #[inline(always)]
-    fn hinted(&self, c: u32, x: f64, y: f64, r: f64) -> bool {
-        (HINT..COVERED).contains(&c) && self.blocks(c & !HINT, x, y, r)
+    fn hinted(&self, pos: &[f64], c: u32, x: f64, y: f64, r: f64) -> bool {
+        (HINT..COVERED).contains(&c) && self.blocks(pos, c & !HINT, x, y, r)
+    }
+}
+
+impl<F: RadiusField> Neighbourhood for Variable<F> {
+    type Probe = ();
+
+    #[inline]
+    fn radius_at(&self, x: f64, y: f64) -> f64 {
+        self.r_at(x, y)
     }
 
-    /// The gap sweep (module docs): up to [`SWEEP`] cells from where it stopped; a seed in the
-    /// first gap found, `Swept` when none was, `Done` once the grid is swept.
-    #[inline(never)]
-    fn sweep_gaps<T: Tracer>(&mut self, tracer: &mut T) -> Step {
-        let end = (self.nb.sweep + SWEEP).min(self.nb.cells.len());
-        while self.nb.sweep < end {
-            let k = self.nb.sweep;
-            self.nb.sweep += 1;
-            let c = self.nb.cells[k];
-            if !open(c) {
-                continue;
-            }
-            let (i, j) = (k % self.nb.cols, k / self.nb.cols);
-            let bits = self.rng.next_u64();
-            let (u, v) = (f64::from(bits as u32), f64::from((bits >> 32) as u32));
-            let x = (i as f64 + u * (1.0 / 4_294_967_296.0)) * self.nb.cell;
-            let y = (j as f64 + v * (1.0 / 4_294_967_296.0)) * self.nb.cell;
-            if !self.domain.in_bounds(x, y) {
-                continue;
-            }
-            let r = self.r_at(x, y);
-            if self.hinted(c, x, y, r) {
-                continue;
-            }
-            if self.blocked(x, y, r).is_none() {
-                tracer.begin(None);
-                tracer.tried(x, y, Outcome::Accepted);
-                return Step::Accepted(self.push(x, y, r, NO_PARENT, 0, (0.0, 0.0)));
-            }
-        }
-        if self.nb.sweep < self.nb.cells.len() {
-            Step::Swept
-        } else {
-            Step::Done
-        }
-    }
-
-    /// The step, one copy per tracer type (and out of line, so `fill`, `step_points` and the
-    /// rest call it rather than each carry a copy).
-    #[inline(never)]
-    fn step_with<T: Tracer>(&mut self, tracer: &mut T) -> Step {
-        if self.frontier.active().is_empty() {
-            if !self.is_empty() {
-                self.iterations += 1;
-                return self.sweep_gaps(tracer);
-            }
-            let x = below(
-                candidates::unit(&mut self.rng) * self.domain.width,
-                self.domain.width,
-            );
-            let y = below(
-                candidates::unit(&mut self.rng) * self.domain.height,
-                self.domain.height,
-            );
-            self.iterations += 1;
-            tracer.begin(None);
-            tracer.tried(x, y, Outcome::Accepted);
-            let r = self.r_at(x, y);
-            return Step::Accepted(self.push(x, y, r, NO_PARENT, 0, (0.0, 0.0)));
-        }
-        self.iterations += 1;
-        let pick = self.frontier.pick(&mut self.rng);
-        if let Some(q) = self.frontier.early(pick) {
-            self.nb.sink = self.touch(q);
-        }
-        let parent = self.frontier.point(pick.slot);
-        tracer.begin(Some(parent));
-        let (px, py) = (
-            self.points.positions[2 * parent as usize],
-            self.points.positions[2 * parent as usize + 1],
-        );
-        let rp = self.nb.radii[parent as usize];
-        let group = self.points.groups[parent as usize];
-        // A loop for each scheme, each testing its candidates with `candidate`: one loop over an
-        // enum of both was smaller, but its call a candidate cost classic time in wasm
-        // (docs/history.md, session 14).
-        if self.scheme == Scheme::Dense {
-            // The walk round the point (scheme/dense.rs).
-            let h = self.frontier.heading(pick.slot);
-            let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, rp, self.tries);
-            while let Some((dx, dy)) = walk.current() {
-                if let Some((x, y, r)) = self.candidate(tracer, parent, (px, py), (dx, dy)) {
-                    let child = self.push(x, y, r, parent, group, walk.u);
-                    let next = walk.accepted(&self.compass, &mut self.rng);
-                    self.frontier.set_heading(pick.slot, next);
-                    self.frontier.grew(pick);
-                    return Step::Accepted(child);
-                }
-                walk.miss(&self.rotation);
-            }
-        } else {
-            let mut tries = classic::Candidates::new(self.tries);
-            while let Some((dx, dy)) = tries.next(&self.compass, &mut self.rng, rp) {
-                if let Some((x, y, r)) = self.candidate(tracer, parent, (px, py), (dx, dy)) {
-                    self.frontier.grew(pick);
-                    return Step::Accepted(self.push(x, y, r, parent, group, (0.0, 0.0)));
-                }
-            }
-        }
-        self.frontier.retire(pick);
-        Step::Retired(parent)
-    }
-
-    /// The candidate at offset `(dx, dy)` from `parent` (at `(px, py)`): brought into the
-    /// domain on a torus, tested, and reported to `tracer`; where it goes and its radius if it
-    /// keeps the pair rule.
     #[inline(always)]
-    fn candidate<T: Tracer>(
+    fn radius_of(&self, i: u32) -> f64 {
+        self.radii[i as usize]
+    }
+
+    #[inline(always)]
+    fn probe(&mut self, _: &Points, _: &Domain, _: (f64, f64), _: Option<(u32, Behind)>) {}
+
+    /// Brought into the domain on a torus, in bounds, not in a covered cell, then the parent
+    /// (the candidate is at least `r(p)` from it, so too close only when nearer than its own
+    /// radius, uphill, with no search), the cell's hint (a disc that holds its centre: about
+    /// half of the blocked candidates that reach here, and four in five of the sweep's spots,
+    /// no search), and the search.
+    #[inline(always)]
+    fn fits<const DENSE: bool>(
         &self,
-        tracer: &mut T,
-        parent: u32,
+        _: &(),
+        points: &Points,
+        domain: &Domain,
         (px, py): (f64, f64),
         (dx, dy): (f64, f64),
     ) -> Option<(f64, f64, f64)> {
         let (mut x, mut y) = (px + dx, py + dy);
-        if self.domain.torus() {
-            (x, y) = (fold(x, self.domain.width), fold(y, self.domain.height));
+        if domain.torus() {
+            (x, y) = (fold(x, domain.width), fold(y, domain.height));
         }
-        if !self.domain.in_bounds(x, y) {
-            tracer.tried(x, y, Outcome::OutOfBounds);
+        if !domain.in_bounds(x, y) {
             return None;
         }
-        let c = if T::DETAIL { EMPTY } else { self.cell_at(x, y) };
+        let c = self.cell_at(x, y);
         if c == COVERED {
-            tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
             return None;
         }
         let r = self.r_at(x, y);
-        // The parent first, with no search: the candidate is at least r(p) from it, so it is
-        // too close when nearer than its own radius (uphill, where the radius grows).
-        if dx * dx + dy * dy < r * r {
-            tracer.tried(x, y, Outcome::TooClose(parent));
+        let pos = &points.positions;
+        if dx * dx + dy * dy < r * r || self.hinted(pos, c, x, y, r) {
             return None;
         }
-        // The cell's hint, a disc that holds its centre, blocks about half of the blocked
-        // candidates that reach here (and four in five of the sweep's spots), no search.
-        if self.hinted(c, x, y, r) {
-            tracer.tried(x, y, Outcome::TooClose(NO_PARENT));
-            return None;
+        match self.blocked(pos, domain, (x, y), r, u32::MAX) {
+            Some(_) => None,
+            None => Some((x, y, r)),
         }
-        match self.blocked(x, y, r) {
-            Some(s) => {
-                tracer.tried(
-                    x,
-                    y,
-                    Outcome::TooClose(if T::DETAIL { s } else { NO_PARENT }),
-                );
-                None
+    }
+
+    fn exact(
+        &self,
+        points: &Points,
+        domain: &Domain,
+        (x, y): (f64, f64),
+        end: u32,
+        _parent: Option<(f64, f64)>,
+    ) -> Outcome {
+        let r = self.r_at(x, y);
+        match self.blocked(&points.positions, domain, (x, y), r, end) {
+            Some(j) => Outcome::TooClose(j),
+            None => Outcome::Accepted,
+        }
+    }
+
+    /// Read one cell from each cache line of the cells within `3 r(q)` of point `q` (where its
+    /// candidates and their neighbours lie), keeping their sum: the next step's point, so
+    /// those lines arrive while this step computes (wasm has no prefetch instruction).
+    #[inline(never)]
+    fn early(&mut self, points: &Points, q: u32) {
+        let (x, y) = points.xy(q);
+        let (cx, cy) = self.cell_of(x, y);
+        let w = (3.0 * self.radii[q as usize] * self.inv_cell) as usize + 1;
+        let (x0, x1) = (cx.saturating_sub(w), (cx + w).min(self.cols - 1));
+        let mut sum = 0u32;
+        for j in cy.saturating_sub(w)..=(cy + w).min(self.rows - 1) {
+            let row = &self.cells[j * self.cols..][..=x1];
+            // 16 cells of 4 bytes a 64-byte line.
+            for &c in row[x0..].iter().step_by(16) {
+                sum = sum.wrapping_add(c);
             }
-            None => {
-                tracer.tried(x, y, Outcome::Accepted);
-                Some((x, y, r))
+            sum = sum.wrapping_add(row[x1]);
+        }
+        self.sink = sum;
+    }
+
+    #[inline(always)]
+    fn gap_pass(&self) -> bool {
+        true
+    }
+
+    /// The gap sweep (module docs): up to [`SWEEP`] cells from where it stopped; a seed
+    /// (active) in the first gap found, `Swept` when none was, `Done` once the grid is swept.
+    #[inline(never)]
+    fn gap(&mut self, points: &Points, domain: &Domain, rng: &mut Gen) -> Gap {
+        let pos = &points.positions;
+        let end = (self.sweep + SWEEP).min(self.cells.len());
+        while self.sweep < end {
+            let k = self.sweep;
+            self.sweep += 1;
+            let c = self.cells[k];
+            if !open(c) {
+                continue;
+            }
+            let (i, j) = (k % self.cols, k / self.cols);
+            let bits = rng.next_u64();
+            let (u, v) = (f64::from(bits as u32), f64::from((bits >> 32) as u32));
+            let x = (i as f64 + u * (1.0 / 4_294_967_296.0)) * self.cell;
+            let y = (j as f64 + v * (1.0 / 4_294_967_296.0)) * self.cell;
+            if !domain.in_bounds(x, y) {
+                continue;
+            }
+            let r = self.r_at(x, y);
+            if self.hinted(pos, c, x, y, r) {
+                continue;
+            }
+            // The point that blocked the spot before, in the cell before: one point blocks a
+            // run of them, and where the radius is large a search finds it only after
+            // thousands of empty cells (a spot's nearest point is about r away).
+            let last = self.last;
+            if last != EMPTY && self.blocks(pos, last, x, y, r) {
+                continue;
+            }
+            match self.blocked(pos, domain, (x, y), r, u32::MAX) {
+                Some(s) => self.last = s,
+                None => return Gap::Seed((x, y, r), true),
             }
         }
+        if self.sweep < self.cells.len() {
+            Gap::Swept
+        } else {
+            Gap::Done
+        }
+    }
+
+    #[inline(never)]
+    fn insert(&mut self, x: f64, y: f64, r: f64, index: u32) {
+        let (cx, cy) = self.cell_of(x, y);
+        self.cells[cy * self.cols + cx] = index;
+        self.radii.push(r);
+        self.r_seen = self.r_seen.max(r);
+        self.cover(x, y, r, index);
+    }
+
+    fn clear(&mut self) {
+        self.cells.fill(EMPTY);
+        self.reach.fill(0);
+        self.sweep = 0;
+        self.last = EMPTY;
+        self.radii.clear();
+        self.r_seen = self.r_min;
+    }
+
+    fn bytes(&self) -> usize {
+        self.field.bytes()
+            + self.cells.capacity() * size_of::<u32>()
+            + self.reach.capacity()
+            + self.rings.bytes()
+            + self.radii.capacity() * size_of::<f64>()
+            + size_of::<[f64; REACH_CODES]>()
+    }
+
+    fn gaps_over(&self, _points: usize) -> bool {
+        self.sweep >= self.cells.len()
+    }
+
+    fn radius(&self) -> f64 {
+        self.r_min
+    }
+
+    fn max_radius(&self) -> f64 {
+        self.r_max
+    }
+
+    fn non_crossing(&self) -> bool {
+        false
+    }
+
+    fn maximal(&self) -> bool {
+        false
+    }
+
+    fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
+    fn grid_size(&self) -> (usize, usize) {
+        (self.cols, self.rows)
+    }
+
+    fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
+        Variable::cell_of(self, x, y)
+    }
+
+    fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32> {
+        crate::nearest::nearest(self, points, domain, x, y)
     }
 }

@@ -3,7 +3,8 @@
 //! (the frontier's, which only this sampler's large classic grids take).
 
 use super::*;
-use crate::Trace;
+use crate::candidates;
+use crate::{Step, Trace};
 
 /// The early pick survives a retirement: when step `t` retires a point, the point its early
 /// pick named is the one step `t + 1` picks, including when `swap_remove` moved that point into
@@ -21,16 +22,16 @@ fn after_a_retirement_the_early_pick_is_the_point_used_next() {
         .variable(2.5, |x: f64, y: f64| 2.0 + 0.5 * ((x * y) / 2.25e6))
         .build()
         .unwrap();
-    assert!(s.frontier.looks_ahead());
+    assert!(s.run.frontier.looks_ahead());
     let mut t = Trace::default();
     let (mut kept, mut moved, mut steps) = (0, 0, 0);
     let mut expect: Option<u32> = None;
     while steps < 60_000 {
         // Not a clone of the sampler: that would copy its grid every step.
         let (rng0, ahead0, active0) = (
-            s.rng.clone(),
-            s.frontier.pending(),
-            s.frontier.active().to_vec(),
+            s.run.rng.clone(),
+            s.run.frontier.pending(),
+            s.run.frontier.active().to_vec(),
         );
         let n = active0.len() as u32;
         let step = s.step_traced(&mut t);
@@ -91,24 +92,24 @@ fn every_cells_mark_holds_after_a_fill() {
             .build()
             .unwrap();
         s.fill();
-        let (n, cell, cols) = (s.len(), s.nb.cell, s.nb.cols);
+        let (n, cell, cols) = (s.len(), s.run.nb.cell, s.run.nb.cols);
         let p = |i: usize| (s.positions()[2 * i], s.positions()[2 * i + 1], s.radii()[i]);
         for i in 0..n {
             let (x, y, _) = p(i);
-            let (cx, cy) = s.nb.cell_of(x, y);
+            let (cx, cy) = s.run.nb.cell_of(x, y);
             assert_eq!(
-                s.nb.cells[cy * cols + cx],
+                s.run.nb.cells[cy * cols + cx],
                 i as u32,
                 "point {i} is not in its cell"
             );
         }
         let (mut covered, mut hints, mut reached) = (0, 0, 0);
-        for (k, &c) in s.nb.cells.iter().enumerate() {
+        for (k, &c) in s.run.nb.cells.iter().enumerate() {
             let (i, j) = ((k % cols) as f64, (k / cols) as f64);
             if c < HINT {
                 let (x, y, _) = p(c as usize);
                 assert!(
-                    (c as usize) < n && s.nb.cell_of(x, y) == (k % cols, k / cols),
+                    (c as usize) < n && s.run.nb.cell_of(x, y) == (k % cols, k / cols),
                     "cell {k} names point {c}, which is elsewhere"
                 );
             } else if c == COVERED {
@@ -134,16 +135,16 @@ fn every_cells_mark_holds_after_a_fill() {
         }
         for q in 0..n {
             let (x, y, r) = p(q);
-            for (k, &reach) in s.nb.reach.iter().enumerate() {
+            for (k, &reach) in s.run.nb.reach.iter().enumerate() {
                 let (i, j) = ((k % cols) as f64 * cell, (k / cols) as f64 * cell);
                 // The cell's spot nearest the point.
                 let (nx, ny) = (x.clamp(i, i + cell), y.clamp(j, j + cell));
                 if (nx - x).hypot(ny - y) < r {
                     reached += 1;
                     assert!(
-                        f64::from(reach) * s.nb.reach_unit >= r,
+                        s.run.nb.reach_of[usize::from(reach)] >= r,
                         "cell {k} keeps a reach of {} under point {q}'s radius {r}",
-                        f64::from(reach) * s.nb.reach_unit
+                        s.run.nb.reach_of[usize::from(reach)]
                     );
                 }
             }
@@ -151,6 +152,35 @@ fn every_cells_mark_holds_after_a_fill() {
         assert!(
             n > 300 && covered > 1000 && hints > 100 && reached > 10 * n,
             "{scheme:?}, wrap {wrap}: {n} points, {covered} covered, {hints} hints, {reached} reached"
+        );
+    }
+}
+
+/// A large radius ratio costs no more work an iteration than ratio 1 (issue 34, F1): cells the
+/// search reads, per iteration of a whole fill, at ratios 1 to 10⁶ (a raster with one corner at
+/// `r_max`). On the linear reach scale, without the sweep's last blocker, ratio 100 read 29 times
+/// ratio 1's cells, and more with the ratio: every small disc
+/// reached thousands of its radii; and the gap sweep searched thousands of empty cells for each
+/// spot where the radius is large.
+#[test]
+fn the_work_an_iteration_does_not_grow_with_the_radius_ratio() {
+    let work = |ratio: f32| {
+        let raster = Raster::new(300.0, 300.0, 2, 2, vec![1.0, ratio, 1.0, 1.0]).unwrap();
+        let mut s = Options::new(300.0, 300.0, 1.0)
+            .seed(4)
+            .raster(raster)
+            .build()
+            .unwrap();
+        s.fill();
+        s.run.nb.visited.get() as f64 / s.iterations() as f64
+    };
+    let base = work(1.0);
+    for ratio in [10.0, 100.0, 1e3, 1e4, 1e6] {
+        let w = work(ratio);
+        eprintln!("ratio {ratio}: {w:.1} cells an iteration (ratio 1: {base:.1})");
+        assert!(
+            w <= 3.0 * base,
+            "ratio {ratio}: {w:.1} cells an iteration against {base:.1}"
         );
     }
 }

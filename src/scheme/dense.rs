@@ -35,7 +35,9 @@ fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
 /// The margin, 1e-4 of `d`, covers `w` truncated to 1/32767ths (4.4e-5 at most) and the
 /// rounding of positions on any domain under 10¹⁰ r across (a grid that wide would take a
 /// terabyte), so `blocks` holds only where the grid test would: the sets are the same.
-pub(crate) struct Behind {
+#[doc(hidden)]
+#[derive(Clone, Copy)]
+pub struct Behind {
     /// `w` in 1/32767ths, as floats; `(0, 0)` when the parent is not known (a seed).
     back: (f64, f64),
     /// `d · BEHIND`, in the same units.
@@ -46,6 +48,12 @@ pub(crate) struct Behind {
 const BEHIND: f64 = 1.0 / (2.0 * (1.0 + DENSE_EPSILON) * (1.0 + DENSE_EPSILON)) - 1.0 - 1e-4;
 
 impl Behind {
+    /// The test of a step with no parent's arc to skip (the classic scheme's): blocks nothing.
+    pub(crate) const NONE: Behind = Behind {
+        back: (0.0, 0.0),
+        limit: 0.0,
+    };
+
     /// For a point that grew along `back` ([`Heading::back`]), whose candidates sit `d` out.
     fn new(back: [i16; 2], d: f64) -> Behind {
         Behind {

@@ -1,0 +1,146 @@
+//! Options into a sampler: checked, its memory reserved at once (src/memory.rs), then its
+//! neighbourhood and its driver made.
+
+use alloc::vec::Vec;
+use rand::{Rng, SeedableRng};
+
+use crate::candidates::{Gen, Scheme};
+use crate::driver::Driver;
+use crate::error::Error;
+use crate::memory::{self, Plan};
+use crate::neighbourhood::{Fixed, Neighbourhood, RadiusField, Variable, VariableOptions};
+use crate::options::{FIXED_SEED, Options};
+use crate::sampler::Sampler;
+
+/// Reserve what `plan` and the driver will take (`Error::OutOfMemory`, nothing allocated, if it
+/// does not fit), then make the neighbourhood (`make`, given the most points) and the driver.
+fn assemble<N: Neighbourhood>(
+    o: &Options,
+    plan: Plan,
+    make: impl FnOnce(usize) -> Result<N, Error>,
+    rng: Gen,
+) -> Result<Sampler<N>, Error> {
+    let shared = Driver::<N>::bytes_for(plan.most, o.scheme == Scheme::Dense);
+    memory::reserve(plan.bytes.iter().chain(&shared))?;
+    let nb = make(plan.most)?;
+    Ok(Sampler {
+        run: Driver::new(o, plan.most, plan.look_ahead, rng, nb),
+    })
+}
+
+/// 64 bits of entropy for a sampler built without a seed. Should the platform have none (or
+/// the crate be built without the `getrandom` feature), a fixed seed rather than a failure:
+/// the points are still valid, only repeatable.
+fn entropy() -> u64 {
+    #[cfg(feature = "getrandom")]
+    return getrandom::u64().unwrap_or(FIXED_SEED);
+    #[cfg(not(feature = "getrandom"))]
+    FIXED_SEED
+}
+
+impl Options {
+    /// The whole set in one call: build, fill, and return the points as `[x, y]` pairs in a
+    /// `Vec` the caller owns. The first point is placed at random (group 0); for seeds, groups
+    /// or the tree, use [`build`](Options::build) and the [`Sampler`].
+    ///
+    /// ```
+    /// let points = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).points()?;
+    /// assert!(points.len() > 200);
+    /// assert!(points.iter().all(|&[x, y]| (0.0..100.0).contains(&x) && (0.0..100.0).contains(&y)));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn points(self) -> Result<Vec<[f64; 2]>, Error> {
+        let mut s = self.build()?;
+        s.fill();
+        Ok(s.positions()
+            .chunks_exact(2)
+            .map(|p| [p[0], p[1]])
+            .collect())
+    }
+
+    /// Check the options (once: the step never validates again) and allocate the grid.
+    ///
+    /// ```
+    /// use poisson_tree::{Error, Options};
+    /// assert!(matches!(Options::new(f64::NAN, 1.0, 1.0).build(), Err(Error::Width(w)) if w.is_nan()));
+    /// assert!(matches!(Options::new(1e6, 1e6, 0.01).build(), Err(Error::TooManyCells(_))));
+    /// assert!(matches!(Options::new(10.0, 10.0, 1.0).tries(0).build(), Err(Error::Tries(0))));
+    /// ```
+    pub fn build(self) -> Result<Sampler, Error> {
+        self.build_seeded(self.seed.unwrap_or_else(entropy))
+    }
+
+    /// [`build`](Options::build) seeded from a generator of your own: any [`rand::Rng`] (rand
+    /// 0.10's name for what was `RngCore`; [`poisson_tree::rand`](crate::rand) is the version
+    /// this crate uses). The sampler's own generator, xoshiro256++ ([`DefaultRng`](crate::DefaultRng)),
+    /// takes its 256-bit state from `rng`, so the same state of your generator gives the same
+    /// points, and one generator can drive many samplers; the `seed` option is not used. The hot
+    /// loop keeps one concrete generator: a `Sampler` generic over its generator made a larger
+    /// `.wasm` (docs/history.md), which the size budget does not have.
+    ///
+    /// ```
+    /// use poisson_tree::{Options, rand::{SeedableRng, rngs::Xoshiro128PlusPlus}};
+    /// let o = Options::new(100.0, 100.0, 5.0);
+    /// let mut mine = Xoshiro128PlusPlus::seed_from_u64(9);
+    /// let (mut a, mut b) = (o.build_from_rng(&mut mine)?, o.build_from_rng(&mut mine)?);
+    /// assert!(a.fill() > 100 && b.fill() > 100);
+    /// assert_ne!(a.positions(), b.positions()); // mine moved on between the two
+    /// let mut c = o.build_from_rng(&mut Xoshiro128PlusPlus::seed_from_u64(9))?;
+    /// c.fill();
+    /// assert_eq!(a.positions(), c.positions()); // the same state, the same points
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn build_from_rng<R: Rng + ?Sized>(self, rng: &mut R) -> Result<Sampler, Error> {
+        self.check()?;
+        self.assemble(crate::DefaultRng::from_rng(rng))
+    }
+
+    /// [`build`](Options::build) with the generator's seed given (the wasm binding draws it in
+    /// JS, so the `.wasm` links no entropy source).
+    pub(crate) fn build_seeded(self, seed: u64) -> Result<Sampler, Error> {
+        self.check()?;
+        self.assemble(Gen::seed_from_u64(seed))
+    }
+
+    /// The fixed-radius sampler for these checked options.
+    fn assemble(self, rng: Gen) -> Result<Sampler, Error> {
+        assemble(&self, Fixed::plan(&self)?, |_| Fixed::new(&self), rng)
+    }
+}
+
+impl<F: RadiusField> VariableOptions<F> {
+    /// Check the options ([`Options::check`] with `radius = r_min`, then [`Error::RadiusRange`]
+    /// unless `r_min ≤ r_max ≤ MAX_RADIUS`, [`Error::Wrap`] with `wrap` on a side under
+    /// `4 × r_max`, [`Error::VariableUnsupported`] with `non_crossing`,
+    /// [`Error::Maximal`] with `maximal`) and build, seeded as [`Options::build`] is.
+    pub fn build(self) -> Result<Sampler<Variable<F>>, Error> {
+        let seed = self.options.seed.unwrap_or_else(entropy);
+        self.build_seeded(seed)
+    }
+
+    /// [`build`](VariableOptions::build) with the generator's seed given.
+    pub fn build_seeded(self, seed: u64) -> Result<Sampler<Variable<F>>, Error> {
+        let o = self.options;
+        o.check()?;
+        if !(self.r_max >= o.radius && self.r_max <= crate::options::MAX_RADIUS) {
+            return Err(Error::RadiusRange(self.r_max));
+        }
+        if o.wrap && (o.width < 4.0 * self.r_max || o.height < 4.0 * self.r_max) {
+            return Err(Error::Wrap);
+        }
+        if o.non_crossing {
+            return Err(Error::VariableUnsupported);
+        }
+        if o.maximal {
+            return Err(Error::Maximal);
+        }
+        let plan = Variable::<F>::plan(&o)?;
+        let (r_max, field) = (self.r_max, self.field);
+        assemble(
+            &o,
+            plan,
+            |most| Variable::new(&o, r_max, field, most),
+            Gen::seed_from_u64(seed),
+        )
+    }
+}
