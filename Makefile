@@ -28,7 +28,7 @@ setup-browser:
 
 # The wasm, its glue and its inlined copy in pkg/ (tools/build-pkg.sh says how): built once, and
 # again only when a source it is built from changed (so every phase of a run shares one build).
-PKG_SOURCES := $(shell find src -name '*.rs') Cargo.toml Cargo.lock .cargo/config.toml tools/build-pkg.sh tools/inline-wasm.mjs
+PKG_SOURCES := $(shell find src -name '*.rs') Cargo.toml Cargo.lock .cargo/config.toml tools/build-pkg.sh tools/inline-wasm.mjs tools/state-table.mjs tools/messages-table.mjs
 pkg: setup pkg/.built
 pkg/.built: $(PKG_SOURCES)
 	@tools/build-pkg.sh

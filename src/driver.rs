@@ -246,7 +246,7 @@ impl<N: Neighbourhood> Driver<N> {
         let accepted = match step {
             Step::Done | Step::Swept => return,
             // The first seed, or a gap pass's: no candidates, one spot.
-            Step::Accepted(p) if p.parent.is_none() => {
+            Step::Accepted(p) if p.is_seed() => {
                 tracer.begin(None);
                 tracer.tried(p.x, p.y, Outcome::Accepted);
                 return;

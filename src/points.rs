@@ -10,7 +10,7 @@
 
 use alloc::vec::Vec;
 
-use crate::step::{NO_PARENT, Point};
+use crate::step::Point;
 
 #[derive(Debug, Clone)]
 #[doc(hidden)]
@@ -47,7 +47,7 @@ impl Points {
             index,
             x,
             y,
-            parent: (parent != NO_PARENT).then_some(parent),
+            parent,
             group,
         }
     }
@@ -78,7 +78,7 @@ impl Points {
             index: i as u32,
             x: self.positions[2 * i],
             y: self.positions[2 * i + 1],
-            parent: (parent != NO_PARENT).then_some(parent),
+            parent,
             group: self.groups[i],
         })
     }

@@ -65,7 +65,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     /// use poisson_tree::{Options, Step};
     /// let mut s = Options::new(10.0, 10.0, 1.0).seed(5).build().unwrap();
-    /// assert!(matches!(s.step(), Step::Accepted(p) if p.parent.is_none()));
+    /// assert!(matches!(s.step(), Step::Accepted(p) if p.is_seed()));
     /// while s.step() != Step::Done {}
     /// assert!(s.is_done() && s.active().is_empty());
     /// ```
@@ -217,7 +217,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
     /// s.fill();
     /// assert_eq!(s.points().count(), s.len());
-    /// assert!(s.points().all(|p| p.parent.is_none_or(|q| q < p.index)));
+    /// assert!(s.points().all(|p| p.is_seed() || p.parent < p.index));
     /// ```
     pub fn points(&self) -> impl ExactSizeIterator<Item = Point> + '_ {
         (0..self.len()).map(|i| self.run.points.get(i).expect("i < len"))
@@ -270,7 +270,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
     /// s.add_seed(1.0, 2.0, 9).unwrap();
     /// let p = s.point(0).unwrap();
-    /// assert_eq!((p.x, p.y, p.parent, p.group), (1.0, 2.0, None, 9));
+    /// assert_eq!((p.x, p.y, p.parent, p.group), (1.0, 2.0, poisson_tree::NO_PARENT, 9));
     /// assert!(s.point(1).is_none());
     /// ```
     #[must_use]

@@ -7,7 +7,8 @@
 /// ```
 /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
 /// let p = s.next().unwrap();
-/// assert_eq!((p.index, p.parent), (0, None));
+/// assert_eq!((p.index, p.parent), (0, poisson_tree::NO_PARENT));
+/// assert!(p.is_seed());
 /// assert_eq!(s.point(0), Some(p));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,10 +20,20 @@ pub struct Point {
     pub x: f64,
     /// Position.
     pub y: f64,
-    /// The active point it grew from; `None` for a seed.
-    pub parent: Option<u32>,
+    /// The active point it grew from; [`NO_PARENT`] for a seed (the one convention: the same
+    /// value [`Sampler::parents`](crate::Sampler::parents) holds and
+    /// [`Sampler::add_point`](crate::Sampler::add_point) takes).
+    pub parent: u32,
     /// Inherited from the parent; a seed's group is the one it was added with.
     pub group: u32,
+}
+
+impl Point {
+    /// Whether it is a seed: placed with no parent ([`NO_PARENT`]).
+    #[must_use]
+    pub fn is_seed(&self) -> bool {
+        self.parent == NO_PARENT
+    }
 }
 
 /// A point's position as `[x, y]`.

@@ -132,7 +132,7 @@ fn the_replayed_trace_is_the_step_that_ran() {
                         (p.x, p.y, Outcome::Accepted)
                     );
                     assert_eq!(accepted, 1);
-                    assert_eq!(t.active, p.parent);
+                    assert_eq!(t.active, Some(p.parent));
                     assert!(t.tried.len() <= 30);
                 }
                 Step::Retired(i) => {

@@ -186,7 +186,7 @@ fn every_reported_crossing_is_a_real_one() {
         for c in &t.tried {
             if let Outcome::Crosses(b) = c.outcome {
                 let child = s.point(b as usize).unwrap();
-                let parent = s.point(child.parent.expect("a crossed edge has a parent") as usize);
+                let parent = s.point(child.parent as usize);
                 let parent = parent.unwrap();
                 assert!(
                     cross_exact(

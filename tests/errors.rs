@@ -61,37 +61,6 @@ fn the_cell_cap_admits_its_limit_and_refuses_past_it() {
     assert!(Options::new(2049.0 * c, 4096.0 * c, 1.0).build().is_err());
 }
 
-/// The JS `Sampler` throws the core's message for each code `pt_check` returns; its
-/// copies of the texts (js/sampler.js `MESSAGES`) must stay the core's, in code order.
-#[test]
-fn the_js_module_carries_the_core_messages_in_code_order() {
-    let js = include_str!("../js/sampler.js");
-    let mut at = js
-        .find("const MESSAGES = [")
-        .expect("MESSAGES in poisson_tree.js");
-    for e in [
-        Error::Width(0.0),
-        Error::Height(0.0),
-        Error::Radius(0.0),
-        Error::Tries(0),
-        Error::TooManyCells(0.0),
-        Error::Wrap,
-        Error::WrapNotBuilt,
-        Error::Raster,
-        Error::VariableNotBuilt,
-        Error::VariableUnsupported,
-        Error::Maximal,
-    ] {
-        let quoted = format!("'{}'", e.message());
-        let found = js[at..].find(&quoted);
-        assert!(
-            found.is_some(),
-            "{quoted} missing (or out of order) in MESSAGES"
-        );
-        at += found.unwrap() + quoted.len();
-    }
-}
-
 /// Issue 34 (F9): a value is printed short, as JS would (was: 1e300 as 301 digits).
 #[test]
 fn display_prints_the_value_short() {

@@ -127,7 +127,7 @@ fn the_pass_is_part_of_the_step_and_seeds_in_group_zero() {
         match s.step() {
             Step::Done => break,
             Step::Swept => swept += 1,
-            Step::Accepted(p) if p.parent.is_none() => {
+            Step::Accepted(p) if p.is_seed() => {
                 roots += 1;
                 assert_eq!(p.group, 0, "a gap seed is in group 0");
             }

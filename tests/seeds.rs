@@ -11,7 +11,7 @@ fn seeds_are_emitted_as_roots_with_their_group() {
     assert_eq!((a, b), (0, 1));
     for (i, (x, y, g)) in [(50.0, 50.0, 3), (150.0, 150.0, 8)].into_iter().enumerate() {
         let p = s.point(i).unwrap();
-        assert_eq!((p.x, p.y, p.parent, p.group), (x, y, None, g));
+        assert_eq!((p.x, p.y, p.parent, p.group), (x, y, NO_PARENT, g));
     }
     s.fill();
     validate(&s);
@@ -49,7 +49,7 @@ fn refused_seeds_change_nothing() {
 fn first_step_without_seeds_places_a_random_seed() {
     let mut s = Options::new(100.0, 100.0, 5.0).seed(3).build().unwrap();
     match s.step() {
-        Step::Accepted(p) => assert_eq!((p.index, p.parent, p.group), (0, None, 0)),
+        Step::Accepted(p) => assert_eq!((p.index, p.parent, p.group), (0, NO_PARENT, 0)),
         other => panic!("expected the automatic seed, got {other:?}"),
     }
 }

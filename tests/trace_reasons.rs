@@ -126,7 +126,7 @@ fn recheck(scheme: Scheme, nc: bool, seed: u64) -> usize {
             }
         }
         if let Step::Accepted(p) = step {
-            model.add(p.x, p.y, p.parent.unwrap_or(NO_PARENT));
+            model.add(p.x, p.y, p.parent);
         }
     }
     validate(&s);

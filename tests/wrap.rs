@@ -105,7 +105,7 @@ fn seeds_groups_and_the_trace_work_on_a_torus() {
             );
         }
         if let Step::Accepted(p) = step {
-            let q = s.point(p.parent.unwrap() as usize).unwrap();
+            let q = s.point(p.parent as usize).unwrap();
             wrapped_children +=
                 usize::from((p.x - q.x).abs() > 2.0 * r || (p.y - q.y).abs() > 2.0 * r);
         }

@@ -42,3 +42,4 @@ build std,small-alloc,wrap,variable,maximal,bands target/pkg-variable.wasm
 node tools/inline-wasm.mjs target/pkg-variable.wasm pkg/poisson_tree_variable_bytes.js
 build std,small-alloc pkg/poisson_tree_bg.wasm
 node tools/state-table.mjs
+node tools/messages-table.mjs
