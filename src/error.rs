@@ -79,7 +79,7 @@ impl Error {
                 "wrap needs width and height of at least 4 x radius (with radii, 4 x the largest radius)"
             }
             Error::WrapNotBuilt => {
-                "wrap is not in this build: it is the `wrap` Cargo feature (on by default); in JS, poisson-tree/slim leaves it out to stay small: import \"poisson-tree\" for it"
+                "wrap is not in this build (Cargo feature `wrap`); poisson-tree/slim leaves it out: import \"poisson-tree\" for it"
             }
             Error::RadiusRange(_) => {
                 "maxRadius must be a finite number from radius (the smallest radius) to 1e100"
@@ -91,10 +91,10 @@ impl Error {
                 "a variable radius works without nonCrossing, for now (either scheme)"
             }
             Error::VariableNotBuilt => {
-                "radii is not in this build: it is the `variable` Cargo feature (on by default); in JS, import \"poisson-tree/variable\" for it (the variable radius is in its own entry)"
+                "radii is not in this build (Cargo feature `variable`): import \"poisson-tree/variable\" for it"
             }
             Error::Maximal => {
-                "maximal works with one radius, in a build with the `maximal` Cargo feature (on by default; in JS: poisson-tree/variable)"
+                "maximal works with one radius, in a build with it (Cargo feature `maximal`; in JS: poisson-tree/variable)"
             }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"

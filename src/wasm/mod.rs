@@ -296,8 +296,14 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
     }
 }
 
-/// The `pt_check` code of an error (see [`JsSampler::check`]); js/sampler.js `MESSAGES` holds
-/// their texts in this order (tests/errors.rs).
+/// The codes `pt_check` never returns, whose texts JS leaves out of its table (tools/
+/// messages-table.mjs): out of memory (`check` allocates nothing; JS words the real failure
+/// where it happens) and `maxRadius` out of range (JS takes it from the raster).
+#[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
+const NOT_FROM_CHECK: [u32; 2] = [8, 12];
+
+/// The `pt_check` code of an error (see [`JsSampler::check`]); `make pkg` turns these and
+/// `Error::message()` into JS's table of texts by code (tools/messages-table.mjs).
 fn code(e: Error) -> u32 {
     match e {
         Error::Width(_) => 1,

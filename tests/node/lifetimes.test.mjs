@@ -45,7 +45,7 @@ test('wrap: in poisson-tree (the inlined wasm has it); poisson-tree/slim leaves 
       catch (e) { console.log('threw', e.message); }`], { encoding: 'utf8' }).trim();
   }
   assert.match(out['index.js'], /^true \d{3}$/);
-  assert.equal(out['slim.js'], 'threw wrap is not in this build: it is the `wrap` Cargo feature (on by default); in JS, poisson-tree/slim leaves it out to stay small: import "poisson-tree" for it');
+  assert.equal(out['slim.js'], 'threw wrap is not in this build (Cargo feature `wrap`); poisson-tree/slim leaves it out: import "poisson-tree" for it');
 });
 
 test('initSync() without bytes: the entry\'s own (was: "Argument 0 must be a buffer source")', () => {
@@ -222,7 +222,7 @@ test('radii: in poisson-tree/variable; poisson-tree and poisson-tree/slim leave 
       catch (e) { console.log('threw', e.message); }`], { encoding: 'utf8' }).trim();
   }
   assert.equal(out['variable.js'], 'filled');
-  const not = 'threw radii is not in this build: it is the `variable` Cargo feature (on by default); in JS, import "poisson-tree/variable" for it (the variable radius is in its own entry)';
+  const not = 'threw radii is not in this build (Cargo feature `variable`): import "poisson-tree/variable" for it';
   assert.equal(out['index.js'], not);
   assert.equal(out['slim.js'], not);
 });

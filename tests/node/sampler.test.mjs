@@ -235,7 +235,7 @@ test('wrap: a torus whose set tiles (validate checks across the seams), both sch
 });
 
 test('maximal: true in this entry (whose .wasm leaves it out) throws an Error naming the entry that has it', () => {
-  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true }), { message: 'maximal works with one radius, in a build with the `maximal` Cargo feature (on by default; in JS: poisson-tree/variable)' });
+  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true }), { message: 'maximal works with one radius, in a build with it (Cargo feature `maximal`; in JS: poisson-tree/variable)' });
   const s = new Sampler({ width: 100, height: 100, radius: 2, maximal: false, seed: 1 });
   assert.equal(s.maximal, false);
   s.free();
