@@ -9,26 +9,43 @@ before(async () => (env = await start()));
 after(async () => env?.close());
 
 /**
- * wasm linear memory and the JS heap after forced garbage collections, in bytes: the least of
- * three, a frame apart (one collection's reading varied by up to 6 % from run to run: finalizers and
- * the frame's own garbage, which a leak test must not read as growth).
+ * wasm linear memory, and what the page's JS keeps: the bytes of a heap snapshot's V8 objects
+ * (the snapshot collects garbage first), compiled code left out. V8 compiles, optimizes and
+ * drops the code of hot functions as it runs, the harness's too: a cache bounded by the
+ * functions there are, whose size rose and fell from round to round by more than the 5 % a
+ * leak is judged by, while every object a leak is made of (closures, objects, arrays, strings,
+ * listeners' wrappers, the DOM's JS side) stayed flat (docs/reliability.md). `by`: bytes per
+ * constructor, to name what grew.
  */
 async function memory(page) {
   const cdp = await page.context().newCDPSession(page);
-  let usedSize = Infinity;
-  for (let i = 0; i < 3; i++) {
-    await cdp.send('HeapProfiler.collectGarbage');
-    usedSize = Math.min(usedSize, (await cdp.send('Runtime.getHeapUsage')).usedSize);
-    await page.evaluate(() => new Promise(requestAnimationFrame));
-  }
+  const chunks = [];
+  cdp.on('HeapProfiler.addHeapSnapshotChunk', ({ chunk }) => chunks.push(chunk));
+  await cdp.send('HeapProfiler.takeHeapSnapshot', { reportProgress: false });
   await cdp.detach();
+  const { snapshot: { meta }, nodes, strings } = JSON.parse(chunks.join(''));
+  const f = meta.node_fields, [type, name, size] = ['type', 'name', 'self_size'].map((k) => f.indexOf(k));
+  // 'code': bytecode, feedback, optimized code and their metadata; 'native': Blink's own objects,
+  // never part of the JS heap's figure.
+  const skip = new Set(['code', 'native'].map((t) => meta.node_types[0].indexOf(t)));
+  const by = new Map();
+  let heap = 0;
+  for (let i = 0; i < nodes.length; i += f.length) {
+    if (skip.has(nodes[i + type])) continue;
+    heap += nodes[i + size];
+    const k = `${meta.node_types[0][nodes[i + type]]} ${strings[nodes[i + name]].replace(/ @\d+$/, '').slice(0, 60)}`;
+    by.set(k, (by.get(k) ?? 0) + nodes[i + size]);
+  }
   const wasm = await page.evaluate(async () => (await import('/js/core/load.js')).wasmMemoryBytes());
-  return { wasm, heap: usedSize };
+  return { wasm, heap, by };
 }
+
+/** The constructors that grew most from `a` to `b` (memory()'s readings), for a failure's message. */
+const grew = (a, b) => [...b.by].map(([k, v]) => [k, v - (a.by.get(k) ?? 0)]).sort((x, y) => y[1] - x[1]).slice(0, 5).map(([k, d]) => `${k} +${d} B`).join(', ');
 
 const within = (a, b, pct) => b <= a * (1 + pct / 100);
 
-test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after warm-up', { timeout: 240000 }, async () => {
+test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after warm-up', { timeout: 240000 }, async (t) => {
   const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 800, height: 450 }, source: true });
   await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
   await page.evaluate(() => {
@@ -56,10 +73,9 @@ test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after war
     for (let i = 0; i < clicks; i++) await page.mouse.click(5 + rnd() * 300, 5 + rnd() * 240);
     await page.evaluate(() => { const el = document.querySelector('poisson-tree'); el.style.width = '800px'; el.style.height = '450px'; });
   };
-  // Warm-up runs the same mix as the measured phase (loop cycles, re-layouts, clicks), so compiled
-  // code, the allocator's pools and Chromium's one-time caches are in place: measured here, a
-  // first round grows the JS heap by about 7 % (old code and new alike), later rounds by < 1 %,
-  // so what this compares is round two against round one, where a leak would show as growth.
+  // Warm-up runs the same mix as the measured phase (loop cycles, re-layouts, clicks), so the
+  // allocator's pools, Chromium's one-time caches and each path's first objects are in place:
+  // what this compares is round two against round one, where a leak would show as growth.
   await page.waitForFunction(() => document.querySelector('poisson-tree').cycles >= 3, null, { timeout: 30000 });
   await work(100, 500);
   const cyclesAtWarm = await page.evaluate(() => document.querySelector('poisson-tree').cycles);
@@ -70,8 +86,9 @@ test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after war
   const cyclesAtEnd = await page.evaluate(() => document.querySelector('poisson-tree').cycles);
   await page.waitForFunction((c) => document.querySelector('poisson-tree').cycles >= c + 2, cyclesAtEnd, { timeout: 60000, polling: 250 });
   const end = await memory(page);
+  t.diagnostic(`wasm ${warm.wasm} -> ${end.wasm} B, JS heap ${warm.heap} -> ${end.heap} B`);
   assert.ok(within(warm.wasm, end.wasm, 5), `wasm memory ${warm.wasm} -> ${end.wasm}`);
-  assert.ok(within(warm.heap, end.heap, 5), `JS heap ${warm.heap} -> ${end.heap}`);
+  assert.ok(within(warm.heap, end.heap, 5), `JS heap ${warm.heap} -> ${end.heap}; grew most: ${grew(warm, end)}`);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -94,7 +111,7 @@ test('several instances share a page and grow independently', async () => {
   await context.close();
 });
 
-test('creating and removing 200 elements leaves memory flat; a removed element stops and frees', { timeout: 120000 }, async () => {
+test('creating and removing 200 elements leaves memory flat; a removed element stops and frees', { timeout: 120000 }, async (t) => {
   const { page, problems, context } = await open(env, 'index.html', { source: true });
   await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler);
   const churn = (n) => page.evaluate(async (n) => {
@@ -110,8 +127,9 @@ test('creating and removing 200 elements leaves memory flat; a removed element s
   const warm = await memory(page);
   await churn(200);
   const end = await memory(page);
+  t.diagnostic(`wasm ${warm.wasm} -> ${end.wasm} B, JS heap ${warm.heap} -> ${end.heap} B`);
   assert.ok(within(warm.wasm, end.wasm, 5), `wasm memory ${warm.wasm} -> ${end.wasm}`);
-  assert.ok(within(warm.heap, end.heap, 5), `JS heap ${warm.heap} -> ${end.heap}`);
+  assert.ok(within(warm.heap, end.heap, 5), `JS heap ${warm.heap} -> ${end.heap}; grew most: ${grew(warm, end)}`);
   const stopped = await page.evaluate(async () => {
     const el = document.createElement('poisson-tree');
     el.style.cssText = 'display:block;width:300px;height:200px';
