@@ -2,8 +2,8 @@
 // Fast 3G (562.5 ms RTT, 1.6 Mbps down) and a CPU slowed 4× (CDP), through tools/serve.mjs
 // (gzip, as a host serves them). A bench, not a test: it prints, and fails nothing.
 //
-//   node bench/pages.mjs [runs] [load|hero|scroll]   (default 3 runs, every part; medians;
-//                                                    needs `make pkg` and Chromium)
+//   node bench/pages.mjs [runs] [load|hero|scroll] [cpu]   (default 3 runs, every part, 4× CPU;
+//                                                          medians; needs `make pkg` and Chromium)
 //
 // For each page: script requests and gzipped bytes before any scroll, DOMContentLoaded, and for
 // the home page the first drawn point; then main-thread tasks over 50 ms while the hero grows
@@ -14,7 +14,7 @@ import { chromium } from 'playwright-core';
 import { serve, CSP } from '../tools/serve.mjs';
 import { FLAGS, sourced } from '../tests/browser/helpers.mjs';
 
-const RUNS = Number(process.argv[2] ?? 3), ONLY = process.argv[3];
+const RUNS = Number(process.argv[2] ?? 3), ONLY = process.argv[3], CPU = Number(process.argv[4] ?? 4);
 const part = (name) => !ONLY || ONLY === name;
 const PHONE = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true };
 const FAST_3G = { offline: false, latency: 562.5, downloadThroughput: (1.6 * 1024 * 1024 / 8) * 0.9, uploadThroughput: (750 * 1024 / 8) * 0.9 };
@@ -31,7 +31,7 @@ async function phone(path, { source = false, network = true } = {}) {
   await cdp.send('Network.enable');
   if (network) await cdp.send('Network.emulateNetworkConditions', FAST_3G);
   await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
-  await cdp.send('Emulation.setCPUThrottlingRate', { rate: 4 });
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate: CPU });
   const requests = new Map();
   cdp.on('Network.requestWillBeSent', (e) => requests.set(e.requestId, { type: e.type, url: e.request.url, bytes: 0 }));
   cdp.on('Network.loadingFinished', (e) => { const r = requests.get(e.requestId); if (r) r.bytes = e.encodedDataLength; });
@@ -101,7 +101,7 @@ async function explainScrolled() {
 
 const row = (label, runs, keys) => console.log(`${label.padEnd(34)} ${keys.map(([k, unit, digits = 0]) => `${k} ${median(runs.map((r) => r[k])).toFixed(digits)}${unit}`).join('  ')}`);
 
-console.log(`phone 390×844 DPR 3, Fast 3G + 4× CPU, medians of ${RUNS}`);
+console.log(`phone 390×844 DPR 3, Fast 3G + ${CPU}× CPU, medians of ${RUNS}`);
 for (const path of part('load') ? ['index.html', 'explain.html'] : []) {
   for (const source of [false, true]) {
     const runs = [];
@@ -110,7 +110,7 @@ for (const path of part('load') ? ['index.html', 'explain.html'] : []) {
       ...(path === 'index.html' ? [['first', ' ms first point']] : []), ['longest', ' ms longest task']]);
   }
 }
-console.log('4× CPU, no network throttling');
+console.log(`${CPU}× CPU, no network throttling`);
 for (const source of part('hero') ? [false, true] : []) {
   const runs = [];
   for (let i = 0; i < RUNS; i++) runs.push(await heroGrowing(source));

@@ -9,6 +9,8 @@ export declare class ExplainerElement extends HTMLElement {
   readonly status: HTMLOutputElement;
   /** The figure's own coordinates (CSS px when first laid out); a resize scales, never restarts. */
   readonly size: { w: number; h: number };
+  /** Whether it has drawn its first picture (its first layout and draw run in idle tasks after it connects). */
+  readonly shown: boolean;
   /** Lay the figure out anew for its current size (what its Reset / Re-roll / Clear button does). */
   restart(): void;
 }

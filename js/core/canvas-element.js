@@ -28,6 +28,15 @@ const SAY_MS = 500;
 const UNLOADED = 'The sampler could not be loaded.';
 const unfit = (w, h) => `This figure cannot be drawn at ${w}×${h} px.`;
 const BASE_STATUS = [UNLOADED, unfit(88888, 88888)];
+/** The longest a figure's first layout or first draw waits for the main thread to be idle, in ms. */
+const IDLE_MS = 250;
+/**
+ * Run `f` in a task of its own, when the main thread is next idle (or after IDLE_MS), so that
+ * it shares no task with the module's evaluation, another figure's setup or a frame. Returns
+ * what `cancel` takes.
+ */
+const later = (f) => (globalThis.requestIdleCallback ? requestIdleCallback(f, { timeout: IDLE_MS }) : setTimeout(f, 0));
+const cancel = (id) => (globalThis.cancelIdleCallback ? cancelIdleCallback(id) : clearTimeout(id));
 
 export class CanvasElement extends Base {
   /**
@@ -52,6 +61,10 @@ export class CanvasElement extends Base {
   /** The message of the error that stopped the figure, if one did. */
   #broken = null;
   #play = null;
+  /** Whether the figure has drawn its first picture since it was laid out (no frames before). */
+  #shown = false;
+  /** The scheduled step of the first layout (`#setUp`), or 0. */
+  #setting = 0;
 
   constructor() {
     super();
@@ -84,7 +97,7 @@ export class CanvasElement extends Base {
     this.surface = new Surface(this, this.canvas, this.canvas, {
       resize: () => this.#resized(),
       frame: (dt, now) => this.#guard(() => this.frame(dt, now)),
-      wants: () => this.#animating,
+      wants: () => this.#animating && this.#shown,
       gone: () => this.dispose?.(),
       // A figure laid out for motion lays itself out anew for stillness, and back.
       motion: () => this.restart(),
@@ -98,6 +111,14 @@ export class CanvasElement extends Base {
   /** Whether the reader asked for reduced motion (the surface reads it). */
   get reduced() {
     return this.surface.reduced;
+  }
+
+  /**
+   * Whether the figure has drawn its first picture: its first layout and first draw come each
+   * in a task of their own, after it connects (`#setUp`).
+   */
+  get shown() {
+    return this.#shown;
   }
 
   /** Whether the figure plays (frames run while it is also on screen); a Play/Pause button follows it. */
@@ -146,21 +167,54 @@ export class CanvasElement extends Base {
 
   disconnectedCallback() {
     this.surface.disconnect();
+    this.#unset();
     this.dispose?.();
     this.size = { w: 0, h: 0 };
   }
 
   #resized() {
     if (!this.Sampler || this.#reserve()) return;
-    const { w, h } = this.surface;
-    if (!this.size.w) {
-      this.size = { w, h };
-      this.#fitTo();
-      this.#guard(() => { this.layout(); this.draw(); });
-      return;
-    }
+    if (!this.size.w) return this.#setUp();
     this.#fitTo();
-    if (!this.#broken) this.#guard(() => this.draw());
+    // Before the first draw a resize only refits: the draw to come uses the new fit.
+    if (!this.#broken && this.#shown) this.#guard(() => this.draw());
+  }
+
+  /**
+   * The first layout, then the first draw, each in a task of its own (`later`): the figure's
+   * module is evaluated and its element upgraded as it nears the viewport, and doing all of it
+   * in that one task made the long tasks of a phone scrolling the page (bench/pages.mjs). No
+   * frame runs before the first draw (`wants`).
+   */
+  #setUp() {
+    if (this.#setting) return;
+    this.#setting = later(() => {
+      this.#setting = 0;
+      if (!this.isConnected || this.size.w || !this.surface.w) return;
+      this.size = { w: this.surface.w, h: this.surface.h };
+      this.#fitTo();
+      this.#guard(() => this.layout());
+      if (!this.size.w) return;
+      this.#setting = later(() => {
+        this.#setting = 0;
+        if (this.size.w) this.#draw();
+      });
+    });
+  }
+
+  /** Cancel a first layout or draw still to come. */
+  #unset() {
+    if (this.#setting) cancel(this.#setting);
+    this.#setting = 0;
+    this.#shown = false;
+  }
+
+  /** Draw the whole figure; frames may run from now on. */
+  #draw() {
+    this.#fitTo();
+    this.#guard(() => this.draw());
+    this.#shown = Boolean(this.size.w);
+    this.surface.schedule();
   }
 
   /**
@@ -183,10 +237,11 @@ export class CanvasElement extends Base {
   /** Lay the figure out anew for the canvas as it is now (what Reset, Re-roll and Clear do). */
   restart() {
     if (!this.Sampler || !this.surface.w) return;
+    this.#unset();
     this.size = { w: this.surface.w, h: this.surface.h };
     this.#fitTo();
-    this.#guard(() => { this.layout(); this.draw(); });
-    this.surface.schedule();
+    this.#guard(() => this.layout());
+    if (this.size.w) this.#draw();
   }
 
   /** A pointer event's position in the figure's coordinates. */

@@ -70,11 +70,17 @@ export class BridsonSteps extends CanvasElement {
     probe.free();
     this.timeline.max = String(this.total);
     // Not an empty square: partway, with a step's candidates on it (Reset and the timeline
-    // reach step 0).
-    this.seek(Math.round(OPEN_AT * this.total));
+    // reach step 0). The base draws it (in a task of its own, the first time).
+    this.#advance(Math.round(OPEN_AT * this.total));
+    this.#report();
   }
   /** Go to step `t` (0 to total): forward by stepping, back by replaying from the start. */
   seek(t) {
+    this.#advance(t);
+    this.draw();
+    this.#report();
+  }
+  #advance(t) {
     t = Math.max(0, Math.min(this.total, Math.round(t)));
     if (!this.sampler || t < this.sampler.iterations) {
       this.sampler?.free();
@@ -83,8 +89,6 @@ export class BridsonSteps extends CanvasElement {
       this.last = null;
     }
     while (this.sampler.iterations < t && this.#one() !== 0);
-    this.draw();
-    this.#report();
   }
   #one() {
     const s = this.sampler, kind = s.step();

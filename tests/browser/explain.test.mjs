@@ -2,7 +2,7 @@
 // ownership, the spectrum, reduced motion, and each element alone in a page.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open } from './helpers.mjs';
+import { start, open, ready } from './helpers.mjs';
 
 let env;
 before(async () => (env = await start()));
@@ -17,9 +17,6 @@ const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('
 const inked = (page, name) => on(page, name, `
   const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
   let n = 0; for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 150) n++; return n;`);
-// Laid out, and rendered: a figure far off screen is skipped (content-visibility: auto) and its
-// canvas takes no clicks until the page paints it.
-const ready = (page, name) => page.waitForFunction((n) => { const e = document.querySelector(n); return e?.Sampler && e.size.w > 0 && e.shadowRoot.querySelector('canvas').checkVisibility({ contentVisibilityAuto: true }); }, name);
 
 test('every element renders on the explainer page with a clean console', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { viewport: { width: 1000, height: 800 } });

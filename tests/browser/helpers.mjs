@@ -25,6 +25,16 @@ export async function defineAll(page) {
   }
 }
 
+/**
+ * An explainer figure laid out, drawn (its first layout and draw come in tasks after it
+ * connects: `shown`), and rendered: a figure far off screen is skipped (content-visibility:
+ * auto) and its canvas takes no clicks until the page paints it.
+ */
+export const ready = (page, name) => page.waitForFunction((n) => {
+  const e = document.querySelector(n);
+  return e?.shown && e.shadowRoot.querySelector('canvas').checkVisibility({ contentVisibilityAuto: true });
+}, name);
+
 export async function start() {
   const { server, url } = await serve({ port: 0 });
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });

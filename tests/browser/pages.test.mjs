@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { start, open } from './helpers.mjs';
+import { start, open, ready } from './helpers.mjs';
 import { CSP } from '../../tools/serve.mjs';
 
 let env;
@@ -15,7 +15,6 @@ after(async () => { await env?.close(); });
 
 const BODY = `<!doctype html><meta charset="utf-8"><body><script type="module" src="/js/poisson-tree.js"></script>`;
 const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
-const ready = (page, name) => page.waitForFunction((n) => { const e = document.querySelector(n); return e?.Sampler && e.size.w > 0 && e.shadowRoot.querySelector('canvas').checkVisibility({ contentVisibilityAuto: true }); }, name);
 
 /** A hero alone in a page, `attrs` its attributes, `css` set on it through the CSSOM. */
 async function hero(name, attrs = {}, options = {}, css = {}) {
