@@ -180,6 +180,35 @@ test('each element works alone in a page with one module script', async () => {
   }
 });
 
+test('a figure connected to a page is laid out and drawn in later tasks, not in the one that connected it (was: all in the task that defined it, the long tasks of a phone scrolling the explainer)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  await page.locator('pt-bridson-steps').scrollIntoViewIfNeeded();
+  await ready(page, 'pt-bridson-steps');
+  const seen = await page.evaluate(async () => {
+    const el = document.createElement('pt-bridson-steps');
+    el.style.cssText = 'display:block;height:400px';
+    // Whether the first draw runs before the layout's task ends (its microtasks run at its end).
+    let layoutTask = false, drawnInIt = null;
+    const { layout, draw } = el;
+    el.layout = function () { layoutTask = true; queueMicrotask(() => (layoutTask = false)); return layout.call(this); };
+    el.draw = function () { drawnInIt ??= layoutTask; return draw.call(this); };
+    document.querySelector('main').prepend(el);
+    // The sampler is loaded already: what connecting does now, its promise callbacks included.
+    for (let i = 0; i < 50; i++) await null;
+    const inTask = { laid: el.size.w, shown: el.shown, sampler: Boolean(el.sampler) };
+    await new Promise((ok) => { const look = () => (el.shown ? ok() : setTimeout(look, 5)); look(); });
+    const c = el.canvas, d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let ink = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 150) ink++;
+    return { inTask, drawnInIt, ink, iterations: el.sampler.iterations };
+  });
+  assert.deepEqual(seen.inTask, { laid: 0, shown: false, sampler: false }, 'laid out in the task that connected it');
+  assert.equal(seen.drawnInIt, false, 'the first draw ran in the task of the first layout');
+  assert.ok(seen.ink > 200 && seen.iterations > 0, JSON.stringify(seen));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never resets (was: the status wrapped, the canvas shrank, the figure restarted)', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { phone: true });
   const name = 'pt-bridson-steps';
