@@ -30,8 +30,16 @@ export class FiveSeeds extends CanvasElement {
   #rings = [];
   /** Until when (performance.now()) the status keeps saying NO_ROOM. */
   #noRoom = 0;
+  /** Paused by the reader (Pause pressed): a plant then shows its seeds and waits for Play. */
+  #held = false;
   constructor() {
     super();
+    // The figures' one Play/Pause (it grows for about FILL_S seconds: WCAG 2.2.2). After the
+    // base's toggle: Play on an empty canvas plants, as Enter does.
+    this.playButton().addEventListener('click', () => {
+      this.#held = !this.animating;
+      if (this.animating && this.sampler && !this.sampler.length) this.#plantAnywhere();
+    });
     this.button('Clear', () => this.restart());
     this.canvas.tabIndex = 0;
     // A tap or a click, not a swipe that starts a scroll (tap.js).
@@ -39,8 +47,11 @@ export class FiveSeeds extends CanvasElement {
     this.canvas.addEventListener('keydown', (e) => {
       if (e.key !== 'Enter' && e.key !== ' ') return;
       e.preventDefault();
-      this.plant(Math.random() * this.size.w, Math.random() * this.size.h);
+      this.#plantAnywhere();
     });
+  }
+  #plantAnywhere() {
+    return this.plant(Math.random() * this.size.w, Math.random() * this.size.h);
   }
   dispose() { this.sampler?.free(); this.sampler = null; }
   layout() {
@@ -49,6 +60,7 @@ export class FiveSeeds extends CanvasElement {
     this.#group = 0;
     this.colours = 0;
     this.#rings = [];
+    this.#held = false;
     this.animating = false;
     this.say(START);
   }
@@ -72,8 +84,9 @@ export class FiveSeeds extends CanvasElement {
     }
     // Reduced motion: each plant grows a fixed share at once (growBudget), so a still figure
     // still shows regions meeting after a few plants (filling at once left the first colour
-    // alone on the canvas and every later click no room).
-    if (this.reduced) { if (placed) s.stepPoints(growBudget(s)); this.draw(); if (placed) this.#report(); } else this.animating = true;
+    // alone on the canvas and every later click no room). Paused: the seeds show, and grow on Play.
+    if (this.reduced && !this.animating && placed) s.stepPoints(growBudget(s));
+    if ((this.reduced || this.#held) && !this.animating) { this.draw(); if (placed) this.#report(); } else this.animating = true;
     return placed;
   }
   frame(dt) {

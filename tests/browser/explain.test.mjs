@@ -537,6 +537,54 @@ test('the grid cell on a phone: a tap places the point, and it stays there until
   await context.close();
 });
 
+test('five seeds has the figures\' Play/Pause: Pause stops the growth (from the keyboard too), a plant while paused waits for Play, Play on an empty canvas plants; reduced motion never starts it (was: 24 s of motion and no pause)', async () => {
+  const name = 'pt-five-seeds';
+  const { page, problems, context } = await open(env, 'explain.html');
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const look = () => on(page, name, 'const b = [...el.shadowRoot.querySelectorAll("button")].find((x) => /^(Play|Pause)$/.test(x.textContent)); return { n: el.sampler.length, colours: el.colours, playing: el.animating, button: b?.textContent }');
+  const canvas = await on(page, name, 'const r = el.canvas.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]');
+  const click = (fx, fy) => page.mouse.click(canvas[0] + fx * canvas[2], canvas[1] + fy * canvas[3]);
+  assert.deepEqual(await look(), { n: 0, colours: 0, playing: false, button: 'Play' });
+  await click(0.25, 0.4);
+  await page.waitForTimeout(400);
+  const growing = await look();
+  assert.ok(growing.playing && growing.button === 'Pause' && growing.n > 5, JSON.stringify(growing));
+  const play = page.locator(`${name} button`, { hasText: /^(Play|Pause)$/ });
+  await play.focus();
+  await page.keyboard.press('Enter');
+  const paused = await look();
+  assert.ok(!paused.playing && paused.button === 'Play', JSON.stringify(paused));
+  await page.waitForTimeout(400);
+  assert.equal((await look()).n, paused.n, 'paused: no growth');
+  await click(0.8, 0.5);
+  const planted = await look();
+  assert.ok(planted.colours === 2 && planted.n > paused.n && planted.n <= paused.n + 5 && !planted.playing, `a plant while paused places its seeds only: ${JSON.stringify(planted)}`);
+  await page.waitForTimeout(400);
+  assert.equal((await look()).n, planted.n, 'still paused after the plant');
+  await play.click();
+  await page.waitForTimeout(400);
+  const again = await look();
+  assert.ok(again.playing && again.button === 'Pause' && again.n > planted.n, JSON.stringify(again));
+  await page.locator(`${name} button`, { hasText: 'Clear' }).click();
+  await play.click();
+  const fresh = await look();
+  assert.ok(fresh.colours === 1 && fresh.n > 0 && fresh.playing, `Play on an empty canvas plants: ${JSON.stringify(fresh)}`);
+  await context.close();
+
+  const still = await open(env, 'explain.html', { reducedMotion: 'reduce' });
+  await still.page.locator(name).scrollIntoViewIfNeeded();
+  await ready(still.page, name);
+  const box = await still.page.locator(name).boundingBox();
+  await still.page.mouse.click(box.x + 100, box.y + 100);
+  const one = await on(still.page, name, 'return { n: el.sampler.length, playing: el.animating }');
+  await still.page.waitForTimeout(400);
+  const later = await on(still.page, name, 'return { n: el.sampler.length, playing: el.animating, button: [...el.shadowRoot.querySelectorAll("button")].map((b) => b.textContent) }');
+  assert.ok(one.n > 100 && !one.playing && later.n === one.n && !later.playing && later.button.includes('Play'), JSON.stringify({ one, later }));
+  assert.deepEqual([...problems, ...still.problems], []);
+  await still.context.close();
+});
+
 test('the five-seed figure plants from the keyboard: focus it, Enter or Space plants a cross in a new colour (was: pointer only)', async () => {
   const { page, problems, context } = await open(env, 'explain.html');
   const name = 'pt-five-seeds';
