@@ -2,7 +2,7 @@
 // ownership, the spectrum, reduced motion, and each element alone in a page.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open } from './helpers.mjs';
+import { start, open, ready } from './helpers.mjs';
 
 let env;
 before(async () => (env = await start()));
@@ -17,9 +17,6 @@ const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('
 const inked = (page, name) => on(page, name, `
   const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
   let n = 0; for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 150) n++; return n;`);
-// Laid out, and rendered: a figure far off screen is skipped (content-visibility: auto) and its
-// canvas takes no clicks until the page paints it.
-const ready = (page, name) => page.waitForFunction((n) => { const e = document.querySelector(n); return e?.Sampler && e.size.w > 0 && e.shadowRoot.querySelector('canvas').checkVisibility({ contentVisibilityAuto: true }); }, name);
 
 test('every element renders on the explainer page with a clean console', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { viewport: { width: 1000, height: 800 } });
@@ -181,6 +178,35 @@ test('each element works alone in a page with one module script', async () => {
     assert.deepEqual(problems, [], name);
     await context.close();
   }
+});
+
+test('a figure connected to a page is laid out and drawn in later tasks, not in the one that connected it (was: all in the task that defined it, the long tasks of a phone scrolling the explainer)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  await page.locator('pt-bridson-steps').scrollIntoViewIfNeeded();
+  await ready(page, 'pt-bridson-steps');
+  const seen = await page.evaluate(async () => {
+    const el = document.createElement('pt-bridson-steps');
+    el.style.cssText = 'display:block;height:400px';
+    // Whether the first draw runs before the layout's task ends (its microtasks run at its end).
+    let layoutTask = false, drawnInIt = null;
+    const { layout, draw } = el;
+    el.layout = function () { layoutTask = true; queueMicrotask(() => (layoutTask = false)); return layout.call(this); };
+    el.draw = function () { drawnInIt ??= layoutTask; return draw.call(this); };
+    document.querySelector('main').prepend(el);
+    // The sampler is loaded already: what connecting does now, its promise callbacks included.
+    for (let i = 0; i < 50; i++) await null;
+    const inTask = { laid: el.size.w, shown: el.shown, sampler: Boolean(el.sampler) };
+    await new Promise((ok) => { const look = () => (el.shown ? ok() : setTimeout(look, 5)); look(); });
+    const c = el.canvas, d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let ink = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 150) ink++;
+    return { inTask, drawnInIt, ink, iterations: el.sampler.iterations };
+  });
+  assert.deepEqual(seen.inTask, { laid: 0, shown: false, sampler: false }, 'laid out in the task that connected it');
+  assert.equal(seen.drawnInIt, false, 'the first draw ran in the task of the first layout');
+  assert.ok(seen.ink > 200 && seen.iterations > 0, JSON.stringify(seen));
+  assert.deepEqual(problems, []);
+  await context.close();
 });
 
 test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never resets (was: the status wrapped, the canvas shrank, the figure restarted)', async () => {
@@ -509,6 +535,54 @@ test('the grid cell on a phone: a tap places the point, and it stays there until
   assert.ok(Math.hypot(moved[0] - 0.9, moved[1] - 0.1) > 0.01, `Play did not move the point on: ${moved}`);
   assert.deepEqual(problems, []);
   await context.close();
+});
+
+test('five seeds has the figures\' Play/Pause: Pause stops the growth (from the keyboard too), a plant while paused waits for Play, Play on an empty canvas plants; reduced motion never starts it (was: 24 s of motion and no pause)', async () => {
+  const name = 'pt-five-seeds';
+  const { page, problems, context } = await open(env, 'explain.html');
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const look = () => on(page, name, 'const b = [...el.shadowRoot.querySelectorAll("button")].find((x) => /^(Play|Pause)$/.test(x.textContent)); return { n: el.sampler.length, colours: el.colours, playing: el.animating, button: b?.textContent }');
+  const canvas = await on(page, name, 'const r = el.canvas.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]');
+  const click = (fx, fy) => page.mouse.click(canvas[0] + fx * canvas[2], canvas[1] + fy * canvas[3]);
+  assert.deepEqual(await look(), { n: 0, colours: 0, playing: false, button: 'Play' });
+  await click(0.25, 0.4);
+  await page.waitForTimeout(400);
+  const growing = await look();
+  assert.ok(growing.playing && growing.button === 'Pause' && growing.n > 5, JSON.stringify(growing));
+  const play = page.locator(`${name} button`, { hasText: /^(Play|Pause)$/ });
+  await play.focus();
+  await page.keyboard.press('Enter');
+  const paused = await look();
+  assert.ok(!paused.playing && paused.button === 'Play', JSON.stringify(paused));
+  await page.waitForTimeout(400);
+  assert.equal((await look()).n, paused.n, 'paused: no growth');
+  await click(0.8, 0.5);
+  const planted = await look();
+  assert.ok(planted.colours === 2 && planted.n > paused.n && planted.n <= paused.n + 5 && !planted.playing, `a plant while paused places its seeds only: ${JSON.stringify(planted)}`);
+  await page.waitForTimeout(400);
+  assert.equal((await look()).n, planted.n, 'still paused after the plant');
+  await play.click();
+  await page.waitForTimeout(400);
+  const again = await look();
+  assert.ok(again.playing && again.button === 'Pause' && again.n > planted.n, JSON.stringify(again));
+  await page.locator(`${name} button`, { hasText: 'Clear' }).click();
+  await play.click();
+  const fresh = await look();
+  assert.ok(fresh.colours === 1 && fresh.n > 0 && fresh.playing, `Play on an empty canvas plants: ${JSON.stringify(fresh)}`);
+  await context.close();
+
+  const still = await open(env, 'explain.html', { reducedMotion: 'reduce' });
+  await still.page.locator(name).scrollIntoViewIfNeeded();
+  await ready(still.page, name);
+  const box = await still.page.locator(name).boundingBox();
+  await still.page.mouse.click(box.x + 100, box.y + 100);
+  const one = await on(still.page, name, 'return { n: el.sampler.length, playing: el.animating }');
+  await still.page.waitForTimeout(400);
+  const later = await on(still.page, name, 'return { n: el.sampler.length, playing: el.animating, button: [...el.shadowRoot.querySelectorAll("button")].map((b) => b.textContent) }');
+  assert.ok(one.n > 100 && !one.playing && later.n === one.n && !later.playing && later.button.includes('Play'), JSON.stringify({ one, later }));
+  assert.deepEqual([...problems, ...still.problems], []);
+  await still.context.close();
 });
 
 test('the five-seed figure plants from the keyboard: focus it, Enter or Space plants a cross in a new colour (was: pointer only)', async () => {
