@@ -31,7 +31,7 @@ fn assemble<N: Neighbourhood>(
 /// 64 bits of entropy for a sampler built without a seed. Should the platform have none (or
 /// the crate be built without the `getrandom` feature), a fixed seed rather than a failure:
 /// the points are still valid, only repeatable.
-fn entropy() -> u64 {
+pub(crate) fn entropy() -> u64 {
     #[cfg(feature = "getrandom")]
     return getrandom::u64().unwrap_or(FIXED_SEED);
     #[cfg(not(feature = "getrandom"))]

@@ -51,6 +51,9 @@ pub enum Error {
     /// [`Options::maximal`](crate::Options::maximal) with a variable radius, or in a build
     /// without the `maximal` feature.
     Maximal,
+    /// [`Options::build_exactly`](crate::Options::build_exactly) with a count of 0, or one that
+    /// needs a radius past the grid's cap of cells. Holds the count.
+    Count(u32),
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
     /// return it: a sampler takes all the memory it will ever need when it is built.
@@ -96,6 +99,9 @@ impl Error {
             Error::Maximal => {
                 "maximal works with one radius, in a build with it (Cargo feature `maximal`; in JS: poisson-tree/variable)"
             }
+            Error::Count(_) => {
+                "count must be a whole number from 1 to what the grid's cap of cells holds at the spacing the count needs"
+            }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
             }
@@ -113,7 +119,7 @@ impl fmt::Display for Error {
             | Error::RadiusRange(v) => {
                 write!(f, "{} (got {})", self.message(), Short(*v))
             }
-            Error::Tries(v) => write!(f, "{} (got {v})", self.message()),
+            Error::Tries(v) | Error::Count(v) => write!(f, "{} (got {v})", self.message()),
             Error::MaxCells(v) => write!(f, "{} (got {v})", self.message()),
             Error::Wrap
             | Error::WrapNotBuilt

@@ -59,7 +59,7 @@ extern crate alloc;
 
 // Layout (one idea a file; the data flows options → build → driver + neighbourhood → points):
 // options (the settings and their checks), build (checked options into a sampler: the one
-// reservation, then its parts), sampler (the one Sampler type: every method, once), driver (the
+// reservation, then its parts), count (an exact count: a dense fill thinned to n), sampler (the one Sampler type: every method, once), driver (the
 // one step for every neighbourhood, its trace by replay, and the state it drives), step (Step,
 // Point, the loops around the step), points (the one point store), domain (bounds, torus
 // folding, Oler's bound), memory (the one up-front reservation), nearest (the one nearest-point
@@ -72,6 +72,7 @@ extern crate alloc;
 // JavaScript; state.rs, the state block JS reads). No import cycle (`node tools/cycles.mjs`).
 mod build;
 mod candidates;
+mod count;
 mod domain;
 mod driver;
 mod error;

@@ -298,9 +298,10 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
 
 /// The codes `pt_check` never returns, whose texts JS leaves out of its table (tools/
 /// messages-table.mjs): out of memory (`check` allocates nothing; JS words the real failure
-/// where it happens) and `maxRadius` out of range (JS takes it from the raster).
+/// where it happens), `maxRadius` out of range (JS takes it from the raster) and the exact
+/// count's (the Rust API's).
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const NOT_FROM_CHECK: [u32; 2] = [8, 12];
+const NOT_FROM_CHECK: [u32; 3] = [8, 12, 14];
 
 /// The `pt_check` code of an error (see [`JsSampler::check`]); `make pkg` turns these and
 /// `Error::message()` into JS's table of texts by code (tools/messages-table.mjs).
@@ -324,6 +325,8 @@ fn code(e: Error) -> u32 {
         Error::RadiusRange(_) => 12,
         // maximal with wrap, or in a build without the feature (all but poisson-tree/variable).
         Error::Maximal => 13,
+        // The exact count is the Rust API's (`Options::build_exactly`), not the binding's.
+        Error::Count(_) => 14,
     }
 }
 

@@ -1,0 +1,103 @@
+//! An exact count (`Options::build_exactly`): exactly `n` points, every pair at least the
+//! sampler's radius apart, spread as evenly as a Poisson-disc set of that density (ρ ≥ 0.75),
+//! the same points for the same seed, and one fill's work on ordinary domains.
+mod common;
+use common::{rho, validate};
+use poisson_tree::{Error, Options};
+
+/// A spread of counts and shapes: small, thin, square, wide, on a torus.
+#[test]
+fn exactly_n_points_spaced_and_spread() {
+    for (w, h, n, wrap) in [
+        (300.0, 200.0, 1, false),
+        (300.0, 200.0, 7, false),
+        (300.0, 200.0, 500, false),
+        (1000.0, 1000.0, 20_000, false),
+        (1000.0, 40.0, 2_000, false),
+        (400.0, 400.0, 3_000, true),
+    ] {
+        let s = Options::new(w, h, 1.0)
+            .seed(3)
+            .wrap(wrap)
+            .build_exactly(n)
+            .unwrap();
+        assert_eq!(s.len(), n as usize, "{w} x {h}, n = {n}");
+        validate(&s);
+        let q = rho(s.len(), w, h, s.radius());
+        // A few points cannot be dense in the measure's sense; from a few hundred on they are.
+        if n >= 500 {
+            assert!(q >= 0.75, "{w} x {h}, n = {n}: rho {q}");
+        }
+        eprintln!("{w} x {h}, n = {n}: r = {:.3}, rho = {q:.3}", s.radius());
+    }
+}
+
+/// Spread, not grown from one corner: the four quadrants hold a quarter each, within 10 %.
+#[test]
+fn the_last_pass_spreads_over_the_domain() {
+    let (w, h, n) = (800.0, 800.0, 10_000u32);
+    let s = Options::new(w, h, 1.0).seed(5).build_exactly(n).unwrap();
+    let mut quarters = [0usize; 4];
+    for p in s.positions_xy() {
+        quarters[usize::from(p[0] >= w / 2.0) + 2 * usize::from(p[1] >= h / 2.0)] += 1;
+    }
+    for q in quarters {
+        assert!(
+            (q as f64 - n as f64 / 4.0).abs() < 0.1 * n as f64 / 4.0,
+            "{quarters:?}"
+        );
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_points() {
+    let a = Options::new(500.0, 300.0, 1.0)
+        .seed(9)
+        .points_exactly(1234)
+        .unwrap();
+    let b = Options::new(500.0, 300.0, 1.0)
+        .seed(9)
+        .points_exactly(1234)
+        .unwrap();
+    let c = Options::new(500.0, 300.0, 1.0)
+        .seed(10)
+        .points_exactly(1234)
+        .unwrap();
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+}
+
+/// The work, in fills: one dense fill at `r² = 0.75 A / n` holds enough on these domains, so
+/// the radius is that one (a fill that held too few would shrink it by 5 % and fill again).
+#[test]
+fn one_fill_suffices_on_ordinary_domains() {
+    for (w, h, n) in [
+        (1000.0, 1000.0, 30_000u32),
+        (640.0, 360.0, 2_000),
+        (300.0, 200.0, 500),
+    ] {
+        let s = Options::new(w, h, 1.0).seed(2).build_exactly(n).unwrap();
+        let first = (0.75 * w * h / f64::from(n)).sqrt();
+        assert_eq!(s.radius(), first, "{w} x {h}, n = {n}: more than one fill");
+    }
+}
+
+#[test]
+fn a_count_of_zero_or_past_the_grid_is_an_error() {
+    assert_eq!(
+        Options::new(100.0, 100.0, 1.0)
+            .build_exactly(0)
+            .unwrap_err(),
+        Error::Count(0)
+    );
+    let e = Options::new(100.0, 100.0, 1.0)
+        .build_exactly(u32::MAX)
+        .unwrap_err();
+    assert_eq!(e, Error::Count(u32::MAX));
+    assert!(e.to_string().contains("count") && e.to_string().contains("4294967295"));
+    // Bad options are the options' errors.
+    assert!(matches!(
+        Options::new(f64::NAN, 100.0, 1.0).build_exactly(10),
+        Err(Error::Width(_))
+    ));
+}
