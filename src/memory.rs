@@ -38,6 +38,6 @@ pub(crate) fn reserve<'a>(parts: impl IntoIterator<Item = &'a usize>) -> Result<
 /// own allocations, and whether its frontier picks a step early (frontier.rs).
 pub(crate) struct Plan {
     pub(crate) most: usize,
-    pub(crate) bytes: [usize; 5],
+    pub(crate) bytes: [usize; 6],
     pub(crate) look_ahead: bool,
 }

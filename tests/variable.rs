@@ -379,7 +379,15 @@ fn memory_is_taken_at_build_and_counted() {
         .count();
     let list = 8 * listed + 5 * (top as usize + 1);
     // The raster's two values count too (4 bytes each).
-    let want = 5 * cols * rows + 36 * (oler as usize + 1).min(cols * rows) + list + 4096 + 2048 + 8;
+    // And a count of points a block of 16 × 16 cells, 4 bytes each.
+    let blocks = 4 * cols.div_ceil(16) * rows.div_ceil(16);
+    let want = 5 * cols * rows
+        + 36 * (oler as usize + 1).min(cols * rows)
+        + list
+        + 4096
+        + 2048
+        + blocks
+        + 8;
     assert!(built.abs_diff(want) <= 36, "{built} vs {want}");
     s.fill();
     assert_eq!(s.memory_bytes(), built, "no allocation while filling");

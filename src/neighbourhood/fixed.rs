@@ -74,7 +74,7 @@ impl Fixed {
         let grid = 4 * cells; // `cells_for` checked 12 · cells fits
         Ok(Plan {
             most: domain.max_points(o.radius, cols as usize * rows as usize),
-            bytes: [grid, grid, grid, size_of::<Near>(), 0],
+            bytes: [grid, grid, grid, size_of::<Near>(), 0, 0],
             // No look-ahead (the variable radius's): on the banded grid (grid.rs) reading the
             // next pick's neighbourhood early made classic slower (docs/performance.md).
             look_ahead: false,

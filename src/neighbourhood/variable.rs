@@ -105,6 +105,13 @@ fn open(c: u32) -> bool {
 /// The codes of a cell's reach (see `Variable::reach`): 0 (none), then 255 steps of a
 /// geometric scale from `r_min` to `r_max`.
 const REACH_CODES: usize = 256;
+/// The side of a block of cells (`Variable::blocks`), in cells.
+const BLOCK: usize = 16;
+/// A search reaching farther than this many cells goes block by block: where the radius is
+/// large and the points are far apart, a cell-by-cell search read thousands of empty cells
+/// before its first point (a 2000² fill at a ratio of 1000 spent 15 s in one
+/// `stepIterations(2000)`).
+const WIDE: f64 = 24.0;
 /// The most cells one step's gap sweep looks at.
 const SWEEP: usize = 4096;
 
@@ -279,6 +286,10 @@ pub struct Variable<F> {
     /// One point index per cell, or `EMPTY`, or `COVERED` (no point, inside a point's disc),
     /// or `HINT | s` (no point, and a point likely to block a spot there).
     pub(crate) cells: Vec<u32>,
+    /// Points per block of `BLOCK × BLOCK` cells, row by row (`bcols` blocks a row): a search
+    /// wider than `WIDE` cells goes block by block, skipping the empty ones (see `blocker`).
+    blocks: Vec<u32>,
+    bcols: usize,
     /// The gap sweep's next cell (see the module docs); `cells.len()` when it is over.
     sweep: usize,
     /// The point that blocked the sweep's last blocked spot (`EMPTY`: none yet).
@@ -324,6 +335,11 @@ impl<F> crate::nearest::Cells for Variable<F> {
         let s = self.cells[j * self.cols + i];
         (s < HINT).then_some(s)
     }
+}
+
+/// How many blocks of `BLOCK × BLOCK` cells cover a grid of `cols × rows`.
+fn blocks(cols: usize, rows: usize) -> usize {
+    cols.div_ceil(BLOCK) * rows.div_ceil(BLOCK)
 }
 
 /// The radius each reach code stands for (`Variable::reach_of`): a geometric scale from
@@ -427,6 +443,7 @@ impl<F: RadiusField> Variable<F> {
             most,
             bytes: [
                 4 * cells,
+                4 * blocks(cols as usize, rows as usize),
                 cells,
                 Rings::MOST_BYTES,
                 most.saturating_mul(size_of::<f64>()),
@@ -453,6 +470,8 @@ impl<F: RadiusField> Variable<F> {
             cols,
             rows,
             cells: vec![EMPTY; cells],
+            blocks: vec![0; blocks(cols, rows)],
+            bcols: cols.div_ceil(BLOCK),
             sweep: 0,
             last: EMPTY,
             reach: vec![0; cells],
@@ -576,6 +595,9 @@ impl<F: RadiusField> Variable<F> {
         };
         let (last_col, last_row) = (self.cols - 1, self.rows - 1);
         let t = reach * self.inv_cell;
+        if t > WIDE {
+            return self.wide(cx, cy, reach, test);
+        }
         if let Some((offsets, far)) = self.rings.within(t * t) {
             if cx >= far && cx + far <= last_col && cy >= far && cy + far <= last_row {
                 return offsets.iter().find_map(|&o| test(k.wrapping_add_signed(o)));
@@ -612,6 +634,56 @@ impl<F: RadiusField> Variable<F> {
                     if let Some(s) = test(j * self.cols + i) {
                         return Some(s);
                     }
+                }
+            }
+        }
+        None
+    }
+
+    /// `blocker`'s search past `WIDE` cells: rings of blocks outward from the block of cell
+    /// `(cx, cy)`, each block with a point read cell by cell, the empty ones skipped; the first
+    /// point `test` takes (not always the nearest: any that blocks will do), none once the
+    /// rings are farther than `reach`.
+    #[inline(never)]
+    fn wide(
+        &self,
+        cx: usize,
+        cy: usize,
+        reach: f64,
+        test: impl Fn(usize) -> Option<u32>,
+    ) -> Option<u32> {
+        let (bx, by) = (cx / BLOCK, cy / BLOCK);
+        let brows = self.blocks.len() / self.bcols;
+        let side = BLOCK as f64 * self.cell;
+        let look = |i: usize, j: usize| {
+            if self.blocks[j * self.bcols + i] == 0 {
+                return None;
+            }
+            let (x1, y1) = (
+                ((i + 1) * BLOCK).min(self.cols),
+                ((j + 1) * BLOCK).min(self.rows),
+            );
+            (j * BLOCK..y1).find_map(|y| (i * BLOCK..x1).find_map(|x| test(y * self.cols + x)))
+        };
+        for m in 0..=self.bcols.max(brows) {
+            // Every block of ring m is at least (m - 1) blocks from (x, y).
+            if m > 0 && (m - 1) as f64 * side >= reach {
+                break;
+            }
+            let (i0, i1) = (bx.saturating_sub(m), (bx + m).min(self.bcols - 1));
+            let (j0, j1) = (by.saturating_sub(m), (by + m).min(brows - 1));
+            for j in j0..=j1 {
+                if j.abs_diff(by) == m {
+                    // The ring's top or bottom row: all its blocks.
+                    if let Some(s) = (i0..=i1).find_map(|i| look(i, j)) {
+                        return Some(s);
+                    }
+                    continue;
+                }
+                // Between them, its two ends, where they are on the grid.
+                let ends = [bx.checked_sub(m), (bx + m < self.bcols).then_some(bx + m)];
+                if let Some(s) = ends.into_iter().flatten().find_map(|i| look(i, j)) {
+                    return Some(s);
                 }
             }
         }
@@ -775,6 +847,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
     fn insert(&mut self, x: f64, y: f64, r: f64, index: u32) {
         let (cx, cy) = self.cell_of(x, y);
         self.cells[cy * self.cols + cx] = index;
+        self.blocks[(cy / BLOCK) * self.bcols + cx / BLOCK] += 1;
         self.radii.push(r);
         self.r_seen = self.r_seen.max(r);
         self.cover(x, y, r, index);
@@ -782,6 +855,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
 
     fn clear(&mut self) {
         self.cells.fill(EMPTY);
+        self.blocks.fill(0);
         self.reach.fill(0);
         self.sweep = 0;
         self.last = EMPTY;
@@ -791,7 +865,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
 
     fn bytes(&self) -> usize {
         self.field.bytes()
-            + self.cells.capacity() * size_of::<u32>()
+            + (self.cells.capacity() + self.blocks.capacity()) * size_of::<u32>()
             + self.reach.capacity()
             + self.rings.bytes()
             + self.radii.capacity() * size_of::<f64>()
