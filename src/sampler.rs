@@ -13,6 +13,9 @@ use crate::neighbourhood::{Fixed, Neighbourhood, RadiusField, Variable};
 use crate::step::{NO_PARENT, Point, Step, accept, iterate, next_point};
 use crate::trace::Tracer;
 
+#[cfg(doc)]
+use crate::Options;
+
 /// An incremental Bridson sampler over `[0, width) × [0, height)`.
 ///
 /// State lives in flat arrays, indexed by point:
