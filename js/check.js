@@ -67,26 +67,27 @@ export const nearestName = (name, names) => {
   }
   return best;
 };
-/** An option this sampler does not know: a peer's name, a slip of one of ours, or neither. */
-const unknown = (k) => {
+/** An option `name` does not know: a peer's name, a slip of one of `names`, or neither. */
+const unknown = (k, names, name) => {
   const what = `has no option ${show(k)}`;
-  if (Object.hasOwn(PEERS, k)) fail('options', `${what}: poisson-disk-sampling's ${k} is ${PEERS[k]} here; ${PEERS_DOC}`);
-  const near = nearestName(k, OPTIONS);
-  fail('options', `${what}${near ? `: did you mean "${near}"? The` : '; the'} options are ${OPTIONS.join(', ')}`);
+  if (Object.hasOwn(PEERS, k)) fail(name, `${what}: poisson-disk-sampling's ${k} is ${PEERS[k]} here; ${PEERS_DOC}`);
+  const near = nearestName(k, names);
+  fail(name, `${what}${near ? `: did you mean "${near}"? The` : '; the'} options are ${names.join(', ')}`);
 };
 /**
  * The options as data: a null-prototype copy of the object's own enumerable properties, so an
  * inherited `tries` (a polluted Object.prototype) is not the caller's word, a getter runs once,
- * and a misspelt name (`radious`) throws instead of falling back to a default.
+ * and a misspelt name (`radious`) throws instead of falling back to a default. `names`: the
+ * options known (the sampler's by default); `name`: what a message calls the object.
  */
-const read = (options) => {
+export const read = (options, names = OPTIONS, name = 'options') => {
   const o = Object.create(null);
   try {
     for (const k of Object.keys(options)) o[k] = options[k];
   } catch (e) {
-    fail('options', `unreadable: reading its properties threw (${e?.message}); pass a plain object`);
+    fail(name, `unreadable: reading its properties threw (${e?.message}); pass a plain object`);
   }
-  for (const k in o) if (!OPTIONS.includes(k)) unknown(k);
+  for (const k in o) if (!names.includes(k)) unknown(k, names, name);
   return o;
 };
 

@@ -8,6 +8,8 @@
 //   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
 //   explain.js  js/explain.js: the eight figures     } either, both and "poisson-tree" has one wasm
 //   stipple.js  js/stipple.js: <pt-stipple>, importing ./variable.js
+//   worker.js   js/worker.js: fillInWorker(), which starts fill-worker.js (js/fill-worker.js,
+//               importing ./index.js) by the URL beside it
 // One file gzips smaller than its modules apart and costs one request. Each has its source map
 // beside it (entry.js.map, the sources inside, the inlined wasm's text left out).
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -40,9 +42,9 @@ const VARIABLE = resolve('js/variable.js');
 // pt-stipple (radii) ./variable.js. (The figures' default loader imports ./index.js dynamically;
 // in stipple's bundle that import names ./variable.js, a superset, so the entry names one file.
 // pt-stipple loads ./variable.js itself and never calls the default.)
-const SHARED = { element: [INDEX], explain: [INDEX], stipple: [VARIABLE, INDEX] };
+const SHARED = { element: [INDEX], explain: [INDEX], stipple: [VARIABLE, INDEX], 'fill-worker': [INDEX] };
 const PATHS = { stipple: { [INDEX]: './variable.js', [VARIABLE]: './variable.js' } };
-const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple'];
+const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple', 'worker', 'fill-worker'];
 for (const entry of ENTRIES) {
   const bundle = await rollup({
     input: `js/${entry}.js`,
@@ -69,7 +71,7 @@ for (const entry of ENTRIES) {
   m.sourcesContent = m.sources.map((f, i) => (f.startsWith('pkg/') ? null : m.sourcesContent[i]));
   writeFileSync(`dist/${entry}.js.map`, JSON.stringify(m));
 }
-const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'frameworks.d.ts', 'explain.d.ts'];
+const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'frameworks.d.ts', 'explain.d.ts', 'worker.d.ts'];
 for (const f of [...TYPES, 'README.md']) cpSync(`js/${f}`, `dist/${f}`);
 cpSync('pkg/poisson_tree_bg.wasm', 'dist/poisson_tree_bg.wasm');
 cpSync('LICENSE', 'dist/LICENSE');
@@ -95,11 +97,13 @@ const pkg = {
     './element': entry('element'),
     './explain': entry('explain'),
     './stipple': entry('stipple'),
+    './worker': entry('worker'),
     './poisson_tree_bg.wasm': './poisson_tree_bg.wasm',
     './package.json': './package.json',
   },
-  // Importing an element entry registers its custom elements; nothing else has side effects.
-  sideEffects: ['./element.js', './explain.js', './stipple.js'],
+  // Importing an element entry registers its custom elements, and fill-worker.js is a worker's
+  // script; nothing else has side effects.
+  sideEffects: ['./element.js', './explain.js', './stipple.js', './fill-worker.js'],
   files: [...ENTRIES.flatMap((e) => [`${e}.js`, `${e}.js.map`]), 'poisson_tree_bg.wasm', ...TYPES],
 };
 writeFileSync('dist/package.json', JSON.stringify(pkg, null, 2) + '\n');

@@ -458,33 +458,114 @@ test('off the main thread: a module worker with "poisson-tree" and one with "poi
   assert.ok(Number(n) > 500 && same === 'true', out);
 });
 
-test('docs/frameworks.md\'s worker recipe for big sets, as written: progress in chunks, the set transferred, the same set as in node', async () => {
+// Around docs/frameworks.md's recipe, in its page: before it, a longtask observer and a record of
+// the progress the page shows; after it, the set checked (its spacing through a grid, spot-checked),
+// then two more jobs, one cancelled and one aborted.
+const BIG_BEFORE = `
+addEventListener('error', (e) => (document.body.dataset.error = e.message));
+const long = [];
+const observer = new PerformanceObserver((l) => { for (const e of l.getEntries()) long.push([Math.round(e.startTime - t0), Math.round(e.duration)]); });
+observer.observe({ type: 'longtask' });
+const drain = () => { for (const e of observer.takeRecords()) long.push([Math.round(e.startTime - t0), Math.round(e.duration)]); return long.slice(); };
+const settle = () => new Promise((r) => setTimeout(r, 300)); // a long task's entry comes after it
+const label = document.querySelector('#count'), shown = [];
+new MutationObserver(() => shown.push(Number(label.textContent.replace(/\\D/g, '')))).observe(label, { childList: true, characterData: true, subtree: true });
+const t0 = performance.now();
+`;
+const BIG_AFTER = `
+const ms = performance.now() - t0;
+await settle();
+const during = drain();
+// The instrument works: a 120 ms task, on purpose, is seen.
+const busy = performance.now();
+while (performance.now() - busy < 120);
+await settle();
+const seen = drain().length - during.length;
+
+const { width: W, height: H, radius: R } = OPTIONS, n = positions.length / 2;
+const cols = Math.ceil(W / R), rows = Math.ceil(H / R);
+const inside = (i) => positions[2 * i] >= 0 && positions[2 * i] < W && positions[2 * i + 1] >= 0 && positions[2 * i + 1] < H;
+const cell = (i) => Math.floor(positions[2 * i + 1] / R) * cols + Math.floor(positions[2 * i] / R);
+const start = new Int32Array(cols * rows + 1), order = new Int32Array(n);
+let outside = 0;
+for (let i = 0; i < n; i++) if (inside(i)) start[cell(i) + 1]++; else outside++;
+for (let c = 0; c < cols * rows; c++) start[c + 1] += start[c];
+const at = start.slice();
+for (let i = 0; i < n; i++) if (inside(i)) order[at[cell(i)]++] = i;
+// 2,000 points at random, each against every point of the 3 x 3 cells of side R round it (all
+// that can be closer than R), and against its parent: [R, 2R) from it.
+let close = 0, nearest = Infinity, badEdges = 0, r = 1;
+const random = () => (r = (r * 48271) % 2147483647) / 2147483647;
+for (let k = 0; k < 2000; k++) {
+  const i = Math.floor(random() * n), x = positions[2 * i], y = positions[2 * i + 1];
+  const cx = Math.floor(x / R), cy = Math.floor(y / R);
+  for (let gy = Math.max(0, cy - 1); gy <= Math.min(rows - 1, cy + 1); gy++) {
+    for (let gx = Math.max(0, cx - 1); gx <= Math.min(cols - 1, cx + 1); gx++) {
+      for (let q = start[gy * cols + gx]; q < start[gy * cols + gx + 1]; q++) {
+        const j = order[q], d = Math.hypot(positions[2 * j] - x, positions[2 * j + 1] - y);
+        if (j !== i) { nearest = Math.min(nearest, d); if (d < R) close++; }
+      }
+    }
+  }
+  const p = parents[i], e = p < 0 ? R : Math.hypot(positions[2 * p] - x, positions[2 * p + 1] - y);
+  if (!(e >= R && e < 2 * R)) badEdges++;
+}
+
+const second = fillInWorker(OPTIONS, { onProgress: () => second.cancel() });
+const cancelled = await second.then(() => 'resolved', (e) => e.name);
+const controller = new AbortController();
+const third = fillInWorker(OPTIONS, { signal: controller.signal, onProgress: () => controller.abort() });
+const aborted = await third.then(() => 'resolved', (e) => e.name);
+document.body.dataset.result = JSON.stringify({ ms, during, seen, n, parents: parents.length, own: positions.buffer.byteLength === positions.byteLength,
+  shown, outside, close, nearest, badEdges, first: Array.from(positions.subarray(0, 2000)), cancelled, aborted });
+`;
+
+test('docs/frameworks.md\'s worker recipe, as written, from a page: 2 M points filled through "poisson-tree/worker" with no main-thread task over 50 ms, progress up to the set\'s length, the spacing spot-checked, the same set as the sampler\'s; a cancelled job and an aborted one reject and leave no worker running', async (t) => {
   const md = readFileSync(join(repo, 'docs/frameworks.md'), 'utf8');
   const section = md.split(/^## /m).find((p) => p.startsWith('Big sets: a worker'));
-  const [worker, page] = [...section.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
-  assert.ok(worker.includes('// fill.worker.js') && page.includes('// the page'), 'the recipe has a worker and a page');
-  // No bundler here: the bare name by its path (a module worker has no import map).
-  mkdirSync(join(dir, 'worker'), { recursive: true });
-  writeFileSync(join(dir, 'worker/fill.worker.js'), worker.replace("from 'poisson-tree'", "from '../node_modules/poisson-tree/index.js'"));
-  // The recipe's set is 2.46 M points; a smaller one keeps the run short (20 chunks of 50000 points).
-  const small = page.replace('{ width: 20000, height: 20000, radius: 10, seed: 1 }', '{ width: 2000, height: 2000, radius: 2.2, seed: 1 }');
-  assert.notEqual(small, page, 'the recipe\'s options changed: update the test');
-  writeFileSync(join(dir, 'worker/recipe.js'), `const progress = [];
-    const showProgress = (n) => progress.push(n);
-    const draw = (xy) => { document.body.dataset.result = JSON.stringify({ progress, n: xy.length / 2, own: xy.buffer.byteLength === xy.byteLength }); };
-    ${small}`);
-  writeFileSync(join(dir, 'worker/recipe.html'), '<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,"><script type="module" src="recipe.js"></script>');
+  const [html] = [...section.matchAll(/```html\n([\s\S]*?)```/g)].map((m) => m[1]);
+  const [recipe] = [...section.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
+  const literal = recipe.match(/fillInWorker\((\{[^}]*\})/)?.[1];
+  assert.ok(html?.includes('id="count"') && literal && /const \{ positions, parents \} = await job;/.test(recipe), 'the recipe has a count, options, and awaits positions and parents');
+  const options = Function(`return ${literal}`)();
+  mkdirSync(join(dir, 'big'), { recursive: true });
+  // No bundler here: the bare name by its path.
+  const code = recipe.replace("from 'poisson-tree/worker'", "from '../node_modules/poisson-tree/worker.js'");
+  assert.notEqual(code, recipe);
+  writeFileSync(join(dir, 'big/big.js'), `const OPTIONS = ${literal};\n${BIG_BEFORE}\n${code}\n${BIG_AFTER}`);
+  writeFileSync(join(dir, 'big/index.html'), `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">${html}<script type="module" src="big.js"></script>`);
   const { server, url } = await serve({ port: 0, dirs: [['/', dir]], csp: CSP });
   const tab = await browser.newPage();
+  const problems = [];
+  tab.on('pageerror', (e) => problems.push(e.message));
+  tab.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  let started = 0, closed = 0;
+  tab.on('worker', (w) => { started++; w.on('close', () => closed++); });
   try {
-    await tab.goto(`${url}worker/recipe.html`);
-    await tab.waitForFunction(() => document.body.dataset.result, null, { timeout: 60000 });
-    const { progress, n, own } = JSON.parse(await tab.evaluate(() => document.body.dataset.result));
-    const same = JSON.parse(node('recipe.mjs', `import { poissonDisc } from 'poisson-tree';
-      console.log(poissonDisc({ width: 2000, height: 2000, radius: 2.2, seed: 1 }).length / 2);`));
-    assert.equal(n, same, 'the worker\'s set is the sampler\'s');
-    assert.ok(progress.length >= 5 && progress.every((p, i) => i === 0 || p >= progress[i - 1]) && progress.at(-1) === n, `progress ${progress}`);
-    assert.ok(own, 'the set came back transferred, a buffer of its own');
+    await tab.goto(`${url}big/index.html`);
+    await tab.waitForFunction(() => document.body.dataset.result || document.body.dataset.error, null, { timeout: 120000 });
+    assert.equal(await tab.evaluate(() => document.body.dataset.error), undefined);
+    const r = JSON.parse(await tab.evaluate(() => document.body.dataset.result));
+    for (let i = 0; i < 50 && closed < started; i++) await new Promise((ok) => setTimeout(ok, 100));
+    t.diagnostic(`worker fill: ${r.n} points in ${(r.ms / 1000).toFixed(1)} s, ${r.shown.length} progress reports, long tasks [start, ms] ${JSON.stringify(r.during)}`);
+    assert.deepEqual(problems, []);
+    assert.ok(r.n >= 1.9e6, `${r.n} points: the recipe's set should be about 2 M`);
+    assert.deepEqual(r.during, [], 'a main-thread task over 50 ms while the worker filled');
+    assert.ok(r.seen >= 1, 'the longtask observer saw no 120 ms task: it measures nothing here');
+    assert.ok(r.shown.length >= 10 && r.shown.every((p, i) => i === 0 || p >= r.shown[i - 1]) && r.shown.at(-1) === r.n, `progress ${r.shown}`);
+    assert.equal(r.parents, r.n);
+    assert.ok(r.own, 'the positions came back in a buffer of their own');
+    assert.equal(r.outside, 0, 'points outside the domain');
+    assert.equal(r.close, 0, 'pairs closer than the radius among the 2,000 checked');
+    assert.equal(r.badEdges, 0, 'points whose parent is not within [r, 2r)');
+    // The search finds neighbours (Bridson's sets have many at just over r), so "none closer" means something.
+    assert.ok(r.nearest >= options.radius && r.nearest < 1.2 * options.radius, `nearest neighbour found ${r.nearest}`);
+    // The first 1,000 points are those of the sampler with these options, in node.
+    const first = JSON.parse(node('big.mjs', `import { Sampler } from 'poisson-tree';
+      const s = new Sampler(${literal}); s.stepPoints(1000); console.log(JSON.stringify(Array.from(s.positions))); s.free();`));
+    assert.deepEqual(r.first, first);
+    assert.deepEqual([r.cancelled, r.aborted], ['AbortError', 'AbortError']);
+    assert.deepEqual([started, closed], [3, 3], 'every job\'s worker started and was terminated');
   } finally {
     await tab.close();
     await new Promise((ok) => server.close(ok));
@@ -513,15 +594,20 @@ test('Vite 7 dev server, default config (was: the .wasm requested from .vite/dep
   }
 });
 
-test('Vite 7 build, default config; and "poisson-tree/slim" in a Vite build emits and fetches its .wasm', async () => {
+test('Vite 7 build, default config; and "poisson-tree/slim" in a Vite build emits and fetches its .wasm; "poisson-tree/worker" in a Vite build bundles its worker, which fills', async () => {
   const where = app('vite-build', `import './style.css';\n${MAIN}
 import { init, Sampler } from 'poisson-tree/slim';
+import { fillInWorker } from 'poisson-tree/worker';
 await init();
-document.body.dataset.slim = new Sampler({ width: 100, height: 100, radius: 4, seed: 1 }).fill();`);
+document.body.dataset.slim = new Sampler({ width: 100, height: 100, radius: 4, seed: 1 }).fill();
+const reports = [];
+const { positions } = await fillInWorker({ width: 100, height: 100, radius: 4, seed: 1 }, { stepPoints: 100, onProgress: ({ points }) => reports.push(points) });
+document.body.dataset.worker = reports.length > 1 && reports.at(-1) === positions.length / 2 ? positions.length / 2 : 'progress ' + reports;`);
   execFileSync(process.execPath, [tool('vite/bin/vite.js'), 'build', '--logLevel', 'warn'], { cwd: where, stdio: 'pipe' });
   const built = readdirSync(join(where, 'dist/assets'));
   assert.ok(built.some((f) => f.endsWith('.wasm')), `slim's .wasm not emitted: ${built}`);
-  await renders(join(where, 'dist'), 'index.html', { ready: () => document.body.dataset.slim > 200 && document.body.dataset.points === document.body.dataset.slim && document.querySelector('poisson-tree')?.sampler?.length > 20 });
+  assert.ok(built.some((f) => /^fill-worker-.*\.js$/.test(f)), `the worker not bundled: ${built}`);
+  await renders(join(where, 'dist'), 'index.html', { ready: () => document.body.dataset.slim > 200 && document.body.dataset.points === document.body.dataset.slim && document.body.dataset.worker === document.body.dataset.points && document.querySelector('poisson-tree')?.sampler?.length > 20 });
 });
 
 test('webpack 5, production mode, no loaders', async () => {

@@ -2,6 +2,7 @@
 import { Sampler, poissonDisc, type SamplerOptions } from 'poisson-tree';
 import { Sampler as Slim, poissonDisc as slimDisc, type SlimOptions } from 'poisson-tree/slim';
 import { Sampler as Variable } from 'poisson-tree/variable';
+import { fillInWorker, type FillResult } from 'poisson-tree/worker';
 
 const raster = { data: [2, 3], cols: 2, rows: 1 };
 export const main: SamplerOptions[] = [
@@ -32,3 +33,15 @@ new Sampler({ width: 9, height: 9, radii: raster, nonCrossing: true });
 new Sampler({ width: 9, height: 9, radious: 1 });
 // @ts-expect-error one argument: a seed, not a random generator (poisson-disk-sampling's rng)
 new Sampler({ width: 9, height: 9, radius: 1 }, Math.random);
+// The worker runs poisson-tree's sampler (one radius, wrap); its job options are the second argument.
+const job = fillInWorker({ width: 9, height: 9, radius: 1, wrap: true, seed: 1 }, { onProgress: ({ points }) => points.toFixed(), stepPoints: 100, parents: true, signal: new AbortController().signal });
+job.cancel();
+export const set: Promise<FillResult> = job.then(({ positions, parents }) => ({ positions, parents }));
+// @ts-expect-error no radii in the worker's sampler
+fillInWorker({ width: 9, height: 9, radii: raster });
+// @ts-expect-error no maximal in the worker's sampler
+fillInWorker({ width: 9, height: 9, radius: 1, maximal: true });
+// @ts-expect-error a job option goes in the second argument
+fillInWorker({ width: 9, height: 9, radius: 1, onProgress: () => {} });
+// @ts-expect-error a misspelt job option
+fillInWorker({ width: 9, height: 9, radius: 1 }, { onprogress: () => {} });
