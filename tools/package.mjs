@@ -8,6 +8,8 @@
 //   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
 //   explain.js  js/explain.js: the eight figures     } either, both and "poisson-tree" has one wasm
 //   stipple.js  js/stipple.js: <pt-stipple>, importing ./variable.js
+//   pds.js      js/pds.js: the poisson-disk-sampling drop-in, importing ./index.js (its wasm path)
+//   f2d.js      js/f2d.js: the fast-2d-poisson-disk-sampling drop-in (JS only)
 // One file gzips smaller than its modules apart and costs one request. Each has its source map
 // beside it (entry.js.map, the sources inside, the inlined wasm's text left out).
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -40,9 +42,9 @@ const VARIABLE = resolve('js/variable.js');
 // pt-stipple (radii) ./variable.js. (The figures' default loader imports ./index.js dynamically;
 // in stipple's bundle that import names ./variable.js, a superset, so the entry names one file.
 // pt-stipple loads ./variable.js itself and never calls the default.)
-const SHARED = { element: [INDEX], explain: [INDEX], stipple: [VARIABLE, INDEX] };
+const SHARED = { element: [INDEX], explain: [INDEX], stipple: [VARIABLE, INDEX], pds: [INDEX] };
 const PATHS = { stipple: { [INDEX]: './variable.js', [VARIABLE]: './variable.js' } };
-const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple'];
+const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple', 'pds', 'f2d'];
 for (const entry of ENTRIES) {
   const bundle = await rollup({
     input: `js/${entry}.js`,
@@ -69,11 +71,12 @@ for (const entry of ENTRIES) {
   m.sourcesContent = m.sources.map((f, i) => (f.startsWith('pkg/') ? null : m.sourcesContent[i]));
   writeFileSync(`dist/${entry}.js.map`, JSON.stringify(m));
 }
-const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'frameworks.d.ts', 'explain.d.ts'];
+// The drop-ins' types are .d.cts: `export =`, as the peers' @types have it (js/pds.d.cts says why).
+const TYPES = ['index.d.ts', 'slim.d.ts', 'variable.d.ts', 'stipple.d.ts', 'sampler.d.ts', 'arrays.d.ts', 'element.d.ts', 'frameworks.d.ts', 'explain.d.ts', 'pds.d.cts', 'f2d.d.cts'];
 for (const f of [...TYPES, 'README.md']) cpSync(`js/${f}`, `dist/${f}`);
 cpSync('pkg/poisson_tree_bg.wasm', 'dist/poisson_tree_bg.wasm');
 cpSync('LICENSE', 'dist/LICENSE');
-const entry = (name) => ({ types: `./${name}.d.ts`, default: `./${name}.js` });
+const entry = (name, types = `${name}.d.ts`) => ({ types: `./${types}`, default: `./${name}.js` });
 const pkg = {
   name: root.name,
   version: root.version,
@@ -85,7 +88,7 @@ const pkg = {
   repository: { type: 'git', url: `git+${REPO}.git` },
   homepage: `${REPO}#readme`,
   bugs: { url: `${REPO}/issues` },
-  keywords: ['poisson-disc', 'blue-noise', 'bridson', 'sampling', 'wasm', 'custom-element', 'canvas'],
+  keywords: ['poisson-disc', 'poisson-disk-sampling', 'blue-noise', 'bridson', 'sampling', 'wasm', 'custom-element', 'canvas'],
   main: './index.js',
   types: './index.d.ts',
   exports: {
@@ -95,6 +98,8 @@ const pkg = {
     './element': entry('element'),
     './explain': entry('explain'),
     './stipple': entry('stipple'),
+    './pds': entry('pds', 'pds.d.cts'),
+    './f2d': entry('f2d', 'f2d.d.cts'),
     './poisson_tree_bg.wasm': './poisson_tree_bg.wasm',
     './package.json': './package.json',
   },

@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 /** Gzipped bytes an entry may take (make test fails past them). */
-const BUDGET = { index: 16384, slim: 13312, variable: 30720, element: 22528, explain: 30720, stipple: 35840 };
+const BUDGET = { index: 16384, slim: 13312, variable: 30720, element: 22528, explain: 30720, stipple: 35840, pds: 21504, f2d: 4096 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
@@ -19,6 +19,8 @@ const rows = [
   ['poisson-tree/element', ['element.js', 'index.js'], BUDGET.element, 'the hero, with the sampler it imports'],
   ['poisson-tree/explain', ['explain.js', 'index.js'], BUDGET.explain, 'the eight figures, with the sampler'],
   ['poisson-tree/stipple', ['stipple.js', 'variable.js'], BUDGET.stipple, '<pt-stipple>, with the variable sampler'],
+  ['poisson-tree/pds', ['pds.js', 'index.js'], BUDGET.pds, "poisson-disk-sampling's class, with the sampler it runs on"],
+  ['poisson-tree/f2d', ['f2d.js'], BUDGET.f2d, "fast-2d-poisson-disk-sampling's class (JS)"],
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
 export function measure(dir = 'dist') {

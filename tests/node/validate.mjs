@@ -33,3 +33,31 @@ export function validate(s) {
     for (let j = i + 1; j < n; j++) if (apart(i, j) < Math.max(r(i), r(j))) assert.fail(`points ${i} and ${j} closer than r (the larger of their radii)`);
   }
 }
+
+/**
+ * The drop-ins' invariants (poisson-tree/pds, poisson-tree/f2d), from their arrays of arrays:
+ * each point a plain array of `shape.length` numbers in [0, shape); no two closer than
+ * `minDistance`, unless the later of the two was placed without the check (`forced`: indices
+ * of addPoint/addRandomPoint points); and, with `maxDistance`, every point's nearest neighbour
+ * within it (each grew within it of its parent, or is the parent of one). Returns each point's
+ * nearest-neighbour distance. Brute force: every pair.
+ */
+export function validatePoints(points, { shape, minDistance, maxDistance, forced = new Set() }) {
+  const d = shape.length, n = points.length, nearest = new Array(n).fill(Infinity);
+  for (const [i, p] of points.entries()) {
+    assert.ok(Array.isArray(p) && p.length === d, `point ${i} is ${p}`);
+    for (let a = 0; a < d; a++) assert.ok(p[a] >= 0 && p[a] < shape[a], `point ${i} [${p}] is outside [0, ${shape})`);
+  }
+  for (let i = 0; i < n; i++) {
+    for (let j = i + 1; j < n; j++) {
+      let s = 0;
+      for (let a = 0; a < d; a++) s += (points[i][a] - points[j][a]) ** 2;
+      const e = Math.sqrt(s);
+      if (e < nearest[i]) nearest[i] = e;
+      if (e < nearest[j]) nearest[j] = e;
+      if (e < minDistance && !forced.has(j)) assert.fail(`points ${i} [${points[i]}] and ${j} [${points[j]}] are ${e} apart, under ${minDistance}`);
+    }
+  }
+  if (maxDistance !== undefined && n > 1) nearest.forEach((e, i) => assert.ok(e < maxDistance + 1e-12, `point ${i}'s nearest neighbour is ${e} away, past ${maxDistance}`));
+  return nearest;
+}

@@ -63,3 +63,19 @@ export function scoped(): number {
   using s = new Sampler({ width: 10, height: 10, radius: 1 });
   return s.fill();
 }
+
+// The drop-ins: poisson-disk-sampling's and fast-2d-poisson-disk-sampling's classes, typed as
+// their @types have them (`export =`: a default import here; tests/package/dropins.cts the
+// `import = require` form).
+import PoissonDiskSampling from 'poisson-tree/pds';
+import FastPoissonDiskSampling from 'poisson-tree/f2d';
+export function dropins(): number {
+  const o: PoissonDiskSampling.Options = { shape: [100, 100], minDistance: 4, maxDistance: 8, tries: 20, distanceFunction: (p) => p[0] / 100, bias: 0.5 };
+  const pds = new PoissonDiskSampling(o, Math.random);
+  const points: PoissonDiskSampling.Point[] = pds.fill();
+  const one: number[] | null = pds.next() ?? pds.addPoint([1, 2]);
+  const f2d = new FastPoissonDiskSampling({ shape: [10, 10], radius: 1 });
+  // @ts-expect-error: fast-2d-poisson-disk-sampling has no getAllPointsWithDistance
+  f2d.getAllPointsWithDistance();
+  return points.length + (one?.length ?? 0) + f2d.fill().length + pds.getAllPointsWithDistance().length + pds.shape.length;
+}

@@ -127,14 +127,18 @@ test('the node cases run under node 20 and 22', () => {
 });
 const tool = (rel) => join(repo, 'node_modules', rel);
 
-test('the READMEs\' JavaScript examples run as pasted, against the installed tarball', () => {
+/** A bundler's config in a README (a block that starts `// vite.config.js`): its own case, below. */
+const CONFIG = /^\/\/ \S+\.config\.js\n/;
+
+test('the READMEs\' JavaScript examples run as pasted, against the installed tarball (a block with require() as CommonJS)', () => {
   // The repository's README and the one npm shows (js/README.md).
-  const blocks = [...jsBlocks('README.md', 'Quick start'), ...jsBlocks('js/README.md', 'The sampler'),
+  const blocks = [...jsBlocks('README.md', 'Quick start'), ...jsBlocks('README.md', 'Coming from poisson-disk-sampling'), ...jsBlocks('js/README.md', 'The sampler'),
     ...jsBlocks('js/README.md', 'A radius that varies, sets that tile, maximal sets'), ...jsBlocks('js/README.md', 'Coming from poisson-disk-sampling')];
   assert.ok(blocks.length >= 3);
+  assert.ok(blocks.some((b) => b.includes("require('poisson-tree/pds')")), 'the README shows the one-line switch');
   for (const [i, block] of blocks.entries()) {
-    if (/\b(document|window)\b/.test(block)) continue; // a browser block: below
-    const out = node(`readme-${i}.mjs`, block);
+    if (/\b(document|window)\b/.test(block) || CONFIG.test(block)) continue; // a browser block, a bundler's config: below
+    const out = node(`readme-${i}.${/\brequire\(/.test(block) ? 'cjs' : 'mjs'}`, block);
     // Each prints the number of points first.
     assert.ok(Number(out.match(/\d+/)?.[0]) > 1000, `block ${i} printed ${JSON.stringify(out)}`);
   }
@@ -229,6 +233,83 @@ test('the node floor: engines names the oldest node tested, and on it require("p
   assert.equal(execFileSync(bin, ['floor.mjs'], { cwd: dir, encoding: 'utf8' }).trim(), n, 'slim and the main entry gave different sets');
 });
 
+test('the peers\' own suites, unchanged, from the tarball: poisson-disk-sampling 2.3.1\'s 46 through poisson-tree/pds and fast-2d-poisson-disk-sampling 1.0.3\'s 19 through poisson-tree/f2d, by require() under the node floor (20.19) and 22; the same suites pass the real peers (so the counts are the suites\')', () => {
+  // Each suite's test/ in a folder of its own whose index.js re-exports the module under test
+  // (tests/peer-suites/README.md); mocha 10 and chai 4 are the repository's. Math.random seeded
+  // (seeded-random.cjs says why).
+  const suites = join(repo, 'tests/peer-suites');
+  const floor = join(repo, 'node_modules/node-floor/bin/node');
+  const run = (bin, suite, module) => {
+    const where = join(dir, `suite-${suite}-${module.replace(/\W+/g, '-')}`);
+    if (!existsSync(where)) {
+      cpSync(join(suites, suite, 'test'), join(where, 'test'), { recursive: true });
+      writeFileSync(join(where, 'package.json'), '{ "type": "commonjs" }\n');
+      writeFileSync(join(where, 'index.js'), `module.exports = require(${JSON.stringify(module)});\n`);
+    }
+    let out;
+    try {
+      out = execFileSync(bin, [tool('mocha/bin/mocha.js'), '--reporter', 'json', '--require', join(suites, 'seeded-random.cjs'), 'test/'],
+        { cwd: where, encoding: 'utf8', env: { ...process.env, NODE_PATH: join(repo, 'node_modules') } });
+    } catch (e) {
+      out = e.stdout; // mocha exits non-zero on a failure: its report says which
+    }
+    const { stats, failures } = JSON.parse(out);
+    return `${stats.passes}/${stats.tests}${failures.length ? `: ${failures.map((f) => `${f.fullTitle}: ${f.err.message}`).join('; ')}` : ''}`;
+  };
+  // The floor and node 22: the oldest require(esm) and the newest node (node 20's own is between).
+  const bins = [floor, ...NODES.slice(1)];
+  for (const bin of bins) {
+    assert.equal(run(bin, 'pds', 'poisson-tree/pds'), '46/46', `poisson-tree/pds under ${bin}`);
+    assert.equal(run(bin, 'f2d', 'poisson-tree/f2d'), '19/19', `poisson-tree/f2d under ${bin}`);
+  }
+  assert.equal(run(process.execPath, 'pds', 'poisson-disk-sampling'), '46/46');
+  assert.equal(run(process.execPath, 'f2d', 'fast-2d-poisson-disk-sampling'), '19/19');
+  // And import, on the floor too: the default export is the class require() gives; a 3-D fill
+  // checked by brute force (every pair, inside the shape, about as many points as the peer).
+  const peer = pathToFileURL(join(repo, 'node_modules/poisson-disk-sampling/src/poisson-disk-sampling.js'));
+  writeFileSync(join(dir, 'dropins.mjs'), `import PoissonDiskSampling from 'poisson-tree/pds';
+    import FastPoissonDiskSampling from 'poisson-tree/f2d';
+    import Peer from '${peer}';
+    import { createRequire } from 'node:module';
+    const require = createRequire(import.meta.url);
+    const same = require('poisson-tree/pds') === PoissonDiskSampling && require('poisson-tree/f2d') === FastPoissonDiskSampling;
+    const rng = (seed) => () => ((seed = (seed * 16807) % 2147483647) - 1) / 2147483646; // seeded: the same sets every run
+    const o = { shape: [60, 40, 20], minDistance: 4 }, p = new PoissonDiskSampling(o, rng(1)).fill();
+    let bad = 0;
+    for (let i = 0; i < p.length; i++) {
+      if (!p[i].every((v, a) => v >= 0 && v < o.shape[a])) bad++;
+      for (let j = 0; j < i; j++) if (Math.hypot(p[i][0] - p[j][0], p[i][1] - p[j][1], p[i][2] - p[j][2]) < 4) bad++;
+    }
+    const ratio = p.length / new Peer(o, rng(1)).fill().length;
+    console.log(same, p.length > 300 && bad === 0, ratio > 0.9 && ratio < 1.1, new FastPoissonDiskSampling({ shape: [60, 40], radius: 2 }).fill().length > 200);`);
+  for (const bin of bins) assert.equal(execFileSync(bin, ['dropins.mjs'], { cwd: dir, encoding: 'utf8' }).trim(), 'true true true true', bin);
+});
+
+test('the README\'s bundler aliases switch code that imports or requires poisson-disk-sampling, untouched: Vite 7 and webpack 5 with the configs as written, each bundle run in node', async () => {
+  const blocks = jsBlocks('README.md', 'Coming from poisson-disk-sampling');
+  const config = (name) => blocks.find((b) => b.startsWith(`// ${name}.config.js\n`)) ?? assert.fail(`README.md shows no ${name}.config.js`);
+  const where = join(dir, 'alias');
+  mkdirSync(where, { recursive: true });
+  // The peers are not installed here: an alias that does not apply fails the build.
+  const app = (form) => `${form}
+console.log(typeof PoissonDiskSampling, typeof FastPoissonDiskSampling, new PoissonDiskSampling({ shape: [80, 80], minDistance: 4 }).fill().length > 100, new FastPoissonDiskSampling({ shape: [80, 80], radius: 4 }).fill().length > 100);\n`;
+  writeFileSync(join(where, 'app.mjs'), app(`import PoissonDiskSampling from 'poisson-disk-sampling';\nimport FastPoissonDiskSampling from 'fast-2d-poisson-disk-sampling';`));
+  writeFileSync(join(where, 'app.cjs'), app(`const PoissonDiskSampling = require('poisson-disk-sampling');\nconst FastPoissonDiskSampling = require('fast-2d-poisson-disk-sampling');`));
+  writeFileSync(join(where, 'vite.config.js'), config('vite'));
+  writeFileSync(join(where, 'webpack.config.cjs'), config('webpack'));
+  const { build } = await import(tool('vite/dist/node/index.js'));
+  const { default: webpack } = await import(tool('webpack/lib/index.js'));
+  const { createRequire } = await import('node:module');
+  const webpackConfig = createRequire(import.meta.url)(join(where, 'webpack.config.cjs'));
+  // Both apps in one build each.
+  const entries = { esm: 'app.mjs', cjs: 'app.cjs' };
+  await build({ root: where, configFile: join(where, 'vite.config.js'), logLevel: 'silent', build: { outDir: 'vite', minify: false, lib: { entry: entries, formats: ['es'], fileName: (format, name) => `${name}.js` } } });
+  const stats = await new Promise((ok, fail) => webpack({ ...webpackConfig, mode: 'production', target: 'node', context: where, entry: { esm: './app.mjs', cjs: './app.cjs' }, output: { path: join(where, 'webpack'), filename: '[name].cjs' } }, (e, st) => (e ? fail(e) : ok(st))));
+  assert.ok(!stats.hasErrors(), stats.toString('errors-only'));
+  const outputs = Object.keys(entries).flatMap((name) => [join(where, 'vite', `${name}.js`), join(where, 'webpack', `${name}.cjs`)]);
+  for (const f of outputs) assert.equal(execFileSync(process.execPath, [f], { cwd: where, encoding: 'utf8' }).trim(), 'function function true true', f);
+});
+
 test('the npm page is a front door: package.json names repository, homepage and bugs; the packed README links the API reference, the frameworks page and the Rust crate, and says the require() floor', () => {
   const pkg = join(dir, 'node_modules/poisson-tree');
   const meta = JSON.parse(readFileSync(join(pkg, 'package.json'), 'utf8'));
@@ -293,7 +374,7 @@ test('a plain page with "poisson-tree/stipple" stipples (it loads ./variable.js,
   assert.ok(code.includes('./variable.js') && !code.includes('./index.js'), 'stipple.js should import ./variable.js only');
 });
 
-test('tsc --noEmit accepts a typed consumer, on an older lib too', () => {
+test('tsc --noEmit accepts a typed consumer, on an older lib too; the drop-ins\' `export =` types from an ES module and from CommonJS', () => {
   for (const f of ['consumer.ts', 'tsconfig.json']) cpSync(join(repo, 'tests/package', f), join(dir, f));
   execFileSync(process.execPath, [tool('typescript/bin/tsc'), '-p', dir], { cwd: dir, stdio: 'pipe' });
   // A project on an older lib, without esnext.disposable, and skipLibCheck off (was: TS2550,
@@ -304,6 +385,9 @@ test('tsc --noEmit accepts a typed consumer, on an older lib too', () => {
   for (const [lib, files] of [['es2022,dom', ['older.ts', 'options.ts']], ['es2020,dom', ['older.ts']]]) {
     execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', '--lib', lib, ...files], { cwd: dir, stdio: 'pipe' });
   }
+  // The drop-ins' `export =` types from a CommonJS file, `import X = require(...)`, as node16 has it.
+  cpSync(join(repo, 'tests/package/dropins.cts'), join(dir, 'dropins.cts'));
+  execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--module', 'node16', '--moduleResolution', 'node16', '--target', 'es2022', 'dropins.cts'], { cwd: dir, stdio: 'pipe' });
   writeFileSync(join(dir, 'bad.ts'), `import { Sampler } from 'poisson-tree';\nconst s: string = new Sampler({ width: 1, height: 1, radius: 1 }).positions;\n`);
   assert.throws(() => execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', 'bad.ts'], { cwd: dir, stdio: 'pipe' }), 'the types must reject a wrong use');
 });

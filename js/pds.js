@@ -1,0 +1,117 @@
+// poisson-tree/pds: poisson-disk-sampling 2.3.1's API and meaning, so switching is one import
+// (`require('poisson-tree/pds')` or `import PoissonDiskSampling from 'poisson-tree/pds'`).
+// Two engines behind one class: 2-D fixed density with the default shell (maxDistance =
+// 2 × minDistance) runs on the wasm core (pds/wasm.js); any other dimension, shell or a
+// distanceFunction runs on the JS engine (pds/engine.js), and so does a wasm run from the
+// moment addPoint or addRandomPoint places a point closer than minDistance, which the core
+// refuses (the run is handed over with its points). `getAllPoints()` is the one array of
+// plain `[x, y, …]` arrays, in the order the points came; each engine keeps its own copy.
+import { given, generator, inside, pdsOptions } from './pds/check.js';
+import { Engine } from './pds/engine.js';
+import { Core, seedFrom } from './pds/wasm.js';
+
+const NO_DISTANCES = 'PoissonDiskSampling: getAllPointsWithDistance() is not available in fixed-density implementation: give a distanceFunction for a distance that varies';
+
+export default class PoissonDiskSampling {
+  #o;
+  #draw;
+  #points = [];
+  /** Whether the options are the core's: 2-D, fixed density, the shell [min, 2 min). */
+  #wasm;
+  #core = null;
+  #engine = null;
+
+  /**
+   * `new PoissonDiskSampling({ shape, minDistance, maxDistance, tries, distanceFunction, bias }, rng)`:
+   * rng (default Math.random) makes every draw of addRandomPoint and seeds the core's generator.
+   */
+  constructor(options, rng) {
+    this.#o = pdsOptions(options);
+    this.#draw = generator(this.#o.who, rng);
+    const o = this.#o;
+    this.#wasm = o.d === 2 && o.distanceFunction === null && o.maxDistance === 2 * o.minDistance;
+  }
+
+  /** The extents, a copy. */
+  get shape() { return this.#o.shape.slice(); }
+
+  /** A point uniform in the shape, with no distance check (rng is called once a coordinate). */
+  addRandomPoint() {
+    return this.#place(this.#o.shape.map((s) => inside(this.#draw(), s)));
+  }
+
+  /** Add `point` (a copy), with no distance check; null for a wrong dimension or outside [0, shape). */
+  addPoint(point) {
+    const p = given(this.#o.who, point, this.#o.shape);
+    return p && this.#place(p);
+  }
+
+  /** One more point grown from those there, or null once none can grow. */
+  next() {
+    if (this.#points.length === 0) return null;
+    const core = this.#run();
+    const p = core ? core.next() : this.#js().next();
+    if (p) this.#points.push(p);
+    return p;
+  }
+
+  /** Grow until no point can (a random first point if there are none); getAllPoints(). */
+  fill() {
+    if (this.#points.length === 0) this.addRandomPoint();
+    const core = this.#run();
+    if (core) core.fill(this.#points);
+    else for (let e = this.#js(), p; (p = e.next()) !== null;) this.#points.push(p);
+    return this.#points;
+  }
+
+  /** Every point, `[x, y, …]`, in order: the array fill() returned, which grows as points come. */
+  getAllPoints() {
+    return this.#points;
+  }
+
+  /** With a distanceFunction: each point with its value appended, `[x, y, …, v]`, fresh arrays. */
+  getAllPointsWithDistance() {
+    if (this.#o.distanceFunction === null) throw new Error(NO_DISTANCES);
+    return this.#points.map((p, i) => [...p, this.#engine.valueOf(i)]);
+  }
+
+  /** Forget every point: a new array for getAllPoints(), so one read before keeps its points. */
+  reset() {
+    this.#points = [];
+    this.#core?.reset();
+    this.#engine = null;
+  }
+
+  /** Add a checked point `p`: to the core, or (too close for it, or not its options) the JS engine. */
+  #place(p) {
+    const core = this.#run();
+    if (!core?.add(p)) {
+      if (core) {
+        this.#core = null;
+        core.handOver(this.#js());
+      }
+      this.#js().add(p);
+    }
+    this.#points.push(p);
+    return p;
+  }
+
+  /** The wasm run (made at first use, its seed drawn then), or null on the JS engine. */
+  #run() {
+    if (!this.#wasm || this.#engine) return null;
+    if (this.#core) return this.#core;
+    const seed = seedFrom(this.#draw); // (an rng that misbehaves throws here, as anywhere)
+    try {
+      return (this.#core = new Core(this.#o, seed));
+    } catch {
+      // The core refuses the shape (its cell cap, or memory): the JS engine, with its own caps.
+      this.#wasm = false;
+      return null;
+    }
+  }
+
+  #js() {
+    return (this.#engine ??= new Engine(this.#o, this.#draw));
+  }
+}
+export { PoissonDiskSampling as 'module.exports' };

@@ -1,0 +1,39 @@
+// A uniformly random direction in d dimensions, from the sampler's generator `draw` (u in
+// [0, 1)), into `out[0…d)`: ±1 on a line, an angle in the plane, in space a height uniform in
+// [-1, 1] and an angle round it (Archimedes: a sphere's area is uniform in its height), and past
+// that d normal deviates (Box–Muller, two from each pair of draws) scaled to length 1, which is
+// uniform on the sphere since the normal distribution in d dimensions is round.
+const TAU = 2 * Math.PI;
+
+export function direction(d, draw, out) {
+  if (d === 1) {
+    out[0] = draw() < 0.5 ? -1 : 1;
+    return;
+  }
+  if (d === 2) {
+    const a = TAU * draw();
+    out[0] = Math.cos(a);
+    out[1] = Math.sin(a);
+    return;
+  }
+  if (d === 3) {
+    const z = 2 * draw() - 1, a = TAU * draw(), s = Math.sqrt(1 - z * z);
+    out[0] = s * Math.cos(a);
+    out[1] = s * Math.sin(a);
+    out[2] = z;
+    return;
+  }
+  let norm = 0;
+  while (norm === 0) {
+    for (let i = 0; i < d; i += 2) {
+      // 1 − u is in (0, 1], so the logarithm is finite.
+      const m = Math.sqrt(-2 * Math.log(1 - draw())), a = TAU * draw();
+      out[i] = m * Math.cos(a);
+      if (i + 1 < d) out[i + 1] = m * Math.sin(a);
+    }
+    norm = 0;
+    for (let i = 0; i < d; i++) norm += out[i] * out[i];
+  }
+  const scale = 1 / Math.sqrt(norm);
+  for (let i = 0; i < d; i++) out[i] *= scale;
+}

@@ -1,0 +1,220 @@
+// The drop-ins' own promises, beside the peers' suites (tests/peer-suites, run from the tarball
+// by tests/package): poisson-tree/pds and poisson-tree/f2d keep the peers' meaning on both
+// engines, keep the distance where the peers do not (5-D), and refuse what the peers silently
+// mishandle with an Error naming the option and the value, the sampler still usable after.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import PoissonDiskSampling from '../../js/pds.js';
+import FastPoissonDiskSampling from '../../js/f2d.js';
+import Peer from 'poisson-disk-sampling';
+import { validatePoints } from './validate.mjs';
+
+/** A seeded generator in [0, 1) (mulberry32), for repeatable sets. */
+const seeded = (seed) => () => {
+  seed = (seed + 0x6d2b79f5) >>> 0;
+  let t = Math.imul(seed ^ (seed >>> 15), seed | 1);
+  t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+  return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+};
+const same = (a, b) => a.length === b.length && a.every((p, i) => p.every((v, k) => v === b[i][k]));
+
+test('2-D, the default shell (the wasm path): every pair at least minDistance, every nearest neighbour within 2 × minDistance, fresh plain arrays in the order they came', () => {
+  const o = { shape: [300, 200], minDistance: 6 };
+  const pds = new PoissonDiskSampling(o, seeded(1));
+  const first = pds.addRandomPoint();
+  const grown = [pds.next(), pds.next()];
+  const points = pds.fill();
+  assert.equal(points, pds.getAllPoints(), 'fill() returns the array getAllPoints() does');
+  assert.equal(points[0], first);
+  assert.deepEqual(points.slice(1, 3), grown, 'next() points come in order');
+  assert.ok(points.length > 700, `${points.length} points`);
+  assert.equal(new Set(points).size, points.length, 'each point its own array');
+  assert.ok(points.every((p) => Object.getPrototypeOf(p) === Array.prototype));
+  validatePoints(points, { ...o, maxDistance: 12 });
+  assert.equal(pds.next(), null, 'nothing grows after fill()');
+});
+
+test('a seeded rng gives the same set every run, on the wasm path and on the JS engine; another seed another set', () => {
+  for (const o of [{ shape: [200, 100], minDistance: 5 }, { shape: [200, 100], minDistance: 5, maxDistance: 7 }, { shape: [30, 30, 30], minDistance: 4 }]) {
+    const a = new PoissonDiskSampling(o, seeded(7)).fill(), b = new PoissonDiskSampling(o, seeded(7)).fill();
+    assert.ok(same(a, b), `${JSON.stringify(o)}: the same rng gave two sets`);
+    assert.ok(!same(a, new PoissonDiskSampling(o, seeded(8)).fill()), `${JSON.stringify(o)}: another seed, the same set`);
+  }
+  const f = { shape: [200, 100], radius: 5 };
+  assert.ok(same(new FastPoissonDiskSampling(f, seeded(3)).fill(), new FastPoissonDiskSampling(f, seeded(3)).fill()));
+});
+
+test('the rng makes every draw of addRandomPoint: coordinates are its draws times the shape', () => {
+  const draws = [0.25, 0.5, 0.75, 0.125, 0.5];
+  let i = 0;
+  const pds = new PoissonDiskSampling({ shape: [40, 20, 10], minDistance: 2 }, () => draws[i++]);
+  assert.deepEqual(pds.addRandomPoint(), [10, 10, 7.5]);
+  const wasm = new PoissonDiskSampling({ shape: [40, 20], minDistance: 2 }, () => draws[i++ % 5]);
+  i = 3;
+  assert.deepEqual(wasm.addRandomPoint(), [5, 10]);
+});
+
+test('a point placed closer than minDistance moves the run to the JS engine: every point kept, the later ones keep the distance from all (was: the core refuses it)', () => {
+  const o = { shape: [200, 200], minDistance: 8 };
+  const pds = new PoissonDiskSampling(o, seeded(2));
+  pds.addPoint([100, 100]);
+  for (let i = 0; i < 40; i++) pds.next();
+  const before = pds.getAllPoints().map((p) => p.slice());
+  const close = pds.addPoint([before[5][0] + 1, before[5][1]]);
+  assert.deepEqual(close, [before[5][0] + 1, before[5][1]]);
+  const all = pds.fill();
+  assert.ok(same(all.slice(0, 41), before), 'the points before stay, in order');
+  assert.ok(all.length > 300, `${all.length} points`);
+  validatePoints(all, { ...o, forced: new Set([41]) });
+  // addRandomPoint ignores the distance too, on either engine.
+  const tiny = new PoissonDiskSampling({ shape: [3, 3], minDistance: 8 }, seeded(4));
+  tiny.addRandomPoint();
+  tiny.addRandomPoint();
+  assert.equal(tiny.getAllPoints().length, 2);
+});
+
+test('reset() gives a new array (the one read before keeps its points) and a new set from the same rng stream', () => {
+  for (const o of [{ shape: [100, 100], minDistance: 5 }, { shape: [100, 100], minDistance: 5, maxDistance: 6 }]) {
+    const pds = new PoissonDiskSampling(o, seeded(5));
+    const a = pds.fill();
+    pds.addPoint([a[0][0] + 0.5, a[0][1]]); // and from the JS engine, once moved there
+    const n = a.length;
+    pds.reset();
+    assert.equal(a.length, n);
+    assert.equal(pds.getAllPoints().length, 0);
+    const b = pds.fill();
+    assert.notEqual(a, b);
+    assert.ok(!same(a.slice(0, n), b));
+    validatePoints(b, { ...o, maxDistance: o.maxDistance ?? 10 });
+  }
+});
+
+test('1 to 5 dimensions on the JS engine: the distance kept, inside the shape, about as many points as the peer (in 5-D the peer, with a ±2 cell neighbourhood, places pairs too close)', () => {
+  const cases = [[[400], 3], [[60, 40], 3, 5], [[24, 24, 24], 3], [[12, 12, 12, 12], 3], [[10, 10, 10, 10, 10], 2.5]];
+  for (const [shape, minDistance, maxDistance] of cases) {
+    const o = { shape, minDistance, maxDistance, tries: 30 };
+    const ours = new PoissonDiskSampling(o, seeded(9)).fill();
+    validatePoints(ours, { ...o, maxDistance: maxDistance ?? 2 * minDistance });
+    const theirs = new Peer(o, seeded(9)).fill().length;
+    // The peer's 5-D count includes its too-close pairs.
+    assert.ok(ours.length > 0.9 * theirs && ours.length < 1.1 * theirs, `${shape.length}-D: ${ours.length} points, the peer ${theirs}`);
+  }
+});
+
+test('a distanceFunction: each pair at least min + (max − min)·lerp(the two values, bias), candidates at the parent\'s distance, getAllPointsWithDistance() the values', () => {
+  for (const bias of [0, 0.5, 1]) {
+    const f = (p) => p[0] / 120;
+    const o = { shape: [120, 80], minDistance: 2, maxDistance: 6, tries: 20, distanceFunction: f, bias };
+    const pds = new PoissonDiskSampling(o, seeded(11));
+    const points = pds.fill();
+    const withValues = pds.getAllPointsWithDistance();
+    assert.equal(withValues.length, points.length);
+    withValues.forEach((q, i) => assert.deepEqual(q, [...points[i], f(points[i])]));
+    for (let i = 0; i < points.length; i++) {
+      for (let j = 0; j < i; j++) {
+        const [u, w] = [f(points[i]), f(points[j])].sort((x, y) => x - y);
+        const e = Math.hypot(points[i][0] - points[j][0], points[i][1] - points[j][1]);
+        assert.ok(e >= 2 + 4 * (u + (w - u) * bias) - 1e-12, `bias ${bias}: ${i} and ${j} ${e} apart`);
+      }
+    }
+    assert.ok(points.length > 150, `${points.length} points`);
+  }
+  assert.throws(() => new PoissonDiskSampling({ shape: [9, 9], minDistance: 1 }).fill() && new PoissonDiskSampling({ shape: [9, 9], minDistance: 1 }).getAllPointsWithDistance(), /is not available in fixed-density implementation/);
+});
+
+test('bad input the peer silently mishandles throws an Error naming the option and the value', () => {
+  const bad = [
+    [{ shape: [NaN, 10], minDistance: 1 }, /shape\[0\] must be a finite number > 0 \(got NaN\)/],
+    [{ shape: [10, -3], minDistance: 1 }, /shape\[1\] must be a finite number > 0 \(got -3\)/],
+    [{ shape: [], minDistance: 1 }, /shape must have 1 to 5 extents/],
+    [{ shape: [1, 1, 1, 1, 1, 1], minDistance: 1 }, /shape must have 1 to 5 extents.*got 6/],
+    [{ shape: '10x10', minDistance: 1 }, /shape must be an array/],
+    [{ shape: [10, 10], minDistance: -2 }, /minDistance must be a finite number > 0 \(got -2\)/],
+    [{ shape: [10, 10], minDistance: '2' }, /minDistance must be a finite number > 0 \(got "2"\)/],
+    [{ shape: [10, 10] }, /minDistance is missing/],
+    [{ shape: [10, 10], minDistance: 2, maxDistance: 1 }, /maxDistance must be at least minDistance \(2\).*\(got 1\)/],
+    [{ shape: [10, 10], minDistance: 2, tries: -1 }, /tries must be a number from 1 to 10000.*\(got -1\)/],
+    [{ shape: [10, 10], minDistance: 2, bias: NaN }, /bias must be a number from 0 to 1 \(got NaN\)/],
+    [{ shape: [10, 10], minDistance: 2, distanceFunction: 0.5 }, /distanceFunction must be a function/],
+    [{ shape: [10, 10], minDistanse: 2 }, /has no option "minDistanse": did you mean "minDistance"\?/],
+    [{ shape: [10, 10], minDistance: 2, seed: 4 }, /has no option "seed": pass a seeded generator/],
+    [{ shape: [10, 10], minDistance: 2, radius: 3 }, /give minDistance or radius \(the same thing\), not both \(got 2 and 3\)/],
+  ];
+  for (const [o, message] of bad) assert.throws(() => new PoissonDiskSampling(o), (e) => e instanceof Error && message.test(e.message), JSON.stringify(o));
+  assert.throws(() => new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 }, 42), /rng, the second argument, must be a function.*\(got 42\)/);
+  const rigged = new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 }, () => 1);
+  assert.throws(() => rigged.fill(), /rng must return numbers from 0 to 1 \(1 excluded\).*\(got 1\)/);
+  assert.equal(rigged.getAllPoints().length, 0, 'nothing was added');
+  assert.throws(() => new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 }).addPoint('1,2'), /addPoint takes a point/);
+  // What the peer accepts with a meaning, these accept with it.
+  assert.equal(new PoissonDiskSampling({ shape: [10, 10], radius: 2, tries: 0, maxDistance: 0, bias: 7 }).fill().length > 3, true);
+  const pds = new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 });
+  assert.deepEqual([pds.addPoint([1]), pds.addPoint([1, 2, 3]), pds.addPoint([NaN, 1]), pds.addPoint([10, 1]), pds.addPoint([1, -0.1])], [null, null, null, null, null]);
+});
+
+test('a distanceFunction that returns NaN, a value past [0, 1] or throws: an Error naming it and the value; nothing is added and the sampler goes on', () => {
+  for (const [wrong, message] of [[NaN, /distanceFunction must return a number from 0 to 1 \(got NaN for the point \[/], [1.5, /\(got 1\.5 for the point/], ['0.5', /\(got "0\.5" for/], ['throw', /distanceFunction threw for the point \[[\d., ]+\] \(no value here\); nothing was added/]]) {
+    let fail = 0;
+    const f = (p) => {
+      if (p[0] > 30 && fail++ < 1) {
+        if (wrong === 'throw') throw new Error('no value here');
+        return wrong;
+      }
+      return 0.5;
+    };
+    const o = { shape: [60, 40], minDistance: 2, maxDistance: 4, distanceFunction: f };
+    const pds = new PoissonDiskSampling(o, seeded(13));
+    pds.addPoint([10, 10]);
+    let e;
+    try {
+      while (pds.next());
+    } catch (caught) {
+      e = caught;
+    }
+    assert.ok(e instanceof Error && message.test(e.message), `${wrong}: ${e?.message}`);
+    if (wrong === 'throw') assert.equal(e.cause.message, 'no value here');
+    const n = pds.getAllPoints().length;
+    assert.equal(pds.getAllPointsWithDistance().length, n, 'the values match the points');
+    const all = pds.fill();
+    assert.ok(all.length > n + 50, 'it goes on');
+    validatePoints(all, { shape: o.shape, minDistance: 2 + 2 * 0.5 - 1e-12 });
+  }
+  assert.throws(() => new PoissonDiskSampling({ shape: [9, 9], minDistance: 1, distanceFunction: () => -1 }).addPoint([1, 1]), /got -1 for the point \[1, 1\]/);
+});
+
+test('a shape past the core\'s cell cap runs on the JS engine; past the JS engine\'s an Error says so; an rng that misbehaves at the core\'s seeding throws and adds nothing', () => {
+  // 3000² at r = 1: 18 M cells of r/√2, past the core's 2^23 and within the JS engine's 2^25.
+  const big = new PoissonDiskSampling({ shape: [3000, 3000], minDistance: 1 }, seeded(19));
+  big.addPoint([1500, 1500]);
+  for (let i = 0; i < 200; i++) big.next();
+  validatePoints(big.getAllPoints(), { shape: [3000, 3000], minDistance: 1, maxDistance: 2 });
+  assert.equal(big.getAllPoints().length, 201);
+  assert.throws(() => new PoissonDiskSampling({ shape: [6000, 6000], minDistance: 1 }).addPoint([1, 1]), /PoissonDiskSampling: the shape and distance need 72012196 grid cells, more than 33554432: use a larger distance or a smaller shape \(got shape \[6000, 6000\]/);
+  // The core is seeded at the first point: two draws after addRandomPoint's two, the second bad.
+  let calls = 0;
+  const late = new PoissonDiskSampling({ shape: [50, 50], minDistance: 2 }, () => (calls++ === 3 ? 1 : 0.5));
+  assert.throws(() => late.addRandomPoint(), /rng must return numbers from 0 to 1 \(1 excluded\).*\(got 1\)/);
+  assert.equal(late.getAllPoints().length, 0, 'nothing was added');
+  assert.ok(late.fill().length > 50, 'and it goes on');
+});
+
+test('poisson-tree/f2d: every nearest neighbour at the radius, within 5e-14 on the suite\'s scale (a few units in the last place of the extent on larger ones); tries under 3 are 3; 2-D only, its options only', () => {
+  for (const [shape, radius, within] of [[[60, 40], 2, 5e-14], [[300, 300], 7, 300 * 2 ** -48]]) {
+    const f = new FastPoissonDiskSampling({ shape, radius, tries: 10 }, seeded(17));
+    const points = f.fill();
+    assert.equal(points, f.getAllPoints());
+    const nearest = validatePoints(points, { shape, minDistance: radius - 5e-14 });
+    for (const e of nearest) assert.ok(Math.abs(e - radius) < within, `a nearest neighbour ${e} away, radius ${radius}`);
+  }
+  assert.ok(same(new FastPoissonDiskSampling({ shape: [50, 50], radius: 3, tries: 1 }, seeded(1)).fill(), new FastPoissonDiskSampling({ shape: [50, 50], minDistance: 3, tries: 3 }, seeded(1)).fill()));
+  assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10, 10], radius: 1 }), /shape must have 2 extents, \[width, height\] \(got 3\)/);
+  assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10], radius: 1, maxDistance: 2 }), /has no option "maxDistance": .*use poisson-tree\/pds/);
+  assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10], radius: 0 }), /radius must be a finite number > 0 \(got 0\)/);
+});
+
+test('require() gives the class itself, as import does (node >= 20.19 loads ES modules with require)', () => {
+  const require = createRequire(import.meta.url);
+  assert.equal(require('../../js/pds.js'), PoissonDiskSampling);
+  assert.equal(require('../../js/f2d.js'), FastPoissonDiskSampling);
+});
