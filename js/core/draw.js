@@ -138,11 +138,11 @@ export function inset(c, d, out = []) {
 }
 
 /**
- * A legend inside a figure: entries `[colour, text, mark]` (mark: 'dot', 'ring', 'line' or
- * 'box'), laid left to right from (x, y) and wrapped within `width`, on a dark backing so it
- * reads over anything. Returns the height it took.
+ * How a legend of entries `[colour, text, mark]` lays out within `width` at `size` px: its rows
+ * (each entry with its x offset), its height and the width it uses. A figure that keeps its
+ * drawing clear of the legend asks this first (`legend` draws the same layout).
  */
-export function legend(ctx, entries, x, y, width, size = 12) {
+export function legendLayout(ctx, entries, width, size = 12) {
   ctx.font = `${size}px system-ui, sans-serif`;
   const line = size + 8, rows = [[]], room = width - 30, wd = (t) => ctx.measureText(t).width;
   let used = 0;
@@ -157,6 +157,16 @@ export function legend(ctx, entries, x, y, width, size = 12) {
     used = lines[1] ? width : used + w;
   }
   const h = rows.length * line + 4, wide = Math.min(width, Math.max(...rows.map((r) => { const [e, at] = r.at(-1); return at + 30 + wd(e[1]); })));
+  return { rows, h, wide, line };
+}
+
+/**
+ * A legend inside a figure: entries `[colour, text, mark]` (mark: 'dot', 'ring', 'line' or
+ * 'box'), laid left to right from (x, y) and wrapped within `width` (`legendLayout`), on a dark
+ * backing so it reads over anything. Returns the height it took.
+ */
+export function legend(ctx, entries, x, y, width, size = 12) {
+  const { rows, h, wide, line } = legendLayout(ctx, entries, width, size);
   ctx.fillStyle = 'rgba(13, 17, 23, 0.82)';
   ctx.fillRect(x, y, wide, h);
   rows.forEach((row, k) => {

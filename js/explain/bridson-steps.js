@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawEdges, drawGrid, drawPoints, legend, paint } from '../core/draw.js';
+import { drawEdges, drawGrid, drawPoints, legend, legendLayout, paint } from '../core/draw.js';
 import { ACTIVE, BAD, BG, DIM, OK } from '../core/theme.js';
 
 const RING = '#48dbfb';
@@ -8,8 +8,12 @@ const SEED = 3;
 /** Where the figure opens, as a share of the run: a square part grown, its active front showing. */
 const OPEN_AT = 0.3;
 const RETIRED = '#8b949e';
+/** The faint exclusion discs of radius r around the points that can block a candidate. */
+const DISC = 'rgba(230, 237, 243, 0.45)';
 /** The legend's entries (the grey of retired points too: a dot no legend named). */
-const LEGEND = [[ACTIVE, 'active'], [RETIRED, 'retired'], [RING, 'ring r to 2r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']];
+const LEGEND = [[ACTIVE, 'active'], [RETIRED, 'retired'], [RING, 'ring r to 2r', 'ring'], [DISC, 'exclusion disc r', 'ring'], [OK, 'accepted'], [BAD, 'rejected'], [WINDOW, 'cells checked', 'box']];
+/** The legend's type, in CSS px: at least 14 so a phone reads it. */
+const LEGEND_PX = 14;
 
 /** The status: step `t` of `total`, `n` points, `a` active, and what the step did (below). */
 const said = (t, total, n, a, what) => `Step ${t} of ${total}: ${n} points, ${a} active. ${what}`;
@@ -42,6 +46,12 @@ export class BridsonSteps extends CanvasElement {
    * has no GPU.) Rebuilt when the sampler, the canvas or its transform changes.
    */
   #base = null;
+  /**
+   * The legend's band above the square, in figure px: the square is sampled below it, so the
+   * legend never covers the drawing (wrapped over the square on a phone, it hid the chosen point
+   * and the 5×5 block).
+   */
+  top = 0;
   constructor() {
     super();
     this.backButton = this.button('Back', () => this.seek(this.sampler.iterations - 1));
@@ -61,9 +71,13 @@ export class BridsonSteps extends CanvasElement {
   }
   #fresh() {
     const { w, h } = this.size;
-    return new this.Sampler({ width: w, height: h, radius: this.#r, tries: this.#k, seed: SEED });
+    return new this.Sampler({ width: w, height: h - this.top, radius: this.#r, tries: this.#k, seed: SEED });
   }
   layout() {
+    this.top = legendLayout(this.ctx, LEGEND, this.size.w - 8, LEGEND_PX).h + 8;
+    // A sampler of another size (a Reset after a resize) is not replayed: a fresh one.
+    this.sampler?.free();
+    this.sampler = null;
     const probe = this.#fresh();
     probe.fill();
     this.total = probe.iterations;
@@ -119,11 +133,19 @@ export class BridsonSteps extends CanvasElement {
     const s = this.sampler, ctx = this.ctx, { w } = this.size, c = s.cellSize;
     const { positions: P, parents, groups, active: act } = s.views(), n = s.length;
     this.#drawBase(P, parents, groups, n);
+    ctx.save();
+    ctx.translate(0, this.top);
+    // The step's marks stay in the square (a block of cells at its top edge would reach into
+    // the legend's band).
+    ctx.beginPath();
+    ctx.rect(0, 0, w, this.size.h - this.top);
+    ctx.clip();
     // One path for all of them: a fill per point was a fill call per active point a frame.
     drawPoints(ctx, P, 0, act.length, ACTIVE, 3.5, act);
     const last = this.last;
     if (last && last.active >= 0) {
       const ax = P[2 * last.active], ay = P[2 * last.active + 1], r = s.radius;
+      this.#discs(P, n, ax, ay, r);
       ctx.fillStyle = 'rgba(72, 219, 251, 0.12)';
       ctx.beginPath();
       ctx.arc(ax, ay, 2 * r, 0, Math.PI * 2);
@@ -168,7 +190,25 @@ export class BridsonSteps extends CanvasElement {
         ctx.lineWidth = 1;
       }
     }
-    legend(ctx, LEGEND, 4, 4, w - 8);
+    ctx.restore();
+    legend(ctx, LEGEND, 4, 4, w - 8, LEGEND_PX);
+  }
+  /**
+   * The exclusion disc of radius r of every point that can block a candidate of the active point
+   * at (ax, ay): one within 3r (a candidate lies within 2r, and is blocked within r of a point).
+   */
+  #discs(P, n, ax, ay, r) {
+    const ctx = this.ctx, near = 9 * r * r;
+    ctx.strokeStyle = DISC;
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    for (let i = 0; i < n; i++) {
+      const x = P[2 * i], y = P[2 * i + 1], dx = x - ax, dy = y - ay;
+      if (dx * dx + dy * dy > near) continue;
+      ctx.moveTo(x + r, y);
+      ctx.arc(x, y, r, 0, Math.PI * 2);
+    }
+    ctx.stroke();
   }
   /** Bring the base bitmap (see `#base`) up to `n` points, and copy it onto the canvas. */
   #drawBase(P, parents, groups, n) {
@@ -182,7 +222,8 @@ export class BridsonSteps extends CanvasElement {
       bctx.setTransform(1, 0, 0, 1, 0, 0);
       paint(bctx, width, height, BG);
       bctx.setTransform(t);
-      drawGrid(bctx, this.sampler.cellSize, this.size.w, this.size.h, DIM);
+      bctx.translate(0, this.top);
+      drawGrid(bctx, this.sampler.cellSize, this.size.w, this.size.h - this.top, DIM);
       b = this.#base = { key, bitmap, ctx: bctx, width, height, sampler: this.sampler, n: 0 };
     }
     if (n > b.n) {

@@ -725,3 +725,50 @@ test('stipple: grows live under the pair rule, dots sized by radius, dense where
   assert.deepEqual(await on(still.page, 'pt-stipple', 'return [el.sampler.isDone, el.animating]'), [true, false]);
   await still.context.close();
 });
+
+test('Bridson on a phone: the legend sits above the square, clear of every point, the chosen one and the 5×5 block; its text is 14 px; the points near the active one show their exclusion discs of radius r (was: the legend wrapped over the square, no discs)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-bridson-steps';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  // Every fillRect, fillText and arc of one draw, in the figure's px (the canvas's transform undone).
+  const drawn = await on(page, name, `
+    el.animating = false;
+    const ctx = el.ctx, calls = { rects: [], texts: [], arcs: [], strokes: [] };
+    const at = (x, y) => { const m = ctx.getTransform(), base = el.canvas.width / el.canvas.getBoundingClientRect().width, p = new DOMPoint(x, y).matrixTransform(m); return [p.x / base, p.y / base]; };
+    const spy = (k, fn) => { const o = ctx[k]; ctx[k] = function (...a) { fn(a); return o.apply(this, a); }; };
+    spy('fillRect', (a) => calls.rects.push([...at(a[0], a[1]), ...at(a[0] + a[2], a[1] + a[3]), ctx.fillStyle]));
+    spy('strokeRect', (a) => calls.strokes.push([...at(a[0], a[1]), ...at(a[0] + a[2], a[1] + a[3])]));
+    spy('fillText', (a) => calls.texts.push([a[0], ctx.font]));
+    spy('arc', (a) => calls.arcs.push([...at(a[0], a[1]), a[2], ctx.strokeStyle]));
+    el.draw();
+    for (const k of ['fillRect', 'strokeRect', 'fillText', 'arc']) delete ctx[k];
+    const s = el.sampler, P = s.views().positions, pts = [];
+    for (let i = 0; i < s.length; i++) pts.push(at(P[2 * i], P[2 * i + 1] + (el.top ?? 0)));
+    const act = el.last.active;
+    return { calls, pts, r: s.radius, active: act >= 0 ? pts[act] : null, scale: el.canvas.width / el.canvas.getBoundingClientRect().width };`);
+  const { calls, pts, active } = drawn;
+  // The legend's backing: the dark box drawn at (4, 4).
+  const box = calls.rects.find((q) => /0\.82/.test(q[4]));
+  assert.ok(box, 'a legend backing is drawn');
+  const below = box[3];
+  assert.ok(active, 'the figure opens on a step with a chosen point');
+  assert.ok(active[1] > below, `the chosen point (y ${active[1].toFixed(1)}) lies below the legend (bottom ${below.toFixed(1)})`);
+  const under = pts.filter(([, y]) => y < below);
+  assert.deepEqual(under, [], 'no point under the legend');
+  // The dashed 5×5 block and the 4×4 cells checked, drawn (clipped to the square, below the legend).
+  assert.ok(calls.strokes.length >= 2, 'the block is drawn');
+  // The legend's text is at least 14 px, and names the retired grey and the discs.
+  const px = calls.texts.map(([, f]) => parseFloat(f));
+  assert.ok(Math.min(...px) >= 14, `canvas text sizes ${[...new Set(px)]}`);
+  const words = calls.texts.map(([t]) => t).join(' ');
+  assert.match(words, /retired/);
+  assert.match(words, /exclusion/);
+  // The discs: arcs of radius r around points (not the active one alone), every one within 3r of it.
+  const discs = calls.arcs.filter(([, , rr]) => Math.abs(rr - drawn.r) < 1e-9);
+  const centres = discs.filter(([x, y]) => Math.hypot(x - active[0], y - active[1]) > 1e-6);
+  assert.ok(centres.length >= 2, `${centres.length} exclusion discs besides the annulus`);
+  for (const [x, y] of centres) assert.ok(Math.hypot(x - active[0], y - active[1]) <= 3 * drawn.r * (1 + 1e-9) + 1, 'a disc within 3r of the active point');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
