@@ -4,6 +4,8 @@ import { ACTIVE, BAD, DIM, INK } from '../core/theme.js';
 import { onTap } from '../core/tap.js';
 
 const DISC = '#48dbfb';
+/** The hint under the legend: for a mouse or pen, and for a finger (pointer: coarse). */
+const HINT = ['tap the cell, or move the pointer over it', 'tap the cell to place the point'];
 
 /** The status: how far the cell's farthest spot is, in units of r. */
 const said = (far) => `The farthest spot of the cell is ${far.toFixed(2)} r from the point: never more than r, so no second point can share the cell.`;
@@ -104,7 +106,7 @@ export class GridCell extends CanvasElement {
     ctx.beginPath(); ctx.moveTo(2 * c, 3 * c); ctx.lineTo(3 * c, 2 * c); ctx.stroke();
     ctx.strokeRect(2 * c, 2 * c, c, c);
     label(ctx, 'r', 2.5 * c + 6, 2.5 * c + 10, ACTIVE, 'left', 15);
-    label(ctx, 'r/√2', 2.5 * c, 3 * c + 16, ACTIVE, 'center', 13);
+    label(ctx, 'r/√2', 2.5 * c, 3 * c + 17, ACTIVE, 'center', 14);
     // The farthest spot of the cell.
     const fx = (u < 0.5 ? 3 : 2) * c, fy = (v < 0.5 ? 3 : 2) * c;
     ctx.strokeStyle = BAD;
@@ -114,8 +116,8 @@ export class GridCell extends CanvasElement {
     ctx.restore();
     let [x, y, width] = wide ? [x0 + 5.5 * c, 8, w - x0 - 5.5 * c - 4] : [8, y0 + 5.25 * c, w - 16];
     for (const entry of [[ACTIVE, 'side r/√2, so the diagonal is r', 'line'], [DISC, 'within r of the point: the whole cell', 'ring'],
-      [BAD, `farthest spot: ${this.#said.toFixed(2)} r, never over r`, 'line']]) y += legend(ctx, [entry], x, y, width, 13) + 4;
-    // A phone has no pointer to move over it: it taps.
-    if (h - y > 30) label(ctx, 'tap the cell, or move the pointer over it', x + 6, y + 16, '#8b949e');
+      [BAD, `farthest spot: ${this.#said.toFixed(2)} r, never over r`, 'line']]) y += legend(ctx, [entry], x, y, width, 14) + 4;
+    // A finger has no pointer to move over the cell (a touch moving over it scrolls): it taps.
+    if (h - y > 30) label(ctx, HINT[matchMedia('(pointer: coarse)').matches ? 1 : 0], x + 6, y + 16, '#8b949e', 'left', 14);
   }
 }

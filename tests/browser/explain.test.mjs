@@ -772,3 +772,34 @@ test('Bridson on a phone: the legend sits above the square, clear of every point
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the grid cell on a touch phone: its hint says tap, not "move the pointer"; its legend\'s farthest distance is the status\'s, while it moves; its text is 14 px (was: "move the pointer" on touch, 0.82 r beside 0.78 r)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-grid-cell';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  // What each frame writes, with the status at that moment, for a second and a half of motion.
+  await on(page, name, `
+    window.seen = [];
+    const ctx = el.ctx, o = ctx.fillText;
+    ctx.fillText = function (t, ...a) { window.seen.push([t, ctx.font, el.status.textContent]); return o.call(this, t, ...a); };`);
+  await page.waitForTimeout(1500);
+  const seen = await page.evaluate(() => window.seen);
+  assert.ok(seen.length > 10, `${seen.length} texts drawn: the figure moves`);
+  const texts = new Set(seen.map(([t]) => t));
+  assert.ok([...texts].some((t) => /^tap /.test(t)), [...texts].join(' | '));
+  assert.ok(![...texts].some((t) => /pointer/.test(t)), [...texts].join(' | '));
+  const sizes = new Set(seen.map(([, f]) => parseFloat(f)));
+  assert.ok(Math.min(...sizes) >= 14, `canvas text sizes ${[...sizes]}`);
+  const far = seen.filter(([t]) => /^farthest spot/.test(t));
+  assert.ok(far.length > 10);
+  const values = new Set();
+  for (const [t, , status] of far) {
+    const legendSays = t.match(/([\d.]+) r/)[1], statusSays = status.match(/is ([\d.]+) r/)[1];
+    assert.equal(legendSays, statusSays, `legend "${t}", status "${status}"`);
+    values.add(legendSays);
+  }
+  assert.ok(values.size >= 2, `the distance changed while it moved: ${[...values]}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
