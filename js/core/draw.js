@@ -5,6 +5,9 @@
 //   const x = positions[2 * i], y = positions[2 * i + 1], p = parents[i];
 import { INK } from './theme.js';
 
+/** The figures' canvas type, in CSS px: 14 at least, so a phone reads every label. */
+export const TEXT_PX = 14;
+
 /** Colour of a group: the palette, cycled. */
 export function colourOf(palette, group) {
   return palette[group % palette.length];
@@ -86,7 +89,7 @@ export function paint(ctx, width, height, background, alpha = 1) {
 }
 
 /** A line of text at `(x, y)` (its baseline), in the explainer's type; `align` as canvas's. */
-export function label(ctx, text, x, y, colour = INK, align = 'left', size = 13) {
+export function label(ctx, text, x, y, colour = INK, align = 'left', size = TEXT_PX) {
   ctx.fillStyle = colour;
   ctx.font = `${size}px system-ui, sans-serif`;
   ctx.textAlign = align;
@@ -94,12 +97,15 @@ export function label(ctx, text, x, y, colour = INK, align = 'left', size = 13) 
   ctx.textAlign = 'left';
 }
 
+/** The height of a panel's title (`title`). */
+export const TITLE_H = 24;
+
 /** A panel's title on a dark backing, at the panel's top-left `(x, 0)`, at most `width` wide. */
 export function title(ctx, text, x, width) {
-  ctx.font = '13px system-ui, sans-serif';
+  ctx.font = `${TEXT_PX}px system-ui, sans-serif`;
   ctx.fillStyle = 'rgba(13, 17, 23, 0.85)';
-  ctx.fillRect(x, 0, Math.min(width, ctx.measureText(text).width + 12), 22);
-  label(ctx, text, x + 6, 16);
+  ctx.fillRect(x, 0, Math.min(width, ctx.measureText(text).width + 12), TITLE_H);
+  label(ctx, text, x + 6, TITLE_H - 7);
 }
 
 /** Add a flat polygon `[x0, y0, x1, y1, ...]` to the current path, closed. */
@@ -142,7 +148,7 @@ export function inset(c, d, out = []) {
  * (each entry with its x offset), its height and the width it uses. A figure that keeps its
  * drawing clear of the legend asks this first (`legend` draws the same layout).
  */
-export function legendLayout(ctx, entries, width, size = 12) {
+export function legendLayout(ctx, entries, width, size = TEXT_PX) {
   ctx.font = `${size}px system-ui, sans-serif`;
   const line = size + 8, rows = [[]], room = width - 30, wd = (t) => ctx.measureText(t).width;
   let used = 0;
@@ -165,7 +171,7 @@ export function legendLayout(ctx, entries, width, size = 12) {
  * 'box'), laid left to right from (x, y) and wrapped within `width` (`legendLayout`), on a dark
  * backing so it reads over anything. Returns the height it took.
  */
-export function legend(ctx, entries, x, y, width, size = 12) {
+export function legend(ctx, entries, x, y, width, size = TEXT_PX) {
   const { rows, h, wide, line } = legendLayout(ctx, entries, width, size);
   ctx.fillStyle = 'rgba(13, 17, 23, 0.82)';
   ctx.fillRect(x, y, wide, h);
@@ -209,15 +215,16 @@ export function axes(ctx, { x, y, w, h, xTicks, yTicks, X, Y, xTitle, yTitle, xF
   for (const v of xTicks) { ctx.moveTo(X(v), y + h); ctx.lineTo(X(v), y + h + 4); }
   for (const v of yTicks) { ctx.moveTo(x - 4, Y(v)); ctx.lineTo(x, Y(v)); }
   ctx.stroke();
-  for (const v of xTicks) label(ctx, xFmt(v), X(v), y + h + 16, colour, 'center', 11);
-  for (const v of yTicks) label(ctx, yFmt(v), x - 6, Y(v) + 4, colour, 'right', 11);
-  label(ctx, xTitle, x + w, y + h + 30, colour, 'right', 11);
+  // The last x tick's number ends at the axis's end (centred on it, "3×" ran off a phone's edge).
+  xTicks.forEach((v, k) => label(ctx, xFmt(v), X(v), y + h + 18, colour, k === xTicks.length - 1 ? 'right' : 'center'));
+  for (const v of yTicks) label(ctx, yFmt(v), x - 6, Y(v) + 5, colour, 'right');
+  label(ctx, xTitle, x + w, y + h + 35, colour, 'right');
   // The y title just left of the widest tick label, and at least 10 px from the figure's left
   // edge (at a fixed 40 px left of the axis the canvas's edge cut it on a phone).
   const widest = Math.max(...yTicks.map((v) => ctx.measureText(yFmt(v)).width));
   ctx.save();
-  ctx.translate(Math.max(10, x - 13 - widest), y + h / 2);
+  ctx.translate(Math.max(12, x - 14 - widest), y + h / 2);
   ctx.rotate(-Math.PI / 2);
-  label(ctx, yTitle, 0, 0, colour, 'center', 11);
+  label(ctx, yTitle, 0, 0, colour, 'center');
   ctx.restore();
 }

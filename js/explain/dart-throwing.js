@@ -44,7 +44,7 @@ export class DartThrowing extends CanvasElement {
     const { w, h } = this.size;
     // The square on the left (or the top, on a tall figure), the chart in the rest.
     const wide = w >= h * 1.3, side = Math.floor(wide ? Math.min(h, w * 0.5) : Math.min(w, h * 0.5));
-    this.#box = wide ? { side, cx: side + 48, cy: 12, cw: w - side - 60, ch: h - 52 } : { side, cx: 48, cy: side + 14, cw: w - 60, ch: h - side - 58 };
+    this.#box = wide ? { side, cx: side + 58, cy: 12, cw: w - side - 70, ch: h - 52 } : { side, cx: 58, cy: side + 14, cw: w - 70, ch: h - side - 58 };
     this.#r = Math.max(5, side / 24);
     this.#pts = [];
     this.#misses = [];
@@ -127,7 +127,7 @@ export class DartThrowing extends CanvasElement {
       ctx.stroke();
     }
     ctx.lineWidth = 1;
-    legend(ctx, [[BAD, `rejected (last ${WINDOW})`, 'line'], [OK, "points kept ÷ Bridson's", 'line']], cx + 6, cy + 2, cw - 8, 11);
+    legend(ctx, [[BAD, `rejected (last ${WINDOW})`, 'line'], [OK, "points kept ÷ Bridson's", 'line']], cx + 6, cy + 2, cw - 8);
     if (!this.stats.attempts) label(ctx, 'press Play', side / 2, side / 2, '#8b949e', 'center');
   }
   #report() {

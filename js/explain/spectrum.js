@@ -77,13 +77,13 @@ export class Spectrum extends CanvasElement {
   draw() {
     const ctx = this.ctx, { w, h } = this.size, yMax = 2.45; // room above 2 for the legend
     this.clear();
-    const box = { x: 46, y: 12, w: w - 60, h: h - 58 };
+    const box = { x: 58, y: 12, w: w - 72, h: h - 58 };
     const X = (f) => box.x + (box.w * f) / F, Y = (v) => box.y + box.h - (box.h * Math.min(v, yMax)) / yMax;
     ctx.strokeStyle = DIM;
     ctx.setLineDash([4, 4]);
     ctx.beginPath(); ctx.moveTo(box.x, Y(1)); ctx.lineTo(box.x + box.w, Y(1)); ctx.moveTo(X(1 / R), box.y); ctx.lineTo(X(1 / R), box.y + box.h); ctx.stroke();
     ctx.setLineDash([]);
-    label(ctx, '1/r', X(1 / R) + 4, box.y + box.h - 6, WHITE, 'left', 11);
+    label(ctx, '1/r', X(1 / R) + 4, box.y + box.h - 6, WHITE);
     axes(ctx, { ...box, xTicks: ticks(F, w < 400 ? 3 : 6).filter((v) => v <= F), yTicks: [0, 0.5, 1, 1.5, 2], X, Y, xTitle: 'frequency (cycles per side)', yTitle: 'power' });
     if (!this.curves) return label(ctx, 'computing…', box.x + box.w / 2, box.y + box.h / 2, WHITE, 'center');
     for (const [key, colour] of [['white', WHITE], ['poisson', BLUE]]) {

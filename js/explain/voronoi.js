@@ -141,7 +141,7 @@ export class Voronoi extends CanvasElement {
   }
   /** The areas' histogram under the panel, bars in the cells' colours; the x axis is the legend. */
   #histogram(p) {
-    const mean = (p.pw * p.ph) / p.n, ctx = this.ctx, x = p.x0 + 46, y = p.ph + 10, w = p.pw - 60, h = this.size.h - p.ph - 10 - 40;
+    const mean = (p.pw * p.ph) / p.n, ctx = this.ctx, x = p.x0 + 52, y = p.ph + 10, w = p.pw - 62, h = this.size.h - p.ph - 10 - 40;
     const bins = histogram(Array.from(p.areas, (a) => a / mean), BINS, MAX_RATIO), share = bins.map((b) => b / p.n);
     const yt = ticks(Math.max(0.05, ...share), 2), X = (v) => x + (w * v) / MAX_RATIO, Y = (v) => y + h - (h * v) / yt.at(-1);
     share.forEach((v, k) => {

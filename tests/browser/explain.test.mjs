@@ -803,3 +803,32 @@ test('the grid cell on a touch phone: its hint says tap, not "move the pointer";
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('on a phone every figure\'s canvas text is at least 14 px and ends inside its canvas (was: 11 to 13 px; the Voronoi histogram\'s "3×" and dart throwing\'s "200" cut off at the edge)', async () => {
+  const setup = (page) => page.addInitScript(() => {
+    window.texts = [];
+    const o = CanvasRenderingContext2D.prototype.fillText;
+    CanvasRenderingContext2D.prototype.fillText = function (t, x, y, ...rest) {
+      const m = this.getTransform(), wd = this.measureText(t).width, k = { left: 0, center: 0.5, right: 1, start: 0, end: 1 }[this.textAlign];
+      // The text's left and right ends in the canvas's pixels (unrotated text only).
+      const ends = m.b === 0 && m.c === 0 ? [m.a * (x - k * wd) + m.e, m.a * (x + (1 - k) * wd) + m.e] : null;
+      window.texts.push({ t: String(t), font: this.font, ends, width: this.canvas.width, host: this.canvas.getRootNode().host?.localName });
+      return o.call(this, t, x, y, ...rest);
+    };
+  });
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true, setup });
+  for (const name of NAMES) {
+    await page.locator(name).scrollIntoViewIfNeeded();
+    await ready(page, name);
+    await page.waitForTimeout(name === 'pt-voronoi' ? 800 : 150);
+  }
+  const texts = await page.evaluate(() => window.texts);
+  const hosts = new Set(texts.map((x) => x.host));
+  for (const name of ['pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-voronoi', 'pt-spectrum']) assert.ok(hosts.has(name), `${name} drew text`);
+  const small = [...new Set(texts.filter((x) => parseFloat(x.font) < 14).map((x) => `${x.host} "${x.t}" ${x.font}`))];
+  assert.deepEqual(small, []);
+  const out = [...new Set(texts.filter((x) => x.ends && (x.ends[0] < -0.5 || x.ends[1] > x.width + 0.5)).map((x) => `${x.host} "${x.t}" ${x.ends.map(Math.round)} of ${x.width}`))];
+  assert.deepEqual(out, []);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
