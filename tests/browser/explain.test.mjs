@@ -832,3 +832,30 @@ test('on a phone every figure\'s canvas text is at least 14 px and ends inside i
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('five seeds on a phone: "No room there" stays up about 2 s while the regions keep growing (was: overwritten by the counts within 0.5 s)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-five-seeds';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const box = await page.locator(`${name} canvas`).boundingBox();
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.touchscreen.tap(x, y);
+  await page.waitForFunction((n) => document.querySelector(n).sampler.length > 60, name);
+  // The same spot again: taken by now, while the growth goes on elsewhere.
+  await page.touchscreen.tap(x, y);
+  const seen = await on(page, name, `return new Promise((done) => {
+    const t0 = performance.now(), out = [];
+    const look = () => { out.push([Math.round(performance.now() - t0), el.status.textContent, el.animating, el.sampler.length]);
+      if (performance.now() - t0 < 3200) setTimeout(look, 100); else done(out); };
+    look();
+  });`);
+  const room = seen.filter(([, t]) => /^No room there/.test(t));
+  assert.ok(room.length, JSON.stringify(seen.slice(0, 5)));
+  const first = room[0][0], gone = seen.find(([ms, t]) => ms > first && !/^No room there/.test(t));
+  assert.ok(gone === undefined || gone[0] - first >= 1800, `"No room there" replaced after ${gone?.[0] - first} ms: ${gone?.[1]}`);
+  assert.ok(seen.at(-1)[3] > seen[0][3], 'the regions grew meanwhile');
+  assert.ok(gone, 'and the counts came back after it');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
