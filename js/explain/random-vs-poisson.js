@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawPoints, title } from '../core/draw.js';
+import { drawPoints, title, TITLE_H } from '../core/draw.js';
 import { DIM, INK } from '../core/theme.js';
 import { mulberry32 } from './maths.js';
 
@@ -18,7 +18,8 @@ export class RandomVsPoisson extends CanvasElement {
     this.button('Re-roll', () => { this.#roll++; this.restart(); });
   }
   layout() {
-    const { w, h } = this.size, half = w / 2 - 4;
+    // The panels start under their titles' band (a title over the dots hid some of them).
+    const { w } = this.size, h = this.size.h - TITLE_H, half = w / 2 - 4;
     const r = Math.max(4, Math.sqrt((half * h) / 900));
     const s = new this.Sampler({ width: half, height: h, radius: r, seed: this.#roll });
     s.fill();
@@ -31,8 +32,10 @@ export class RandomVsPoisson extends CanvasElement {
     this.say(said(n, r));
   }
   draw() {
-    const { w, h } = this.size, { half, n, poisson, random } = this.#sets, ctx = this.ctx;
+    const { w } = this.size, h = this.size.h - TITLE_H, { half, n, poisson, random } = this.#sets, ctx = this.ctx;
     this.clear();
+    ctx.save();
+    ctx.translate(0, TITLE_H);
     ctx.strokeStyle = DIM;
     ctx.strokeRect(0.5, 0.5, half - 1, h - 1);
     ctx.strokeRect(w / 2 + 4.5, 0.5, half - 1, h - 1);
@@ -40,6 +43,7 @@ export class RandomVsPoisson extends CanvasElement {
     ctx.save();
     ctx.translate(w / 2 + 4, 0);
     drawPoints(ctx, poisson, 0, n, INK, 1.6);
+    ctx.restore();
     ctx.restore();
     title(ctx, 'random: white noise', 0, half);
     title(ctx, 'Poisson disc: blue noise', w / 2 + 4, half);

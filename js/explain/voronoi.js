@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { axes, drawPoints, inset, polygon, ticks, title } from '../core/draw.js';
+import { axes, drawPoints, inset, polygon, ticks, title, TITLE_H } from '../core/draw.js';
 import { BG, INK } from '../core/theme.js';
 import { histogram, mulberry32, spread, voronoi } from './maths.js';
 
@@ -47,7 +47,7 @@ export class Voronoi extends CanvasElement {
     this.playButton();
   }
   layout() {
-    const { w, h } = this.size, pw = Math.floor(w / 2) - 4, ph = Math.max(40, h - 96);
+    const { w, h } = this.size, pw = Math.floor(w / 2) - 4, ph = Math.max(40, h - 96 - TITLE_H);
     const r = Math.max(10, Math.sqrt((pw * ph) / 240));
     const s = new this.Sampler({ width: pw, height: ph, radius: r, seed: 11 });
     s.fill();
@@ -79,7 +79,7 @@ export class Voronoi extends CanvasElement {
     this.labelled = performance.now();
     for (const p of this.panels) {
       // Under the panel's cells, from 4 px below them (above the top tick's number).
-      if (clear) this.#clearColumn(p, p.ph + 4, this.size.h - p.ph - 4);
+      if (clear) this.#clearColumn(p, TITLE_H + p.ph + 4, this.size.h - TITLE_H - p.ph - 4);
       this.#histogram(p);
     }
   }
@@ -116,13 +116,14 @@ export class Voronoi extends CanvasElement {
    */
   #panel(p, clear) {
     const ctx = this.ctx;
-    if (clear) this.#clearColumn(p, 0, p.ph + 4);
+    if (clear) this.#clearColumn(p, 0, TITLE_H + p.ph + 4);
     const mean = (p.pw * p.ph) / p.n, byColour = Array.from({ length: LEVELS }, () => []);
     p.areas.forEach((a, i) => byColour[Math.min(LEVELS - 1, Math.floor((a / mean / COLOUR_MAX) * LEVELS))].push(i));
     // No clip: the cells are cut to the panel already (a clip here cost Chromium one long
     // task when the figure came into view on a phone, bench/long.mjs).
     ctx.save();
-    ctx.translate(p.x0, 0);
+    // Under the title's band (a title over the cells hid their dots).
+    ctx.translate(p.x0, TITLE_H);
     // The gaps between cells are the cells filled inset by half a gap: a stroke of every
     // edge (each drawn twice) was half of what Chromium spent rastering a frame on a phone
     // (bench/figures.mjs).
@@ -141,7 +142,7 @@ export class Voronoi extends CanvasElement {
   }
   /** The areas' histogram under the panel, bars in the cells' colours; the x axis is the legend. */
   #histogram(p) {
-    const mean = (p.pw * p.ph) / p.n, ctx = this.ctx, x = p.x0 + 52, y = p.ph + 10, w = p.pw - 62, h = this.size.h - p.ph - 10 - 40;
+    const mean = (p.pw * p.ph) / p.n, ctx = this.ctx, x = p.x0 + 52, y = TITLE_H + p.ph + 10, w = p.pw - 62, h = this.size.h - TITLE_H - p.ph - 10 - 40;
     const bins = histogram(Array.from(p.areas, (a) => a / mean), BINS, MAX_RATIO), share = bins.map((b) => b / p.n);
     const yt = ticks(Math.max(0.05, ...share), 2), X = (v) => x + (w * v) / MAX_RATIO, Y = (v) => y + h - (h * v) / yt.at(-1);
     share.forEach((v, k) => {

@@ -102,7 +102,8 @@ test('Voronoi: each histogram stays on screen while the cells drift, redrawn a f
     let writes = 0;
     const watch = new MutationObserver((m) => (writes += m.length));
     watch.observe(el.status, { childList: true, characterData: true, subtree: true });
-    const area = (p) => [Math.round(t.a * (p.x0 + 46) + t.e), Math.round(t.d * (p.ph + 12) + t.f), Math.round(t.a * (p.pw - 52)), Math.round(t.d * (el.size.h - p.ph - 62))];
+    // (The panels start under a 24 px band of titles.)
+    const area = (p) => [Math.round(t.a * (p.x0 + 52) + t.e), Math.round(t.d * (24 + p.ph + 12) + t.f), Math.round(t.a * (p.pw - 58)), Math.round(t.d * (el.size.h - 24 - p.ph - 62))];
     return new Promise((done) => {
       const look = () => {
         lit.push(el.panels.map((p) => { const d = el.ctx.getImageData(...area(p)).data; let n = 0; for (let i = 0; i < d.length; i += 4) n += d[i] + d[i + 1] + d[i + 2] > 200; return n; }));
@@ -856,6 +857,38 @@ test('five seeds on a phone: "No room there" stays up about 2 s while the region
   assert.ok(gone === undefined || gone[0] - first >= 1800, `"No room there" replaced after ${gone?.[0] - first} ms: ${gone?.[1]}`);
   assert.ok(seen.at(-1)[3] > seen[0][3], 'the regions grew meanwhile');
   assert.ok(gone, 'and the counts came back after it');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('on a phone the panel titles of random vs Poisson and Voronoi sit in a band above their dots (was: over the dots)', async () => {
+  const setup = (page) => page.addInitScript(() => {
+    window.marks = [];
+    const P = CanvasRenderingContext2D.prototype, rect = P.fillRect, arc = P.arc;
+    const host = (c) => c.canvas.getRootNode().host?.localName;
+    P.fillRect = function (x, y, w, h) {
+      // A title's backing (draw.js's title), in the canvas's pixels.
+      if (String(this.fillStyle).includes('0.85')) { const m = this.getTransform(); window.marks.push({ host: host(this), title: [m.a * x + m.e, m.d * y + m.f, m.a * (x + w) + m.e, m.d * (y + h) + m.f] }); }
+      return rect.call(this, x, y, w, h);
+    };
+    P.arc = function (x, y, r, ...rest) {
+      const m = this.getTransform();
+      if (r <= 3) window.marks.push({ host: host(this), dot: [m.a * x + m.e, m.d * y + m.f, m.a * r] });
+      return arc.call(this, x, y, r, ...rest);
+    };
+  });
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true, setup });
+  for (const name of ['pt-random-vs-poisson', 'pt-voronoi']) {
+    await page.locator(name).scrollIntoViewIfNeeded();
+    await ready(page, name);
+    await page.waitForTimeout(300);
+    const marks = await page.evaluate((n) => window.marks.filter((m) => m.host === n), name);
+    const titles = marks.filter((m) => m.title).map((m) => m.title), dots = marks.filter((m) => m.dot).map((m) => m.dot);
+    assert.ok(titles.length >= 2 && dots.length > 100, `${name}: ${titles.length} titles, ${dots.length} dots`);
+    // A dot whose centre is under a title's backing (one on the panel's top edge may touch it).
+    const under = dots.filter(([x, y]) => titles.some(([x0, y0, x1, y1]) => x > x0 && x < x1 && y > y0 && y < y1 - 0.5));
+    assert.equal(under.length, 0, `${name}: ${under.length} dots under a title`);
+  }
   assert.deepEqual(problems, []);
   await context.close();
 });
