@@ -219,7 +219,7 @@ export function axes(ctx, { x, y, w, h, xTicks, yTicks, X, Y, xTitle, yTitle, xF
   xTicks.forEach((v, k) => label(ctx, xFmt(v), X(v), y + h + 18, colour, k === xTicks.length - 1 ? 'right' : 'center'));
   for (const v of yTicks) label(ctx, yFmt(v), x - 6, Y(v) + 5, colour, 'right');
   label(ctx, xTitle, x + w, y + h + 35, colour, 'right');
-  // The y title just left of the widest tick label, and at least 10 px from the figure's left
+  // The y title just left of the widest tick label, and at least 12 px from the figure's left
   // edge (at a fixed 40 px left of the axis the canvas's edge cut it on a phone).
   const widest = Math.max(...yTicks.map((v) => ctx.measureText(yFmt(v)).width));
   ctx.save();

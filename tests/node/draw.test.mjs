@@ -137,11 +137,11 @@ test('axes: a tick and a label per value, at the mapped positions, and both titl
   const texts = ctx.calls.filter(([k]) => k === 'fillText');
   assert.deepEqual(texts.map(([, t]) => t), ['0', '1', '2', '0%', '50%', '100%', 'darts', 'share']);
   assert.deepEqual(texts.slice(0, 3).map(([, , x]) => x), [10, 110, 210]);
-  assert.deepEqual(texts.slice(3, 6).map(([, , , y]) => y), [204, 154, 104]);
-  // At x = 10 there is no room left of the labels: the title keeps 10 px from the edge. At
-  // x = 60, just left of "100%", the widest label (24 wide here), right-aligned 6 left of the axis.
+  assert.deepEqual(texts.slice(3, 6).map(([, , , y]) => y), [205, 155, 105]);
+  // At x = 10 there is no room left of the labels: the title keeps 12 px from the edge. At
+  // x = 60, just left of "100%", the widest label (24 wide here), right-aligned 6 left of the axis, 14 px left of it.
   axes(ctx, { x: 60, y: 100, w: 200, h: 100, xTicks: [0], yTicks: [0, 0.5, 1], X, Y, xTitle: 'darts', yTitle: 'share', yFmt: (v) => `${100 * v}%` });
-  assert.deepEqual(moved, [[10, 150], [60 - 13 - 24, 150]]);
+  assert.deepEqual(moved, [[12, 150], [60 - 14 - 24, 150]]);
 });
 
 test('drawGrid with a cell under a pixel draws nothing and returns (was: a cell of 0 looped forever and crashed the tab)', () => {
@@ -160,8 +160,8 @@ test('polygon adds one closed ring of the flat vertices; title backs its text no
   t.measureText = (s) => ({ width: 7 * s.length });
   title(t, 'a long panel title', 40, 60);
   const rect = t.calls.find(([k]) => k === 'fillRect');
-  assert.deepEqual(rect.slice(1), [40, 0, 60, 22]);
-  assert.deepEqual(t.calls.find(([k]) => k === 'fillText').slice(1), ['a long panel title', 46, 16]);
+  assert.deepEqual(rect.slice(1), [40, 0, 60, 24]);
+  assert.deepEqual(t.calls.find(([k]) => k === 'fillText').slice(1), ['a long panel title', 46, 17]);
 });
 
 test('inset moves every side of a convex polygon in by d, in either orientation, and caps sharp corners', () => {
