@@ -102,7 +102,8 @@ test('Voronoi: each histogram stays on screen while the cells drift, redrawn a f
     let writes = 0;
     const watch = new MutationObserver((m) => (writes += m.length));
     watch.observe(el.status, { childList: true, characterData: true, subtree: true });
-    const area = (p) => [Math.round(t.a * (p.x0 + 46) + t.e), Math.round(t.d * (p.ph + 12) + t.f), Math.round(t.a * (p.pw - 52)), Math.round(t.d * (el.size.h - p.ph - 62))];
+    // (The panels start under a 24 px band of titles.)
+    const area = (p) => [Math.round(t.a * (p.x0 + 52) + t.e), Math.round(t.d * (24 + p.ph + 12) + t.f), Math.round(t.a * (p.pw - 58)), Math.round(t.d * (el.size.h - 24 - p.ph - 62))];
     return new Promise((done) => {
       const look = () => {
         lit.push(el.panels.map((p) => { const d = el.ctx.getImageData(...area(p)).data; let n = 0; for (let i = 0; i < d.length; i += 4) n += d[i] + d[i + 1] + d[i + 2] > 200; return n; }));
@@ -724,4 +725,170 @@ test('stipple: grows live under the pair rule, dots sized by radius, dense where
   await ready(still.page, 'pt-stipple');
   assert.deepEqual(await on(still.page, 'pt-stipple', 'return [el.sampler.isDone, el.animating]'), [true, false]);
   await still.context.close();
+});
+
+test('Bridson on a phone: the legend sits above the square, clear of every point, the chosen one and the 5×5 block; its text is 14 px; the points near the active one show their exclusion discs of radius r (was: the legend wrapped over the square, no discs)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-bridson-steps';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  // Every fillRect, fillText and arc of one draw, in the figure's px (the canvas's transform undone).
+  const drawn = await on(page, name, `
+    el.animating = false;
+    const ctx = el.ctx, calls = { rects: [], texts: [], arcs: [], strokes: [] };
+    const at = (x, y) => { const m = ctx.getTransform(), base = el.canvas.width / el.canvas.getBoundingClientRect().width, p = new DOMPoint(x, y).matrixTransform(m); return [p.x / base, p.y / base]; };
+    const spy = (k, fn) => { const o = ctx[k]; ctx[k] = function (...a) { fn(a); return o.apply(this, a); }; };
+    spy('fillRect', (a) => calls.rects.push([...at(a[0], a[1]), ...at(a[0] + a[2], a[1] + a[3]), ctx.fillStyle]));
+    spy('strokeRect', (a) => calls.strokes.push([...at(a[0], a[1]), ...at(a[0] + a[2], a[1] + a[3])]));
+    spy('fillText', (a) => calls.texts.push([a[0], ctx.font]));
+    spy('arc', (a) => calls.arcs.push([...at(a[0], a[1]), a[2], ctx.strokeStyle]));
+    el.draw();
+    for (const k of ['fillRect', 'strokeRect', 'fillText', 'arc']) delete ctx[k];
+    const s = el.sampler, P = s.views().positions, pts = [];
+    for (let i = 0; i < s.length; i++) pts.push(at(P[2 * i], P[2 * i + 1] + (el.top ?? 0)));
+    const act = el.last.active;
+    return { calls, pts, r: s.radius, active: act >= 0 ? pts[act] : null, scale: el.canvas.width / el.canvas.getBoundingClientRect().width };`);
+  const { calls, pts, active } = drawn;
+  // The legend's backing: the dark box drawn at (4, 4).
+  const box = calls.rects.find((q) => /0\.82/.test(q[4]));
+  assert.ok(box, 'a legend backing is drawn');
+  const below = box[3];
+  assert.ok(active, 'the figure opens on a step with a chosen point');
+  assert.ok(active[1] > below, `the chosen point (y ${active[1].toFixed(1)}) lies below the legend (bottom ${below.toFixed(1)})`);
+  const under = pts.filter(([, y]) => y < below);
+  assert.deepEqual(under, [], 'no point under the legend');
+  // The dashed 5×5 block and the 4×4 cells checked, drawn (clipped to the square, below the legend).
+  assert.ok(calls.strokes.length >= 2, 'the block is drawn');
+  // The legend's text is at least 14 px, and names the retired grey and the discs.
+  const px = calls.texts.map(([, f]) => parseFloat(f));
+  assert.ok(Math.min(...px) >= 14, `canvas text sizes ${[...new Set(px)]}`);
+  const words = calls.texts.map(([t]) => t).join(' ');
+  assert.match(words, /retired/);
+  assert.match(words, /exclusion/);
+  // The discs: arcs of radius r around points (not the active one alone), every one within 3r of it.
+  const discs = calls.arcs.filter(([, , rr]) => Math.abs(rr - drawn.r) < 1e-9);
+  const centres = discs.filter(([x, y]) => Math.hypot(x - active[0], y - active[1]) > 1e-6);
+  assert.ok(centres.length >= 2, `${centres.length} exclusion discs besides the annulus`);
+  for (const [x, y] of centres) assert.ok(Math.hypot(x - active[0], y - active[1]) <= 3 * drawn.r * (1 + 1e-9) + 1, 'a disc within 3r of the active point');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the grid cell on a touch phone: its hint says tap, not "move the pointer"; its legend\'s farthest distance is the status\'s, while it moves; its text is 14 px (was: "move the pointer" on touch, 0.82 r beside 0.78 r)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-grid-cell';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  // What each frame writes, with the status at that moment, for a second and a half of motion.
+  await on(page, name, `
+    window.seen = [];
+    const ctx = el.ctx, o = ctx.fillText;
+    ctx.fillText = function (t, ...a) { window.seen.push([t, ctx.font, el.status.textContent]); return o.call(this, t, ...a); };`);
+  await page.waitForTimeout(1500);
+  const seen = await page.evaluate(() => window.seen);
+  assert.ok(seen.length > 10, `${seen.length} texts drawn: the figure moves`);
+  const texts = new Set(seen.map(([t]) => t));
+  assert.ok([...texts].some((t) => /^tap /.test(t)), [...texts].join(' | '));
+  assert.ok(![...texts].some((t) => /pointer/.test(t)), [...texts].join(' | '));
+  const sizes = new Set(seen.map(([, f]) => parseFloat(f)));
+  assert.ok(Math.min(...sizes) >= 14, `canvas text sizes ${[...sizes]}`);
+  const far = seen.filter(([t]) => /^farthest spot/.test(t));
+  assert.ok(far.length > 10);
+  const values = new Set();
+  for (const [t, , status] of far) {
+    const legendSays = t.match(/([\d.]+) r/)[1], statusSays = status.match(/is ([\d.]+) r/)[1];
+    assert.equal(legendSays, statusSays, `legend "${t}", status "${status}"`);
+    values.add(legendSays);
+  }
+  assert.ok(values.size >= 2, `the distance changed while it moved: ${[...values]}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('on a phone every figure\'s canvas text is at least 14 px and ends inside its canvas (was: 11 to 13 px; the Voronoi histogram\'s "3×" and dart throwing\'s "200" cut off at the edge)', async () => {
+  const setup = (page) => page.addInitScript(() => {
+    window.texts = [];
+    const o = CanvasRenderingContext2D.prototype.fillText;
+    CanvasRenderingContext2D.prototype.fillText = function (t, x, y, ...rest) {
+      const m = this.getTransform(), wd = this.measureText(t).width, k = { left: 0, center: 0.5, right: 1, start: 0, end: 1 }[this.textAlign];
+      // The text's left and right ends in the canvas's pixels (unrotated text only).
+      const ends = m.b === 0 && m.c === 0 ? [m.a * (x - k * wd) + m.e, m.a * (x + (1 - k) * wd) + m.e] : null;
+      window.texts.push({ t: String(t), font: this.font, ends, width: this.canvas.width, host: this.canvas.getRootNode().host?.localName });
+      return o.call(this, t, x, y, ...rest);
+    };
+  });
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true, setup });
+  for (const name of NAMES) {
+    await page.locator(name).scrollIntoViewIfNeeded();
+    await ready(page, name);
+    await page.waitForTimeout(name === 'pt-voronoi' ? 800 : 150);
+  }
+  const texts = await page.evaluate(() => window.texts);
+  const hosts = new Set(texts.map((x) => x.host));
+  for (const name of ['pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-voronoi', 'pt-spectrum']) assert.ok(hosts.has(name), `${name} drew text`);
+  const small = [...new Set(texts.filter((x) => parseFloat(x.font) < 14).map((x) => `${x.host} "${x.t}" ${x.font}`))];
+  assert.deepEqual(small, []);
+  const out = [...new Set(texts.filter((x) => x.ends && (x.ends[0] < -0.5 || x.ends[1] > x.width + 0.5)).map((x) => `${x.host} "${x.t}" ${x.ends.map(Math.round)} of ${x.width}`))];
+  assert.deepEqual(out, []);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('five seeds on a phone: "No room there" stays up about 2 s while the regions keep growing (was: overwritten by the counts within 0.5 s)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const name = 'pt-five-seeds';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const box = await page.locator(`${name} canvas`).boundingBox();
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.touchscreen.tap(x, y);
+  await page.waitForFunction((n) => document.querySelector(n).sampler.length > 60, name);
+  // The same spot again: taken by now, while the growth goes on elsewhere.
+  await page.touchscreen.tap(x, y);
+  const seen = await on(page, name, `return new Promise((done) => {
+    const t0 = performance.now(), out = [];
+    const look = () => { out.push([Math.round(performance.now() - t0), el.status.textContent, el.animating, el.sampler.length]);
+      if (performance.now() - t0 < 3200) setTimeout(look, 100); else done(out); };
+    look();
+  });`);
+  const room = seen.filter(([, t]) => /^No room there/.test(t));
+  assert.ok(room.length, JSON.stringify(seen.slice(0, 5)));
+  const first = room[0][0], gone = seen.find(([ms, t]) => ms > first && !/^No room there/.test(t));
+  assert.ok(gone === undefined || gone[0] - first >= 1800, `"No room there" replaced after ${gone?.[0] - first} ms: ${gone?.[1]}`);
+  assert.ok(seen.at(-1)[3] > seen[0][3], 'the regions grew meanwhile');
+  assert.ok(gone, 'and the counts came back after it');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('on a phone the panel titles of random vs Poisson and Voronoi sit in a band above their dots (was: over the dots)', async () => {
+  const setup = (page) => page.addInitScript(() => {
+    window.marks = [];
+    const P = CanvasRenderingContext2D.prototype, rect = P.fillRect, arc = P.arc;
+    const host = (c) => c.canvas.getRootNode().host?.localName;
+    P.fillRect = function (x, y, w, h) {
+      // A title's backing (draw.js's title), in the canvas's pixels.
+      if (String(this.fillStyle).includes('0.85')) { const m = this.getTransform(); window.marks.push({ host: host(this), title: [m.a * x + m.e, m.d * y + m.f, m.a * (x + w) + m.e, m.d * (y + h) + m.f] }); }
+      return rect.call(this, x, y, w, h);
+    };
+    P.arc = function (x, y, r, ...rest) {
+      const m = this.getTransform();
+      if (r <= 3) window.marks.push({ host: host(this), dot: [m.a * x + m.e, m.d * y + m.f, m.a * r] });
+      return arc.call(this, x, y, r, ...rest);
+    };
+  });
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true, setup });
+  for (const name of ['pt-random-vs-poisson', 'pt-voronoi']) {
+    await page.locator(name).scrollIntoViewIfNeeded();
+    await ready(page, name);
+    await page.waitForTimeout(300);
+    const marks = await page.evaluate((n) => window.marks.filter((m) => m.host === n), name);
+    const titles = marks.filter((m) => m.title).map((m) => m.title), dots = marks.filter((m) => m.dot).map((m) => m.dot);
+    assert.ok(titles.length >= 2 && dots.length > 100, `${name}: ${titles.length} titles, ${dots.length} dots`);
+    // A dot whose centre is under a title's backing (one on the panel's top edge may touch it).
+    const under = dots.filter(([x, y]) => titles.some(([x0, y0, x1, y1]) => x > x0 && x < x1 && y > y0 && y < y1 - 0.5));
+    assert.equal(under.length, 0, `${name}: ${under.length} dots under a title`);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
 });
