@@ -1,21 +1,22 @@
 //! An exact count: `n` points, spread as evenly as a Poisson-disc set of that density.
 //!
 //! Stopping a fill at `n` points would leave part of the domain empty (the set grows from its
-//! seeds outward), so the count is reached the other way round: a whole dense fill at a radius
-//! whose saturated sets hold a little more than `n`, then points taken out, at random among the
-//! leaves of the tree (so every point left keeps its parent), until `n` are left:
+//! seeds outward), so the count is reached the other way round: a whole fill at a radius whose
+//! sets hold a little more than `n`, then points taken out at random until `n` are left:
 //!
 //! ```text
-//!   r² = 0.75 A / n    a dense fill holds about 0.87 A / r² = 1.16 n (fewer near the edges);
+//!   r² = 0.75 A / n    a dense, maximal fill holds about 1.16 n (fewer near the edges); on a
+//!                      domain thinner than that r, r = 0.85 L / n along its length L instead;
 //!                      if it holds fewer than n, the radius shrinks by 5 % and it fills again
-//!   thin to n          the M − n taken out are uniform over the leaves, so over the domain
+//!   thin to n          the M − n taken out are a uniform random subset, so spread over the
+//!                      domain; a point whose parent was taken out becomes a root of its group
 //! ```
 //!
-//! Every pair stays at least `r` apart, so the spacing measure `ρ = r·sqrt(n·√3 / (2A))` is
-//! 0.81 where the first fill suffices (a saturated classic set is 0.73, a dense one 0.87). The
-//! cost is one fill of about 1.16 n points and a copy of n: tests/count.rs bounds the steps.
-
-use alloc::vec::Vec;
+//! The fill is maximal (the gap pass, src/maximal.rs), so it never stops short where growth
+//! could not reach (a narrow domain, or `tries` of 1, where a dense tree is one chain). Every
+//! pair stays at least `r` apart, so the spacing measure `ρ = r·sqrt(n·√3 / (2A))` is 0.81
+//! where the first fill suffices. The cost is one fill of about 1.16 n points and a copy of n:
+//! tests/count.rs bounds the fills.
 
 use rand::SeedableRng;
 
@@ -28,14 +29,18 @@ use crate::step::NO_PARENT;
 /// The fill's squared radius, as a multiple of `A / n`: its saturated sets hold a little more
 /// than `n` on all but small or thin domains.
 const SPACING: f64 = 0.75;
+/// The spacing along a domain thinner than `SPACING`'s radius, as a multiple of its length
+/// over `n`: a maximal set along a line at spacing `r` holds between `L / 2r` and `L / r`.
+const LINE: f64 = 0.85;
 /// How much smaller the radius of each further fill is, when one held fewer than `n`.
 const SHRINK: f64 = 0.95;
 
 impl Options {
     /// A sampler holding exactly `n` points over the domain, spread as a Poisson-disc set of
     /// that density: every two at least [`radius`](Sampler::radius) apart, the radius chosen
-    /// from `n` and the area (a dense fill thinned to `n`, src/count.rs; the options' own
-    /// `radius` and `scheme` are not used), each point with its parent. Seeded as
+    /// from `n` and the area (a dense, maximal fill thinned to `n`, src/count.rs; the options'
+    /// own `radius`, `scheme` and `maximal` are not used), each point with its parent, or a
+    /// root of its group where the parent was taken out. Needs the `maximal` feature (default). Seeded as
     /// [`build`](Options::build) is: the same seed, the same points. Every point is active, so
     /// stepping the sampler further adds points past `n`.
     ///
@@ -75,6 +80,10 @@ impl Options {
             return Err(Error::Count(0));
         }
         let mut r = crate::math::sqrt(SPACING * self.width * self.height / f64::from(n));
+        if r > self.width.min(self.height) {
+            // Thinner than the spacing: the points lie along the domain's length.
+            r = LINE * self.width.max(self.height) / f64::from(n);
+        }
         if self.wrap {
             // A torus needs sides of 4 r: a few points on one are spaced by its sides.
             r = r.min(0.25 * self.width.min(self.height));
@@ -86,9 +95,9 @@ impl Options {
             }
             r *= SHRINK;
         };
-        let keep = thin(full.parents(), n as usize, seed);
-        // The points kept, in order, each with its parent's new index (a parent is kept
-        // whenever a child is: only leaves are taken out).
+        let keep = thin(full.len(), n as usize, seed);
+        // The points kept, in order, each with its parent's new index, or none when the parent
+        // was taken out.
         let mut at = alloc::vec![NO_PARENT; full.len()];
         let mut s = self.spaced(r, n, seed)?;
         // Placed without the seeds' test: a subset of a set `r` apart is `r` apart.
@@ -112,6 +121,7 @@ impl Options {
         let o = Options {
             radius: r,
             scheme: Scheme::Dense,
+            maximal: true,
             ..self
         };
         o.build_seeded(seed).map_err(|e| match e {
@@ -121,36 +131,16 @@ impl Options {
     }
 }
 
-/// The indices (ascending) of `n` of the points whose parents are `parents` (`n` at most their
-/// number), the others taken out uniformly at random among the leaves: the points in one
-/// random order, a leaf taken out where it comes, round after round (a point is taken out only
-/// once it has no child left).
+/// The indices (ascending) of `n` of `len` points, a uniform random subset (Floyd's
+/// algorithm: `n` draws, whatever `len`).
 #[inline(never)]
-fn thin(parents: &[u32], n: usize, seed: u64) -> Vec<usize> {
+fn thin(len: usize, n: usize, seed: u64) -> Vec<usize> {
     let mut rng = Gen::seed_from_u64(seed ^ 0x7468_696e); // "thin"
-    let len = parents.len();
-    let mut children = alloc::vec![0u32; len];
-    for &p in parents {
-        if p != NO_PARENT {
-            children[p as usize] += 1;
-        }
-    }
-    let mut order: Vec<usize> = (0..len).collect();
-    for k in (1..len).rev() {
-        order.swap(k, crate::candidates::below(&mut rng, k as u32 + 1) as usize);
-    }
-    let mut kept = alloc::vec![true; len];
-    let mut left = len;
-    while left > n {
-        for &i in &order {
-            if left > n && kept[i] && children[i] == 0 {
-                kept[i] = false;
-                left -= 1;
-                if let Some(c) = children.get_mut(parents[i] as usize) {
-                    *c -= 1;
-                }
-            }
-        }
+    let mut kept = alloc::vec![false; len];
+    for j in len - n..len {
+        let t = crate::candidates::below(&mut rng, j as u32 + 1) as usize;
+        let pick = if kept[t] { j } else { t };
+        kept[pick] = true;
     }
     (0..len).filter(|&i| kept[i]).collect()
 }

@@ -15,6 +15,10 @@ fn exactly_n_points_spaced_and_spread() {
         (1000.0, 1000.0, 20_000, false),
         (1000.0, 40.0, 2_000, false),
         (400.0, 400.0, 3_000, true),
+        // Thinner than the spacing (a dense tree there is one chain, which stopped short; and
+        // taking out leaves only ate it from its ends: minutes of work, the points in a run).
+        (10_000.0, 0.01, 1_000, false),
+        (20_000.0, 0.01, 200, false),
     ] {
         let s = Options::new(w, h, 1.0)
             .seed(3)
@@ -24,6 +28,18 @@ fn exactly_n_points_spaced_and_spread() {
         assert_eq!(s.len(), n as usize, "{w} x {h}, n = {n}");
         validate(&s);
         let q = rho(s.len(), w, h, s.radius());
+        // Spread along the length: points in every tenth of it.
+        let long = w.max(h);
+        let mut tenths = [false; 10];
+        for p in s.positions_xy() {
+            tenths[((p[0].max(p[1]) / long * 10.0) as usize).min(9)] = true;
+        }
+        if n >= 100 {
+            assert!(
+                tenths.iter().all(|&t| t),
+                "{w} x {h}, n = {n}: a tenth empty"
+            );
+        }
         // A few points cannot be dense in the measure's sense; from a few hundred on they are.
         if n >= 500 {
             assert!(q >= 0.75, "{w} x {h}, n = {n}: rho {q}");
@@ -79,6 +95,21 @@ fn one_fill_suffices_on_ordinary_domains() {
         let s = Options::new(w, h, 1.0).seed(2).build_exactly(n).unwrap();
         let first = (0.75 * w * h / f64::from(n)).sqrt();
         assert_eq!(s.radius(), first, "{w} x {h}, n = {n}: more than one fill");
+    }
+}
+
+/// `tries(1)`: a dense point retires after its one child, so a fill is one chain of a few
+/// points; the maximal pass fills the rest (it was `Error::Count` for any `n`).
+#[test]
+fn one_try_still_gives_the_count() {
+    for n in [10, 1_000] {
+        let s = Options::new(500.0, 500.0, 1.0)
+            .seed(3)
+            .tries(1)
+            .build_exactly(n)
+            .unwrap();
+        assert_eq!(s.len(), n as usize);
+        validate(&s);
     }
 }
 
