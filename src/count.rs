@@ -18,6 +18,7 @@
 //! where the first fill suffices. The cost is one fill of about 1.16 n points and a copy of n:
 //! tests/count.rs bounds the fills.
 
+use alloc::vec::Vec;
 use rand::SeedableRng;
 
 use crate::candidates::{Gen, Scheme};

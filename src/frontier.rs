@@ -6,6 +6,7 @@
 use alloc::vec::Vec;
 
 use crate::candidates;
+use crate::memory::Reserved;
 
 /// The dense scheme's per-active-point state.
 #[derive(Debug, Clone, Copy)]
@@ -52,9 +53,9 @@ pub(crate) struct Pick {
 
 #[derive(Debug, Clone)]
 pub(crate) struct Frontier {
-    active: Vec<u32>,
+    active: Reserved<u32>,
     /// Dense only: one per entry of `active`, in the same order.
-    headings: Vec<Heading>,
+    headings: Reserved<Heading>,
     dense: bool,
     /// Whether steps draw the next step's pick early (the variable sampler's large classic grids:
     /// `LOOK_AHEAD_CELLS` in src/variable.rs; the fixed radius's banded grid goes without).
@@ -67,8 +68,8 @@ impl Frontier {
     /// Room for `most` entries, never reallocated.
     pub(crate) fn with_capacity(most: usize, dense: bool, look_ahead: bool) -> Frontier {
         Frontier {
-            active: Vec::with_capacity(most),
-            headings: Vec::with_capacity(if dense { most } else { 0 }),
+            active: Reserved(Vec::with_capacity(most)),
+            headings: Reserved(Vec::with_capacity(if dense { most } else { 0 })),
             dense,
             look_ahead,
             ahead: NO_AHEAD,

@@ -41,3 +41,30 @@ pub(crate) struct Plan {
     pub(crate) bytes: [usize; 6],
     pub(crate) look_ahead: bool,
 }
+
+/// A `Vec` whose room is taken up front (Oler's bound), and which keeps that room when it is
+/// cloned: a derived clone has room only for what it holds, so a cloned sampler reallocated as
+/// it grew and `memory_bytes` changed under it.
+#[derive(Debug, Default)]
+pub(crate) struct Reserved<T>(pub(crate) Vec<T>);
+
+impl<T: Clone> Clone for Reserved<T> {
+    fn clone(&self) -> Self {
+        let mut v = Vec::with_capacity(self.0.capacity());
+        v.extend_from_slice(&self.0);
+        Reserved(v)
+    }
+}
+
+impl<T> core::ops::Deref for Reserved<T> {
+    type Target = Vec<T>;
+    fn deref(&self) -> &Vec<T> {
+        &self.0
+    }
+}
+
+impl<T> core::ops::DerefMut for Reserved<T> {
+    fn deref_mut(&mut self) -> &mut Vec<T> {
+        &mut self.0
+    }
+}

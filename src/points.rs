@@ -10,14 +10,15 @@
 
 use alloc::vec::Vec;
 
+use crate::memory::Reserved;
 use crate::step::Point;
 
 #[derive(Debug, Clone)]
 #[doc(hidden)]
 pub struct Points {
-    pub(crate) positions: Vec<f64>,
-    pub(crate) parents: Vec<u32>,
-    pub(crate) groups: Vec<u32>,
+    pub(crate) positions: Reserved<f64>,
+    pub(crate) parents: Reserved<u32>,
+    pub(crate) groups: Reserved<u32>,
 }
 
 impl Points {
@@ -30,9 +31,9 @@ impl Points {
 
     pub(crate) fn with_capacity(most: usize) -> Points {
         Points {
-            positions: Vec::with_capacity(2 * most),
-            parents: Vec::with_capacity(most),
-            groups: Vec::with_capacity(most),
+            positions: Reserved(Vec::with_capacity(2 * most)),
+            parents: Reserved(Vec::with_capacity(most)),
+            groups: Reserved(Vec::with_capacity(most)),
         }
     }
 

@@ -97,3 +97,27 @@ fn the_first_seed_is_inside_a_subnormal_domain() {
         }
     }
 }
+
+/// A cloned sampler had room only for the points it held (a derived `Vec` clone), so it
+/// reallocated as it grew and `memory_bytes` changed under it (found by the review of the one
+/// driver). Both radii, a clone made mid-fill.
+#[test]
+fn a_clone_keeps_the_room_taken_up_front() {
+    let mut s = Options::new(200.0, 200.0, 2.0).seed(1).build().unwrap();
+    s.step_points(500);
+    let mut c = s.clone();
+    assert_eq!(c.memory_bytes(), s.memory_bytes());
+    c.fill();
+    assert_eq!(c.memory_bytes(), s.memory_bytes());
+    let mut v = Options::new(200.0, 200.0, 2.0)
+        .seed(1)
+        .variable(5.0, |x: f64, _: f64| 2.0 + x / 70.0)
+        .build()
+        .unwrap();
+    v.step_points(300);
+    let mut w = v.clone();
+    let before = v.memory_bytes();
+    assert_eq!(w.memory_bytes(), before);
+    w.fill();
+    assert_eq!(w.memory_bytes(), before);
+}

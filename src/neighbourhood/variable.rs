@@ -64,7 +64,7 @@ use crate::domain::{Domain, fold};
 use crate::error::Error;
 use crate::grid::Grid;
 use crate::math;
-use crate::memory::Plan;
+use crate::memory::{Plan, Reserved};
 use crate::options::Options;
 use crate::points::Points;
 use crate::scheme::dense::Behind;
@@ -307,7 +307,7 @@ pub struct Variable<F> {
     /// The blocker's rings as flat offsets, for searches away from the edges.
     rings: Rings,
     /// Each point's radius, by point.
-    radii: Vec<f64>,
+    radii: Reserved<f64>,
     /// Where the look-ahead's reads go (see `touch`).
     sink: u32,
     /// The cells `blocker` read (the white-box tests bound the work with it).
@@ -478,7 +478,7 @@ impl<F: RadiusField> Variable<F> {
             // As far as a reach of r_max needs (see `blocker`), and a cell more.
             rings: Rings::new(cols, (r_max / cell) as usize + 2),
             reach_of: reach_codes(o.radius, r_max),
-            radii: Vec::with_capacity(most),
+            radii: Reserved(Vec::with_capacity(most)),
             sink: 0,
             #[cfg(test)]
             visited: core::cell::Cell::new(0),
