@@ -792,8 +792,10 @@ test('the grid cell on a touch phone: its hint says tap, not "move the pointer";
   assert.ok(![...texts].some((t) => /pointer/.test(t)), [...texts].join(' | '));
   const sizes = new Set(seen.map(([, f]) => parseFloat(f)));
   assert.ok(Math.min(...sizes) >= 14, `canvas text sizes ${[...sizes]}`);
-  const far = seen.filter(([t]) => /^farthest spot/.test(t));
-  assert.ok(far.length > 10);
+  // The frames drawn once the status gives the distance (before its first say, it holds the
+  // figure's opening line).
+  const far = seen.filter(([t, , status]) => /^farthest spot/.test(t) && /is [\d.]+ r/.test(status));
+  assert.ok(far.length > 10, `${far.length} frames with the distance in both`);
   const values = new Set();
   for (const [t, , status] of far) {
     const legendSays = t.match(/([\d.]+) r/)[1], statusSays = status.match(/is ([\d.]+) r/)[1];
