@@ -69,6 +69,13 @@ impl Domain {
         (fold(x, self.width), fold(y, self.height))
     }
 
+    /// `(x, y)` brought into the domain when `on` (a torus step that may have left it: see
+    /// `folded`), else as it is.
+    #[inline(always)]
+    pub(crate) fn wrapped(&self, x: f64, y: f64, on: bool) -> (f64, f64) {
+        if on { self.folded(x, y) } else { (x, y) }
+    }
+
     /// The most points a set with minimum distance `r` can have in the domain, so that a
     /// sampler can take all the room it will ever need when it is built, and never
     /// reallocate: Oler's inequality (1961) for points at mutual distance ≥ r in a convex

@@ -56,11 +56,7 @@ impl<N: Neighbourhood> Driver<N> {
     pub(crate) fn new(o: &Options, most: usize, look_ahead: bool, rng: Gen, nb: N) -> Self {
         let dense = o.scheme == Scheme::Dense;
         Driver {
-            domain: Domain {
-                width: o.width,
-                height: o.height,
-                wrap: o.wrap,
-            },
+            domain: o.domain(),
             tries: o.tries,
             scheme: o.scheme,
             rotation: Rotation::new(o.tries),
@@ -265,11 +261,7 @@ impl<N: Neighbourhood> Driver<N> {
         let mut report = |(ox, oy): (f64, f64)| {
             let (x, y) = (px + ox, py + oy);
             // As the step saw it: on a torus, brought into the domain.
-            let (x, y) = if torus {
-                self.domain.folded(x, y)
-            } else {
-                (x, y)
-            };
+            let (x, y) = self.domain.wrapped(x, y, torus);
             if accepted == Some((x, y)) {
                 tracer.tried(x, y, Outcome::Accepted);
                 return true;

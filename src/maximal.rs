@@ -152,7 +152,7 @@ impl Pass<'_> {
         let pos = &self.points.positions;
         NUDGES.iter().find_map(|&e| {
             let (x, y) = (vx + e * r * ux, vy + e * r * uy);
-            let (x, y) = if torus { domain.folded(x, y) } else { (x, y) };
+            let (x, y) = domain.wrapped(x, y, torus);
             (domain.in_bounds(x, y)
                 && self
                     .grid

@@ -2,6 +2,7 @@
 //! their checks (src/build.rs turns checked options into a sampler).
 
 use crate::candidates::Scheme;
+use crate::domain::Domain;
 use crate::error::Error;
 use crate::grid::{CELL_LIMIT, Grid, MAX_CELLS};
 
@@ -77,6 +78,15 @@ fn default_max_cells() -> u64 {
 }
 
 impl Options {
+    /// The domain these options describe: the one construction of it (driver, neighbourhoods).
+    pub(crate) fn domain(&self) -> Domain {
+        Domain {
+            width: self.width,
+            height: self.height,
+            wrap: self.wrap,
+        }
+    }
+
     /// Domain size and minimum distance; `tries = 30`, classic scheme, edges may cross, and
     /// entropy from the operating system (or `crypto.getRandomValues` in wasm).
     ///

@@ -66,11 +66,7 @@ impl Fixed {
     pub(crate) fn plan(o: &Options) -> Result<Plan, Error> {
         let cells = Grid::cells_for(o.width, o.height, o.radius, o.max_cells)?;
         let (_, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
-        let domain = Domain {
-            width: o.width,
-            height: o.height,
-            wrap: o.wrap,
-        };
+        let domain = o.domain();
         let grid = 4 * cells; // `cells_for` checked 12 · cells fits
         Ok(Plan {
             most: domain.max_points(o.radius, cols as usize * rows as usize),
@@ -204,18 +200,10 @@ impl Neighbourhood for Fixed {
             if !free || (probe.seam && self.seam_blocked(points, domain, x, y)) {
                 return None;
             }
-            let (x, y) = if probe.seam {
-                domain.folded(x, y)
-            } else {
-                (x, y)
-            };
+            let (x, y) = domain.wrapped(x, y, probe.seam);
             Some((x, y, self.radius))
         } else {
-            let (x, y) = if probe.seam {
-                domain.folded(x, y)
-            } else {
-                (x, y)
-            };
+            let (x, y) = domain.wrapped(x, y, probe.seam);
             ((probe.interior || domain.in_bounds(x, y))
                 && !self.grid.blocked(x, y, pos)
                 && !(self.non_crossing && self.crossing(points, (px, py), (x, y)).is_some())

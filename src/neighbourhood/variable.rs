@@ -432,11 +432,7 @@ impl<F: RadiusField> Variable<F> {
             .checked_mul(rows as usize)
             .filter(|n| n.checked_mul(4).is_some())
             .ok_or(Error::OutOfMemory(usize::MAX))?;
-        let domain = Domain {
-            width: o.width,
-            height: o.height,
-            wrap: o.wrap,
-        };
+        let domain = o.domain();
         // Every pair is ≥ r_min apart: at most Oler's bound for r_min (or one a cell).
         let most = domain.max_points(o.radius, cells);
         Ok(Plan {
