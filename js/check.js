@@ -37,7 +37,7 @@ const seed = (v) => {
   return fail('seed', SEED_RULE, v);
 };
 
-const OPTIONS = ['width', 'height', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap', 'maximal'];
+const OPTIONS = ['width', 'height', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap', 'maximal', 'polygon', 'mask', 'count'];
 /** Where a newcomer from the peers reads the mapping: a section of both READMEs. */
 const PEERS_DOC = 'coming from poisson-disk-sampling? see "Coming from poisson-disk-sampling" in the README';
 /** poisson-disk-sampling's option names (fast-2d-poisson-disk-sampling's `shape` too), and what they are here. */
@@ -101,7 +101,8 @@ export const one = (name, args) => {
 
 /**
  * `new Sampler(options)`'s options, checked, defaults filled: `{ width, height, radius, radii,
- * tries, seed, dense, nonCrossing, wrap, maximal }` (`radii` undefined with one radius, `radius`
+ * tries, seed, dense, nonCrossing, wrap, maximal, polygon, mask, count }` (the last three as
+ * given, for js/shape.js; `radius` 0 with a count and no radius) (`radii` undefined with one radius, `radius`
  * 0 with `radii`; `seed` a BigInt or undefined). Ranges are the core's to check.
  */
 export function options(options) {
@@ -112,8 +113,8 @@ export function options(options) {
   const height = number(o.height, 'height');
   const variable = o.radii !== undefined;
   if (variable && o.radius !== undefined) fail('options', 'take radius or radii, not both: radii sets the radius everywhere');
-  if (!variable && o.radius === undefined) fail('radius', 'is missing: give the smallest distance between points, { width, height, radius: 10 }');
-  const radius = variable ? 0 : number(o.radius, 'radius');
+  if (!variable && o.radius === undefined && o.count === undefined) fail('radius', 'is missing: give the smallest distance between points, { width, height, radius: 10 } (or count: 500 for exactly that many)');
+  const radius = variable || o.radius === undefined ? 0 : number(o.radius, 'radius');
   let tries = o.tries;
   if (tries === undefined) tries = 30;
   else if (!(typeof tries === 'number' && Number.isInteger(tries) && tries >= 1 && tries <= 10000)) fail('tries', 'must be an integer from 1 to 10000', tries);
@@ -125,5 +126,5 @@ export function options(options) {
   nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
   const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
   const maximal = o.maximal === undefined ? false : bool(o.maximal, 'maximal');
-  return { width, height, radius, radii: o.radii, tries, seed: s, dense: scheme === 'dense', nonCrossing, wrap, maximal };
+  return { width, height, radius, radii: o.radii, tries, seed: s, dense: scheme === 'dense', nonCrossing, wrap, maximal, polygon: o.polygon, mask: o.mask, count: o.count };
 }

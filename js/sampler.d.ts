@@ -57,7 +57,20 @@ interface VaryingRadius {
  * `new Sampler(options)` of "poisson-tree" (and "poisson-tree/variable", the same): `radius`,
  * or `radii` in its place; `wrap` and `maximal`.
  */
-export type SamplerOptions = CommonOptions & (OneRadius | VaryingRadius) & {
+/**
+ * "poisson-tree/variable" only: exactly `count` points, spread as a Poisson-disc set of that
+ * density (a dense, maximal fill thinned to the count), in the domain or its `polygon`/`mask`.
+ * Without `radius` the radius is picked from the count and the area (`radius` reads it after);
+ * with one, the points are at least that far apart, or an Error says the count does not fit.
+ * Every point is active: stepping further adds points past the count.
+ */
+interface ExactCount {
+  count: number;
+  radius?: number;
+  radii?: undefined;
+  nonCrossing?: false;
+}
+export type SamplerOptions = CommonOptions & (OneRadius | VaryingRadius | ExactCount) & {
   /**
    * Make the domain a torus: distances wrap across the edges, so the set tiles seamlessly when
    * repeated every width and height. Width and height must each be at least 4 × radius (with
@@ -70,7 +83,33 @@ export type SamplerOptions = CommonOptions & (OneRadius | VaryingRadius) & {
    * another point would still fit, so every spot of the domain ends within `radius` of a sample.
    */
   maximal?: boolean;
+  /**
+   * "poisson-tree/variable" only: fill only the inside of polygons, by the even-odd rule, each
+   * piece seeded automatically when the sampler starts empty. Rings as GeoJSON writes them (the
+   * outer ring, then its holes; closed or not; either winding), a list of such polygons (a
+   * MultiPolygon), or a GeoJSON Polygon/MultiPolygon geometry or Feature. Coordinates in the
+   * domain, `[0, width] × [0, height]`. Not with `wrap`; with `maximal`, no spot of the inside
+   * stays farther than `radius` from a sample.
+   */
+  polygon?: Shape;
+  /**
+   * "poisson-tree/variable" only: fill only where a raster stretched over the domain reaches
+   * `threshold`: `{ data, cols, rows, threshold = 1 }` (0..255 values, row 0 at y = 0) or
+   * `{ image, threshold = 128 }` (an ImageData or image element; inside where opaque and dark).
+   */
+  mask?: Mask;
 };
+/** A polygon's rings, or polygons, or a GeoJSON geometry of either (see `polygon`). */
+export type Shape =
+  | number[][][]
+  | number[][][][]
+  | { type: 'Polygon'; coordinates: number[][][] }
+  | { type: 'MultiPolygon'; coordinates: number[][][][] }
+  | { type: 'Feature'; geometry: { type: 'Polygon'; coordinates: number[][][] } | { type: 'MultiPolygon'; coordinates: number[][][][] } };
+/** A mask (see `mask`). */
+export type Mask =
+  | { data: ArrayLike<number>; cols: number; rows: number; threshold?: number }
+  | { image: ImageData | CanvasImageSource | { data: Uint8ClampedArray | Uint8Array; width: number; height: number }; threshold?: number };
 /** `new Sampler(options)` of "poisson-tree/slim": one radius, both schemes, no `wrap`, `radii` or `maximal`. */
 export interface SlimOptions extends CommonOptions {
   radius: number;
@@ -87,7 +126,7 @@ export function poissonDisc(options: SamplerOptions): Float64Array;
 /** What `addSeed` returns. */
 export type SeedResult =
   | { placed: true; index: number }
-  | { placed: false; reason: 'outOfBounds' }
+  | { placed: false; reason: 'outOfBounds' | 'outsideShape' }
   | { placed: false; reason: 'tooClose'; conflict: number };
 
 /** What `step()` did: `0` done, `1` a point accepted, `2` an active point retired. */

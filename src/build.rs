@@ -11,6 +11,17 @@ use crate::memory::{self, Plan};
 use crate::neighbourhood::{Fixed, Neighbourhood, RadiusField, Variable, VariableOptions};
 use crate::options::{FIXED_SEED, Options};
 use crate::sampler::Sampler;
+use crate::shape::Shape;
+
+/// A built sampler, its domain given the shape.
+fn within<N: Neighbourhood>(
+    shape: &Shape,
+    build: impl FnOnce() -> Result<Sampler<N>, Error>,
+) -> Result<Sampler<N>, Error> {
+    let mut s = build()?;
+    s.run.shape(shape)?;
+    Ok(s)
+}
 
 /// Reserve what `plan` and the driver will take (`Error::OutOfMemory`, nothing allocated, if it
 /// does not fit), then make the neighbourhood (`make`, given the most points) and the driver.
@@ -70,6 +81,26 @@ impl Options {
         self.build_seeded(self.seed.unwrap_or_else(entropy))
     }
 
+    /// [`build`](Options::build) a sampler that fills only the inside of `shape` (src/shape.rs:
+    /// polygons with holes, a mask, a closure), each of its pieces seeded when the sampler
+    /// starts empty. Not with `wrap` ([`Error::ShapeUnsupported`]); with `maximal`, no point of
+    /// the inside stays farther than `radius` from a sample (polygons and masks).
+    ///
+    /// ```
+    /// use poisson_tree::{Options, Shape};
+    /// // Two islands far apart: each gets points without a seed of the caller's.
+    /// let island = |x: f64| vec![[x, 10.0], [x + 20.0, 10.0], [x + 20.0, 30.0], [x, 30.0]];
+    /// let shape = Shape::polygons(vec![vec![island(5.0)], vec![island(70.0)]]);
+    /// let mut s = Options::new(100.0, 40.0, 2.0).seed(5).build_within(&shape)?;
+    /// s.fill();
+    /// let left = s.positions_xy().iter().filter(|p| p[0] < 50.0).count();
+    /// assert!(left > 20 && s.len() - left > 20);
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn build_within(self, shape: &Shape) -> Result<Sampler, Error> {
+        within(shape, || self.build())
+    }
+
     /// [`build`](Options::build) seeded from a generator of your own: any [`rand::Rng`] (rand
     /// 0.10's name for what was `RngCore`; [`poisson_tree::rand`](crate::rand) is the version
     /// this crate uses). The sampler's own generator, xoshiro256++ ([`DefaultRng`](crate::DefaultRng)),
@@ -116,6 +147,11 @@ impl<F: RadiusField> VariableOptions<F> {
     pub fn build(self) -> Result<Sampler<Variable<F>>, Error> {
         let seed = self.options.seed.unwrap_or_else(entropy);
         self.build_seeded(seed)
+    }
+
+    /// [`build`](VariableOptions::build) inside `shape`, as [`Options::build_within`].
+    pub fn build_within(self, shape: &Shape) -> Result<Sampler<Variable<F>>, Error> {
+        within(shape, || self.build())
     }
 
     /// [`build`](VariableOptions::build) with the generator's seed given.

@@ -25,6 +25,7 @@ use crate::candidates::{Gen, Scheme};
 use crate::error::Error;
 use crate::options::Options;
 use crate::sampler::Sampler;
+use crate::shape::Region;
 use crate::step::NO_PARENT;
 
 /// The fill's squared radius, as a multiple of `A / n`: its saturated sets hold a little more
@@ -61,7 +62,44 @@ impl Options {
     /// ```
     pub fn build_exactly(self, n: u32) -> Result<Sampler, Error> {
         let seed = self.seed.unwrap_or_else(crate::build::entropy);
-        self.exactly(n, seed)
+        self.exactly(n, seed, None, false)
+    }
+
+    /// [`build_exactly`](Options::build_exactly) inside `shape` (as
+    /// [`build_within`](Options::build_within)): the radius chosen from `n` and the shape's area.
+    ///
+    /// ```
+    /// use poisson_tree::{Options, Shape};
+    /// let triangle = Shape::polygon(vec![vec![[0.0, 0.0], [300.0, 0.0], [0.0, 200.0]]]);
+    /// let s = Options::new(300.0, 200.0, 1.0).seed(2).build_exactly_within(400, &triangle)?;
+    /// assert_eq!(s.len(), 400);
+    /// assert!(s.positions_xy().iter().all(|&[x, y]| x / 300.0 + y / 200.0 < 1.0));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    #[cfg(feature = "shape")]
+    pub fn build_exactly_within(self, n: u32, shape: &crate::Shape) -> Result<Sampler, Error> {
+        let seed = self.seed.unwrap_or_else(crate::build::entropy);
+        let r = crate::math::sqrt(self.width * self.height / f64::from(n.max(1)));
+        let region = Region::new(shape, self.width, self.height, r)?;
+        self.exactly(n, seed, Some(&region), false)
+    }
+
+    /// Exactly `n` points at least the options' `radius` apart: a dense, maximal fill at that
+    /// radius thinned to `n`, or [`Error::Count`] when no such set holds `n` (the count does not
+    /// fit at that spacing). Thinning spreads the `n` evenly, but a count far under what the
+    /// radius holds leaves them farther apart than `radius`, and less even than
+    /// [`build_exactly`](Options::build_exactly)'s.
+    ///
+    /// ```
+    /// use poisson_tree::{Error, Options};
+    /// let s = Options::new(100.0, 100.0, 5.0).seed(3).build_exactly_spaced(200)?;
+    /// assert_eq!(s.len(), 200);
+    /// assert_eq!(Options::new(100.0, 100.0, 5.0).build_exactly_spaced(2000).unwrap_err(), Error::Count(2000));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn build_exactly_spaced(self, n: u32) -> Result<Sampler, Error> {
+        let seed = self.seed.unwrap_or_else(crate::build::entropy);
+        self.exactly(n, seed, None, true)
     }
 
     /// [`build_exactly`](Options::build_exactly)'s points, as `[x, y]` pairs.
@@ -75,12 +113,21 @@ impl Options {
         Ok(self.build_exactly(n)?.positions_xy().to_vec())
     }
 
-    /// [`build_exactly`](Options::build_exactly) with the generator's seed given.
-    pub(crate) fn exactly(self, n: u32, seed: u64) -> Result<Sampler, Error> {
+    /// [`build_exactly`](Options::build_exactly) with the generator's seed given, in `region`
+    /// if any; `spaced`: at the options' radius (else one chosen from `n` and the area).
+    pub(crate) fn exactly(self, n: u32, seed: u64, region: Option<&Region>, spaced: bool) -> Result<Sampler, Error> {
         if n == 0 {
             return Err(Error::Count(0));
         }
-        let mut r = crate::math::sqrt(SPACING * self.width * self.height / f64::from(n));
+        if spaced {
+            let mut s = self.spaced(self.radius, n, seed, region)?;
+            if s.fill() < n {
+                return Err(Error::Count(n));
+            }
+            return self.thinned(s, self.radius, n, seed, region);
+        }
+        let area = region.map_or(self.width * self.height, Region::area);
+        let mut r = crate::math::sqrt(SPACING * area / f64::from(n));
         if r > self.width.min(self.height) {
             // Thinner than the spacing: the points lie along the domain's length.
             r = LINE * self.width.max(self.height) / f64::from(n);
@@ -90,17 +137,23 @@ impl Options {
             r = r.min(0.25 * self.width.min(self.height));
         }
         let full = loop {
-            let mut s = self.spaced(r, n, seed)?;
+            let mut s = self.spaced(r, n, seed, region)?;
             if s.fill() >= n {
                 break s;
             }
             r *= SHRINK;
         };
+        self.thinned(full, r, n, seed, region)
+    }
+
+    /// `n` of the points of `full` (a fill at radius `r`), a uniform random subset, in a new
+    /// sampler.
+    fn thinned(self, full: Sampler, r: f64, n: u32, seed: u64, region: Option<&Region>) -> Result<Sampler, Error> {
         let keep = thin(full.len(), n as usize, seed);
         // The points kept, in order, each with its parent's new index, or none when the parent
         // was taken out.
         let mut at = alloc::vec![NO_PARENT; full.len()];
-        let mut s = self.spaced(r, n, seed)?;
+        let mut s = self.spaced(r, n, seed, region)?;
         // Placed without the seeds' test: a subset of a set `r` apart is `r` apart.
         let (xy, parents, groups) = (full.positions(), full.parents(), full.groups());
         for (new, &old) in keep.iter().enumerate() {
@@ -118,17 +171,26 @@ impl Options {
     /// An empty dense sampler of radius `r` for the count `n`: a radius too small for the grid
     /// (or the range) is a count too large for it. Out of line: the fills and the copy share it.
     #[inline(never)]
-    fn spaced(self, r: f64, n: u32, seed: u64) -> Result<Sampler, Error> {
+    fn spaced(self, r: f64, n: u32, seed: u64, region: Option<&Region>) -> Result<Sampler, Error> {
         let o = Options {
             radius: r,
             scheme: Scheme::Dense,
             maximal: true,
             ..self
         };
-        o.build_seeded(seed).map_err(|e| match e {
+        let s = o.build_seeded(seed).map_err(|e| match e {
             Error::Radius(_) | Error::TooManyCells(_) => Error::Count(n),
             e => e,
-        })
+        });
+        #[cfg(feature = "shape")]
+        if let Some(g) = region {
+            let mut s = s?;
+            s.run.lay(g.clone())?;
+            return Ok(s);
+        }
+        #[cfg(not(feature = "shape"))]
+        let _ = region;
+        s
     }
 }
 

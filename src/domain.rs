@@ -1,28 +1,26 @@
-//! The domain: `[0, width) × [0, height)`, or the torus on it (`wrap`). Bounds, folding a
-//! position back into it, and the most points it can hold.
+//! The domain: `[0, width) × [0, height)`, or the torus on it (`wrap`), or a shape inside it
+//! (src/shape.rs). Bounds, folding a position back into it, and the most points it can hold.
+
+#[cfg(feature = "shape")]
+use alloc::boxed::Box;
 
 use crate::math;
+use crate::shape::Region;
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Clone)]
 #[doc(hidden)]
 pub struct Domain {
     pub(crate) width: f64,
     pub(crate) height: f64,
     /// The domain is a torus (see [`Options::wrap`](crate::Options::wrap)).
     pub(crate) wrap: bool,
+    /// The shape it holds, if any ([`Options::build_within`](crate::Options::build_within)).
+    /// Only with the `shape` feature: without it a sampler holds no shape to drop.
+    #[cfg(feature = "shape")]
+    pub(crate) region: Option<Box<Region>>,
 }
 
-/// `v` if it is below `edge` (> 0), else the float just below `edge`. `u · edge` with `u < 1`
-/// rounds below `edge` for every normal `edge` (`u ≤ 1 − 2⁻³²`, far more than an ulp), but for a
-/// subnormal one it can round up to `edge` itself, outside `[0, edge)`.
-#[inline]
-pub(crate) fn below(v: f64, edge: f64) -> f64 {
-    if v < edge {
-        v
-    } else {
-        f64::from_bits(edge.to_bits() - 1)
-    }
-}
+pub(crate) use crate::math::below;
 
 /// `v`, from at most one period outside `[0, side)`, brought into it (a torus's coordinate).
 #[inline]
@@ -60,6 +58,25 @@ impl Domain {
     pub(crate) fn in_bounds(&self, x: f64, y: f64) -> bool {
         // Written so that NaN fails every comparison and lands out of bounds.
         x >= 0.0 && x < self.width && y >= 0.0 && y < self.height
+    }
+
+    /// The shape, if any: none at compile time without the `shape` feature, so a build
+    /// without it carries no shape test.
+    #[inline(always)]
+    pub(crate) fn shape(&self) -> Option<&Region> {
+        #[cfg(feature = "shape")]
+        return self.region.as_deref();
+        #[cfg(not(feature = "shape"))]
+        None
+    }
+
+    /// In bounds and inside the shape (if any): where a point may go.
+    #[inline]
+    pub(crate) fn inside(&self, x: f64, y: f64) -> bool {
+        match self.shape() {
+            Some(g) => g.contains(x, y),
+            None => self.in_bounds(x, y),
+        }
     }
 
     /// `(x, y)`, from at most one period outside the domain, brought into it. Out of line: on

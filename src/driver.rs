@@ -20,6 +20,9 @@ use crate::neighbourhood::Neighbourhood;
 use crate::options::Options;
 use crate::points::Points;
 use crate::scheme::{classic, dense};
+#[cfg(feature = "shape")]
+use crate::shape::Region;
+use crate::shape::Shape;
 use crate::step::{Gap, NO_PARENT, Point, Step};
 use crate::trace::{Outcome, Tracer};
 
@@ -42,7 +45,39 @@ pub(crate) struct Driver<N> {
     pub(crate) rng: Gen,
     /// The grid and what else the neighbourhood keeps (src/neighbourhood/).
     pub(crate) nb: N,
+    /// Which pieces of the shape have points (src/shape.rs), when the domain has one.
+    #[cfg(feature = "shape")]
+    pub(crate) pieces: Pieces,
 }
+
+/// The shape's pieces as the automatic seeds reach them: each piece without a point gets a seed
+/// once nothing is active, if the sampler began with the automatic first seed (no caller's).
+#[cfg(feature = "shape")]
+#[derive(Clone, Default)]
+pub(crate) struct Pieces {
+    /// Whether the automatic seeds are on: the first step found the sampler empty.
+    auto: bool,
+    /// Per piece: a point lies in it.
+    reached: alloc::vec::Vec<bool>,
+    /// Points looked at so far (their pieces marked).
+    scanned: usize,
+    /// The next piece to look at.
+    next: usize,
+}
+
+#[cfg(feature = "shape")]
+impl Pieces {
+    fn clear(&mut self) {
+        self.auto = false;
+        self.reached.fill(false);
+        self.scanned = 0;
+        self.next = 0;
+    }
+}
+
+/// Spots tried in a piece for its seed before it is left to the growth around it.
+#[cfg(feature = "shape")]
+const PIECE_TRIES: u32 = 32;
 
 /// Where a step's candidates began, saved for the replay.
 struct Start {
@@ -66,7 +101,34 @@ impl<N: Neighbourhood> Driver<N> {
             iterations: 0,
             rng,
             nb,
+            #[cfg(feature = "shape")]
+            pieces: Pieces::default(),
         }
+    }
+
+    /// Lay `shape` over the domain (an empty sampler's: the build's last part). Refused on a
+    /// torus (it has no outline), and for a closure's shape with the gap pass (whose outline
+    /// it cannot follow: `maximal`).
+    pub(crate) fn shape(&mut self, shape: &Shape) -> Result<(), crate::error::Error> {
+        if !cfg!(feature = "shape") || self.domain.torus() || (shape.is_fn() && self.nb.maximal()) {
+            return Err(crate::error::Error::ShapeUnsupported);
+        }
+        #[cfg(feature = "shape")]
+        self.lay(Region::new(shape, self.domain.width, self.domain.height, self.nb.radius())?)?;
+        Ok(())
+    }
+
+    /// Lay a region (a shape laid out) over the domain.
+    #[cfg(feature = "shape")]
+    pub(crate) fn lay(&mut self, region: Region) -> Result<(), crate::error::Error> {
+        let mut reached = alloc::vec::Vec::new();
+        reached
+            .try_reserve_exact(region.pieces_len())
+            .map_err(|_| crate::error::Error::OutOfMemory(region.pieces_len()))?;
+        reached.resize(region.pieces_len(), false);
+        self.pieces.reached = reached;
+        self.domain.region = Some(alloc::boxed::Box::new(region));
+        Ok(())
     }
 
     /// The bytes [`new`](Driver::new) allocates for `most` points, one entry an allocation
@@ -79,7 +141,14 @@ impl<N: Neighbourhood> Driver<N> {
 
     /// Bytes held (capacity).
     pub(crate) fn bytes(&self) -> usize {
-        self.points.bytes() + self.frontier.bytes() + Compass::BYTES + self.nb.bytes()
+        #[cfg(feature = "shape")]
+        let shape = self
+            .domain
+            .shape()
+            .map_or(0, |g| g.bytes() + self.pieces.reached.capacity());
+        #[cfg(not(feature = "shape"))]
+        let shape = 0;
+        self.points.bytes() + self.frontier.bytes() + Compass::BYTES + self.nb.bytes() + shape
     }
 
     /// Forget every point; the generator goes on.
@@ -88,6 +157,8 @@ impl<N: Neighbourhood> Driver<N> {
         self.points.clear();
         self.frontier.clear();
         self.iterations = 0;
+        #[cfg(feature = "shape")]
+        self.pieces.clear();
     }
 
     /// Append a point with radius `r` and make it active; `heading` is the dense scheme's start
@@ -157,6 +228,10 @@ impl<N: Neighbourhood> Driver<N> {
         }
         let p = self.points.xy(parent);
         let r = self.nb.radius_of(parent);
+        // A shape's test comes first: outside it, a candidate costs no look at the grid.
+        let region = self.domain.shape();
+        let outside =
+            |(ox, oy): (f64, f64)| region.is_some_and(|g| !g.contains(p.0 + ox, p.1 + oy));
         // A loop for each scheme, each asking `fits` of its candidates; the accept after both,
         // once (with the push inside the loops, the `.wasm` was larger).
         let found = match self.scheme {
@@ -167,6 +242,9 @@ impl<N: Neighbourhood> Driver<N> {
                     let Some(o) = c.next(&self.compass, &mut self.rng, r) else {
                         break None;
                     };
+                    if outside(o) {
+                        continue;
+                    }
                     if let Some(at) =
                         self.nb
                             .fits::<false>(&probe, &self.points, &self.domain, p, o)
@@ -187,6 +265,10 @@ impl<N: Neighbourhood> Driver<N> {
                     let Some(o) = walk.current() else {
                         break None;
                     };
+                    if outside(o) {
+                        walk.miss(&self.rotation);
+                        continue;
+                    }
                     if let Some(at) = self
                         .nb
                         .fits::<true>(&probe, &self.points, &self.domain, p, o)
@@ -208,8 +290,14 @@ impl<N: Neighbourhood> Driver<N> {
         Step::Accepted(self.push(at, parent, group, heading))
     }
 
-    /// The first point of an empty sampler: uniform over the domain, group 0.
+    /// The first point of an empty sampler: uniform over the domain, group 0; in a shape, a
+    /// seed in its first piece, the others' to come as the growth stops (`seed_piece`).
     fn first_seed(&mut self) -> Step {
+        #[cfg(feature = "shape")]
+        if self.domain.shape().is_some() {
+            self.pieces.auto = true;
+            return self.seed_piece().unwrap_or(Step::Done);
+        }
         let (w, h) = (self.domain.width, self.domain.height);
         let x = below(candidates::unit(&mut self.rng) * w, w);
         let y = below(candidates::unit(&mut self.rng) * h, h);
@@ -218,8 +306,55 @@ impl<N: Neighbourhood> Driver<N> {
         Step::Accepted(self.push((x, y, r), NO_PARENT, 0, (0.0, 0.0)))
     }
 
-    /// A step with nothing active: the neighbourhood's gap pass, if it has one.
+    /// A seed in the next piece of the shape that no point reached yet, if any will take one.
+    #[cfg(feature = "shape")]
+    fn seed_piece(&mut self) -> Option<Step> {
+        let g = self.domain.shape()?;
+        let n = g.pieces_len();
+        let pieces = &mut self.pieces;
+        while pieces.scanned < self.points.len() {
+            let (x, y) = self.points.xy(pieces.scanned as u32);
+            if let Some(reached) = pieces.reached.get_mut(g.piece_of(x, y) as usize) {
+                *reached = true;
+            }
+            pieces.scanned += 1;
+        }
+        while pieces.next < n {
+            let p = pieces.next;
+            pieces.next += 1;
+            if pieces.reached[p] {
+                continue;
+            }
+            for _ in 0..PIECE_TRIES {
+                let t = candidates::unit(&mut self.rng);
+                let uv = (
+                    candidates::unit(&mut self.rng),
+                    candidates::unit(&mut self.rng),
+                );
+                let (x, y) = g.spot(p, t, uv);
+                if let Ok(r) = self.nb.admits(&self.points, &self.domain, x, y) {
+                    self.iterations += 1;
+                    return Some(Step::Accepted(self.push(
+                        (x, y, r),
+                        NO_PARENT,
+                        0,
+                        (0.0, 0.0),
+                    )));
+                }
+            }
+        }
+        None
+    }
+
+    /// A step with nothing active: a seed for a piece of the shape no point reached, else the
+    /// neighbourhood's gap pass, if it has one.
     fn gap(&mut self) -> Step {
+        #[cfg(feature = "shape")]
+        if self.pieces.auto {
+            if let Some(step) = self.seed_piece() {
+                return step;
+            }
+        }
         if !self.nb.gap_pass() {
             return Step::Done;
         }
@@ -266,7 +401,7 @@ impl<N: Neighbourhood> Driver<N> {
                 tracer.tried(x, y, Outcome::Accepted);
                 return true;
             }
-            let outcome = if !self.domain.in_bounds(x, y) {
+            let outcome = if !self.domain.inside(x, y) {
                 Outcome::OutOfBounds
             } else {
                 match self

@@ -54,6 +54,25 @@ pub enum Error {
     /// [`Options::build_exactly`](crate::Options::build_exactly) with a count of 0, or one that
     /// needs a radius past the grid's cap of cells. Holds the count.
     Count(u32),
+    /// A polygon's vertex (ring, vertex: counted over all rings, from 0) is not a finite
+    /// `[x, y]` inside `[0, width] × [0, height]`.
+    PolygonVertex(u32, u32),
+    /// A polygon's ring (counted over all rings, from 0) has fewer than three distinct vertices
+    /// (or there is no ring).
+    PolygonRing(u32),
+    /// A polygon's ring encloses no area: its vertices are collinear.
+    PolygonArea(u32),
+    /// A hole (a ring after a polygon's first) has a vertex outside its polygon's outer ring.
+    PolygonHole(u32),
+    /// A mask whose data is not `cols × rows` values (both ≥ 1). Holds the data's length.
+    Mask(u32),
+    /// A mask with no value at or above its threshold: nothing to fill.
+    MaskEmpty,
+    /// A shape with `wrap` (a torus has no outline to hold it), `maximal` with a shape given
+    /// as a closure (whose outline the gap pass cannot follow), or a build without the `shape`
+    /// feature (the npm package's `poisson-tree` and `poisson-tree/slim`: it is in
+    /// `poisson-tree/variable`).
+    ShapeUnsupported,
     /// An allocation failed: the heap (wasm memory, in a browser) could not grow. Holds the
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
     /// return it: a sampler takes all the memory it will ever need when it is built.
@@ -100,7 +119,26 @@ impl Error {
                 "maximal works with one radius, in a build with it (Cargo feature `maximal`; in JS: poisson-tree/variable)"
             }
             Error::Count(_) => {
-                "count must be a whole number from 1 to what the grid's cap of cells holds at the spacing the count needs"
+                "count must be a whole number from 1 to what fits: with a radius, what a dense, maximal fill at it holds (lower count or radius); without one, what the grid's cap of cells holds at the spacing the count needs"
+            }
+            Error::PolygonVertex(..) => {
+                "polygon: every vertex must be a finite [x, y] inside [0, width] x [0, height]; move the shape into the domain (subtract its bounding box's corner)"
+            }
+            Error::PolygonRing(_) => {
+                "polygon: every ring needs at least 3 distinct vertices [[x, y], ...] (rings as GeoJSON writes them: the outer ring, then its holes)"
+            }
+            Error::PolygonArea(_) => {
+                "polygon: a ring encloses no area (its vertices are collinear)"
+            }
+            Error::PolygonHole(_) => {
+                "polygon: a hole (a ring after the first) must lie inside its polygon's outer ring (the first); for another polygon, give a list of polygons"
+            }
+            Error::Mask(_) => "mask: data must hold cols x rows values (cols, rows >= 1)",
+            Error::MaskEmpty => {
+                "mask: no value reaches the threshold, so there is nothing to fill; lower threshold or check the data"
+            }
+            Error::ShapeUnsupported => {
+                "a shape (polygon or mask) does not combine with wrap (a torus has no outline); in JS it is in poisson-tree/variable: import it from there"
             }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
@@ -119,14 +157,24 @@ impl fmt::Display for Error {
             | Error::RadiusRange(v) => {
                 write!(f, "{} (got {})", self.message(), Short(*v))
             }
-            Error::Tries(v) | Error::Count(v) => write!(f, "{} (got {v})", self.message()),
+            Error::Tries(v) | Error::Count(v) | Error::Mask(v) => {
+                write!(f, "{} (got {v})", self.message())
+            }
+            Error::PolygonVertex(ring, v) => {
+                write!(f, "{} (ring {ring}, vertex {v})", self.message())
+            }
+            Error::PolygonRing(ring) | Error::PolygonArea(ring) | Error::PolygonHole(ring) => {
+                write!(f, "{} (ring {ring})", self.message())
+            }
             Error::MaxCells(v) => write!(f, "{} (got {v})", self.message()),
             Error::Wrap
             | Error::WrapNotBuilt
             | Error::Raster
             | Error::VariableUnsupported
             | Error::VariableNotBuilt
-            | Error::Maximal => f.write_str(self.message()),
+            | Error::Maximal
+            | Error::MaskEmpty
+            | Error::ShapeUnsupported => f.write_str(self.message()),
             Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),
         }
     }
@@ -167,6 +215,8 @@ pub enum SeedError {
     OutOfBounds,
     /// Closer than `radius` to the point with this index.
     TooClose(u32),
+    /// In the domain, but outside its shape ([`Options::build_within`](crate::Options::build_within)).
+    OutsideShape,
     /// The parent given to [`Sampler::add_point`](crate::Sampler::add_point) is not an earlier
     /// point.
     NoSuchParent,
@@ -177,6 +227,7 @@ impl fmt::Display for SeedError {
         match self {
             SeedError::OutOfBounds => f.write_str("seed is outside [0, width) x [0, height)"),
             SeedError::TooClose(j) => write!(f, "seed is closer than radius to point {j}"),
+            SeedError::OutsideShape => f.write_str("seed is outside the shape"),
             SeedError::NoSuchParent => f.write_str("the parent is not an earlier point"),
         }
     }

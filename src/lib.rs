@@ -90,6 +90,8 @@ mod options;
 mod points;
 mod sampler;
 mod scheme;
+#[cfg_attr(not(feature = "shape"), allow(dead_code))]
+mod shape;
 mod step;
 mod trace;
 #[cfg(target_arch = "wasm32")]
@@ -106,6 +108,7 @@ pub use options::{FIXED_SEED, MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
 /// The `rand` this crate uses: its `Rng` trait is what [`Options::build_from_rng`] takes.
 pub use rand;
 pub use sampler::Sampler;
+pub use shape::Shape;
 pub use step::{NO_PARENT, Point, Step};
 pub use trace::{NoTrace, Outcome, Trace, Tracer, Tried};
 

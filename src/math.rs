@@ -28,3 +28,15 @@ pub(crate) fn floor(x: f64) -> f64 {
 
 #[cfg(not(feature = "std"))]
 pub(crate) use libm::{ceil, floor, sqrt, sqrtf};
+
+/// `v` if it is below `edge` (> 0), else the float just below `edge`. `u · edge` with `u < 1`
+/// rounds below `edge` for every normal `edge` (`u ≤ 1 − 2⁻³²`, far more than an ulp), but for a
+/// subnormal one it can round up to `edge` itself, outside `[0, edge)`.
+#[inline]
+pub(crate) fn below(v: f64, edge: f64) -> f64 {
+    if v < edge {
+        v
+    } else {
+        f64::from_bits(edge.to_bits() - 1)
+    }
+}

@@ -29,6 +29,12 @@
 //! point's vertices are tried once: the pass costs about what a point's neighbours cost to read,
 //! about 10 of them.
 //!
+//! In a shape (src/shape.rs) the outline adds vertices of its own: where p's circle crosses an
+//! edge of the outline (tried off it on both sides of the edge), and, once every point is
+//! visited, the outline's own vertices (tried in eight directions and along each edge, turned a
+//! hair to either side, so a sharp corner's inside is reached). A seed goes only inside the
+//! shape, so with these the uncovered part of the inside, if any, has a vertex that is tried.
+//!
 //! The pass is part of the step: `Step::Swept` while a step's [`POINTS_A_STEP`] points gave no
 //! gap, `Step::Done` once every point and the corners are settled. tests/maximal.rs proves the
 //! result another way: every Delaunay triangle's circumradius is at most `r`, and every point
@@ -67,6 +73,8 @@ type Vertex = ((f64, f64), (f64, f64));
 pub(crate) struct Gaps {
     next: usize,
     corners: bool,
+    /// The next outline edge whose ends are tried (a shape's).
+    vertex: usize,
 }
 
 impl Gaps {
@@ -78,6 +86,7 @@ impl Gaps {
     pub(crate) fn clear(&mut self) {
         self.next = 0;
         self.corners = false;
+        self.vertex = 0;
     }
 }
 
@@ -138,6 +147,26 @@ pub(crate) fn step(grid: &Grid, points: &Points, domain: &Domain, r: f64, gaps: 
         }
     }
     gaps.corners = true;
+    // A shape's outline vertices, the next POINTS_A_STEP edges' ends a step.
+    if let Some(g) = domain.shape() {
+        let end = (gaps.vertex + POINTS_A_STEP).min(g.edges.len());
+        while gaps.vertex < end {
+            let [ax, ay, bx, by] = g.edges[gaps.vertex];
+            if let Some(at) = pass
+                .corner((ax, ay), (bx, by))
+                .or_else(|| pass.corner((bx, by), (ax, ay)))
+            {
+                // The seed covers this vertex: its points are visited, then the rest.
+                gaps.corners = false;
+                return seed(at);
+            }
+            gaps.vertex += 1;
+        }
+        if gaps.vertex < g.edges.len() {
+            gaps.corners = false;
+            return Gap::Swept;
+        }
+    }
     Gap::Done
 }
 
@@ -153,13 +182,72 @@ impl Pass<'_> {
         NUDGES.iter().find_map(|&e| {
             let (x, y) = (vx + e * r * ux, vy + e * r * uy);
             let (x, y) = domain.wrapped(x, y, torus);
-            (domain.in_bounds(x, y)
+            (domain.inside(x, y)
                 && self
                     .grid
                     .conflict_in(domain, x, y, r * r, pos, u32::MAX)
                     .is_none())
             .then_some((x, y))
         })
+    }
+
+    /// A seed just off the outline vertex `a` (of the edge `a → b`): in eight directions, and
+    /// along the edge turned a hair either way (module docs).
+    fn corner(&self, (ax, ay): (f64, f64), (bx, by): (f64, f64)) -> Option<(f64, f64)> {
+        let (dx, dy) = unit(bx - ax, by - ay);
+        let (c, s) = (0.999_95, 0.01);
+        let h = core::f64::consts::FRAC_1_SQRT_2;
+        [
+            (dx * c - dy * s, dy * c + dx * s),
+            (dx * c + dy * s, dy * c - dx * s),
+            (1.0, 0.0),
+            (-1.0, 0.0),
+            (0.0, 1.0),
+            (0.0, -1.0),
+            (h, h),
+            (-h, h),
+            (h, -h),
+            (-h, -h),
+        ]
+        .into_iter()
+        .find_map(|u| self.seed_off((ax, ay), u))
+    }
+
+    /// Where p's circle crosses the outline's edges near it, each crossing tried off it on both
+    /// sides of the edge (which is inside is the seed test's to say): a seed in the first gap.
+    fn outline_gap(&self, (px, py): (f64, f64)) -> Option<(f64, f64)> {
+        let g = self.domain.shape()?;
+        let r = self.r;
+        let mut found = None;
+        g.edges_near((px, py), r, |[ax, ay, bx, by]| {
+            if found.is_some() {
+                return;
+            }
+            // |a + t (b - a) - p|² = r², t in [0, 1].
+            let (ex, ey) = (bx - ax, by - ay);
+            let (fx, fy) = (ax - px, ay - py);
+            let (qa, qb, qc) = (
+                ex * ex + ey * ey,
+                2.0 * (fx * ex + fy * ey),
+                fx * fx + fy * fy - r * r,
+            );
+            let disc = qb * qb - 4.0 * qa * qc;
+            if qa == 0.0 || disc < 0.0 {
+                return;
+            }
+            let root = math::sqrt(disc);
+            let (nx, ny) = unit(-ey, ex);
+            for t in [(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)] {
+                if (0.0..=1.0).contains(&t) {
+                    let v = (fx + t * ex, fy + t * ey);
+                    for side in [1.0, -1.0] {
+                        let u = unit(v.0 / r + side * nx, v.1 / r + side * ny);
+                        found = found.or_else(|| self.seed_off((px + v.0, py + v.1), u));
+                    }
+                }
+            }
+        });
+        found
     }
 
     /// The vertices that belong to point `i` (module docs): a seed in the first that is a gap.
@@ -297,5 +385,6 @@ impl Pass<'_> {
         tries[..n]
             .iter()
             .find_map(|&((vx, vy), u)| self.seed_off((px + vx, py + vy), u))
+            .or_else(|| self.outline_gap((px, py)))
     }
 }

@@ -115,6 +115,9 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
         if !domain.in_bounds(x, y) {
             return Err(SeedError::OutOfBounds);
         }
+        if !domain.inside(x, y) {
+            return Err(SeedError::OutsideShape);
+        }
         match self.exact(points, domain, (x, y), u32::MAX, None) {
             Outcome::TooClose(j) => Err(SeedError::TooClose(j)),
             _ => Ok(self.radius_at(x, y)),

@@ -84,6 +84,8 @@ impl Options {
             width: self.width,
             height: self.height,
             wrap: self.wrap,
+            #[cfg(feature = "shape")]
+            region: None,
         }
     }
 

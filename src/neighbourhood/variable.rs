@@ -813,7 +813,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
             let (u, v) = (f64::from(bits as u32), f64::from((bits >> 32) as u32));
             let x = (i as f64 + u * (1.0 / 4_294_967_296.0)) * self.cell;
             let y = (j as f64 + v * (1.0 / 4_294_967_296.0)) * self.cell;
-            if !domain.in_bounds(x, y) {
+            if !domain.inside(x, y) {
                 continue;
             }
             let r = self.r_at(x, y);

@@ -73,9 +73,25 @@ pub const SPAN: u32 = 4096;
 /// `static` must be `Sync`).
 static LAST_ASKED: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
 
+/// Where a shape's error is (ring and vertex), for its message.
+static LAST_DETAIL: [core::sync::atomic::AtomicU32; 2] = [
+    core::sync::atomic::AtomicU32::new(0),
+    core::sync::atomic::AtomicU32::new(0),
+];
+
 fn asked(e: Error) {
-    if let Error::OutOfMemory(bytes) = e {
-        LAST_ASKED.store(bytes, core::sync::atomic::Ordering::Relaxed);
+    let detail = |i: usize, v: u32| LAST_DETAIL[i].store(v, core::sync::atomic::Ordering::Relaxed);
+    match e {
+        Error::OutOfMemory(bytes) => LAST_ASKED.store(bytes, core::sync::atomic::Ordering::Relaxed),
+        Error::PolygonVertex(ring, v) => {
+            detail(0, ring);
+            detail(1, v);
+        }
+        Error::PolygonRing(ring)
+        | Error::PolygonArea(ring)
+        | Error::PolygonHole(ring)
+        | Error::Mask(ring) => detail(0, ring),
+        _ => {}
     }
 }
 
@@ -262,6 +278,70 @@ impl JsSampler {
         core::ptr::from_ref(&self.state) as usize
     }
 
+    /// Lay a shape over the (new, empty) sampler's domain: `kind` 0 polygons from the `n`
+    /// numbers at `buf` (`[polygons, then each polygon's rings, then each ring's vertex count
+    /// and its x, y pairs]`), 1 a `cols × rows` mask of the `n` bytes at `buf` with `threshold`.
+    /// 0 done, else the error's `pt_check` code (`pt_last_detail` says where).
+    #[cfg(feature = "shape")]
+    pub fn shape(
+        &mut self,
+        kind: u32,
+        buf: &[f64],
+        n: u32,
+        cols: u32,
+        rows: u32,
+        threshold: u32,
+    ) -> u32 {
+        let shape = if kind == 0 {
+            match polygons(buf) {
+                Some(p) => crate::Shape::polygons(p),
+                None => return code(Error::PolygonRing(0)),
+            }
+        } else {
+            // SAFETY: the n bytes JS wrote into the buffer of at least n / 8 words.
+            let bytes =
+                unsafe { core::slice::from_raw_parts(buf.as_ptr().cast::<u8>(), n as usize) };
+            crate::Shape::mask(
+                cols as usize,
+                rows as usize,
+                bytes.to_vec(),
+                threshold.min(255) as u8,
+            )
+        };
+        match each!(&mut self.inner, s => s.run.shape(&shape)) {
+            Ok(()) => 0,
+            Err(e) => {
+                asked(e);
+                code(e)
+            }
+        }
+    }
+
+    /// Make this (new, one-radius) sampler one of exactly `n` points (`Options::build_exactly`,
+    /// in its shape if it has one; `spaced`: at its radius, `build_exactly_spaced`), seeded by
+    /// `seed`: 0 done, else the error's code (the sampler is as it was).
+    #[cfg(all(feature = "shape", feature = "maximal"))]
+    pub fn exactly(&mut self, n: u32, seed: u64, spaced: bool) -> u32 {
+        #[allow(irrefutable_let_patterns, reason = "Inner has one variant without `variable`")]
+        let Inner::Fixed(s) = &self.inner else {
+            return code(Error::VariableUnsupported);
+        };
+        let o = Options::new(s.width(), s.height(), s.radius())
+            .tries(s.tries())
+            .wrap(s.wrap());
+        let region = s.run.domain.shape().cloned();
+        match o.exactly(n, seed, region.as_ref(), spaced) {
+            Ok(new) => {
+                self.inner = Inner::Fixed(new);
+                0
+            }
+            Err(e) => {
+                asked(e);
+                code(e)
+            }
+        }
+    }
+
     /// Turn the trace of `step()` on or off; `false`: out of memory (tracing stays off). Room
     /// for a step's candidates (at most `tries`) is taken now, so a traced step never allocates.
     pub fn set_tracing(&mut self, on: bool) -> bool {
@@ -283,6 +363,36 @@ impl JsSampler {
     }
 }
 
+#[cfg(feature = "shape")]
+/// Polygons from `[count, then each polygon's ring count, then each ring's vertex count and its
+/// x, y pairs]`; `None` if the numbers do not add up.
+fn polygons(buf: &[f64]) -> Option<Vec<Vec<Vec<[f64; 2]>>>> {
+    let mut at = 0;
+    let mut take = || {
+        let v = *buf.get(at)?;
+        at += 1;
+        Some(v)
+    };
+    let whole = |v: f64| {
+        (v >= 0.0 && v <= f64::from(u32::MAX) && v == (v as u32) as f64).then_some(v as usize)
+    };
+    let mut out = Vec::new();
+    for _ in 0..whole(take()?)? {
+        let mut rings = Vec::new();
+        for _ in 0..whole(take()?)? {
+            let n = whole(take()?)?;
+            let mut ring = Vec::new();
+            ring.try_reserve_exact(n).ok()?;
+            for _ in 0..n {
+                ring.push([take()?, take()?]);
+            }
+            rings.push(ring);
+        }
+        out.push(rings);
+    }
+    Some(out)
+}
+
 fn flatten(t: &Trace, out: &mut Vec<f64>) {
     out.clear();
     for c in &t.tried {
@@ -296,12 +406,16 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
     }
 }
 
-/// The codes `pt_check` never returns, whose texts JS leaves out of its table (tools/
-/// messages-table.mjs): out of memory (`check` allocates nothing; JS words the real failure
-/// where it happens), `maxRadius` out of range (JS takes it from the raster) and the exact
-/// count's (the Rust API's).
+/// The codes whose texts JS leaves out of its table (tools/messages-table.mjs): out of memory
+/// (`check` allocates nothing; JS words the real failure where it happens) and `maxRadius` out
+/// of range (JS takes it from the raster).
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const NOT_FROM_CHECK: [u32; 3] = [8, 12, 14];
+const NOT_FROM_CHECK: [u32; 2] = [8, 12];
+
+/// The codes only a shape or a count gives (js/shape.js, in `poisson-tree/variable`): their
+/// texts go to a table of their own (tools/messages-table.mjs), not into every entry.
+#[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
+const SHAPE_ONLY: [u32; 7] = [14, 15, 16, 17, 18, 19, 20];
 
 /// The `pt_check` code of an error (see [`JsSampler::check`]); `make pkg` turns these and
 /// `Error::message()` into JS's table of texts by code (tools/messages-table.mjs).
@@ -325,8 +439,24 @@ fn code(e: Error) -> u32 {
         Error::RadiusRange(_) => 12,
         // maximal with wrap, or in a build without the feature (all but poisson-tree/variable).
         Error::Maximal => 13,
-        // The exact count is the Rust API's (`Options::build_exactly`), not the binding's.
+        // The exact count's (`pt_exactly`).
         Error::Count(_) => 14,
+        // A shape's (`pt_shape`), not `pt_check`'s; a build without shapes has none to code.
+        #[cfg(feature = "shape")]
+        Error::PolygonVertex(..) => 15,
+        #[cfg(feature = "shape")]
+        Error::PolygonRing(_) => 16,
+        #[cfg(feature = "shape")]
+        Error::PolygonArea(_) => 17,
+        #[cfg(feature = "shape")]
+        Error::PolygonHole(_) => 18,
+        #[cfg(feature = "shape")]
+        Error::Mask(_) => 19,
+        #[cfg(feature = "shape")]
+        Error::MaskEmpty => 20,
+        Error::ShapeUnsupported => 21,
+        #[cfg(not(feature = "shape"))]
+        _ => 21,
     }
 }
 
@@ -577,4 +707,85 @@ pub unsafe extern "C" fn pt_set_tracing(s: *mut JsSampler, on: u32) -> u32 {
 #[unsafe(no_mangle)]
 pub extern "C" fn pt_last_asked() -> f64 {
     last_asked()
+}
+
+#[cfg(feature = "shape")]
+/// Where the last shape error was: `i` 0 its ring (or a mask's data length), 1 its vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn pt_last_detail(i: u32) -> u32 {
+    LAST_DETAIL[(i & 1) as usize].load(core::sync::atomic::Ordering::Relaxed)
+}
+
+#[cfg(feature = "shape")]
+/// Room for `n` numbers (or `8n` bytes) in wasm memory, for JS to write a shape into: its
+/// address, or 0 when it does not fit (`pt_last_asked`). Give it back with `pt_words_free`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pt_words(n: u32) -> *mut f64 {
+    let mut v: Vec<f64> = Vec::new();
+    if v.try_reserve_exact(n as usize).is_err() {
+        asked(Error::OutOfMemory((n as usize).saturating_mul(8)));
+        return core::ptr::null_mut();
+    }
+    v.resize(n as usize, 0.0);
+    core::mem::ManuallyDrop::new(v).as_mut_ptr()
+}
+
+#[cfg(feature = "shape")]
+/// Give back a `pt_words(n)`.
+///
+/// # Safety
+/// `data` is `pt_words(n)`'s address, not given back yet.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_words_free(data: *mut f64, n: u32) {
+    // SAFETY: the caller's contract: that Vec's parts.
+    drop(unsafe { Vec::from_raw_parts(data, n as usize, n as usize) });
+}
+
+/// `JsSampler::exactly`. `spaced`: 0 or 1.
+///
+/// # Safety
+/// As the other exports.
+#[cfg(all(feature = "shape", feature = "maximal"))]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_exactly(s: *mut JsSampler, n: u32, seed: u64, spaced: u32) -> u32 {
+    // SAFETY: the caller's contract: a live, unaliased JsSampler.
+    unsafe { (*s).exactly(n, seed, spaced != 0) }
+}
+
+/// `JsSampler::shape` for the buffer of `words` numbers at `buf` (`pt_words`, still the
+/// caller's), `n` of them (or `n` bytes, for a mask) written.
+///
+/// # Safety
+/// As the other exports; `buf` is a live `pt_words(words)`.
+#[cfg(feature = "shape")]
+#[allow(clippy::too_many_arguments)]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn pt_shape(
+    s: *mut JsSampler,
+    kind: u32,
+    buf: *const f64,
+    words: u32,
+    n: u32,
+    cols: u32,
+    rows: u32,
+    threshold: u32,
+) -> u32 {
+    // SAFETY: the caller's contract: `words` numbers from `pt_words`.
+    let buf = unsafe { core::slice::from_raw_parts(buf, words as usize) };
+    let n = if kind == 0 {
+        n.min(words)
+    } else {
+        n.min(words.saturating_mul(8))
+    };
+    // SAFETY: the caller's contract: a live, unaliased JsSampler.
+    unsafe {
+        (*s).shape(
+            kind,
+            &buf[..if kind == 0 { n as usize } else { buf.len() }],
+            n,
+            cols,
+            rows,
+            threshold,
+        )
+    }
 }

@@ -54,7 +54,7 @@ test('every option\'s error carries the value received (was: "radius must be a n
 });
 
 test('a missing width, height or radius says "is missing" and what to give', () => {
-  assert.equal(message(() => new Sampler({ width: 10, height: 10 })), 'radius is missing: give the smallest distance between points, { width, height, radius: 10 }');
+  assert.equal(message(() => new Sampler({ width: 10, height: 10 })), 'radius is missing: give the smallest distance between points, { width, height, radius: 10 } (or count: 500 for exactly that many)');
   assert.equal(message(() => new Sampler({ height: 10, radius: 1 })), 'width is missing: give { width, height, radius }');
   assert.match(message(() => new Sampler({ width: 10, radius: 1 })), /^height is missing/);
   assert.match(message(() => new Sampler({})), /^width is missing/);
@@ -68,7 +68,7 @@ test('a misspelt option: "did you mean" the nearest by edit distance (a slip, a 
   for (const bad of ['k', 'mode', 'density', 'x'.repeat(10000)]) {
     const m = message(() => new Sampler({ ...ok, [bad]: 1 }));
     assert.doesNotMatch(m, /did you mean/, bad);
-    assert.match(m, /; the options are width, height, radius, radii, tries, seed, scheme, nonCrossing, wrap, maximal$/);
+    assert.match(m, /; the options are width, height, radius, radii, tries, seed, scheme, nonCrossing, wrap, maximal, polygon, mask, count$/);
     assert.ok(m.length < 200, 'a long name is cut');
   }
   assert.equal(nearestName('radiu', ['radius', 'radii']), 'radius');

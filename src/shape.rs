@@ -1,0 +1,823 @@
+//! Domains of any shape: the sampler fills only the inside of a [`Shape`] (polygons with holes,
+//! a mask, or in Rust any `Fn(x, y) -> bool`), every piece of it seeded.
+//!
+//! A shape is turned, when the sampler is built, into a table of cells over the domain
+//! ([`Region`]): each cell is outside, inside or on the outline. A candidate in an inside or
+//! outside cell is settled by one look-up. One in an outline cell starts from the side its
+//! cell's centre is on and counts the cell's edges that the segment from the centre to it
+//! crosses, so the cost of a candidate does not grow with the polygon's vertices (cells are
+//! r/2 to r wide, finer where edges are short). A point exactly on an edge, and a cell whose
+//! centre an edge passes through, take the rule below over the edges of their row of cells.
+//! A mask's cells are its pixels, each inside or outside.
+//!
+//! ```text
+//!   inside(x, y) = the horizontal ray from (x, y) to +x crosses the rings an odd number of
+//!                  times, an edge (a, b) counting when a.y ≤ y < b.y or b.y ≤ y < a.y
+//! ```
+//!
+//! So the outline is half-open like the domain `[0, width) × [0, height)`: a point on a left
+//! or bottom edge of a square is inside, on a right or top edge outside, and along an edge two
+//! polygons share, exactly one of them holds it. A ring that crosses itself is not refused: the
+//! even-odd rule says what it holds (a pentagram's star has its centre outside).
+//!
+//! The pieces (connected cells of the table: the letters of a word, islands) each get a seed
+//! when nothing is active ([`Driver`](crate::driver::Driver)'s gap step), placed at random in
+//! the piece from the sampler's generator, so every piece fills without the caller's seeds and
+//! the same seed gives the same set.
+
+use alloc::sync::Arc;
+use alloc::vec::Vec;
+
+use crate::error::Error;
+
+/// A domain's shape: what [`Options::build_within`](crate::Options::build_within) fills.
+///
+/// ```
+/// use poisson_tree::{Options, Shape};
+/// // A 100 × 100 square with a 40 × 40 hole, as GeoJSON writes a polygon (outer ring, then holes).
+/// let square = vec![[0.0, 0.0], [100.0, 0.0], [100.0, 100.0], [0.0, 100.0]];
+/// let hole = vec![[30.0, 30.0], [70.0, 30.0], [70.0, 70.0], [30.0, 70.0]];
+/// let shape = Shape::polygon(vec![square, hole]);
+/// let mut s = Options::new(100.0, 100.0, 3.0).seed(1).build_within(&shape)?;
+/// s.fill();
+/// assert!(s.positions_xy().iter().all(|&[x, y]| !(30.0..70.0).contains(&x) || !(30.0..70.0).contains(&y)));
+/// # Ok::<(), poisson_tree::Error>(())
+/// ```
+#[derive(Clone)]
+pub struct Shape {
+    kind: Kind,
+}
+
+#[derive(Clone)]
+enum Kind {
+    /// Polygons, each rings (outer first, then holes); every vertex `[x, y]`.
+    Polygons(Vec<Vec<Vec<[f64; 2]>>>),
+    /// `cols × rows` values, row-major, row 0 along `y = 0`.
+    Mask {
+        cols: usize,
+        rows: usize,
+        data: Vec<u8>,
+        threshold: u8,
+    },
+    /// A closure: inside where it returns true.
+    Fn(Arc<dyn Fn(f64, f64) -> bool + Send + Sync>),
+}
+
+impl core::fmt::Debug for Shape {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match &self.kind {
+            Kind::Polygons(p) => write!(f, "Shape::polygons({} polygons)", p.len()),
+            Kind::Mask { cols, rows, .. } => write!(f, "Shape::mask({cols} x {rows})"),
+            Kind::Fn(_) => f.write_str("Shape::from_fn(..)"),
+        }
+    }
+}
+
+impl Shape {
+    /// One polygon: its rings as GeoJSON writes them, the outer ring then its holes; closed
+    /// (last vertex = first) or not, either winding. Inside by the even-odd rule (module docs).
+    pub fn polygon(rings: Vec<Vec<[f64; 2]>>) -> Shape {
+        Shape::polygons(alloc::vec![rings])
+    }
+
+    /// Several polygons (a GeoJSON MultiPolygon): each its rings, outer first.
+    pub fn polygons(polygons: Vec<Vec<Vec<[f64; 2]>>>) -> Shape {
+        Shape {
+            kind: Kind::Polygons(polygons),
+        }
+    }
+
+    /// A raster stretched over the domain: `cols × rows` values row-major, row 0 at `y = 0`;
+    /// inside where a value is at least `threshold` (1 to 255: a 0/1 mask takes 1).
+    pub fn mask(cols: usize, rows: usize, data: Vec<u8>, threshold: u8) -> Shape {
+        Shape {
+            kind: Kind::Mask {
+                cols,
+                rows,
+                data,
+                threshold,
+            },
+        }
+    }
+
+    /// Whether it is a closure's ([`from_fn`](Shape::from_fn)).
+    pub(crate) fn is_fn(&self) -> bool {
+        matches!(self.kind, Kind::Fn(_))
+    }
+
+    /// Inside where `inside(x, y)` is true. The sampler calls it for every candidate; its pieces
+    /// are not known, so only the first seed is automatic (add one per piece with
+    /// [`Sampler::add_seed`](crate::Sampler::add_seed)), and `maximal` is refused with it.
+    pub fn from_fn(inside: impl Fn(f64, f64) -> bool + Send + Sync + 'static) -> Shape {
+        Shape {
+            kind: Kind::Fn(Arc::new(inside)),
+        }
+    }
+}
+
+/// A cell of the table: outside, inside, on the outline with its centre inside or outside, or
+/// on the outline with an edge through its centre (the row's rule decides there).
+const OUT: u8 = 0;
+const IN: u8 = 1;
+const EDGE_IN: u8 = 2;
+const EDGE_OUT: u8 = 3;
+const EDGE: u8 = 4;
+
+/// The most cells a polygon's table has (13 bytes each: its state, its edges' start, its piece).
+const MOST_CELLS: usize = 1 << 18;
+
+/// A shape laid over a domain: its cell table, the edges by row, its pieces (module docs).
+#[derive(Clone)]
+pub(crate) struct Region {
+    w: f64,
+    h: f64,
+    cols: usize,
+    rows: usize,
+    /// Cells per unit of x and of y.
+    sx: f64,
+    sy: f64,
+    /// OUT, IN or EDGE, row-major.
+    state: Vec<u8>,
+    /// The edges whose y-range meets row j: `row_edges[row_start[j]..row_start[j + 1]]`.
+    row_start: Vec<u32>,
+    row_edges: Vec<u32>,
+    /// The edges through cell k: `cell_edges[cell_start[k]..cell_start[k + 1]]`.
+    cell_start: Vec<u32>,
+    cell_edges: Vec<u32>,
+    /// Each edge `[ax, ay, bx, by]`: a polygon's, or a mask's outline between pixels.
+    pub(crate) edges: Vec<[f64; 4]>,
+    /// The runs of cells not outside, row by row: row j's are `runs[run_start[j]..run_start[j + 1]]`,
+    /// each `[first column, last column + 1, piece, row]`.
+    run_start: Vec<u32>,
+    runs: Vec<[u32; 4]>,
+    /// Each piece's runs: piece p's are `piece_runs[piece_start[p]..piece_start[p + 1]]` (indices
+    /// into `runs`).
+    piece_start: Vec<u32>,
+    piece_runs: Vec<u32>,
+    fun: Option<Arc<dyn Fn(f64, f64) -> bool + Send + Sync>>,
+}
+
+/// `Vec::with_capacity`, or the bytes it asked for.
+fn room<T>(n: usize) -> Result<Vec<T>, Error> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n)
+        .map_err(|_| Error::OutOfMemory(n.saturating_mul(size_of::<T>())))?;
+    Ok(v)
+}
+
+impl Region {
+    /// The shape over the domain `w × h` sampled at radius `r`: checked (the errors name the
+    /// ring and vertex), then laid out.
+    pub(crate) fn new(shape: &Shape, w: f64, h: f64, r: f64) -> Result<Region, Error> {
+        match &shape.kind {
+            Kind::Polygons(polygons) => Region::polygons(polygons, w, h, r),
+            Kind::Mask {
+                cols,
+                rows,
+                data,
+                threshold,
+            } => Region::mask(*cols, *rows, data, *threshold, w, h),
+            Kind::Fn(f) => {
+                // One cell, one piece: the first seed is tried anywhere in the domain.
+                let mut g = Region::empty(w, h, 1, 1)?;
+                g.state[0] = IN;
+                g.pieces()?;
+                g.fun = Some(f.clone());
+                Ok(g)
+            }
+        }
+    }
+
+    fn empty(w: f64, h: f64, cols: usize, rows: usize) -> Result<Region, Error> {
+        let n = cols * rows;
+        let mut state = room(n)?;
+        state.resize(n, OUT);
+        Ok(Region {
+            w,
+            h,
+            cols,
+            rows,
+            sx: cols as f64 / w,
+            sy: rows as f64 / h,
+            state,
+            row_start: Vec::new(),
+            row_edges: Vec::new(),
+            cell_start: Vec::new(),
+            cell_edges: Vec::new(),
+            edges: Vec::new(),
+            run_start: Vec::new(),
+            runs: Vec::new(),
+            piece_start: Vec::new(),
+            piece_runs: Vec::new(),
+            fun: None,
+        })
+    }
+
+    /// About the inside's area, for choosing a count's radius: inside cells whole, outline
+    /// cells half (a closure's: the domain's).
+    pub(crate) fn area(&self) -> f64 {
+        if self.fun.is_some() {
+            return self.w * self.h;
+        }
+        let halves: usize = self.state.iter().map(|&c| match c {
+            IN => 2,
+            OUT => 0,
+            _ => 1,
+        }).sum();
+        halves as f64 * 0.5 / (self.sx * self.sy)
+    }
+
+    /// Bytes held.
+    pub(crate) fn bytes(&self) -> usize {
+        self.state.capacity()
+            + 4 * (self.row_start.capacity()
+                + self.row_edges.capacity()
+                + self.cell_start.capacity()
+                + self.cell_edges.capacity()
+                + self.run_start.capacity()
+                + 4 * self.runs.capacity()
+                + self.piece_start.capacity()
+                + self.piece_runs.capacity())
+            + 32 * self.edges.capacity()
+    }
+
+    /// The cell of an in-domain position.
+    #[inline(always)]
+    fn cell(&self, x: f64, y: f64) -> (usize, usize) {
+        (
+            ((x * self.sx) as usize).min(self.cols - 1),
+            ((y * self.sy) as usize).min(self.rows - 1),
+        )
+    }
+
+    /// Whether `(x, y)` is in the domain and inside the shape (module docs). Out of line: the
+    /// step's loops share one copy (inlined, the `.wasm` was 4 KB larger gzipped, and no
+    /// faster beyond bench/shape.mjs's noise), and a sampler without a shape never calls it.
+    #[inline(never)]
+    pub(crate) fn contains(&self, x: f64, y: f64) -> bool {
+        if !(x >= 0.0 && x < self.w && y >= 0.0 && y < self.h) {
+            return false;
+        }
+        if let Some(f) = &self.fun {
+            return f(x, y);
+        }
+        let (i, j) = self.cell(x, y);
+        match self.state[j * self.cols + i] {
+            OUT => false,
+            IN => true,
+            _ => self.outline(i, j, x, y),
+        }
+    }
+
+    /// The side of `p` in outline cell `(i, j)`: its centre's, flipped by each of the cell's
+    /// edges the segment from the centre to `p` crosses (module docs). Out of line: only an
+    /// outline cell's candidates come here.
+    #[inline(never)]
+    fn outline(&self, i: usize, j: usize, x: f64, y: f64) -> bool {
+        let k = j * self.cols + i;
+        let state = self.state[k];
+        if state == EDGE {
+            return self.crossings(j, x, y);
+        }
+        let c = ((i as f64 + 0.5) / self.sx, (j as f64 + 0.5) / self.sy);
+        let mut inside = state == EDGE_IN;
+        let (a, b) = (self.cell_start[k] as usize, self.cell_start[k + 1] as usize);
+        for &e in &self.cell_edges[a..b] {
+            let [ax, ay, bx, by] = self.edges[e as usize];
+            let op = orient((ax, ay), (bx, by), (x, y));
+            if op == 0.0 && x >= ax.min(bx) && x <= ax.max(bx) && y >= ay.min(by) && y <= ay.max(by)
+            {
+                // On the edge: the half-open rule decides.
+                return self.crossings(j, x, y);
+            }
+            // The ends on either side of the centre's line to p (an end on it counts as on the
+            // negative side, for both its edges: a vertex on the line is crossed once or not),
+            // and the centre and p on either side of the edge.
+            if (orient(c, (x, y), (ax, ay)) > 0.0) != (orient(c, (x, y), (bx, by)) > 0.0)
+                && (orient((ax, ay), (bx, by), c) > 0.0) != (op > 0.0)
+            {
+                inside = !inside;
+            }
+        }
+        inside
+    }
+
+    /// The even-odd rule at `(x, y)` over row `j`'s edges (module docs).
+    fn crossings(&self, j: usize, x: f64, y: f64) -> bool {
+        let mut inside = false;
+        let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
+        for &e in &self.row_edges[a..b] {
+            let [ax, ay, bx, by] = self.edges[e as usize];
+            if (ay > y) != (by > y) && x < ax + (bx - ax) * (y - ay) / (by - ay) {
+                inside = !inside;
+            }
+        }
+        inside
+    }
+
+    /// The table of polygons (module docs): checked, edges listed by row, outline cells marked,
+    /// the others classified by their centre, then the pieces.
+    fn polygons(polygons: &[Vec<Vec<[f64; 2]>>], w: f64, h: f64, r: f64) -> Result<Region, Error> {
+        let mut count = 0usize;
+        let mut ring_no = 0u32;
+        let mut perimeter = 0.0;
+        for rings in polygons {
+            for (k, ring) in rings.iter().enumerate() {
+                let ring = trimmed(ring);
+                for (v, &[x, y]) in ring.iter().enumerate() {
+                    if !(x.is_finite()
+                        && y.is_finite()
+                        && (0.0..=w).contains(&x)
+                        && (0.0..=h).contains(&y))
+                    {
+                        return Err(Error::PolygonVertex(ring_no, v as u32));
+                    }
+                }
+                let distinct = ring
+                    .iter()
+                    .enumerate()
+                    .filter(|&(v, p)| v == 0 || *p != ring[v - 1])
+                    .count();
+                if distinct < 3 {
+                    return Err(Error::PolygonRing(ring_no));
+                }
+                if collinear(ring) {
+                    return Err(Error::PolygonArea(ring_no));
+                }
+                // A hole lies inside its polygon's outer ring: tested at each of its vertices
+                // against that ring alone (a vertex on the outer ring counts as inside).
+                if k > 0 {
+                    let outer = trimmed(&rings[0]);
+                    if ring
+                        .iter()
+                        .any(|&p| !in_ring(outer, p) && !on_ring(outer, p))
+                    {
+                        return Err(Error::PolygonHole(ring_no));
+                    }
+                }
+                count += ring.len();
+                for v in 0..ring.len() {
+                    let (p, q) = (ring[v], ring[(v + 1) % ring.len()]);
+                    perimeter += math_hypot(q[0] - p[0], q[1] - p[1]);
+                }
+                ring_no += 1;
+            }
+        }
+        if ring_no == 0 {
+            return Err(Error::PolygonRing(0));
+        }
+        // Cells of about r (the sampler's own scale), finer where edges are short (few edges a
+        // row), and at most MOST_CELLS.
+        let mean_edge = perimeter / count as f64;
+        let floor = crate::math::sqrt(w * h / MOST_CELLS as f64);
+        let side = (2.0 * mean_edge).clamp(0.5 * r, r).max(floor);
+        let cols = ((w / side) as usize).clamp(1, MOST_CELLS);
+        let rows = ((h / side) as usize).clamp(1, MOST_CELLS / cols);
+        let mut g = Region::empty(w, h, cols, rows)?;
+        let mut edges = room(count)?;
+        for rings in polygons {
+            for ring in rings {
+                let ring = trimmed(ring);
+                for v in 0..ring.len() {
+                    let (p, q) = (ring[v], ring[(v + 1) % ring.len()]);
+                    if p != q {
+                        edges.push([p[0], p[1], q[0], q[1]]);
+                    }
+                }
+            }
+        }
+        g.edges = edges;
+        g.index_rows()?;
+        g.index_cells(true)?;
+        g.classify();
+        g.pieces()?;
+        Ok(g)
+    }
+
+    /// A mask over the domain: its pixels the cells, the outline between inside and outside
+    /// pixels its edges (for the maximal pass), then the pieces.
+    fn mask(
+        cols: usize,
+        rows: usize,
+        data: &[u8],
+        threshold: u8,
+        w: f64,
+        h: f64,
+    ) -> Result<Region, Error> {
+        if cols == 0 || rows == 0 || cols.checked_mul(rows) != Some(data.len()) {
+            return Err(Error::Mask(data.len() as u32));
+        }
+        let threshold = threshold.max(1);
+        let mut g = Region::empty(w, h, cols, rows)?;
+        let mut n = 0usize;
+        for (s, &v) in g.state.iter_mut().zip(data) {
+            if v >= threshold {
+                *s = IN;
+                n += 1;
+            }
+        }
+        if n == 0 {
+            return Err(Error::MaskEmpty);
+        }
+        // The outline: each side of an inside pixel that faces outside (or the domain's edge).
+        let (cw, ch) = (w / cols as f64, h / rows as f64);
+        let inside = |i: isize, j: isize| {
+            i >= 0
+                && j >= 0
+                && (i as usize) < cols
+                && (j as usize) < rows
+                && g.state[j as usize * cols + i as usize] == IN
+        };
+        let mut edges = Vec::new();
+        for j in 0..rows as isize {
+            for i in 0..cols as isize {
+                if !inside(i, j) {
+                    continue;
+                }
+                let (x0, y0) = (i as f64 * cw, j as f64 * ch);
+                let (x1, y1) = (x0 + cw, y0 + ch);
+                for (di, dj, e) in [
+                    (-1, 0, [x0, y0, x0, y1]),
+                    (1, 0, [x1, y0, x1, y1]),
+                    (0, -1, [x0, y0, x1, y0]),
+                    (0, 1, [x0, y1, x1, y1]),
+                ] {
+                    if !inside(i + di, j + dj) {
+                        edges.try_reserve(1).map_err(|_| Error::OutOfMemory(32))?;
+                        edges.push(e);
+                    }
+                }
+            }
+        }
+        g.edges = edges;
+        g.pieces()?;
+        Ok(g)
+    }
+
+    /// `f(edge)` for each edge through a cell that meets the square of half-side `d` round
+    /// `(x, y)` (an edge may come more than once).
+    pub(crate) fn edges_near(&self, (x, y): (f64, f64), d: f64, mut f: impl FnMut([f64; 4])) {
+        let col = |v: f64| ((v * self.sx).max(0.0) as usize).min(self.cols - 1);
+        let row = |v: f64| ((v * self.sy).max(0.0) as usize).min(self.rows - 1);
+        if self.cell_start.is_empty() {
+            if self.fun.is_none() {
+                // A mask: the sides of its inside pixels that face outside, read off the pixels.
+                let (cw, ch) = (1.0 / self.sx, 1.0 / self.sy);
+                let on = |i: isize, j: isize| {
+                    i >= 0 && j >= 0 && (i as usize) < self.cols && (j as usize) < self.rows && self.state[j as usize * self.cols + i as usize] == IN
+                };
+                for j in row(y - d)..=row(y + d) {
+                    for i in col(x - d)..=col(x + d) {
+                        let (i, j) = (i as isize, j as isize);
+                        if !on(i, j) {
+                            continue;
+                        }
+                        let (x0, y0) = (i as f64 * cw, j as f64 * ch);
+                        let (x1, y1) = (x0 + cw, y0 + ch);
+                        for (di, dj, e) in [(-1, 0, [x0, y0, x0, y1]), (1, 0, [x1, y0, x1, y1]), (0, -1, [x0, y0, x1, y0]), (0, 1, [x0, y1, x1, y1])] {
+                            if !on(i + di, j + dj) {
+                                f(e);
+                            }
+                        }
+                    }
+                }
+            }
+            return;
+        }
+        for j in row(y - d)..=row(y + d) {
+            for i in col(x - d)..=col(x + d) {
+                let k = j * self.cols + i;
+                let (a, b) = (self.cell_start[k] as usize, self.cell_start[k + 1] as usize);
+                for &e in &self.cell_edges[a..b] {
+                    f(self.edges[e as usize]);
+                }
+            }
+        }
+    }
+
+    /// Row lists of the edges: each edge in every row its y-range meets.
+    fn index_rows(&mut self) -> Result<(), Error> {
+        let rows = self.rows;
+        let span = |g: &Region, ay: f64, by: f64| {
+            let lo = ay.min(by) * g.sy;
+            let hi = ay.max(by) * g.sy;
+            (
+                (lo.max(0.0) as usize).min(rows - 1),
+                (hi.max(0.0) as usize).min(rows - 1),
+            )
+        };
+        let mut start = room(rows + 1)?;
+        start.resize(rows + 1, 0u32);
+        for &[_, ay, _, by] in &self.edges {
+            let (a, b) = span(self, ay, by);
+            for j in a..=b {
+                start[j + 1] += 1;
+            }
+        }
+        for j in 0..rows {
+            start[j + 1] += start[j];
+        }
+        let mut list = room(start[rows] as usize)?;
+        list.resize(start[rows] as usize, 0u32);
+        let mut fill = start.clone();
+        for (e, &[_, ay, _, by]) in self.edges.iter().enumerate() {
+            let (a, b) = span(self, ay, by);
+            for j in a..=b {
+                list[fill[j] as usize] = e as u32;
+                fill[j] += 1;
+            }
+        }
+        self.row_start = start;
+        self.row_edges = list;
+        Ok(())
+    }
+
+    /// The cells each edge passes through (with a hair of margin against rounding), marked
+    /// EDGE, and their edge lists.
+    fn index_cells(&mut self, mark: bool) -> Result<(), Error> {
+        let n = self.cols * self.rows;
+        let mut start = room(n + 1)?;
+        start.resize(n + 1, 0u32);
+        self.each_cell(&mut |k, _| start[k + 1] += 1);
+        for k in 0..n {
+            start[k + 1] += start[k];
+        }
+        let mut list = room(start[n] as usize)?;
+        list.resize(start[n] as usize, 0u32);
+        let mut fill = start.clone();
+        self.each_cell(&mut |k, e| {
+            list[fill[k] as usize] = e;
+            fill[k] += 1;
+        });
+        for k in 0..n {
+            if mark && start[k + 1] > start[k] {
+                self.state[k] = EDGE;
+            }
+        }
+        self.cell_start = start;
+        self.cell_edges = list;
+        Ok(())
+    }
+
+    /// `f(cell, edge)` for every cell each edge passes through, once each (the cells of an
+    /// edge, row by row, are a run of columns).
+    fn each_cell(&self, f: &mut dyn FnMut(usize, u32)) {
+        let (cols, rows) = (self.cols, self.rows);
+        let margin = 1e-9;
+        for k in 0..self.edges.len() {
+            let [ax, ay, bx, by] = self.edges[k];
+            let (y_lo, y_hi) = (ay.min(by), ay.max(by));
+            let j0 = ((y_lo * self.sy - margin).max(0.0) as usize).min(rows - 1);
+            let j1 = ((y_hi * self.sy + margin).max(0.0) as usize).min(rows - 1);
+            for j in j0..=j1 {
+                // The edge's x-range within row j's band.
+                let (b0, b1) = (j as f64 / self.sy, (j + 1) as f64 / self.sy);
+                let at = |y: f64| {
+                    if by == ay {
+                        ax
+                    } else {
+                        ax + (bx - ax) * ((y - ay) / (by - ay)).clamp(0.0, 1.0)
+                    }
+                };
+                let (x0, x1) = if by == ay {
+                    (ax.min(bx), ax.max(bx))
+                } else {
+                    let (p, q) = (at(b0.max(y_lo)), at(b1.min(y_hi)));
+                    (p.min(q), p.max(q))
+                };
+                let i0 = ((x0 * self.sx - margin).max(0.0) as usize).min(cols - 1);
+                let i1 = ((x1 * self.sx + margin).max(0.0) as usize).min(cols - 1);
+                for i in i0..=i1 {
+                    f(j * cols + i, k as u32);
+                }
+            }
+        }
+    }
+
+    /// Every cell no edge passes through takes its centre's side: the even-odd rule at the
+    /// centre, one sorted row of crossings at a time.
+    fn classify(&mut self) {
+        let mut xs: Vec<f64> = Vec::new();
+        for j in 0..self.rows {
+            let y = (j as f64 + 0.5) / self.sy;
+            xs.clear();
+            let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
+            for &e in &self.row_edges[a..b] {
+                let [ax, ay, bx, by] = self.edges[e as usize];
+                if (ay > y) != (by > y) {
+                    xs.push(ax + (bx - ax) * (y - ay) / (by - ay));
+                }
+            }
+            // Few crossings a row: an insertion sort (the library's sort is kilobytes of .wasm).
+            for a in 1..xs.len() {
+                let mut b = a;
+                while b > 0 && xs[b - 1] > xs[b] {
+                    xs.swap(b - 1, b);
+                    b -= 1;
+                }
+            }
+            // Crossings strictly right of the centre: odd is inside.
+            let mut k = 0;
+            for i in 0..self.cols {
+                let x = (i as f64 + 0.5) / self.sx;
+                while k < xs.len() && xs[k] <= x {
+                    k += 1;
+                }
+                let odd = (xs.len() - k) % 2 == 1;
+                let cell = j * self.cols + i;
+                self.state[cell] = if self.state[cell] != EDGE {
+                    if odd { IN } else { OUT }
+                } else if self.near_centre(cell, (x, y)) {
+                    EDGE
+                } else if odd {
+                    EDGE_IN
+                } else {
+                    EDGE_OUT
+                };
+            }
+        }
+    }
+
+    /// Whether one of the cell's edges passes within rounding of its centre `c` (where the
+    /// centre's side is not to be trusted).
+    fn near_centre(&self, cell: usize, c: (f64, f64)) -> bool {
+        let (a, b) = (
+            self.cell_start[cell] as usize,
+            self.cell_start[cell + 1] as usize,
+        );
+        let size = 1.0 / self.sx + 1.0 / self.sy;
+        self.cell_edges[a..b].iter().any(|&e| {
+            let [ax, ay, bx, by] = self.edges[e as usize];
+            let len = (bx - ax).abs() + (by - ay).abs();
+            orient((ax, ay), (bx, by), c).abs() <= 1e-9 * len * size
+        })
+    }
+
+    /// The pieces: cells not outside, 4-connected. Each row's runs of such cells, joined to
+    /// the runs they touch in the row above (union-find), then numbered in scan order.
+    fn pieces(&mut self) -> Result<(), Error> {
+        let (cols, rows) = (self.cols, self.rows);
+        let mut run_start = room(rows + 1)?;
+        let mut runs: Vec<[u32; 4]> = Vec::new();
+        // The union-find's parents, one a run.
+        let mut up: Vec<u32> = Vec::new();
+        let root = |up: &mut Vec<u32>, mut a: u32| {
+            while up[a as usize] != a {
+                let b = up[up[a as usize] as usize];
+                up[a as usize] = b;
+                a = b;
+            }
+            a
+        };
+        run_start.push(0);
+        for j in 0..rows {
+            let row = &self.state[j * cols..(j + 1) * cols];
+            let mut i = 0;
+            while i < cols {
+                if row[i] == OUT {
+                    i += 1;
+                    continue;
+                }
+                let first = i;
+                while i < cols && row[i] != OUT {
+                    i += 1;
+                }
+                let k = runs.len() as u32;
+                runs.try_reserve(1).map_err(|_| Error::OutOfMemory(16))?;
+                up.try_reserve(1).map_err(|_| Error::OutOfMemory(4))?;
+                runs.push([first as u32, i as u32, 0, j as u32]);
+                up.push(k);
+                // The runs of the row above that share a column with this one.
+                if j > 0 {
+                    for a in run_start[j - 1]..run_start[j] {
+                        let [a0, a1, ..] = runs[a as usize];
+                        if (a0 as usize) < i && a1 as usize > first {
+                            let (x, y) = (root(&mut up, a), root(&mut up, k));
+                            up[x.max(y) as usize] = x.min(y);
+                        }
+                    }
+                }
+            }
+            run_start.push(runs.len() as u32);
+        }
+        // Number the pieces in scan order (a root is its piece's first run), then list each's runs.
+        let mut count = 0u32;
+        let mut number = room(runs.len())?;
+        for k in 0..runs.len() as u32 {
+            let r = root(&mut up, k);
+            let p = if r == k {
+                count += 1;
+                count - 1
+            } else {
+                number[r as usize]
+            };
+            number.push(p);
+            runs[k as usize][2] = p;
+        }
+        let mut start = room(count as usize + 1)?;
+        start.resize(count as usize + 1, 0u32);
+        for r in &runs {
+            start[r[2] as usize + 1] += 1;
+        }
+        for p in 0..count as usize {
+            start[p + 1] += start[p];
+        }
+        let mut list = room(runs.len())?;
+        list.resize(runs.len(), 0u32);
+        let mut fill = start.clone();
+        for (k, r) in runs.iter().enumerate() {
+            list[fill[r[2] as usize] as usize] = k as u32;
+            fill[r[2] as usize] += 1;
+        }
+        self.run_start = run_start;
+        self.runs = runs;
+        self.piece_start = start;
+        self.piece_runs = list;
+        Ok(())
+    }
+
+    /// How many pieces.
+    pub(crate) fn pieces_len(&self) -> usize {
+        self.piece_start.len().saturating_sub(1)
+    }
+
+    /// The piece holding the in-domain position `(x, y)` (`u32::MAX`: none).
+    pub(crate) fn piece_of(&self, x: f64, y: f64) -> u32 {
+        if self.run_start.is_empty() || !(x >= 0.0 && x < self.w && y >= 0.0 && y < self.h) {
+            return u32::MAX;
+        }
+        let (i, j) = self.cell(x, y);
+        let (a, b) = (self.run_start[j] as usize, self.run_start[j + 1] as usize);
+        self.runs[a..b]
+            .iter()
+            .find(|r| (r[0] as usize) <= i && i < r[1] as usize)
+            .map_or(u32::MAX, |r| r[2])
+    }
+
+    /// A position in a cell of piece `p`: a run chosen by `t` ∈ [0, 1), a cell of it and a spot
+    /// in the cell by `u`, `v` ∈ [0, 1)²; in the domain, maybe outside the shape in an outline
+    /// cell (the caller tests).
+    pub(crate) fn spot(&self, p: usize, t: f64, (u, v): (f64, f64)) -> (f64, f64) {
+        let (a, b) = (self.piece_start[p] as usize, self.piece_start[p + 1] as usize);
+        let [first, end, _, row] = self.runs[self.piece_runs[a + ((t * (b - a) as f64) as usize).min(b - a - 1)] as usize];
+        let x = crate::math::below((f64::from(first) + u * f64::from(end - first)) / self.sx, self.w);
+        let y = crate::math::below((f64::from(row) + v) / self.sy, self.h);
+        (x, y)
+    }
+}
+
+/// A ring without its closing vertex (GeoJSON repeats the first at the end).
+fn trimmed(ring: &[[f64; 2]]) -> &[[f64; 2]] {
+    match ring {
+        [first, .., last] if ring.len() > 1 && first == last => &ring[..ring.len() - 1],
+        _ => ring,
+    }
+}
+
+/// Twice the signed area of the triangle `a, b, c`: > 0 when `c` is left of `a → b`.
+#[inline(always)]
+fn orient((ax, ay): (f64, f64), (bx, by): (f64, f64), (cx, cy): (f64, f64)) -> f64 {
+    (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+}
+
+/// Whether every vertex lies on one line (the ring encloses no area, whatever its winding).
+fn collinear(ring: &[[f64; 2]]) -> bool {
+    let a = (ring[0][0], ring[0][1]);
+    let Some(b) = ring.iter().find(|p| (p[0], p[1]) != a) else {
+        return true;
+    };
+    let b = (b[0], b[1]);
+    ring.iter().all(|p| orient(a, b, (p[0], p[1])) == 0.0)
+}
+
+/// The even-odd rule against one ring.
+fn in_ring(ring: &[[f64; 2]], [x, y]: [f64; 2]) -> bool {
+    let n = ring.len();
+    let mut inside = false;
+    for v in 0..n {
+        let ([ax, ay], [bx, by]) = (ring[v], ring[(v + 1) % n]);
+        if (ay > y) != (by > y) && x < ax + (bx - ax) * (y - ay) / (by - ay) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+/// Whether `p` lies on an edge of the ring (within rounding).
+fn on_ring(ring: &[[f64; 2]], [x, y]: [f64; 2]) -> bool {
+    let n = ring.len();
+    (0..n).any(|v| {
+        let ([ax, ay], [bx, by]) = (ring[v], ring[(v + 1) % n]);
+        let cross = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
+        let scale = (bx - ax).abs() + (by - ay).abs();
+        cross.abs() <= 1e-12 * scale * scale
+            && x >= ax.min(bx)
+            && x <= ax.max(bx)
+            && y >= ay.min(by)
+            && y <= ay.max(by)
+    })
+}
+
+fn math_hypot(x: f64, y: f64) -> f64 {
+    crate::math::sqrt(x * x + y * y)
+}

@@ -1,0 +1,477 @@
+//! Domains of any shape (src/shape.rs), checked against a point-in-polygon test written here
+//! independently (winding numbers, not the sampler's crossing rule).
+mod common;
+use common::validate;
+use poisson_tree::{Error, Options, Scheme, SeedError, Shape};
+
+type Ring = Vec<[f64; 2]>;
+
+/// A C open to the right with two square holes in its back, in 300 × 200: concave, three rings.
+fn c_shape() -> Vec<Ring> {
+    let outer = vec![
+        [20.0, 20.0],
+        [280.0, 20.0],
+        [280.0, 70.0],
+        [110.0, 70.0],
+        [110.0, 130.0],
+        [280.0, 130.0],
+        [280.0, 180.0],
+        [20.0, 180.0],
+        [20.0, 20.0], // closed, as GeoJSON writes it
+    ];
+    // The holes wound the other way round, as GeoJSON asks (either works).
+    let hole = |x: f64, y: f64| vec![[x, y], [x, y + 30.0], [x + 40.0, y + 30.0], [x + 40.0, y]];
+    vec![outer, hole(40.0, 40.0), hole(40.0, 120.0)]
+}
+
+/// The winding number of `p` round `ring` (Sunday's algorithm): nonzero inside.
+fn winding(ring: &[[f64; 2]], [x, y]: [f64; 2]) -> i32 {
+    let n = ring.len();
+    let mut w = 0;
+    for i in 0..n {
+        let ([ax, ay], [bx, by]) = (ring[i], ring[(i + 1) % n]);
+        let side = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
+        if ay <= y && by > y && side > 0.0 {
+            w += 1;
+        } else if ay > y && by <= y && side < 0.0 {
+            w -= 1;
+        }
+    }
+    w
+}
+
+/// Inside a polygon of rings with simple, nested-once rings: in the outer, in no hole.
+fn inside(rings: &[Ring], p: [f64; 2]) -> bool {
+    winding(&rings[0], p) != 0 && rings[1..].iter().all(|h| winding(h, p) == 0)
+}
+
+/// The distance from `p` to the rings' outline.
+fn to_outline(rings: &[Ring], [x, y]: [f64; 2]) -> f64 {
+    let mut best = f64::INFINITY;
+    for ring in rings {
+        for i in 0..ring.len() {
+            let ([ax, ay], [bx, by]) = (ring[i], ring[(i + 1) % ring.len()]);
+            let (dx, dy) = (bx - ax, by - ay);
+            let t = (((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+            best = best.min((x - ax - t * dx).hypot(y - ay - t * dy));
+        }
+    }
+    best
+}
+
+#[test]
+fn every_point_of_a_concave_polygon_with_holes_is_inside_it() {
+    let rings = c_shape();
+    let shape = Shape::polygon(rings.clone());
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        for seed in 0..4 {
+            let mut s = Options::new(300.0, 200.0, 4.0)
+                .seed(seed)
+                .scheme(scheme)
+                .build_within(&shape)
+                .unwrap();
+            s.fill();
+            validate(&s);
+            for &p in s.positions_xy() {
+                // Within rounding of the outline the two rules may differ on an edge point.
+                assert!(
+                    inside(&rings, p) || to_outline(&rings, p) < 1e-9,
+                    "{scheme:?} seed {seed}: {p:?} is outside the shape"
+                );
+            }
+            // Filled: as many points a unit of area as a rectangle gets (≥ 0.55/r² classic).
+            let area = 260.0 * 160.0 - 170.0 * 60.0 - 2.0 * 1200.0;
+            let density = s.len() as f64 * 16.0 / area;
+            assert!(
+                density > 0.55,
+                "{scheme:?} seed {seed}: {density} points per r²"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_piece_of_a_shape_in_many_pieces_gets_points_without_a_seed_of_the_callers() {
+    // Twelve islands 30 apart, each far more than 2r from the others: Bridson cannot jump.
+    let islands: Vec<Vec<Ring>> = (0..12)
+        .map(|k| {
+            let (x, y) = (10.0 + 50.0 * (k % 6) as f64, 10.0 + 60.0 * (k / 6) as f64);
+            vec![vec![
+                [x, y],
+                [x + 20.0, y],
+                [x + 20.0, y + 25.0],
+                [x, y + 25.0],
+            ]]
+        })
+        .collect();
+    let shape = Shape::polygons(islands.clone());
+    let mut s = Options::new(300.0, 130.0, 2.5)
+        .seed(9)
+        .build_within(&shape)
+        .unwrap();
+    s.fill();
+    validate(&s);
+    for (k, rings) in islands.iter().enumerate() {
+        let n = s
+            .positions_xy()
+            .iter()
+            .filter(|&&p| inside(rings, p))
+            .count();
+        assert!(n >= 30, "island {k} has {n} points");
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_set_in_a_shape() {
+    let shape = Shape::polygon(c_shape());
+    let run = || {
+        let mut s = Options::new(300.0, 200.0, 3.0)
+            .seed(77)
+            .build_within(&shape)
+            .unwrap();
+        s.fill();
+        s.positions().to_vec()
+    };
+    assert_eq!(run(), run());
+}
+
+#[test]
+fn a_mask_rasterised_from_the_shape_gives_no_point_on_an_empty_pixel() {
+    let rings = c_shape();
+    let (cols, rows) = (150, 100); // 2 × 2 units a pixel
+    let data: Vec<u8> = (0..cols * rows)
+        .map(|k| {
+            let (i, j) = (k % cols, k / cols);
+            if inside(&rings, [2.0 * i as f64 + 1.0, 2.0 * j as f64 + 1.0]) {
+                255
+            } else {
+                0
+            }
+        })
+        .collect();
+    let shape = Shape::mask(cols, rows, data.clone(), 128);
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        let mut s = Options::new(300.0, 200.0, 3.0)
+            .seed(3)
+            .scheme(scheme)
+            .build_within(&shape)
+            .unwrap();
+        s.fill();
+        validate(&s);
+        assert!(s.len() > 1000);
+        for &[x, y] in s.positions_xy() {
+            let (i, j) = ((x / 2.0) as usize, (y / 2.0) as usize);
+            assert_eq!(data[j * cols + i], 255, "({x}, {y}) is on an empty pixel");
+        }
+    }
+}
+
+#[test]
+fn the_outline_is_half_open_like_the_domain() {
+    // The square [10, 20)²: a point on its left or bottom edge is inside, on its right or top
+    // edge outside (module docs of src/shape.rs).
+    let square = Shape::polygon(vec![vec![
+        [10.0, 10.0],
+        [20.0, 10.0],
+        [20.0, 20.0],
+        [10.0, 20.0],
+    ]]);
+    let mut s = Options::new(30.0, 30.0, 0.5)
+        .seed(1)
+        .build_within(&square)
+        .unwrap();
+    assert!(s.add_seed(10.0, 15.0, 0).is_ok(), "left edge");
+    assert!(s.add_seed(15.0, 10.0, 0).is_ok(), "bottom edge");
+    assert_eq!(
+        s.add_seed(20.0, 15.0, 0),
+        Err(SeedError::OutsideShape),
+        "right edge"
+    );
+    assert_eq!(
+        s.add_seed(15.0, 20.0, 0),
+        Err(SeedError::OutsideShape),
+        "top edge"
+    );
+    assert_eq!(s.add_seed(25.0, 25.0, 0), Err(SeedError::OutsideShape));
+    assert_eq!(s.add_seed(35.0, 25.0, 0), Err(SeedError::OutOfBounds));
+    assert!(s.add_seed(15.0, 15.0, 0).is_ok());
+}
+
+#[test]
+fn a_closure_is_a_shape() {
+    let disc = Shape::from_fn(|x, y| (x - 50.0).hypot(y - 50.0) < 40.0);
+    let mut s = Options::new(100.0, 100.0, 2.0)
+        .seed(2)
+        .build_within(&disc)
+        .unwrap();
+    s.fill();
+    validate(&s);
+    assert!(s.len() > 500);
+    assert!(
+        s.positions_xy()
+            .iter()
+            .all(|p| (p[0] - 50.0).hypot(p[1] - 50.0) < 40.0)
+    );
+}
+
+#[test]
+fn a_variable_radius_fills_a_mask() {
+    // Stipples inside a logo: a radius raster and a mask together.
+    let (cols, rows) = (60, 40);
+    let data: Vec<u8> = (0..cols * rows)
+        .map(|k| u8::from((k % cols) < 40) * 255)
+        .collect();
+    let radii: Vec<f32> = (0..12).map(|k| 1.5 + k as f32 * 0.2).collect();
+    let mut s = Options::new(120.0, 80.0, 1.5)
+        .seed(4)
+        .raster(poisson_tree::Raster::new(120.0, 80.0, 4, 3, radii).unwrap())
+        .build_within(&Shape::mask(cols, rows, data, 1))
+        .unwrap();
+    s.fill();
+    common::validate_variable(&s);
+    assert!(s.len() > 200);
+    assert!(s.positions_xy().iter().all(|p| p[0] < 80.0));
+}
+
+#[test]
+fn bad_shapes_are_errors_that_name_what_was_wrong() {
+    let o = Options::new(100.0, 100.0, 2.0).seed(1);
+    let sq = |x: f64| vec![[x, x], [x + 10.0, x], [x + 10.0, x + 10.0], [x, x + 10.0]];
+    let err = |rings: Vec<Ring>| o.build_within(&Shape::polygon(rings)).unwrap_err();
+    assert_eq!(
+        err(vec![vec![[1.0, 1.0], [5.0, 5.0], [1.0, 1.0]]]),
+        Error::PolygonRing(0)
+    );
+    assert_eq!(
+        err(vec![vec![[1.0, 1.0], [5.0, 5.0], [5.0, 5.0], [1.0, 1.0]]]),
+        Error::PolygonRing(0)
+    );
+    assert_eq!(err(vec![]), Error::PolygonRing(0));
+    assert_eq!(
+        err(vec![
+            sq(10.0),
+            vec![[11.0, 11.0], [f64::NAN, 12.0], [12.0, 14.0]]
+        ]),
+        Error::PolygonVertex(1, 1)
+    );
+    assert_eq!(
+        err(vec![vec![[1.0, 1.0], [f64::INFINITY, 1.0], [2.0, 3.0]]]),
+        Error::PolygonVertex(0, 1)
+    );
+    assert_eq!(
+        err(vec![vec![[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]]]),
+        Error::PolygonArea(0)
+    );
+    assert_eq!(err(vec![sq(10.0), sq(50.0)]), Error::PolygonHole(1));
+    assert_eq!(
+        err(vec![vec![[-1.0, 1.0], [5.0, 1.0], [5.0, 5.0]]]),
+        Error::PolygonVertex(0, 0)
+    );
+    assert_eq!(
+        err(vec![vec![[1.0, 1.0], [101.0, 1.0], [5.0, 5.0]]]),
+        Error::PolygonVertex(0, 1)
+    );
+    // A vertex on the domain's far edge is fine (the edge itself is outside, half-open).
+    assert!(
+        o.build_within(&Shape::polygon(vec![vec![
+            [0.0, 0.0],
+            [100.0, 0.0],
+            [100.0, 100.0]
+        ]]))
+        .is_ok()
+    );
+    assert_eq!(
+        o.build_within(&Shape::mask(3, 3, vec![1; 8], 1))
+            .unwrap_err(),
+        Error::Mask(8)
+    );
+    assert_eq!(
+        o.build_within(&Shape::mask(0, 3, vec![], 1)).unwrap_err(),
+        Error::Mask(0)
+    );
+    assert_eq!(
+        o.build_within(&Shape::mask(2, 2, vec![0, 10, 20, 30], 31))
+            .unwrap_err(),
+        Error::MaskEmpty
+    );
+    assert_eq!(
+        o.wrap(true)
+            .build_within(&Shape::polygon(vec![sq(10.0)]))
+            .unwrap_err(),
+        Error::ShapeUnsupported
+    );
+    assert_eq!(
+        o.maximal(true)
+            .build_within(&Shape::from_fn(|_, _| true))
+            .unwrap_err(),
+        Error::ShapeUnsupported
+    );
+    // Each says what was wrong, with where.
+    let text = Error::PolygonVertex(1, 1).to_string();
+    assert!(
+        text.contains("polygon") && text.contains("ring 1, vertex 1"),
+        "{text}"
+    );
+    // A self-crossing ring is not refused: the even-odd rule says what it holds.
+    let bowtie = vec![vec![[10.0, 10.0], [50.0, 50.0], [50.0, 10.0], [10.0, 50.0]]];
+    let mut s = o.build_within(&Shape::polygon(bowtie)).unwrap();
+    s.fill();
+    assert!(s.len() > 50);
+}
+
+#[test]
+fn a_shape_with_ten_thousand_vertices_costs_about_what_a_square_does() {
+    // A 10,000-gon (a wavy circle) against its bounding square: iterations per point, a measure
+    // of work that timing on a shared machine is not.
+    let n = 10_000;
+    let ring: Ring = (0..n)
+        .map(|k| {
+            let a = k as f64 / n as f64 * std::f64::consts::TAU;
+            let rr = 90.0 + 5.0 * (40.0 * a).sin();
+            [100.0 + rr * a.cos(), 100.0 + rr * a.sin()]
+        })
+        .collect();
+    let mut s = Options::new(200.0, 200.0, 2.0)
+        .seed(8)
+        .build_within(&Shape::polygon(vec![ring]))
+        .unwrap();
+    s.fill();
+    validate(&s);
+    let shaped = s.iterations() as f64 / s.len() as f64;
+    let mut b = Options::new(200.0, 200.0, 2.0).seed(8).build().unwrap();
+    b.fill();
+    let square = b.iterations() as f64 / b.len() as f64;
+    assert!(
+        shaped < 1.2 * square,
+        "{shaped} iterations a point in the shape, {square} in the square"
+    );
+    assert!(
+        s.memory_bytes() < 3 * b.memory_bytes(),
+        "{} bytes, square {}",
+        s.memory_bytes(),
+        b.memory_bytes()
+    );
+}
+
+/// Every probe of a fine grid inside the shape (by this file's test) within `r` of a sample.
+fn assert_maximal_inside(
+    pos: &[[f64; 2]],
+    r: f64,
+    w: f64,
+    h: f64,
+    inside: impl Fn([f64; 2]) -> bool,
+    what: &str,
+) {
+    let step = r / 7.0;
+    let (cols, rows) = ((w / step) as usize, (h / step) as usize);
+    let mut grid: std::collections::HashMap<(i64, i64), Vec<[f64; 2]>> = Default::default();
+    for &p in pos {
+        grid.entry(((p[0] / r) as i64, (p[1] / r) as i64))
+            .or_default()
+            .push(p);
+    }
+    for j in 0..rows {
+        for i in 0..cols {
+            let q = [(i as f64 + 0.5) * step, (j as f64 + 0.5) * step];
+            if !inside(q) {
+                continue;
+            }
+            let (ci, cj) = ((q[0] / r) as i64, (q[1] / r) as i64);
+            let near = (-1..=1)
+                .flat_map(|a| (-1..=1).map(move |b| (ci + a, cj + b)))
+                .any(|c| {
+                    grid.get(&c).is_some_and(|v| {
+                        v.iter()
+                            .any(|p| (p[0] - q[0]).hypot(p[1] - q[1]) <= r * (1.0 + 1e-9))
+                    })
+                });
+            assert!(
+                near,
+                "{what}: the probe {q:?} is inside and farther than r from every sample"
+            );
+        }
+    }
+}
+
+#[test]
+fn maximal_in_a_shape_leaves_no_probe_inside_farther_than_r() {
+    let rings = c_shape();
+    let shape = Shape::polygon(rings.clone());
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        for (seed, tries) in [(1, 30), (2, 3)] {
+            let mut s = Options::new(300.0, 200.0, 4.0)
+                .seed(seed)
+                .tries(tries)
+                .scheme(scheme)
+                .maximal(true)
+                .build_within(&shape)
+                .unwrap();
+            s.fill();
+            validate(&s);
+            assert!(s.is_done());
+            let what = format!("{scheme:?}, k = {tries}");
+            assert_maximal_inside(
+                s.positions_xy(),
+                4.0,
+                300.0,
+                200.0,
+                |p| inside(&rings, p) && to_outline(&rings, p) > 1e-6,
+                &what,
+            );
+        }
+    }
+    // A mask, with thin necks: two blobs joined by a corridor one pixel (1.5 r) wide.
+    let (cols, rows) = (100, 60);
+    let on = |i: usize, j: usize| (!(35..65).contains(&i) || j == 29) && (5..55).contains(&j);
+    let data: Vec<u8> = (0..cols * rows)
+        .map(|k| u8::from(on(k % cols, k / cols)))
+        .collect();
+    let mut s = Options::new(300.0, 180.0, 2.0)
+        .seed(6)
+        .tries(5)
+        .maximal(true)
+        .build_within(&Shape::mask(cols, rows, data, 1))
+        .unwrap();
+    s.fill();
+    validate(&s);
+    assert_maximal_inside(
+        s.positions_xy(),
+        2.0,
+        300.0,
+        180.0,
+        |[x, y]| on((x / 3.0) as usize, (y / 3.0) as usize),
+        "mask",
+    );
+}
+
+#[test]
+fn the_shape_test_agrees_with_an_independent_even_odd_rule() {
+    // A self-crossing random 60-gon and a hole: 20,000 random spots, each the sampler's
+    // inside-or-not (a seed's test, at a small radius, too close counting as inside as it is only tested inside) against
+    // the parity of the winding numbers, which is the even-odd rule.
+    let mut rng = common::TestRng(5);
+    let star: Ring = (0..60)
+        .map(|_| [10.0 + 180.0 * rng.unit(), 10.0 + 180.0 * rng.unit()])
+        .collect();
+    let hole: Ring = vec![[90.0, 90.0], [110.0, 90.0], [110.0, 110.0], [90.0, 110.0]];
+    let rings = vec![star, hole];
+    let shape = Shape::polygons(vec![vec![rings[0].clone()], vec![rings[1].clone()]]);
+    let mut s = Options::new(200.0, 200.0, 0.2)
+        .max_cells(1 << 22)
+        .seed(1)
+        .build_within(&shape)
+        .unwrap();
+    let mut checked = 0;
+    for _ in 0..20_000 {
+        let p = [200.0 * rng.unit(), 200.0 * rng.unit()];
+        if to_outline(&rings, p) < 1e-9 {
+            continue;
+        }
+        let odd = rings.iter().map(|r| winding(r, p)).sum::<i32>() % 2 != 0;
+        // Too close to an earlier spot is inside too (the shape is tested first).
+        let got = s.add_seed(p[0], p[1], 0);
+        assert_eq!(got != Err(SeedError::OutsideShape), odd, "{p:?}: {got:?}");
+        checked += 1;
+    }
+    assert!(checked > 19_000);
+}
