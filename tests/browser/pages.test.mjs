@@ -272,3 +272,17 @@ test('a resize keeps every colour: one planted near the right edge survives a na
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the explainer on a phone: the first figure within the first screen and a half, after the post\'s opening (was: its bottom at 1.6 screens)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const got = await page.evaluate(() => {
+    const first = document.querySelector('main article > figure').firstElementChild.getBoundingClientRect();
+    return { top: first.top, bottom: first.bottom, screen: innerHeight,
+      // The opening section's text, all of it: its paragraphs before the next heading.
+      paragraphs: [...document.querySelectorAll('#clumps ~ p')].filter((p) => p.compareDocumentPosition(document.querySelector('#darts')) & Node.DOCUMENT_POSITION_FOLLOWING).length };
+  });
+  assert.ok(got.top < got.screen && got.bottom <= 1.5 * got.screen, `the first figure's canvas from ${got.top} to ${got.bottom} px, the screen ${got.screen} px`);
+  assert.equal(got.paragraphs, 2, 'the opening section keeps both its paragraphs');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
