@@ -13,8 +13,10 @@
 //   |       +---------------+   |     +-----------------+
 //   +---------------------------+
 //
-// So a resize, a rotation or controls re-wrapping re-draw the same state (`draw()`), never
-// restart it; only the figure's own Reset/Re-roll/Clear lays it out anew (`restart()`).
+// So a resize or controls re-wrapping re-draw the same state (`draw()`), never restart it; the
+// figure's own Reset/Re-roll/Clear lays it out anew (`restart()`), and so does a change of shape
+// that would leave over a third of the canvas bare (a phone turned: `reshape()`, which a figure
+// holding the reader's work overrides to carry it over).
 import { paint } from './draw.js';
 import { Base, hostStyles } from './base.js';
 import { Surface } from './surface.js';
@@ -24,6 +26,8 @@ import { statusHeight } from './status-height.js';
 
 /** The least time between two writes of an animating figure's status (`say`), in ms. */
 const SAY_MS = 500;
+/** The least share of the canvas's width and height a figure's model fills before it is laid out anew. */
+const FILL = 2 / 3;
 /** What the base itself may say: a failed load, a size it cannot draw at (`#guard`). */
 const UNLOADED = 'The sampler could not be loaded.';
 const unfit = (w, h) => `This figure cannot be drawn at ${w}×${h} px.`;
@@ -175,6 +179,11 @@ export class CanvasElement extends Base {
   #resized() {
     if (!this.Sampler || this.#reserve()) return;
     if (!this.size.w) return this.#setUp();
+    // Turned (a phone to landscape, a window made much narrower): the model, scaled to fit,
+    // would leave over a third of the canvas bare beside it (a phone's portrait model filled 44 %
+    // of a landscape canvas's width), so the figure lays out anew for the new shape.
+    const { w, h } = this.surface, s = Math.min(w / this.size.w, h / this.size.h);
+    if (this.#shown && !this.#broken && (s * this.size.w < FILL * w || s * this.size.h < FILL * h)) return this.reshape();
     this.#fitTo();
     // Before the first draw a resize only refits: the draw to come uses the new fit.
     if (!this.#broken && this.#shown) this.#guard(() => this.draw());
@@ -242,6 +251,14 @@ export class CanvasElement extends Base {
     this.#fitTo();
     this.#guard(() => this.layout());
     if (this.size.w) this.#draw();
+  }
+
+  /**
+   * A new layout for a canvas of another shape (see `#resized`). A figure that holds what the
+   * reader did (planted colours, a step of the timeline) overrides it to carry that over.
+   */
+  reshape() {
+    this.restart();
   }
 
   /** A pointer event's position in the figure's coordinates. */

@@ -88,6 +88,12 @@ export class BridsonSteps extends CanvasElement {
     this.#advance(Math.round(OPEN_AT * this.total));
     this.#report();
   }
+  /** A new shape (a phone turned): the same share of the run, in a square of the new shape. */
+  reshape() {
+    const at = this.sampler.iterations / this.total;
+    super.reshape();
+    this.seek(at * this.total);
+  }
   /** Go to step `t` (0 to total): forward by stepping, back by replaying from the start. */
   seek(t) {
     this.#advance(t);

@@ -1,6 +1,7 @@
 import { CanvasElement } from '../core/canvas-element.js';
 import { drawEdges, drawGrid, label } from '../core/draw.js';
 import { freshGroup, growBudget, plantCross } from '../core/seeds.js';
+import { carry } from '../core/carry.js';
 import { onTap } from '../core/tap.js';
 import { DIM, PALETTE } from '../core/theme.js';
 
@@ -63,6 +64,18 @@ export class FiveSeeds extends CanvasElement {
     this.#held = false;
     this.animating = false;
     this.say(START);
+  }
+  /** A new shape (a phone turned): the colours planted so far go over, centred or scaled (carry.js), and grow on. */
+  reshape() {
+    const s = this.sampler, old = { positions: s.positions, parents: s.parents, groups: s.groups, width: s.width, height: s.height };
+    const kept = [this.#group, this.colours, this.animating];
+    super.reshape();
+    if (!old.parents.length) return;
+    carry(old, this.sampler);
+    [this.#group, this.colours] = kept;
+    this.draw();
+    this.#report();
+    this.animating = kept[2] && !this.sampler.isDone;
   }
   /** Points per second: the figure fills in about FILL_S seconds. */
   get pace() {

@@ -330,7 +330,9 @@ const STATE = {
   'pt-tiling': 'return el.tooClose',
 };
 
-test('every figure keeps its state through a resize, phone to desktop and back, and draws at the new size (was: any layout change restarted it)', async () => {
+// A resize that keeps the figure's shape (within reshape's two thirds: a larger phone, a
+// smaller one, and back); a change of shape (a phone turned) lays out anew, the test after.
+test('every figure keeps its state through a resize that keeps its shape, and draws at the new size (was: any layout change restarted it)', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { phone: true });
   const steps = page.locator('pt-bridson-steps button', { hasText: 'Step' });
   await page.locator('pt-bridson-steps').scrollIntoViewIfNeeded();
@@ -348,7 +350,7 @@ test('every figure keeps its state through a resize, phone to desktop and back, 
   const snapshot = async () => Object.fromEntries(await Promise.all(NAMES.map(async (n) => [n, await on(page, n, `el.animating = false; ${STATE[n]}`)])));
   await page.evaluate(() => { window.__kept = [...document.querySelectorAll('*')].filter((e) => e.shadowRoot).map((e) => [e.sampler, e.panels, e.curves, e.bridson]); });
   const before = await snapshot();
-  for (const [width, height] of [[1440, 900], [700, 500], [390, 844]]) {
+  for (const [width, height] of [[430, 932], [360, 780], [390, 844]]) {
     await page.setViewportSize({ width, height });
     await page.waitForTimeout(250);
     const now = await snapshot();
@@ -367,6 +369,35 @@ test('every figure keeps its state through a resize, phone to desktop and back, 
     assert.ok(sizes.every(([, ok]) => ok), JSON.stringify(sizes));
     assert.deepEqual(await snapshot(), before, `at ${width}×${height}, after scrolling through`);
   }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a phone turned to landscape: the figures use the canvas\'s width, and keep what the reader did: five seeds its colours, Bridson its share of the run (was: the portrait layout letterboxed into 38-56 % of the width)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const names = ['pt-random-vs-poisson', 'pt-bridson-steps', 'pt-five-seeds'];
+  for (const n of names) { await page.locator(n).scrollIntoViewIfNeeded(); await ready(page, n); }
+  await on(page, 'pt-bridson-steps', 'el.seek(Math.round(0.4 * el.total))');
+  const b = await page.locator('pt-five-seeds').boundingBox();
+  await page.touchscreen.tap(b.x + 0.3 * b.width, b.y + 100);
+  await page.touchscreen.tap(b.x + 0.7 * b.width, b.y + 220);
+  await page.waitForFunction(() => document.querySelector('pt-five-seeds').sampler.length > 30);
+  const kept = { five: 'el.animating = false; return { colours: el.colours, groups: [...new Set(el.sampler.groups)].sort().join() }', steps: 'return Math.round(100 * el.sampler.iterations / el.total)' };
+  const five = await on(page, 'pt-five-seeds', kept.five), steps = await on(page, 'pt-bridson-steps', kept.steps);
+  assert.equal(five.colours, 2);
+  // The share of the canvas's width and height the figure's model fills, scaled to fit.
+  const fill = 'const { w, h } = el.surface, s = Math.min(w / el.size.w, h / el.size.h); return [s * el.size.w / w, s * el.size.h / h].map((f) => Math.round(100 * f))';
+  await page.setViewportSize({ width: 844, height: 390 });
+  for (const n of names) {
+    await page.locator(n).scrollIntoViewIfNeeded();
+    await page.waitForFunction((n) => document.querySelector(n).surface.w > 700, n);
+    await ready(page, n);
+    const [fw, fh] = await on(page, n, fill);
+    assert.ok(fw >= 90 && fh >= 90, `${n} fills ${fw} % of the width, ${fh} % of the height`);
+  }
+  const after = await on(page, 'pt-five-seeds', 'return { colours: el.colours, groups: [...new Set(el.sampler.groups)].sort().join() }');
+  assert.deepEqual(after, { colours: 2, groups: five.groups }, 'five seeds kept its colours');
+  assert.equal(await on(page, 'pt-bridson-steps', kept.steps), steps, 'Bridson kept its share of the run');
   assert.deepEqual(problems, []);
   await context.close();
 });
