@@ -9,7 +9,8 @@ import type { Sampler } from './index.js';
  * about 14 s), `seed` (integer), `palette` (CSS colours), `background` (CSS colour or
  * "transparent"), `line-width` (0.1-20, 1.25), `scheme` ("classic" | "dense"), `loop`
  * (boolean), `hold` (seconds, 0-60, 2.5), `max-pixel-ratio` (1-3, 2), `height` (a CSS length, or
- * px). CSS custom properties `--pt-background`, `--pt-palette`, `--pt-line-width` apply where
+ * px), `colours` (1-7, 1: the colours a tree starts from), `hint` (boolean or a text: a label
+ * saying that a tap plants, until the first plant). CSS custom properties `--pt-background`, `--pt-palette`, `--pt-line-width` apply where
  * the attribute is missing; under a light colour scheme the default background is transparent.
  */
 export declare class PoissonTreeElement extends HTMLElement {
@@ -92,6 +93,8 @@ export interface PoissonTreeAttributes {
   hold?: number | string;
   'max-pixel-ratio'?: number | string;
   height?: number | string;
+  colours?: number | string;
+  hint?: boolean | string;
 }
 
 /** What JSX accepts on `<poisson-tree>` besides a framework's own (React 19, Preact, Vue, Svelte: frameworks.d.ts). */

@@ -8,9 +8,11 @@
 // (0.1-20, 1.25), scheme ("classic", non-crossing, or "dense"), loop (boolean), hold (seconds a
 // saturated canvas holds before a loop fades it, 0-60, 2.5), max-pixel-ratio (the backing
 // store's most device pixels a CSS pixel, 1-3, 2), height (a CSS length, or px: the element's
-// height, for pages whose policy forbids a style attribute).
+// height, for pages whose policy forbids a style attribute), colours (1-7, 1: how many colours a
+// tree starts from), hint (boolean, or its text: "Tap to plant a colour" shown over the canvas
+// until the first plant).
 // CSS: --pt-background, --pt-palette, --pt-line-width (the attributes win); parts canvas,
-// pause, ring, cursor.
+// pause, ring, cursor, hint.
 // API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
 import { load, loadFor } from './core/load.js';
 import { colourOf, drawEdges, paint } from './core/draw.js';
@@ -27,7 +29,7 @@ const FRAME_BUDGET_MS = 6; // stepping stops within a frame after this much time
 const SATURATE_S = 14; // the default pace fills the canvas in about this long
 
 export class PoissonTreeElement extends Base {
-  static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold', 'max-pixel-ratio', 'height'];
+  static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold', 'max-pixel-ratio', 'height', 'colours', 'hint'];
 
   #canvas;
   #ctx;
@@ -55,6 +57,9 @@ export class PoissonTreeElement extends Base {
   #at = null;
   #mark;
   #offTheme = null;
+  /** The "tap to plant" label (`hint`), until the first plant. */
+  #hint;
+  #planted = false;
   /** The fading copy of the last picture, while it fades. */
   #fading = null;
 
@@ -83,7 +88,13 @@ export class PoissonTreeElement extends Base {
     // Read, not seen (the usual visually-hidden box).
     Object.assign(this.#said.style, { position: 'absolute', width: '1px', height: '1px', overflow: 'hidden', clipPath: 'inset(50%)', whiteSpace: 'nowrap' });
     this.#mark = this.#markAt();
-    this.#layer.append(this.#canvas, this.#mark, this.#pause, this.#said);
+    // A reader who never reads the page's text still learns that a tap plants (`hint`): a label
+    // over the canvas, gone with the first plant. Seen, not read: the canvas's label says it.
+    this.#hint = document.createElement('div');
+    this.#hint.setAttribute('part', 'hint');
+    this.#hint.setAttribute('aria-hidden', 'true');
+    Object.assign(this.#hint.style, { position: 'absolute', top: '0.5rem', left: '0.5rem', padding: '0.45rem 0.8rem', borderRadius: '999px', background: 'rgba(13, 17, 23, 0.75)', color: '#e6edf3', font: '14px system-ui, sans-serif', pointerEvents: 'none' });
+    this.#layer.append(this.#canvas, this.#mark, this.#hint, this.#pause, this.#said);
     root.append(this.#layer);
     this.#surface = new Surface(this, this.#canvas, this, {
       resize: () => this.#layout(),
@@ -112,6 +123,7 @@ export class PoissonTreeElement extends Base {
   connectedCallback() {
     this.#config = this.#readConfig();
     this.#sized();
+    this.#hinted();
     this.#surface.maxScale = this.#config.maxPixelRatio;
     this.#surface.connect();
     // A --pt-* property changed (the host's stylesheet transitions them, discretely, so that a
@@ -146,6 +158,13 @@ export class PoissonTreeElement extends Base {
     else this.addSeeds(...this.#at);
     Object.assign(this.#mark.style, { left: `${this.#at[0]}px`, top: `${this.#at[1]}px` });
     this.#mark.hidden = false;
+  }
+
+  /** Show the `hint` attribute's label (its text, or the default for a finger or a mouse) until the first plant. */
+  #hinted() {
+    const text = this.getAttribute('hint')?.trim();
+    this.#hint.hidden = this.#planted || text == null;
+    this.#hint.textContent = text || `${matchMedia('(pointer: coarse)').matches ? 'Tap' : 'Click'} to plant a new colour`;
   }
 
   /** The height this element set on itself (from its `height` attribute), to undo it alone. */
@@ -193,6 +212,7 @@ export class PoissonTreeElement extends Base {
     else if (name === 'background' || name === 'palette' || name === 'line-width') this.#redraw();
     else if (name === 'loop' || name === 'hold') this.#surface.schedule();
     else if (name === 'height') this.#sized();
+    else if (name === 'hint') this.#hinted();
     else if (name === 'max-pixel-ratio') { this.#surface.maxScale = c.maxPixelRatio; this.#surface.measure(); }
   }
 
@@ -298,6 +318,13 @@ export class PoissonTreeElement extends Base {
     }
     this.#group = group;
     this.#say(`Colour ${(group % this.#config.palette.length) + 1} planted.`);
+    if (!this.#planted) {
+      // The hint has done its work: it fades (at once with reduced motion).
+      this.#planted = true;
+      const hint = this.#hint;
+      if (this.#reduced() || hint.hidden) hint.hidden = true;
+      else hint.animate([{ opacity: 1 }, { opacity: 0 }], { duration: FADE_MS, fill: 'forwards' }).onfinish = () => (hint.hidden = true);
+    }
     if (this.#reduced()) this.#growNow();
     else this.#surface.schedule();
     return placed;
@@ -356,6 +383,7 @@ export class PoissonTreeElement extends Base {
       scheme: attr.choice(this, 'scheme', ['classic', 'dense']),
       hold: attr.number(this, 'hold', 2.5, 0, 60),
       maxPixelRatio: attr.number(this, 'max-pixel-ratio', 2, 1, 3),
+      colours: attr.number(this, 'colours', 1, 1, 7, true),
     };
   }
 
@@ -423,7 +451,14 @@ export class PoissonTreeElement extends Base {
     this.#carry = 0;
     this.#setState('growing');
     if (!seed) return;
-    this.#sampler.step(); // the first step places the random seed
+    const s = this.#sampler;
+    s.step(); // the first step places the random seed
+    // `colours`: the others start at once, spread from the first over the canvas by the R2
+    // sequence's steps (as even as a few points get), so the regions meet within seconds instead
+    // of one colour growing alone until a click.
+    const [x, y] = s.positions;
+    for (let k = 1; k < this.#config.colours; k++) s.addSeed((x + k * 0.7549 * w) % w, (y + k * 0.5698 * h) % h, k);
+    this.#group = this.#config.colours - 1;
     if (this.#reduced()) this.#growNow();
     else this.#surface.schedule();
   }

@@ -77,7 +77,8 @@ test('the hero loads cleanly, grows frame over frame and saturates', async () =>
 test('clicks plant their own colours, side by side, and no edges cross', async () => {
   const { page, problems, context } = await open(env, 'index.html');
   await ready(page);
-  await hero(page, `el.setAttribute('line-width', '3')`);
+  // The home page's hero starts from three colours; this counts the clicks' from one.
+  await hero(page, `el.setAttribute('line-width', '3'); el.setAttribute('colours', '1'); el.reset()`);
   // Paused while the clicks land, at spots the first tree has not reached (was: on a loaded
   // machine it could grow over a spot before the click, which then placed one seed).
   const grown = await hero(page, `el.pause(); return Array.from(el.sampler.positions)`);

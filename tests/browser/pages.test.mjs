@@ -286,3 +286,20 @@ test('the explainer on a phone: the first figure within the first screen and a h
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the hero on a phone: three colours from the first frame, a hint that a tap plants until one does, a panel over at most 19 % of the screen upright and turned (was: one colour alone for 5 s, no hint, 22 % and 34 %)', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { phone: true });
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler?.length > 0);
+  const first = await on(page, 'poisson-tree', 'const h = el.shadowRoot.querySelector("[part=hint]"); return { groups: new Set(el.sampler.groups).size, n: el.sampler.length, hint: h ? h.checkVisibility() && h.textContent : null }');
+  assert.ok(first.groups === 3 && /^Tap\b/.test(first.hint), JSON.stringify(first));
+  const covered = () => page.evaluate(() => { const r = document.querySelector('.hero-text').getBoundingClientRect(); return (r.width * r.height) / (innerWidth * innerHeight); });
+  assert.ok((await covered()) <= 0.19, `upright: ${await covered()}`);
+  await page.touchscreen.tap(195, 300);
+  await page.waitForFunction(() => document.querySelector('poisson-tree').shadowRoot.querySelector('[part=hint]').hidden, null, { timeout: 5000 });
+  assert.equal(await on(page, 'poisson-tree', 'return new Set(el.sampler.groups).size'), 4, 'the tap planted a fourth colour');
+  await page.setViewportSize({ width: 844, height: 390 });
+  await page.waitForFunction(() => innerWidth === 844);
+  assert.ok((await covered()) <= 0.19, `turned: ${await covered()}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

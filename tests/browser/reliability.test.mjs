@@ -152,14 +152,15 @@ test('attributes are data: markup and script in values change nothing but a warn
     window.__pwned = false;
     const el = document.querySelector('poisson-tree');
     const evil = ['<img src=x onerror="window.__pwned=true">', '"><script>window.__pwned=true</script>', 'javascript:window.__pwned=true', '${window.__pwned=true}'];
-    for (const v of evil) for (const a of ['palette', 'background', 'radius', 'scheme', 'seed']) el.setAttribute(a, v);
+    for (const v of evil) for (const a of ['palette', 'background', 'radius', 'scheme', 'seed', 'hint', 'colours']) el.setAttribute(a, v);
     await new Promise((ok) => setTimeout(ok, 200));
     // The shadow tree is still exactly the element's own: a layer holding the canvas, the
-    // keyboard's cursor mark, the Pause button and the live region, nothing more.
+    // keyboard's cursor mark, the tap hint (its text set as text), the Pause button and the live
+    // region, nothing more.
     const all = [...el.shadowRoot.querySelectorAll('*')].map((e) => e.localName);
     return { pwned: window.__pwned, all };
   });
-  assert.deepEqual(result, { pwned: false, all: ['div', 'canvas', 'div', 'button', 'div'] });
+  assert.deepEqual(result, { pwned: false, all: ['div', 'canvas', 'div', 'div', 'button', 'div'] });
   assert.deepEqual(problems, []);
   await context.close();
 });
