@@ -32,8 +32,10 @@ export function scene(width, height) {
   return { data, width, height };
 }
 
-/** The status while it grows and once full: `n` dots, radii `min` to `max` px. */
-const said = (n, done, min, max) => `${n} dots${done ? '' : ' so far'}; the radius runs from ${min.toFixed(1)} px where the picture is darkest to ${max.toFixed(1)} px where it is lightest.`;
+/** What Play says under reduced motion, where the stipple is drawn finished at once. */
+const STILL = ' Motion is reduced, so it is shown finished; Restart draws another set.';
+/** The status while it grows and once full: `n` dots, radii `min` to `max` px; `still`: STILL. */
+const said = (n, done, min, max, still) => `${n} dots${done ? '' : ' so far'}; the radius runs from ${min.toFixed(1)} px where the picture is darkest to ${max.toFixed(1)} px where it is lightest.${still ? STILL : ''}`;
 
 /**
  * Stippling: dots placed by a variable-radius Poisson-disc sampler (poisson-tree/variable's
@@ -45,13 +47,14 @@ const said = (n, done, min, max) => `${n} dots${done ? '' : ' so far'}; the radi
  */
 export class Stipple extends CanvasElement {
   // Not the messages about an image that failed, which name its URL: their line grows to fit.
-  static statuses = [said(888888, false, 88.8, 88.8)];
+  static statuses = [said(888888, false, 88.8, 88.8, true)];
   static label = 'A picture stippled by a Poisson-disc set whose radius follows its brightness: dense dots where it is dark.';
   static load = loadVariable;
   static observedAttributes = ['src'];
   #image = null;
   #sampler = null;
   #finished = false;
+  #seed = 7;
   /** The panel and the radius range of the current stipple. */
   art = null;
   /** Dots drawn so far (the frame draws only the new ones). */
@@ -59,7 +62,9 @@ export class Stipple extends CanvasElement {
   constructor() {
     super();
     this.playButton();
-    this.button('Restart', () => this.restart());
+    // A new set each time (with the same picture): under reduced motion, where Play has no growth
+    // to show, a Restart that drew the same dots again looked like a dead button.
+    this.button('Restart', () => { this.#seed++; this.restart(); });
   }
   /** The picture: an ImageData (or `{ data, width, height }` of RGBA bytes); re-stipples. */
   get image() {
@@ -113,7 +118,7 @@ export class Stipple extends CanvasElement {
     this.#sampler = this.art = null;
     let s;
     try {
-      s = this.#sampler = new this.Sampler({ width: pw, height: ph, radii: { image, min, max, gamma: 1.4 }, seed: 7 });
+      s = this.#sampler = new this.Sampler({ width: pw, height: ph, radii: { image, min, max, gamma: 1.4 }, seed: this.#seed });
     } catch (e) {
       // Not the base's "cannot be drawn at this size": the picture is at fault, so say which.
       if (!this.#image) throw e;
@@ -140,6 +145,12 @@ export class Stipple extends CanvasElement {
   frame(dt) {
     const s = this.#sampler;
     if (!s) return;
+    // Play under reduced motion: no growth, but the status says why the picture is the end state.
+    if (this.reduced) {
+      this.#still = true;
+      this.animating = false;
+      return this.#report();
+    }
     // Play on a stipple that finished plays it again.
     if (this.#finished) {
       this.restart();
@@ -180,8 +191,10 @@ export class Stipple extends CanvasElement {
   }
   #report() {
     const s = this.#sampler, { min, max } = this.art ?? {};
-    this.say(this.#trouble ?? (s ? said(s.length, s.isDone, min, max) : ''));
+    this.say(this.#trouble ?? (s ? said(s.length, s.isDone, min, max, this.#still && this.reduced) : ''));
   }
+  /** Play was pressed under reduced motion: the status says the picture is shown finished. */
+  #still = false;
   dispose() {
     this.#sampler?.free();
     this.#sampler = null;

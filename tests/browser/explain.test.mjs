@@ -925,3 +925,24 @@ test('on a phone the panel titles of random vs Poisson and Voronoi sit in a band
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('stipple under reduced motion: Restart draws another set, Play says the picture is shown finished (was: both redrew the same dots, and said nothing)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { reducedMotion: 'reduce' });
+  const name = 'pt-stipple';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const set = `return { done: el.sampler.isDone, playing: el.animating, n: el.sampler.length, xy: Array.from(el.sampler.positions).map(Math.round).join(), text: el.status.textContent }`;
+  const one = await on(page, name, set);
+  await page.locator(`${name} button`, { hasText: 'Restart' }).click();
+  const two = await on(page, name, set);
+  assert.ok(one.done && two.done && !two.playing, JSON.stringify([one.n, two.n]));
+  assert.notEqual(two.xy, one.xy, 'Restart drew the same dots');
+  await page.locator(`${name} button`, { hasText: 'Play' }).click();
+  await page.waitForFunction((n) => !document.querySelector(n).animating, name);
+  const three = await on(page, name, set);
+  assert.equal(three.xy, two.xy);
+  assert.match(three.text, /shown finished/);
+  assert.equal(await page.locator(`${name} button`, { hasText: /^(Play|Pause)$/ }).textContent(), 'Play');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
