@@ -303,3 +303,21 @@ test('the hero on a phone: three colours from the first frame, a hint that a tap
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a light colour scheme on the site\'s dark pages: the pages say they are dark, the hero keeps the dark palette on the dark page, the stipple\'s margin is the page (was: the hero took the light pages\' palette, dim on the dark page)', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { colorScheme: 'light', viewport: { width: 600, height: 400 } });
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler?.length > 0);
+  const got = await on(page, 'poisson-tree', 'return { scheme: getComputedStyle(document.documentElement).colorScheme, first: el.palette[0], background: el.background }');
+  assert.deepEqual(got, { scheme: 'dark', first: '#ff6b6b', background: '#0d1117' });
+  assert.deepEqual((await pixel(page, 300, 2)).slice(0, 3), [13, 17, 23], 'the hero is the page\'s colour');
+  await context.close();
+  const ex = await open(env, 'explain.html', { colorScheme: 'light', viewport: { width: 800, height: 700 }, reducedMotion: 'reduce' });
+  await ex.page.locator('pt-stipple').scrollIntoViewIfNeeded();
+  await ready(ex.page, 'pt-stipple');
+  const b = await ex.page.locator('pt-stipple').boundingBox();
+  // Beside the figure and in its canvas's margin: the one dark of the page.
+  assert.deepEqual((await pixel(ex.page, 4, b.y + 40)).slice(0, 3), [13, 17, 23]);
+  assert.deepEqual((await pixel(ex.page, b.x + 2, b.y + 2)).slice(0, 3), [13, 17, 23]);
+  assert.deepEqual([...problems, ...ex.problems], []);
+  await ex.context.close();
+});
