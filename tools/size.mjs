@@ -7,7 +7,10 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 /** Gzipped bytes an entry may take (make test fails past them). */
-const BUDGET = { index: 16384, slim: 13312, variable: 30720, element: 22528, explain: 30720, stipple: 35840, worker: 19456, pds: 21504, f2d: 4096 };
+// element 22 -> 22.5 KB: the hero's tap hint and its starting colours (issue 32 item 3, +297 B:
+// 22,524 B, 4 B under 22 KB); explain 30 -> 30.5 KB: a figure lays out anew when a phone turns,
+// five seeds carrying its colours over (carry.js) and Bridson its step (item 2, +368 B: over).
+const BUDGET = { index: 16384, slim: 13312, variable: 30720, element: 23040, explain: 31232, stipple: 35840, worker: 19456, pds: 21504, f2d: 4096 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
