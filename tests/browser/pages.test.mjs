@@ -66,8 +66,14 @@ test('a swipe over a figure or the hero plants nothing; a tap plants (was: plant
   await swipe(page, b.x + b.width / 2, b.y + 150, 0, -120);
   await page.waitForTimeout(200);
   assert.equal(await on(page, name, 'return el.sampler.length'), 0, 'a scrolling swipe planted');
-  // Where the figure is once the scroll has settled; the tap's click comes after its pointerup.
-  await page.waitForTimeout(300);
+  // Where the figure is once the scroll has settled (no scroll for 10 frames: a touch during a
+  // fling only stops the fling, and a loaded machine flings for longer than any fixed wait);
+  // the tap's click comes after its pointerup.
+  await page.evaluate(() => new Promise((ok) => {
+    let y = scrollY, still = 0;
+    const look = () => { still = scrollY === y ? still + 1 : 0; y = scrollY; if (still >= 10) ok(); else requestAnimationFrame(look); };
+    requestAnimationFrame(look);
+  }));
   const c = await page.locator(name).boundingBox();
   await page.touchscreen.tap(c.x + c.width / 2, c.y + 120);
   const planted = await page.waitForFunction((n) => document.querySelector(n).sampler.length >= 1, name, { timeout: 5000 }).then(() => true, () => false);
