@@ -66,8 +66,14 @@ test('a swipe over a figure or the hero plants nothing; a tap plants (was: plant
   await swipe(page, b.x + b.width / 2, b.y + 150, 0, -120);
   await page.waitForTimeout(200);
   assert.equal(await on(page, name, 'return el.sampler.length'), 0, 'a scrolling swipe planted');
-  // Where the figure is once the scroll has settled; the tap's click comes after its pointerup.
-  await page.waitForTimeout(300);
+  // Where the figure is once the scroll has settled (no scroll for 10 frames: a touch during a
+  // fling only stops the fling, and a loaded machine flings for longer than any fixed wait);
+  // the tap's click comes after its pointerup.
+  await page.evaluate(() => new Promise((ok) => {
+    let y = scrollY, still = 0;
+    const look = () => { still = scrollY === y ? still + 1 : 0; y = scrollY; if (still >= 10) ok(); else requestAnimationFrame(look); };
+    requestAnimationFrame(look);
+  }));
   const c = await page.locator(name).boundingBox();
   await page.touchscreen.tap(c.x + c.width / 2, c.y + 120);
   const planted = await page.waitForFunction((n) => document.querySelector(n).sampler.length >= 1, name, { timeout: 5000 }).then(() => true, () => false);
@@ -271,4 +277,53 @@ test('a resize keeps every colour: one planted near the right edge survives a na
   assert.ok(after.includes(g) && after.includes(0), `colours after the resize: ${after} (the edge's: ${g})`);
   assert.deepEqual(problems, []);
   await context.close();
+});
+
+test('the explainer on a phone: the first figure within the first screen and a half, after the post\'s opening (was: its bottom at 1.6 screens)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  const got = await page.evaluate(() => {
+    const first = document.querySelector('main article > figure').firstElementChild.getBoundingClientRect();
+    return { top: first.top, bottom: first.bottom, screen: innerHeight,
+      // The opening section's text, all of it: its paragraphs before the next heading.
+      paragraphs: [...document.querySelectorAll('#clumps ~ p')].filter((p) => p.compareDocumentPosition(document.querySelector('#darts')) & Node.DOCUMENT_POSITION_FOLLOWING).length };
+  });
+  assert.ok(got.top < got.screen && got.bottom <= 1.5 * got.screen, `the first figure's canvas from ${got.top} to ${got.bottom} px, the screen ${got.screen} px`);
+  assert.equal(got.paragraphs, 2, 'the opening section keeps both its paragraphs');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the hero on a phone: three colours from the first frame, a hint that a tap plants until one does, a panel over at most 19 % of the screen upright and turned (was: one colour alone for 5 s, no hint, 22 % and 34 %)', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { phone: true });
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler?.length > 0);
+  const first = await on(page, 'poisson-tree', 'const h = el.shadowRoot.querySelector("[part=hint]"); return { groups: new Set(el.sampler.groups).size, n: el.sampler.length, hint: h ? h.checkVisibility() && h.textContent : null }');
+  assert.ok(first.groups === 3 && /^Tap\b/.test(first.hint), JSON.stringify(first));
+  const covered = () => page.evaluate(() => { const r = document.querySelector('.hero-text').getBoundingClientRect(); return (r.width * r.height) / (innerWidth * innerHeight); });
+  assert.ok((await covered()) <= 0.19, `upright: ${await covered()}`);
+  await page.touchscreen.tap(195, 300);
+  await page.waitForFunction(() => document.querySelector('poisson-tree').shadowRoot.querySelector('[part=hint]').hidden, null, { timeout: 5000 });
+  assert.equal(await on(page, 'poisson-tree', 'return new Set(el.sampler.groups).size'), 4, 'the tap planted a fourth colour');
+  await page.setViewportSize({ width: 844, height: 390 });
+  await page.waitForFunction(() => innerWidth === 844);
+  assert.ok((await covered()) <= 0.19, `turned: ${await covered()}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a light colour scheme on the site\'s dark pages: the pages say they are dark, the hero keeps the dark palette on the dark page, the stipple\'s margin is the page (was: the hero took the light pages\' palette, dim on the dark page)', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { colorScheme: 'light', viewport: { width: 600, height: 400 } });
+  await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler?.length > 0);
+  const got = await on(page, 'poisson-tree', 'return { scheme: getComputedStyle(document.documentElement).colorScheme, first: el.palette[0], background: el.background }');
+  assert.deepEqual(got, { scheme: 'dark', first: '#ff6b6b', background: '#0d1117' });
+  assert.deepEqual((await pixel(page, 300, 2)).slice(0, 3), [13, 17, 23], 'the hero is the page\'s colour');
+  await context.close();
+  const ex = await open(env, 'explain.html', { colorScheme: 'light', viewport: { width: 800, height: 700 }, reducedMotion: 'reduce' });
+  await ex.page.locator('pt-stipple').scrollIntoViewIfNeeded();
+  await ready(ex.page, 'pt-stipple');
+  const b = await ex.page.locator('pt-stipple').boundingBox();
+  // Beside the figure and in its canvas's margin: the one dark of the page.
+  assert.deepEqual((await pixel(ex.page, 4, b.y + 40)).slice(0, 3), [13, 17, 23]);
+  assert.deepEqual((await pixel(ex.page, b.x + 2, b.y + 2)).slice(0, 3), [13, 17, 23]);
+  assert.deepEqual([...problems, ...ex.problems], []);
+  await ex.context.close();
 });
