@@ -25,6 +25,7 @@ fn within<N: Neighbourhood>(
 
 /// Reserve what `plan` and the driver will take (`Error::OutOfMemory`, nothing allocated, if it
 /// does not fit), then make the neighbourhood (`make`, given the most points) and the driver.
+#[cfg_attr(pt_size, optimize(size))]
 fn assemble<N: Neighbourhood>(
     o: &Options,
     plan: Plan,
@@ -128,12 +129,14 @@ impl Options {
 
     /// [`build`](Options::build) with the generator's seed given (the wasm binding draws it in
     /// JS, so the `.wasm` links no entropy source).
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn build_seeded(self, seed: u64) -> Result<Sampler, Error> {
         self.check()?;
         self.assemble(Gen::seed_from_u64(seed))
     }
 
     /// The fixed-radius sampler for these checked options.
+    #[cfg_attr(pt_size, optimize(size))]
     fn assemble(self, rng: Gen) -> Result<Sampler, Error> {
         assemble(&self, Fixed::plan(&self)?, |_| Fixed::new(&self), rng)
     }
@@ -155,6 +158,7 @@ impl<F: RadiusField> VariableOptions<F> {
     }
 
     /// [`build`](VariableOptions::build) with the generator's seed given.
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn build_seeded(self, seed: u64) -> Result<Sampler<Variable<F>>, Error> {
         let o = self.options;
         o.check()?;

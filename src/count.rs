@@ -80,7 +80,8 @@ impl Options {
     pub fn build_exactly_within(self, n: u32, shape: &crate::Shape) -> Result<Sampler, Error> {
         let seed = self.seed.unwrap_or_else(crate::build::entropy);
         let r = crate::math::sqrt(self.width * self.height / f64::from(n.max(1)));
-        let region = Region::new(shape, self.width, self.height, r)?;
+        // Laid out for a radius no smaller than the fills' (their reach only shrinks with it).
+        let region = Region::new(shape, self.width, self.height, r, r)?;
         self.exactly(n, seed, Some(&region), false)
     }
 
@@ -115,7 +116,14 @@ impl Options {
 
     /// [`build_exactly`](Options::build_exactly) with the generator's seed given, in `region`
     /// if any; `spaced`: at the options' radius (else one chosen from `n` and the area).
-    pub(crate) fn exactly(self, n: u32, seed: u64, region: Option<&Region>, spaced: bool) -> Result<Sampler, Error> {
+    #[cfg_attr(pt_size, optimize(size))]
+    pub(crate) fn exactly(
+        self,
+        n: u32,
+        seed: u64,
+        region: Option<&Region>,
+        spaced: bool,
+    ) -> Result<Sampler, Error> {
         if n == 0 {
             return Err(Error::Count(0));
         }
@@ -148,7 +156,15 @@ impl Options {
 
     /// `n` of the points of `full` (a fill at radius `r`), a uniform random subset, in a new
     /// sampler.
-    fn thinned(self, full: Sampler, r: f64, n: u32, seed: u64, region: Option<&Region>) -> Result<Sampler, Error> {
+    #[cfg_attr(pt_size, optimize(size))]
+    fn thinned(
+        self,
+        full: Sampler,
+        r: f64,
+        n: u32,
+        seed: u64,
+        region: Option<&Region>,
+    ) -> Result<Sampler, Error> {
         let keep = thin(full.len(), n as usize, seed);
         // The points kept, in order, each with its parent's new index, or none when the parent
         // was taken out.
@@ -171,6 +187,7 @@ impl Options {
     /// An empty dense sampler of radius `r` for the count `n`: a radius too small for the grid
     /// (or the range) is a count too large for it. Out of line: the fills and the copy share it.
     #[inline(never)]
+    #[cfg_attr(pt_size, optimize(size))]
     fn spaced(self, r: f64, n: u32, seed: u64, region: Option<&Region>) -> Result<Sampler, Error> {
         let o = Options {
             radius: r,
@@ -197,6 +214,7 @@ impl Options {
 /// The indices (ascending) of `n` of `len` points, a uniform random subset (Floyd's
 /// algorithm: `n` draws, whatever `len`).
 #[inline(never)]
+#[cfg_attr(pt_size, optimize(size))]
 fn thin(len: usize, n: usize, seed: u64) -> Vec<usize> {
     let mut rng = Gen::seed_from_u64(seed ^ 0x7468_696e); // "thin"
     let mut kept = alloc::vec![false; len];

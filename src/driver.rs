@@ -88,6 +88,7 @@ struct Start {
 
 impl<N: Neighbourhood> Driver<N> {
     /// The state for checked options `o`, with room for `most` points.
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn new(o: &Options, most: usize, look_ahead: bool, rng: Gen, nb: N) -> Self {
         let dense = o.scheme == Scheme::Dense;
         Driver {
@@ -114,12 +115,19 @@ impl<N: Neighbourhood> Driver<N> {
             return Err(crate::error::Error::ShapeUnsupported);
         }
         #[cfg(feature = "shape")]
-        self.lay(Region::new(shape, self.domain.width, self.domain.height, self.nb.radius())?)?;
+        self.lay(Region::new(
+            shape,
+            self.domain.width,
+            self.domain.height,
+            self.nb.radius(),
+            self.nb.max_radius(),
+        )?)?;
         Ok(())
     }
 
     /// Lay a region (a shape laid out) over the domain.
     #[cfg(feature = "shape")]
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn lay(&mut self, region: Region) -> Result<(), crate::error::Error> {
         let mut reached = alloc::vec::Vec::new();
         reached
@@ -229,9 +237,9 @@ impl<N: Neighbourhood> Driver<N> {
         let p = self.points.xy(parent);
         let r = self.nb.radius_of(parent);
         // A shape's test comes first: outside it, a candidate costs no look at the grid.
-        let region = self.domain.shape();
-        let outside =
-            |(ox, oy): (f64, f64)| region.is_some_and(|g| !g.contains(p.0 + ox, p.1 + oy));
+        // None where every candidate is inside (the point is deep in the shape: src/shape.rs).
+        let region = self.domain.shape().filter(|g| !g.deep(p, r));
+        let outside = |(ox, oy): (f64, f64)| region.is_some_and(|g| !g.holds(p.0 + ox, p.1 + oy));
         // A loop for each scheme, each asking `fits` of its candidates; the accept after both,
         // once (with the push inside the loops, the `.wasm` was larger).
         let found = match self.scheme {
@@ -308,6 +316,7 @@ impl<N: Neighbourhood> Driver<N> {
 
     /// A seed in the next piece of the shape that no point reached yet, if any will take one.
     #[cfg(feature = "shape")]
+    #[cfg_attr(pt_size, optimize(size))]
     fn seed_piece(&mut self) -> Option<Step> {
         let g = self.domain.shape()?;
         let n = g.pieces_len();

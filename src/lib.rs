@@ -51,6 +51,9 @@
 //! the [`variable`] module.
 
 #![warn(missing_docs)]
+// `make pkg`'s nightly build (`--cfg pt_size`): the cold code that lays out a shape is
+// optimised for size, the step for speed.
+#![cfg_attr(pt_size, feature(optimize_attribute))]
 // Without `std` (a default feature) the crate is `no_std` + `alloc`, and its two float
 // functions come from libm (`math`); `getrandom` (default) seeds unseeded samplers.
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -62,7 +65,8 @@ extern crate alloc;
 // reservation, then its parts), count (an exact count: a dense fill thinned to n), sampler (the one Sampler type: every method, once), driver (the
 // one step for every neighbourhood, its trace by replay, and the state it drives), step (Step,
 // Point, the loops around the step), points (the one point store), domain (bounds, torus
-// folding, Oler's bound), memory (the one up-front reservation), nearest (the one nearest-point
+// folding, Oler's bound; its shape), shape (domains of any shape: the cell table, pieces, the
+// outline's test), memory (the one up-front reservation), nearest (the one nearest-point
 // search), neighbourhood/ (the driver's questions; fixed.rs: one radius; variable.rs: a radius
 // field; rings.rs: its search order), maximal (the fixed radius's gap pass: a function of the
 // grid, the points and the domain), grid/ (the r/√2 grid, its lanes, bands and exactness),

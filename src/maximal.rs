@@ -193,6 +193,7 @@ impl Pass<'_> {
 
     /// A seed just off the outline vertex `a` (of the edge `a → b`): in eight directions, and
     /// along the edge turned a hair either way (module docs).
+    #[cfg_attr(pt_size, optimize(size))]
     fn corner(&self, (ax, ay): (f64, f64), (bx, by): (f64, f64)) -> Option<(f64, f64)> {
         let (dx, dy) = unit(bx - ax, by - ay);
         let (c, s) = (0.999_95, 0.01);
@@ -215,6 +216,7 @@ impl Pass<'_> {
 
     /// Where p's circle crosses the outline's edges near it, each crossing tried off it on both
     /// sides of the edge (which is inside is the seed test's to say): a seed in the first gap.
+    #[cfg_attr(pt_size, optimize(size))]
     fn outline_gap(&self, (px, py): (f64, f64)) -> Option<(f64, f64)> {
         let g = self.domain.shape()?;
         let r = self.r;

@@ -233,6 +233,7 @@ impl Options {
     /// assert_eq!(Options::new(100.0, 100.0, 2.0).check(), Ok(()));
     /// assert!(matches!(Options::new(7680.0, 4320.0, 2.0).check(), Err(Error::TooManyCells(_))));
     /// ```
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn check(&self) -> Result<(), Error> {
         let positive = |v: f64| v.is_finite() && v > 0.0;
         if !positive(self.width) {

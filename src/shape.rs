@@ -122,6 +122,9 @@ const IN: u8 = 1;
 const EDGE_IN: u8 = 2;
 const EDGE_OUT: u8 = 3;
 const EDGE: u8 = 4;
+/// Inside, and so is every cell within the reach of a candidate of a point here
+/// (`Region::deep`): the step tests none of such a point's candidates.
+const DEEP: u8 = 5;
 
 /// The most cells a polygon's table has (13 bytes each: its state, its edges' start, its piece).
 const MOST_CELLS: usize = 1 << 18;
@@ -155,6 +158,8 @@ pub(crate) struct Region {
     piece_start: Vec<u32>,
     piece_runs: Vec<u32>,
     fun: Option<Arc<dyn Fn(f64, f64) -> bool + Send + Sync>>,
+    /// How far from a DEEP cell's points every spot is inside (0: no cell is DEEP).
+    deep_reach: f64,
 }
 
 /// `Vec::with_capacity`, or the bytes it asked for.
@@ -168,24 +173,77 @@ fn room<T>(n: usize) -> Result<Vec<T>, Error> {
 impl Region {
     /// The shape over the domain `w × h` sampled at radius `r`: checked (the errors name the
     /// ring and vertex), then laid out.
-    pub(crate) fn new(shape: &Shape, w: f64, h: f64, r: f64) -> Result<Region, Error> {
-        match &shape.kind {
-            Kind::Polygons(polygons) => Region::polygons(polygons, w, h, r),
+    #[cfg_attr(pt_size, optimize(size))]
+    pub(crate) fn new(shape: &Shape, w: f64, h: f64, r: f64, r_max: f64) -> Result<Region, Error> {
+        let mut g = match &shape.kind {
+            Kind::Polygons(polygons) => Region::polygons(polygons, w, h, r)?,
             Kind::Mask {
                 cols,
                 rows,
                 data,
                 threshold,
-            } => Region::mask(*cols, *rows, data, *threshold, w, h),
+            } => Region::mask(*cols, *rows, data, *threshold, w, h)?,
             Kind::Fn(f) => {
                 // One cell, one piece: the first seed is tried anywhere in the domain.
                 let mut g = Region::empty(w, h, 1, 1)?;
                 g.state[0] = IN;
                 g.pieces()?;
                 g.fun = Some(f.clone());
-                Ok(g)
+                return Ok(g);
+            }
+        };
+        g.mark_deep(2.0 * r_max)?;
+        Ok(g)
+    }
+
+    /// Mark DEEP the inside cells every spot within `reach` of which is inside: those whose
+    /// square of `m` cells each way (`reach` in cells, plus one for the spot's place in its
+    /// cell) holds no cell that is not inside and stays in the table. Counted with a table of
+    /// prefix sums of the cells not inside.
+    #[cfg_attr(pt_size, optimize(size))]
+    fn mark_deep(&mut self, reach: f64) -> Result<(), Error> {
+        let (cols, rows) = (self.cols, self.rows);
+        let m = crate::math::ceil(reach * self.sx.max(self.sy)) as usize + 1;
+        if 2 * m + 1 > cols.min(rows) {
+            return Ok(());
+        }
+        // sum[(j * (cols + 1)) + i]: the cells not inside in rows < j and columns < i.
+        let w = cols + 1;
+        let mut sum: Vec<u32> = room(w * (rows + 1))?;
+        sum.resize(w * (rows + 1), 0);
+        for j in 0..rows {
+            for i in 0..cols {
+                let out = u32::from(self.state[j * cols + i] != IN);
+                sum[(j + 1) * w + i + 1] =
+                    out + sum[j * w + i + 1] + sum[(j + 1) * w + i] - sum[j * w + i];
             }
         }
+        for j in m..rows - m {
+            for i in m..cols - m {
+                let (a, b, c, d) = (
+                    (j - m) * w + i - m,
+                    (j - m) * w + i + m + 1,
+                    (j + m + 1) * w + i - m,
+                    (j + m + 1) * w + i + m + 1,
+                );
+                if sum[d] + sum[a] - sum[b] - sum[c] == 0 {
+                    self.state[j * cols + i] = DEEP;
+                }
+            }
+        }
+        self.deep_reach = reach;
+        Ok(())
+    }
+
+    /// Whether every candidate of a point at `p` with radius `r` (within `2r` of it) is inside:
+    /// its cell is DEEP, for a reach of at least `2r`.
+    #[inline(always)]
+    pub(crate) fn deep(&self, (x, y): (f64, f64), r: f64) -> bool {
+        if 2.0 * r > self.deep_reach || self.fun.is_some() {
+            return false;
+        }
+        let (i, j) = self.cell(x, y);
+        self.state[j * self.cols + i] == DEEP
     }
 
     fn empty(w: f64, h: f64, cols: usize, rows: usize) -> Result<Region, Error> {
@@ -210,6 +268,7 @@ impl Region {
             piece_start: Vec::new(),
             piece_runs: Vec::new(),
             fun: None,
+            deep_reach: 0.0,
         })
     }
 
@@ -219,11 +278,15 @@ impl Region {
         if self.fun.is_some() {
             return self.w * self.h;
         }
-        let halves: usize = self.state.iter().map(|&c| match c {
-            IN => 2,
-            OUT => 0,
-            _ => 1,
-        }).sum();
+        let halves: usize = self
+            .state
+            .iter()
+            .map(|&c| match c {
+                IN | DEEP => 2,
+                OUT => 0,
+                _ => 1,
+            })
+            .sum();
         halves as f64 * 0.5 / (self.sx * self.sy)
     }
 
@@ -255,6 +318,13 @@ impl Region {
     /// faster beyond bench/shape.mjs's noise), and a sampler without a shape never calls it.
     #[inline(never)]
     pub(crate) fn contains(&self, x: f64, y: f64) -> bool {
+        self.holds(x, y)
+    }
+
+    /// [`contains`](Region::contains), inlined: the step's candidate test (the cheap dense
+    /// candidates paid a call each, bench/shape.mjs), the outline's test still out of line.
+    #[inline(always)]
+    pub(crate) fn holds(&self, x: f64, y: f64) -> bool {
         if !(x >= 0.0 && x < self.w && y >= 0.0 && y < self.h) {
             return false;
         }
@@ -264,7 +334,7 @@ impl Region {
         let (i, j) = self.cell(x, y);
         match self.state[j * self.cols + i] {
             OUT => false,
-            IN => true,
+            IN | DEEP => true,
             _ => self.outline(i, j, x, y),
         }
     }
@@ -317,6 +387,7 @@ impl Region {
 
     /// The table of polygons (module docs): checked, edges listed by row, outline cells marked,
     /// the others classified by their centre, then the pieces.
+    #[cfg_attr(pt_size, optimize(size))]
     fn polygons(polygons: &[Vec<Vec<[f64; 2]>>], w: f64, h: f64, r: f64) -> Result<Region, Error> {
         let mut count = 0usize;
         let mut ring_no = 0u32;
@@ -396,6 +467,7 @@ impl Region {
 
     /// A mask over the domain: its pixels the cells, the outline between inside and outside
     /// pixels its edges (for the maximal pass), then the pieces.
+    #[cfg_attr(pt_size, optimize(size))]
     fn mask(
         cols: usize,
         rows: usize,
@@ -464,7 +536,11 @@ impl Region {
                 // A mask: the sides of its inside pixels that face outside, read off the pixels.
                 let (cw, ch) = (1.0 / self.sx, 1.0 / self.sy);
                 let on = |i: isize, j: isize| {
-                    i >= 0 && j >= 0 && (i as usize) < self.cols && (j as usize) < self.rows && self.state[j as usize * self.cols + i as usize] == IN
+                    i >= 0
+                        && j >= 0
+                        && (i as usize) < self.cols
+                        && (j as usize) < self.rows
+                        && matches!(self.state[j as usize * self.cols + i as usize], IN | DEEP)
                 };
                 for j in row(y - d)..=row(y + d) {
                     for i in col(x - d)..=col(x + d) {
@@ -474,7 +550,12 @@ impl Region {
                         }
                         let (x0, y0) = (i as f64 * cw, j as f64 * ch);
                         let (x1, y1) = (x0 + cw, y0 + ch);
-                        for (di, dj, e) in [(-1, 0, [x0, y0, x0, y1]), (1, 0, [x1, y0, x1, y1]), (0, -1, [x0, y0, x1, y0]), (0, 1, [x0, y1, x1, y1])] {
+                        for (di, dj, e) in [
+                            (-1, 0, [x0, y0, x0, y1]),
+                            (1, 0, [x1, y0, x1, y1]),
+                            (0, -1, [x0, y0, x1, y0]),
+                            (0, 1, [x0, y1, x1, y1]),
+                        ] {
                             if !on(i + di, j + dj) {
                                 f(e);
                             }
@@ -496,6 +577,7 @@ impl Region {
     }
 
     /// Row lists of the edges: each edge in every row its y-range meets.
+    #[cfg_attr(pt_size, optimize(size))]
     fn index_rows(&mut self) -> Result<(), Error> {
         let rows = self.rows;
         let span = |g: &Region, ay: f64, by: f64| {
@@ -534,6 +616,7 @@ impl Region {
 
     /// The cells each edge passes through (with a hair of margin against rounding), marked
     /// EDGE, and their edge lists.
+    #[cfg_attr(pt_size, optimize(size))]
     fn index_cells(&mut self, mark: bool) -> Result<(), Error> {
         let n = self.cols * self.rows;
         let mut start = room(n + 1)?;
@@ -561,6 +644,7 @@ impl Region {
 
     /// `f(cell, edge)` for every cell each edge passes through, once each (the cells of an
     /// edge, row by row, are a run of columns).
+    #[cfg_attr(pt_size, optimize(size))]
     fn each_cell(&self, f: &mut dyn FnMut(usize, u32)) {
         let (cols, rows) = (self.cols, self.rows);
         let margin = 1e-9;
@@ -596,6 +680,7 @@ impl Region {
 
     /// Every cell no edge passes through takes its centre's side: the even-odd rule at the
     /// centre, one sorted row of crossings at a time.
+    #[cfg_attr(pt_size, optimize(size))]
     fn classify(&mut self) {
         let mut xs: Vec<f64> = Vec::new();
         for j in 0..self.rows {
@@ -640,6 +725,7 @@ impl Region {
 
     /// Whether one of the cell's edges passes within rounding of its centre `c` (where the
     /// centre's side is not to be trusted).
+    #[cfg_attr(pt_size, optimize(size))]
     fn near_centre(&self, cell: usize, c: (f64, f64)) -> bool {
         let (a, b) = (
             self.cell_start[cell] as usize,
@@ -655,6 +741,7 @@ impl Region {
 
     /// The pieces: cells not outside, 4-connected. Each row's runs of such cells, joined to
     /// the runs they touch in the row above (union-find), then numbered in scan order.
+    #[cfg_attr(pt_size, optimize(size))]
     fn pieces(&mut self) -> Result<(), Error> {
         let (cols, rows) = (self.cols, self.rows);
         let mut run_start = room(rows + 1)?;
@@ -758,9 +845,16 @@ impl Region {
     /// in the cell by `u`, `v` ∈ [0, 1)²; in the domain, maybe outside the shape in an outline
     /// cell (the caller tests).
     pub(crate) fn spot(&self, p: usize, t: f64, (u, v): (f64, f64)) -> (f64, f64) {
-        let (a, b) = (self.piece_start[p] as usize, self.piece_start[p + 1] as usize);
-        let [first, end, _, row] = self.runs[self.piece_runs[a + ((t * (b - a) as f64) as usize).min(b - a - 1)] as usize];
-        let x = crate::math::below((f64::from(first) + u * f64::from(end - first)) / self.sx, self.w);
+        let (a, b) = (
+            self.piece_start[p] as usize,
+            self.piece_start[p + 1] as usize,
+        );
+        let [first, end, _, row] =
+            self.runs[self.piece_runs[a + ((t * (b - a) as f64) as usize).min(b - a - 1)] as usize];
+        let x = crate::math::below(
+            (f64::from(first) + u * f64::from(end - first)) / self.sx,
+            self.w,
+        );
         let y = crate::math::below((f64::from(row) + v) / self.sy, self.h);
         (x, y)
     }

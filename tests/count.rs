@@ -135,9 +135,7 @@ fn a_count_of_zero_or_past_the_grid_is_an_error() {
 
 /// The C of tests/shape.rs: a concave polygon with two holes, of area 29,000 in 300 × 200.
 fn c_shape() -> poisson_tree::Shape {
-    let outer = vec![[20.0, 20.0], [280.0, 20.0], [280.0, 70.0], [110.0, 70.0], [110.0, 130.0], [280.0, 130.0], [280.0, 180.0], [20.0, 180.0]];
-    let hole = |x: f64, y: f64| vec![[x, y], [x + 40.0, y], [x + 40.0, y + 30.0], [x, y + 30.0]];
-    poisson_tree::Shape::polygon(vec![outer, hole(40.0, 40.0), hole(40.0, 120.0)])
+    poisson_tree::Shape::polygon(common::c_shape())
 }
 
 #[test]
@@ -148,36 +146,67 @@ fn exactly_n_points_inside_a_polygon_and_a_mask_spread_as_a_poisson_disc_set() {
         (20.0..280.0).contains(&x)
             && (20.0..180.0).contains(&y)
             && !((110.0..280.0).contains(&x) && (70.0..130.0).contains(&y))
-            && !((40.0..80.0).contains(&x) && ((40.0..70.0).contains(&y) || (120.0..150.0).contains(&y)))
+            && !((40.0..80.0).contains(&x)
+                && ((40.0..70.0).contains(&y) || (120.0..150.0).contains(&y)))
     };
     // A mask of the same C: 2 × 2 units a pixel.
     let (cols, rows) = (150, 100);
-    let data: Vec<u8> = (0..cols * rows).map(|k| u8::from(inside_c([2.0 * (k % cols) as f64 + 1.0, 2.0 * (k / cols) as f64 + 1.0]))).collect();
+    let data: Vec<u8> = (0..cols * rows)
+        .map(|k| {
+            u8::from(inside_c([
+                2.0 * (k % cols) as f64 + 1.0,
+                2.0 * (k / cols) as f64 + 1.0,
+            ]))
+        })
+        .collect();
     let mask = poisson_tree::Shape::mask(cols, rows, data, 1);
     for (shape, what) in [(&c, "polygon"), (&mask, "mask")] {
         for n in [1, 50, 800, 3000] {
-            let s = Options::new(300.0, 200.0, 1.0).seed(11).build_exactly_within(n, shape).unwrap();
+            let s = Options::new(300.0, 200.0, 1.0)
+                .seed(11)
+                .build_exactly_within(n, shape)
+                .unwrap();
             assert_eq!(s.len(), n as usize, "{what}, n = {n}");
             validate(&s);
-            assert!(s.positions_xy().iter().all(|&p| inside_c(p)), "{what}, n = {n}: a point outside");
+            assert!(
+                s.positions_xy().iter().all(|&p| inside_c(p)),
+                "{what}, n = {n}: a point outside"
+            );
             // ρ over the shape's area (rho() takes a w × h domain).
             let q = rho(s.len(), area, 1.0, s.radius());
             if n >= 800 {
                 assert!(q >= 0.75, "{what}, n = {n}: rho {q}");
             }
             // One fill's work, about: the count's iterations against a plain fill at its radius.
-            let mut one = Options::new(300.0, 200.0, s.radius()).seed(11).build_within(shape).unwrap();
+            let mut one = Options::new(300.0, 200.0, s.radius())
+                .seed(11)
+                .build_within(shape)
+                .unwrap();
             one.fill();
-            assert!(s.iterations() <= 3 * one.iterations().max(1) + 64, "{what}, n = {n}: {} iterations, a fill {}", s.iterations(), one.iterations());
+            assert!(
+                s.iterations() <= 3 * one.iterations().max(1) + 64,
+                "{what}, n = {n}: {} iterations, a fill {}",
+                s.iterations(),
+                one.iterations()
+            );
         }
     }
 }
 
 #[test]
 fn a_count_at_a_given_radius_is_exact_or_an_error_that_it_does_not_fit() {
-    let s = Options::new(200.0, 100.0, 4.0).seed(2).build_exactly_spaced(300).unwrap();
+    let s = Options::new(200.0, 100.0, 4.0)
+        .seed(2)
+        .build_exactly_spaced(300)
+        .unwrap();
     assert_eq!((s.len(), s.radius()), (300, 4.0));
     validate(&s);
     // About 1.15 / r² hold at most (Oler): 1.15 · 20,000 / 16 = 1,437; 2,000 cannot fit.
-    assert_eq!(Options::new(200.0, 100.0, 4.0).seed(2).build_exactly_spaced(2000).unwrap_err(), Error::Count(2000));
+    assert_eq!(
+        Options::new(200.0, 100.0, 4.0)
+            .seed(2)
+            .build_exactly_spaced(2000)
+            .unwrap_err(),
+        Error::Count(2000)
+    );
 }

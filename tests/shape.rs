@@ -6,23 +6,7 @@ use poisson_tree::{Error, Options, Scheme, SeedError, Shape};
 
 type Ring = Vec<[f64; 2]>;
 
-/// A C open to the right with two square holes in its back, in 300 × 200: concave, three rings.
-fn c_shape() -> Vec<Ring> {
-    let outer = vec![
-        [20.0, 20.0],
-        [280.0, 20.0],
-        [280.0, 70.0],
-        [110.0, 70.0],
-        [110.0, 130.0],
-        [280.0, 130.0],
-        [280.0, 180.0],
-        [20.0, 180.0],
-        [20.0, 20.0], // closed, as GeoJSON writes it
-    ];
-    // The holes wound the other way round, as GeoJSON asks (either works).
-    let hole = |x: f64, y: f64| vec![[x, y], [x, y + 30.0], [x + 40.0, y + 30.0], [x + 40.0, y]];
-    vec![outer, hole(40.0, 40.0), hole(40.0, 120.0)]
-}
+use common::c_shape;
 
 /// The winding number of `p` round `ring` (Sunday's algorithm): nonzero inside.
 fn winding(ring: &[[f64; 2]], [x, y]: [f64; 2]) -> i32 {

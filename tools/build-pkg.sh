@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 build() {
   if rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src'; then
     echo "pkg: nightly build-std (panic=immediate-abort), features $1"
-    RUSTFLAGS="-C target-feature=+simd128 -Zunstable-options -Cpanic=immediate-abort" \
+    RUSTFLAGS="-C target-feature=+simd128 -Zunstable-options -Cpanic=immediate-abort --cfg pt_size" \
       cargo +nightly rustc --release --target wasm32-unknown-unknown --lib --crate-type cdylib --no-default-features --features "$1" \
       -Zbuild-std=std,panic_abort --target-dir target/nightly
     cp target/nightly/wasm32-unknown-unknown/release/poisson_tree.wasm target/pkg.wasm

@@ -7,7 +7,7 @@ base=std,small-alloc
 mkdir -p target/sizes
 gz() { node -e "console.log(require('zlib').gzipSync(require('fs').readFileSync('$1'), { level: 9 }).length)"; }
 printf '%-44s %8s %8s\n' features bytes gzipped
-for extra in "" ",wrap" ",bands" ",maximal" ",variable" ",wrap,bands" ",wrap,variable,maximal,bands"; do
+for extra in "" ",wrap" ",bands" ",maximal" ",variable" ",shape" ",maximal,shape" ",wrap,bands" ",wrap,variable,maximal,bands" ",wrap,variable,maximal,bands,shape"; do
   f="$base$extra"
   out="target/sizes/${f//,/-}.wasm"
   tools/build-pkg.sh one "$f" "$out" >/dev/null 2>&1

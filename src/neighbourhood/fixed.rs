@@ -63,6 +63,7 @@ impl sealed::Sealed for Fixed {}
 
 impl Fixed {
     /// What the neighbourhood for checked options `o` will allocate, and the most points.
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn plan(o: &Options) -> Result<Plan, Error> {
         let cells = Grid::cells_for(o.width, o.height, o.radius, o.max_cells)?;
         let (_, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
@@ -78,6 +79,7 @@ impl Fixed {
     }
 
     /// The neighbourhood for checked options `o`.
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn new(o: &Options) -> Result<Fixed, Error> {
         Ok(Fixed {
             grid: Grid::new(o.width, o.height, o.radius, o.max_cells)?,

@@ -188,6 +188,7 @@ impl Raster {
 
     /// What [`new`](Raster::new) would say about `data` as `cols × rows` radii, without taking
     /// it: the smallest and largest value, or [`Error::Raster`].
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn check(cols: usize, rows: usize, data: &[f32]) -> Result<(f64, f64), Error> {
         if cols == 0 || rows == 0 || cols.checked_mul(rows) != Some(data.len()) {
             return Err(Error::Raster);
@@ -426,6 +427,7 @@ impl<F> Variable<F> {
 
 impl<F: RadiusField> Variable<F> {
     /// What the neighbourhood for checked options `o` (`radius` is `r_min`) will allocate.
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn plan(o: &Options) -> Result<Plan, Error> {
         let (_, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
         let cells = (cols as usize)
@@ -452,6 +454,7 @@ impl<F: RadiusField> Variable<F> {
     }
 
     /// The neighbourhood for checked options `o`, with room for `most` points' radii.
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn new(o: &Options, r_max: f64, field: F, most: usize) -> Result<Self, Error> {
         let (cell, cols, rows) = Grid::shape(o.width, o.height, o.radius, o.max_cells)?;
         let (cols, rows) = (cols as usize, rows as usize);

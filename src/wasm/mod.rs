@@ -108,6 +108,7 @@ impl JsSampler {
     /// maximal with wrap or in a build without it),
     /// whose message the wrapper throws. Numbers only: nothing crosses as a `JsValue`, so the
     /// `.wasm` and the glue carry no externref or string machinery.
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn check(
         width: f64,
         height: f64,
@@ -232,6 +233,7 @@ impl JsSampler {
 
     /// Refresh and return the address of the state block ([`State`]). One export instead of
     /// two dozen getters keeps the `.wasm` and the glue small; the wrapper's getters read it.
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn state(&mut self) -> usize {
         let t = self.trace.as_ref();
         let (radii_at, max_radius) = match &self.inner {
@@ -283,6 +285,7 @@ impl JsSampler {
     /// and its x, y pairs]`), 1 a `cols × rows` mask of the `n` bytes at `buf` with `threshold`.
     /// 0 done, else the error's `pt_check` code (`pt_last_detail` says where).
     #[cfg(feature = "shape")]
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn shape(
         &mut self,
         kind: u32,
@@ -321,8 +324,12 @@ impl JsSampler {
     /// in its shape if it has one; `spaced`: at its radius, `build_exactly_spaced`), seeded by
     /// `seed`: 0 done, else the error's code (the sampler is as it was).
     #[cfg(all(feature = "shape", feature = "maximal"))]
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn exactly(&mut self, n: u32, seed: u64, spaced: bool) -> u32 {
-        #[allow(irrefutable_let_patterns, reason = "Inner has one variant without `variable`")]
+        #[allow(
+            irrefutable_let_patterns,
+            reason = "Inner has one variant without `variable`"
+        )]
         let Inner::Fixed(s) = &self.inner else {
             return code(Error::VariableUnsupported);
         };
@@ -344,6 +351,7 @@ impl JsSampler {
 
     /// Turn the trace of `step()` on or off; `false`: out of memory (tracing stays off). Room
     /// for a step's candidates (at most `tries`) is taken now, so a traced step never allocates.
+    #[cfg_attr(pt_size, optimize(size))]
     pub fn set_tracing(&mut self, on: bool) -> bool {
         self.trace = None;
         self.trace_flat.clear();
@@ -366,6 +374,7 @@ impl JsSampler {
 #[cfg(feature = "shape")]
 /// Polygons from `[count, then each polygon's ring count, then each ring's vertex count and its
 /// x, y pairs]`; `None` if the numbers do not add up.
+#[cfg_attr(pt_size, optimize(size))]
 fn polygons(buf: &[f64]) -> Option<Vec<Vec<Vec<[f64; 2]>>>> {
     let mut at = 0;
     let mut take = || {
@@ -515,6 +524,7 @@ pub extern "C" fn pt_check(
 /// given, so the `.wasm` needs no entropy import.
 #[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
+#[cfg_attr(pt_size, optimize(size))]
 pub extern "C" fn pt_create(
     width: f64,
     height: f64,
@@ -597,6 +607,7 @@ pub unsafe extern "C" fn pt_buffer_free(data: *mut f32, n: u32) {
 /// As `pt_buffer_free`.
 #[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
+#[cfg_attr(pt_size, optimize(size))]
 pub unsafe extern "C" fn pt_create_raster(
     width: f64,
     height: f64,
@@ -663,6 +674,7 @@ fn options(
 /// A new `JsSampler` around what `make` builds, boxed: its address, or null when that fails
 /// (`pt_last_asked` says how much memory it asked for). The box is asked for first, fallibly,
 /// and the sampler's own allocation is checked where it is made: nothing here can trap.
+#[cfg_attr(pt_size, optimize(size))]
 fn boxed(make: impl FnOnce() -> Result<Inner, Error>) -> *mut JsSampler {
     let mut slot: Vec<JsSampler> = Vec::new();
     if slot.try_reserve_exact(1).is_err() {

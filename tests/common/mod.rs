@@ -389,3 +389,21 @@ pub fn golden_raster() -> (usize, usize, Vec<f32>) {
         .collect();
     (cols, rows, data)
 }
+
+/// A C open to the right with two square holes in its back, in 300 × 200: concave, three rings.
+pub fn c_shape() -> Vec<Vec<[f64; 2]>> {
+    let outer = vec![
+        [20.0, 20.0],
+        [280.0, 20.0],
+        [280.0, 70.0],
+        [110.0, 70.0],
+        [110.0, 130.0],
+        [280.0, 130.0],
+        [280.0, 180.0],
+        [20.0, 180.0],
+        [20.0, 20.0], // closed, as GeoJSON writes it
+    ];
+    // The holes wound the other way round, as GeoJSON asks (either works).
+    let hole = |x: f64, y: f64| vec![[x, y], [x, y + 30.0], [x + 40.0, y + 30.0], [x + 40.0, y]];
+    vec![outer, hole(40.0, 40.0), hole(40.0, 120.0)]
+}
