@@ -34,7 +34,8 @@ function encode(v) {
       list(ring, `polygon[${p}][${r}]`);
       out.push(ring.length);
       // Not a number: NaN, which the core refuses naming the ring and vertex.
-      for (const pt of ring) for (const k of [0, 1]) out.push(typeof pt?.[k] === 'number' ? pt[k] : NaN);
+      // By index, to the length written above (an iterator of its own could yield another count).
+      for (let v = 0; v < ring.length; v++) for (const k of [0, 1]) out.push(typeof ring[v]?.[k] === 'number' ? ring[v][k] : NaN);
     });
   });
   return Float64Array.from(out);
@@ -91,8 +92,10 @@ export function read(o, variable) {
     if (!(Number.isInteger(n) && n >= 1 && n <= 4294967295)) fail('count', 'must be a whole number from 1 to 4294967295', n);
     if (variable) fail('options', 'take count or radii, not both: count picks one radius for its points');
     if (o.maximal || o.nonCrossing) fail('count', 'takes neither maximal nor nonCrossing: its set is a maximal fill, thinned to the count');
-    // Without a radius, a start (src/count.rs picks the count's own): within a torus's 4 r.
-    if (!o.radius) radius = Math.min(Math.sqrt((0.75 * o.width * o.height) / n), o.wrap ? Math.min(o.width, o.height) / 4 : Infinity);
+    // Without a radius, a start (src/count.rs picks the count's own), the one Rust's
+    // build_exactly_within lays a shape out at, so that a seed gives the same points in both;
+    // within a torus's 4 r.
+    if (!o.radius) radius = Math.min(Math.sqrt((o.width * o.height) / n), o.wrap ? Math.min(o.width, o.height) / 4 : Infinity);
   }
   const spaced = !!o.radius;
   return {

@@ -304,7 +304,11 @@ impl<N: Neighbourhood> Driver<N> {
         #[cfg(feature = "shape")]
         if self.domain.shape().is_some() {
             self.pieces.auto = true;
-            return self.seed_piece().unwrap_or(Step::Done);
+            // No spot of the pieces took a seed: the gap pass's, if any (maximal finds one).
+            return match self.seed_piece() {
+                Some(step) => step,
+                None => self.gap(),
+            };
         }
         let (w, h) = (self.domain.width, self.domain.height);
         let x = below(candidates::unit(&mut self.rng) * w, w);

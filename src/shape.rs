@@ -272,22 +272,36 @@ impl Region {
         })
     }
 
-    /// About the inside's area, for choosing a count's radius: inside cells whole, outline
-    /// cells half (a closure's: the domain's).
+    /// The inside's area, for choosing a count's radius: a mask's inside pixels; a polygon's
+    /// inside length along four lines a row of cells, from its crossings (counted as cells
+    /// were, a thin shape was many times over); a closure's, the domain's.
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn area(&self) -> f64 {
         if self.fun.is_some() {
             return self.w * self.h;
         }
-        let halves: usize = self
-            .state
-            .iter()
-            .map(|&c| match c {
-                IN | DEEP => 2,
-                OUT => 0,
-                _ => 1,
-            })
-            .sum();
-        halves as f64 * 0.5 / (self.sx * self.sy)
+        let cell = 1.0 / (self.sx * self.sy);
+        if self.row_start.is_empty() {
+            return cell * self.state.iter().filter(|&&c| c != OUT).count() as f64;
+        }
+        let mut xs = Vec::new();
+        let mut area = 0.0;
+        for j in 0..self.rows {
+            for k in 0..4 {
+                let y = (j as f64 + (k as f64 + 0.5) / 4.0) / self.sy;
+                xs.clear();
+                let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
+                for &e in &self.row_edges[a..b] {
+                    let [ax, ay, bx, by] = self.edges[e as usize];
+                    if (ay > y) != (by > y) {
+                        xs.push(ax + (bx - ax) * (y - ay) / (by - ay));
+                    }
+                }
+                heapsort(&mut xs);
+                area += xs.chunks_exact(2).map(|p| p[1] - p[0]).sum::<f64>() * 0.25 / self.sy;
+            }
+        }
+        area
     }
 
     /// Bytes held.
@@ -515,7 +529,9 @@ impl Region {
                     (0, 1, [x0, y1, x1, y1]),
                 ] {
                     if !inside(i + di, j + dj) {
-                        edges.try_reserve(1).map_err(|_| Error::OutOfMemory(32))?;
+                        edges
+                            .try_reserve(1)
+                            .map_err(|_| Error::OutOfMemory(64 * edges.capacity().max(1)))?;
                         edges.push(e);
                     }
                 }
@@ -693,14 +709,7 @@ impl Region {
                     xs.push(ax + (bx - ax) * (y - ay) / (by - ay));
                 }
             }
-            // Few crossings a row: an insertion sort (the library's sort is kilobytes of .wasm).
-            for a in 1..xs.len() {
-                let mut b = a;
-                while b > 0 && xs[b - 1] > xs[b] {
-                    xs.swap(b - 1, b);
-                    b -= 1;
-                }
-            }
+            heapsort(&mut xs);
             // Crossings strictly right of the centre: odd is inside.
             let mut k = 0;
             for i in 0..self.cols {
@@ -841,9 +850,11 @@ impl Region {
             .map_or(u32::MAX, |r| r[2])
     }
 
-    /// A position in a cell of piece `p`: a run chosen by `t` ∈ [0, 1), a cell of it and a spot
-    /// in the cell by `u`, `v` ∈ [0, 1)²; in the domain, maybe outside the shape in an outline
-    /// cell (the caller tests).
+    /// A spot of piece `p`: a run of it chosen by `t` ∈ [0, 1), a height in the run's row by `v`;
+    /// along that line, in a polygon, the stretch between two crossings of the outline that
+    /// holds `u`'s place in the run (or the one after it), so that a sliver far thinner than a
+    /// cell is found as surely as a wide piece; a spot in it by `u`. Inside the shape but for
+    /// the line's stretch being outside (the caller tests); no allocation (a step calls it).
     pub(crate) fn spot(&self, p: usize, t: f64, (u, v): (f64, f64)) -> (f64, f64) {
         let (a, b) = (
             self.piece_start[p] as usize,
@@ -851,12 +862,108 @@ impl Region {
         );
         let [first, end, _, row] =
             self.runs[self.piece_runs[a + ((t * (b - a) as f64) as usize).min(b - a - 1)] as usize];
-        let x = crate::math::below(
-            (f64::from(first) + u * f64::from(end - first)) / self.sx,
-            self.w,
-        );
+        let (x0, x1) = (f64::from(first) / self.sx, f64::from(end) / self.sx);
+        // Every other try (by `v`) in a polygon: just off an edge through the run's cells, on
+        // a side `t`'s parity picks (a sliver far thinner than a line's chance to meet it).
+        if !self.row_start.is_empty() && v >= 0.5 {
+            let k = row as usize * self.cols
+                + first as usize
+                + ((u * f64::from(end - first)) as usize).min((end - first - 1) as usize);
+            let (ea, eb) = (self.cell_start[k] as usize, self.cell_start[k + 1] as usize);
+            if eb > ea {
+                let w = 2.0 * v - 1.0;
+                let e = self.cell_edges[ea + ((w * (eb - ea) as f64) as usize).min(eb - ea - 1)];
+                let [ax, ay, bx, by] = self.edges[e as usize];
+                let f = (t * 1e6).fract();
+                let len = crate::math::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
+                let side = if (t * 2e6) as u64 % 2 == 0 {
+                    1e-7
+                } else {
+                    -1e-7
+                } / (self.sx.max(self.sy) * len);
+                let (x, y) = (
+                    ax + f * (bx - ax) - side * (by - ay),
+                    ay + f * (by - ay) + side * (bx - ax),
+                );
+                return (
+                    crate::math::below(x.clamp(0.0, self.w), self.w),
+                    crate::math::below(y.clamp(0.0, self.h), self.h),
+                );
+            }
+        }
+        let v = if self.row_start.is_empty() {
+            v
+        } else {
+            2.0 * v
+        };
         let y = crate::math::below((f64::from(row) + v) / self.sy, self.h);
-        (x, y)
+        let mut x = x0 + u * (x1 - x0);
+        if !self.row_start.is_empty() {
+            // The crossings of the line at y nearest x on either side (or the run's ends).
+            let (mut lo, mut hi) = (x0, x1);
+            let (ra, rb) = (
+                self.row_start[row as usize] as usize,
+                self.row_start[row as usize + 1] as usize,
+            );
+            for &e in &self.row_edges[ra..rb] {
+                let [ax, ay, bx, by] = self.edges[e as usize];
+                if (ay > y) != (by > y) {
+                    let c = ax + (bx - ax) * (y - ay) / (by - ay);
+                    if c <= x && c > lo {
+                        lo = c;
+                    } else if c > x && c < hi {
+                        hi = c;
+                    }
+                }
+            }
+            // The stretch holding x, if inside; else the one beside it is (crossings alternate).
+            if !self.contains(0.5 * (lo + hi), y) {
+                let (mut next, mut prev) = (x1, x0);
+                for &e in &self.row_edges[ra..rb] {
+                    let [ax, ay, bx, by] = self.edges[e as usize];
+                    if (ay > y) != (by > y) {
+                        let c = ax + (bx - ax) * (y - ay) / (by - ay);
+                        if c > hi && c < next {
+                            next = c;
+                        } else if c < lo && c > prev {
+                            prev = c;
+                        }
+                    }
+                }
+                (lo, hi) = if hi < x1 { (hi, next) } else { (prev, lo) };
+            }
+            x = lo + u * (hi - lo);
+        }
+        (crate::math::below(x.max(0.0), self.w), y)
+    }
+}
+
+/// Sort in place, in O(n log n) whatever the order (an insertion sort took 5.8 s to lay out a
+/// comb of 1,000 teeth wound right to left; the library's sort is kilobytes of `.wasm`).
+fn heapsort(v: &mut [f64]) {
+    fn sift(v: &mut [f64], mut root: usize, end: usize) {
+        loop {
+            let mut child = 2 * root + 1;
+            if child >= end {
+                return;
+            }
+            if child + 1 < end && v[child] < v[child + 1] {
+                child += 1;
+            }
+            if v[root] >= v[child] {
+                return;
+            }
+            v.swap(root, child);
+            root = child;
+        }
+    }
+    let n = v.len();
+    for i in (0..n / 2).rev() {
+        sift(v, i, n);
+    }
+    for end in (1..n).rev() {
+        v.swap(0, end);
+        sift(v, 0, end);
     }
 }
 

@@ -459,3 +459,101 @@ fn the_shape_test_agrees_with_an_independent_even_odd_rule() {
     }
     assert!(checked > 19_000);
 }
+
+/// Regressions from a red-team pass (session 21).
+#[test]
+fn a_strip_thinner_than_a_cell_gets_points_even_when_the_first_seeds_miss() {
+    // Was: the 32 first tries all missed a 0.1-high strip, the sampler stayed empty, and even
+    // maximal, whose pass would have found it, never ran.
+    let strip = Shape::polygon(vec![vec![
+        [0.0, 500.0],
+        [1000.0, 500.0],
+        [1000.0, 500.1],
+        [0.0, 500.1],
+    ]]);
+    for maximal in [false, true] {
+        for seed in 0..6 {
+            let mut s = Options::new(1000.0, 1000.0, 5.0)
+                .seed(seed)
+                .maximal(maximal)
+                .build_within(&strip)
+                .unwrap();
+            s.fill();
+            validate(&s);
+            // Bridson alone rarely grows along a strip 0.1 high (few candidates land in it);
+            // the pass fills it.
+            let least = if maximal { 90 } else { 1 };
+            assert!(
+                s.len() >= least,
+                "maximal {maximal}, seed {seed}: {} points along a 1000-long strip at r = 5",
+                s.len()
+            );
+        }
+    }
+}
+
+#[test]
+fn slivers_and_specks_far_thinner_than_a_cell_are_each_seeded() {
+    // Was: a seed's spot was tried uniformly over its piece's cells, which a sliver of 0.02
+    // fills a fiftieth of: 26 to 37 of 40 stayed empty.
+    let slivers: Vec<Vec<Ring>> = (0..40)
+        .map(|k| {
+            let (x, y) = (5.0 + 24.0 * (k % 8) as f64, 5.0 + 9.0 * (k / 8) as f64);
+            vec![vec![
+                [x, y],
+                [x + 20.0, y],
+                [x + 20.0, y + 0.02],
+                [x, y + 0.02],
+            ]]
+        })
+        .collect();
+    let mut s = Options::new(200.0, 50.0, 1.0)
+        .seed(3)
+        .build_within(&Shape::polygons(slivers.clone()))
+        .unwrap();
+    s.fill();
+    validate(&s);
+    for (k, rings) in slivers.iter().enumerate() {
+        assert!(
+            s.positions_xy().iter().any(|&p| inside(rings, p)),
+            "sliver {k} has no point"
+        );
+    }
+}
+
+#[test]
+fn a_count_in_a_thin_ring_costs_about_one_fill() {
+    // Was: the area a count's radius comes from counted each outline cell as half inside, many
+    // times a thin shape's area; the fills shrank 5 % at a time from far too large a radius.
+    let n = 64;
+    let ring = |r: f64| -> Ring {
+        (0..n)
+            .map(|k| {
+                let a = k as f64 / n as f64 * std::f64::consts::TAU;
+                [100.0 + r * a.cos(), 100.0 + r * a.sin()]
+            })
+            .collect()
+    };
+    let shape = Shape::polygon(vec![ring(80.0), ring(78.0)]);
+    for count in [100, 2000] {
+        let s = Options::new(200.0, 200.0, 1.0)
+            .seed(1)
+            .build_exactly_within(count, &shape)
+            .unwrap();
+        assert_eq!(s.len(), count as usize);
+        validate(&s);
+        let mut one = Options::new(200.0, 200.0, s.radius())
+            .seed(1)
+            .scheme(Scheme::Dense)
+            .maximal(true)
+            .build_within(&shape)
+            .unwrap();
+        one.fill();
+        assert!(
+            s.iterations() <= 3 * one.iterations() + 64,
+            "count {count}: {} iterations, one fill {}",
+            s.iterations(),
+            one.iterations()
+        );
+    }
+}
