@@ -289,15 +289,7 @@ impl Region {
         for j in 0..self.rows {
             for k in 0..4 {
                 let y = (j as f64 + (k as f64 + 0.5) / 4.0) / self.sy;
-                xs.clear();
-                let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
-                for &e in &self.row_edges[a..b] {
-                    let [ax, ay, bx, by] = self.edges[e as usize];
-                    if (ay > y) != (by > y) {
-                        xs.push(ax + (bx - ax) * (y - ay) / (by - ay));
-                    }
-                }
-                heapsort(&mut xs);
+                self.crossings_along(j, y, &mut xs);
                 area += xs.chunks_exact(2).map(|p| p[1] - p[0]).sum::<f64>() * 0.25 / self.sy;
             }
         }
@@ -697,19 +689,24 @@ impl Region {
     /// Every cell no edge passes through takes its centre's side: the even-odd rule at the
     /// centre, one sorted row of crossings at a time.
     #[cfg_attr(pt_size, optimize(size))]
+    /// Where the line at height `y` (in row `j`) crosses the outline, sorted, into `xs`.
+    fn crossings_along(&self, j: usize, y: f64, xs: &mut Vec<f64>) {
+        xs.clear();
+        let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
+        for &e in &self.row_edges[a..b] {
+            let [ax, ay, bx, by] = self.edges[e as usize];
+            if (ay > y) != (by > y) {
+                xs.push(ax + (bx - ax) * (y - ay) / (by - ay));
+            }
+        }
+        heapsort(xs);
+    }
+
     fn classify(&mut self) {
         let mut xs: Vec<f64> = Vec::new();
         for j in 0..self.rows {
             let y = (j as f64 + 0.5) / self.sy;
-            xs.clear();
-            let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
-            for &e in &self.row_edges[a..b] {
-                let [ax, ay, bx, by] = self.edges[e as usize];
-                if (ay > y) != (by > y) {
-                    xs.push(ax + (bx - ax) * (y - ay) / (by - ay));
-                }
-            }
-            heapsort(&mut xs);
+            self.crossings_along(j, y, &mut xs);
             // Crossings strictly right of the centre: odd is inside.
             let mut k = 0;
             for i in 0..self.cols {

@@ -10,12 +10,12 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // element 22 -> 22.5 KB: the hero's tap hint and its starting colours (issue 32 item 3, +297 B:
 // 22,524 B, 4 B under 22 KB); explain 30 -> 30.5 KB: a figure lays out anew when a phone turns,
 // five seeds carrying its colours over (carry.js) and Bridson its step (item 2, +368 B: over).
-// variable 30 -> 45 KB, stipple 35 -> 50.5 KB: domains of any shape and the exact count (issue
-// 31: polygons, masks, pieces, maximal inside, count, the deep cells' skip; 13.5 KB of .wasm and
+// variable 30 -> 46 KB, stipple 35 -> 51.5 KB: domains of any shape and the exact count (issue
+// 31: polygons, masks, pieces, maximal inside, count, the deep cells' skip; 14.4 KB of .wasm and
 // 1.4 KB of js/shape.js);
 // slim 13 -> 13.5 KB, explain 30.5 -> 31 KB: every entry's checks name polygon, mask and count
 // (and say where they are), and a seed's "outsideShape" (+330 B; poisson-tree stays in its 16 KB).
-const BUDGET = { index: 16384, slim: 13824, variable: 46080, element: 23040, explain: 31744, stipple: 51712, worker: 19456, pds: 21504, f2d: 4096 };
+const BUDGET = { index: 16384, slim: 13824, variable: 47104, element: 23040, explain: 31744, stipple: 52736, worker: 19456, pds: 21504, f2d: 4096 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
