@@ -871,7 +871,7 @@ impl Region {
                 let w = 2.0 * v - 1.0;
                 let e = self.cell_edges[ea + ((w * (eb - ea) as f64) as usize).min(eb - ea - 1)];
                 let [ax, ay, bx, by] = self.edges[e as usize];
-                let f = (t * 1e6).fract();
+                let f = t * 1e6 - (t * 1e6) as u64 as f64;
                 let len = crate::math::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
                 let side = if (t * 2e6) as u64 % 2 == 0 {
                     1e-7

@@ -11,4 +11,7 @@ if ! rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src
 fi
 cargo +nightly check --lib --no-default-features --features serde --target thumbv7em-none-eabihf \
   -Zbuild-std=core,alloc --target-dir target/nostd --quiet
+# And with every mode on (their code is compiled either way; a std-only float method slipped in).
+cargo +nightly check --lib --no-default-features --features serde,wrap,variable,maximal,bands,shape \
+  --target thumbv7em-none-eabihf -Zbuild-std=core,alloc --target-dir target/nostd --quiet
 echo "no-std: builds for thumbv7em-none-eabihf (core + alloc, no std)"
