@@ -10,7 +10,10 @@
 // store's most device pixels a CSS pixel, 1-3, 2), height (a CSS length, or px: the element's
 // height, for pages whose policy forbids a style attribute), colours (1-7, 1: how many colours a
 // tree starts from), hint (boolean, or its text: "Tap to plant a colour" shown over the canvas
-// until the first plant).
+// until the first plant), text (grow inside these letters, drawn in the element's computed
+// font-family and font-weight, or the font-family and font-weight attributes, fitted to the box),
+// mask (an image URL: grow where it is dark and opaque, the picture fitted to the box),
+// mask-polygon (JSON rings, x and y from 0 to 1 across the box): shapes load poisson-tree/variable.
 // CSS: --pt-background, --pt-palette, --pt-line-width (the attributes win); parts canvas,
 // pause, ring, cursor, hint.
 // API: reset(), pause(), play(), addSeeds(x, y) (CSS pixels in the element); event "saturated".
@@ -23,13 +26,14 @@ import { Base, define, hostStyles } from './core/base.js';
 import { Surface } from './core/surface.js';
 import { onTap } from './core/tap.js';
 import { defaultBackground, isLight, LIGHT_PALETTE, PALETTE } from './core/theme.js';
+import { loadShapes, outsideSaid, prepare, SHAPES, shapeOf, shapeOptions } from './core/shape-source.js';
 
 const FADE_MS = 900;
 const FRAME_BUDGET_MS = 6; // stepping stops within a frame after this much time
 const SATURATE_S = 14; // the default pace fills the canvas in about this long
 
 export class PoissonTreeElement extends Base {
-  static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold', 'max-pixel-ratio', 'height', 'colours', 'hint'];
+  static observedAttributes = ['radius', 'tries', 'speed', 'seed', 'palette', 'background', 'line-width', 'scheme', 'loop', 'hold', 'max-pixel-ratio', 'height', 'colours', 'hint', ...SHAPES, 'font-family', 'font-weight'];
 
   #canvas;
   #ctx;
@@ -62,6 +66,10 @@ export class PoissonTreeElement extends Base {
   #planted = false;
   /** The fading copy of the last picture, while it fades. */
   #fading = null;
+  /** The shape attribute in use (shape-source.js), its loaded image, and the option the sampler got. */
+  #kind = null;
+  #image = null;
+  #shape = null;
 
   /** Set to an array to collect { sample, draw, points } (ms) per growing frame; for benches. */
   frameStats = null;
@@ -132,10 +140,23 @@ export class PoissonTreeElement extends Base {
     const off = { signal: (this.#offTheme = new AbortController()).signal }, themed = (e) => e.propertyName?.startsWith('--pt-') !== false && this.#themed();
     this.addEventListener('transitionend', themed, off);
     matchMedia('(prefers-color-scheme: light)').addEventListener('change', themed, off);
-    loadFor(this, load, (Sampler) => {
+    this.#load();
+  }
+
+  /** Load the sampler this element needs (the shape-capable one with a shape), and what its shape needs, then lay out. */
+  #load() {
+    const kind = (this.#kind = shapeOf(this));
+    const loader = kind ? () => Promise.all([loadShapes(), prepare(this, kind)]).then(([S, image]) => ((this.#image = image), S)) : load;
+    loadFor(this, loader, (Sampler) => {
+      if (kind !== this.#kind) return; // a later change of shape loads its own
       this.#Sampler = Sampler;
       if (this.isConnected) this.#relayout();
     }, () => this.#setState('error'));
+  }
+
+  /** The shape the sampler fills: `{ mask }` or `{ polygon }` as given to it (CSS pixels), or null. */
+  get shape() {
+    return this.#shape;
   }
 
   /** The mark of the keyboard's planting spot: a ring, shown while the canvas has focus. */
@@ -211,6 +232,7 @@ export class PoissonTreeElement extends Base {
     if (['radius', 'tries', 'seed', 'scheme'].includes(name) && before[name] !== c[name]) this.#relayout();
     else if (name === 'background' || name === 'palette' || name === 'line-width') this.#redraw();
     else if (name === 'loop' || name === 'hold') this.#surface.schedule();
+    else if (SHAPES.includes(name) || name.startsWith('font-')) this.#load();
     else if (name === 'height') this.#sized();
     else if (name === 'hint') this.#hinted();
     else if (name === 'max-pixel-ratio') { this.#surface.maxScale = c.maxPixelRatio; this.#surface.measure(); }
@@ -304,18 +326,24 @@ export class PoissonTreeElement extends Base {
   addSeeds(x, y) {
     const s = this.#sampler;
     if (!s || !Number.isFinite(x) || !Number.isFinite(y)) return 0;
+    const why = new Set();
     if (this.#state !== 'growing') {
+      // Outside the shape, the finished picture stays (a new one would have nowhere to start):
+      // the cross is tried on it first, where inside the shape only a gap would take a seed.
+      if (this.#shape) {
+        if (!plantCross(s, x, y, this.#group, why) && !why.has('tooClose')) return this.#nothing(x, y, this.#group, why);
+        why.clear();
+      }
       this.#fadeOut();
       s.reset();
       this.#begin(false);
+      // With a shape, the first step seeds a piece, and the others as growth stops (the core
+      // seeds every piece of a sampler that started empty, not of one given seeds first).
+      if (this.#shape) s.step();
     }
     const group = freshGroup(s, x, y, this.#group, this.#config.palette.length);
-    const placed = plantCross(s, x, y, group);
-    if (placed === 0) {
-      this.#ring(x, y, group);
-      this.#say('No room here: every spot near it is taken.');
-      return 0;
-    }
+    const placed = plantCross(s, x, y, group, why);
+    if (placed === 0) return this.#nothing(x, y, group, why);
     this.#group = group;
     this.#say(`Colour ${(group % this.#config.palette.length) + 1} planted.`);
     if (!this.#planted) {
@@ -328,6 +356,13 @@ export class PoissonTreeElement extends Base {
     if (this.#reduced()) this.#growNow();
     else this.#surface.schedule();
     return placed;
+  }
+
+  /** Nothing planted: a ring where, and why (no room, or outside the shape). */
+  #nothing(x, y, group, why) {
+    this.#ring(x, y, group);
+    this.#say(why.has('tooClose') ? 'No room here: every spot near it is taken.' : outsideSaid(this.#kind));
+    return 0;
   }
 
   #say(text) {
@@ -397,7 +432,9 @@ export class PoissonTreeElement extends Base {
    */
   #layout() {
     if (!this.#Sampler) return;
-    const { w, h, dpr } = this.#surface, force = this.#fresh;
+    const { w, h, dpr } = this.#surface;
+    // A shape is drawn anew for the new size (letters refitted): a new tree, not the old carried.
+    const force = this.#fresh || Boolean(this.#kind);
     this.#fresh = false;
     const c = this.#config;
     this.#at = null;
@@ -409,7 +446,9 @@ export class PoissonTreeElement extends Base {
     this.#sampler?.free();
     this.#sampler = null;
     try {
+      this.#shape = this.#kind ? shapeOptions(this, this.#kind, this.#image, w, h, dpr) : null;
       this.#sampler = new this.#Sampler({
+        ...this.#shape,
         width: w,
         height: h,
         radius: c.radius,

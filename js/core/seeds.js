@@ -3,11 +3,18 @@
 // Arms sit 1.2r from the centre (so 1.7r from each other): each seed clears the others.
 const CROSS = [[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1]];
 
-/** Add the cross at (x, y) in `group`; seeds closer than r to a point are skipped. Returns how many were placed. */
-export function plantCross(sampler, x, y, group) {
+/**
+ * Add the cross at (x, y) in `group`; seeds closer than r to a point (or outside the sampler's
+ * shape) are skipped. Returns how many were placed; `why`, a Set, collects the skipped seeds' reasons.
+ */
+export function plantCross(sampler, x, y, group, why) {
   const arm = 1.2 * sampler.radius;
   let placed = 0;
-  for (const [dx, dy] of CROSS) if (sampler.addSeed(x + dx * arm, y + dy * arm, group).placed) placed++;
+  for (const [dx, dy] of CROSS) {
+    const res = sampler.addSeed(x + dx * arm, y + dy * arm, group);
+    if (res.placed) placed++;
+    else why?.add(res.reason);
+  }
   return placed;
 }
 

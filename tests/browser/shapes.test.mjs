@@ -1,0 +1,174 @@
+// The hero with a shape (issue 31 item 7): text, mask-polygon and mask grow inside the shape
+// only, every letter gets points, a click outside plants nothing and says why.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+const BODY = `<!doctype html><meta charset="utf-8"><body><script type="module" src="/js/poisson-tree.js"></script>`;
+
+/** An 800 × 240 hero in a heavy sans-serif with `attrs`, once its sampler has points. */
+async function hero(name, attrs, options = {}) {
+  const o = await open(env, name, { ...options, body: BODY });
+  await o.page.evaluate((attrs) => {
+    document.body.style.margin = '0';
+    window.el = Object.assign(document.createElement('poisson-tree'), { id: 'shaped' });
+    Object.assign(el.style, { width: '800px', height: '240px', fontFamily: 'sans-serif', fontWeight: '900' });
+    for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+    document.body.append(el);
+  }, attrs);
+  await o.page.waitForFunction(() => el.sampler?.length > 0, null, { timeout: 20000 });
+  return o;
+}
+
+/**
+ * The mask's 4-connected pieces of at least `min` cells, found here (not by the core), and for
+ * each how many of the sampler's points fall in it; and every point's cell is inside.
+ */
+const pieces = (page, min) => page.evaluate((min) => {
+  const { data, cols, rows, threshold } = el.shape.mask.image ? { ...el.shape.mask, ...(() => {
+    const { image } = el.shape.mask, v = new Uint8Array(image.width * image.height);
+    for (let i = 0; i < v.length; i++) v[i] = Math.round(image.data[4 * i + 3] * (1 - (0.2126 * image.data[4 * i] + 0.7152 * image.data[4 * i + 1] + 0.0722 * image.data[4 * i + 2]) / 255));
+    return { data: v, cols: image.width, rows: image.height };
+  })() } : el.shape.mask;
+  const label = new Int32Array(cols * rows).fill(-1), sizes = [];
+  for (let start = 0; start < label.length; start++) {
+    if (label[start] >= 0 || data[start] < threshold) continue;
+    const id = sizes.length, stack = [start];
+    label[start] = id;
+    let n = 0;
+    while (stack.length) {
+      const c = stack.pop(), x = c % cols, y = (c - x) / cols;
+      n++;
+      for (const [nx, ny] of [[x - 1, y], [x + 1, y], [x, y - 1], [x, y + 1]]) {
+        const k = ny * cols + nx;
+        if (nx >= 0 && ny >= 0 && nx < cols && ny < rows && label[k] < 0 && data[k] >= threshold) { label[k] = id; stack.push(k); }
+      }
+    }
+    sizes.push(n);
+  }
+  const s = el.sampler, P = s.positions, sx = cols / s.width, sy = rows / s.height, hits = sizes.map(() => 0);
+  let outside = 0;
+  for (let i = 0; i < s.length; i++) {
+    const c = Math.floor(P[2 * i + 1] * sy) * cols + Math.floor(P[2 * i] * sx);
+    if (label[c] < 0) outside++;
+    else hits[label[c]]++;
+  }
+  return { big: sizes.map((n, i) => ({ n, hits: hits[i] })).filter((p) => p.n >= min), outside, points: s.length };
+}, min);
+
+test('text="poisson-tree": every letter (each piece of the rendered mask) holds points, none lies outside', async () => {
+  const { page, context, problems } = await hero('shape-text.html', { text: 'poisson-tree', seed: '5', speed: '1000000', radius: '4' });
+  await page.waitForFunction(() => el.state === 'saturated', null, { timeout: 30000 });
+  // A piece that holds a disc of the radius at least (the backing scale is 1 here).
+  const got = await pieces(page, Math.PI * 16);
+  // p o i (stem, dot) s s o n - t r e e: 14 pieces.
+  assert.ok(got.big.length >= 13, `the letters' pieces: ${got.big.length}`);
+  assert.deepEqual(got.big.filter((p) => p.hits === 0), [], 'no letter empty');
+  assert.equal(got.outside, 0, 'no point outside the letters');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('text: a click outside the letters shows a ring, says why, and plants nothing (growing and saturated)', async () => {
+  const { page, context, problems } = await hero('shape-click.html', { text: 'poisson-tree', seed: '6', radius: '6' });
+  const box = await page.locator('poisson-tree').boundingBox();
+  for (const saturate of [false, true]) {
+    if (saturate) {
+      await page.evaluate(() => el.setAttribute('speed', '1000000'));
+      await page.waitForFunction(() => el.state === 'saturated', null, { timeout: 30000 });
+    }
+    await page.evaluate(() => el.pause());
+    const before = await page.evaluate(() => ({ n: el.sampler.length, groups: new Set(el.sampler.groups).size }));
+    // The top-left corner: the text is fitted with a margin, so nothing is drawn there.
+    await page.mouse.click(box.x + 6, box.y + 6);
+    const ring = await page.waitForFunction(() => el.shadowRoot.querySelector('[part=ring]') !== null, null, { timeout: 5000 });
+    assert.ok(ring, 'a ring shows the click');
+    const said = await page.waitForFunction(() => el.shadowRoot.querySelector('[aria-live]').textContent, null, { timeout: 5000 });
+    assert.match(await said.jsonValue(), /outside the letters/i);
+    const after = await page.evaluate(() => ({ n: el.sampler.length, groups: new Set(el.sampler.groups).size, state: el.state }));
+    assert.deepEqual({ n: after.n, groups: after.groups }, before, 'nothing planted, the picture kept');
+    if (saturate) assert.equal(after.state, 'saturated', 'the finished picture stays');
+    await page.evaluate(() => el.play());
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('text: a click inside a letter plants there, in a new colour', async () => {
+  const { page, context, problems } = await hero('shape-inside.html', { text: 'poisson-tree', seed: '7', radius: '6' });
+  await page.evaluate(() => el.pause());
+  // The middle row's longest run of ink: inside a letter, away from its edges.
+  const at = await page.evaluate(() => {
+    const m = el.shape.mask.image, r = el.getBoundingClientRect(), y = Math.floor(m.height / 2);
+    let best = [0, 0], run = 0;
+    for (let x = 0; x < m.width; x++) {
+      run = m.data[4 * (y * m.width + x) + 3] > 200 ? run + 1 : 0;
+      if (run > best[1]) best = [x - run / 2, run];
+    }
+    return [r.x + (best[0] * r.width) / m.width, r.y + r.height / 2];
+  });
+  const before = await page.evaluate(() => Math.max(...el.sampler.groups));
+  await page.mouse.click(...at);
+  const got = await page.evaluate(() => ({ top: Math.max(...el.sampler.groups), said: el.shadowRoot.querySelector('[aria-live]').textContent }));
+  assert.ok(got.top > before, `a new colour planted (groups up to ${before} -> ${got.top})`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('mask-polygon (0..1 of the box): points only inside the polygon, hole included, both pieces grown', async () => {
+  // Two squares, the left with a square hole.
+  const polygon = [[[[0.05, 0.1], [0.45, 0.1], [0.45, 0.9], [0.05, 0.9]], [[0.15, 0.3], [0.35, 0.3], [0.35, 0.7], [0.15, 0.7]]], [[[0.6, 0.2], [0.9, 0.2], [0.9, 0.8], [0.6, 0.8]]]];
+  const { page, context, problems } = await hero('shape-polygon.html', { 'mask-polygon': JSON.stringify(polygon), seed: '8', speed: '1000000', radius: '5' });
+  await page.waitForFunction(() => el.state === 'saturated', null, { timeout: 30000 });
+  const got = await page.evaluate((polygon) => {
+    const s = el.sampler, P = s.positions, w = s.width, h = s.height;
+    const inRect = (x, y, [[x0, y0], , [x1, y1]]) => x >= x0 * w && x <= x1 * w && y >= y0 * h && y <= y1 * h;
+    let bad = 0, left = 0, right = 0;
+    for (let i = 0; i < s.length; i++) {
+      const x = P[2 * i], y = P[2 * i + 1];
+      const inLeft = inRect(x, y, polygon[0][0]) && !inRect(x, y, polygon[0][1]), inRight = inRect(x, y, polygon[1][0]);
+      if (inLeft) left++; else if (inRight) right++; else bad++;
+    }
+    return { bad, left, right, polygon: el.shape.polygon[1][0][2] };
+  }, polygon);
+  assert.equal(got.bad, 0, 'no point outside the polygon or in its hole');
+  assert.ok(got.left > 50 && got.right > 50, `both pieces grown: ${got.left}, ${got.right}`);
+  assert.deepEqual(got.polygon, [0.9 * 800, 0.8 * 240], 'the polygon in CSS pixels of the box');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a hero without a shape attribute does not load the shape-capable sampler', async () => {
+  const o = await open(env, 'shape-none.html', { body: BODY });
+  const urls = [];
+  o.page.on('request', (r) => urls.push(new URL(r.url()).pathname));
+  await o.page.evaluate(() => { window.el = document.createElement('poisson-tree'); document.body.append(el); });
+  await o.page.waitForFunction(() => el.sampler?.length > 0, null, { timeout: 20000 });
+  assert.ok(!urls.some((u) => u.includes('variable')), `requests: ${urls.filter((u) => u.includes('variable'))}`);
+  assert.deepEqual(o.problems, []);
+  await o.context.close();
+});
+
+test('mask="disc.svg": the picture fitted to the box (contained, centred), points only where it is dark', async () => {
+  // A black disc on a transparent square: contained in the 800 × 240 box, a disc of radius 110 at its centre.
+  const svg = '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><circle cx="50" cy="50" r="46" fill="#000"/></svg>';
+  const setup = (page) => page.route('**/disc.svg', (route) => route.fulfill({ contentType: 'image/svg+xml', body: svg }));
+  const { page, context, problems } = await hero('shape-mask.html', { mask: '/disc.svg', seed: '9', speed: '1000000', radius: '5' }, { setup });
+  await page.waitForFunction(() => el.state === 'saturated', null, { timeout: 30000 });
+  const got = await page.evaluate(() => {
+    const s = el.sampler, P = s.positions;
+    let far = 0;
+    for (let i = 0; i < s.length; i++) far = Math.max(far, Math.hypot(P[2 * i] - 400, P[2 * i + 1] - 120));
+    return { far, n: s.length };
+  });
+  // r 46 of 100 at a scale of 2.4: 110.4 px, a pixel of antialiasing aside.
+  assert.ok(got.far <= 111.5, `every point within the disc: the farthest ${got.far.toFixed(1)} px from its centre`);
+  // A disc of 110 px at radius 5 holds several hundred points.
+  assert.ok(got.n > 500, `the disc filled: ${got.n} points`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
