@@ -494,6 +494,22 @@ test('a page with no bundler: bare names through docs/frameworks.md\'s import ma
   });
 });
 
+test('a page with no bundler: the hero with text="poisson-tree" imports ./variable.js beside element.js, and only then, and grows inside the letters (issue 31 item 7)', async () => {
+  // Self-contained page functions (the pages' policy allows no eval of a string).
+  app('text', '', { script: '../node_modules/poisson-tree/element.js', html: '<poisson-tree radius="4" text="poisson-tree"></poisson-tree>' });
+  await renders(dir, 'text/index.html', {
+    ready: () => {
+      const el = document.querySelector('poisson-tree');
+      return el?.sampler?.length > 20 && Boolean(el.shape?.mask) && performance.getEntriesByType('resource').some((e) => e.name.endsWith('/poisson-tree/variable.js'));
+    },
+  });
+  // The plain page of the test above: drawn, and the variable sampler never fetched.
+  app('plain', '', { script: '../node_modules/poisson-tree/element.js' });
+  await renders(dir, 'plain/index.html', {
+    ready: () => document.querySelector('poisson-tree')?.sampler?.length > 20 && !performance.getEntriesByType('resource').some((e) => e.name.endsWith('/poisson-tree/variable.js')),
+  });
+});
+
 test('a page with "poisson-tree/slim" and no bundler: await init() fetches the .wasm beside it; before that, new Sampler says what to call', async () => {
   app('slim', `import { init, Sampler } from '../node_modules/poisson-tree/slim.js';
     try { new Sampler({ width: 10, height: 10, radius: 1 }); } catch (e) { document.body.dataset.before = e.message; }
