@@ -10,13 +10,19 @@ import type { Sampler } from './index.js';
  * "transparent"), `line-width` (0.1-20, 1.25), `scheme` ("classic" | "dense"), `loop`
  * (boolean), `hold` (seconds, 0-60, 2.5), `max-pixel-ratio` (1-3, 2), `height` (a CSS length, or
  * px), `colours` (1-7, 1: the colours a tree starts from), `hint` (boolean or a text: a label
- * saying that a tap plants, until the first plant). CSS custom properties `--pt-background`, `--pt-palette`, `--pt-line-width` apply where
+ * saying that a tap plants, until the first plant), `text` (grow inside these letters: the
+ * element's computed font-family and font-weight, or the `font-family` and `font-weight`
+ * attributes, fitted to the box), `mask` (an image URL: inside where it is opaque and dark),
+ * `mask-polygon` (JSON rings, x and y from 0 to 1 across the box); a shape loads
+ * poisson-tree/variable. CSS custom properties `--pt-background`, `--pt-palette`, `--pt-line-width` apply where
  * the attribute is missing; under a light colour scheme the default background is transparent.
  */
 export declare class PoissonTreeElement extends HTMLElement {
   static readonly observedAttributes: string[];
   /** The live sampler: read its arrays, do not free it. Null before the wasm module loads. */
   readonly sampler: Sampler | null;
+  /** The shape the sampler fills, as given to it in CSS pixels (`text`, `mask`, `mask-polygon`); null without one. */
+  readonly shape: { mask: { image: ImageData; threshold: number } } | { polygon: number[][][] | number[][][][] } | null;
   /** The colours in use; group g is drawn in palette[g % palette.length]. Settable. */
   get palette(): string[];
   set palette(v: string[] | string);
@@ -95,6 +101,11 @@ export interface PoissonTreeAttributes {
   height?: number | string;
   colours?: number | string;
   hint?: boolean | string;
+  text?: string;
+  mask?: string;
+  'mask-polygon'?: string;
+  'font-family'?: string;
+  'font-weight'?: number | string;
 }
 
 /** What JSX accepts on `<poisson-tree>` besides a framework's own (React 19, Preact, Vue, Svelte: frameworks.d.ts). */
