@@ -8,6 +8,9 @@ export interface Picture { readonly data: Uint8ClampedArray | Uint8Array; readon
 /**
  * `<pt-stipple src="same-origin.png">`: the picture stippled live, dots dense where it is dark.
  * Without `src` or `image`, it stipples `scene()`. Uses "poisson-tree/variable"'s `radii`.
+ * `mask="logo.png"` (an image URL stretched over the picture: inside where it is opaque and
+ * dark) or `mask-alpha` (the picture's own alpha, inside where it is at least half opaque):
+ * dots only inside, every piece of the mask seeded.
  */
 export declare class Stipple extends ExplainerElement {
   /** The picture stippled; setting it re-stipples. `null`: the built-in scene. */

@@ -43,15 +43,19 @@ const said = (n, done, min, max, still) => `${n} dots${done ? '' : ' so far'}; t
  * light where it is large. Each dot's size follows its point's radius (its fourth root, so that
  * darkness, density × dot area, still falls steeply as the radius grows: as r^-1.5). `src` (a
  * same-origin image) or the `image` property (an ImageData) sets the picture; without either
- * it stipples `scene()`.
+ * it stipples `scene()`. `mask` (an image URL, stretched over the picture: inside where it is
+ * opaque and dark) or `mask-alpha` (the picture's own alpha, inside where it is at least half
+ * opaque) stipples only inside; the core seeds every piece of the mask.
  */
 export class Stipple extends CanvasElement {
   // Not the messages about an image that failed, which name its URL: their line grows to fit.
   static statuses = [said(888888, false, 88.8, 88.8, true)];
   static label = 'A picture stippled by a Poisson-disc set whose radius follows its brightness: dense dots where it is dark.';
   static load = loadVariable;
-  static observedAttributes = ['src'];
+  static observedAttributes = ['src', 'mask', 'mask-alpha'];
   #image = null;
+  /** The `mask` attribute's image, read (an ImageData), or null. */
+  #mask = null;
   #sampler = null;
   #finished = false;
   #seed = 7;
@@ -85,21 +89,40 @@ export class Stipple extends CanvasElement {
     return this.#sampler;
   }
   attributeChangedCallback(name, _, src) {
-    if (name !== 'src' || !src) return;
+    if (name === 'mask-alpha' || (name === 'mask' && !src)) {
+      this.#mask = null;
+      return this.restart();
+    }
+    if (!src) return;
+    this.#read(src, name === 'mask' ? (data) => { this.#mask = data; this.restart(); } : (data) => this.#picture(data, `The image at ${src}`));
+  }
+  /** Load the image at `src` and hand its pixels (an ImageData) to `then`, or say what went wrong. */
+  #read(src, then) {
     const img = new Image();
     img.onload = () => {
       const c = document.createElement('canvas');
       [c.width, c.height] = [img.naturalWidth, img.naturalHeight];
       const g = c.getContext('2d', { willReadFrequently: true });
       g.drawImage(img, 0, 0);
+      let data;
       try {
-        this.#picture(g.getImageData(0, 0, c.width, c.height), `The image at ${src}`);
+        data = g.getImageData(0, 0, c.width, c.height);
       } catch (e) {
-        this.#problem(`The image at ${src} cannot be read (is it on another origin?): ${e.message}`);
+        return this.#problem(`The image at ${src} cannot be read (is it on another origin?): ${e.message}`);
       }
+      then(data);
     };
     img.onerror = () => this.#problem(`The image at ${src} could not be loaded.`);
     img.src = src;
+  }
+  /** The sampler's `mask` option: the `mask` image, or with `mask-alpha` the picture's own alpha; undefined without. */
+  #maskOf(image) {
+    if (this.hasAttribute('mask-alpha')) {
+      const data = new Uint8Array(image.width * image.height);
+      for (let i = 0; i < data.length; i++) data[i] = image.data[4 * i + 3];
+      return { data, cols: image.width, rows: image.height, threshold: 128 };
+    }
+    return this.#mask ? { image: this.#mask, threshold: 128 } : undefined;
   }
   /** What went wrong with the last `src`, until a picture comes (`image`): the status meanwhile. */
   #trouble = null;
@@ -116,18 +139,20 @@ export class Stipple extends CanvasElement {
     const image = this.#image ?? scene(Math.max(2, Math.round(pw / 3)), Math.max(2, Math.round(ph / 3)));
     this.#sampler?.free();
     this.#sampler = this.art = null;
+    const mask = this.#maskOf(image);
     let s;
     try {
-      s = this.#sampler = new this.Sampler({ width: pw, height: ph, radii: { image, min, max, gamma: 1.4 }, seed: this.#seed });
+      s = this.#sampler = new this.Sampler({ width: pw, height: ph, radii: { image, min, max, gamma: 1.4 }, mask, seed: this.#seed });
     } catch (e) {
-      // Not the base's "cannot be drawn at this size": the picture is at fault, so say which.
-      if (!this.#image) throw e;
+      // Not the base's "cannot be drawn at this size": the picture (or its mask) is at fault, so say which.
+      if (!this.#image && !mask) throw e;
       this.clear();
-      this.#problem(`${this.#from} cannot be stippled: ${e.message}`);
+      this.#problem(`${this.#image ? this.#from : 'The picture'}${mask ? ' with its mask' : ''} cannot be stippled: ${e.message}`);
       return;
     }
-    // A few seeds across the paper, so that the growth reads as the picture filling in.
-    for (let k = 0; k < 5; k++) s.addSeed(pw * (0.1 + 0.2 * k), ph * (k % 2 ? 0.3 : 0.7), 0);
+    // A few seeds across the paper, so that the growth reads as the picture filling in. Not in a
+    // mask: the core seeds each of its pieces, and seeds given first would leave it to them.
+    if (!mask) for (let k = 0; k < 5; k++) s.addSeed(pw * (0.1 + 0.2 * k), ph * (k % 2 ? 0.3 : 0.7), 0);
     // The expected number of dots: about 0.62 / r² a unit of area, summed over the picture.
     let expected = 0;
     const px = image.data, cell = (pw * ph) / (image.width * image.height);

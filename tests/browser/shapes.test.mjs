@@ -172,3 +172,46 @@ test('mask="disc.svg": the picture fitted to the box (contained, centred), point
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('<pt-stipple mask="disc.svg">: dots only inside the mask (stretched over the picture); mask-alpha: only where the picture is opaque', async () => {
+  const svg = '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><circle cx="50" cy="50" r="46" fill="#000"/></svg>';
+  const setup = (page) => page.route('**/disc.svg', (route) => route.fulfill({ contentType: 'image/svg+xml', body: svg }));
+  const body = `<!doctype html><meta charset="utf-8"><body><script type="module" src="/js/stipple.js"></script><pt-stipple></pt-stipple>`;
+  const { page, context, problems } = await open(env, 'shape-stipple.html', { body, setup, reducedMotion: 'reduce' });
+  await page.waitForFunction(() => document.querySelector('pt-stipple').sampler?.isDone, null, { timeout: 20000 });
+  // A new sampler once the mask is read: the stipple laid out anew, filled at once (reduced motion).
+  const next = () => page.evaluate(() => { const el = document.querySelector('pt-stipple'); window.old = el.sampler; return el.art.expected; });
+  const done = () => page.waitForFunction(() => { const s = document.querySelector('pt-stipple').sampler; return s && s !== old && s.isDone; }, null, { timeout: 20000 });
+  await next();
+  await page.evaluate(() => document.querySelector('pt-stipple').setAttribute('mask', '/disc.svg'));
+  await done();
+  const disc = await page.evaluate(() => {
+    const el = document.querySelector('pt-stipple'), s = el.sampler, P = s.positions, { pw, ph } = el.art;
+    let worst = 0;
+    for (let i = 0; i < s.length; i++) worst = Math.max(worst, Math.hypot((P[2 * i] - pw / 2) / (0.46 * pw), (P[2 * i + 1] - ph / 2) / (0.46 * ph)));
+    return { worst, n: s.length };
+  });
+  // The ellipse's edge, a pixel of the 100 px picture's antialiasing aside.
+  assert.ok(disc.worst <= 1.025, `every dot inside the disc stretched over the panel: the worst at ${disc.worst.toFixed(3)} of its radius`);
+  assert.ok(disc.n > 500, `the disc stippled: ${disc.n} dots`);
+  // The picture's own alpha: its left half transparent.
+  await next();
+  await page.evaluate(() => {
+    const el = document.querySelector('pt-stipple'), w = 120, h = 60, data = new Uint8ClampedArray(4 * w * h);
+    for (let i = 0; i < w * h; i++) data.set([60, 60, 60, i % w < w / 2 ? 0 : 255], 4 * i);
+    el.removeAttribute('mask');
+    el.setAttribute('mask-alpha', '');
+    el.image = { data, width: w, height: h };
+  });
+  await done();
+  const half = await page.evaluate(() => {
+    const el = document.querySelector('pt-stipple'), s = el.sampler, P = s.positions;
+    let left = Infinity;
+    for (let i = 0; i < s.length; i++) left = Math.min(left, P[2 * i] / el.art.pw);
+    return { left, n: s.length };
+  });
+  assert.ok(half.left >= 0.5 - 1 / 120, `no dot in the transparent half: the leftmost at ${half.left.toFixed(3)} of the width`);
+  assert.ok(half.n > 500, `the opaque half stippled: ${half.n} dots`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
