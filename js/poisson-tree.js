@@ -26,7 +26,8 @@ import { Base, define, hostStyles } from './core/base.js';
 import { Surface } from './core/surface.js';
 import { onTap } from './core/tap.js';
 import { defaultBackground, isLight, LIGHT_PALETTE, PALETTE } from './core/theme.js';
-import { loadShapes, outsideSaid, prepare, SHAPES, shapeOf, shapeOptions } from './core/shape-source.js';
+import { outsideSaid, prepare, SHAPES, shapeOf, shapeOptions } from './core/shape-source.js';
+import { loadShapes } from './core/load-shapes.js';
 
 const FADE_MS = 900;
 const FRAME_BUDGET_MS = 6; // stepping stops within a frame after this much time

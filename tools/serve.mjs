@@ -10,7 +10,8 @@
 // www/figures.js, which loads each figure's code as it nears the viewport; the sampler is a
 // chunk of its own, loaded when the first figure connects. pages/stipple.js is js/stipple.js
 // alone, with the variable sampler (as the package ships it): until "poisson-tree/variable"
-// is the main entry, the two samplers must not share a module.
+// is the main entry, the two samplers must not share a module. pages/variable.js is that sampler
+// for a shape (the hero's text, mask, mask-polygon; the shape figure), imported only then.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { statSync } from 'node:fs';
@@ -35,6 +36,12 @@ export const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; st
 
 /** figures.js's import of ./stipple.js is the other bundle, at run time. */
 const stippleApart = { name: 'stipple-apart', setup: (b) => b.onResolve({ filter: /^\.\/stipple\.js$/ }, () => ({ path: './stipple.js', external: true })) };
+/**
+ * load-shapes.js's dynamic import of the shape-capable sampler is pages/variable.js, fetched only
+ * when a shape is shown: bundled in, it would put that sampler in the hero's one file (and share
+ * the figures' sampler module, which must not be: see above).
+ */
+const variableApart = { name: 'variable-apart', setup: (b) => b.onResolve({ filter: /\/variable\.js$/ }, (a) => (a.importer.endsWith('load-shapes.js') ? { path: './variable.js', external: true } : undefined)) };
 let bundles = null;
 
 /** The pages' bundles: { files: Map(name -> bytes), inputs: [[path, mtime]] }, built if stale. */
@@ -43,9 +50,10 @@ async function pageBundles() {
   const { build } = await import('esbuild');
   const common = { absWorkingDir: root, bundle: true, format: 'esm', minify: true, write: false, outdir: join(root, 'pages'), metafile: true, target: 'es2022', logLevel: 'silent' };
   const outs = await Promise.all([
-    build({ ...common, entryPoints: { hero: join(root, 'js/element.js') } }),
-    build({ ...common, entryPoints: { explain: join(root, 'www/figures.js') }, splitting: true, chunkNames: 'chunk-[hash]', plugins: [stippleApart] }),
+    build({ ...common, entryPoints: { hero: join(root, 'js/element.js') }, plugins: [variableApart] }),
+    build({ ...common, entryPoints: { explain: join(root, 'www/figures.js') }, splitting: true, chunkNames: 'chunk-[hash]', plugins: [stippleApart, variableApart] }),
     build({ ...common, entryPoints: { stipple: join(root, 'js/stipple.js') } }),
+    build({ ...common, entryPoints: { variable: join(root, 'js/variable.js') } }),
   ]);
   const files = new Map(outs.flatMap((o) => o.outputFiles).map((f) => [f.path.slice(join(root, 'pages').length + 1), Buffer.from(f.contents)]));
   const inputs = [...new Set(outs.flatMap((o) => Object.keys(o.metafile.inputs)))].map((f) => [resolve(root, f), statSync(resolve(root, f)).mtimeMs]);

@@ -2,8 +2,8 @@
 // fills, made anew for each size. Text and images are drawn into an offscreen canvas at the
 // backing size (so the letters' edges are as sharp as the picture's pixels) and read back as a
 // mask; the core stretches it over the domain in CSS pixels and seeds every piece (each letter).
-// The sampler that takes shapes, poisson-tree/variable, is imported only when one of these
-// attributes is present: a page without them downloads none of it.
+// The sampler that takes shapes is loaded (load-shapes.js) only when one of these attributes is
+// present: a page without them downloads none of it.
 
 /** The attributes that give the hero a shape, the first present winning. */
 export const SHAPES = ['text', 'mask', 'mask-polygon'];
@@ -13,13 +13,6 @@ export const shapeOf = (el) => SHAPES.find((a) => el.hasAttribute(a)) ?? null;
 
 /** What the shape is called where a click outside it says why nothing grew. */
 export const outsideSaid = (kind) => (kind === 'text' ? 'Outside the letters: trees grow only inside them.' : 'Outside the shape: trees grow only inside it.');
-
-let shapes = null;
-/** The shape-capable sampler (poisson-tree/variable, its own wasm), loaded once per page. */
-export function loadShapes() {
-  shapes ??= import('../variable.js').then(({ init, Sampler }) => init().then(() => Sampler));
-  return shapes;
-}
 
 /** The font the text is drawn in, at `px`: the `font-weight` and `font-family` attributes, else the element's computed ones. */
 function font(el, px) {

@@ -142,15 +142,24 @@ test('mask-polygon (0..1 of the box): points only inside the polygon, hole inclu
   await context.close();
 });
 
-test('a hero without a shape attribute does not load the shape-capable sampler', async () => {
-  const o = await open(env, 'shape-none.html', { body: BODY });
-  const urls = [];
-  o.page.on('request', (r) => urls.push(new URL(r.url()).pathname));
-  await o.page.evaluate(() => { window.el = document.createElement('poisson-tree'); document.body.append(el); });
-  await o.page.waitForFunction(() => el.sampler?.length > 0, null, { timeout: 20000 });
-  assert.ok(!urls.some((u) => u.includes('variable')), `requests: ${urls.filter((u) => u.includes('variable'))}`);
-  assert.deepEqual(o.problems, []);
-  await o.context.close();
+test('the site\'s bundle (pages/hero.js): a hero without a shape never fetches the shape sampler; with text= it fetches pages/variable.js and grows inside the letters', async () => {
+  for (const text of [null, 'poisson-tree']) {
+    const body = `<!doctype html><meta charset="utf-8"><body><script type="module" src="/pages/hero.js"></script>`;
+    const o = await open(env, `shape-bundle-${Boolean(text)}.html`, { body });
+    const urls = [];
+    o.page.on('request', (r) => urls.push(new URL(r.url()).pathname));
+    await o.page.evaluate((text) => {
+      window.el = document.createElement('poisson-tree');
+      if (text) el.setAttribute('text', text);
+      document.body.append(el);
+    }, text);
+    await o.page.waitForFunction(() => el.sampler?.length > 0, null, { timeout: 20000 });
+    const shaped = await o.page.evaluate(() => Boolean(el.shape?.mask));
+    assert.equal(shaped, Boolean(text), 'a mask exactly when there is text');
+    assert.deepEqual(urls.filter((u) => u.includes('variable')), text ? ['/pages/variable.js'] : [], 'the shape sampler fetched only for a shape');
+    assert.deepEqual(o.problems, []);
+    await o.context.close();
+  }
 });
 
 test('mask="disc.svg": the picture fitted to the box (contained, centred), points only where it is dark', async () => {
