@@ -69,6 +69,15 @@ export declare class Tiling extends ExplainerElement {
   /** Pairs closer than r in the 3×3 tiling (only across seams can there be any). */
   readonly tooClose: number;
 }
+/** A shape filled by the box filter and in the step, side by side; its sampler is "poisson-tree/variable", imported when it connects. */
+export declare class ShapeFill extends ExplainerElement {
+  /** What was drawn, in the figure's units (null before the first layout). */
+  readonly sets: {
+    r: number; pw: number; ph: number; stacked: boolean;
+    box: { kept: Float64Array; dropped: Float64Array; share: number };
+    shape: { points: Float64Array; share: number };
+  } | null;
+}
 
 /** Register every figure not yet registered. Importing this module in a browser already does;
  * on a server (no DOM) importing registers nothing and throws nothing. */
@@ -85,6 +94,7 @@ declare global {
       'pt-voronoi': Record<string, unknown>;
       'pt-spectrum': Record<string, unknown>;
       'pt-tiling': Record<string, unknown>;
+      'pt-shape-fill': Record<string, unknown>;
     }
   }
   interface HTMLElementTagNameMap {
@@ -96,5 +106,6 @@ declare global {
     'pt-voronoi': Voronoi;
     'pt-spectrum': Spectrum;
     'pt-tiling': Tiling;
+    'pt-shape-fill': ShapeFill;
   }
 }

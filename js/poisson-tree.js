@@ -497,7 +497,8 @@ export class PoissonTreeElement extends Base {
     // sequence's steps (as even as a few points get), so the regions meet within seconds instead
     // of one colour growing alone until a click.
     const [x, y] = s.positions;
-    for (let k = 1; k < this.#config.colours; k++) s.addSeed((x + k * 0.7549 * w) % w, (y + k * 0.5698 * h) % h, k);
+    // In a shape the sequence goes on past the spots outside it (64 steps at most).
+    for (let k = 1, j = 1; k < this.#config.colours && j < 64; j++) if (s.addSeed((x + j * 0.7549 * w) % w, (y + j * 0.5698 * h) % h, k).placed || !this.#shape) k++;
     this.#group = this.#config.colours - 1;
     if (this.#reduced()) this.#growNow();
     else this.#surface.schedule();

@@ -6,7 +6,7 @@
 //   slim.js     js/slim.js: the sampler, poisson_tree_bg.wasm beside it
 //   variable.js js/variable.js: the sampler with the variable radius (`radii`), its own wasm inlined
 //   element.js  js/element.js: the hero element     } both import ./index.js, so a page with
-//   explain.js  js/explain.js: the eight figures     } either, both and "poisson-tree" has one wasm
+//   explain.js  js/explain.js: the nine figures      } either, both and "poisson-tree" has one wasm
 //               (the hero imports ./variable.js, the shape-capable sampler, only when it has a shape)
 //   stipple.js  js/stipple.js: <pt-stipple>, importing ./variable.js
 //   worker.js   js/worker.js: fillInWorker(), which starts fill-worker.js (js/fill-worker.js,
@@ -45,7 +45,7 @@ const VARIABLE = resolve('js/variable.js');
 // pt-stipple (radii) ./variable.js. (The figures' default loader imports ./index.js dynamically;
 // in stipple's bundle that import names ./variable.js, a superset, so the entry names one file.
 // pt-stipple loads ./variable.js itself and never calls the default.)
-const SHARED = { element: [INDEX, VARIABLE], explain: [INDEX], stipple: [VARIABLE, INDEX], 'fill-worker': [INDEX], pds: [INDEX] };
+const SHARED = { element: [INDEX, VARIABLE], explain: [INDEX, VARIABLE], stipple: [VARIABLE, INDEX], 'fill-worker': [INDEX], pds: [INDEX] };
 const PATHS = { stipple: { [INDEX]: './variable.js', [VARIABLE]: './variable.js' } };
 const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple', 'worker', 'fill-worker', 'pds', 'f2d'];
 for (const entry of ENTRIES) {

@@ -15,7 +15,11 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // 1.4 KB of js/shape.js);
 // slim 13 -> 13.5 KB, explain 30.5 -> 31 KB: every entry's checks name polygon, mask and count
 // (and say where they are), and a seed's "outsideShape" (+330 B; poisson-tree stays in its 16 KB).
-const BUDGET = { index: 16384, slim: 13824, variable: 46080, element: 23040, explain: 31744, stipple: 51712, worker: 19456, pds: 21504, f2d: 4096 };
+// element 22.5 -> 23.5 KB: the hero's text, mask and mask-polygon (issue 31 item 7, +907 B: the
+// shape drawn into a mask, the outside click; the shape sampler itself is ./variable.js, fetched
+// only for a shape); explain 31 -> 32 KB: <pt-shape-fill>, the box filter beside the step
+// (+1,227 B; its sampler is ./variable.js, imported when it connects).
+const BUDGET = { index: 16384, slim: 13824, variable: 46080, element: 24064, explain: 32768, stipple: 51712, worker: 19456, pds: 21504, f2d: 4096 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
@@ -25,7 +29,7 @@ const rows = [
   ['poisson-tree/slim', ['slim.js', 'poisson_tree_bg.wasm'], BUDGET.slim, 'the sampler, the .wasm fetched beside it'],
   ['poisson-tree/variable', ['variable.js'], BUDGET.variable, 'the sampler with radii, wrap and maximal, its own wasm inlined'],
   ['poisson-tree/element', ['element.js', 'index.js'], BUDGET.element, 'the hero, with the sampler it imports'],
-  ['poisson-tree/explain', ['explain.js', 'index.js'], BUDGET.explain, 'the eight figures, with the sampler'],
+  ['poisson-tree/explain', ['explain.js', 'index.js'], BUDGET.explain, 'the nine figures, with the sampler'],
   ['poisson-tree/stipple', ['stipple.js', 'variable.js'], BUDGET.stipple, '<pt-stipple>, with the variable sampler'],
   ['poisson-tree/worker', ['worker.js', 'fill-worker.js', 'index.js'], BUDGET.worker, 'fillInWorker() on the main thread; in the worker, its script and the sampler'],
   ['poisson-tree/pds', ['pds.js', 'index.js'], BUDGET.pds, "poisson-disk-sampling's class, with the sampler it runs on"],

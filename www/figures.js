@@ -13,6 +13,8 @@ const FIGURES = {
   'pt-voronoi': [() => import('../js/explain/voronoi.js'), 'Voronoi'],
   'pt-spectrum': [() => import('../js/explain/spectrum.js'), 'Spectrum'],
   'pt-tiling': [() => import('../js/explain/tiling.js'), 'Tiling'],
+  // Its sampler is pages/variable.js, imported when it connects (tools/serve.mjs, variable-apart).
+  'pt-shape-fill': [() => import('../js/explain/shape-fill.js'), 'ShapeFill'],
   // Its own bundle, pages/stipple.js (as the package's poisson-tree/stipple is), with its own
   // copy of the sampler module: the variable-radius wasm, which the others' module, loaded
   // first, would not be.

@@ -9,9 +9,10 @@ import { FiveSeeds } from './five-seeds.js';
 import { Voronoi } from './voronoi.js';
 import { Spectrum } from './spectrum.js';
 import { Tiling } from './tiling.js';
+import { ShapeFill } from './shape-fill.js';
 
 /** The explainer's tags and classes. */
 export const EXPLAINERS = [['pt-random-vs-poisson', RandomVsPoisson], ['pt-dart-throwing', DartThrowing], ['pt-grid-cell', GridCell], ['pt-bridson-steps', BridsonSteps],
-  ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum], ['pt-tiling', Tiling]];
+  ['pt-five-seeds', FiveSeeds], ['pt-voronoi', Voronoi], ['pt-spectrum', Spectrum], ['pt-tiling', Tiling], ['pt-shape-fill', ShapeFill]];
 for (const [name, cls] of EXPLAINERS) define(name, cls);
-export { RandomVsPoisson, DartThrowing, GridCell, BridsonSteps, FiveSeeds, Voronoi, Spectrum, Tiling };
+export { RandomVsPoisson, DartThrowing, GridCell, BridsonSteps, FiveSeeds, Voronoi, Spectrum, Tiling, ShapeFill };

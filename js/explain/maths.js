@@ -1,6 +1,7 @@
 // The explainer's arithmetic, apart from any canvas so that node can test it
 // (tests/node/maths.test.mjs): the random points the figures draw beside the sampler's, the
-// periodogram of the spectrum figure, and the cell-area statistics of the Voronoi figure.
+// periodogram of the spectrum figure, the cell-area statistics of the Voronoi figure, and the
+// inside and coverage tests of the shape figure.
 
 /** A small deterministic generator for the JS-side random points (white noise, darts). */
 export function mulberry32(seed) {
@@ -160,4 +161,44 @@ function cut(poly, len, out, sx, sy, qx, qy) {
     x = x2; y = y2; sa = sb;
   }
   return cuts ? o : -1;
+}
+
+/** Whether (x, y) is inside `rings` (flat `[x0, y0, x1, y1, ...]` each, any number, holes too) by the even-odd rule. */
+export function inside(rings, x, y) {
+  let odd = false;
+  for (const c of rings) {
+    for (let i = 0, j = c.length - 2; i < c.length; j = i, i += 2) {
+      const [xi, yi, xj, yj] = [c[i], c[i + 1], c[j], c[j + 1]];
+      if (yi > y !== yj > y && x < xj + ((y - yj) * (xi - xj)) / (yi - yj)) odd = !odd;
+    }
+  }
+  return odd;
+}
+
+/**
+ * The share of a shape's inside farther than `r` from every point of `xy`, probed on a grid of
+ * step `g` over `w` × `h`: `{ share, spots }`, `spots` the uncovered probes' [x, y] pairs (flat).
+ * The points are bucketed by cells of r, so each probe reads nine cells.
+ */
+export function uncovered(xy, rings, w, h, r, g) {
+  const cols = Math.ceil(w / r) + 1, rows = Math.ceil(h / r) + 1, cells = Array.from({ length: cols * rows }, () => []);
+  for (let i = 0; i < xy.length; i += 2) cells[Math.floor(xy[i + 1] / r) * cols + Math.floor(xy[i] / r)].push(xy[i], xy[i + 1]);
+  const spots = [];
+  let probes = 0;
+  for (let y = g / 2; y < h; y += g) {
+    for (let x = g / 2; x < w; x += g) {
+      if (!inside(rings, x, y)) continue;
+      probes++;
+      const cx = Math.floor(x / r), cy = Math.floor(y / r);
+      let near = false;
+      for (let j = Math.max(0, cy - 1); j <= Math.min(rows - 1, cy + 1) && !near; j++) {
+        for (let i = Math.max(0, cx - 1); i <= Math.min(cols - 1, cx + 1) && !near; i++) {
+          const c = cells[j * cols + i];
+          for (let k = 0; k < c.length && !near; k += 2) near = (c[k] - x) ** 2 + (c[k + 1] - y) ** 2 <= r * r;
+        }
+      }
+      if (!near) spots.push(x, y);
+    }
+  }
+  return { share: probes ? spots.length / 2 / probes : 0, spots };
 }

@@ -2,7 +2,7 @@
 // only, every letter gets points, a click outside plants nothing and says why.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open } from './helpers.mjs';
+import { start, open, ready } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -224,3 +224,34 @@ test('<pt-stipple mask="disc.svg">: dots only inside the mask (stretched over th
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+for (const phone of [false, true]) {
+  test(`the explainer's <pt-shape-fill> ${phone ? 'on a 390×844 phone, reduced motion (stacked, still)' : 'at 960×540'}: loaded as it nears the viewport, both halves drawn, the box filter with fewer points in the C's arms and more of the inside uncovered`, async () => {
+    const { page, context, problems } = await open(env, 'explain.html', { phone, reducedMotion: phone ? 'reduce' : 'no-preference' });
+    assert.equal(await page.evaluate(() => customElements.get('pt-shape-fill')), undefined, 'not loaded before it nears the viewport');
+    await page.locator('pt-shape-fill').scrollIntoViewIfNeeded();
+    await ready(page, 'pt-shape-fill');
+    const got = await page.evaluate(() => {
+      const el = document.querySelector('pt-shape-fill'), { pw, ph, stacked, box, shape } = el.sets;
+      // The C's arms (0.3..0.6 across, the top and bottom bars), counted here.
+      const inArms = (xy) => { let n = 0; for (let i = 0; i < xy.length; i += 2) { const x = xy[i] / pw, y = xy[i + 1] / ph; if (x >= 0.3 && x <= 0.6 && ((y >= 0.08 && y <= 0.3) || (y >= 0.7 && y <= 0.92))) n++; } return n; };
+      // Each half's canvas pixels brighter than the page (drawn points), from the canvas itself.
+      const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      const lit = [0, 0];
+      for (let y = 0; y < c.height; y++) for (let x = 0; x < c.width; x++) {
+        const q = 4 * (y * c.width + x);
+        if (d[q] + d[q + 1] + d[q + 2] > 500) lit[stacked ? (y < c.height / 2 ? 0 : 1) : (x < c.width / 2 ? 0 : 1)]++;
+      }
+      return { stacked, lit, arms: [inArms(box.kept), inArms(shape.points)], share: [box.share, shape.share], pieces: [0.2, 0.5, 0.8].map((f) => shape.points.some((v, i) => i % 2 === 0 && v / pw > 0.72 && Math.abs(shape.points[i + 1] / ph - f) < 0.3)), animating: el.animating };
+    });
+    assert.equal(got.stacked, phone, 'stacked on the phone, side by side on the desktop');
+    assert.ok(got.lit[0] > 500 && got.lit[1] > 500, `both halves drawn: ${got.lit} bright pixels`);
+    assert.ok(got.arms[0] < got.arms[1], `the box filter leaves fewer points in the C's arms: ${got.arms[0]} vs ${got.arms[1]}`);
+    assert.ok(got.share[0] > 0.01, `the box filter leaves part of the inside uncovered: ${(100 * got.share[0]).toFixed(1)} %`);
+    assert.equal(got.share[1], 0, 'in the step (maximal) no probe of the inside farther than r from a point');
+    assert.ok(got.pieces.every(Boolean), 'the island (a piece apart) has points');
+    assert.equal(got.animating, false, 'a still figure');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}
