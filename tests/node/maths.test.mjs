@@ -1,7 +1,7 @@
 // The explainer's arithmetic (js/explain/maths.js), without a canvas: what its figures claim.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { histogram, mulberry32, spectrum, spread, voronoi } from '../../js/explain/maths.js';
+import { histogram, inside as insideRings, mulberry32, spectrum, spread, uncovered, voronoi } from '../../js/explain/maths.js';
 import { Sampler } from '../../js/index.js';
 
 test('mulberry32: the same seed gives the same sequence, uniform in [0, 1)', () => {
@@ -81,3 +81,18 @@ function inside(p, x, y) {
   }
   return pos === 0 || neg === 0;
 }
+
+test('inside: even-odd over every ring (a hole is outside, a second piece inside); uncovered: the share of the inside farther than r from every point', () => {
+  const square = [0, 0, 10, 0, 10, 10, 0, 10], hole = [4, 4, 6, 4, 6, 6, 4, 6], apart = [20, 0, 30, 0, 30, 10];
+  const rings = [square, hole, apart];
+  assert.equal(insideRings(rings, 1, 1), true);
+  assert.equal(insideRings(rings, 5, 5), false, 'in the hole');
+  assert.equal(insideRings(rings, 15, 5), false, 'between the pieces');
+  assert.equal(insideRings(rings, 28, 2), true, 'in the second piece');
+  // One point at the centre of the square alone: covered within r = 3, the corners not.
+  const one = uncovered([5, 5], [square], 10, 10, 3, 0.5);
+  const want = 1 - (Math.PI * 9) / 100;
+  assert.ok(Math.abs(one.share - want) < 0.03, `${one.share} against ${want}`);
+  assert.equal(uncovered([], [square], 10, 10, 3, 1).share, 1, 'no point: all of it');
+  assert.equal(uncovered([5, 5], [square], 10, 10, 10, 1).share, 0, 'r past the corners: none');
+});
