@@ -26,7 +26,7 @@ import { Base, define, hostStyles } from './core/base.js';
 import { Surface } from './core/surface.js';
 import { onTap } from './core/tap.js';
 import { defaultBackground, isLight, LIGHT_PALETTE, PALETTE } from './core/theme.js';
-import { outsideSaid, prepare, SHAPES, shapeOf, shapeOptions } from './core/shape-source.js';
+import { outsideSaid, prepare, SHAPES, shapeOf, shapeOptions, shareOf } from './core/shape-source.js';
 import { loadShapes } from './core/load-shapes.js';
 
 const FADE_MS = 900;
@@ -71,6 +71,8 @@ export class PoissonTreeElement extends Base {
   #kind = null;
   #image = null;
   #shape = null;
+  /** The share of the canvas the shape covers (1 without one). */
+  #share = 1;
 
   /** Set to an array to collect { sample, draw, points } (ms) per growing frame; for benches. */
   frameStats = null;
@@ -233,7 +235,8 @@ export class PoissonTreeElement extends Base {
     if (['radius', 'tries', 'seed', 'scheme'].includes(name) && before[name] !== c[name]) this.#relayout();
     else if (name === 'background' || name === 'palette' || name === 'line-width') this.#redraw();
     else if (name === 'loop' || name === 'hold') this.#surface.schedule();
-    else if (SHAPES.includes(name) || name.startsWith('font-')) this.#load();
+    // A new shape, or the text's font: drawn (and loaded) anew, a new tree.
+    else if (SHAPES.includes(name) || (name.startsWith('font-') && this.#kind === 'text')) this.#load();
     else if (name === 'height') this.#sized();
     else if (name === 'hint') this.#hinted();
     else if (name === 'max-pixel-ratio') { this.#surface.maxScale = c.maxPixelRatio; this.#surface.measure(); }
@@ -448,6 +451,7 @@ export class PoissonTreeElement extends Base {
     this.#sampler = null;
     try {
       this.#shape = this.#kind ? shapeOptions(this, this.#kind, this.#image, w, h, dpr) : null;
+      this.#share = this.#shape ? shareOf(this.#shape, w, h) : 1;
       this.#sampler = new this.#Sampler({
         ...this.#shape,
         width: w,
@@ -507,7 +511,7 @@ export class PoissonTreeElement extends Base {
   /** Reduced motion: grow a fixed share of the canvas at once (a still picture, no frames). */
   #growNow() {
     const s = this.#sampler;
-    s.stepPoints(growBudget(s));
+    s.stepPoints(growBudget(s, this.#share));
     this.#drawNew();
     if (s.isDone) this.#saturated();
   }
@@ -546,7 +550,7 @@ export class PoissonTreeElement extends Base {
   #pace() {
     if (this.#config.speed > 0) return this.#config.speed;
     const { w, h } = this.#surface;
-    const expected = (0.6 * w * h) / (this.#config.radius * this.#config.radius);
+    const expected = (0.6 * this.#share * w * h) / (this.#config.radius * this.#config.radius);
     return Math.max(60, expected / SATURATE_S);
   }
 

@@ -34,8 +34,9 @@ export function freshGroup(sampler, x, y, last, colours) {
 /**
  * The points one plant grows at once under reduced motion: a fifth of what fills the canvas
  * (about 0.6 points per r² of area), so a still picture shows each new colour growing beside the
- * old ones, and after a few plants they meet, instead of the first filling everything.
+ * old ones, and after a few plants they meet, instead of the first filling everything. `share`:
+ * the part of the canvas a shape covers (the hero's text, mask, mask-polygon).
  */
-export function growBudget(sampler) {
-  return Math.max(1, Math.ceil((0.6 * sampler.width * sampler.height) / sampler.radius ** 2 / 5));
+export function growBudget(sampler, share = 1) {
+  return Math.max(1, Math.ceil((0.6 * share * sampler.width * sampler.height) / sampler.radius ** 2 / 5));
 }

@@ -41,6 +41,23 @@ export async function prepare(el, kind) {
 }
 
 /**
+ * The share of the `w` × `h` box a shape option covers: what a reduced-motion plant grows is a
+ * share of the shape, not of the box (seeds.js `growBudget`), or the first plant fills the letters.
+ */
+export function shareOf(shape, w, h) {
+  if (shape.polygon) {
+    const area = (ring) => Math.abs(ring.reduce((a, [x, y], i) => { const [u, v] = ring[(i + 1) % ring.length]; return a + x * v - u * y; }, 0)) / 2;
+    const polygons = Array.isArray(shape.polygon[0]?.[0]?.[0]) ? shape.polygon : [shape.polygon];
+    return Math.min(1, polygons.reduce((a, [outer, ...holes]) => a + area(outer) - holes.reduce((b, r) => b + area(r), 0), 0) / (w * h));
+  }
+  // As js/shape.js reads an image: inside where alpha × darkness reaches the threshold.
+  const { image: { data }, threshold } = shape.mask;
+  let n = 0;
+  for (let j = 0; j < data.length; j += 4) if (data[j + 3] * (1 - (0.2126 * data[j] + 0.7152 * data[j + 1] + 0.0722 * data[j + 2]) / 255) >= threshold - 0.5) n++;
+  return n / (data.length / 4);
+}
+
+/**
  * The sampler's shape option for a `w` × `h` CSS-pixel box at backing scale `dpr`:
  * `{ mask }` (text, an image) or `{ polygon }` (`mask-polygon`), or null with nothing to fill.
  */

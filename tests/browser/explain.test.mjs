@@ -8,7 +8,7 @@ let env;
 before(async () => (env = await start()));
 after(async () => env?.close());
 
-const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-tiling'];
+const NAMES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-shape-fill', 'pt-tiling'];
 /** The module that registers a figure: pt-stipple has its own entry (poisson-tree/stipple). */
 const MODULE = (name) => (name === 'pt-stipple' ? '/js/stipple.js' : '/js/explain.js');
 /** Page-side source: whether a status line `s` hides any of its text (either axis). */
@@ -328,6 +328,7 @@ const STATE = {
   'pt-stipple': 'return [el.sampler.length, el.art.pw, el.art.ph]',
   'pt-spectrum': 'return el.curves?.poisson.join()',
   'pt-tiling': 'return el.tooClose',
+  'pt-shape-fill': 'return [el.sets.box.kept.length, el.sets.shape.points.length, el.sets.pw]',
 };
 
 // A resize that keeps the figure's shape (within reshape's two thirds: a larger phone, a

@@ -73,6 +73,27 @@ test('text="poisson-tree": every letter (each piece of the rendered mask) holds 
   await context.close();
 });
 
+test('text: a resize draws the letters anew for the new size, every letter seeded again; reduced motion grows a share at once, inside', async () => {
+  for (const reducedMotion of ['no-preference', 'reduce']) {
+    const { page, context, problems } = await hero(`shape-resize-${reducedMotion}.html`, { text: 'poisson-tree', seed: '4', speed: '1000000', radius: '4' }, { reducedMotion });
+    if (reducedMotion === 'reduce') {
+      const still = await pieces(page, Math.PI * 16);
+      assert.ok(still.points > 100 && still.outside === 0, `a share grown at once, inside: ${still.points} points, ${still.outside} outside`);
+      assert.equal(await page.evaluate(() => el.state), 'growing');
+    }
+    await page.evaluate(() => (el.style.width = '520px'));
+    await page.waitForFunction(() => el.shape?.mask.image.width === 520, null, { timeout: 10000 });
+    // Filled here: the pieces are what the core seeds, whatever the pace.
+    await page.evaluate(() => el.sampler.fill());
+    const got = await pieces(page, Math.PI * 16);
+    assert.ok(got.big.length >= 13, `the letters' pieces at 520 px: ${got.big.length}`);
+    assert.deepEqual(got.big.filter((p) => p.hits === 0), [], 'no letter empty after the resize');
+    assert.equal(got.outside, 0, 'no point outside the refitted letters');
+    assert.deepEqual(problems, []);
+    await context.close();
+  }
+});
+
 test('text: a click outside the letters shows a ring, says why, and plants nothing (growing and saturated)', async () => {
   const { page, context, problems } = await hero('shape-click.html', { text: 'poisson-tree', seed: '6', radius: '6' });
   const box = await page.locator('poisson-tree').boundingBox();
