@@ -731,14 +731,15 @@ test('esbuild --bundle --format=esm, and --format=iife (was: no wasm at runtime;
   }
 });
 
-test('Rollup 4 with @rollup/plugin-node-resolve', async () => {
+test('Rollup 4 with @rollup/plugin-node-resolve (to a directory: the hero\'s shape sampler is a chunk of its own, docs/frameworks.md)', async () => {
   const where = app('rollup', MAIN, { script: './out.js' });
   const { rollup } = await import('rollup');
   const { default: nodeResolve } = await import('@rollup/plugin-node-resolve');
   const warnings = [];
   const bundle = await rollup({ input: join(where, 'main.js'), plugins: [nodeResolve()], onwarn: (w) => warnings.push(w.message) });
-  await bundle.write({ file: join(where, 'out.js'), format: 'es' });
+  const { output } = await bundle.write({ dir: where, entryFileNames: 'out.js', format: 'es' });
   await bundle.close();
   assert.deepEqual(warnings, []);
+  assert.equal(output.filter((c) => c.type === 'chunk').length, 2, 'the app, and the shape sampler apart');
   await renders(where, 'index.html', { ready: BUILT });
 });
