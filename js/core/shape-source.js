@@ -36,7 +36,7 @@ export async function prepare(el, kind) {
   // Its pixels are read back: a cross-origin image needs CORS (a same-origin one is unaffected).
   img.crossOrigin = 'anonymous';
   img.src = el.getAttribute('mask');
-  await img.decode();
+  await img.decode().catch(() => { throw new Error(`mask="${img.src}" could not be loaded as an image`); });
   return img;
 }
 

@@ -276,3 +276,18 @@ for (const phone of [false, true]) {
     await context.close();
   });
 }
+
+test('mask= an image that cannot be loaded: state "error", an error event naming the mask, and the page goes on', async () => {
+  const o = await open(env, 'shape-mask-missing.html', { body: BODY });
+  const got = await o.page.evaluate(() => new Promise((done) => {
+    window.el = document.createElement('poisson-tree');
+    el.setAttribute('mask', '/no-such-logo.png');
+    el.addEventListener('error', (e) => done({ message: e.message, state: el.state }));
+    document.body.append(el);
+  }));
+  assert.match(got.message, /mask=".*no-such-logo\.png" could not be loaded/);
+  assert.equal(got.state, 'error');
+  // The console error the element reports, and the 404 itself; nothing else.
+  assert.ok(o.problems.every((p) => /could not load the sampler|404|Failed to load resource/.test(p)), o.problems.join('\n'));
+  await o.context.close();
+});
