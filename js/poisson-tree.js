@@ -148,7 +148,9 @@ export class PoissonTreeElement extends Base {
 
   /** Load the sampler this element needs (the shape-capable one with a shape), and what its shape needs, then lay out. */
   #load() {
-    const kind = (this.#kind = shapeOf(this));
+    const kind = shapeOf(this);
+    // No layout with the other kind's sampler meanwhile (the plain one refuses a shape).
+    if (kind !== this.#kind) [this.#Sampler, this.#kind] = [null, kind];
     const loader = kind ? () => Promise.all([loadShapes(), prepare(this, kind)]).then(([S, image]) => ((this.#image = image), S)) : load;
     loadFor(this, loader, (Sampler) => {
       if (kind !== this.#kind) return; // a later change of shape loads its own
