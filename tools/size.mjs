@@ -15,7 +15,7 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // 1.4 KB of js/shape.js);
 // slim 13 -> 13.5 KB, explain 30.5 -> 31 KB: every entry's checks name polygon, mask and count
 // (and say where they are), and a seed's "outsideShape" (+330 B; poisson-tree stays in its 16 KB).
-// element 22.5 -> 23.5 KB: the hero's text, mask and mask-polygon (issue 31 item 7, +1,155 B: the
+// element 22.5 -> 23.5 KB: the hero's text, mask and mask-polygon (issue 31 item 7, +1,172 B: the
 // shape drawn into a mask and its share, the outside click; the shape sampler itself is ./variable.js, fetched
 // only for a shape); explain 31 -> 32 KB: <pt-shape-fill>, the box filter beside the step
 // (+1,225 B; its sampler is ./variable.js, imported when it connects).
