@@ -214,6 +214,15 @@ impl<N: Neighbourhood> Driver<N> {
     /// The step. `start`, when given, receives the state its candidates begin from.
     #[inline(never)]
     fn step_from(&mut self, start: Option<&mut Start>) -> Step {
+        // A shape's pieces are seeded one a step from the first on, before any growth, so that
+        // every letter of a word grows at once (seeded as each growth stopped, they filled one
+        // after another).
+        #[cfg(feature = "shape")]
+        if self.pieces.auto && self.pieces.next < self.pieces.reached.len() {
+            if let Some(step) = self.seed_piece() {
+                return step;
+            }
+        }
         if self.frontier.active().is_empty() {
             return if self.points.len() == 0 {
                 self.first_seed()
@@ -239,7 +248,8 @@ impl<N: Neighbourhood> Driver<N> {
         // A shape's test comes first: outside it, a candidate costs no look at the grid.
         // None where every candidate is inside (the point is deep in the shape: src/shape.rs).
         let region = self.domain.shape().filter(|g| !g.deep(p, r));
-        let outside = |(ox, oy): (f64, f64)| region.is_some_and(|g| !g.holds(p.0 + ox, p.1 + oy));
+        let outside =
+            |(ox, oy): (f64, f64)| region.is_some_and(|g| !g.contains(p.0 + ox, p.1 + oy));
         // A loop for each scheme, each asking `fits` of its candidates; the accept after both,
         // once (with the push inside the loops, the `.wasm` was larger).
         let found = match self.scheme {

@@ -320,17 +320,11 @@ impl Region {
     }
 
     /// Whether `(x, y)` is in the domain and inside the shape (module docs). Out of line: the
-    /// step's loops share one copy (inlined, the `.wasm` was 4 KB larger gzipped, and no
-    /// faster beyond bench/shape.mjs's noise), and a sampler without a shape never calls it.
+    /// step's loops share one copy; inlined there, the hot loops of samplers with no shape took
+    /// 2.4 % more instructions (callgrind), and a DEEP cell's point calls it for none of its
+    /// candidates anyway.
     #[inline(never)]
     pub(crate) fn contains(&self, x: f64, y: f64) -> bool {
-        self.holds(x, y)
-    }
-
-    /// [`contains`](Region::contains), inlined: the step's candidate test (the cheap dense
-    /// candidates paid a call each, bench/shape.mjs), the outline's test still out of line.
-    #[inline(always)]
-    pub(crate) fn holds(&self, x: f64, y: f64) -> bool {
         if !(x >= 0.0 && x < self.w && y >= 0.0 && y < self.h) {
             return false;
         }
