@@ -492,40 +492,49 @@ impl Region {
             return Err(Error::MaskEmpty);
         }
         // The outline: each side of an inside pixel that faces outside (or the domain's edge).
-        let (cw, ch) = (w / cols as f64, h / rows as f64);
-        let inside = |i: isize, j: isize| {
-            i >= 0
-                && j >= 0
-                && (i as usize) < cols
-                && (j as usize) < rows
-                && g.state[j as usize * cols + i as usize] == IN
-        };
         let mut edges = Vec::new();
-        for j in 0..rows as isize {
-            for i in 0..cols as isize {
-                if !inside(i, j) {
-                    continue;
-                }
-                let (x0, y0) = (i as f64 * cw, j as f64 * ch);
-                let (x1, y1) = (x0 + cw, y0 + ch);
-                for (di, dj, e) in [
-                    (-1, 0, [x0, y0, x0, y1]),
-                    (1, 0, [x1, y0, x1, y1]),
-                    (0, -1, [x0, y0, x1, y0]),
-                    (0, 1, [x0, y1, x1, y1]),
-                ] {
-                    if !inside(i + di, j + dj) {
-                        edges
-                            .try_reserve(1)
-                            .map_err(|_| Error::OutOfMemory(64 * edges.capacity().max(1)))?;
+        let mut short = None;
+        for j in 0..rows {
+            for i in 0..cols {
+                g.outward_sides(i, j, &mut |e| {
+                    if short.is_none() && edges.try_reserve(1).is_ok() {
                         edges.push(e);
+                    } else {
+                        short.get_or_insert(64 * edges.capacity().max(1));
                     }
-                }
+                });
             }
+        }
+        if let Some(bytes) = short {
+            return Err(Error::OutOfMemory(bytes));
         }
         g.edges = edges;
         g.pieces()?;
         Ok(g)
+    }
+
+    /// `f(side)` for each side of a mask's pixel `(i, j)`, if it is inside, that faces a pixel
+    /// that is not (or the domain's edge): the mask's outline, for its layout and `edges_near`.
+    fn outward_sides(&self, i: usize, j: usize, f: &mut dyn FnMut([f64; 4])) {
+        let on = |i: usize, j: usize| {
+            i < self.cols && j < self.rows && matches!(self.state[j * self.cols + i], IN | DEEP)
+        };
+        if !on(i, j) {
+            return;
+        }
+        let (x0, y0) = (i as f64 / self.sx, j as f64 / self.sy);
+        let (x1, y1) = ((i + 1) as f64 / self.sx, (j + 1) as f64 / self.sy);
+        // `wrapping_sub`: the pixel before the first is `usize::MAX`, past every edge, so off.
+        for (ni, nj, e) in [
+            (i.wrapping_sub(1), j, [x0, y0, x0, y1]),
+            (i + 1, j, [x1, y0, x1, y1]),
+            (i, j.wrapping_sub(1), [x0, y0, x1, y0]),
+            (i, j + 1, [x0, y1, x1, y1]),
+        ] {
+            if !on(ni, nj) {
+                f(e);
+            }
+        }
     }
 
     /// `f(edge)` for each edge through a cell that meets the square of half-side `d` round
@@ -535,33 +544,10 @@ impl Region {
         let row = |v: f64| ((v * self.sy).max(0.0) as usize).min(self.rows - 1);
         if self.cell_start.is_empty() {
             if self.fun.is_none() {
-                // A mask: the sides of its inside pixels that face outside, read off the pixels.
-                let (cw, ch) = (1.0 / self.sx, 1.0 / self.sy);
-                let on = |i: isize, j: isize| {
-                    i >= 0
-                        && j >= 0
-                        && (i as usize) < self.cols
-                        && (j as usize) < self.rows
-                        && matches!(self.state[j as usize * self.cols + i as usize], IN | DEEP)
-                };
+                // A mask: its outline read off the pixels.
                 for j in row(y - d)..=row(y + d) {
                     for i in col(x - d)..=col(x + d) {
-                        let (i, j) = (i as isize, j as isize);
-                        if !on(i, j) {
-                            continue;
-                        }
-                        let (x0, y0) = (i as f64 * cw, j as f64 * ch);
-                        let (x1, y1) = (x0 + cw, y0 + ch);
-                        for (di, dj, e) in [
-                            (-1, 0, [x0, y0, x0, y1]),
-                            (1, 0, [x1, y0, x1, y1]),
-                            (0, -1, [x0, y0, x1, y0]),
-                            (0, 1, [x0, y1, x1, y1]),
-                        ] {
-                            if !on(i + di, j + dj) {
-                                f(e);
-                            }
-                        }
+                        self.outward_sides(i, j, &mut f);
                     }
                 }
             }

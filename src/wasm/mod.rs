@@ -576,14 +576,7 @@ pub unsafe extern "C" fn pt_check_raster(
 /// `pt_buffer_free`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pt_buffer(n: u32) -> *mut f32 {
-    let mut v: Vec<f32> = Vec::new();
-    if v.try_reserve_exact(n as usize).is_err() {
-        // Saturating: 2^30 floats and more are past what wasm32 can address at all (4 GiB).
-        asked(Error::OutOfMemory((n as usize).saturating_mul(4)));
-        return core::ptr::null_mut();
-    }
-    v.resize(n as usize, 0.0);
-    core::mem::ManuallyDrop::new(v).as_mut_ptr()
+    buffer(n)
 }
 
 #[cfg(feature = "variable")]
@@ -593,8 +586,8 @@ pub extern "C" fn pt_buffer(n: u32) -> *mut f32 {
 /// `data` is `pt_buffer(n)`'s address, not given to `pt_create_raster`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn pt_buffer_free(data: *mut f32, n: u32) {
-    // SAFETY: the caller's contract: that Vec's parts.
-    drop(unsafe { Vec::from_raw_parts(data, n as usize, n as usize) });
+    // SAFETY: the caller's contract: `buffer(n)`'s.
+    unsafe { buffer_free(data, n) }
 }
 
 #[cfg(feature = "variable")]
@@ -733,13 +726,7 @@ pub extern "C" fn pt_last_detail(i: u32) -> u32 {
 /// address, or 0 when it does not fit (`pt_last_asked`). Give it back with `pt_words_free`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pt_words(n: u32) -> *mut f64 {
-    let mut v: Vec<f64> = Vec::new();
-    if v.try_reserve_exact(n as usize).is_err() {
-        asked(Error::OutOfMemory((n as usize).saturating_mul(8)));
-        return core::ptr::null_mut();
-    }
-    v.resize(n as usize, 0.0);
-    core::mem::ManuallyDrop::new(v).as_mut_ptr()
+    buffer(n)
 }
 
 #[cfg(feature = "shape")]
@@ -749,6 +736,32 @@ pub extern "C" fn pt_words(n: u32) -> *mut f64 {
 /// `data` is `pt_words(n)`'s address, not given back yet.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn pt_words_free(data: *mut f64, n: u32) {
+    // SAFETY: the caller's contract: `buffer(n)`'s.
+    unsafe { buffer_free(data, n) }
+}
+
+/// Room for `n` zeroed values in wasm memory, for JS to write into (a radius raster, a shape):
+/// its address, or null when it does not fit (`pt_last_asked` says how much was asked for).
+#[cfg(any(feature = "variable", feature = "shape"))]
+fn buffer<T: Copy + Default>(n: u32) -> *mut T {
+    let mut v: Vec<T> = Vec::new();
+    if v.try_reserve_exact(n as usize).is_err() {
+        // Saturating: past 4 GiB is past what wasm32 can address at all.
+        asked(Error::OutOfMemory(
+            (n as usize).saturating_mul(size_of::<T>()),
+        ));
+        return core::ptr::null_mut();
+    }
+    v.resize(n as usize, T::default());
+    core::mem::ManuallyDrop::new(v).as_mut_ptr()
+}
+
+/// Give back a `buffer(n)`.
+///
+/// # Safety
+/// `data` is `buffer::<T>(n)`'s address, not given back (or taken) yet.
+#[cfg(any(feature = "variable", feature = "shape"))]
+unsafe fn buffer_free<T>(data: *mut T, n: u32) {
     // SAFETY: the caller's contract: that Vec's parts.
     drop(unsafe { Vec::from_raw_parts(data, n as usize, n as usize) });
 }
