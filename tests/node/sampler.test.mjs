@@ -287,3 +287,9 @@ test('carry() after a shrinking resize: the points inside the centred window go 
   validate(to);
   from.free(); to.free();
 });
+
+test('polygon, mask and count in an entry without them name the option and the entry that has them (was: a message about wrap, which the caller had not set)', () => {
+  for (const [extra, name] of [[{ polygon: [[[1, 1], [50, 1], [50, 50]]] }, 'polygon'], [{ mask: { data: [1], cols: 1, rows: 1 } }, 'mask'], [{ count: 10 }, 'count']]) {
+    assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, ...extra }), { message: `${name} is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'` });
+  }
+});
