@@ -3,6 +3,8 @@ import type { Sampler } from './index.js';
 
 /** Base of the explainer elements: a canvas sized by CSS, controls, a status line. */
 export declare class ExplainerElement extends HTMLElement {
+  /** How long a slice of a figure's first layout runs before the rest waits for another task, in ms (12); 0: a part a task. */
+  static sliceMs: number;
   /** Whether it animates (play/pause); never autoplays under prefers-reduced-motion. */
   animating: boolean;
   readonly canvas: HTMLCanvasElement;

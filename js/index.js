@@ -6,11 +6,9 @@
 // pkg/poisson_tree_bytes.js (tools/inline-wasm.mjs) holds the .wasm as a pure-ASCII string, one
 // char per byte, rotated by ROT so that gzip sees few escapes (its cost over the .wasm: docs/performance.md, Size).
 import BYTES, { ROT } from '../pkg/poisson_tree_bytes.js';
-import { provide } from './load.js';
+import { inlined, provide } from './load.js';
 
-let bytes = null;
-const decode = () => (bytes ??= Uint8Array.from(BYTES, (c) => c.charCodeAt(0) - ROT));
-provide({ bytes: decode, input: decode });
+provide(inlined(BYTES, ROT));
 
 export { default as init, initSync } from './load.js';
 export { poissonDisc, Sampler, StepKind } from './sampler.js';

@@ -25,6 +25,24 @@ export function provide(s) {
   if (!source || (s.radii && !source.radii && !wasm)) source = s;
 }
 
+/**
+ * The bytes of a .wasm inlined as text (tools/inline-wasm.mjs: a char per byte, rotated by
+ * `rot`), decoded when first asked for: what an inlining entry provides as `bytes` and `input`.
+ * A plain loop: `Uint8Array.from(text, f)` made a one-char string and a call per byte, about
+ * eight times the time on a page's cold first load (docs/performance.md, Frames and pages).
+ */
+export function inlined(text, rot) {
+  let bytes = null;
+  const decode = () => {
+    if (!bytes) {
+      bytes = new Uint8Array(text.length);
+      for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i) - rot;
+    }
+    return bytes;
+  };
+  return { bytes: decode, input: decode };
+}
+
 // The first instance stays. Two init() calls at once (two elements each loading), or an
 // initSync() while an init() compiles, would each instantiate the module; had the later one
 // replaced the first, samplers made in between would call into the wrong memory and trap.

@@ -4,13 +4,11 @@
 // its own .wasm, because the variable sampler would take "poisson-tree" past its size budget
 // (docs/performance.md, Size): pages that never vary the radius do not download it.
 import BYTES, { ROT } from '../pkg/poisson_tree_variable_bytes.js';
-import { provide } from './load.js';
+import { inlined, provide } from './load.js';
 import { create } from './radii.js';
 import * as shape from './shape.js';
 
-let bytes = null;
-const decode = () => (bytes ??= Uint8Array.from(BYTES, (c) => c.charCodeAt(0) - ROT));
-provide({ bytes: decode, input: decode, radii: create, shape });
+provide({ ...inlined(BYTES, ROT), radii: create, shape });
 
 export { default as init, initSync } from './load.js';
 export { poissonDisc, Sampler, StepKind } from './sampler.js';

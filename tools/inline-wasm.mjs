@@ -1,5 +1,5 @@
 // `node tools/inline-wasm.mjs in.wasm out.js`: the .wasm as an ES module of a string, one char
-// per byte, and a rotation ROT: char code c stands for byte (c - ROT) & 255 (js/index.js decodes
+// per byte, and a rotation ROT: char code c stands for byte (c - ROT) & 255 (js/load.js `inlined` decodes
 // it). Printable ASCII stands for itself and every other code is a \xNN escape, so the file is
 // pure ASCII: no charset, minifier or bundler can re-encode it wrongly. Escapes cost gzip, so
 // ROT is the rotation that gzips smallest (most of the wasm's frequent bytes, 0x00 above all,

@@ -54,6 +54,11 @@ export class CanvasElement extends Base {
    * that a figure imported alone works; pt-stipple names "poisson-tree/variable"'s.
    */
   static load = load;
+  /**
+   * How long a slice of a first layout (a `*layout()`'s parts) runs on before the rest waits for
+   * another task, in ms (`#slice`); 0 gives each part a task of its own.
+   */
+  static sliceMs = 12;
   ctx = null;
   /** The figure's coordinates (CSS px at first layout); all its state is in these units. */
   size = { w: 0, h: 0 };
@@ -165,7 +170,10 @@ export class CanvasElement extends Base {
     this.surface.connect();
     loadFor(this, this.constructor.load, (Sampler) => {
       this.Sampler = Sampler;
-      if (this.isConnected) this.surface.measure(true);
+      // Measured in the next frame, not now: the sampler is often already loaded, and then this
+      // runs in the task that defined the element, where reading its box laid the whole page out
+      // once more (the longest tasks of a phone scrolling the explainer, bench/pages.mjs).
+      requestAnimationFrame(() => this.isConnected && this.surface.measure(true));
     }, () => (this.status.textContent = UNLOADED));
   }
 
@@ -190,10 +198,13 @@ export class CanvasElement extends Base {
   }
 
   /**
-   * The first layout, then the first draw, each in a task of its own (`later`): the figure's
+   * The first layout, then the first draw, each in tasks of their own (`later`): the figure's
    * module is evaluated and its element upgraded as it nears the viewport, and doing all of it
-   * in that one task made the long tasks of a phone scrolling the page (bench/pages.mjs). No
-   * frame runs before the first draw (`wants`).
+   * in that one task made the long tasks of a phone scrolling the page (bench/pages.mjs). A
+   * `layout` written as a generator (`*layout()`) yields between the parts of its work, and the
+   * first layout runs them in slices of about `sliceMs`, each slice a task: a figure that samples
+   * twice and measures both (pt-shape-fill) made the longest task of a phone scrolling through.
+   * No frame runs before the first draw (`wants`).
    */
   #setUp() {
     if (this.#setting) return;
@@ -202,19 +213,38 @@ export class CanvasElement extends Base {
       if (!this.isConnected || this.size.w || !this.surface.w) return;
       this.size = { w: this.surface.w, h: this.surface.h };
       this.#fitTo();
-      this.#guard(() => this.layout());
-      if (!this.size.w) return;
-      this.#setting = later(() => {
-        this.#setting = 0;
-        if (this.size.w) this.#draw();
+      this.#guard(() => {
+        const parts = this.layout();
+        if (parts?.next) this.#parts = parts;
       });
+      this.#slice();
     });
   }
 
-  /** Cancel a first layout or draw still to come. */
+  /** The first layout's parts still to run (a generator's), or null. */
+  #parts = null;
+
+  /** Run parts of the first layout for about `sliceMs`; the rest, or the first draw, in a later task. */
+  #slice() {
+    this.#setting = 0;
+    const start = performance.now();
+    while (this.#parts && this.size.w) {
+      this.#guard(() => this.#parts.next().done && (this.#parts = null));
+      if (performance.now() - start >= this.constructor.sliceMs) break;
+    }
+    if (!this.size.w) return this.#unset();
+    this.#setting = later(this.#parts ? () => this.#slice() : () => {
+      this.#setting = 0;
+      if (this.size.w) this.#draw();
+    });
+  }
+
+  /** Cancel a first layout or draw still to come (a layout's parts end: its `finally` runs). */
   #unset() {
     if (this.#setting) cancel(this.#setting);
     this.#setting = 0;
+    this.#parts?.return();
+    this.#parts = null;
     this.#shown = false;
   }
 
@@ -249,7 +279,11 @@ export class CanvasElement extends Base {
     this.#unset();
     this.size = { w: this.surface.w, h: this.surface.h };
     this.#fitTo();
-    this.#guard(() => this.layout());
+    // All of it now: a Reset or a Re-roll draws the new layout in the same task.
+    this.#guard(() => {
+      const parts = this.layout();
+      if (parts?.next) while (!parts.next().done);
+    });
     if (this.size.w) this.#draw();
   }
 
@@ -292,7 +326,11 @@ export class CanvasElement extends Base {
     }
   }
 
-  /** Build the figure's state for `this.size`: subclasses override. */
+  /**
+   * Build the figure's state for `this.size`: subclasses override. A generator (`*layout()`)
+   * may `yield` between parts of the work: the first layout runs the parts in tasks of about
+   * `sliceMs` each (`#setUp`), a Reset all at once.
+   */
   layout() {}
 
   /** Draw everything from the state (after layout, and on every resize): subclasses override. */

@@ -73,7 +73,8 @@ export class BridsonSteps extends CanvasElement {
     const { w, h } = this.size;
     return new this.Sampler({ width: w, height: h - this.top, radius: this.#r, tries: this.#k, seed: SEED });
   }
-  layout() {
+  /** The run's length, then the opening step: in slices (see the base). */
+  *layout() {
     this.top = legendLayout(this.ctx, LEGEND, this.size.w - 8, LEGEND_PX).h + 8;
     // A sampler of another size (a Reset after a resize) is not replayed: a fresh one.
     this.sampler?.free();
@@ -83,6 +84,7 @@ export class BridsonSteps extends CanvasElement {
     this.total = probe.iterations;
     probe.free();
     this.timeline.max = String(this.total);
+    yield;
     // Not an empty square: partway, with a step's candidates on it (Reset and the timeline
     // reach step 0). The base draws it (in a task of its own, the first time).
     this.#advance(Math.round(OPEN_AT * this.total));

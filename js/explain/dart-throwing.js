@@ -40,7 +40,8 @@ export class DartThrowing extends CanvasElement {
     this.playButton();
     this.button('Restart', () => this.restart());
   }
-  layout() {
+  /** The square, Bridson's cost for it, and under reduced motion the end state: in slices (see the base). */
+  *layout() {
     const { w, h } = this.size;
     // The square on the left (or the top, on a tall figure), the chart in the rest.
     const wide = w >= h * 1.3, side = Math.floor(wide ? Math.min(h, w * 0.5) : Math.min(w, h * 0.5));
@@ -56,13 +57,23 @@ export class DartThrowing extends CanvasElement {
     const s = new this.Sampler({ width: side, height: side, radius: this.#r, seed: 1 });
     s.setTracing(true);
     let candidates = 0;
-    while (s.step() !== 0) candidates += s.traceCandidates.length / 4;
-    this.bridson = { points: s.length, iterations: s.iterations, candidates };
-    s.free();
+    try {
+      for (let n = 1; s.step() !== 0; n++) {
+        candidates += s.traceCandidates.length / 4;
+        if (n % 100 === 0) yield;
+      }
+      this.bridson = { points: s.length, iterations: s.iterations, candidates };
+    } finally {
+      // Also when the layout is dropped part-way (a Restart, the figure removed: the base ends it).
+      s.free();
+    }
     // Reduced motion: the end state at once, the still picture that teaches (the square as full
     // as darts get it, the last misses, the whole curve), rather than an empty square.
     if (this.reduced) {
-      while (!this.spent) this.throw();
+      for (let n = 1; !this.spent; n++) {
+        this.throw();
+        if (n % 500 === 0) yield;
+      }
       this.#misses = this.#misses.slice(-60);
     }
     this.animating = !this.reduced;

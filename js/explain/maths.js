@@ -168,7 +168,7 @@ export function inside(rings, x, y) {
   let odd = false;
   for (const c of rings) {
     for (let i = 0, j = c.length - 2; i < c.length; j = i, i += 2) {
-      const [xi, yi, xj, yj] = [c[i], c[i + 1], c[j], c[j + 1]];
+      const xi = c[i], yi = c[i + 1], xj = c[j], yj = c[j + 1];
       if (yi > y !== yj > y && x < xj + ((y - yj) * (xi - xj)) / (yi - yj)) odd = !odd;
     }
   }
@@ -176,9 +176,25 @@ export function inside(rings, x, y) {
 }
 
 /**
+ * Where the rings' edges cross the line at height `y`, sorted: the points of the line with an
+ * odd number of them to their right are `inside` (the same rule, so the two agree exactly).
+ */
+function crossings(rings, y) {
+  const xs = [];
+  for (const c of rings) {
+    for (let i = 0, j = c.length - 2; i < c.length; j = i, i += 2) {
+      const xi = c[i], yi = c[i + 1], xj = c[j], yj = c[j + 1];
+      if (yi > y !== yj > y) xs.push(xj + ((y - yj) * (xi - xj)) / (yi - yj));
+    }
+  }
+  return xs.sort((a, b) => a - b);
+}
+
+/**
  * The share of a shape's inside farther than `r` from every point of `xy`, probed on a grid of
  * step `g` over `w` × `h`: `{ share, spots }`, `spots` the uncovered probes' [x, y] pairs (flat).
- * The points are bucketed by cells of r, so each probe reads nine cells.
+ * The points are bucketed by cells of r, so each probe reads nine cells; a row's probes are
+ * told inside from its crossings, found once for the row.
  */
 export function uncovered(xy, rings, w, h, r, g) {
   const cols = Math.ceil(w / r) + 1, rows = Math.ceil(h / r) + 1, cells = Array.from({ length: cols * rows }, () => []);
@@ -186,8 +202,11 @@ export function uncovered(xy, rings, w, h, r, g) {
   const spots = [];
   let probes = 0;
   for (let y = g / 2; y < h; y += g) {
-    for (let x = g / 2; x < w; x += g) {
-      if (!inside(rings, x, y)) continue;
+    const xs = crossings(rings, y);
+    // `left`: how many crossings are at or left of x, so inside is an odd number to its right.
+    for (let x = g / 2, left = 0; x < w; x += g) {
+      while (left < xs.length && xs[left] <= x) left++;
+      if ((xs.length - left) % 2 === 0) continue;
       probes++;
       const cx = Math.floor(x / r), cy = Math.floor(y / r);
       let near = false;

@@ -39,11 +39,12 @@ export class ShapeFill extends CanvasElement {
     super();
     this.button('Re-roll', () => { this.#roll++; this.restart(); });
   }
-  layout() {
+  /** Two fills and the measure of each: a part a slice (the base runs the first layout so). */
+  *layout() {
     const { w, h } = this.size, stacked = w < 1.3 * h, gap = 8;
     // Side by side, or one above the other (a phone held upright): each panel under its title.
     const pw = stacked ? w : (w - gap) / 2, ph = (stacked ? (h - gap) / 2 : h) - TITLE_H;
-    const r = Math.max(3.5, Math.sqrt((pw * ph) / 1500));
+    const r = Math.max(3.5, Math.sqrt((pw * ph) / 1500)), g = Math.max(1, r / 3);
     const px = SHAPE.map((rings) => rings.map((ring) => ring.map(([x, y]) => [x * pw, y * ph])));
     const flat = px.flat().map((ring) => ring.flat());
     // The box: sampled whole, seeded once, then filtered.
@@ -52,19 +53,17 @@ export class ShapeFill extends CanvasElement {
     const all = a.positions, kept = [], dropped = [];
     a.free();
     for (let i = 0; i < all.length; i += 2) (inside(flat, all[i], all[i + 1]) ? kept : dropped).push(all[i], all[i + 1]);
+    yield;
+    const box = { kept: Float64Array.from(kept), dropped: Float64Array.from(dropped), ...uncovered(kept, flat, pw, ph, r, g) };
+    yield;
     // The shape: rejected in the step, every piece seeded, maximal.
     const b = new this.Sampler({ width: pw, height: ph, radius: r, seed: this.#roll, polygon: px, maximal: true });
     b.fill();
     const points = b.positions;
     b.free();
-    const g = Math.max(1, r / 3);
-    this.sets = {
-      r, pw, ph, stacked, gap, flat,
-      box: { kept: Float64Array.from(kept), dropped: Float64Array.from(dropped), ...uncovered(kept, flat, pw, ph, r, g) },
-      shape: { points, ...uncovered(points, flat, pw, ph, r, g) },
-      g,
-    };
-    const { box, shape } = this.sets;
+    yield;
+    const shape = { points, ...uncovered(points, flat, pw, ph, r, g) };
+    this.sets = { r, pw, ph, stacked, gap, flat, box, shape, g };
     this.say(said({ kept: box.kept.length / 2, sampled: all.length / 2, share: box.share }, { n: points.length / 2, share: shape.share }));
   }
   draw() {

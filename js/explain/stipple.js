@@ -26,8 +26,9 @@ export function scene(width, height) {
       const nz = Math.sqrt(1 - d2), dot = Math.max(0, dx * lx + dy * ly + nz * lz);
       lum = 0.02 + 0.9 * dot + 0.4 * dot ** 24;
     }
-    const v = Math.round(255 * Math.min(1, Math.max(0, lum)));
-    data.set([v, v, v, 255], 4 * (j * width + i));
+    const v = Math.round(255 * Math.min(1, Math.max(0, lum))), q = 4 * (j * width + i);
+    data[q] = data[q + 1] = data[q + 2] = v;
+    data[q + 3] = 255;
   }
   return { data, width, height };
 }
@@ -132,11 +133,13 @@ export class Stipple extends CanvasElement {
     this.#trouble = text;
     this.#report();
   }
-  layout() {
+  /** The picture, its sampler, the dots to expect: a part a slice (the base runs the first layout so). */
+  *layout() {
     const { w, h } = this.size, pad = 8, pw = w - 2 * pad, ph = h - 2 * pad;
     // The radius range scales with the panel: about 9 000 dots on a 720 × 340 panel.
     const min = Math.max(1.2, Math.sqrt(pw * ph) / 360), max = 6 * min;
     const image = this.#image ?? scene(Math.max(2, Math.round(pw / 3)), Math.max(2, Math.round(ph / 3)));
+    yield;
     this.#sampler?.free();
     this.#sampler = this.art = null;
     const mask = this.#maskOf(image);
@@ -153,6 +156,7 @@ export class Stipple extends CanvasElement {
     // A few seeds across the paper, so that the growth reads as the picture filling in. Not in a
     // mask: the core seeds each of its pieces, and seeds given first would leave it to them.
     if (!mask) for (let k = 0; k < 5; k++) s.addSeed(pw * (0.1 + 0.2 * k), ph * (k % 2 ? 0.3 : 0.7), 0);
+    yield;
     // The expected number of dots: about 0.62 / r² a unit of area, summed over the picture.
     let expected = 0;
     const px = image.data, cell = (pw * ph) / (image.width * image.height);
@@ -164,7 +168,8 @@ export class Stipple extends CanvasElement {
     this.art = { pad, pw, ph, min, max, expected };
     this.drawn = 0;
     this.#finished = false;
-    if (this.reduced) s.fill();
+    // Reduced motion: the end state, filled a slice at a time (a Restart fills it at once).
+    if (this.reduced) while (!s.isDone) { s.stepPoints(1000); yield; }
     this.animating = !this.reduced;
   }
   frame(dt) {

@@ -27,7 +27,8 @@ export class Tiling extends CanvasElement {
     this.wrapButton = this.button('Wrap', () => { this.wrap = !this.wrap; this.restart(); });
     this.button('Re-roll', () => { this.#roll++; this.restart(); });
   }
-  layout() {
+  /** The tile, its seams and the cells of the 3×3: in slices (see the base). */
+  *layout() {
     const { w, h } = this.size, side = Math.floor(Math.min(w, h) / 3), r = Math.max(6, side / 9);
     const s = new this.Sampler({ width: side, height: side, radius: r, seed: this.#roll, wrap: this.wrap });
     s.fill();
@@ -45,6 +46,7 @@ export class Tiling extends CanvasElement {
       if ((xy[2 * i] - xy[2 * j]) ** 2 + (xy[2 * i + 1] - xy[2 * j + 1]) ** 2 < r * r) close.push(i, j);
     }
     this.tooClose = close.length / 2;
+    yield;
     this.#tile = { side, r, n, xy, close, cells: voronoi(xy, 9 * n, 3 * side, 3 * side).cells };
     // A toggle: a fixed label, its state in aria-pressed (and its look: base.js).
     this.wrapButton.setAttribute('aria-pressed', String(this.wrap));

@@ -46,7 +46,8 @@ export class Voronoi extends CanvasElement {
     super();
     this.playButton();
   }
-  layout() {
+  /** The two sets and their cells, a panel a slice (see the base). */
+  *layout() {
     const { w, h } = this.size, pw = Math.floor(w / 2) - 4, ph = Math.max(40, h - 96 - TITLE_H);
     const r = Math.max(10, Math.sqrt((pw * ph) / 240));
     const s = new this.Sampler({ width: pw, height: ph, radius: r, seed: 11 });
@@ -59,7 +60,10 @@ export class Voronoi extends CanvasElement {
     const phase = Float64Array.from({ length: 2 * n }, () => rnd() * 2 * Math.PI), speed = Float64Array.from({ length: 2 * n }, () => 0.5 + 0.5 * rnd());
     this.panels = [['random', white, 0], ['Poisson disc', poisson, pw + 8]].map(([name, base, x0]) => ({ name, base, x0, pw, ph, n, amp: 0.35 * r, phase, speed, xy: new Float64Array(2 * n), cells: null, areas: null, spread: 0 }));
     this.#t = 0;
-    for (const p of this.panels) this.#move(p);
+    for (const p of this.panels) {
+      yield;
+      this.#move(p);
+    }
     this.animating = !this.reduced;
   }
   frame(dt) {

@@ -210,6 +210,59 @@ test('a figure connected to a page is laid out and drawn in later tasks, not in 
   await context.close();
 });
 
+test('a figure\'s first layout runs a part a task, with the set a Reset makes; one removed part-way frees its sampler (was: pt-shape-fill\'s two fills and measures in one task, the longest of a phone scrolling the explainer)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html');
+  await page.locator('pt-shape-fill').scrollIntoViewIfNeeded();
+  await ready(page, 'pt-shape-fill');
+  await page.locator('pt-dart-throwing').scrollIntoViewIfNeeded();
+  await ready(page, 'pt-dart-throwing');
+  const seen = await page.evaluate(async () => {
+    const shown = (el) => new Promise((ok) => { const look = () => (el.shown ? ok() : setTimeout(look, 5)); look(); });
+    // Every part its own task: count the tasks the layout's parts ran in.
+    const Fill = customElements.get('pt-shape-fill');
+    Fill.sliceMs = 0;
+    const el = document.createElement('pt-shape-fill');
+    el.style.cssText = 'display:block;height:420px';
+    // A task's id: a new one once a microtask checkpoint (the end of a task) has passed.
+    const tasks = new Set();
+    let id = 0, now = 0;
+    const task = () => now || ((now = ++id), queueMicrotask(() => (now = 0)), now);
+    const { layout } = el;
+    el.layout = function () {
+      const parts = layout.call(this);
+      return { next: () => { tasks.add(task()); return parts.next(); }, return: () => parts.return() };
+    };
+    document.querySelector('main').prepend(el);
+    await shown(el);
+    const sliced = { box: el.sets.box.kept.length, shape: el.sets.shape.points.length, share: el.sets.shape.share };
+    el.restart();
+    const whole = { box: el.sets.box.kept.length, shape: el.sets.shape.points.length, share: el.sets.shape.share };
+    el.remove();
+    // Removed part-way: the sampler its layout holds is freed.
+    const Darts = customElements.get('pt-dart-throwing');
+    Darts.sliceMs = 0;
+    const d = document.createElement('pt-dart-throwing');
+    d.style.cssText = 'display:block;height:400px';
+    let real = null, made = 0, freed = 0;
+    Object.defineProperty(d, 'Sampler', {
+      get: () => real,
+      set: (S) => { real = S && class extends S { constructor(o) { super(o); made++; } free() { freed++; return super.free(); } }; },
+    });
+    document.querySelector('main').prepend(d);
+    await new Promise((ok) => { const look = () => (made ? ok() : setTimeout(look, 0)); look(); });
+    const partWay = { made, freed, shown: d.shown };
+    d.remove();
+    return { tasks: tasks.size, sliced, whole, partWay, after: { made, freed } };
+  });
+  // Four parts and the end: five resumptions, each in a task of its own.
+  assert.ok(seen.tasks >= 5, `the layout's parts ran in ${seen.tasks} tasks`);
+  assert.deepEqual(seen.sliced, seen.whole, 'the sliced layout and a Reset gave different sets');
+  assert.deepEqual(seen.partWay, { made: 1, freed: 0, shown: false }, 'removed before its layout was part-way');
+  assert.deepEqual(seen.after, { made: 1, freed: 1 }, 'the layout dropped part-way kept its sampler');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('phone, 390×844 at DPR 3: each tap on Step steps, and the figure never resets (was: the status wrapped, the canvas shrank, the figure restarted)', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { phone: true });
   const name = 'pt-bridson-steps';
