@@ -393,7 +393,7 @@ impl Region {
         let mut ring_no = 0u32;
         let mut perimeter = 0.0;
         for rings in polygons {
-            for (k, ring) in rings.iter().enumerate() {
+            for ring in rings {
                 let ring = trimmed(ring);
                 for (v, &[x, y]) in ring.iter().enumerate() {
                     if !(x.is_finite()
@@ -415,17 +415,6 @@ impl Region {
                 if collinear(ring) {
                     return Err(Error::PolygonArea(ring_no));
                 }
-                // A hole lies inside its polygon's outer ring: tested at each of its vertices
-                // against that ring alone (a vertex on the outer ring counts as inside).
-                if k > 0 {
-                    let outer = trimmed(&rings[0]);
-                    if ring
-                        .iter()
-                        .any(|&p| !in_ring(outer, p) && !on_ring(outer, p))
-                    {
-                        return Err(Error::PolygonHole(ring_no));
-                    }
-                }
                 count += ring.len();
                 for v in 0..ring.len() {
                     let (p, q) = (ring[v], ring[(v + 1) % ring.len()]);
@@ -446,23 +435,71 @@ impl Region {
         let rows = ((h / side) as usize).clamp(1, MOST_CELLS / cols);
         let mut g = Region::empty(w, h, cols, rows)?;
         let mut edges = room(count)?;
+        // Each polygon's outer ring, as the range of its edges in `edges`.
+        let mut outer = room(polygons.len())?;
         for rings in polygons {
-            for ring in rings {
+            for (k, ring) in rings.iter().enumerate() {
                 let ring = trimmed(ring);
+                let first = edges.len();
                 for v in 0..ring.len() {
                     let (p, q) = (ring[v], ring[(v + 1) % ring.len()]);
                     if p != q {
                         edges.push([p[0], p[1], q[0], q[1]]);
                     }
                 }
+                if k == 0 {
+                    outer.push(first..edges.len());
+                }
             }
         }
         g.edges = edges;
         g.index_rows()?;
+        g.holes_inside(polygons, &outer)?;
         g.index_cells(true)?;
         g.classify();
         g.pieces()?;
         Ok(g)
+    }
+
+    /// Every hole lies inside its polygon's outer ring: each of its vertices is inside that
+    /// ring by the even-odd rule, or on it. A vertex is tested against the edges of its row
+    /// alone (`index_rows`), the outer ring's among them: testing it against the whole ring
+    /// made two rings of n vertices n² tests.
+    #[cfg_attr(pt_size, optimize(size))]
+    fn holes_inside(
+        &self,
+        polygons: &[Vec<Vec<[f64; 2]>>],
+        outer: &[core::ops::Range<usize>],
+    ) -> Result<(), Error> {
+        let mut ring_no = 0u32;
+        for (rings, outer) in polygons.iter().zip(outer) {
+            for (k, ring) in rings.iter().enumerate() {
+                if k > 0
+                    && trimmed(ring).iter().any(|&[x, y]| {
+                        let j = ((y * self.sy).max(0.0) as usize).min(self.rows - 1);
+                        let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
+                        let mut inside = false;
+                        for &e in &self.row_edges[a..b] {
+                            if !outer.contains(&(e as usize)) {
+                                continue;
+                            }
+                            let [ax, ay, bx, by] = self.edges[e as usize];
+                            if on_edge([ax, ay], [bx, by], [x, y]) {
+                                return false;
+                            }
+                            if (ay > y) != (by > y) && x < ax + (bx - ax) * (y - ay) / (by - ay) {
+                                inside = !inside;
+                            }
+                        }
+                        !inside
+                    })
+                {
+                    return Err(Error::PolygonHole(ring_no));
+                }
+                ring_no += 1;
+            }
+        }
+        Ok(())
     }
 
     /// A mask over the domain: its pixels the cells, the outline between inside and outside
@@ -968,32 +1005,15 @@ fn collinear(ring: &[[f64; 2]]) -> bool {
     ring.iter().all(|p| orient(a, b, (p[0], p[1])) == 0.0)
 }
 
-/// The even-odd rule against one ring.
-fn in_ring(ring: &[[f64; 2]], [x, y]: [f64; 2]) -> bool {
-    let n = ring.len();
-    let mut inside = false;
-    for v in 0..n {
-        let ([ax, ay], [bx, by]) = (ring[v], ring[(v + 1) % n]);
-        if (ay > y) != (by > y) && x < ax + (bx - ax) * (y - ay) / (by - ay) {
-            inside = !inside;
-        }
-    }
-    inside
-}
-
-/// Whether `p` lies on an edge of the ring (within rounding).
-fn on_ring(ring: &[[f64; 2]], [x, y]: [f64; 2]) -> bool {
-    let n = ring.len();
-    (0..n).any(|v| {
-        let ([ax, ay], [bx, by]) = (ring[v], ring[(v + 1) % n]);
-        let cross = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
-        let scale = (bx - ax).abs() + (by - ay).abs();
-        cross.abs() <= 1e-12 * scale * scale
-            && x >= ax.min(bx)
-            && x <= ax.max(bx)
-            && y >= ay.min(by)
-            && y <= ay.max(by)
-    })
+/// Whether `p` lies on the edge `a → b` (within rounding).
+fn on_edge([ax, ay]: [f64; 2], [bx, by]: [f64; 2], [x, y]: [f64; 2]) -> bool {
+    let cross = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
+    let scale = (bx - ax).abs() + (by - ay).abs();
+    cross.abs() <= 1e-12 * scale * scale
+        && x >= ax.min(bx)
+        && x <= ax.max(bx)
+        && y >= ay.min(by)
+        && y <= ay.max(by)
 }
 
 fn math_hypot(x: f64, y: f64) -> f64 {

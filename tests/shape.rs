@@ -557,3 +557,47 @@ fn a_count_in_a_thin_ring_costs_about_one_fill() {
         );
     }
 }
+
+/// The hole check tested each vertex of a hole against every edge of its outer ring: two rings
+/// of 100,000 vertices were 10¹⁰ tests, minutes. Now each vertex meets the edges of its row.
+/// The same answers: a hole inside, one touching its ring from inside, one vertex out, and a
+/// second polygon's hole (its ring number counts every ring before it).
+#[test]
+fn a_hole_is_checked_against_the_edges_of_its_row_not_the_whole_ring() {
+    let ring = |n: usize, r: f64, cx: f64| -> Ring {
+        (0..n)
+            .map(|k| {
+                let a = k as f64 / n as f64 * std::f64::consts::TAU;
+                [cx + r * a.cos(), 100.0 + r * a.sin()]
+            })
+            .collect()
+    };
+    let o = Options::new(400.0, 200.0, 2.0).seed(1);
+    let build = |polygons: Vec<Vec<Ring>>| o.build_within(&Shape::polygons(polygons)).map(|_| ());
+    let n = 100_000;
+    assert_eq!(
+        build(vec![vec![ring(n, 90.0, 100.0), ring(n, 60.0, 100.0)]]),
+        Ok(())
+    );
+    // Touching: the hole's leftmost vertex on the outer square's left edge.
+    let square: Ring = vec![[10.0, 10.0], [190.0, 10.0], [190.0, 190.0], [10.0, 190.0]];
+    let touching: Ring = vec![[10.0, 100.0], [50.0, 80.0], [50.0, 120.0]];
+    assert_eq!(build(vec![vec![square.clone(), touching]]), Ok(()));
+    let mut poking = ring(n, 60.0, 100.0);
+    poking[n / 4][1] = 195.0;
+    assert_eq!(
+        build(vec![vec![ring(n, 90.0, 100.0), poking.clone()]]),
+        Err(Error::PolygonHole(1))
+    );
+    assert_eq!(
+        build(vec![
+            vec![square],
+            vec![ring(n, 90.0, 300.0), ring(n, 60.0, 300.0), {
+                let mut p = ring(1000, 60.0, 300.0);
+                p[500][0] = 395.0;
+                p
+            }]
+        ]),
+        Err(Error::PolygonHole(3))
+    );
+}
