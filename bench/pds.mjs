@@ -2,15 +2,18 @@
 // poisson-disk-sampling 2.3.1 and poisson-tree/f2d against fast-2d-poisson-disk-sampling 1.0.3,
 // the same calls (`new X(options).fill()`, arrays of arrays included), r = 2, k = 30, medians of
 // interleaved runs. pds in 2-D with the default shell runs on the wasm core; with another shell
-// (maxDistance 3r here), a distanceFunction and in 3-D on the JS engine; f2d always on its JS
-// engine. Last, what the arrays of arrays cost: the wasm path against the native Sampler's
-// fill() and flat positions.
+// (maxDistance 3r here), a distanceFunction and in 3-D on the JS engine; f2d on the wasm core's
+// dense scheme at the peer's tiny ε; its JS engine (pds/fast.js, which takes a run over when
+// addPoint places a point closer than r) driven directly, for comparison. Last, what the
+// arrays of arrays cost: the wasm path against the native Sampler's fill() and flat positions.
 // `node bench/pds.mjs` (RUNS=7 by default); docs/performance.md, Drop-ins, has the table.
 import PoissonDiskSampling from '../js/pds.js';
 import FastPoissonDiskSampling from '../js/f2d.js';
 import Peer from 'poisson-disk-sampling';
 import PeerF2d from 'fast-2d-poisson-disk-sampling';
 import { Sampler } from '../js/index.js';
+import { Fast } from '../js/pds/fast.js';
+import { f2dOptions } from '../js/pds/check.js';
 
 const r = 2, k = 30, RUNS = Number(process.env.RUNS ?? 7);
 const median = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
@@ -36,6 +39,21 @@ const stepwise = (X, o) => () => {
   while (s.next());
   return s.getAllPoints();
 };
+/** f2d's JS engine alone (pds/fast.js), as a handed-over run goes on: `new FastJs(o).fill()`. */
+class FastJs {
+  #o;
+  #e;
+  constructor(o) {
+    this.#o = f2dOptions(o);
+    this.#e = new Fast(this.#o, Math.random);
+  }
+  fill() {
+    const [w, h] = this.#o.shape, points = [[Math.random() * w, Math.random() * h]];
+    this.#e.add(points[0]);
+    for (let p; (p = this.#e.next()) !== null;) points.push(p);
+    return points;
+  }
+}
 const CASES = [
   ['pds', 'wasm', { shape: [1000, 1000], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
   ['pds', 'wasm', { shape: [1920, 1080], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
@@ -43,8 +61,10 @@ const CASES = [
   ['pds', 'JS (maxDistance 3r)', { shape: [1000, 1000], minDistance: r, maxDistance: 3 * r, tries: k }, PoissonDiskSampling, Peer],
   ['pds', 'JS (3-D)', { shape: [100, 100, 100], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
   ['pds', 'JS (distanceFunction)', { shape: [1000, 1000], minDistance: r, maxDistance: 4 * r, tries: k, distanceFunction: (p) => p[0] / 1000 }, PoissonDiskSampling, Peer],
-  ['f2d', 'JS', { shape: [1000, 1000], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],
-  ['f2d', 'JS', { shape: [1920, 1080], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],
+  ['f2d', 'wasm', { shape: [1000, 1000], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],
+  ['f2d', 'wasm', { shape: [1920, 1080], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],
+  ['f2d', 'wasm, next() until null', { shape: [1000, 1000], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d, stepwise],
+  ['f2d', 'JS', { shape: [1000, 1000], radius: r, tries: k }, FastJs, PeerF2d],
 ];
 
 console.log(`node ${process.version}, r = ${r}, k = ${k}, median of ${RUNS} interleaved runs; ratio = the peer's ms / ours, and points a second`);

@@ -1,21 +1,30 @@
 // poisson-tree/f2d: fast-2d-poisson-disk-sampling 1.0.3's API and meaning, so switching is one
 // import (`require('poisson-tree/f2d')` or `import FastPoissonDiskSampling from
-// 'poisson-tree/f2d'`). It runs on a JS engine (pds/fast.js), not the wasm core: see there why.
-// `getAllPoints()` is the one array of plain `[x, y]` arrays, in the order the points came.
-import { f2dOptions, generator, given, inside } from './pds/check.js';
+// 'poisson-tree/f2d'`). It runs on the wasm core's dense scheme, which is the peer's algorithm
+// (its stateful angle, tries and turns: src/scheme/dense.rs), with the peer's tiny ε: candidates
+// at r + ε, a few units in the last place, so every nearest neighbour is at r within 5e-14 as
+// the peer's suite demands (the core's `dense_epsilon`). Points the core refuses (addPoint or
+// addRandomPoint closer than r), or a shape past its cell cap, run on the JS engine
+// (pds/fast.js, pds/wasm.js `Run`). `getAllPoints()` is the one array of plain `[x, y]` arrays,
+// in the order the points came.
+import { epsilon, f2dOptions, generator, given, inside } from './pds/check.js';
 import { Fast } from './pds/fast.js';
+import { EPSILON, Run } from './pds/wasm.js';
 
 export default class FastPoissonDiskSampling {
   #o;
   #draw;
   #points = [];
-  #engine;
+  #run;
 
   /** `new FastPoissonDiskSampling({ shape: [w, h], radius, tries }, rng)` (`minDistance` for `radius` too). */
   constructor(options, rng) {
-    this.#o = f2dOptions(options);
-    this.#draw = generator(this.#o.who, rng);
-    this.#engine = new Fast(this.#o, this.#draw);
+    const o = (this.#o = f2dOptions(options));
+    this.#draw = generator(o.who, rng);
+    const [width, height] = o.shape, radius = o.radius;
+    // ε relative to r, as the core takes it: the same r + ε as the JS engine's.
+    const core = { width, height, radius, tries: o.tries, scheme: 'dense', [EPSILON]: epsilon(o.shape, radius) / radius };
+    this.#run = new Run(core, () => new Fast(o, this.#draw), this.#draw);
   }
 
   /** The extents, a copy. */
@@ -35,7 +44,8 @@ export default class FastPoissonDiskSampling {
 
   /** One more point grown from those there, or null once none can grow. */
   next() {
-    const p = this.#engine.next();
+    if (this.#points.length === 0) return null;
+    const p = this.#run.next();
     if (p) this.#points.push(p);
     return p;
   }
@@ -43,7 +53,7 @@ export default class FastPoissonDiskSampling {
   /** Grow until no point can (a random first point if there are none); getAllPoints(). */
   fill() {
     if (this.#points.length === 0) this.addRandomPoint();
-    for (let p; (p = this.#engine.next()) !== null;) this.#points.push(p);
+    this.#run.fill(this.#points);
     return this.#points;
   }
 
@@ -55,11 +65,11 @@ export default class FastPoissonDiskSampling {
   /** Forget every point: a new array for getAllPoints(), so one read before keeps its points. */
   reset() {
     this.#points = [];
-    this.#engine.reset();
+    this.#run.reset();
   }
 
   #place(p) {
-    this.#engine.add(p);
+    this.#run.add(p);
     this.#points.push(p);
     return p;
   }

@@ -4,11 +4,11 @@
 // 2 × minDistance) runs on the wasm core (pds/wasm.js); any other dimension, shell or a
 // distanceFunction runs on the JS engine (pds/engine.js), and so does a wasm run from the
 // moment addPoint or addRandomPoint places a point closer than minDistance, which the core
-// refuses (the run is handed over with its points). `getAllPoints()` is the one array of
-// plain `[x, y, …]` arrays, in the order the points came; each engine keeps its own copy.
+// refuses (the run is handed over with its points: pds/wasm.js `Run`). `getAllPoints()` is the
+// one array of plain `[x, y, …]` arrays, in the order the points came; each engine keeps its own copy.
 import { given, generator, inside, pdsOptions } from './pds/check.js';
 import { Engine } from './pds/engine.js';
-import { Core, seedFrom } from './pds/wasm.js';
+import { Run } from './pds/wasm.js';
 
 const NO_DISTANCES = 'PoissonDiskSampling: getAllPointsWithDistance() is not available in fixed-density implementation: give a distanceFunction for a distance that varies';
 
@@ -16,10 +16,7 @@ export default class PoissonDiskSampling {
   #o;
   #draw;
   #points = [];
-  /** Whether the options are the core's: 2-D, fixed density, the shell [min, 2 min). */
-  #wasm;
-  #core = null;
-  #engine = null;
+  #run;
 
   /**
    * `new PoissonDiskSampling({ shape, minDistance, maxDistance, tries, distanceFunction, bias }, rng)`:
@@ -29,7 +26,9 @@ export default class PoissonDiskSampling {
     this.#o = pdsOptions(options);
     this.#draw = generator(this.#o.who, rng);
     const o = this.#o;
-    this.#wasm = o.d === 2 && o.distanceFunction === null && o.maxDistance === 2 * o.minDistance;
+    // The core's options: 2-D, fixed density, the shell [min, 2 min); else the JS engine throughout.
+    const wasm = o.d === 2 && o.distanceFunction === null && o.maxDistance === 2 * o.minDistance;
+    this.#run = new Run(wasm ? { width: o.shape[0], height: o.shape[1], radius: o.minDistance, tries: o.tries } : null, () => new Engine(o, this.#draw), this.#draw);
   }
 
   /** The extents, a copy. */
@@ -49,8 +48,7 @@ export default class PoissonDiskSampling {
   /** One more point grown from those there, or null once none can grow. */
   next() {
     if (this.#points.length === 0) return null;
-    const core = this.#run();
-    const p = core ? core.next() : this.#js().next();
+    const p = this.#run.next();
     if (p) this.#points.push(p);
     return p;
   }
@@ -58,9 +56,7 @@ export default class PoissonDiskSampling {
   /** Grow until no point can (a random first point if there are none); getAllPoints(). */
   fill() {
     if (this.#points.length === 0) this.addRandomPoint();
-    const core = this.#run();
-    if (core) core.fill(this.#points);
-    else for (let e = this.#js(), p; (p = e.next()) !== null;) this.#points.push(p);
+    this.#run.fill(this.#points);
     return this.#points;
   }
 
@@ -72,46 +68,19 @@ export default class PoissonDiskSampling {
   /** With a distanceFunction: each point with its value appended, `[x, y, …, v]`, fresh arrays. */
   getAllPointsWithDistance() {
     if (this.#o.distanceFunction === null) throw new Error(NO_DISTANCES);
-    return this.#points.map((p, i) => [...p, this.#engine.valueOf(i)]);
+    return this.#points.map((p, i) => [...p, this.#run.engine.valueOf(i)]);
   }
 
   /** Forget every point: a new array for getAllPoints(), so one read before keeps its points. */
   reset() {
     this.#points = [];
-    this.#core?.reset();
-    this.#engine = null;
+    this.#run.reset();
   }
 
-  /** Add a checked point `p`: to the core, or (too close for it, or not its options) the JS engine. */
   #place(p) {
-    const core = this.#run();
-    if (!core?.add(p)) {
-      if (core) {
-        this.#core = null;
-        core.handOver(this.#js());
-      }
-      this.#js().add(p);
-    }
+    this.#run.add(p);
     this.#points.push(p);
     return p;
-  }
-
-  /** The wasm run (made at first use, its seed drawn then), or null on the JS engine. */
-  #run() {
-    if (!this.#wasm || this.#engine) return null;
-    if (this.#core) return this.#core;
-    const seed = seedFrom(this.#draw); // (an rng that misbehaves throws here, as anywhere)
-    try {
-      return (this.#core = new Core(this.#o, seed));
-    } catch {
-      // The core refuses the shape (its cell cap, or memory): the JS engine, with its own caps.
-      this.#wasm = false;
-      return null;
-    }
-  }
-
-  #js() {
-    return (this.#engine ??= new Engine(this.#o, this.#draw));
   }
 }
 export { PoissonDiskSampling as 'module.exports' };

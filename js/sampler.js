@@ -29,6 +29,14 @@ export const StepKind = Object.freeze({ Done: 0, Accepted: 1, Retired: 2, Swept:
 
 export const view = (Type, ptr, length) => new Type(memory.buffer, ptr, length);
 export const oom = (what) => fail('out of memory:', `${what} needs ${wasm.pt_last_asked()} more bytes and wasm memory (${memory.buffer.byteLength} bytes) cannot grow; free samplers you no longer use, or use a larger radius`);
+/**
+ * The dense scheme's ε (the core's `dense_epsilon`), as an option keyed by this symbol: for
+ * poisson-tree/f2d (js/pds/wasm.js, which names the same one), whose peer puts candidates at
+ * r + ε with a tiny ε. Not an option of the API (a symbol `Object.keys` never lists, so the
+ * option checks never see it). From the registry: the package's f2d.js is a bundle of its own
+ * beside index.js, and a symbol of each module's making would not be the other's.
+ */
+const EPSILON = Symbol.for('poisson-tree dense epsilon');
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
 const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
 export { MESSAGES };
@@ -74,7 +82,7 @@ export class Sampler {
       const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);
       if (code) throw shape?.refused(code) ?? new Error(said(code, width, height, radius));
       // 0: out of memory (src/wasm.rs `pt_create` allocates nothing that can fail unchecked).
-      this.#ptr = wasm.pt_create(width, height, tries, s0, dense ? 1 : 0, nonCrossing, wrap, maximal, radius) || oom('a sampler of this width, height and radius');
+      this.#ptr = wasm.pt_create(width, height, tries, s0, dense ? 1 : 0, nonCrossing, wrap, maximal, radius, o[EPSILON] ?? 0) || oom('a sampler of this width, height and radius');
     }
     if (shape) {
       try {

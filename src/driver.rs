@@ -36,6 +36,8 @@ pub(crate) struct Driver<N> {
     pub(crate) scheme: Scheme,
     /// The dense scheme's turn from one candidate to the next.
     pub(crate) rotation: Rotation,
+    /// The dense scheme's ε: candidates sit `r(1 + ε)` out (`Options::dense_epsilon`).
+    pub(crate) epsilon: f64,
     /// Direction table for candidates (4 KiB).
     pub(crate) compass: Compass,
     pub(crate) points: Points,
@@ -95,7 +97,8 @@ impl<N: Neighbourhood> Driver<N> {
             domain: o.domain(),
             tries: o.tries,
             scheme: o.scheme,
-            rotation: Rotation::new(o.tries),
+            rotation: dense::rotation(o.tries, o.dense_epsilon),
+            epsilon: o.dense_epsilon,
             compass: Compass::new(),
             points: Points::with_capacity(most),
             frontier: Frontier::with_capacity(most, dense, look_ahead),
@@ -274,7 +277,14 @@ impl<N: Neighbourhood> Driver<N> {
             Scheme::Dense => {
                 // The walk round the point (scheme/dense.rs).
                 let h = self.frontier.heading(pick.slot);
-                let mut walk = dense::Walk::start(&self.compass, &mut self.rng, h, r, self.tries);
+                let mut walk = dense::Walk::start(
+                    &self.compass,
+                    &mut self.rng,
+                    h,
+                    r,
+                    self.tries,
+                    self.epsilon,
+                );
                 let left = self.tries.saturating_sub(h.spent);
                 let probe =
                     self.nb
@@ -452,8 +462,14 @@ impl<N: Neighbourhood> Driver<N> {
                 }
             }
             Scheme::Dense => {
-                let mut walk =
-                    dense::Walk::start(&self.compass, &mut rng, start.heading, r, self.tries);
+                let mut walk = dense::Walk::start(
+                    &self.compass,
+                    &mut rng,
+                    start.heading,
+                    r,
+                    self.tries,
+                    self.epsilon,
+                );
                 while let Some(o) = walk.current() {
                     if report(o) {
                         return;

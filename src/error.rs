@@ -54,6 +54,8 @@ pub enum Error {
     /// [`Options::build_exactly`](crate::Options::build_exactly) with a count of 0, or one that
     /// needs a radius past the grid's cap of cells. Holds the count.
     Count(u32),
+    /// [`Options::dense_epsilon`](crate::Options::dense_epsilon) outside `(0, DENSE_EPSILON]`.
+    DenseEpsilon(f64),
     /// A polygon's vertex (ring, vertex: counted over all rings, from 0) is not a finite
     /// `[x, y]` inside `[0, width] × [0, height]`.
     PolygonVertex(u32, u32),
@@ -121,6 +123,7 @@ impl Error {
             Error::Count(_) => {
                 "count must be a whole number from 1 to what fits: with a radius, what a dense, maximal fill at it holds (lower count or radius); without one, what the grid's cap of cells holds at the spacing the count needs"
             }
+            Error::DenseEpsilon(_) => "dense_epsilon must be a number > 0 and at most 1e-5",
             Error::PolygonVertex(..) => {
                 "polygon: every vertex must be a finite [x, y] inside [0, width] x [0, height]; move the shape into the domain (subtract its bounding box's corner)"
             }
@@ -154,7 +157,8 @@ impl fmt::Display for Error {
             | Error::Height(v)
             | Error::Radius(v)
             | Error::TooManyCells(v)
-            | Error::RadiusRange(v) => {
+            | Error::RadiusRange(v)
+            | Error::DenseEpsilon(v) => {
                 write!(f, "{} (got {})", self.message(), Short(*v))
             }
             Error::Tries(v) | Error::Count(v) | Error::Mask(v) => {

@@ -99,9 +99,15 @@ pub(crate) const NEAR_CAP: usize = 7 * 7 - 1 + 3;
 /// `(r/cell)²·(1 + 1e-5)` surely not; in between (rare), the exact `f64` test decides.
 const MARGIN: f64 = 1e-5;
 
-// A dense candidate is r(1 + ε) from its parent: (1 + ε)² must clear the margin with room for
-// the f32 error, or the parent sends every candidate to the exact test (`DENSE_EPSILON`).
-const _: () = assert!(2.0 * crate::candidates::DENSE_EPSILON >= 1.5 * MARGIN);
+/// The least dense ε whose candidates the f32 test settles against their own point: a dense
+/// candidate is `r(1 + ε)` from it, and `(1 + ε)²` must clear the margin with room for the f32
+/// error. Below it (`Options::dense_epsilon`), the point would send every candidate it tested
+/// on to the exact test: the fixed radius then leaves the point out of the fast test and tests
+/// it exactly, alone (src/neighbourhood/fixed.rs).
+pub(crate) const SETTLED_EPSILON: f64 = 0.75 * MARGIN;
+
+// The default ε is settled (`DENSE_EPSILON`).
+const _: () = assert!(crate::candidates::DENSE_EPSILON >= SETTLED_EPSILON);
 
 /// The points near one active point, as `f32` offsets from it in cell units (with their
 /// indices, for the exact test), structure-of-arrays so the test vectorises.

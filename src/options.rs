@@ -1,7 +1,7 @@
 //! The settings of a [`Sampler`](crate::Sampler): the domain, the radius and the options, and
 //! their checks (src/build.rs turns checked options into a sampler).
 
-use crate::candidates::Scheme;
+use crate::candidates::{DENSE_EPSILON, Scheme};
 use crate::domain::Domain;
 use crate::error::Error;
 use crate::grid::{CELL_LIMIT, Grid, MAX_CELLS};
@@ -70,11 +70,18 @@ pub struct Options {
     pub(crate) wrap: bool,
     #[cfg_attr(feature = "serde", serde(default))]
     pub(crate) maximal: bool,
+    #[cfg_attr(feature = "serde", serde(default = "default_dense_epsilon"))]
+    pub(crate) dense_epsilon: f64,
 }
 
 #[cfg(feature = "serde")]
 fn default_max_cells() -> u64 {
     MAX_CELLS
+}
+
+#[cfg(feature = "serde")]
+fn default_dense_epsilon() -> f64 {
+    DENSE_EPSILON
 }
 
 impl Options {
@@ -108,6 +115,7 @@ impl Options {
             max_cells: MAX_CELLS,
             wrap: false,
             maximal: false,
+            dense_epsilon: DENSE_EPSILON,
         }
     }
 
@@ -226,6 +234,35 @@ impl Options {
         self
     }
 
+    /// The dense scheme's ε: its candidates sit at `r·(1 + ε)` from their point, for `ε` in
+    /// `(0, DENSE_EPSILON]` ([`DENSE_EPSILON`], 1e-5, by default; the classic scheme ignores
+    /// it). A smaller ε puts every point's nearest neighbour nearer `r`: at a few units in the
+    /// last place of the coordinates (`(max(width, height) + r)·2⁻⁵¹ / r`, say) each child is
+    /// at `r` within 1e-13 or so of it, as fast-2d-poisson-disk-sampling places them
+    /// (`poisson-tree/f2d` uses this). Below that, rounding puts some candidates within `r` of
+    /// their own point, and those are refused, as any point closer than `r` is: the set thins,
+    /// it never breaks the distance. A set at the default ε is the same as before the option.
+    ///
+    /// ```
+    /// use poisson_tree::{Options, Scheme};
+    /// let eps = (50.0 + 4.0) * 2f64.powi(-51) / 4.0;
+    /// let mut s = Options::new(50.0, 50.0, 4.0).scheme(Scheme::Dense).dense_epsilon(eps).seed(1).build()?;
+    /// s.fill();
+    /// let p = s.positions();
+    /// let d = |i: usize, j: usize| (p[2 * i] - p[2 * j]).hypot(p[2 * i + 1] - p[2 * j + 1]);
+    /// // Each point's nearest neighbour is r away, to within 5e-14.
+    /// for i in 0..s.len() {
+    ///     let near = (0..s.len()).filter(|&j| j != i).map(|j| d(i, j)).fold(f64::MAX, f64::min);
+    ///     assert!((near - 4.0).abs() < 5e-14, "{near}");
+    /// }
+    /// assert!(Options::new(9.0, 9.0, 1.0).dense_epsilon(0.0).build().is_err());
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn dense_epsilon(mut self, epsilon: f64) -> Options {
+        self.dense_epsilon = epsilon;
+        self
+    }
+
     /// What [`build`](Options::build) would say about these options, without allocating.
     ///
     /// ```
@@ -260,6 +297,9 @@ impl Options {
         }
         if self.maximal && !cfg!(feature = "maximal") {
             return Err(Error::Maximal);
+        }
+        if !(self.dense_epsilon > 0.0 && self.dense_epsilon <= DENSE_EPSILON) {
+            return Err(Error::DenseEpsilon(self.dense_epsilon));
         }
         Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())
     }

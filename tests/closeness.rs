@@ -120,3 +120,86 @@ fn nearest_matches_brute_force_inside_and_outside_the_domain() {
         }
     }
 }
+
+/// `Options::dense_epsilon`: with fast-2d-poisson-disk-sampling's tiny ε (a few units in the
+/// last place, as `poisson-tree/f2d` sets it), every pair is still at least r apart (brute
+/// force), every nearest neighbour is at r within 5e-14, the density is the default ε's, a
+/// traced run is the same set (its replay agrees with the step), a torus keeps its seams, and
+/// an ε outside (0, 1e-5] is refused.
+#[test]
+fn a_tiny_dense_epsilon_puts_every_nearest_neighbour_at_r() {
+    use poisson_tree::{DENSE_EPSILON, Error, Outcome, Step, Trace};
+    let (w, h, r) = (60.0, 40.0, 2.0);
+    let eps = (60.0 + r) * 2f64.powi(-51) / r;
+    let tiny = |seed| {
+        Options::new(w, h, r)
+            .scheme(Scheme::Dense)
+            .dense_epsilon(eps)
+            .seed(seed)
+    };
+    let (mut ours, mut default) = (0, 0);
+    for seed in 0..12 {
+        let mut s = tiny(seed).build().unwrap();
+        s.fill();
+        validate(&s);
+        let p = s.positions();
+        for i in 0..s.len() {
+            let near = (0..s.len())
+                .filter(|&j| j != i)
+                .map(|j| (p[2 * i] - p[2 * j]).hypot(p[2 * i + 1] - p[2 * j + 1]))
+                .fold(f64::MAX, f64::min);
+            assert!(
+                (near - r).abs() < 5e-14,
+                "seed {seed}: point {i}'s nearest {near} away"
+            );
+        }
+        ours += s.len();
+        let mut d = Options::new(w, h, r)
+            .scheme(Scheme::Dense)
+            .seed(seed)
+            .build()
+            .unwrap();
+        default += d.fill() as usize;
+        // Traced, the same points; no accepted candidate is one the exact test refuses.
+        let mut t = tiny(seed).build().unwrap();
+        let mut trace = Trace::default();
+        loop {
+            let step = t.step_traced(&mut trace);
+            let accepted = trace
+                .tried
+                .iter()
+                .filter(|c| c.outcome == Outcome::Accepted);
+            match step {
+                Step::Done => break,
+                // The exact test accepts the one the step did, the last candidate, and no other.
+                Step::Accepted(q) => {
+                    let last = trace.tried.last().unwrap();
+                    assert_eq!((last.x, last.y, accepted.count()), (q.x, q.y, 1));
+                }
+                _ => assert_eq!(accepted.count(), 0),
+            }
+        }
+        assert_eq!(t.positions(), s.positions(), "seed {seed}: traced");
+    }
+    let ratio = ours as f64 / default as f64;
+    assert!(
+        (0.99..1.01).contains(&ratio),
+        "{ours} points against {default} at the default ε"
+    );
+    let mut torus = Options::new(80.0, 60.0, 2.0)
+        .scheme(Scheme::Dense)
+        .dense_epsilon((80.0 + 2.0) * 2f64.powi(-51) / 2.0)
+        .wrap(true)
+        .seed(3)
+        .build()
+        .unwrap();
+    torus.fill();
+    validate(&torus);
+    for bad in [0.0, -1e-9, 2.0 * DENSE_EPSILON, f64::NAN] {
+        let got = Options::new(9.0, 9.0, 1.0).dense_epsilon(bad).build().err();
+        assert!(
+            matches!(got, Some(Error::DenseEpsilon(_))),
+            "{bad}: {got:?}"
+        );
+    }
+}

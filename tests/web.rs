@@ -31,7 +31,7 @@ fn made_with(
     non_crossing: u32,
 ) -> Box<Raw> {
     assert_eq!(Raw::check(w, h, r, tries, false, false), 0);
-    let s = poisson_tree::wasm::pt_create(w, h, tries, seed, scheme, non_crossing, 0, 0, r);
+    let s = poisson_tree::wasm::pt_create(w, h, tries, seed, scheme, non_crossing, 0, 0, r, 0.0);
     assert!(!s.is_null(), "a small sampler fits");
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     unsafe { Box::from_raw(s) }
@@ -165,7 +165,7 @@ fn a_maximal_set_in_wasm_equals_the_native_one() {
         (CLASSIC, common::GOLDEN_MAXIMAL_HASH[0]),
         (DENSE, common::GOLDEN_MAXIMAL_HASH[1]),
     ] {
-        let s = poisson_tree::wasm::pt_create(w, h, 30, seed, scheme, 0, 0, 1, r);
+        let s = poisson_tree::wasm::pt_create(w, h, 30, seed, scheme, 0, 0, 1, r, 0.0);
         assert!(!s.is_null());
         // SAFETY: a live sampler from pt_create, owned by nobody else.
         let mut s = unsafe { Box::from_raw(s) };
@@ -258,7 +258,7 @@ fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
 #[wasm_bindgen_test]
 fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
     assert_eq!(Raw::check(123.4, 77.7, 2.9, 30, true, false), 0);
-    let s = poisson_tree::wasm::pt_create(123.4, 77.7, 30, 11, DENSE, 0, 1, 0, 2.9);
+    let s = poisson_tree::wasm::pt_create(123.4, 77.7, 30, 11, DENSE, 0, 1, 0, 2.9, 0.0);
     assert!(!s.is_null());
     // SAFETY: a live sampler from pt_create, owned by nobody else.
     let mut s = unsafe { Box::from_raw(s) };

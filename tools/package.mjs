@@ -12,7 +12,7 @@
 //   worker.js   js/worker.js: fillInWorker(), which starts fill-worker.js (js/fill-worker.js,
 //               importing ./index.js) by the URL beside it
 //   pds.js      js/pds.js: the poisson-disk-sampling drop-in, importing ./index.js (its wasm path)
-//   f2d.js      js/f2d.js: the fast-2d-poisson-disk-sampling drop-in (JS only)
+//   f2d.js      js/f2d.js: the fast-2d-poisson-disk-sampling drop-in, importing ./index.js (its wasm path)
 // One file gzips smaller than its modules apart and costs one request. Each has its source map
 // beside it (entry.js.map, the sources inside, the inlined wasm's text left out).
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -45,7 +45,7 @@ const VARIABLE = resolve('js/variable.js');
 // pt-stipple (radii) ./variable.js. (The figures' default loader imports ./index.js dynamically;
 // in stipple's bundle that import names ./variable.js, a superset, so the entry names one file.
 // pt-stipple loads ./variable.js itself and never calls the default.)
-const SHARED = { element: [INDEX, VARIABLE], explain: [INDEX, VARIABLE], stipple: [VARIABLE, INDEX], 'fill-worker': [INDEX], pds: [INDEX] };
+const SHARED = { element: [INDEX, VARIABLE], explain: [INDEX, VARIABLE], stipple: [VARIABLE, INDEX], 'fill-worker': [INDEX], pds: [INDEX], f2d: [INDEX] };
 const PATHS = { stipple: { [INDEX]: './variable.js', [VARIABLE]: './variable.js' } };
 const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple', 'worker', 'fill-worker', 'pds', 'f2d'];
 for (const entry of ENTRIES) {

@@ -19,7 +19,12 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // shape drawn into a mask and its share, the outside click; the shape sampler itself is ./variable.js, fetched
 // only for a shape); explain 31 -> 32 KB: <pt-shape-fill>, the box filter beside the step
 // (+1,225 B; its sampler is ./variable.js, imported when it connects).
-const BUDGET = { index: 16384, slim: 13824, variable: 47104, element: 24064, explain: 32768, stipple: 52736, worker: 19456, pds: 21504, f2d: 4096 };
+// f2d 4 -> 20.5 KB: poisson-tree/f2d runs on the wasm core (issue 30, items 4 and 6), so it
+// carries ./index.js as pds does; slim 13.5 -> 14 KB, element 23.5 -> 24 KB: the core's dense ε
+// (`Options::dense_epsilon`, its own point tested exactly and its walk made unit below the
+// settled ε: 175-205 B more in every entry with the fixed-radius core, which took slim 29 B and
+// element 146 B past their budgets).
+const BUDGET = { index: 16384, slim: 14336, variable: 47104, element: 24576, explain: 32768, stipple: 52736, worker: 19456, pds: 21504, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
@@ -33,7 +38,7 @@ const rows = [
   ['poisson-tree/stipple', ['stipple.js', 'variable.js'], BUDGET.stipple, '<pt-stipple>, with the variable sampler'],
   ['poisson-tree/worker', ['worker.js', 'fill-worker.js', 'index.js'], BUDGET.worker, 'fillInWorker() on the main thread; in the worker, its script and the sampler'],
   ['poisson-tree/pds', ['pds.js', 'index.js'], BUDGET.pds, "poisson-disk-sampling's class, with the sampler it runs on"],
-  ['poisson-tree/f2d', ['f2d.js'], BUDGET.f2d, "fast-2d-poisson-disk-sampling's class (JS)"],
+  ['poisson-tree/f2d', ['f2d.js', 'index.js'], BUDGET.f2d, "fast-2d-poisson-disk-sampling's class, with the sampler it runs on"],
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */
 export function measure(dir = 'dist') {

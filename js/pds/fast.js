@@ -1,6 +1,6 @@
-// The engine of poisson-tree/f2d: fast-2d-poisson-disk-sampling 1.0.3's algorithm and meaning,
-// in JS (the wasm core's dense scheme is the same idea, but its candidates sit r·(1 + 1e-5) out,
-// and that suite wants every nearest neighbour at r within 5e-14). Written from the peer's
+// The JS engine of poisson-tree/f2d: fast-2d-poisson-disk-sampling 1.0.3's algorithm and
+// meaning, for what the wasm core cannot hold (a point closer than r, placed by addPoint or
+// addRandomPoint; a shape past its cell cap: pds/wasm.js `Run`). Written from the peer's
 // documented behaviour, not its code:
 //   - each point to grow from keeps a heading and a count of tries spent; a step picks one
 //     uniformly, and on its first try turns the heading by up to ±120°;
@@ -53,6 +53,21 @@ export class Fast {
     this.#xs[2 * this.#n] = p[0];
     this.#xs[2 * this.#n + 1] = p[1];
     this.#keep(TAU * this.#draw(), -1);
+  }
+
+  /**
+   * Take over the core's run: its points `xy` (`[x0, y0, x1, …]`), the indices of those still
+   * `active`, and each point's parent (-1 for none). The core keeps its walks to itself, so an
+   * active point starts afresh: its heading the way it grew (random for a seed), no tries spent.
+   */
+  restore(xy, active, parents) {
+    for (let i = 0; i < xy.length; i += 2) {
+      this.#room();
+      const x = (this.#xs[2 * this.#n] = xy[i]), y = (this.#xs[2 * this.#n + 1] = xy[i + 1]), g = parents[i >> 1];
+      this.#keep(g >= 0 ? Math.atan2(y - xy[2 * g + 1], x - xy[2 * g]) : TAU * this.#draw(), g);
+    }
+    this.#live = 0;
+    for (const i of active) this.#active[this.#live++] = i;
   }
 
   /** A new point, `[x, y]`, or null once nothing can grow. */

@@ -8,7 +8,7 @@ use super::{Neighbourhood, sealed};
 use crate::candidates::{DENSE_EPSILON, Gen, Scheme};
 use crate::domain::Domain;
 use crate::error::Error;
-use crate::grid::{Grid, Near};
+use crate::grid::{Grid, Near, SETTLED_EPSILON};
 use crate::maximal::{self, Gaps};
 use crate::memory::Plan;
 use crate::options::Options;
@@ -34,6 +34,13 @@ pub struct Fixed {
     pub(crate) maximal: bool,
     /// The pass's progress (src/maximal.rs).
     pub(crate) gaps: Gaps,
+    /// Dense with an ε under the settled one (`Options::dense_epsilon`): a candidate is tested
+    /// against its own point alone and exactly, and against the rest in the gathered list,
+    /// which leaves that point out (src/grid.rs, `SETTLED_EPSILON`).
+    pub(crate) own_exactly: bool,
+    /// The most tries left for which a dense step tests in the grid, not the gathered list:
+    /// [`DIRECT_TRIES`], or 0 with `own_exactly` (the grid's window holds the point itself).
+    direct_tries: u32,
 }
 
 /// What a step of the fixed radius works out once for its candidates.
@@ -50,6 +57,8 @@ pub struct Probe {
     direct: bool,
     /// Dense: the point's own parent's test (scheme/dense.rs).
     behind: Behind,
+    /// Dense with an unsettled ε: the candidate's test against its own point, exact (`Fixed::own_exactly`).
+    own: bool,
 }
 
 /// A dense step with at most this many tries left tests each candidate in the grid's 4 × 4
@@ -89,6 +98,12 @@ impl Fixed {
             near: Box::new(Near::new()),
             maximal: cfg!(feature = "maximal") && o.maximal,
             gaps: Gaps::default(),
+            own_exactly: o.dense_epsilon < SETTLED_EPSILON,
+            direct_tries: if o.dense_epsilon < SETTLED_EPSILON {
+                0
+            } else {
+                DIRECT_TRIES
+            },
         })
     }
 
@@ -102,6 +117,15 @@ impl Fixed {
         self.grid
             .conflict_in(domain, x, y, self.r2, pos, u32::MAX)
             .is_some()
+    }
+
+    /// Whether the candidate at `c` is closer than `r` to its own point `p`: the exact test, as
+    /// [`exact`](Neighbourhood::exact) makes it, for an unsettled ε (`own_exactly`). Out of line:
+    /// inlined, it kept `p` and `r²` in registers through the whole candidate loop (2 % more
+    /// instructions in every dense fill, the default ε's too).
+    #[inline(never)]
+    fn own_blocks(&self, (x, y): (f64, f64), (px, py): (f64, f64)) -> bool {
+        (x - px) * (x - px) + (y - py) * (y - py) < self.r2
     }
 
     /// The child end of an existing edge that the edge `p → c` would properly cross.
@@ -154,11 +178,13 @@ impl Neighbourhood for Fixed {
                 seam,
                 direct: true,
                 behind: Behind::NONE,
+                own: false,
             };
         };
         // A seam step's candidates may lie off the domain, where the grid has no cells: those
-        // steps always gather.
-        let direct = !seam && left <= DIRECT_TRIES;
+        // steps always gather, and so do all with an unsettled ε, whose point the grid's
+        // window holds (the gather leaves it out: `direct_tries`).
+        let direct = !seam && left <= self.direct_tries;
         if !direct && left != 0 {
             // A point that can reject a candidate lies within r(2+ε) of p, at most 3 cells away.
             // Gather those (~10) once; each candidate then tests that list, not 16 cells. The
@@ -172,6 +198,7 @@ impl Neighbourhood for Fixed {
             seam,
             direct,
             behind,
+            own: self.own_exactly,
         }
     }
 
@@ -198,6 +225,7 @@ impl Neighbourhood for Fixed {
                     probe.behind.blocks((ox, oy)) || self.grid.blocked(x, y, pos)
                 } else {
                     self.near.blocked(&self.grid, (ox, oy), (x, y), pos)
+                        || (probe.own && self.own_blocks((x, y), (px, py)))
                 };
             if !free || (probe.seam && self.seam_blocked(points, domain, x, y)) {
                 return None;

@@ -9,6 +9,8 @@ use rand::Rng;
 
 use crate::candidates::{Compass, DENSE_EPSILON, Gen, Rotation};
 use crate::frontier::Heading;
+use crate::grid::SETTLED_EPSILON;
+use crate::math;
 
 /// `(cos 60°, sin 60°)`.
 const SIXTY_DEGREES: (f64, f64) = (0.5, 0.866_025_403_784_438_6);
@@ -17,6 +19,28 @@ const SIXTY_DEGREES: (f64, f64) = (0.5, 0.866_025_403_784_438_6);
 #[inline]
 fn rotate((x, y): (f64, f64), (c, s): (f64, f64)) -> (f64, f64) {
     (x * c - y * s, x * s + y * c)
+}
+
+/// `v` scaled to length 1, to the last place.
+#[inline]
+fn normalized((x, y): (f64, f64)) -> (f64, f64) {
+    let n = math::sqrt(x * x + y * y);
+    (x / n, y / n)
+}
+
+/// The turn from one candidate to the next for `tries` and the dense ε: [`Rotation::new`]'s,
+/// with `(cos, sin)` made of length 1 to the last place below the settled ε (the doublings leave
+/// it off by about 3e-14, which a walk of many misses adds up, and a tiny ε cannot take that:
+/// `Walk::start`). Out of line: once a sampler.
+#[inline(never)]
+pub(crate) fn rotation(tries: u32, epsilon: f64) -> Rotation {
+    let r = Rotation::new(tries);
+    if epsilon < SETTLED_EPSILON {
+        let (cos, sin) = normalized((r.cos, r.sin));
+        Rotation { cos, sin }
+    } else {
+        r
+    }
 }
 
 /// A candidate's test against its point's own parent, before the grid (a fixed radius). A point
@@ -44,7 +68,9 @@ pub struct Behind {
     limit: f64,
 }
 
-/// `r²/2d² − 1` for `d = r(1 + ε)`, less the margin.
+/// `r²/2d² − 1` for `d = r(1 + ε)`, less the margin, at the default ε: the largest one
+/// (`Options::dense_epsilon`), whose arc is the narrowest, so a smaller ε's test stays inside
+/// its own arc too.
 const BEHIND: f64 = 1.0 / (2.0 * (1.0 + DENSE_EPSILON) * (1.0 + DENSE_EPSILON)) - 1.0 - 1e-4;
 
 impl Behind {
@@ -85,7 +111,8 @@ pub(crate) struct Walk {
 impl Walk {
     /// Where a step's candidates start. A point picked for the first time turns the direction it
     /// grew in by up to ±120° (a third of the circle each side), or, for a seed, takes a random
-    /// one; a point picked again goes on from where it stopped. Once a step, not a candidate:
+    /// one; a point picked again goes on from where it stopped. Candidates sit `r(1 + epsilon)`
+    /// out ([`Options::dense_epsilon`](crate::Options::dense_epsilon)). Once a step, not a candidate:
     /// out of line where two samplers use it (the `variable` build), so they share one copy in
     /// the `.wasm`; inlined where one does (smaller there).
     #[cfg_attr(feature = "variable", inline(never))]
@@ -96,6 +123,7 @@ impl Walk {
         h: Heading,
         radius: f64,
         tries: u32,
+        epsilon: f64,
     ) -> Walk {
         let u = if h.spent != 0 {
             h.u
@@ -105,11 +133,21 @@ impl Walk {
             let a = ((u64::from(rng.next_u32()) * 2_863_311_531) >> 32) as u32;
             rotate(h.u, compass.unit_vector(a.wrapping_sub(1_431_655_765)))
         };
+        // With an ε under the settled one, a child lies r(1 + ε) from its point to a few units
+        // in the last place, and the direction must be of length 1 to better than that: the
+        // table's series is good to 3e-13, and a heading turned again and again drifts. Made
+        // unit once a step (the driver's rotation is too: [`rotation`]); the default ε
+        // needs neither, and its sets stay as they were.
+        let u = if epsilon < SETTLED_EPSILON {
+            normalized(u)
+        } else {
+            u
+        };
         Walk {
             u,
             spent: h.spent,
             tries,
-            d: radius * (1.0 + DENSE_EPSILON),
+            d: radius * (1.0 + epsilon),
             back: h.back,
         }
     }

@@ -417,9 +417,10 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
 
 /// The codes whose texts JS leaves out of its table (tools/messages-table.mjs): out of memory
 /// (`check` allocates nothing; JS words the real failure where it happens) and `maxRadius` out
-/// of range (JS takes it from the raster).
+/// of range (JS takes it from the raster), and the dense ε out of range (poisson-tree/f2d's own
+/// ε is always in it).
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const NOT_FROM_CHECK: [u32; 2] = [8, 12];
+const NOT_FROM_CHECK: [u32; 3] = [8, 12, 22];
 
 /// The codes only a shape or a count gives (js/shape.js, in `poisson-tree/variable`): their
 /// texts go to a table of their own (tools/messages-table.mjs), not into every entry.
@@ -450,6 +451,8 @@ fn code(e: Error) -> u32 {
         Error::Maximal => 13,
         // The exact count's (`pt_exactly`).
         Error::Count(_) => 14,
+        // `pt_create`'s ε (poisson-tree/f2d's, always in range): not `pt_check`'s.
+        Error::DenseEpsilon(_) => 22,
         // A shape's (`pt_shape`), not `pt_check`'s; a build without shapes has none to code.
         #[cfg(feature = "shape")]
         Error::PolygonVertex(..) => 15,
@@ -521,7 +524,8 @@ pub extern "C" fn pt_check(
 /// memory (`pt_last_asked` says how much it asked for). The options in the create calls' one
 /// order (`options`), then the radius. `scheme`: 0 classic, 1 dense; `non_crossing`, `wrap` and
 /// `maximal`: 0 or 1. `seed`: the wrapper draws one from `crypto.getRandomValues` when none is
-/// given, so the `.wasm` needs no entropy import.
+/// given, so the `.wasm` needs no entropy import. `epsilon`: the dense scheme's ε
+/// (`Options::dense_epsilon`), 0 for the default; only poisson-tree/f2d sets it.
 #[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
 #[cfg_attr(pt_size, optimize(size))]
@@ -535,6 +539,7 @@ pub extern "C" fn pt_create(
     wrap: u32,
     maximal: u32,
     radius: f64,
+    epsilon: f64,
 ) -> *mut JsSampler {
     let o = options(
         width,
@@ -546,6 +551,11 @@ pub extern "C" fn pt_create(
         wrap,
         maximal,
     );
+    let o = if epsilon == 0.0 {
+        o
+    } else {
+        o.dense_epsilon(epsilon)
+    };
     boxed(|| o.build_seeded(seed).map(Inner::Fixed))
 }
 

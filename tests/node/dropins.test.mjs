@@ -213,6 +213,30 @@ test('poisson-tree/f2d: every nearest neighbour at the radius, within 5e-14 on t
   assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10], radius: 0 }), /radius must be a finite number > 0 \(got 0\)/);
 });
 
+test('poisson-tree/f2d on the wasm core: every nearest neighbour at r within 5e-14, by brute force over whole fills, as dense as the peer; a point closer than r hands the run to the JS engine, which goes on', async () => {
+  const { default: PeerF2d } = await import('fast-2d-poisson-disk-sampling');
+  const nearest = (points) => points.map((p, i) => points.reduce((m, q, j) => (j === i ? m : Math.min(m, Math.hypot(p[0] - q[0], p[1] - q[1]))), Infinity));
+  let ours = 0, theirs = 0;
+  for (const [shape, radius, tries] of [[[50, 50], 4, 10], [[64, 48], 2.5, 30], [[50, 30], 1.5, 3]]) {
+    for (let seed = 1; seed <= 4; seed++) {
+      const points = new FastPoissonDiskSampling({ shape, radius, tries }, seeded(seed)).fill();
+      for (const [i, e] of nearest(points).entries()) assert.ok(Math.abs(e - radius) < 5e-14, `${shape} r ${radius}: point ${i}'s nearest neighbour ${e} away`);
+      ours += points.length;
+      theirs += new PeerF2d({ shape, radius, tries }, seeded(seed)).fill().length;
+    }
+  }
+  assert.ok(Math.abs(ours / theirs - 1) < 0.02, `${ours} points against the peer's ${theirs}`);
+  // A point too close for the core: the run goes on in JS, with every point kept.
+  const f = new FastPoissonDiskSampling({ shape: [60, 40], radius: 2 }, seeded(5));
+  const before = f.fill().length, [x, y] = f.getAllPoints()[7];
+  assert.deepEqual(f.addPoint([x + 0.5, y]), [x + 0.5, y]);
+  while (f.next());
+  assert.equal(f.getAllPoints().length, before + 1, 'a full set, and the new point');
+  f.reset();
+  assert.ok(f.fill().length > 200, 'after reset, a new run');
+  validatePoints(f.getAllPoints(), { shape: [60, 40], minDistance: 2 });
+});
+
 test('require() gives the class itself, as import does (node >= 20.19 loads ES modules with require)', () => {
   const require = createRequire(import.meta.url);
   assert.equal(require('../../js/pds.js'), PoissonDiskSampling);
