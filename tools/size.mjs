@@ -24,7 +24,10 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // (`Options::dense_epsilon`, its own point tested exactly and its walk made unit below the
 // settled ε: 175-205 B more in every entry with the fixed-radius core, which took slim 29 B and
 // element 146 B past their budgets).
-const BUDGET = { index: 16384, slim: 14336, variable: 47104, element: 24576, explain: 32768, stipple: 52736, worker: 19456, pds: 21504, f2d: 20992 };
+// explain 32 -> 32.5 KB, stipple 51.5 -> 52 KB: a figure's first layout in parts, a task each
+// (issue 32, the explainer scrolled at 4x CPU), the inlined wasm decoded by a loop, with the
+// dense epsilon above (+237 B and +239 B past their budgets).
+const BUDGET = { index: 16384, slim: 14336, variable: 47104, element: 24576, explain: 33280, stipple: 53248, worker: 19456, pds: 21504, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
