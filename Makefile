@@ -62,11 +62,12 @@ test-wasm: setup
 test-node: pkg
 	node --test tests/node/
 
+# One Chromium and one server for each suite (tests/browser/run.mjs), every file connected to it.
 test-browser: pkg setup-browser
-	node --test --test-concurrency=1 tests/browser/
+	node tests/browser/run.mjs --test-concurrency=1 tests/browser/
 
 test-package: package setup-browser
-	node --test --test-concurrency=1 tests/package/
+	node tests/browser/run.mjs --test-concurrency=1 tests/package/
 
 # crates.io readiness: docs build without warnings; the packaged crate builds on its own, with
 # no std, and on the Rust it declares (rust-version).

@@ -35,7 +35,17 @@ export const ready = (page, name) => page.waitForFunction((n) => {
   return e?.shown && e.shadowRoot.querySelector('canvas').checkVisibility({ contentVisibilityAuto: true });
 }, name);
 
+/**
+ * The browser and server of a test file: under tests/browser/run.mjs (make test-browser), the
+ * suite's one Chromium (PT_BROWSER, a Playwright browser server's endpoint) and one server
+ * (PT_SERVER), its contexts closed and the connection dropped when the file is done; run alone,
+ * a Chromium and a server of its own.
+ */
 export async function start() {
+  if (process.env.PT_BROWSER && process.env.PT_SERVER) {
+    const browser = await chromium.connect(process.env.PT_BROWSER);
+    return { url: process.env.PT_SERVER, browser, close: () => browser.close() };
+  }
   const { server, url } = await serve({ port: 0 });
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
   return {

@@ -38,7 +38,8 @@ before(async () => {
   const frameworks = FRAMEWORKS.map((name) => `${name}@${dev[name]}`);
   fwInstalled = promisify(execFile)('npm', ['install', '--no-audit', '--no-fund', '--offline', join(repo, tarball), ...frameworks], { cwd: fw });
   fwInstalled.catch(() => {}); // awaited (and reported) by the cases that need it
-  browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
+  // The suite's browser under tests/browser/run.mjs (make test-package), else one of its own.
+  browser = process.env.PT_BROWSER ? await chromium.connect(process.env.PT_BROWSER) : await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
 });
 after(async () => {
   await browser?.close();
