@@ -14,17 +14,21 @@ const MODULE = (name) => (name === 'pt-stipple' ? '/js/stipple.js' : '/js/explai
 /** Page-side source: whether a status line `s` hides any of its text (either axis). */
 const CUT = '(s) => s.scrollHeight > s.clientHeight + 1 || s.scrollWidth > s.clientWidth + 1';
 const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
-const inked = (page, name) => on(page, name, `
-  const c = el.shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-  let n = 0; for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 150) n++; return n;`);
+/**
+ * Whether the figure's canvas comes to have more than `least` inked pixels (channels summing
+ * over 150) within 10 s: waited on, where a fixed 150-200 ms after `ready` was (2 s a run).
+ */
+const inks = (page, name, least) => page.waitForFunction(([n, least]) => {
+  const c = document.querySelector(n).shadowRoot.querySelector('canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let k = 0; for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 150) k++; return k > least;
+}, [name, least], { timeout: 10000, polling: 100 }).then(() => true, () => false);
 
 test('every element renders on the explainer page with a clean console', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { viewport: { width: 1000, height: 800 } });
   for (const name of NAMES) {
     await page.locator(name).scrollIntoViewIfNeeded();
     await ready(page, name);
-    await page.waitForTimeout(150);
-    assert.ok((await inked(page, name)) > 200, `${name} drew nothing`);
+    assert.ok(await inks(page, name, 200), `${name} drew nothing`);
   }
   const rvp = await on(page, 'pt-random-vs-poisson', 'return el.counts');
   assert.ok(rvp.random === rvp.poisson && rvp.poisson > 100, JSON.stringify(rvp));
@@ -174,8 +178,7 @@ test('each element works alone in a page with one module script', async () => {
       body: `<!doctype html><link rel="icon" href="data:,"><link rel="stylesheet" href="/style.css"><body class="explain"><script type="module" src="${MODULE(name)}"></script><${name}></${name}></body>`,
     });
     await ready(page, name);
-    await page.waitForTimeout(200);
-    assert.ok((await inked(page, name)) > 200, `${name} alone drew nothing`);
+    assert.ok(await inks(page, name, 200), `${name} alone drew nothing`);
     assert.deepEqual(problems, [], name);
     await context.close();
   }

@@ -94,7 +94,10 @@ test('clicks plant their own colours, side by side, and no edges cross', async (
   assert.ok(near[0][1] > 5 && near[0][2] === 0, `first click: ${near[0]}`);
   assert.ok(near[1][2] > 5 && near[1][1] === 0, `second click: ${near[1]}`);
   await hero(page, `el.setAttribute('speed', '50000')`);
-  await saturated(page);
+  // Paused in the task that sees it saturated: the home page's hero loops, and after its hold
+  // (2.5 s) starts afresh, which the scans below could outlast on a loaded machine (they did:
+  // "edges > 3000" failed on a canvas that had just restarted).
+  await page.waitForFunction(() => { const el = document.querySelector('poisson-tree'); return el.state === 'saturated' && (el.pause(), true); }, null, { timeout: 30000 });
   const groups = await hero(page, `const g = {}; for (const v of el.sampler.groups) g[v] = (g[v] ?? 0) + 1; return g;`);
   assert.ok(groups[1] > 100 && groups[2] > 100, JSON.stringify(groups));
   // Every drawn pixel is a blend of the background and a palette colour (antialiasing), and the

@@ -62,6 +62,14 @@ test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after war
   }, i);
   let seed = 12345;
   const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+  // Real pointer clicks through Chromium's input pipeline (what page.mouse.click sends: a move, a
+  // press, a release), five at a time: the page takes a batch a frame, where page.mouse.click's
+  // round trip per event took about three frames a click (500 clicks were 28 s of a 64 s soak).
+  const cdp = await context.newCDPSession(page);
+  const clicksAt = (points) => Promise.all(points.flatMap(([x, y]) => ['mouseMoved', 'mousePressed', 'mouseReleased']
+    .map((type) => cdp.send('Input.dispatchMouseEvent', { type, x, y, button: type === 'mouseMoved' ? 'none' : 'left', clickCount: type === 'mouseMoved' ? 0 : 1 }))));
+  const clicked = () => page.evaluate(() => window.__clicks);
+  await page.evaluate(() => { window.__clicks = 0; document.querySelector('poisson-tree').addEventListener('click', () => window.__clicks++); });
   /** The mixed workload: `resizes` re-lays, `clicks` real pointer clicks, then back to full size. */
   const work = async (resizes, clicks) => {
     for (let i = 0; i < resizes; i++) {
@@ -70,7 +78,9 @@ test('soak: 50 fast loop cycles, 200 resizes, 1000 clicks; memory flat after war
     }
     await page.waitForTimeout(100);
     // On the canvas, left of the Pause button (top right): a click there would pause the loop.
-    for (let i = 0; i < clicks; i++) await page.mouse.click(5 + rnd() * 300, 5 + rnd() * 240);
+    const before = await clicked();
+    for (let i = 0; i < clicks; i += 5) await clicksAt(Array.from({ length: Math.min(5, clicks - i) }, () => [5 + rnd() * 300, 5 + rnd() * 240]));
+    assert.equal(await clicked() - before, clicks, 'every click reached the element');
     await page.evaluate(() => { const el = document.querySelector('poisson-tree'); el.style.width = '800px'; el.style.height = '450px'; });
   };
   // Warm-up runs the same mix as the measured phase (loop cycles, re-layouts, clicks), so the
