@@ -7,7 +7,7 @@ declare namespace FastPoissonDiskSampling {
   type Options = {
     /** `[width, height]`. */
     shape: [number, number] | number[];
-    /** Candidates per point before it is done, 3 to 10000 (less is 3). Default 30. */
+    /** Candidates per point before it is done, 3 to 10000 (fewer is 3, more is 10000). Default 30 (also for 0 or NaN). */
     tries?: number | undefined;
   } & ({ radius: number; minDistance?: number | undefined } | { minDistance: number; radius?: number | undefined });
 }

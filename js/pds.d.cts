@@ -14,7 +14,7 @@ declare namespace PoissonDiskSampling {
     shape: number[];
     /** The outer radius of the shell candidates are drawn in. Default `2 × minDistance` (the wasm core's). */
     maxDistance?: number | undefined;
-    /** Candidates per point before it is done, 1 to 10000. Default 30. */
+    /** Candidates per point before it is done, 1 to 10000 (fewer is 1, more is 10000). Default 30 (also for 0 or NaN). */
     tries?: number | undefined;
     /** A point's value from 0 to 1: the distance there lerps from `minDistance` to `maxDistance`. */
     distanceFunction?: ((point: Point) => number) | null | undefined;

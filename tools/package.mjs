@@ -107,6 +107,10 @@ const pkg = {
     './poisson_tree_bg.wasm': './poisson_tree_bg.wasm',
     './package.json': './package.json',
   },
+  // The same types for TypeScript's node10 resolution (`"module": "commonjs"` implies it), which
+  // reads no `exports`: without this, `import PDS = require('poisson-tree/pds')` was TS7016
+  // there, where @types/poisson-disk-sampling resolves.
+  typesVersions: { '*': Object.fromEntries(['slim', 'variable', 'element', 'explain', 'stipple', 'worker', 'pds', 'f2d'].map((e) => [e, [`./${e}.d.${/^(pds|f2d)$/.test(e) ? 'cts' : 'ts'}`]])) },
   // Importing an element entry registers its custom elements, and fill-worker.js is a worker's
   // script; nothing else has side effects.
   sideEffects: ['./element.js', './explain.js', './stipple.js', './fill-worker.js'],

@@ -1,6 +1,8 @@
 // The drop-ins' arguments (poisson-tree/pds, poisson-tree/f2d), read and checked once. What the
-// peers accept, these accept with the same meaning (`tries: 0` and `maxDistance: 0` mean the
-// default, a `bias` past [0, 1] is clamped, `tries` under 3 is 3 in f2d); what the peers
+// peers accept, these accept with the same meaning (`tries` 0, NaN or none and `maxDistance: 0`
+// mean the default, a `bias` past [0, 1] is clamped, `tries` under 1 is 1 and in f2d under 3 is
+// 3, past MOST_TRIES it is MOST_TRIES, and a shape's extents or `tries` may be numeric strings,
+// as the peers' arithmetic takes them: read from a query string or a CLI); what the peers
 // silently mishandle throws an Error naming the option, with the value: NaN or a negative in a
 // shape, a distance that is not a number > 0, maxDistance below minDistance, an option name
 // neither peer has (with "did you mean"), an rng that is not a function or returns numbers
@@ -33,13 +35,16 @@ function read(who, options, known, elsewhere) {
 /** A finite number > 0 (a distance, an extent). */
 const positive = (who, name, v) => (typeof v === 'number' && v > 0 && v < Infinity ? v : fail(`${who}: ${name}`, 'must be a finite number > 0', v));
 
+/** A string that is a finite number, as that number (the peers' arithmetic reads "100" as 100); anything else as it is. */
+const numeric = (v) => (typeof v === 'string' && v.trim() !== '' && Number.isFinite(Number(v)) ? Number(v) : v);
+
 function shape(who, v, dimensions) {
   if (!Array.isArray(v) && !ArrayBuffer.isView(v)) fail(`${who}: shape`, 'must be an array of extents, like [width, height]', v);
   const [least, most] = dimensions;
   if (v.length < least || v.length > most) {
     fail(`${who}: shape`, least === most ? `must have ${least} extents, [width, height] (got ${v.length})` : `must have ${least} to ${most} extents, one a dimension (got ${v.length})`);
   }
-  return Array.from(v, (x, i) => positive(who, `shape[${i}]`, x));
+  return Array.from(v, (x, i) => positive(who, `shape[${i}]`, numeric(x)));
 }
 
 /** `minDistance`, or `radius` (fast-2d-poisson-disk-sampling's name for it): one, or both equal. */
@@ -50,11 +55,16 @@ function distance(who, o) {
   return m !== undefined ? positive(who, 'minDistance', m) : positive(who, 'radius', r);
 }
 
-/** `tries`: undefined, null or 0 is 30 (the peers' `tries || 30`); else rounded up, at least `least`. */
+/**
+ * `tries` as the peers read it, `Math.max(least, Math.ceil(tries || 30))`: none, 0 or NaN is 30,
+ * fewer than `least` is `least`; past MOST_TRIES it is MOST_TRIES (a step stays a short call; the
+ * tries past it would place nothing the sample could tell). Infinity, which hangs the peers, and
+ * what is not a number throw.
+ */
 function tries(who, v, least) {
-  if (v === undefined || v === null || v === 0) return 30;
-  if (!(typeof v === 'number' && v > 0 && v <= MOST_TRIES)) fail(`${who}: tries`, `must be a number from 1 to ${MOST_TRIES} (0 or none for 30)`, v);
-  return Math.max(least, Math.ceil(v));
+  const t = numeric(v) || 30;
+  if (!(typeof t === 'number' && t < Infinity)) fail(`${who}: tries`, `must be a finite number (0 or none for 30; at most ${MOST_TRIES} are used)`, v);
+  return Math.min(MOST_TRIES, Math.max(least, Math.ceil(t)));
 }
 
 /**

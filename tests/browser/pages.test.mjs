@@ -74,8 +74,10 @@ test('a swipe over a figure or the hero plants nothing; a tap plants (was: plant
     const look = () => { still = scrollY === y ? still + 1 : 0; y = scrollY; if (still >= 10) ok(); else requestAnimationFrame(look); };
     requestAnimationFrame(look);
   }));
-  const c = await page.locator(name).boundingBox();
-  await page.touchscreen.tap(c.x + c.width / 2, c.y + 120);
+  // Through the canvas's locator: Playwright taps once the canvas holds still and is what the
+  // point hits (a tap at coordinates read before a late fling ended missed it on a loaded CI).
+  const canvas = page.locator(`${name} canvas`), c = await canvas.boundingBox();
+  await canvas.tap({ position: { x: c.width / 2, y: Math.min(120, c.height / 2) } });
   const planted = await page.waitForFunction((n) => document.querySelector(n).sampler.length >= 1, name, { timeout: 5000 }).then(() => true, () => false);
   assert.ok(planted, 'a tap plants');
   assert.deepEqual(problems, []);

@@ -134,7 +134,9 @@ test('bad input the peer silently mishandles throws an Error naming the option a
     [{ shape: [10, 10], minDistance: '2' }, /minDistance must be a finite number > 0 \(got "2"\)/],
     [{ shape: [10, 10] }, /minDistance is missing/],
     [{ shape: [10, 10], minDistance: 2, maxDistance: 1 }, /maxDistance must be at least minDistance \(2\).*\(got 1\)/],
-    [{ shape: [10, 10], minDistance: 2, tries: -1 }, /tries must be a number from 1 to 10000.*\(got -1\)/],
+    [{ shape: [10, 10], minDistance: 2, tries: Infinity }, /tries must be a finite number \(0 or none for 30; at most 10000 are used\) \(got Infinity\)/],
+    [{ shape: [10, 10], minDistance: 2, tries: 'many' }, /tries must be a finite number.*\(got "many"\)/],
+    [{ shape: ['10', 'wide'], minDistance: 2 }, /shape\[1\] must be a finite number > 0 \(got "wide"\)/],
     [{ shape: [10, 10], minDistance: 2, bias: NaN }, /bias must be a number from 0 to 1 \(got NaN\)/],
     [{ shape: [10, 10], minDistance: 2, distanceFunction: 0.5 }, /distanceFunction must be a function/],
     [{ shape: [10, 10], minDistanse: 2 }, /has no option "minDistanse": did you mean "minDistance"\?/],
@@ -149,6 +151,16 @@ test('bad input the peer silently mishandles throws an Error naming the option a
   assert.throws(() => new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 }).addPoint('1,2'), /addPoint takes a point/);
   // What the peer accepts with a meaning, these accept with it.
   assert.equal(new PoissonDiskSampling({ shape: [10, 10], radius: 2, tries: 0, maxDistance: 0, bias: 7 }).fill().length > 3, true);
+  // The peers' Math.max(least, Math.ceil(tries || 30)), and numeric strings as their arithmetic
+  // reads them (was: each threw, though the peer ran; found switching, with a query string).
+  const fill = (C, o) => new C(o, seeded(5)).fill();
+  for (const [C, d, least] of [[PoissonDiskSampling, 'minDistance', 1], [FastPoissonDiskSampling, 'radius', 3]]) {
+    const base = { shape: [60, 40], [d]: 3 };
+    assert.deepEqual(fill(C, { ...base, tries: -4 }), fill(C, { ...base, tries: least }), `${C.name}: tries -4 is ${least}`);
+    assert.deepEqual(fill(C, { ...base, tries: NaN }), fill(C, base), `${C.name}: tries NaN is 30`);
+    assert.deepEqual(fill(C, { ...base, tries: '12', shape: ['60', ' 40 '] }), fill(C, { ...base, tries: 12 }), `${C.name}: numeric strings`);
+    assert.deepEqual(fill(C, { ...base, tries: 20000 }), fill(C, { ...base, tries: 10000 }), `${C.name}: tries past 10000 are 10000`);
+  }
   const pds = new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 });
   assert.deepEqual([pds.addPoint([1]), pds.addPoint([1, 2, 3]), pds.addPoint([NaN, 1]), pds.addPoint([10, 1]), pds.addPoint([1, -0.1])], [null, null, null, null, null]);
 });

@@ -389,6 +389,9 @@ test('tsc --noEmit accepts a typed consumer, on an older lib too; the drop-ins\'
   // The drop-ins' `export =` types from a CommonJS file, `import X = require(...)`, as node16 has it.
   cpSync(join(repo, 'tests/package/dropins.cts'), join(dir, 'dropins.cts'));
   execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--module', 'node16', '--moduleResolution', 'node16', '--target', 'es2022', 'dropins.cts'], { cwd: dir, stdio: 'pipe' });
+  // And as a CommonJS project with no moduleResolution (node10, which reads no `exports`: was
+  // TS7016, "Could not find a declaration file for module 'poisson-tree/pds'").
+  execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--module', 'commonjs', '--target', 'es2022', 'dropins.cts'], { cwd: dir, stdio: 'pipe' });
   writeFileSync(join(dir, 'bad.ts'), `import { Sampler } from 'poisson-tree';\nconst s: string = new Sampler({ width: 1, height: 1, radius: 1 }).positions;\n`);
   assert.throws(() => execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', 'bad.ts'], { cwd: dir, stdio: 'pipe' }), 'the types must reject a wrong use');
 });
