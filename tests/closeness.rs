@@ -203,3 +203,47 @@ fn a_tiny_dense_epsilon_puts_every_nearest_neighbour_at_r() {
         );
     }
 }
+
+/// A red-team find: on a torus with an ε under a unit in the last place, a candidate passed the
+/// exact test against its own point before it was folded, and folding rounded it to within r of
+/// that point across the seam (6 pairs in 3,619 at ε = 1e-15; r − 1.2e-17 the closest). Every
+/// pair is checked the shortest way round, as the torus measures it.
+#[test]
+fn a_tiny_dense_epsilon_on_a_torus_keeps_every_pair_apart_across_the_seams() {
+    let round = |d: f64, side: f64| {
+        if d > side / 2.0 {
+            d - side
+        } else if d < -side / 2.0 {
+            d + side
+        } else {
+            d
+        }
+    };
+    for (side, r, eps) in [(1.0, 0.01, 1e-15), (1.0, 0.01, 5e-324), (0.03, 1e-3, 1e-16)] {
+        for seed in 0..2 {
+            let mut s = Options::new(side, side, r)
+                .scheme(Scheme::Dense)
+                .dense_epsilon(eps)
+                .tries(3)
+                .wrap(true)
+                .seed(seed)
+                .build()
+                .unwrap();
+            s.fill();
+            let p = s.positions_xy();
+            for i in 0..p.len() {
+                for j in i + 1..p.len() {
+                    let (dx, dy) = (
+                        round(p[i][0] - p[j][0], side),
+                        round(p[i][1] - p[j][1], side),
+                    );
+                    assert!(
+                        dx * dx + dy * dy >= r * r,
+                        "side {side}, r {r}, ε {eps}, seed {seed}: points {i} and {j} at {}",
+                        (dx * dx + dy * dy).sqrt()
+                    );
+                }
+            }
+        }
+    }
+}

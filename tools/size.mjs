@@ -27,7 +27,9 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // explain 32 -> 32.5 KB, stipple 51.5 -> 52 KB: a figure's first layout in parts, a task each
 // (issue 32, the explainer scrolled at 4x CPU), the inlined wasm decoded by a loop, with the
 // dense epsilon above (+237 B and +239 B past their budgets).
-const BUDGET = { index: 16384, slim: 14336, variable: 47104, element: 24576, explain: 33280, stipple: 53248, worker: 19456, pds: 21504, f2d: 20992 };
+// variable 46 -> 46.5 KB: the dense epsilon's own-point test on a torus, after the fold (a
+// red-team find; +51 B past its budget).
+const BUDGET = { index: 16384, slim: 14336, variable: 47616, element: 24576, explain: 33280, stipple: 53248, worker: 19456, pds: 21504, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in

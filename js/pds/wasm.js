@@ -49,26 +49,54 @@ export class Core {
     this.#s.reset();
   }
 
-  /** Hand the run to `engine` (its `restore(positions, active, parents)`) and free the core. */
-  handOver(engine) {
-    engine.restore(this.#s.positions, this.#s.active, this.#s.parents);
-    this.#s.free();
+  /** Whether it has points and nothing left to grow. */
+  get done() {
+    return this.#s.length > 0 && this.#s.isDone;
+  }
+
+  /** Its wasm memory, in bytes. */
+  get bytes() {
+    return this.#s.memoryBytes;
+  }
+
+  /** The run as `[positions, active, parents]` (copies), and the core freed. */
+  takeOut() {
+    const s = this.#s, run = [s.positions, s.active, s.parents];
+    s.free();
+    return run;
   }
 }
+
+/**
+ * The wasm memory the drop-ins' cores may hold at once. The peers have no `free()`, so their
+ * users drop instances; a dropped core's memory comes back only when its finalizer runs, and
+ * wasm memory never shrinks: 600 instances made and dropped in a loop took it to its 4 GiB cap.
+ * Past this, the least recently used run moves to its JS engine (a dropped one is just freed).
+ */
+const MOST_CORE_BYTES = 256 * 1024 * 1024;
+/** The runs on the core, least recently used first: each a core and a weak reference to its run. */
+const live = new Map();
 
 /**
  * A drop-in's run: on the core while it can hold it (made at first use, its seed drawn then),
  * on the JS engine from the moment a point is placed that the core refuses (handed over with
  * its points), or throughout when the core refuses the options (its cell cap, memory) or the
- * entry gives none.
+ * entry gives none. A run that has grown all it can gives its core back (`#settle`): its points
+ * are kept, and an `add` after that continues on the JS engine. At most MOST_CORE_BYTES of
+ * cores are live at once, over all runs.
  */
 export class Run {
   /** The core `Sampler`'s options without the seed, or null for the JS engine throughout. */
   #options;
   #engine = null;
   #core = null;
+  /** A finished run whose core was given back: `[positions, active, parents]`, or null. */
+  #settled = null;
   #make;
   #draw;
+  /** This run in `live`: its key, and a weak reference to it (a dropped run is not kept). */
+  #key = {};
+  #ref = new WeakRef(this);
 
   /** `options` as above; `make()` the JS engine; `draw` the caller's checked generator. */
   constructor(options, make, draw) {
@@ -82,50 +110,99 @@ export class Run {
     return this.#engine;
   }
 
-  /** Add a checked point `p`: to the core, or (too close for it, or no core) the JS engine. */
+  /** Add a checked point `p`: to the core, or (too close for it, settled, or no core) the JS engine. */
   add(p) {
     const core = this.#run();
     if (core?.add(p)) return;
-    if (core) {
-      this.#core = null;
-      core.handOver(this.#js());
-    }
+    if (core) this.#leave();
     this.#js().add(p);
   }
 
   /** One more point, `[x, y, …]`, or null once nothing can grow. */
   next() {
+    if (this.#settled) return null;
     const core = this.#run();
-    return core ? core.next() : this.#js().next();
+    if (!core) return this.#js().next();
+    const p = core.next();
+    if (core.done) this.#settle();
+    return p;
   }
 
   /** Grow until done, appending each new point to `points`. */
   fill(points) {
+    if (this.#settled) return;
     const core = this.#run();
-    if (core) core.fill(points);
-    else for (let e = this.#js(), p; (p = e.next()) !== null;) points.push(p);
+    if (core) {
+      core.fill(points);
+      this.#settle();
+    } else for (let e = this.#js(), p; (p = e.next()) !== null;) points.push(p);
   }
 
-  /** Forget every point: the core's run goes on from empty, a JS run is dropped. */
+  /** Forget every point: a new run on a new core (its seed drawn from the caller's rng), or the JS engine's dropped. */
   reset() {
-    this.#core?.reset();
+    this.#drop();
+    this.#settled = null;
     this.#engine = null;
   }
 
   #run() {
-    if (!this.#options || this.#engine) return null;
-    if (this.#core) return this.#core;
+    if (!this.#options || this.#engine || this.#settled) return null;
+    if (this.#core) {
+      // Most recently used: to the end of the order.
+      live.delete(this.#key);
+      live.set(this.#key, [this.#core, this.#ref]);
+      return this.#core;
+    }
     const seed = seedFrom(this.#draw); // (an rng that misbehaves throws here, as anywhere)
     try {
-      return (this.#core = new Core({ ...this.#options, seed }));
+      this.#core = new Core({ ...this.#options, seed });
     } catch {
       // The core refuses the shape (its cell cap, or memory): the JS engine, with its own caps.
       this.#options = null;
       return null;
     }
+    live.set(this.#key, [this.#core, this.#ref]);
+    let held = 0;
+    for (const [core] of live.values()) held += core.bytes;
+    for (const [key, [core, ref]] of live) {
+      if (held <= MOST_CORE_BYTES || key === this.#key) break;
+      held -= core.bytes;
+      const run = ref.deref();
+      if (run) run.#leave();
+      else {
+        live.delete(key);
+        core.takeOut();
+      }
+    }
+    return this.#core;
+  }
+
+  /** The core's run, moved to the JS engine (its points and those still active); the core freed. */
+  #leave() {
+    const [positions, active, parents] = this.#drop();
+    this.#js().restore(positions, active, parents);
+  }
+
+  /** A finished run: its core given back, its points kept for an `add` to come. */
+  #settle() {
+    this.#settled = this.#drop();
+  }
+
+  /** The core's run taken out and the core freed; null without one. */
+  #drop() {
+    const core = this.#core;
+    if (!core) return null;
+    this.#core = null;
+    live.delete(this.#key);
+    return core.takeOut();
   }
 
   #js() {
-    return (this.#engine ??= this.#make());
+    if (!this.#engine) {
+      this.#engine = this.#make();
+      if (this.#settled) this.#engine.restore(...this.#settled);
+      this.#settled = null;
+    }
+    return this.#engine;
   }
 }

@@ -128,6 +128,14 @@ impl Fixed {
         (x - px) * (x - px) + (y - py) * (y - py) < self.r2
     }
 
+    /// `own_blocks` on a torus, for a folded candidate: its offset to `p` the shortest way round.
+    #[inline(never)]
+    fn own_blocks_round(&self, domain: &Domain, (x, y): (f64, f64), (px, py): (f64, f64)) -> bool {
+        let dx = crate::domain::shortest(x - px, domain.width);
+        let dy = crate::domain::shortest(y - py, domain.height);
+        dx * dx + dy * dy < self.r2
+    }
+
     /// The child end of an existing edge that the edge `p → c` would properly cross.
     ///
     /// A crossing point X lies on `p → c`, within `|pc|/2 < r` of its midpoint m, and within
@@ -231,6 +239,11 @@ impl Neighbourhood for Fixed {
                 return None;
             }
             let (x, y) = domain.wrapped(x, y, probe.seam);
+            // Folded, a coordinate rounds by up to half a unit in its last place, more than an
+            // unsettled ε: the own point again, the shortest way round, as the torus measures it.
+            if probe.own && probe.seam && self.own_blocks_round(domain, (x, y), (px, py)) {
+                return None;
+            }
             Some((x, y, self.radius))
         } else {
             let (x, y) = domain.wrapped(x, y, probe.seam);

@@ -9,6 +9,7 @@ import PoissonDiskSampling from '../../js/pds.js';
 import FastPoissonDiskSampling from '../../js/f2d.js';
 import Peer from 'poisson-disk-sampling';
 import { validatePoints } from './validate.mjs';
+import { memory } from '../../js/load.js';
 
 /** A seeded generator in [0, 1) (mulberry32), for repeatable sets. */
 const seeded = (seed) => () => {
@@ -253,4 +254,30 @@ test('require() gives the class itself, as import does (node >= 20.19 loads ES m
   const require = createRequire(import.meta.url);
   assert.equal(require('../../js/pds.js'), PoissonDiskSampling);
   assert.equal(require('../../js/f2d.js'), FastPoissonDiskSampling);
+});
+
+test('dropped drop-ins do not pin wasm memory: a finished run gives its core back, and past 256 MiB of cores the oldest run moves to its JS engine and still grows a valid set (was: 100 instances made and dropped mid-run took wasm memory to its 4 GiB cap; a red-team find)', () => {
+  // Mid-run and dropped, as the peers' users do (they have no free()): a core each, ~30 MB.
+  const keep = new FastPoissonDiskSampling({ shape: [200, 200], radius: 2 }, seeded(8));
+  keep.addRandomPoint();
+  for (let i = 0; i < 50; i++) keep.next();
+  for (let k = 0; k < 100; k++) {
+    const s = new FastPoissonDiskSampling({ shape: [1920, 1080], radius: 2 }, seeded(k));
+    s.addRandomPoint();
+    s.next();
+  }
+  assert.ok(memory.buffer.byteLength < 600 * 2 ** 20, `wasm memory ${memory.buffer.byteLength} B after 100 dropped runs`);
+  // The first run, moved to its JS engine part-way, grows on to a valid set of the usual size.
+  const points = keep.fill();
+  validatePoints(points, { shape: [200, 200], minDistance: 2 });
+  assert.ok(points.length > 0.8 * 0.87 * 200 * 200 / 4, `${points.length} points`);
+  // Filled runs give their cores back at once: the same memory again, none grown.
+  const before = memory.buffer.byteLength;
+  for (let k = 0; k < 30; k++) new PoissonDiskSampling({ shape: [1000, 1000], minDistance: 2 }, seeded(k)).fill();
+  assert.equal(memory.buffer.byteLength, before, 'filled runs kept their cores');
+  // A finished run takes a point and grows from it on the JS engine.
+  const f = new FastPoissonDiskSampling({ shape: [200, 200], radius: 2 }, seeded(3));
+  const n = f.fill().length;
+  f.addPoint([100.5, 100.5]);
+  assert.ok(f.getAllPoints().length === n + 1 && f.fill().length >= n + 1);
 });
