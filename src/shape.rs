@@ -347,7 +347,7 @@ impl Region {
         let k = j * self.cols + i;
         let state = self.state[k];
         if state == EDGE {
-            return self.crossings(j, x, y);
+            return self.crossings(j, x, y, |_| true);
         }
         let c = ((i as f64 + 0.5) / self.sx, (j as f64 + 0.5) / self.sy);
         let mut inside = state == EDGE_IN;
@@ -358,7 +358,7 @@ impl Region {
             if op == 0.0 && x >= ax.min(bx) && x <= ax.max(bx) && y >= ay.min(by) && y <= ay.max(by)
             {
                 // On the edge: the half-open rule decides.
-                return self.crossings(j, x, y);
+                return self.crossings(j, x, y, |_| true);
             }
             // The ends on either side of the centre's line to p (an end on it counts as on the
             // negative side, for both its edges: a vertex on the line is crossed once or not),
@@ -372,12 +372,17 @@ impl Region {
         inside
     }
 
-    /// The even-odd rule at `(x, y)` over row `j`'s edges (module docs).
-    fn crossings(&self, j: usize, x: f64, y: f64) -> bool {
-        let mut inside = false;
+    /// The edges of row `j`, by index.
+    fn row(&self, j: usize) -> impl Iterator<Item = usize> + '_ {
         let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
-        for &e in &self.row_edges[a..b] {
-            let [ax, ay, bx, by] = self.edges[e as usize];
+        self.row_edges[a..b].iter().map(|&e| e as usize)
+    }
+
+    /// The even-odd rule at `(x, y)` over row `j`'s edges (module docs), those `keep` names.
+    fn crossings(&self, j: usize, x: f64, y: f64, keep: impl Fn(usize) -> bool) -> bool {
+        let mut inside = false;
+        for e in self.row(j).filter(|&e| keep(e)) {
+            let [ax, ay, bx, by] = self.edges[e];
             if (ay > y) != (by > y) && x < ax + (bx - ax) * (y - ay) / (by - ay) {
                 inside = !inside;
             }
@@ -476,22 +481,13 @@ impl Region {
             for (k, ring) in rings.iter().enumerate() {
                 if k > 0
                     && trimmed(ring).iter().any(|&[x, y]| {
-                        let j = ((y * self.sy).max(0.0) as usize).min(self.rows - 1);
-                        let (a, b) = (self.row_start[j] as usize, self.row_start[j + 1] as usize);
-                        let mut inside = false;
-                        for &e in &self.row_edges[a..b] {
-                            if !outer.contains(&(e as usize)) {
-                                continue;
-                            }
-                            let [ax, ay, bx, by] = self.edges[e as usize];
-                            if on_edge([ax, ay], [bx, by], [x, y]) {
-                                return false;
-                            }
-                            if (ay > y) != (by > y) && x < ax + (bx - ax) * (y - ay) / (by - ay) {
-                                inside = !inside;
-                            }
-                        }
-                        !inside
+                        let j = self.cell(x, y).1;
+                        let of_outer = |e: usize| outer.contains(&e);
+                        let on = self.row(j).filter(|&e| of_outer(e)).any(|e| {
+                            let [ax, ay, bx, by] = self.edges[e];
+                            on_edge([ax, ay], [bx, by], [x, y])
+                        });
+                        !on && !self.crossings(j, x, y, of_outer)
                     })
                 {
                     return Err(Error::PolygonHole(ring_no));
