@@ -166,18 +166,13 @@ function cut(poly, len, out, sx, sy, qx, qy) {
 /** Whether (x, y) is inside `rings` (flat `[x0, y0, x1, y1, ...]` each, any number, holes too) by the even-odd rule. */
 export function inside(rings, x, y) {
   let odd = false;
-  for (const c of rings) {
-    for (let i = 0, j = c.length - 2; i < c.length; j = i, i += 2) {
-      const xi = c[i], yi = c[i + 1], xj = c[j], yj = c[j + 1];
-      if (yi > y !== yj > y && x < xj + ((y - yj) * (xi - xj)) / (yi - yj)) odd = !odd;
-    }
-  }
+  for (const c of crossings(rings, y)) if (x < c) odd = !odd;
   return odd;
 }
 
 /**
  * Where the rings' edges cross the line at height `y`, sorted: the points of the line with an
- * odd number of them to their right are `inside` (the same rule, so the two agree exactly).
+ * odd number of them to their right are inside (`inside` counts them).
  */
 function crossings(rings, y) {
   const xs = [];
