@@ -77,11 +77,11 @@ test-crate: setup
 	@tools/no-std.sh
 
 # Every test, in timed phases (tools/phases.sh): the set-up's three parts side by side, then the
-# builds, then the suites, a cargo one beside a node one where the two cores allow. The browser
-# suite runs alone: beside the native tests' compile, its frame-timed tests raced (three
-# different ones failed in three runs).
+# builds, then the suites, a cargo one beside a node one where the two cores allow, and the two
+# short cargo ones together at the end. The browser suite runs alone: beside the native tests'
+# compile, its frame-timed tests raced (three different ones failed in three runs).
 test:
-	@tools/phases.sh "setup-rust setup-node setup-browser" "package" "lint test-node" "test-native test-package" "test-browser" "test-wasm" "test-crate"
+	@tools/phases.sh "setup-rust setup-node setup-browser" "package" "lint test-node" "test-native test-package" "test-browser" "test-wasm test-crate"
 
 # The long runs, which CI also runs (after make test): the fuzz smoke, the declared MSRV and the
 # soak at 10x the counts.
@@ -97,7 +97,7 @@ msrv: setup-rust
 # cases it ran. Not part of `make test` (minutes).
 SOAK := 10
 soak: pkg
-	POISSON_TREE_SOAK=$(SOAK) cargo test --profile test-native --test props --test variable --test maximal -- --nocapture \
+	POISSON_TREE_SOAK=$(SOAK) cargo test --profile test-native --test native -- --nocapture \
 	  invariants_hold the_pair_rule_holds_for a_3x3_tiling_keeps_the_pair_rule a_maximal_set_leaves_no_gap
 	POISSON_TREE_SOAK=$(SOAK) cargo test --profile test-native --lib heap::tests -- --nocapture
 	node tools/soak.mjs --times $(SOAK)

@@ -1,6 +1,6 @@
 // What a shape costs a point (issue 31): poisson-tree/variable fills its bounding rectangle, a
 // mask of it with every pixel inside (the mask's test alone), a concave C with two holes
-// (tests/shape.rs's, scaled), a mask rasterised from the same C at one pixel a unit, and a
+// (tests/native/shape.rs's, scaled), a mask rasterised from the same C at one pixel a unit, and a
 // 10,000-gon (a wavy circle), in one process, the runs interleaved. Reports the time a point
 // (building the sampler and its shape included), each against the rectangle's; medians of RUNS
 // runs. Both schemes. The C's outline is 2.7 times the rectangle's a unit of area, so some of

@@ -16,7 +16,7 @@
 //! could not reach (a narrow domain, or `tries` of 1, where a dense tree is one chain). Every
 //! pair stays at least `r` apart, so the spacing measure `ρ = r·sqrt(n·√3 / (2A))` is 0.81
 //! where the first fill suffices. The cost is one fill of about 1.16 n points and a copy of n:
-//! tests/count.rs bounds the fills.
+//! tests/native/count.rs bounds the fills.
 
 use alloc::vec::Vec;
 use rand::SeedableRng;

@@ -36,7 +36,7 @@
 //! shape, so with these the uncovered part of the inside, if any, has a vertex that is tried.
 //!
 //! The pass is part of the step: `Step::Swept` while a step's [`POINTS_A_STEP`] points gave no
-//! gap, `Step::Done` once every point and the corners are settled. tests/maximal.rs proves the
+//! gap, `Step::Done` once every point and the corners are settled. tests/native/maximal.rs proves the
 //! result another way: every Delaunay triangle's circumradius is at most `r`, and every point
 //! of the domain's border is within `r` of a sample.
 

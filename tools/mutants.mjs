@@ -171,7 +171,7 @@ function runSuite() {
   let binary = '?';
   for (const line of out.split('\n')) {
     const run = line.match(/Running (?:unittests )?(\S+)/);
-    if (run) binary = run[1].replace(/^tests\//, '').replace(/\.rs$/, '').replace(/^src\/lib$/, 'lib');
+    if (run) binary = run[1].replace(/^tests\//, '').replace(/\.rs$/, '').replace(/^src\/lib$/, 'lib').replace(/\/main$/, '');
     const f = line.match(/^test (\S+) \.\.\. FAILED$/);
     if (f) failed.push(`${binary}::${f[1]}`);
   }

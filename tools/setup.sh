@@ -33,7 +33,11 @@ want=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print
 have=$(wasm-bindgen-test-runner --version 2>/dev/null | awk '{ print $2 }' || true)
 if [ "$have" != "$want" ]; then
   say "installing wasm-bindgen-test-runner $want (found '${have:-none}')"
-  cargo install wasm-bindgen-cli --version "$want" --no-default-features --bin wasm-bindgen-test-runner
+  # Unoptimised: the runner only turns a test .wasm into JS for node, so its compile is most of
+  # what it costs (docs/reliability.md, The test run, has both times).
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=0 CARGO_PROFILE_RELEASE_LTO=off CARGO_PROFILE_RELEASE_DEBUG=0 \
+    CARGO_PROFILE_RELEASE_CODEGEN_UNITS=256 \
+    cargo install wasm-bindgen-cli --version "$want" --no-default-features --bin wasm-bindgen-test-runner
 fi
 }
 

@@ -3,7 +3,7 @@
 //! step by arbitrary counts, fill, reset. After every operation the shared `validate()` holds;
 //! construction either succeeds or returns an error. With `radii`, the same on a variable-radius
 //! sampler (a 3 × 2 raster of radii from r to 4r; `validate_variable`, the pair rule). A crash
-//! becomes a named regression test in tests/regressions.rs.
+//! becomes a named regression test in tests/native/regressions.rs.
 #![no_main]
 
 use arbitrary::Arbitrary;
@@ -109,7 +109,7 @@ fuzz_target!(|input: Input| {
             // Small grids (under 13 k cells) keep validate() after every op cheap: the first
             // 30-minute run (65,567 execs, 36/s) spent its time there, and its only findings
             // were two 19 s "slow units" that were validate() over 100 k points, not the
-            // sampler (tests/regressions.rs).
+            // sampler (tests/native/regressions.rs).
             1.5 + f64::from(r) / 8.0,
             1 + u32::from(tries % 60),
         ),

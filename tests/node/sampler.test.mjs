@@ -81,7 +81,7 @@ function throwsNaming(f, name) {
   assert.match(err.message, new RegExp(name), `message "${err.message}" should name ${name}`);
 }
 
-test('the codes js/ names itself index the messages they mean (MESSAGES follows the core\'s code order: tests/errors.rs)', () => {
+test('the codes js/ names itself index the messages they mean (MESSAGES follows the core\'s code order: tests/native/errors.rs)', () => {
   const named = { [TOO_MANY_CELLS]: /^radius too small/, [NOT_BUILT]: /^radii is not in this build/, [UNSUPPORTED]: /without nonCrossing/, [MAXIMAL]: /^maximal works/ };
   for (const [code, text] of Object.entries(named)) assert.match(MESSAGES[code - 1], text, `code ${code}`);
 });

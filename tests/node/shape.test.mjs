@@ -10,7 +10,7 @@ import { validate } from './validate.mjs';
 
 const wasm = initSync();
 
-/** A C open to the right with two square holes in its back, in 300 × 200 (as tests/shape.rs). */
+/** A C open to the right with two square holes in its back, in 300 × 200 (as tests/native/shape.rs). */
 const C = [
   [[20, 20], [280, 20], [280, 70], [110, 70], [110, 130], [280, 130], [280, 180], [20, 180], [20, 20]],
   [[40, 40], [40, 70], [80, 70], [80, 40]],

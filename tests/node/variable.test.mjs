@@ -209,7 +209,7 @@ test('radii: nearest and nearestMap find the nearest point, never a trap (was: a
 });
 
 // Every probe of a grid of spacing r/4 over the domain within r of a point (by nearest()): a
-// sampled check of maximality from JS (tests/maximal.rs proves it natively).
+// sampled check of maximality from JS (tests/native/maximal.rs proves it natively).
 const uncovered = (s) => {
   const P = s.positions, r = s.radius, step = r / 4;
   let miss = 0;

@@ -1,7 +1,7 @@
 //! Tileable sets (`Options::wrap`): the domain is a torus, so the set repeated every width and
 //! height is itself a Poisson-disc set: `validate` checks a 3×3 tiling across the seams, in
 //! both schemes, on sizes that are no multiple of the cell, with seeds, groups and tracing.
-mod common;
+use crate::common;
 
 use poisson_tree::{Error, Options, Scheme, SeedError, Step, Trace};
 
@@ -134,6 +134,6 @@ fn wrap_needs_room_and_drops_the_crossing_rule() {
             .unwrap()
             .non_crossing()
     );
-    // Without wrap nothing changed: the golden sets are in tests/determinism.rs.
+    // Without wrap nothing changed: the golden sets are in tests/native/determinism.rs.
     assert!(!Options::new(40.0, 40.0, 3.0).build().unwrap().wrap());
 }

@@ -3,7 +3,7 @@
 //! follows the field; the step API and errors; on a torus, the 3×3 tiling across the seams.
 //! Both schemes throughout: classic (candidates uniform by area in `[r(p), 2r(p))`) and dense
 //! (candidates at `r(p)(1 + ε)`, round the point).
-mod common;
+use crate::common;
 use common::{Radius, Set, validate_set, validate_variable};
 use poisson_tree::{Error, NO_PARENT, Options, Outcome, Raster, Scheme, SeedError, Step, Trace};
 use proptest::prelude::*;

@@ -2,7 +2,7 @@
 //! hand-placed edge pairs and on every pair of segments over a small integer lattice (where f64
 //! arithmetic is exact, so the two must agree to the letter); and every `Crosses` report of a
 //! traced non-crossing run confirmed by the oracle.
-mod common;
+use crate::common;
 use common::{cross_exact, orient_exact, validate};
 use poisson_tree::{Options, Outcome, Step, Trace, segments_cross};
 

@@ -1,6 +1,5 @@
 //! Bridson's count: with one seed, every point is accepted once and retired once, so the run
 //! takes exactly 2N - 1 iterations (the seed was not accepted by an iteration).
-mod common;
 use poisson_tree::{Options, Scheme, Step};
 
 #[test]

@@ -1,7 +1,7 @@
 //! An exact count (`Options::build_exactly`): exactly `n` points, every pair at least the
 //! sampler's radius apart, spread as evenly as a Poisson-disc set of that density (ρ ≥ 0.75),
 //! the same points for the same seed, and one fill's work on ordinary domains.
-mod common;
+use crate::common;
 use common::{rho, validate};
 use poisson_tree::{Error, Options};
 
@@ -133,7 +133,7 @@ fn a_count_of_zero_or_past_the_grid_is_an_error() {
     ));
 }
 
-/// The C of tests/shape.rs: a concave polygon with two holes, of area 29,000 in 300 × 200.
+/// The C of tests/native/shape.rs: a concave polygon with two holes, of area 29,000 in 300 × 200.
 fn c_shape() -> poisson_tree::Shape {
     poisson_tree::Shape::polygon(common::c_shape())
 }

@@ -1,5 +1,5 @@
 //! Regression tests, each named after what broke.
-mod common;
+use crate::common;
 use poisson_tree::{NO_PARENT, Options, Outcome, Step, Tracer};
 
 /// A tracer with `DETAIL = false` used to receive no call at all for rejected candidates (the

@@ -1,6 +1,5 @@
 //! The candidates: classic ones uniform by area in [r, 2r) (mean radius 14r/9, not the 3r/2 of
 //! radius-uniform sampling), dense ones at r(1+ε), evenly spaced; a step tries at most k.
-mod common;
 use poisson_tree::{DENSE_EPSILON, Options, Outcome, Scheme, Step, Trace};
 
 fn traced_radii(scheme: Scheme, r: f64) -> Vec<Vec<(f64, f64)>> {

@@ -1,6 +1,6 @@
 //! Same seed, same points; step by step equals fill equals the iterator; the golden hash that
 //! the wasm build must reproduce (tests/web.rs).
-mod common;
+use crate::common;
 use common::{
     GOLDEN, GOLDEN_HASH, GOLDEN_LARGE, GOLDEN_LARGE_HASH, GOLDEN_NON_CROSSING,
     GOLDEN_NON_CROSSING_HASH, GOLDEN_NON_CROSSING_SEEDS, hash, validate,

@@ -1,7 +1,7 @@
 //! The crate's optional parts: a generator of the caller's (`Options::build_from_rng`) and the
 //! `serde` feature. (`no_std` is a build, not a test: `make test-crate` compiles the crate for
 //! a target with no std at all, `tools/no-std.sh`.)
-mod common;
+use crate::common;
 
 use common::validate;
 use poisson_tree::rand::rngs::Xoshiro128PlusPlus;

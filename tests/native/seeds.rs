@@ -1,5 +1,5 @@
 //! Seeds and groups: placement, refusals, groups inherited, seeding at any time.
-mod common;
+use crate::common;
 use common::validate;
 use poisson_tree::{NO_PARENT, Options, SeedError, Step};
 

@@ -1,6 +1,6 @@
 //! Domains of any shape (src/shape.rs), checked against a point-in-polygon test written here
 //! independently (winding numbers, not the sampler's crossing rule).
-mod common;
+use crate::common;
 use common::validate;
 use poisson_tree::{Error, Options, Scheme, SeedError, Shape};
 

@@ -5,7 +5,7 @@
 //! The statistics use fixed seeds, so each test is deterministic; the thresholds are set so that
 //! a correct sampler would fail them with probability under about 1e-6 per statistic (chi-square
 //! with 19 degrees of freedom above 60; normal z-scores beyond ±5).
-mod common;
+use crate::common;
 use common::{TestRng, validate, validate_variable};
 use poisson_tree::{Options, Outcome, Sampler, Scheme, Step, Trace};
 use poisson_tree::{RadiusField, VariableSampler};

@@ -4,7 +4,7 @@
 //! r of a sample) when every Delaunay triangle whose circumcentre lies in the domain has a
 //! circumradius of at most r, and every point of the border is within r of a sample (an exact
 //! union of intervals on each side). Triangulation by the `delaunator` crate.
-mod common;
+use crate::common;
 use common::validate;
 use poisson_tree::{Options, Scheme, Step};
 use proptest::prelude::*;

@@ -1,6 +1,6 @@
 //! Every pair at least r apart, every point in bounds, every edge in [r, 2r): the shared
 //! invariants, on small sets (brute force) and large ones (hash grid), in both schemes.
-mod common;
+use crate::common;
 use common::validate;
 use poisson_tree::{Options, Scheme};
 

@@ -1,5 +1,5 @@
 //! Property tests: random widths, heights, radii, tries, seeds and schemes keep every invariant.
-mod common;
+use crate::common;
 use poisson_tree::{Options, Scheme};
 use proptest::prelude::*;
 

@@ -1,6 +1,6 @@
 //! Edges never cross with the non-crossing option (classic) or the dense scheme; plain classic
 //! edges do cross, which shows the check can fail.
-mod common;
+use crate::common;
 use common::{crossing_edges, validate};
 use poisson_tree::{Options, Scheme};
 

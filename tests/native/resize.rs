@@ -1,6 +1,6 @@
 //! A set carried to another sampler with `add_point`: how a canvas keeps its tree on resize
 //! (js/core/resize.js does the same from JS).
-mod common;
+use crate::common;
 
 use common::{sampler, validate};
 use poisson_tree::{NO_PARENT, Options, Sampler, Scheme, SeedError};

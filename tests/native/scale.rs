@@ -1,6 +1,6 @@
 //! Native scale: a raised cell cap (`Options::max_cells`) admits grids past the wasm default,
 //! and the sets there are as valid as anywhere; the cap itself is checked like any option.
-mod common;
+use crate::common;
 
 use poisson_tree::{CELL_LIMIT, Error, MAX_CELLS, Options, Scheme};
 

@@ -2,7 +2,7 @@
 //! across) at small `r`, in both schemes, with and without the crossing rule, so that most
 //! steps start near an edge and both the bounds-tested and the interior path (active point
 //! 2.5r inside every edge, no per-candidate test) run at every distance from the edges.
-mod common;
+use crate::common;
 use common::validate;
 use poisson_tree::Scheme;
 

@@ -5,7 +5,7 @@
 //! The reason is the first that applies, in the order the step tests them: out of bounds; too
 //! close (to the lowest-index point closer than `r`); crossing (an edge it properly crosses;
 //! the step names the first it finds, the model checks that one crosses); otherwise accepted.
-mod common;
+use crate::common;
 use common::{cross_exact, validate};
 use poisson_tree::{NO_PARENT, Outcome, Scheme, Step, Trace};
 
