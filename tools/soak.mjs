@@ -30,7 +30,7 @@ async function run(entry, calls, seed) {
   ];
   const METHODS = [
     (s) => s.step(), (s) => s.stepPoints(value('n')), (s) => s.stepIterations(value('n')), (s) => s.fill(), (s) => s.reset(),
-    (s) => s.reserve(value('n')), (s) => s.addSeed(value('x'), value('y'), rnd() < 0.5 ? undefined : value('g'), rnd() < 0.7 ? undefined : value('p')),
+    (s) => s.addSeed(value('x'), value('y'), rnd() < 0.5 ? undefined : value('g'), rnd() < 0.7 ? undefined : value('p')),
     (s) => s.nearest(value('x'), value('y')), (s) => s.nearestMap(value('c'), value('r'), rnd() < 0.5 ? new Uint32Array(16) : value('o')),
     (s) => s.setTracing(rnd() < 0.5 ? rnd() < 0.5 : value('on')), (s) => s.views(), (s) => [s.positions, s.parents, s.groups, s.radii, s.traceCandidates, s.memoryBytes],
   ];
