@@ -1,5 +1,5 @@
 // <poisson-tree> in the frameworks' templates, typed: React 19 (`React.JSX`, which @types/react 19
-// reads instead of the global JSX), Preact, Vue 3 (templates through vue-tsc and Vue's JSX),
+// reads instead of the global JSX), Preact, Vue 3 (SFC templates under vue-tsc, and Vue's JSX),
 // Svelte 5 (`svelte/elements`) and the global JSX namespace (older React, others that read it).
 // Each augments its framework's own table of elements, so there a misspelt attribute (`radus`)
 // is a type error, and the events are typed the way each framework spells them. The explainer's
@@ -39,6 +39,40 @@ export interface PoissonTreeSvelteProps extends PoissonTreeAttributes {
   onsaturated?: (event: Event & { currentTarget: EventTarget & PoissonTreeElement }) => void;
 }
 
+/**
+ * What a Vue template may write on any element: Vue's own (`PublicProps`, written out: this file
+ * imports no framework) and the global attributes (vue-tsc passes `data-*` and `aria-*` on as
+ * `dataX`, `ariaLabel`).
+ */
+interface VueHost {
+  key?: PropertyKey;
+  ref?: unknown;
+  ref_for?: boolean;
+  ref_key?: string;
+  class?: unknown;
+  style?: unknown;
+  id?: string;
+  title?: string;
+  role?: string;
+  tabindex?: number | string;
+  hidden?: boolean | string;
+  lang?: string;
+  dir?: string;
+  [aria: `aria${string}`]: unknown;
+  [data: `data${string}`]: unknown;
+}
+/**
+ * A custom element as vue-tsc checks one in an SFC template: a component whose `$props` and
+ * `$emit` say what the template may write (vuejs.org, Vue and Web Components: Non-Vue Web
+ * Components and TypeScript). They exist for the types only, not on the element.
+ */
+type VueElement<E, Props, Emit = (event: never) => void> = new () => E & {
+  /** @deprecated For template type checking only: not on the element. */
+  $props: Props & VueHost;
+  /** @deprecated For template type checking only: not on the element. */
+  $emit: Emit;
+};
+
 /** A ref to `E`, as React 19 and Preact take it. */
 type Ref<E> = { current: E | null } | ((el: E | null) => void | (() => void)) | null;
 /** The explainer's figures in React 19 and Preact: no attributes of their own but `<pt-stipple src>`; a ref. */
@@ -76,8 +110,8 @@ declare module 'preact' {
     }
   }
 }
-// Vue's templates and its JSX read the native elements from @vue/runtime-dom ('vue' re-exports
-// it; an augmentation of 'vue' itself would not reach them).
+// Vue's JSX reads the native elements from @vue/runtime-dom ('vue' re-exports it; an
+// augmentation of 'vue' itself would not reach them).
 declare module '@vue/runtime-dom' {
   interface IntrinsicElementAttributes {
     'poisson-tree': Host<DivOf<IntrinsicElementAttributes>, PoissonTreeVueProps>;
@@ -90,6 +124,22 @@ declare module '@vue/runtime-dom' {
     'pt-spectrum': DivOf<IntrinsicElementAttributes>;
     'pt-tiling': DivOf<IntrinsicElementAttributes>;
     'pt-stipple': DivOf<IntrinsicElementAttributes> & { src?: string };
+  }
+}
+// vue-tsc checks a custom element in an SFC template as a component (its native-element table
+// above serves Vue's JSX only): GlobalComponents, in @vue/runtime-core, where Vue declares it.
+declare module '@vue/runtime-core' {
+  interface GlobalComponents {
+    'poisson-tree': VueElement<PoissonTreeElement, PoissonTreeAttributes, (event: 'saturated', e: Event) => void>;
+    'pt-random-vs-poisson': VueElement<RandomVsPoisson, {}>;
+    'pt-dart-throwing': VueElement<DartThrowing, {}>;
+    'pt-grid-cell': VueElement<GridCell, {}>;
+    'pt-bridson-steps': VueElement<BridsonSteps, {}>;
+    'pt-five-seeds': VueElement<FiveSeeds, {}>;
+    'pt-voronoi': VueElement<Voronoi, {}>;
+    'pt-spectrum': VueElement<Spectrum, {}>;
+    'pt-tiling': VueElement<Tiling, {}>;
+    'pt-stipple': VueElement<Stipple, { src?: string }>;
   }
 }
 declare module 'svelte/elements' {

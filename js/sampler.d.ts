@@ -2,11 +2,22 @@
 // (the same) take `SamplerOptions`, "poisson-tree/slim" `SlimOptions` (slim.d.ts); each entry's
 // options type holds only what that entry runs.
 
+/**
+ * The instances of the global class `K` where the project's lib declares it (the DOM lib, or
+ * node's types), else none: so a node project without the DOM lib loads these types, its
+ * skipLibCheck off.
+ */
+type Global<K extends string> = typeof globalThis extends { [P in K]: { prototype: infer T } } ? T : never;
+/** `WebAssembly.K`'s instances, where the lib has it. */
+type Wasm<K extends string> = typeof globalThis extends { WebAssembly: { [P in K]: { prototype: infer T } } } ? T : never;
+/** What an image element, a canvas or a bitmap is, where the DOM lib is loaded. */
+type ImageSource = Global<'HTMLImageElement'> | Global<'HTMLCanvasElement'> | Global<'HTMLVideoElement'> | Global<'ImageBitmap'> | Global<'OffscreenCanvas'>;
+
 /** Where a .wasm can come from: a URL, a fetch `Response`, bytes, or a compiled module. */
-export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
-export type SyncInitInput = BufferSource | WebAssembly.Module;
+export type InitInput = string | Global<'URL'> | Global<'Request'> | Global<'Response'> | ArrayBuffer | ArrayBufferView | Wasm<'Module'>;
+export type SyncInitInput = ArrayBuffer | ArrayBufferView | Wasm<'Module'>;
 /** The wasm module's exports (its memory included); the `Sampler` class is the API to use. */
-export type InitOutput = WebAssembly.Exports & { readonly memory: WebAssembly.Memory };
+export type InitOutput = { readonly [name: string]: unknown } & { readonly memory: Wasm<'Memory'> };
 
 /**
  * Compile and instantiate the wasm, once (later calls resolve to the same exports). Optional
@@ -27,7 +38,7 @@ export function initSync(input?: { module: SyncInitInput } | SyncInitInput): Ini
  */
 export type Radii =
   | { data: Float32Array | Float64Array | number[]; cols: number; rows: number }
-  | { image: ImageData | { data: Uint8ClampedArray | Uint8Array; width: number; height: number }; min: number; max: number; gamma?: number };
+  | { image: Global<'ImageData'> | { data: Uint8ClampedArray | Uint8Array; width: number; height: number }; min: number; max: number; gamma?: number };
 
 /** The options every entry takes. */
 interface CommonOptions {
@@ -109,7 +120,7 @@ export type Shape =
 /** A mask (see `mask`). */
 export type Mask =
   | { data: ArrayLike<number>; cols: number; rows: number; threshold?: number }
-  | { image: ImageData | CanvasImageSource | { data: Uint8ClampedArray | Uint8Array; width: number; height: number }; threshold?: number };
+  | { image: Global<'ImageData'> | ImageSource | { data: Uint8ClampedArray | Uint8Array; width: number; height: number }; threshold?: number };
 /** `new Sampler(options)` of "poisson-tree/slim": one radius, both schemes, no `wrap`, `radii` or `maximal`. */
 export interface SlimOptions extends CommonOptions {
   radius: number;

@@ -37,6 +37,8 @@ export const oom = (what) => fail('out of memory:', `${what} needs ${wasm.pt_las
  * beside index.js, and a symbol of each module's making would not be the other's.
  */
 const EPSILON = Symbol.for('poisson-tree dense epsilon');
+/** Why an option of poisson-tree/variable's is refused by another entry. */
+const ELSEWHERE = "is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'";
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
 const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
 export { MESSAGES };
@@ -67,16 +69,17 @@ export class Sampler {
     let shape = null;
     if (polygon !== undefined || mask !== undefined || count !== undefined) {
       // (Not the core's ShapeUnsupported text: it names wrap, which a user here may not have set.)
-      if (!source.shape) fail(polygon !== undefined ? 'polygon' : mask !== undefined ? 'mask' : 'count', "is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'");
+      if (!source.shape) fail(polygon !== undefined ? 'polygon' : mask !== undefined ? 'mask' : 'count', ELSEWHERE);
       shape = source.shape.read(checked, variable);
       radius = shape.radius ?? radius;
     }
+    // Only "poisson-tree/variable" has them (its own .wasm and js/radii.js).
+    const here = source.radii && typeof wasm.pt_buffer === 'function';
+    if (!here && (variable || maximal)) fail(variable ? 'radii' : 'maximal', ELSEWHERE);
     const s0 = seed ?? entropy();
     if (variable) {
       if (nonCrossing) throw new Error(MESSAGES[UNSUPPORTED - 1]);
       if (maximal) throw new Error(MESSAGES[MAXIMAL - 1]);
-      // Only "poisson-tree/variable" provides it (its own .wasm and js/radii.js).
-      if (!source.radii || typeof wasm.pt_buffer !== 'function') throw new Error(MESSAGES[NOT_BUILT - 1]);
       this.#ptr = source.radii(wasm, radii, width, height, tries, s0, wrap, dense ? 1 : 0);
     } else {
       const code = wasm.pt_check(width, height, radius, tries, wrap, maximal);

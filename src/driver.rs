@@ -63,7 +63,7 @@ pub(crate) struct Pieces {
     reached: alloc::vec::Vec<bool>,
     /// Points looked at so far (their pieces marked).
     scanned: usize,
-    /// The next piece to look at.
+    /// The next piece to look at (past the pieces: the next polygon, piece count on).
     next: usize,
 }
 
@@ -222,7 +222,7 @@ impl<N: Neighbourhood> Driver<N> {
         // after another).
         #[cfg(feature = "shape")]
         if self.pieces.auto && self.pieces.next < self.pieces.reached.len() {
-            if let Some(step) = self.seed_piece() {
+            if let Some(step) = self.seed_piece(false) {
                 return step;
             }
         }
@@ -325,7 +325,7 @@ impl<N: Neighbourhood> Driver<N> {
         if self.domain.shape().is_some() {
             self.pieces.auto = true;
             // No spot of the pieces took a seed: the gap pass's, if any (maximal finds one).
-            return match self.seed_piece() {
+            return match self.seed_piece(false) {
                 Some(step) => step,
                 None => self.gap(),
             };
@@ -338,12 +338,17 @@ impl<N: Neighbourhood> Driver<N> {
         Step::Accepted(self.push((x, y, r), NO_PARENT, 0, (0.0, 0.0)))
     }
 
-    /// A seed in the next piece of the shape that no point reached yet, if any will take one.
+    /// A seed in the next piece of the shape that no point reached yet, if any will take one;
+    /// with `polygons` (once the growth stopped), then in each polygon in turn while one fits.
+    /// A piece is cells, and two polygons closer than a cell share one, so the growth of one
+    /// may never reach the other (it jumps a gap narrower than `r` only by chance): each
+    /// polygon gets a second chance, and is left after [`PIECE_TRIES`] misses in a row.
     #[cfg(feature = "shape")]
     #[cfg_attr(pt_size, optimize(size))]
-    fn seed_piece(&mut self) -> Option<Step> {
+    fn seed_piece(&mut self, polygons: bool) -> Option<Step> {
         let g = self.domain.shape()?;
         let n = g.pieces_len();
+        let end = if polygons { n + g.polygons_len() } else { n };
         let pieces = &mut self.pieces;
         while pieces.scanned < self.points.len() {
             let (x, y) = self.points.xy(pieces.scanned as u32);
@@ -352,11 +357,14 @@ impl<N: Neighbourhood> Driver<N> {
             }
             pieces.scanned += 1;
         }
-        while pieces.next < n {
-            let p = pieces.next;
-            pieces.next += 1;
-            if pieces.reached[p] {
-                continue;
+        while pieces.next < end {
+            let k = pieces.next;
+            // A piece is tried once; a polygon until it takes no seed.
+            if k < n {
+                pieces.next += 1;
+                if pieces.reached[k] {
+                    continue;
+                }
             }
             for _ in 0..PIECE_TRIES {
                 let t = candidates::unit(&mut self.rng);
@@ -364,7 +372,11 @@ impl<N: Neighbourhood> Driver<N> {
                     candidates::unit(&mut self.rng),
                     candidates::unit(&mut self.rng),
                 );
-                let (x, y) = g.spot(p, t, uv);
+                let (x, y) = if k < n {
+                    g.spot(k, t, uv)
+                } else {
+                    g.polygon_spot(k - n, t, uv)
+                };
                 if let Ok(r) = self.nb.admits(&self.points, &self.domain, x, y) {
                     self.iterations += 1;
                     return Some(Step::Accepted(self.push(
@@ -375,16 +387,19 @@ impl<N: Neighbourhood> Driver<N> {
                     )));
                 }
             }
+            if k >= n {
+                pieces.next += 1;
+            }
         }
         None
     }
 
-    /// A step with nothing active: a seed for a piece of the shape no point reached, else the
-    /// neighbourhood's gap pass, if it has one.
+    /// A step with nothing active: a seed for a piece of the shape no point reached, or for a
+    /// polygon of it with room left, else the neighbourhood's gap pass, if it has one.
     fn gap(&mut self) -> Step {
         #[cfg(feature = "shape")]
         if self.pieces.auto {
-            if let Some(step) = self.seed_piece() {
+            if let Some(step) = self.seed_piece(true) {
                 return step;
             }
         }

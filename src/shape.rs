@@ -157,6 +157,8 @@ pub(crate) struct Region {
     /// into `runs`).
     piece_start: Vec<u32>,
     piece_runs: Vec<u32>,
+    /// Each polygon's outer ring, as the range of its edges in `edges` (none for a mask).
+    outer: Vec<core::ops::Range<usize>>,
     fun: Option<Arc<dyn Fn(f64, f64) -> bool + Send + Sync>>,
     /// How far from a DEEP cell's points every spot is inside (0: no cell is DEEP).
     deep_reach: f64,
@@ -267,6 +269,7 @@ impl Region {
             runs: Vec::new(),
             piece_start: Vec::new(),
             piece_runs: Vec::new(),
+            outer: Vec::new(),
             fun: None,
             deep_reach: 0.0,
         })
@@ -308,6 +311,7 @@ impl Region {
                 + self.piece_start.capacity()
                 + self.piece_runs.capacity())
             + 32 * self.edges.capacity()
+            + size_of::<core::ops::Range<usize>>() * self.outer.capacity()
     }
 
     /// The cell of an in-domain position.
@@ -463,6 +467,7 @@ impl Region {
         g.index_cells(true)?;
         g.classify();
         g.pieces()?;
+        g.outer = outer;
         Ok(g)
     }
 
@@ -883,22 +888,7 @@ impl Region {
             if eb > ea {
                 let w = 2.0 * v - 1.0;
                 let e = self.cell_edges[ea + ((w * (eb - ea) as f64) as usize).min(eb - ea - 1)];
-                let [ax, ay, bx, by] = self.edges[e as usize];
-                let f = t * 1e6 - (t * 1e6) as u64 as f64;
-                let len = crate::math::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
-                let side = if (t * 2e6) as u64 % 2 == 0 {
-                    1e-7
-                } else {
-                    -1e-7
-                } / (self.sx.max(self.sy) * len);
-                let (x, y) = (
-                    ax + f * (bx - ax) - side * (by - ay),
-                    ay + f * (by - ay) + side * (bx - ax),
-                );
-                return (
-                    crate::math::below(x.clamp(0.0, self.w), self.w),
-                    crate::math::below(y.clamp(0.0, self.h), self.h),
-                );
+                return self.off_edge(e as usize, t);
             }
         }
         let v = if self.row_start.is_empty() {
@@ -945,6 +935,56 @@ impl Region {
             x = lo + u * (hi - lo);
         }
         (crate::math::below(x.max(0.0), self.w), y)
+    }
+}
+
+impl Region {
+    /// A spot just off edge `e`, at the place along it and on the side that `t` picks (a
+    /// millionth of a cell off it, so that a sliver far thinner than a cell is found).
+    #[inline(never)]
+    fn off_edge(&self, e: usize, t: f64) -> (f64, f64) {
+        let [ax, ay, bx, by] = self.edges[e];
+        let f = t * 1e6 - (t * 1e6) as u64 as f64;
+        let len = crate::math::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
+        let side = if (t * 2e6) as u64 % 2 == 0 {
+            1e-7
+        } else {
+            -1e-7
+        } / (self.sx.max(self.sy) * len);
+        let (x, y) = (
+            ax + f * (bx - ax) - side * (by - ay),
+            ay + f * (by - ay) + side * (bx - ax),
+        );
+        (
+            crate::math::below(x.clamp(0.0, self.w), self.w),
+            crate::math::below(y.clamp(0.0, self.h), self.h),
+        )
+    }
+
+    /// How many polygons (0 for a mask or a closure).
+    pub(crate) fn polygons_len(&self) -> usize {
+        self.outer.len()
+    }
+
+    /// A spot of polygon `q` for its second chance (src/driver.rs `seed_polygon`): just off an
+    /// edge of its outer ring chosen by `u` (for `v < 0.5`), or anywhere in that ring's bounding
+    /// box by `t` and `u`. Not always inside (the caller tests).
+    #[cfg_attr(pt_size, optimize(size))]
+    pub(crate) fn polygon_spot(&self, q: usize, t: f64, (u, v): (f64, f64)) -> (f64, f64) {
+        let ring = self.outer[q].clone();
+        if v < 0.5 {
+            let n = ring.len();
+            return self.off_edge(ring.start + ((u * n as f64) as usize).min(n - 1), t);
+        }
+        let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+        for &[ax, ay, ..] in &self.edges[ring] {
+            lo = [lo[0].min(ax), lo[1].min(ay)];
+            hi = [hi[0].max(ax), hi[1].max(ay)];
+        }
+        (
+            crate::math::below(lo[0] + t * (hi[0] - lo[0]), self.w),
+            crate::math::below(lo[1] + u * (hi[1] - lo[1]), self.h),
+        )
     }
 }
 

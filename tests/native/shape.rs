@@ -601,3 +601,46 @@ fn a_hole_is_checked_against_the_edges_of_its_row_not_the_whole_ring() {
         Err(Error::PolygonHole(3))
     );
 }
+
+#[test]
+fn a_polygon_closer_than_a_cell_to_another_gets_points_when_it_has_room() {
+    // Was: pieces are cells, so a speck a fraction of r beside a square shared the square's
+    // piece and its seed; the square's growth jumped the gap only by chance (19 of 960 specks
+    // stayed empty with room for a point). Now each polygon gets a second chance.
+    let r = 2.0;
+    let square =
+        |x: f64, y: f64, a: f64| vec![vec![[x, y], [x + a, y], [x + a, y + a], [x, y + a]]];
+    let a = 0.9 * r;
+    for seed in 0..40 {
+        for gap in [0.2, 0.5, 0.9] {
+            let mut polygons = vec![square(5.0, 5.0, 40.0)];
+            for k in 0..8 {
+                polygons.push(square(45.0 + gap * r, 6.0 + 4.8 * k as f64, a));
+            }
+            let mut s = Options::new(60.0, 50.0, r)
+                .seed(seed)
+                .build_within(&Shape::polygons(polygons.clone()))
+                .unwrap();
+            s.fill();
+            validate(&s);
+            let p = s.positions_xy();
+            for (k, speck) in polygons[1..].iter().enumerate() {
+                if p.iter().any(|&q| inside(speck, q)) {
+                    continue;
+                }
+                let [x0, y0] = speck[0][0];
+                let room = (0..400).any(|n| {
+                    let (x, y) = (
+                        x0 + a * ((n % 20) as f64 + 0.5) / 20.0,
+                        y0 + a * ((n / 20) as f64 + 0.5) / 20.0,
+                    );
+                    p.iter().all(|&[px, py]| (px - x).hypot(py - y) >= r)
+                });
+                assert!(
+                    !room,
+                    "seed {seed}, gap {gap}r: speck {k} is empty with room for a point"
+                );
+            }
+        }
+    }
+}

@@ -222,7 +222,7 @@ test('radii: in poisson-tree/variable; poisson-tree and poisson-tree/slim leave 
       catch (e) { console.log('threw', e.message); }`], { encoding: 'utf8' }).trim();
   }
   assert.equal(out['variable.js'], 'filled');
-  const not = 'threw radii is not in this build (Cargo feature `variable`): import "poisson-tree/variable" for it';
+  const not = "threw radii is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'";
   assert.equal(out['index.js'], not);
   assert.equal(out['slim.js'], not);
 });

@@ -234,8 +234,9 @@ test('wrap: a torus whose set tiles (validate checks across the seams), both sch
   assert.throws(() => new Sampler({ width: 40, height: 40, radius: 3, wrap: 1 }), { message: /wrap must be true or false/ });
 });
 
-test('maximal: true in this entry (whose .wasm leaves it out) throws an Error naming the entry that has it', () => {
-  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true }), { message: 'maximal works with one radius, in a build with it (Cargo feature `maximal`; in JS: poisson-tree/variable)' });
+test('maximal: true in this entry (whose .wasm leaves it out) throws an Error naming the entry that has it, in the words of the other options it has (was: a Cargo feature, to a JS user)', () => {
+  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: true }), { message: "maximal is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'" });
+  assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, count: 50 }), { message: "count is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'" });
   const s = new Sampler({ width: 100, height: 100, radius: 2, maximal: false, seed: 1 });
   assert.equal(s.maximal, false);
   s.free();

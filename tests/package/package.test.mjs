@@ -375,7 +375,7 @@ test('a plain page with "poisson-tree/stipple" stipples (it loads ./variable.js,
   assert.ok(code.includes('./variable.js') && !code.includes('./index.js'), 'stipple.js should import ./variable.js only');
 });
 
-test('tsc --noEmit accepts a typed consumer, on an older lib too; the drop-ins\' `export =` types from an ES module and from CommonJS', () => {
+test('tsc --noEmit accepts a typed consumer, on an older lib too, and a node project\'s without the DOM lib; the drop-ins\' `export =` types from an ES module and from CommonJS', () => {
   for (const f of ['consumer.ts', 'tsconfig.json']) cpSync(join(repo, 'tests/package', f), join(dir, f));
   execFileSync(process.execPath, [tool('typescript/bin/tsc'), '-p', dir], { cwd: dir, stdio: 'pipe' });
   // A project on an older lib, without esnext.disposable, and skipLibCheck off (was: TS2550,
@@ -383,7 +383,10 @@ test('tsc --noEmit accepts a typed consumer, on an older lib too; the drop-ins\'
   writeFileSync(join(dir, 'older.ts'), `import { Sampler, poissonDisc } from 'poisson-tree';\nimport { Sampler as Variable } from 'poisson-tree/variable';\nimport 'poisson-tree/element';\nimport 'poisson-tree/explain';\nimport 'poisson-tree/stipple';\nexport const n: number = new Sampler({ width: 9, height: 9, radius: 1 }).fill() + poissonDisc({ width: 9, height: 9, radius: 1 }).length + new Variable({ width: 9, height: 9, radius: 1 }).fill();\n`);
   // With each entry's options (tests/package/frameworks/options.ts: what each refuses) in the first.
   cpSync(join(repo, 'tests/package/frameworks/options.ts'), join(dir, 'options.ts'));
-  for (const [lib, files] of [['es2022,dom', ['older.ts', 'options.ts']], ['es2020,dom', ['older.ts']]]) {
+  // And a node project's: no DOM lib, skipLibCheck off (was: ten errors in sampler.d.ts, from
+  // RequestInfo, BufferSource, WebAssembly, ImageData and CanvasImageSource).
+  writeFileSync(join(dir, 'server.ts'), `import { Sampler, poissonDisc, init } from 'poisson-tree';\nimport { Sampler as Slim } from 'poisson-tree/slim';\nimport { Sampler as Variable } from 'poisson-tree/variable';\nexport const ready = init();\nexport const n: number = new Sampler({ width: 9, height: 9, radius: 1 }).fill() + poissonDisc({ width: 9, height: 9, radius: 1 }).length + new Slim({ width: 9, height: 9, radius: 1 }).fill() + new Variable({ width: 9, height: 9, radius: 1, mask: { data: [1], cols: 1, rows: 1 } }).fill();\n`);
+  for (const [lib, files] of [['es2022,dom', ['older.ts', 'options.ts']], ['es2020,dom', ['older.ts']], ['es2022', ['server.ts']]]) {
     execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', '--lib', lib, ...files], { cwd: dir, stdio: 'pipe' });
   }
   // The drop-ins' `export =` types from a CommonJS file, `import X = require(...)`, as node16 has it.
@@ -396,7 +399,7 @@ test('tsc --noEmit accepts a typed consumer, on an older lib too; the drop-ins\'
   assert.throws(() => execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', 'bad.ts'], { cwd: dir, stdio: 'pipe' }), 'the types must reject a wrong use');
 });
 
-test('framework types from the tarball, no declarations of ours: React 19, Preact, Vue, Svelte 5 take <poisson-tree radius={8} loop seed={3} /> and refuse radus={8}; each entry\'s options take only what it runs (was: TS2339 in React 19, any attribute accepted)', async () => {
+test('framework types from the tarball, no declarations of ours: React 19, Preact, Vue (its JSX and, under vue-tsc, its SFC templates), Svelte 5 take <poisson-tree radius={8} loop seed={3} /> and refuse radus={8}; each entry\'s options take only what it runs (was: TS2339 in React 19, any attribute accepted; in a strict Vue template, no such component)', async () => {
   // tests/package/frameworks: each @ts-expect-error line must be an error (else TS2578 fails it).
   await fwInstalled;
   const types = join(fw, 'types');
@@ -404,6 +407,8 @@ test('framework types from the tarball, no declarations of ours: React 19, Preac
   // skipLibCheck on here, as Vite's templates have it: the frameworks' own .d.ts files took 14 s
   // more to check. The case above checks ours with skipLibCheck off, in a project without them.
   execFileSync(process.execPath, [tool('typescript/bin/tsc'), '-p', types], { cwd: types, stdio: 'pipe' });
+  // Vue's SFC templates, under vue-tsc with strictTemplates (tests/package/frameworks/sfc).
+  execFileSync(process.execPath, [tool('vue-tsc/bin/vue-tsc.js'), '-p', join(types, 'sfc')], { cwd: types, stdio: 'pipe' });
 });
 
 test('React 19, Vue 3 and Svelte 5 apps in one Vite build, in Chromium: each hero fills and the app hears saturated (React: a ref and addEventListener, and onsaturated); Vue with isCustomElement warns of nothing, without it warns (was: "Failed to resolve component" three times)', async () => {
