@@ -299,6 +299,7 @@ export class PoissonTreeElement extends Base {
   /** Fade the picture out and grow a new tree from a random seed. */
   reset() {
     if (!this.#sampler) return;
+    this.#playing();
     this.#fadeOut();
     this.#sampler.reset();
     this.#group = 0;
@@ -318,6 +319,8 @@ export class PoissonTreeElement extends Base {
   #playing() {
     this.#pause.textContent = this.#paused ? 'Play' : 'Pause';
     this.#pause.setAttribute('aria-label', `${this.#paused ? 'Play' : 'Pause'} the animation`);
+    // Under reduced motion nothing moves (each plant grows at once): nothing to pause.
+    this.#pause.hidden = this.#reduced();
     this.#surface.schedule();
   }
 
@@ -438,6 +441,7 @@ export class PoissonTreeElement extends Base {
    */
   #layout() {
     if (!this.#Sampler) return;
+    this.#playing();
     const { w, h, dpr } = this.#surface;
     // A shape is drawn anew for the new size (letters refitted): a new tree, not the old carried.
     const force = this.#fresh || Boolean(this.#kind);

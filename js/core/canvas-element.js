@@ -30,6 +30,8 @@ const SAY_MS = 500;
 const FILL = 2 / 3;
 /** What the base itself may say: a failed load, a size it cannot draw at (`#guard`). */
 const UNLOADED = 'The sampler could not be loaded.';
+/** The status until the sampler arrives (on a slow network the figure stood blank under its buttons). */
+const LOADING = 'Loading…';
 const unfit = (w, h) => `This figure cannot be drawn at ${w}×${h} px.`;
 const BASE_STATUS = [UNLOADED, unfit(88888, 88888)];
 /** The longest a figure's first layout or first draw waits for the main thread to be idle, in ms. */
@@ -168,6 +170,7 @@ export class CanvasElement extends Base {
 
   connectedCallback() {
     this.surface.connect();
+    if (!this.Sampler && !this.status.textContent) this.status.textContent = LOADING;
     loadFor(this, this.constructor.load, (Sampler) => {
       this.Sampler = Sampler;
       // Measured in the next frame, not now: the sampler is often already loaded, and then this

@@ -13,6 +13,8 @@ const WINDOW = 100;
 /** The status: the darts so far (thrown, kept, % of the last WINDOW missed, tests), and Bridson's run. */
 const said = (darts, kept, missed, tests, points, candidates) => `${darts} darts, ${kept} kept, ${missed.toFixed(0)}% of the last ${WINDOW} missed; ${tests} distance tests. ` +
   `Bridson fills this square with ${points} points after ${candidates} candidates, each tested against the points of at most 16 cells.`;
+/** Said after the status under reduced motion, where Play has nothing to show. */
+const STILL = ' Motion is reduced, so it is shown finished; Restart throws another set.';
 
 /**
  * 2. Dart throwing, live: a random dart, tested against every point so far, kept if it is at
@@ -35,23 +37,27 @@ export class DartThrowing extends CanvasElement {
   #r = 10;
   #carry = 0;
   #box = null;
+  /** Which set of darts: Restart throws another. */
+  #round = 0;
+  #play;
   constructor() {
     super();
-    this.playButton();
-    this.button('Restart', () => this.restart());
+    this.#play = this.playButton();
+    this.button('Restart', () => { this.#round++; this.restart(); });
   }
   /** The square, Bridson's cost for it, and under reduced motion the end state: in slices (see the base). */
   *layout() {
     const { w, h } = this.size;
     // The square on the left (or the top, on a tall figure), the chart in the rest.
     const wide = w >= h * 1.3, side = Math.floor(wide ? Math.min(h, w * 0.5) : Math.min(w, h * 0.5));
-    this.#box = wide ? { side, cx: side + 58, cy: 12, cw: w - side - 70, ch: h - 52 } : { side, cx: 58, cy: side + 14, cw: w - 70, ch: h - side - 58 };
+    // On a tall figure the square is centred above the chart (flush left it left half the width empty).
+    this.#box = wide ? { side, sx: 0, cx: side + 58, cy: 12, cw: w - side - 70, ch: h - 52 } : { side, sx: Math.floor((w - side) / 2), cx: 58, cy: side + 14, cw: w - 70, ch: h - side - 58 };
     this.#r = Math.max(5, side / 24);
     this.#pts = [];
     this.#misses = [];
     this.#recent = [];
     this.curve = [[0, 0, 0]];
-    this.#rnd = mulberry32(7);
+    this.#rnd = mulberry32(7 + this.#round);
     this.stats = { attempts: 0, accepted: 0, checks: 0 };
     // Bridson's cost for the same square and radius, from its own traced steps.
     const s = new this.Sampler({ width: side, height: side, radius: this.#r, seed: 1 });
@@ -114,8 +120,10 @@ export class DartThrowing extends CanvasElement {
     return this.#recent.length ? this.#recent.filter((ok) => !ok).length / this.#recent.length : 0;
   }
   draw() {
-    const ctx = this.ctx, { side, cx, cy, cw, ch } = this.#box, now = performance.now();
+    const ctx = this.ctx, { side, sx, cx, cy, cw, ch } = this.#box, now = performance.now();
     this.clear();
+    ctx.save();
+    ctx.translate(sx, 0);
     ctx.strokeStyle = DIM;
     ctx.strokeRect(0.5, 0.5, side - 1, side - 1);
     drawPoints(ctx, this.#pts, 0, this.#pts.length / 2, INK, 2);
@@ -126,6 +134,8 @@ export class DartThrowing extends CanvasElement {
       ctx.beginPath(); ctx.moveTo(x - 4, y - 4); ctx.lineTo(x + 4, y + 4); ctx.moveTo(x + 4, y - 4); ctx.lineTo(x - 4, y + 4); ctx.stroke();
     }
     ctx.globalAlpha = 1;
+    if (!this.stats.attempts) label(ctx, 'press Play', side / 2, side / 2, '#8b949e', 'center');
+    ctx.restore();
     // The chart: darts thrown (x) against two shares (y, 0 to 100 %).
     const xMax = Math.max(200, this.curve.at(-1)[0]), xt = ticks(xMax, cw < 200 ? 2 : 4);
     const X = (v) => cx + (cw * v) / xt.at(-1), Y = (v) => cy + ch - ch * v;
@@ -139,10 +149,11 @@ export class DartThrowing extends CanvasElement {
     }
     ctx.lineWidth = 1;
     legend(ctx, [[BAD, `rejected (last ${WINDOW})`, 'line'], [OK, "points kept ÷ Bridson's", 'line']], cx + 6, cy + 2, cw - 8);
-    if (!this.stats.attempts) label(ctx, 'press Play', side / 2, side / 2, '#8b949e', 'center');
   }
   #report() {
     const b = this.bridson, st = this.stats;
-    this.say(said(st.attempts, st.accepted, 100 * this.rejectionRate, st.checks, b.points, b.candidates));
+    // Once nearly every dart misses there is nothing left to play: Restart throws a new set.
+    this.#play.disabled = this.spent;
+    this.say(said(st.attempts, st.accepted, 100 * this.rejectionRate, st.checks, b.points, b.candidates) + (this.reduced ? STILL : ''));
   }
 }

@@ -94,6 +94,8 @@ export class FiveSeeds extends CanvasElement {
     } else {
       this.#group = group;
       this.colours++;
+      // A plant that took says so at once, in place of an earlier "No room there".
+      this.#noRoom = 0;
     }
     // Reduced motion: each plant grows a fixed share at once (growBudget), so a still figure
     // still shows regions meeting after a few plants (filling at once left the first colour

@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { drawPoints, label, legend, polygon } from '../core/draw.js';
+import { drawPoints, label, legend, legendLayout, polygon } from '../core/draw.js';
 import { BG, INK, PALETTE } from '../core/theme.js';
 import { voronoi } from './maths.js';
 
@@ -29,7 +29,9 @@ export class Tiling extends CanvasElement {
   }
   /** The tile, its seams and the cells of the 3×3: in slices (see the base). */
   *layout() {
-    const { w, h } = this.size, side = Math.floor(Math.min(w, h) / 3), r = Math.max(6, side / 9);
+    // The legend's rows above the tiles (over them it hid the top-left cells).
+    const { w, h } = this.size, top = legendLayout(this.ctx, this.#legend(999), Math.min(w - 8, 320)).h + 8;
+    const side = Math.floor(Math.min(w, h - top) / 3), r = Math.max(6, side / 9);
     const s = new this.Sampler({ width: side, height: side, radius: r, seed: this.#roll, wrap: this.wrap });
     s.fill();
     const one = s.positions, n = s.length;
@@ -47,16 +49,20 @@ export class Tiling extends CanvasElement {
     }
     this.tooClose = close.length / 2;
     yield;
-    this.#tile = { side, r, n, xy, close, cells: voronoi(xy, 9 * n, 3 * side, 3 * side).cells };
+    this.#tile = { side, top, r, n, xy, close, cells: voronoi(xy, 9 * n, 3 * side, 3 * side).cells };
     // A toggle: a fixed label, its state in aria-pressed (and its look: base.js).
     this.wrapButton.setAttribute('aria-pressed', String(this.wrap));
     this.say(this.wrap ? wrapped(n, r) : unwrapped(this.tooClose));
   }
+  /** The legend's entries, with `close` pairs closer than r. */
+  #legend(close) {
+    return [[SEAM, 'tile borders', 'line'], ['#ff6b6b', `closer than r: ${close}`, 'ring']];
+  }
   draw() {
-    const ctx = this.ctx, { side, n, xy, close, cells } = this.#tile, { w, h } = this.size;
+    const ctx = this.ctx, { side, top, n, xy, close, cells } = this.#tile, { w, h } = this.size;
     this.clear();
     ctx.save();
-    ctx.translate(Math.round((w - 3 * side) / 2), Math.round((h - 3 * side) / 2));
+    ctx.translate(Math.round((w - 3 * side) / 2), top + Math.round((h - top - 3 * side) / 2));
     cells.forEach((c, k) => {
       ctx.fillStyle = PALETTE[(k % n) % PALETTE.length] + '55';
       ctx.beginPath();
@@ -85,7 +91,7 @@ export class Tiling extends CanvasElement {
     }
     ctx.lineWidth = 1;
     ctx.restore();
-    legend(ctx, [[SEAM, 'tile borders', 'line'], ['#ff6b6b', `closer than r: ${this.tooClose}`, 'ring']], 4, 4, Math.min(w - 8, 320));
+    legend(ctx, this.#legend(this.tooClose), 4, 4, Math.min(w - 8, 320));
     if (!this.wrap) label(ctx, 'wrap off', w - 8, h - 8, '#ff6b6b', 'right');
   }
 }

@@ -1003,3 +1003,40 @@ test('stipple under reduced motion: Restart draws another set, Play says the pic
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('dart throwing under reduced motion: Restart throws another set, the status says why nothing plays, and Play is off once the square is spent (was: Play and Restart did nothing visible)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { reducedMotion: 'reduce' });
+  const name = 'pt-dart-throwing';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const look = `const b = [...el.shadowRoot.querySelectorAll('button')].find((x) => /^(Play|Pause)$/.test(x.textContent)); return { kept: el.stats.accepted, attempts: el.stats.attempts, text: el.status.textContent, play: b.disabled }`;
+  const one = await on(page, name, look);
+  assert.ok(one.attempts > 0 && one.play, JSON.stringify(one));
+  assert.match(one.text, /Motion is reduced, so it is shown finished; Restart throws another set/);
+  await page.locator(`${name} button`, { hasText: 'Restart' }).click();
+  const two = await on(page, name, look);
+  assert.ok(two.attempts > 0 && two.play, JSON.stringify(two));
+  assert.notDeepEqual([two.kept, two.attempts], [one.kept, one.attempts], 'Restart threw the same darts');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('five seeds: a plant that takes, after one with no room, says its counts at once (was: "No room there" stood 2.5 s over a new colour, for good while paused or under reduced motion)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true, reducedMotion: 'reduce' });
+  const name = 'pt-five-seeds';
+  await page.locator(name).scrollIntoViewIfNeeded();
+  await ready(page, name);
+  const box = await page.locator(`${name} canvas`).boundingBox();
+  const at = (u, v) => [box.x + u * box.width, box.y + v * box.height];
+  await page.touchscreen.tap(...at(0.2, 0.3));
+  await page.touchscreen.tap(...at(0.2, 0.3));
+  assert.match(await on(page, name, 'return el.status.textContent'), /^No room there/);
+  const before = await on(page, name, 'return el.colours');
+  await page.touchscreen.tap(...at(0.85, 0.8));
+  const after = await on(page, name, 'return { colours: el.colours, text: el.status.textContent }');
+  assert.equal(after.colours, before + 1, JSON.stringify(after));
+  assert.doesNotMatch(after.text, /^No room there/);
+  assert.match(after.text, new RegExp(`${after.colours} colours`));
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -132,11 +132,12 @@ test('clicks plant their own colours, side by side, and no edges cross', async (
   await context.close();
 });
 
-test('reduced motion draws a still picture at once: a fifth of the canvas grown, and nothing moves after', async () => {
+test('reduced motion draws a still picture at once: a fifth of the canvas grown, and nothing moves after; no Pause button, with nothing to pause (was: "Pause the animation" over a still picture)', async () => {
   const { page, problems, context } = await open(env, 'index.html', { reducedMotion: 'reduce' });
   await ready(page);
   const s = await hero(page, `return { state: el.state, done: el.sampler.isDone, n: el.sampler.length }`);
   assert.ok(!s.done && s.n > 800, JSON.stringify(s));
+  assert.equal(await page.locator('poisson-tree').getByRole('button', { name: /the animation/ }).count(), 0, 'a Pause button under reduced motion');
   const drawn = await drawnPixels(page);
   assert.ok(drawn > 20000, `${drawn} pixels drawn`);
   await page.waitForTimeout(300);
@@ -230,6 +231,7 @@ test('bad attributes fall back to defaults with a warning, never an error', asyn
 test('pause and play, and the JS API', async () => {
   const { page, problems, context } = await open(env, 'index.html');
   await ready(page);
+  assert.equal(await page.locator('poisson-tree').getByRole('button', { name: 'Pause the animation' }).count(), 1);
   await hero(page, `el.pause()`);
   const a = await hero(page, `return el.sampler.length`);
   await page.waitForTimeout(300);
