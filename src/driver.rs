@@ -114,9 +114,7 @@ impl<N: Neighbourhood> Driver<N> {
     /// torus (it has no outline), and for a closure's shape with the gap pass (whose outline
     /// it cannot follow: `maximal`).
     pub(crate) fn shape(&mut self, shape: &Shape) -> Result<(), crate::error::Error> {
-        if !cfg!(feature = "shape") || self.domain.torus() || (shape.is_fn() && self.nb.maximal()) {
-            return Err(crate::error::Error::ShapeUnsupported);
-        }
+        self.shapes(shape.is_fn())?;
         #[cfg(feature = "shape")]
         self.lay(Region::new(
             shape,
@@ -126,6 +124,37 @@ impl<N: Neighbourhood> Driver<N> {
             self.nb.max_radius(),
         )?)?;
         Ok(())
+    }
+
+    /// Whether this sampler takes a shape (a closure's, `is_fn`): not on a torus, nor a
+    /// closure's with the gap pass.
+    fn shapes(&self, is_fn: bool) -> Result<(), crate::error::Error> {
+        if !cfg!(feature = "shape") || self.domain.torus() || (is_fn && self.nb.maximal()) {
+            return Err(crate::error::Error::ShapeUnsupported);
+        }
+        Ok(())
+    }
+
+    /// `shape` for a mask of `cols × rows` bytes, borrowed (the wasm binding's, which JS wrote:
+    /// laid out where they are, with no copy).
+    #[cfg(all(feature = "shape", target_arch = "wasm32"))]
+    pub(crate) fn mask(
+        &mut self,
+        (cols, rows): (usize, usize),
+        data: &[u8],
+        threshold: u8,
+    ) -> Result<(), crate::error::Error> {
+        self.shapes(false)?;
+        let (w, h) = (self.domain.width, self.domain.height);
+        self.lay(Region::new_mask(
+            cols,
+            rows,
+            data,
+            threshold,
+            w,
+            h,
+            self.nb.max_radius(),
+        )?)
     }
 
     /// Lay a region (a shape laid out) over the domain.

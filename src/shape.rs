@@ -184,7 +184,7 @@ impl Region {
                 rows,
                 data,
                 threshold,
-            } => Region::mask(*cols, *rows, data, *threshold, w, h)?,
+            } => return Region::new_mask(*cols, *rows, data, *threshold, w, h, r_max),
             Kind::Fn(f) => {
                 // One cell, one piece: the first seed is tried anywhere in the domain.
                 let mut g = Region::empty(w, h, 1, 1)?;
@@ -198,10 +198,32 @@ impl Region {
         Ok(g)
     }
 
+    /// A mask's table from its bytes, borrowed (the wasm binding's, which JS wrote: a copy of
+    /// them would have raised wasm memory's high-water mark by the mask's size for good), as
+    /// [`new`](Region::new) lays out a `Shape::mask`.
+    #[allow(clippy::too_many_arguments)]
+    #[cfg_attr(pt_size, optimize(size))]
+    pub(crate) fn new_mask(
+        cols: usize,
+        rows: usize,
+        data: &[u8],
+        threshold: u8,
+        w: f64,
+        h: f64,
+        r_max: f64,
+    ) -> Result<Region, Error> {
+        let mut g = Region::mask(cols, rows, data, threshold, w, h)?;
+        g.mark_deep(2.0 * r_max)?;
+        Ok(g)
+    }
+
     /// Mark DEEP the inside cells every spot within `reach` of which is inside: those whose
     /// square of `m` cells each way (`reach` in cells, plus one for the spot's place in its
-    /// cell) holds no cell that is not inside and stays in the table. Counted with a table of
-    /// prefix sums of the cells not inside.
+    /// cell) holds no cell that is not inside and stays in the table. Row by row, a window of
+    /// `2m + 1` rows sliding down: per column, how many of the window's rows have a cell not
+    /// inside within `m` columns of it. So it takes two rows' worth of memory, not a table the
+    /// size of the grid's (a prefix-sum table of 4 bytes a cell was 67 MB for a 4096² mask,
+    /// and raised wasm memory's high-water mark by that for good).
     #[cfg_attr(pt_size, optimize(size))]
     fn mark_deep(&mut self, reach: f64) -> Result<(), Error> {
         let (cols, rows) = (self.cols, self.rows);
@@ -209,29 +231,40 @@ impl Region {
         if 2 * m + 1 > cols.min(rows) {
             return Ok(());
         }
-        // sum[(j * (cols + 1)) + i]: the cells not inside in rows < j and columns < i.
-        let w = cols + 1;
-        let mut sum: Vec<u32> = room(w * (rows + 1))?;
-        sum.resize(w * (rows + 1), 0);
-        for j in 0..rows {
-            for i in 0..cols {
-                let out = u32::from(self.state[j * cols + i] != IN);
-                sum[(j + 1) * w + i + 1] =
-                    out + sum[j * w + i + 1] + sum[(j + 1) * w + i] - sum[j * w + i];
-            }
+        let mut near: Vec<u32> = room(cols)?;
+        near.resize(cols, 0);
+        let mut row: Vec<bool> = room(cols)?;
+        row.resize(cols, false);
+        for j in 0..2 * m {
+            near_row(
+                &self.state[j * cols..(j + 1) * cols],
+                m,
+                &mut row,
+                &mut near,
+                1,
+            );
         }
         for j in m..rows - m {
-            for i in m..cols - m {
-                let (a, b, c, d) = (
-                    (j - m) * w + i - m,
-                    (j - m) * w + i + m + 1,
-                    (j + m + 1) * w + i - m,
-                    (j + m + 1) * w + i + m + 1,
-                );
-                if sum[d] + sum[a] - sum[b] - sum[c] == 0 {
-                    self.state[j * cols + i] = DEEP;
+            near_row(
+                &self.state[(j + m) * cols..(j + m + 1) * cols],
+                m,
+                &mut row,
+                &mut near,
+                1,
+            );
+            let marks = &mut self.state[j * cols + m..(j + 1) * cols - m];
+            for (cell, &n) in marks.iter_mut().zip(&near[m..cols - m]) {
+                if n == 0 {
+                    *cell = DEEP;
                 }
             }
+            near_row(
+                &self.state[(j - m) * cols..(j - m + 1) * cols],
+                m,
+                &mut row,
+                &mut near,
+                u32::MAX,
+            );
         }
         self.deep_reach = reach;
         Ok(())
@@ -988,6 +1021,30 @@ impl Region {
     }
 }
 
+/// For a row of cells: the columns with a cell not inside within `m` columns of them (a DEEP
+/// cell counts as inside: `mark_deep` marks the rows above as it goes) get `by` added to their
+/// count in `near` (1, or `u32::MAX` to take 1 away); `row` is room for the row's flags.
+#[inline(never)]
+fn near_row(cells: &[u8], m: usize, row: &mut [bool], near: &mut [u32], by: u32) {
+    // The last cell not inside at or before i, then the first at or after it.
+    let mut last = usize::MAX;
+    for (i, &c) in cells.iter().enumerate() {
+        if !matches!(c, IN | DEEP) {
+            last = i;
+        }
+        row[i] = last != usize::MAX && i - last <= m;
+    }
+    let mut next = usize::MAX;
+    for i in (0..cells.len()).rev() {
+        if !matches!(cells[i], IN | DEEP) {
+            next = i;
+        }
+        if row[i] || (next != usize::MAX && next - i <= m) {
+            near[i] = near[i].wrapping_add(by);
+        }
+    }
+}
+
 /// Sort in place, in O(n log n) whatever the order (an insertion sort took 5.8 s to lay out a
 /// comb of 1,000 teeth wound right to left; the library's sort is kilobytes of `.wasm`).
 fn heapsort(v: &mut [f64]) {
@@ -1054,4 +1111,55 @@ fn on_edge([ax, ay]: [f64; 2], [bx, by]: [f64; 2], [x, y]: [f64; 2]) -> bool {
 
 fn math_hypot(x: f64, y: f64) -> f64 {
     crate::math::sqrt(x * x + y * y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `mark_deep` against the rule read by brute force: a cell is DEEP when every cell of its
+    /// square of `m` each way, inside the table, is inside (on tables with outlines and holes of
+    /// every size, and a reach of 1 to 4 cells).
+    #[test]
+    fn deep_cells_are_those_whose_whole_square_is_inside() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for case in 0..200 {
+            let (cols, rows) = (5 + (next() % 40) as usize, 5 + (next() % 40) as usize);
+            let mut g = Region::empty(cols as f64, rows as f64, cols, rows).unwrap();
+            let holes = next() % 30;
+            g.state.fill(IN);
+            for k in 0..holes {
+                let (i, j) = (
+                    (next() % cols as u64) as usize,
+                    (next() % rows as u64) as usize,
+                );
+                g.state[j * cols + i] = [OUT, EDGE, EDGE_IN, EDGE_OUT][(k % 4) as usize];
+            }
+            let before = g.state.clone();
+            let reach = 0.5 + (next() % 4) as f64;
+            g.mark_deep(reach).unwrap();
+            let m = crate::math::ceil(reach) as usize + 1;
+            for j in 0..rows {
+                for i in 0..cols {
+                    let fits =
+                        2 * m < cols.min(rows) && i >= m && i + m < cols && j >= m && j + m < rows;
+                    let deep = fits
+                        && (j - m..=j + m)
+                            .all(|b| (i - m..=i + m).all(|a| before[b * cols + a] == IN));
+                    let want = if deep { DEEP } else { before[j * cols + i] };
+                    assert_eq!(
+                        g.state[j * cols + i],
+                        want,
+                        "case {case}: {cols} x {rows}, m {m}, cell ({i}, {j})"
+                    );
+                }
+            }
+        }
+    }
 }

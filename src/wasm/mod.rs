@@ -295,23 +295,20 @@ impl JsSampler {
         rows: u32,
         threshold: u32,
     ) -> u32 {
-        let shape = if kind == 0 {
+        let laid = if kind == 0 {
             match polygons(buf) {
-                Some(p) => crate::Shape::polygons(p),
+                Some(p) => each!(&mut self.inner, s => s.run.shape(&crate::Shape::polygons(p))),
                 None => return code(Error::PolygonRing(0)),
             }
         } else {
             // SAFETY: the n bytes JS wrote into the buffer of at least n / 8 words.
             let bytes =
                 unsafe { core::slice::from_raw_parts(buf.as_ptr().cast::<u8>(), n as usize) };
-            crate::Shape::mask(
-                cols as usize,
-                rows as usize,
-                bytes.to_vec(),
-                threshold.min(255) as u8,
-            )
+            // Laid out where they are (`Driver::mask`), not copied into a `Shape::mask`.
+            let dims = (cols as usize, rows as usize);
+            each!(&mut self.inner, s => s.run.mask(dims, bytes, threshold.min(255) as u8))
         };
-        match each!(&mut self.inner, s => s.run.shape(&shape)) {
+        match laid {
             Ok(()) => 0,
             Err(e) => {
                 asked(e);

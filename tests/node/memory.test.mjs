@@ -26,3 +26,18 @@ test('a freed sampler\'s hole fits its twin, first, middle or last: memory grows
   assert.ok(out.wasm > 4 * 2 ** 30 - 2 ** 28 && out.samplers >= 17, `the ceiling was reached: ${out.samplers} samplers in ${out.wasm} bytes`);
   for (const t of out.ceiling) assert.ok(t.fits, `at the ceiling (${out.samplers} samplers), sampler ${t.which} freed: its twin did not fit`);
 });
+
+test('a mask from JS raises wasm memory by the sampler and one copy of its bytes, no more (was: a copy more, and a table of 4 bytes a pixel while it was laid out: 33.3 MiB for a 2048² mask, now 13.3)', () => {
+  // A fresh process: wasm memory's high-water mark from an empty module.
+  const entry = new URL('../../js/variable.js', import.meta.url).href;
+  const out = JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', `
+    const { init, Sampler } = await import(${JSON.stringify(entry)});
+    const wasm = await init(), n = 2048, before = wasm.memory.buffer.byteLength;
+    const data = new Uint8Array(n * n).fill(255);
+    for (let i = 0; i < n; i++) data[i * n + (i >> 1)] = 0;
+    const s = new Sampler({ width: n, height: n, radius: 8, seed: 1, mask: { data, cols: n, rows: n } });
+    console.log(JSON.stringify({ grew: wasm.memory.buffer.byteLength - before, sampler: s.memoryBytes, mask: n * n }));
+    s.free();`], { encoding: 'utf8' }));
+  assert.ok(out.sampler > out.mask, `the sampler holds the mask's table (${out.sampler} bytes)`);
+  assert.ok(out.grew <= out.sampler + out.mask + 2 ** 21, `wasm memory grew by ${(out.grew / 2 ** 20).toFixed(1)} MiB for a sampler of ${(out.sampler / 2 ** 20).toFixed(1)} MiB and a mask of ${(out.mask / 2 ** 20).toFixed(1)} MiB`);
+});

@@ -28,15 +28,16 @@ before(async () => {
   writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
   execFileSync('npm', ['install', '--no-audit', '--no-fund', '--offline', join(repo, tarball)], { cwd: dir, stdio: 'pipe' });
   // The frameworks' project, beside it: the tarball with React, Preact, Vue and Svelte (versions
-  // pinned in the repository's package.json, so `npm ci` has them in npm's cache), one install
-  // for all of them, run while the other cases do. Apart, so that the cases above keep a project
+  // pinned in the repository's package.json, so `npm ci` has their tarballs in npm's cache), one
+  // install for all of them, run while the other cases do. Prefer-offline, not offline: `npm ci`
+  // caches no packuments, so on a fresh machine `--offline` failed (ENOTCACHED, @types/react). Apart, so that the cases above keep a project
   // with no framework's types in it (and tsc does not load them for every case).
   fw = join(dir, 'fw');
   mkdirSync(fw);
   writeFileSync(join(fw, 'package.json'), JSON.stringify({ name: 'frameworks', private: true, type: 'module' }));
   const dev = JSON.parse(readFileSync(join(repo, 'package.json'), 'utf8')).devDependencies;
   const frameworks = FRAMEWORKS.map((name) => `${name}@${dev[name]}`);
-  fwInstalled = promisify(execFile)('npm', ['install', '--no-audit', '--no-fund', '--offline', join(repo, tarball), ...frameworks], { cwd: fw });
+  fwInstalled = promisify(execFile)('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', join(repo, tarball), ...frameworks], { cwd: fw });
   fwInstalled.catch(() => {}); // awaited (and reported) by the cases that need it
   // The suite's browser under tests/browser/run.mjs (make test-package), else one of its own.
   browser = process.env.PT_BROWSER ? await chromium.connect(process.env.PT_BROWSER) : await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS });
