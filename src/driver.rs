@@ -145,14 +145,13 @@ impl<N: Neighbourhood> Driver<N> {
         threshold: u8,
     ) -> Result<(), crate::error::Error> {
         self.shapes(false)?;
-        let (w, h) = (self.domain.width, self.domain.height);
-        self.lay(Region::new_mask(
+        let wh = (self.domain.width, self.domain.height);
+        self.lay(Region::mask(
             cols,
             rows,
             data,
             threshold,
-            w,
-            h,
+            wh,
             self.nb.max_radius(),
         )?)
     }

@@ -184,7 +184,7 @@ impl Region {
                 rows,
                 data,
                 threshold,
-            } => return Region::new_mask(*cols, *rows, data, *threshold, w, h, r_max),
+            } => return Region::mask(*cols, *rows, data, *threshold, (w, h), r_max),
             Kind::Fn(f) => {
                 // One cell, one piece: the first seed is tried anywhere in the domain.
                 let mut g = Region::empty(w, h, 1, 1)?;
@@ -194,25 +194,6 @@ impl Region {
                 return Ok(g);
             }
         };
-        g.mark_deep(2.0 * r_max)?;
-        Ok(g)
-    }
-
-    /// A mask's table from its bytes, borrowed (the wasm binding's, which JS wrote: a copy of
-    /// them would have raised wasm memory's high-water mark by the mask's size for good), as
-    /// [`new`](Region::new) lays out a `Shape::mask`.
-    #[allow(clippy::too_many_arguments)]
-    #[cfg_attr(pt_size, optimize(size))]
-    pub(crate) fn new_mask(
-        cols: usize,
-        rows: usize,
-        data: &[u8],
-        threshold: u8,
-        w: f64,
-        h: f64,
-        r_max: f64,
-    ) -> Result<Region, Error> {
-        let mut g = Region::mask(cols, rows, data, threshold, w, h)?;
         g.mark_deep(2.0 * r_max)?;
         Ok(g)
     }
@@ -536,16 +517,19 @@ impl Region {
         Ok(())
     }
 
-    /// A mask over the domain: its pixels the cells, the outline between inside and outside
-    /// pixels its edges (for the maximal pass), then the pieces.
+    /// A mask over the domain `w × h` sampled at radii up to `r_max`: its pixels the cells, the
+    /// outline between inside and outside pixels its edges (for the maximal pass), then the
+    /// pieces and the deep cells. Its bytes borrowed: the wasm binding's, which JS wrote, are
+    /// laid out where they are (a copy would raise wasm memory's high-water mark by their size
+    /// for good).
     #[cfg_attr(pt_size, optimize(size))]
-    fn mask(
+    pub(crate) fn mask(
         cols: usize,
         rows: usize,
         data: &[u8],
         threshold: u8,
-        w: f64,
-        h: f64,
+        (w, h): (f64, f64),
+        r_max: f64,
     ) -> Result<Region, Error> {
         if cols == 0 || rows == 0 || cols.checked_mul(rows) != Some(data.len()) {
             return Err(Error::Mask(data.len() as u32));
@@ -581,6 +565,7 @@ impl Region {
         }
         g.edges = edges;
         g.pieces()?;
+        g.mark_deep(2.0 * r_max)?;
         Ok(g)
     }
 

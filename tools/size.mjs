@@ -34,7 +34,7 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // could stay empty with room; +464 B, 62 B and 348 B past their budgets).
 // stipple 52.5 -> 53 KB: a mask laid out from JS's bytes where they are, and its deep cells
 // marked with two rows of memory, not a table of 4 bytes a cell (a 4096^2 mask took wasm memory
-// to 129 MiB, now 49; +398 B, 257 B past its budget).
+// to 129 MiB, now 49; +193 B, 52 B past its budget).
 const BUDGET = { index: 16384, slim: 14336, variable: 48128, element: 24576, explain: 33280, stipple: 54272, worker: 19456, pds: 21504, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
