@@ -237,9 +237,10 @@ impl Options {
     /// The dense scheme's ε: its candidates sit at `r·(1 + ε)` from their point, for `ε` in
     /// `(0, DENSE_EPSILON]` ([`DENSE_EPSILON`], 1e-5, by default). The classic scheme's
     /// candidates do not use it, but a value outside that range is [`Error::DenseEpsilon`]
-    /// with either scheme, so that a switch of scheme never meets a bad ε late. A smaller ε puts every point's nearest neighbour nearer `r`: at a few units in the
-    /// last place of the coordinates (`(max(width, height) + r)·2⁻⁵¹ / r`, say) each child is
-    /// at `r` within 1e-13 or so of it, as fast-2d-poisson-disk-sampling places them
+    /// with either scheme, so that a switch of scheme never meets a bad ε late. A smaller ε
+    /// puts every point's nearest neighbour nearer `r`: at a few units in the last place of the
+    /// coordinates (`(max(width, height) + r)·2⁻⁵¹ / r`, say) each child is at `r` within
+    /// 1e-13 or so of it, as fast-2d-poisson-disk-sampling places them
     /// (`poisson-tree/f2d` uses this). Below that, rounding puts some candidates within `r` of
     /// their own point, and those are refused, as any point closer than `r` is: the set thins,
     /// it never breaks the distance. A set at the default ε is the same as before the option.

@@ -203,8 +203,8 @@ impl Region {
     /// cell) holds no cell that is not inside and stays in the table. Row by row, a window of
     /// `2m + 1` rows sliding down: per column, how many of the window's rows have a cell not
     /// inside within `m` columns of it. So it takes two rows' worth of memory, not a table the
-    /// size of the grid's (a prefix-sum table of 4 bytes a cell was 67 MB for a 4096² mask,
-    /// and raised wasm memory's high-water mark by that for good).
+    /// size of the grid's (a prefix-sum table of 4 bytes a cell raised wasm memory's high-water
+    /// mark by that for good: docs/history.md).
     #[cfg_attr(pt_size, optimize(size))]
     fn mark_deep(&mut self, reach: f64) -> Result<(), Error> {
         let (cols, rows) = (self.cols, self.rows);
@@ -954,9 +954,7 @@ impl Region {
         }
         (crate::math::below(x.max(0.0), self.w), y)
     }
-}
 
-impl Region {
     /// A spot just off edge `e`, at the place along it and on the side that `t` picks (a
     /// millionth of a cell off it, so that a sliver far thinner than a cell is found).
     #[inline(never)]
