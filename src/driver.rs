@@ -81,6 +81,11 @@ impl Pieces {
 #[cfg(feature = "shape")]
 const PIECE_TRIES: u32 = 32;
 
+/// The most pieces and polygons one step tries for a seed (a step's work stays bounded in a
+/// shape of a great many: the rest in the steps after, each `Step::Swept` until one takes).
+#[cfg(feature = "shape")]
+const PIECES_A_STEP: usize = 64;
+
 /// Where a step's candidates began, saved for the replay.
 struct Start {
     rng: Gen,
@@ -154,6 +159,23 @@ impl<N: Neighbourhood> Driver<N> {
             wh,
             self.nb.max_radius(),
         )?)
+    }
+
+    /// Whether a step has nothing left to grow or seed before the gap pass: no point active,
+    /// and in a shape that seeds itself every piece and polygon tried (so a shape with no room
+    /// at all is done with no point); elsewhere, some point placed.
+    pub(crate) fn grown(&self) -> bool {
+        if !self.frontier.active().is_empty() {
+            return false;
+        }
+        #[cfg(feature = "shape")]
+        if self.pieces.auto {
+            return self
+                .domain
+                .shape()
+                .is_none_or(|g| self.pieces.next >= g.pieces_len() + g.polygons_len());
+        }
+        self.points.len() > 0
     }
 
     /// Lay a region (a shape laid out) over the domain.
@@ -370,7 +392,9 @@ impl<N: Neighbourhood> Driver<N> {
     /// with `polygons` (once the growth stopped), then in each polygon in turn while one fits.
     /// A piece is cells, and two polygons closer than a cell share one, so the growth of one
     /// may never reach the other (it jumps a gap narrower than `r` only by chance): each
-    /// polygon gets a second chance, and is left after [`PIECE_TRIES`] misses in a row.
+    /// polygon gets a second chance, and is left after [`PIECE_TRIES`] misses in a row. At
+    /// most [`PIECES_A_STEP`] pieces and polygons a call: `Swept` when they gave no seed and
+    /// more are left.
     #[cfg(feature = "shape")]
     #[cfg_attr(pt_size, optimize(size))]
     fn seed_piece(&mut self, polygons: bool) -> Option<Step> {
@@ -385,6 +409,7 @@ impl<N: Neighbourhood> Driver<N> {
             }
             pieces.scanned += 1;
         }
+        let mut budget = PIECES_A_STEP;
         while pieces.next < end {
             let k = pieces.next;
             // A piece is tried once; a polygon until it takes no seed.
@@ -394,6 +419,14 @@ impl<N: Neighbourhood> Driver<N> {
                     continue;
                 }
             }
+            if budget == 0 {
+                if k < n {
+                    pieces.next -= 1;
+                }
+                self.iterations += 1;
+                return Some(Step::Swept);
+            }
+            budget -= 1;
             for _ in 0..PIECE_TRIES {
                 let t = candidates::unit(&mut self.rng);
                 let uv = (

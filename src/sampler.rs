@@ -318,9 +318,7 @@ impl<N: Neighbourhood> Sampler<N> {
     /// ```
     #[must_use]
     pub fn is_done(&self) -> bool {
-        self.run.frontier.active().is_empty()
-            && !self.is_empty()
-            && self.run.nb.gaps_over(self.len())
+        self.run.grown() && self.run.nb.gaps_over(self.len())
     }
 
     /// Whether the set is made maximal ([`Options::maximal`]): the gap-filling pass runs once

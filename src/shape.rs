@@ -157,8 +157,9 @@ pub(crate) struct Region {
     /// into `runs`).
     piece_start: Vec<u32>,
     piece_runs: Vec<u32>,
-    /// Each polygon's outer ring, as the range of its edges in `edges` (none for a mask).
-    outer: Vec<core::ops::Range<usize>>,
+    /// Each polygon's outer ring: the range of its edges in `edges`, and its bounding box
+    /// `[x0, y0, x1, y1]` (none for a mask).
+    outer: Vec<(core::ops::Range<usize>, [f64; 4])>,
     fun: Option<Arc<dyn Fn(f64, f64) -> bool + Send + Sync>>,
     /// How far from a DEEP cell's points every spot is inside (0: no cell is DEEP).
     deep_reach: f64,
@@ -325,7 +326,7 @@ impl Region {
                 + self.piece_start.capacity()
                 + self.piece_runs.capacity())
             + 32 * self.edges.capacity()
-            + size_of::<core::ops::Range<usize>>() * self.outer.capacity()
+            + size_of::<(core::ops::Range<usize>, [f64; 4])>() * self.outer.capacity()
     }
 
     /// The cell of an in-domain position.
@@ -481,7 +482,15 @@ impl Region {
         g.index_cells(true)?;
         g.classify();
         g.pieces()?;
-        g.outer = outer;
+        let mut boxes = room(outer.len())?;
+        for ring in outer {
+            let mut b = [f64::MAX, f64::MAX, f64::MIN, f64::MIN];
+            for &[ax, ay, ..] in &g.edges[ring.clone()] {
+                b = [b[0].min(ax), b[1].min(ay), b[2].max(ax), b[3].max(ay)];
+            }
+            boxes.push((ring, b));
+        }
+        g.outer = boxes;
         Ok(g)
     }
 
@@ -987,19 +996,14 @@ impl Region {
     /// box by `t` and `u`. Not always inside (the caller tests).
     #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn polygon_spot(&self, q: usize, t: f64, (u, v): (f64, f64)) -> (f64, f64) {
-        let ring = self.outer[q].clone();
+        let (ring, [x0, y0, x1, y1]) = &self.outer[q];
         if v < 0.5 {
             let n = ring.len();
             return self.off_edge(ring.start + ((u * n as f64) as usize).min(n - 1), t);
         }
-        let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
-        for &[ax, ay, ..] in &self.edges[ring] {
-            lo = [lo[0].min(ax), lo[1].min(ay)];
-            hi = [hi[0].max(ax), hi[1].max(ay)];
-        }
         (
-            crate::math::below(lo[0] + t * (hi[0] - lo[0]), self.w),
-            crate::math::below(lo[1] + u * (hi[1] - lo[1]), self.h),
+            crate::math::below(x0 + t * (x1 - x0), self.w),
+            crate::math::below(y0 + u * (y1 - y0), self.h),
         )
     }
 }

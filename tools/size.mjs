@@ -35,7 +35,10 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // stipple 52.5 -> 53 KB: a mask laid out from JS's bytes where they are, and its deep cells
 // marked with two rows of memory, not a table of 4 bytes a cell (a 4096^2 mask took wasm memory
 // to 129 MiB, now 49; +193 B, 52 B past its budget).
-const BUDGET = { index: 16384, slim: 14336, variable: 48128, element: 24576, explain: 33280, stipple: 54272, worker: 19456, pds: 21504, f2d: 20992 };
+// variable 47 -> 47.5 KB: a red-team's finds in the polygons' second chance (is_done said true
+// while it was still to come, one step tried 32 spots in every one of 10,000 polygons, each box
+// was measured a try); +348 B, 98 B past its budget.
+const BUDGET = { index: 16384, slim: 14336, variable: 48640, element: 24576, explain: 33280, stipple: 54272, worker: 19456, pds: 21504, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in

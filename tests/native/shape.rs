@@ -2,7 +2,7 @@
 //! independently (winding numbers, not the sampler's crossing rule).
 use crate::common;
 use common::validate;
-use poisson_tree::{Error, Options, Scheme, SeedError, Shape};
+use poisson_tree::{Error, Options, Scheme, SeedError, Shape, Step};
 
 type Ring = Vec<[f64; 2]>;
 
@@ -643,4 +643,61 @@ fn a_polygon_closer_than_a_cell_to_another_gets_points_when_it_has_room() {
             }
         }
     }
+}
+
+#[test]
+fn is_done_means_a_step_would_do_nothing_more_in_a_shape_even_one_with_no_room() {
+    // Was: is_done() said true while a polygon's second chance was still to come (the next step
+    // placed a point), and never said true for a shape with no room (an empty set).
+    let square = |x: f64, y: f64, a: f64| vec![vec![[x, y], [x + a, y], [x + a, y + a], [x, y + a]]];
+    for seed in 0..20 {
+        let shape = Shape::polygons(vec![square(5.0, 5.0, 10.0), square(15.3, 8.0, 0.5)]);
+        let mut stepped = Options::new(50.0, 50.0, 1.0).seed(seed).build_within(&shape).unwrap();
+        let mut steps = 0;
+        while !stepped.is_done() {
+            stepped.step();
+            steps += 1;
+            assert!(steps < 100_000, "seed {seed}: never done");
+        }
+        assert_eq!(stepped.step(), Step::Done, "seed {seed}: done, yet a step did more");
+        let mut filled = Options::new(50.0, 50.0, 1.0).seed(seed).build_within(&shape).unwrap();
+        filled.fill();
+        assert_eq!(stepped.len(), filled.len(), "seed {seed}");
+    }
+    // Two copies of one square cancel under the even-odd rule: nothing inside.
+    let none = Shape::polygons(vec![square(5.0, 5.0, 10.0), square(5.0, 5.0, 10.0)]);
+    let mut s = Options::new(50.0, 50.0, 1.0).seed(1).build_within(&none).unwrap();
+    assert_eq!(s.step(), Step::Done);
+    assert!(s.is_done() && s.is_empty());
+}
+
+#[test]
+fn a_shape_of_many_pieces_seeds_them_a_bounded_number_a_step() {
+    // Was: the step after the growth tried 32 spots in every one of 10,000 polygons at once.
+    let islands: Vec<Vec<Ring>> = (0..10_000)
+        .map(|k| {
+            let (x, y) = (1.0 + 3.0 * (k % 100) as f64, 1.0 + 3.0 * (k / 100) as f64);
+            vec![vec![[x, y], [x + 0.5, y], [x + 0.5, y + 0.5], [x, y + 0.5]]]
+        })
+        .collect();
+    let mut s = Options::new(301.0, 301.0, 1.0)
+        .seed(2)
+        .build_within(&Shape::polygons(islands.clone()))
+        .unwrap();
+    let mut swept = 0;
+    loop {
+        match s.step() {
+            Step::Done => break,
+            Step::Swept => swept += 1,
+            _ => {}
+        }
+    }
+    validate(&s);
+    let filled = islands
+        .iter()
+        .filter(|rings| s.positions_xy().iter().any(|&p| inside(rings, p)))
+        .count();
+    assert_eq!(filled, islands.len(), "every island has its point");
+    // Each island's second chance misses (it has its point): 10,000 polygons, at most 64 a step.
+    assert!(swept >= 10_000 / 64, "{swept} steps swept");
 }
