@@ -60,6 +60,7 @@ const CASES = [
   ['pds', 'wasm, next() until null', { shape: [1000, 1000], minDistance: r, tries: k }, PoissonDiskSampling, Peer, stepwise],
   ['pds', 'JS (maxDistance 3r)', { shape: [1000, 1000], minDistance: r, maxDistance: 3 * r, tries: k }, PoissonDiskSampling, Peer],
   ['pds', 'JS (3-D)', { shape: [100, 100, 100], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
+  ['pds', 'JS (3-D)', { shape: [200, 100, 50], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
   ['pds', 'JS (distanceFunction)', { shape: [1000, 1000], minDistance: r, maxDistance: 4 * r, tries: k, distanceFunction: (p) => p[0] / 1000 }, PoissonDiskSampling, Peer],
   ['f2d', 'wasm', { shape: [1000, 1000], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],
   ['f2d', 'wasm', { shape: [1920, 1080], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],

@@ -1,8 +1,8 @@
 // A uniformly random direction in d dimensions, from the sampler's generator `draw` (u in
-// [0, 1)), into `out[0…d)`: ±1 on a line, an angle in the plane, in space a height uniform in
-// [-1, 1] and an angle round it (Archimedes: a sphere's area is uniform in its height), and past
-// that d normal deviates (Box–Muller, two from each pair of draws) scaled to length 1, which is
-// uniform on the sphere since the normal distribution in d dimensions is round.
+// [0, 1)), into `out[0…d)`: ±1 on a line, an angle in the plane, in space Marsaglia's map of a
+// point of the unit disc, and past that d normal deviates (Box–Muller, two from each pair of
+// draws) scaled to length 1, which is uniform on the sphere since the normal distribution in d
+// dimensions is round.
 const TAU = 2 * Math.PI;
 
 export function direction(d, draw, out) {
@@ -16,13 +16,7 @@ export function direction(d, draw, out) {
     out[1] = Math.sin(a);
     return;
   }
-  if (d === 3) {
-    const z = 2 * draw() - 1, a = TAU * draw(), s = Math.sqrt(1 - z * z);
-    out[0] = s * Math.cos(a);
-    out[1] = s * Math.sin(a);
-    out[2] = z;
-    return;
-  }
+  if (d === 3) return sphere(draw, out, 0);
   let norm = 0;
   while (norm === 0) {
     for (let i = 0; i < d; i += 2) {
@@ -36,4 +30,22 @@ export function direction(d, draw, out) {
   }
   const scale = 1 / Math.sqrt(norm);
   for (let i = 0; i < d; i++) out[i] *= scale;
+}
+
+/**
+ * A uniformly random direction in space into `out[at…at+3)`: Marsaglia (1972), a point uniform
+ * in the unit disc mapped to one uniform on the sphere, with no sine or cosine (which were most
+ * of what a direction cost).
+ */
+export function sphere(draw, out, at) {
+  let u, v, q;
+  do {
+    u = 2 * draw() - 1;
+    v = 2 * draw() - 1;
+    q = u * u + v * v;
+  } while (q >= 1 || q === 0);
+  const s = 2 * Math.sqrt(1 - q);
+  out[at] = s * u;
+  out[at + 1] = s * v;
+  out[at + 2] = 1 - 2 * q;
 }

@@ -14,7 +14,7 @@
 // with one more slot for the candidate being tested; the points handed out are fresh arrays.
 import { fail, show } from '../check.js';
 import { epsilon } from './check.js';
-import { direction } from './direction.js';
+import { direction, sphere } from './direction.js';
 import { Grid } from './grid.js';
 
 /** The point at `xs[at…at+d)` as a fresh array. */
@@ -52,7 +52,8 @@ export class Engine {
     this.#lo = o.minDistance + epsilon(o.shape, o.maxDistance);
     this.#span = Math.max(0, o.maxDistance - this.#lo);
     // Fixed density: no point within min, cells min/√d; variable: no clash past max, cells max/√d.
-    this.#grid = new Grid(o.shape, (o.distanceFunction ? o.maxDistance : o.minDistance) / Math.sqrt(o.d), o.who);
+    const far = o.distanceFunction ? o.maxDistance : o.minDistance, wide = o.d === 3;
+    this.#grid = new Grid(o.shape, wide ? far : far / Math.sqrt(o.d), o.who, wide);
     this.#xs = new Float64Array(64 * o.d);
     if (o.distanceFunction) this.#values = new Float64Array(64);
     this.#unit = new Float64Array(o.d);
@@ -94,6 +95,11 @@ export class Engine {
       this.#room();
       const xs = this.#xs, at = this.#n * d;
       const v = variable ? this.#values[this.#current] : 0;
+      if (d === 3 && !variable) {
+        if (this.#grow3(from, at)) return point(xs, at, d);
+        this.#current = -1;
+        continue;
+      }
       for (let t = 0; t < o.tries; t++) {
         const r = variable ? this.#lo + this.#span * (v + (1 - v) * o.bias) : this.#lo + this.#span * this.#draw();
         direction(d, this.#draw, unit);
@@ -114,6 +120,26 @@ export class Engine {
       this.#current = -1;
     }
     return null;
+  }
+
+  /**
+   * Space with one distance, unrolled (most of what a 3-D fill costs; a method of its own, so
+   * that the general loop's code is not reshaped by it): `tries` candidates round the point at
+   * `xs[from…]`, each direction written straight into the candidate's slot `at`. Whether one
+   * was kept (the point at `at`).
+   */
+  #grow3(from, at) {
+    const o = this.#o, xs = this.#xs, draw = this.#draw, grid = this.#grid, lo = this.#lo, span = this.#span, min = o.minDistance;
+    const [w, h, dep] = o.shape, px = xs[from], py = xs[from + 1], pz = xs[from + 2];
+    for (let t = 0; t < o.tries; t++) {
+      const r = lo + span * draw();
+      sphere(draw, xs, at);
+      const x = (xs[at] = px + r * xs[at]), y = (xs[at + 1] = py + r * xs[at + 1]), z = (xs[at + 2] = pz + r * xs[at + 2]);
+      if (!(x >= 0 && x < w && y >= 0 && y < h && z >= 0 && z < dep) || grid.clashes3(xs, at, min)) continue;
+      this.#keep(0, true);
+      return true;
+    }
+    return false;
   }
 
   /** distanceFunction at `p` (a fresh array), checked: a number in [0, 1], or an Error naming it. */

@@ -12,9 +12,12 @@ import { fail } from '../check.js';
 /** The most cells a grid may have: 128 MiB of list heads. */
 export const MOST_CELLS = 2 ** 25;
 
-/** The cell offsets within √d cells, nearest first, as one flat array of d-tuples. */
-function neighbourhood(d) {
-  const reach = Math.ceil(Math.sqrt(d)), side = 2 * reach + 1, found = [];
+/**
+ * The cell offsets within √`cells2` cells, nearest first, as one flat array of d-tuples: `d` for
+ * cells of the distance / √d (the peers'), 1 for cells of the distance.
+ */
+function neighbourhood(d, cells2 = d) {
+  const reach = Math.ceil(Math.sqrt(cells2)), side = 2 * reach + 1, found = [];
   for (let k = 0; k < side ** d; k++) {
     const o = [];
     let gap = 0;
@@ -23,13 +26,20 @@ function neighbourhood(d) {
       o.push(v);
       gap += Math.max(0, Math.abs(v) - 1) ** 2;
     }
-    if (gap < d) found.push(o);
+    if (gap < cells2) found.push(o);
   }
   const norm = (o) => o.reduce((s, v) => s + v * v, 0);
   found.sort((a, b) => norm(a) - norm(b));
   return Int32Array.from(found.flat());
 }
-const TABLES = [];
+const TABLES = [], WIDE = [];
+
+/** The 3-D neighbourhood's offsets as cell-index offsets, for strides `sx`, `sy` (and 1). */
+function flatOffsets(offsets, sx, sy) {
+  const flat = new Int32Array(offsets.length / 3);
+  for (let k = 0; k < flat.length; k++) flat[k] = offsets[3 * k] * sx + offsets[3 * k + 1] * sy + offsets[3 * k + 2];
+  return flat;
+}
 
 /** The squared distance two points with values u and w keep, by poisson-disk-sampling's pair rule. */
 function pair(u, w, min, span, bias) {
@@ -39,7 +49,7 @@ function pair(u, w, min, span, bias) {
 
 export class Grid {
   /** A grid over `shape` of cells `cell` across; `who` names the sampler in the cap's error. */
-  constructor(shape, cell, who) {
+  constructor(shape, cell, who, wide = false) {
     const d = shape.length;
     this.d = d;
     this.cell = cell;
@@ -53,7 +63,10 @@ export class Grid {
     if (cells > MOST_CELLS) fail(`${who}:`, `the shape and distance need ${cells} grid cells, more than ${MOST_CELLS}: use a larger distance or a smaller shape (got shape [${shape.join(', ')}], cells ${cell} across)`);
     this.head = new Int32Array(cells).fill(-1);
     this.link = new Int32Array(64);
-    this.offsets = TABLES[d] ??= neighbourhood(d);
+    // Cells of the distance itself (`wide`): 27 neighbours in space, not 117 of the peers' size.
+    this.offsets = wide ? (WIDE[d] ??= neighbourhood(d, 1)) : (TABLES[d] ??= neighbourhood(d));
+    this.flat = d === 3 ? flatOffsets(this.offsets, this.strides[0], this.strides[1]) : null;
+    this.reach = wide ? 1 : Math.ceil(Math.sqrt(d));
     this.at = new Int32Array(d);
   }
 
@@ -123,6 +136,26 @@ export class Grid {
           s += e * e;
         }
         if (s < mm || (values !== null && s < pair(values[q], w, min, span, bias))) return true;
+      }
+    }
+    return false;
+  }
+
+  /**
+   * `clashes` for a candidate in space with one distance (the engine's `#grow3`): away from the
+   * sides (most candidates), each neighbour by its index offset; near one, the general loop.
+   * The peer's 3-D runs spend most of their time here.
+   */
+  clashes3(xs, base, min) {
+    const { head, link, flat, cell, reach: m } = this, [nx, ny, nz] = this.dims, mm = min * min;
+    const x = xs[base], y = xs[base + 1], z = xs[base + 2];
+    const ci = Math.floor(x / cell), cj = Math.floor(y / cell), ck = Math.floor(z / cell);
+    if (!(ci >= m && cj >= m && ck >= m && ci < nx - m && cj < ny - m && ck < nz - m)) return this.clashes(xs, base, min);
+    const c0 = ci * this.strides[0] + cj * this.strides[1] + ck;
+    for (let k = 0; k < flat.length; k++) {
+      for (let q = head[c0 + flat[k]]; q >= 0; q = link[q]) {
+        const dx = xs[3 * q] - x, dy = xs[3 * q + 1] - y, dz = xs[3 * q + 2] - z;
+        if (dx * dx + dy * dy + dz * dz < mm) return true;
       }
     }
     return false;

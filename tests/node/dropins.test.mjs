@@ -281,3 +281,22 @@ test('dropped drop-ins do not pin wasm memory: a finished run gives its core bac
   f.addPoint([100.5, 100.5]);
   assert.ok(f.getAllPoints().length === n + 1 && f.fill().length >= n + 1);
 });
+
+test('a direction in space is a unit vector uniform on the sphere (Marsaglia\'s map, js/pds/direction.js): coordinate means 0, their squares 1/3, an eighth in each octant', async () => {
+  const { sphere } = await import('../../js/pds/direction.js');
+  let seed = 7;
+  const draw = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  const n = 200000, out = new Float64Array(3), mean = [0, 0, 0], sq = [0, 0, 0], octant = new Array(8).fill(0);
+  for (let i = 0; i < n; i++) {
+    sphere(draw, out, 0);
+    assert.ok(Math.abs(Math.hypot(out[0], out[1], out[2]) - 1) < 1e-12);
+    for (let a = 0; a < 3; a++) { mean[a] += out[a] / n; sq[a] += out[a] ** 2 / n; }
+    octant[(out[0] > 0) + 2 * (out[1] > 0) + 4 * (out[2] > 0)]++;
+  }
+  // Standard errors: sqrt(1/3n) for a mean, sqrt(4/45n) for a mean square, sqrt(7/64n)·n for a count.
+  for (let a = 0; a < 3; a++) {
+    assert.ok(Math.abs(mean[a]) < 4 * Math.sqrt(1 / (3 * n)), `axis ${a}: mean ${mean[a]}`);
+    assert.ok(Math.abs(sq[a] - 1 / 3) < 4 * Math.sqrt(4 / (45 * n)), `axis ${a}: mean square ${sq[a]}`);
+  }
+  for (const c of octant) assert.ok(Math.abs(c - n / 8) < 4 * Math.sqrt((7 / 64) * n), `octants ${octant}`);
+});
