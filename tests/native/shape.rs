@@ -649,24 +649,38 @@ fn a_polygon_closer_than_a_cell_to_another_gets_points_when_it_has_room() {
 fn is_done_means_a_step_would_do_nothing_more_in_a_shape_even_one_with_no_room() {
     // Was: is_done() said true while a polygon's second chance was still to come (the next step
     // placed a point), and never said true for a shape with no room (an empty set).
-    let square = |x: f64, y: f64, a: f64| vec![vec![[x, y], [x + a, y], [x + a, y + a], [x, y + a]]];
+    let square =
+        |x: f64, y: f64, a: f64| vec![vec![[x, y], [x + a, y], [x + a, y + a], [x, y + a]]];
     for seed in 0..20 {
         let shape = Shape::polygons(vec![square(5.0, 5.0, 10.0), square(15.3, 8.0, 0.5)]);
-        let mut stepped = Options::new(50.0, 50.0, 1.0).seed(seed).build_within(&shape).unwrap();
+        let mut stepped = Options::new(50.0, 50.0, 1.0)
+            .seed(seed)
+            .build_within(&shape)
+            .unwrap();
         let mut steps = 0;
         while !stepped.is_done() {
             stepped.step();
             steps += 1;
             assert!(steps < 100_000, "seed {seed}: never done");
         }
-        assert_eq!(stepped.step(), Step::Done, "seed {seed}: done, yet a step did more");
-        let mut filled = Options::new(50.0, 50.0, 1.0).seed(seed).build_within(&shape).unwrap();
+        assert_eq!(
+            stepped.step(),
+            Step::Done,
+            "seed {seed}: done, yet a step did more"
+        );
+        let mut filled = Options::new(50.0, 50.0, 1.0)
+            .seed(seed)
+            .build_within(&shape)
+            .unwrap();
         filled.fill();
         assert_eq!(stepped.len(), filled.len(), "seed {seed}");
     }
     // Two copies of one square cancel under the even-odd rule: nothing inside.
     let none = Shape::polygons(vec![square(5.0, 5.0, 10.0), square(5.0, 5.0, 10.0)]);
-    let mut s = Options::new(50.0, 50.0, 1.0).seed(1).build_within(&none).unwrap();
+    let mut s = Options::new(50.0, 50.0, 1.0)
+        .seed(1)
+        .build_within(&none)
+        .unwrap();
     assert_eq!(s.step(), Step::Done);
     assert!(s.is_done() && s.is_empty());
 }
