@@ -412,21 +412,19 @@ impl<N: Neighbourhood> Driver<N> {
         let mut budget = PIECES_A_STEP;
         while pieces.next < end {
             let k = pieces.next;
-            // A piece is tried once; a polygon until it takes no seed.
-            if k < n {
+            if k < n && pieces.reached[k] {
                 pieces.next += 1;
-                if pieces.reached[k] {
-                    continue;
-                }
+                continue;
             }
             if budget == 0 {
-                if k < n {
-                    pieces.next -= 1;
-                }
                 self.iterations += 1;
                 return Some(Step::Swept);
             }
             budget -= 1;
+            // A piece is tried once; a polygon again after each seed it takes, until it takes none.
+            if k < n {
+                pieces.next += 1;
+            }
             for _ in 0..PIECE_TRIES {
                 let t = candidates::unit(&mut self.rng);
                 let uv = (

@@ -63,10 +63,10 @@ export class Grid {
     if (cells > MOST_CELLS) fail(`${who}:`, `the shape and distance need ${cells} grid cells, more than ${MOST_CELLS}: use a larger distance or a smaller shape (got shape [${shape.join(', ')}], cells ${cell} across)`);
     this.head = new Int32Array(cells).fill(-1);
     this.link = new Int32Array(64);
-    // Cells of the distance itself (`wide`): 27 neighbours in space, not 117 of the peers' size.
+    // Cells of the distance itself (`wide`, in space): 27 neighbours, not 117 of the peers' size,
+    // also as index offsets (`clashes3`).
     this.offsets = wide ? (WIDE[d] ??= neighbourhood(d, 1)) : (TABLES[d] ??= neighbourhood(d));
-    this.flat = d === 3 ? flatOffsets(this.offsets, this.strides[0], this.strides[1]) : null;
-    this.reach = wide ? 1 : Math.ceil(Math.sqrt(d));
+    this.flat = wide ? flatOffsets(this.offsets, this.strides[0], this.strides[1]) : null;
     this.at = new Int32Array(d);
   }
 
@@ -142,15 +142,15 @@ export class Grid {
   }
 
   /**
-   * `clashes` for a candidate in space with one distance (the engine's `#grow3`): away from the
-   * sides (most candidates), each neighbour by its index offset; near one, the general loop.
-   * The peer's 3-D runs spend most of their time here.
+   * `clashes` for a candidate in space with one distance, on a wide grid (the engine's
+   * `#grow3`): a cell or more from every side (most candidates), each neighbour by its index
+   * offset; nearer one, the general loop. The peer's 3-D runs spend most of their time here.
    */
   clashes3(xs, base, min) {
-    const { head, link, flat, cell, reach: m } = this, [nx, ny, nz] = this.dims, mm = min * min;
+    const { head, link, flat, cell } = this, [nx, ny, nz] = this.dims, mm = min * min;
     const x = xs[base], y = xs[base + 1], z = xs[base + 2];
     const ci = Math.floor(x / cell), cj = Math.floor(y / cell), ck = Math.floor(z / cell);
-    if (!(ci >= m && cj >= m && ck >= m && ci < nx - m && cj < ny - m && ck < nz - m)) return this.clashes(xs, base, min);
+    if (!(ci >= 1 && cj >= 1 && ck >= 1 && ci < nx - 1 && cj < ny - 1 && ck < nz - 1)) return this.clashes(xs, base, min);
     const c0 = ci * this.strides[0] + cj * this.strides[1] + ck;
     for (let k = 0; k < flat.length; k++) {
       for (let q = head[c0 + flat[k]]; q >= 0; q = link[q]) {

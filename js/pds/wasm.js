@@ -49,9 +49,9 @@ export class Core {
     this.#s.reset();
   }
 
-  /** Whether it has points and nothing left to grow. */
+  /** Whether it has nothing left to grow (`isDone`: some point placed, none active). */
   get done() {
-    return this.#s.length > 0 && this.#s.isDone;
+    return this.#s.isDone;
   }
 
   /** Its wasm memory, in bytes. */
