@@ -1,6 +1,6 @@
 //! Native benchmark: our sampler against the `fast_poisson` crate, same size, r and k.
 //! `cargo bench --bench native` (plain harness: median of several runs, no criterion).
-use poisson_tree::{Options, Scheme};
+use poisson_tree::{DimsOptions, Options, Scheme};
 use std::time::Instant;
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -39,6 +39,11 @@ fn main() {
     // `ONLY=maximal`: that section alone (for work on the pass).
     if std::env::var("ONLY").as_deref() == Ok("maximal") {
         maximal(r, runs);
+        return;
+    }
+    // `ONLY=3d`: the three-dimensional section alone.
+    if std::env::var("ONLY").as_deref() == Ok("3d") {
+        three(runs);
         return;
     }
     // fast_poisson scales worse than linearly: at 4000 x 4000 one run did not finish in 4.5
@@ -80,7 +85,67 @@ fn main() {
         );
     }
     maximal(r, runs);
+    three(runs);
     scale(r, k);
+}
+
+/// Three dimensions against fast_poisson's `Poisson3D`, same box, r and k, runs interleaved;
+/// the target is 10×. Two boxes: a cube and a flat slab (where more of the points are near a
+/// face).
+fn three(runs: usize) {
+    for (extent, r) in [([100.0, 100.0, 100.0], 2.0), ([400.0, 400.0, 25.0], 2.0)] {
+        let k = 30;
+        println!("3-D, {extent:?}, r = {r}, k = {k}, medians of {runs} interleaved runs");
+        let mut times = [Vec::new(), Vec::new(), Vec::new()];
+        let mut counts = [0; 3];
+        for run in 0..runs {
+            for (i, t) in times.iter_mut().enumerate() {
+                let start = Instant::now();
+                counts[i] = std::hint::black_box(match i {
+                    0 => DimsOptions::new(extent, r)
+                        .tries(k)
+                        .seed(run as u64)
+                        .build()
+                        .unwrap()
+                        .fill() as usize,
+                    1 => DimsOptions::new(extent, r)
+                        .tries(k)
+                        .seed(run as u64)
+                        .scheme(Scheme::Dense)
+                        .build()
+                        .unwrap()
+                        .fill() as usize,
+                    _ => fast_poisson::Poisson3D::new()
+                        .with_dimensions(extent, r)
+                        .with_samples(k)
+                        .with_seed(run as u64)
+                        .iter()
+                        .count(),
+                });
+                t.push(start.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+        let ms: Vec<f64> = times.iter().map(|t| median(t.clone())).collect();
+        for (i, name) in [
+            "poisson-tree classic",
+            "poisson-tree dense",
+            "fast_poisson 1.0",
+        ]
+        .iter()
+        .enumerate()
+        {
+            println!(
+                "{name:<28} {:>9} pts {:>9.1} ms {:>8.2} Mpts/s",
+                counts[i],
+                ms[i],
+                counts[i] as f64 / ms[i] / 1e3
+            );
+        }
+        println!(
+            "ratio of points a second, classic / fast_poisson: {:.2}x (target 10x)\n",
+            (counts[0] as f64 / ms[0]) / (counts[2] as f64 / ms[2])
+        );
+    }
 }
 
 /// Maximal sets (`Options::maximal`): time and ρ against plain classic and dense on the same

@@ -8,7 +8,9 @@ use crate::candidates::{Gen, Scheme};
 use crate::driver::Driver;
 use crate::error::Error;
 use crate::memory::{self, Plan};
-use crate::neighbourhood::{Fixed, Neighbourhood, RadiusField, Variable, VariableOptions};
+use crate::neighbourhood::{
+    Dims, DimsOptions, Fixed, Neighbourhood, RadiusField, Variable, VariableOptions,
+};
 use crate::options::{FIXED_SEED, Options};
 use crate::sampler::Sampler;
 use crate::shape::Shape;
@@ -26,7 +28,7 @@ fn within<N: Neighbourhood>(
 /// Reserve what `plan` and the driver will take (`Error::OutOfMemory`, nothing allocated, if it
 /// does not fit), then make the neighbourhood (`make`, given the most points) and the driver.
 #[cfg_attr(pt_size, optimize(size))]
-fn assemble<N: Neighbourhood>(
+pub(crate) fn assemble<N: Neighbourhood>(
     o: &Options,
     plan: Plan,
     make: impl FnOnce(usize) -> Result<N, Error>,
@@ -181,6 +183,65 @@ impl<F: RadiusField> VariableOptions<F> {
             plan,
             |most| Variable::new(&o, r_max, field, most),
             Gen::seed_from_u64(seed),
+        )
+    }
+}
+
+impl<const D: usize> DimsOptions<D> {
+    /// The whole set in one call, as `[f64; D]` arrays.
+    ///
+    /// ```
+    /// let points = poisson_tree::DimsOptions::new([10.0], 1.0).seed(3).points()?;
+    /// assert!(points.len() >= 5 && points.windows(2).all(|w| (w[0][0] - w[1][0]).abs() >= 1.0));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn points(self) -> Result<Vec<[f64; D]>, Error> {
+        let mut s = self.build()?;
+        s.fill();
+        Ok(s.positions_d().to_vec())
+    }
+
+    /// Check the settings and build: each side finite and `> 0` ([`Error::Width`],
+    /// [`Error::Height`], then [`Error::Extent`]), the radius, tries, cap and ε as
+    /// [`Options::check`] has them, `wrap` with every side at least `4 × radius`, and neither
+    /// `non_crossing` nor `maximal` ([`Error::PlaneOnly`]).
+    ///
+    /// ```
+    /// use poisson_tree::{DimsOptions, Error};
+    /// assert!(matches!(DimsOptions::new([1.0, 1.0, -2.0], 0.1).build(), Err(Error::Extent(2, v)) if v == -2.0));
+    /// assert_eq!(poisson_tree::Options::new(9.0, 9.0, 1.0).maximal(true).depth(9.0).build().err(), Some(Error::PlaneOnly));
+    /// ```
+    pub fn build(self) -> Result<Sampler<Dims<D>>, Error> {
+        let seed = self.options.seed.unwrap_or_else(entropy);
+        self.build_seeded(seed)
+    }
+
+    /// [`build`](DimsOptions::build) with the generator's seed given.
+    pub fn build_seeded(self, seed: u64) -> Result<Sampler<Dims<D>>, Error> {
+        const { assert!(D >= 1 && D <= 5, "DimsOptions: D from 1 to 5") };
+        let o = self.options;
+        for (k, &e) in self.extent.iter().enumerate() {
+            if !(e.is_finite() && e > 0.0) {
+                return Err(match k {
+                    0 => Error::Width(e),
+                    1 => Error::Height(e),
+                    _ => Error::Extent(k as u32, e),
+                });
+            }
+        }
+        o.check_settings()?;
+        if o.non_crossing || o.maximal {
+            return Err(Error::PlaneOnly);
+        }
+        if o.wrap && self.extent.iter().any(|&e| e < 4.0 * o.radius) {
+            return Err(Error::Wrap);
+        }
+        let plan = Dims::<D>::plan(&self)?;
+        assemble(
+            &o,
+            plan,
+            |_| Ok(Dims::new(&self)),
+            rand::SeedableRng::seed_from_u64(seed),
         )
     }
 }

@@ -90,7 +90,8 @@ pub(crate) fn below(rng: &mut Gen, n: u32) -> u32 {
 /// Directions for candidates: the unit vectors at `i·2π/256`, and a short series for the rest
 /// of a 32-bit angle. No rejection loop, so no unpredictable branch per candidate.
 #[derive(Clone)]
-pub(crate) struct Compass {
+#[doc(hidden)]
+pub struct Compass {
     /// `(cos, sin)` of `i·2π/256`.
     table: Box<[[f64; 2]; 256]>,
 }

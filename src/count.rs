@@ -177,7 +177,7 @@ impl Options {
                 NO_PARENT => NO_PARENT,
                 p => at[p as usize],
             };
-            let p = (xy[2 * old], xy[2 * old + 1], r);
+            let p = ((xy[2 * old], xy[2 * old + 1]), r);
             s.run.push(p, parent, groups[old], (0.0, 0.0));
             at[old] = new as u32;
         }

@@ -13,8 +13,9 @@
 //! placed before the step ([`Neighbourhood::exact`]). So the step has one routine, and tracing
 //! costs its hot loop nothing.
 
-use crate::candidates::{self, Compass, Gen, Rotation, Scheme};
-use crate::domain::{Domain, below};
+use crate::candidates::{Compass, Gen, Rotation, Scheme};
+use crate::coords::Coords;
+use crate::domain::Domain;
 use crate::frontier::{Frontier, Heading};
 use crate::neighbourhood::Neighbourhood;
 use crate::options::Options;
@@ -23,7 +24,7 @@ use crate::scheme::{classic, dense};
 #[cfg(feature = "shape")]
 use crate::shape::Region;
 use crate::shape::Shape;
-use crate::step::{Gap, NO_PARENT, Point, Step};
+use crate::step::{Gap, NO_PARENT, Step};
 use crate::trace::{Outcome, Tracer};
 
 /// What a sampler holds: the domain, the settings, the point store, the frontier, the
@@ -86,6 +87,9 @@ const PIECE_TRIES: u32 = 32;
 #[cfg(feature = "shape")]
 const PIECES_A_STEP: usize = 64;
 
+/// The point a driver's steps report: [`Point`] in the plane, `PointD` in `D` dimensions.
+pub(crate) type Pt<N> = <<N as Neighbourhood>::P as Coords>::Point;
+
 /// Where a step's candidates began, saved for the replay.
 struct Start {
     rng: Gen,
@@ -105,8 +109,8 @@ impl<N: Neighbourhood> Driver<N> {
             rotation: dense::rotation(o.tries, o.dense_epsilon),
             epsilon: o.dense_epsilon,
             compass: Compass::new(),
-            points: Points::with_capacity(most),
-            frontier: Frontier::with_capacity(most, dense, look_ahead),
+            points: Points::with_capacity(most, N::P::D),
+            frontier: Frontier::with_capacity(most, dense && N::WALKS, look_ahead),
             iterations: 0,
             rng,
             nb,
@@ -195,8 +199,8 @@ impl<N: Neighbourhood> Driver<N> {
     /// The bytes [`new`](Driver::new) allocates for `most` points, one entry an allocation
     /// (for `memory::reserve`).
     pub(crate) fn bytes_for(most: usize, dense: bool) -> [usize; 6] {
-        let [positions, parents, groups] = Points::bytes_for(most);
-        let [active, headings] = Frontier::bytes_for(most, dense);
+        let [positions, parents, groups] = Points::bytes_for(most, N::P::D);
+        let [active, headings] = Frontier::bytes_for(most, dense && N::WALKS);
         [positions, parents, groups, active, headings, Compass::BYTES]
     }
 
@@ -228,45 +232,34 @@ impl<N: Neighbourhood> Driver<N> {
     #[inline(never)]
     pub(crate) fn push(
         &mut self,
-        (x, y, r): (f64, f64, f64),
+        (at, r): (N::P, f64),
         parent: u32,
         group: u32,
         heading: (f64, f64),
-    ) -> Point {
-        let p = self.store((x, y, r), parent, group);
-        self.frontier.add(p.index, heading);
-        p
+    ) -> Pt<N> {
+        let index = self.store((at, r), parent, group);
+        self.frontier.add(index, heading);
+        at.point(index, parent, group)
     }
 
-    /// A new point, not active.
+    /// A new point, not active; its index.
     #[inline]
-    fn store(&mut self, (x, y, r): (f64, f64, f64), parent: u32, group: u32) -> Point {
-        let p = self.points.push(x, y, parent, group);
-        self.nb.insert(x, y, r, p.index);
-        p
+    fn store(&mut self, (at, r): (N::P, f64), parent: u32, group: u32) -> u32 {
+        let index = self.points.len() as u32;
+        self.points.push(at, parent, group);
+        self.nb.insert(at, r, index);
+        index
     }
 
     /// The step, untraced.
     #[inline]
-    pub(crate) fn step(&mut self) -> Step {
+    pub(crate) fn step(&mut self) -> Step<Pt<N>> {
         self.step_from(None)
-    }
-
-    /// The step, reported to `tracer`: run, then replayed (module docs).
-    pub(crate) fn traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
-        let mut start = Start {
-            rng: self.rng.clone(),
-            parent: NO_PARENT,
-            heading: Heading::new((0.0, 0.0)),
-        };
-        let step = self.step_from(Some(&mut start));
-        self.replay(&start, step, tracer);
-        step
     }
 
     /// The step. `start`, when given, receives the state its candidates begin from.
     #[inline(never)]
-    fn step_from(&mut self, start: Option<&mut Start>) -> Step {
+    fn step_from(&mut self, start: Option<&mut Start>) -> Step<Pt<N>> {
         // A shape's pieces are seeded one a step from the first on, before any growth, so that
         // every letter of a word grows at once (seeded as each growth stopped, they filled one
         // after another).
@@ -296,13 +289,17 @@ impl<N: Neighbourhood> Driver<N> {
                 start.heading = self.frontier.heading(pick.slot);
             }
         }
-        let p = self.points.xy(parent);
+        let p: N::P = self.points.at(parent);
         let r = self.nb.radius_of(parent);
         // A shape's test comes first: outside it, a candidate costs no look at the grid.
         // None where every candidate is inside (the point is deep in the shape: src/shape.rs).
-        let region = self.domain.shape().filter(|g| !g.deep(p, r));
-        let outside =
-            |(ox, oy): (f64, f64)| region.is_some_and(|g| !g.contains(p.0 + ox, p.1 + oy));
+        let region = self.domain.shape().filter(|g| !g.deep(p.plane(), r));
+        let outside = |o: N::P| {
+            region.is_some_and(|g| {
+                let (x, y) = p.add(o).plane();
+                !g.contains(x, y)
+            })
+        };
         // A loop for each scheme, each asking `fits` of its candidates; the accept after both,
         // once (with the push inside the loops, the `.wasm` was larger).
         let found = match self.scheme {
@@ -324,7 +321,7 @@ impl<N: Neighbourhood> Driver<N> {
                     }
                 }
             }
-            Scheme::Dense => {
+            Scheme::Dense if N::WALKS => {
                 // The walk round the point (scheme/dense.rs).
                 let h = self.frontier.heading(pick.slot);
                 let mut walk = dense::Walk::start(
@@ -343,6 +340,7 @@ impl<N: Neighbourhood> Driver<N> {
                     let Some(o) = walk.current() else {
                         break None;
                     };
+                    let o = N::P::from_plane(o);
                     if outside(o) {
                         walk.miss(&self.rotation);
                         continue;
@@ -358,6 +356,23 @@ impl<N: Neighbourhood> Driver<N> {
                     walk.miss(&self.rotation);
                 }
             }
+            Scheme::Dense => {
+                // A sphere's candidates, afresh each pick (src/coords.rs).
+                let probe = self.nb.probe(&self.points, &self.domain, p, None);
+                let d = r * (1.0 + self.epsilon);
+                let mut sphere = N::P::sphere(&self.compass, &mut self.rng, self.tries, d);
+                loop {
+                    let Some(o) = N::P::on_sphere(&mut sphere, &self.compass, &mut self.rng) else {
+                        break None;
+                    };
+                    if let Some(at) =
+                        self.nb
+                            .fits::<false>(&probe, &self.points, &self.domain, p, o)
+                    {
+                        break Some((at, (0.0, 0.0)));
+                    }
+                }
+            }
         };
         let Some((at, heading)) = found else {
             self.frontier.retire(pick);
@@ -370,7 +385,7 @@ impl<N: Neighbourhood> Driver<N> {
 
     /// The first point of an empty sampler: uniform over the domain, group 0; in a shape, a
     /// seed in its first piece, the others' to come as the growth stops (`seed_piece`).
-    fn first_seed(&mut self) -> Step {
+    fn first_seed(&mut self) -> Step<Pt<N>> {
         #[cfg(feature = "shape")]
         if self.domain.shape().is_some() {
             self.pieces.auto = true;
@@ -380,12 +395,10 @@ impl<N: Neighbourhood> Driver<N> {
                 None => self.gap(),
             };
         }
-        let (w, h) = (self.domain.width, self.domain.height);
-        let x = below(candidates::unit(&mut self.rng) * w, w);
-        let y = below(candidates::unit(&mut self.rng) * h, h);
+        let at = self.nb.uniform(&self.domain, &mut self.rng);
         self.iterations += 1;
-        let r = self.nb.radius_at(x, y);
-        Step::Accepted(self.push((x, y, r), NO_PARENT, 0, (0.0, 0.0)))
+        let r = self.nb.radius_at(at);
+        Step::Accepted(self.push((at, r), NO_PARENT, 0, (0.0, 0.0)))
     }
 
     /// A seed in the next piece of the shape that no point reached yet, if any will take one;
@@ -397,13 +410,13 @@ impl<N: Neighbourhood> Driver<N> {
     /// more are left.
     #[cfg(feature = "shape")]
     #[cfg_attr(pt_size, optimize(size))]
-    fn seed_piece(&mut self, polygons: bool) -> Option<Step> {
+    fn seed_piece(&mut self, polygons: bool) -> Option<Step<Pt<N>>> {
         let g = self.domain.shape()?;
         let n = g.pieces_len();
         let end = if polygons { n + g.polygons_len() } else { n };
         let pieces = &mut self.pieces;
         while pieces.scanned < self.points.len() {
-            let (x, y) = self.points.xy(pieces.scanned as u32);
+            let (x, y) = self.points.at::<N::P>(pieces.scanned as u32).plane();
             if let Some(reached) = pieces.reached.get_mut(g.piece_of(x, y) as usize) {
                 *reached = true;
             }
@@ -426,24 +439,20 @@ impl<N: Neighbourhood> Driver<N> {
                 pieces.next += 1;
             }
             for _ in 0..PIECE_TRIES {
-                let t = candidates::unit(&mut self.rng);
+                let t = crate::candidates::unit(&mut self.rng);
                 let uv = (
-                    candidates::unit(&mut self.rng),
-                    candidates::unit(&mut self.rng),
+                    crate::candidates::unit(&mut self.rng),
+                    crate::candidates::unit(&mut self.rng),
                 );
                 let (x, y) = if k < n {
                     g.spot(k, t, uv)
                 } else {
                     g.polygon_spot(k - n, t, uv)
                 };
-                if let Ok(r) = self.nb.admits(&self.points, &self.domain, x, y) {
+                let at = N::P::from_plane((x, y));
+                if let Ok(r) = self.nb.admits(&self.points, &self.domain, at) {
                     self.iterations += 1;
-                    return Some(Step::Accepted(self.push(
-                        (x, y, r),
-                        NO_PARENT,
-                        0,
-                        (0.0, 0.0),
-                    )));
+                    return Some(Step::Accepted(self.push((at, r), NO_PARENT, 0, (0.0, 0.0))));
                 }
             }
             if k >= n {
@@ -455,7 +464,7 @@ impl<N: Neighbourhood> Driver<N> {
 
     /// A step with nothing active: a seed for a piece of the shape no point reached, or for a
     /// polygon of it with room left, else the neighbourhood's gap pass, if it has one.
-    fn gap(&mut self) -> Step {
+    fn gap(&mut self) -> Step<Pt<N>> {
         #[cfg(feature = "shape")]
         if self.pieces.auto {
             if let Some(step) = self.seed_piece(true) {
@@ -468,10 +477,28 @@ impl<N: Neighbourhood> Driver<N> {
         self.iterations += 1;
         match self.nb.gap(&self.points, &self.domain, &mut self.rng) {
             Gap::Seed(at, true) => Step::Accepted(self.push(at, NO_PARENT, 0, (0.0, 0.0))),
-            Gap::Seed(at, false) => Step::Accepted(self.store(at, NO_PARENT, 0)),
+            Gap::Seed(at, false) => {
+                let index = self.store(at, NO_PARENT, 0);
+                Step::Accepted(at.0.point(index, NO_PARENT, 0))
+            }
             Gap::Swept => Step::Swept,
             Gap::Done => Step::Done,
         }
+    }
+}
+
+/// The trace, the plane's: its candidates are reported as `(x, y)`.
+impl<N: Neighbourhood<P = (f64, f64)>> Driver<N> {
+    /// The step, reported to `tracer`: run, then replayed (module docs).
+    pub(crate) fn traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        let mut start = Start {
+            rng: self.rng.clone(),
+            parent: NO_PARENT,
+            heading: Heading::new((0.0, 0.0)),
+        };
+        let step = self.step_from(Some(&mut start));
+        self.replay(&start, step, tracer);
+        step
     }
 
     /// Report the step just taken to `tracer`: regenerate its candidates from `start` and give
@@ -529,7 +556,7 @@ impl<N: Neighbourhood> Driver<N> {
         match self.scheme {
             Scheme::Classic => {
                 let mut c = classic::Candidates::new(self.tries);
-                while let Some(o) = c.next(&self.compass, &mut rng, r) {
+                while let Some(o) = c.next::<(f64, f64)>(&self.compass, &mut rng, r) {
                     if report(o) {
                         return;
                     }

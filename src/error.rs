@@ -79,6 +79,11 @@ pub enum Error {
     /// bytes asked for. [`Options::build`](crate::Options::build) is the only call that can
     /// return it: a sampler takes all the memory it will ever need when it is built.
     OutOfMemory(usize),
+    /// A side of a box in `D` dimensions past the first two (its axis, from 0, and its value)
+    /// is not a finite number `> 0` ([`DimsOptions`](crate::DimsOptions)).
+    Extent(u32, f64),
+    /// `non_crossing` or `maximal` in `D` dimensions: they are the plane's.
+    PlaneOnly,
 }
 
 impl Error {
@@ -143,6 +148,10 @@ impl Error {
             Error::ShapeUnsupported => {
                 "a shape (polygon or mask) does not combine with wrap (a torus has no outline); in JS it is in poisson-tree/variable: import it from there"
             }
+            Error::Extent(..) => "every side of the box must be a finite number > 0",
+            Error::PlaneOnly => {
+                "nonCrossing, maximal and shapes are the plane's: in 3 or more dimensions leave them out (radius, tries, scheme, seed and wrap work in any)"
+            }
             Error::OutOfMemory(_) => {
                 "out of memory: the sampler could not allocate what it needs; free samplers you no longer use, or use a larger radius"
             }
@@ -180,6 +189,10 @@ impl fmt::Display for Error {
             | Error::MaskEmpty
             | Error::ShapeUnsupported => f.write_str(self.message()),
             Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),
+            Error::Extent(axis, v) => {
+                write!(f, "{} (side {axis} is {})", self.message(), Short(*v))
+            }
+            Error::PlaneOnly => f.write_str(self.message()),
         }
     }
 }

@@ -49,6 +49,17 @@
 //! [`Options::variable`] (any `Fn(x, y) -> f64`) or [`Options::raster`] give a
 //! `Sampler<Variable<F>>`, with every method above and [`Sampler::radii`]; the pair rule is in
 //! the [`variable`] module.
+//!
+//! **Any dimension.** [`Options::depth`] (3-D) and [`DimsOptions`] (1 to 5 dimensions) give a
+//! `Sampler<Dims<D>>`: the same one step, through the same driver, with positions `D` to a
+//! point and [`PointD`] steps; seeds, groups, the tree, both schemes and `wrap`.
+//!
+//! ```
+//! let mut s = poisson_tree::DimsOptions::new([30.0, 20.0, 10.0], 2.0).seed(4).build()?;
+//! s.fill();
+//! assert_eq!(s.positions().len(), 3 * s.len());
+//! # Ok::<(), poisson_tree::Error>(())
+//! ```
 
 #![warn(missing_docs)]
 // `make pkg`'s nightly build (`--cfg pt_size`): the cold code that lays out a shape is
@@ -68,14 +79,17 @@ extern crate alloc;
 // folding, Oler's bound; its shape), shape (domains of any shape: the cell table, pieces, the
 // outline's test), memory (the one up-front reservation), nearest (the one nearest-point
 // search), neighbourhood/ (the driver's questions; fixed.rs: one radius; variable.rs: a radius
-// field; rings.rs: its search order), maximal (the fixed radius's gap pass: a function of the
+// field; rings.rs: its search order; dims.rs: one radius in a box of D dimensions), maximal (the fixed radius's gap pass: a function of the
 // grid, the points and the domain), grid/ (the r/√2 grid, its lanes, bands and exactness),
 // frontier (the active list and dense headings), candidates + scheme/ (classic annulus and dense
-// Roberts candidates, the random numbers), trace (what a step did), geometry, math, error; heap
+// Roberts candidates, the random numbers), coords (a position in the plane or in D dimensions:
+// what the driver does with one, the shell and the sphere's candidates), trace (what a step
+// did), geometry, math, error; heap
 // (the wasm allocator) and wasm/ (wasm32 only: mod.rs, the one module that knows about
 // JavaScript; state.rs, the state block JS reads). No import cycle (`node tools/cycles.mjs`).
 mod build;
 mod candidates;
+mod coords;
 mod count;
 mod domain;
 mod driver;
@@ -102,11 +116,13 @@ mod trace;
 pub mod wasm;
 
 pub use candidates::{DENSE_EPSILON, DefaultRng, Scheme};
+pub use coords::PointD;
 pub use error::{Error, SeedError};
 pub use geometry::segments_cross;
 pub use grid::{CELL_LIMIT, MAX_CELLS};
 pub use neighbourhood::{
-    Fixed, Neighbourhood, RadiusField, Raster, Variable, VariableOptions, variable,
+    Dims, DimsOptions, Fixed, Neighbourhood, Plane, RadiusField, Raster, Variable, VariableOptions,
+    variable,
 };
 pub use options::{FIXED_SEED, MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
 /// The `rand` this crate uses: its `Rng` trait is what [`Options::build_from_rng`] takes.

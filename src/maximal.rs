@@ -116,7 +116,7 @@ pub(crate) fn step(grid: &Grid, points: &Points, domain: &Domain, r: f64, gaps: 
         domain,
         r,
     };
-    let seed = |(x, y)| Gap::Seed((x, y, r), false);
+    let seed = |(x, y)| Gap::Seed(((x, y), r), false);
     let end = gaps.next + POINTS_A_STEP;
     while gaps.next < points.len() && gaps.next < end {
         let i = gaps.next;

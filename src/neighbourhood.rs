@@ -5,15 +5,18 @@
 //! the exact test, and its gap pass. Nothing here knows the sampler: a neighbourhood is given
 //! the point store and the domain it needs.
 
+mod dims;
 mod fixed;
 mod rings;
 pub mod variable;
 
+pub use dims::{Dims, DimsOptions};
 pub use fixed::Fixed;
 pub use variable::{RadiusField, Raster, Variable, VariableOptions};
 
-use crate::candidates::Gen;
-use crate::domain::Domain;
+use crate::candidates::{self, Gen};
+use crate::coords::Coords;
+use crate::domain::{Domain, below};
 use crate::error::SeedError;
 use crate::points::Points;
 use crate::scheme::dense::Behind;
@@ -24,16 +27,25 @@ mod sealed {
     pub trait Sealed {}
 }
 
-/// What a [`Sampler`](crate::Sampler)'s mode supplies: [`Fixed`] or [`Variable`]. Sealed: its
-/// methods are the driver's questions, asked through the sampler's own methods.
+/// What a [`Sampler`](crate::Sampler)'s mode supplies: [`Fixed`] or [`Variable`] in the plane,
+/// [`Dims`] in a box of any dimension. Sealed: its methods are the driver's questions, asked
+/// through the sampler's own methods. The defaults are the plane's.
 pub trait Neighbourhood: sealed::Sealed + Sized {
+    /// A position: `(f64, f64)` in the plane, `[f64; D]` in `D` dimensions (src/coords.rs).
+    #[doc(hidden)]
+    type P: Coords;
     /// What a step works out once for its candidates (where its point is, what it gathered).
     #[doc(hidden)]
     type Probe;
-
-    /// The radius a point placed at `(x, y)` keeps (in bounds).
+    /// Whether the dense scheme keeps a heading per active point (the plane's walk,
+    /// src/scheme/dense.rs); without, its candidates are a sphere's, afresh each pick
+    /// (src/coords.rs, `Sphere`).
     #[doc(hidden)]
-    fn radius_at(&self, x: f64, y: f64) -> f64;
+    const WALKS: bool = true;
+
+    /// The radius a point placed at `at` keeps (in bounds).
+    #[doc(hidden)]
+    fn radius_at(&self, at: Self::P) -> f64;
     /// The radius of point `i`: its candidates lie in `[r, 2r)`.
     #[doc(hidden)]
     fn radius_of(&self, i: u32) -> f64;
@@ -43,7 +55,7 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
         &mut self,
         points: &Points,
         domain: &Domain,
-        p: (f64, f64),
+        p: Self::P,
         dense: Option<(u32, Behind)>,
     ) -> Self::Probe;
     /// The fast test of the candidate at offset `o` from `p`: where it goes (in the domain) and
@@ -54,10 +66,10 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
         probe: &Self::Probe,
         points: &Points,
         domain: &Domain,
-        p: (f64, f64),
-        o: (f64, f64),
-    ) -> Option<(f64, f64, f64)>;
-    /// The exact test of `(x, y)`, in bounds, against points `0..end`: too close to which
+        p: Self::P,
+        o: Self::P,
+    ) -> Option<(Self::P, f64)>;
+    /// The exact test of `at`, in bounds, against points `0..end`: too close to which
     /// point, crossing which edge (when `parent`, the position of a candidate's parent, is
     /// given), or accepted. The trace's and the seeds' test.
     #[doc(hidden)]
@@ -65,9 +77,9 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
         &self,
         points: &Points,
         domain: &Domain,
-        at: (f64, f64),
+        at: Self::P,
         end: u32,
-        parent: Option<(f64, f64)>,
+        parent: Option<Self::P>,
     ) -> Outcome;
     /// The next step will grow point `q` (an early pick): fetch what it will read.
     #[doc(hidden)]
@@ -78,10 +90,10 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
     fn gap_pass(&self) -> bool;
     /// One step of the gap pass.
     #[doc(hidden)]
-    fn gap(&mut self, points: &Points, domain: &Domain, rng: &mut Gen) -> Gap;
-    /// Record point `index` at `(x, y)` with radius `r` (already in the store).
+    fn gap(&mut self, points: &Points, domain: &Domain, rng: &mut Gen) -> Gap<Self::P>;
+    /// Record point `index` at `at` with radius `r` (already in the store).
     #[doc(hidden)]
-    fn insert(&mut self, x: f64, y: f64, r: f64, index: u32);
+    fn insert(&mut self, at: Self::P, r: f64, index: u32);
     #[doc(hidden)]
     fn clear(&mut self);
     /// Bytes held (capacity).
@@ -100,6 +112,52 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
     fn maximal(&self) -> bool;
     #[doc(hidden)]
     fn cell_size(&self) -> f64;
+
+    /// Whether `at` is in the domain's bounds (the plane's: `[0, width) × [0, height)`).
+    #[doc(hidden)]
+    #[inline(always)]
+    fn in_bounds(&self, domain: &Domain, at: Self::P) -> bool {
+        let (x, y) = at.plane();
+        domain.in_bounds(x, y)
+    }
+
+    /// In bounds and inside the shape, if any: where a point may go.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn inside(&self, domain: &Domain, at: Self::P) -> bool {
+        let (x, y) = at.plane();
+        domain.inside(x, y)
+    }
+
+    /// The automatic first seed's spot: uniform over the domain (the plane's: `x`, then `y`).
+    #[doc(hidden)]
+    fn uniform(&self, domain: &Domain, rng: &mut Gen) -> Self::P {
+        let (w, h) = (domain.width, domain.height);
+        let x = below(candidates::unit(rng) * w, w);
+        let y = below(candidates::unit(rng) * h, h);
+        Self::P::from_plane((x, y))
+    }
+
+    /// The test of a point placed from outside a step at `at`: its radius, or why not.
+    /// The exact test, once for every neighbourhood.
+    #[doc(hidden)]
+    fn admits(&self, points: &Points, domain: &Domain, at: Self::P) -> Result<f64, SeedError> {
+        if !self.in_bounds(domain, at) {
+            return Err(SeedError::OutOfBounds);
+        }
+        if !self.inside(domain, at) {
+            return Err(SeedError::OutsideShape);
+        }
+        match self.exact(points, domain, at, u32::MAX, None) {
+            Outcome::TooClose(j) => Err(SeedError::TooClose(j)),
+            _ => Ok(self.radius_at(at)),
+        }
+    }
+}
+
+/// A neighbourhood of the plane ([`Fixed`], [`Variable`]): its grid's columns and rows, and the
+/// nearest-point search (src/nearest.rs), which are the plane's.
+pub trait Plane: Neighbourhood<P = (f64, f64)> {
     #[doc(hidden)]
     fn grid_size(&self) -> (usize, usize);
     /// Column and row of an in-bounds position.
@@ -107,20 +165,4 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
     fn cell_of(&self, x: f64, y: f64) -> (usize, usize);
     #[doc(hidden)]
     fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32>;
-
-    /// The test of a point placed from outside a step at `(x, y)`: its radius, or why not.
-    /// The exact test, once for every neighbourhood.
-    #[doc(hidden)]
-    fn admits(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Result<f64, SeedError> {
-        if !domain.in_bounds(x, y) {
-            return Err(SeedError::OutOfBounds);
-        }
-        if !domain.inside(x, y) {
-            return Err(SeedError::OutsideShape);
-        }
-        match self.exact(points, domain, (x, y), u32::MAX, None) {
-            Outcome::TooClose(j) => Err(SeedError::TooClose(j)),
-            _ => Ok(self.radius_at(x, y)),
-        }
-    }
 }

@@ -281,6 +281,17 @@ impl Options {
         if !positive(self.height) {
             return Err(Error::Height(self.height));
         }
+        self.check_settings()?;
+        // Not `!(… >= …)`-style: width and height are already known finite and positive.
+        if self.wrap && (self.width < 4.0 * self.radius || self.height < 4.0 * self.radius) {
+            return Err(Error::Wrap);
+        }
+        Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())
+    }
+
+    /// The checks of every setting but the domain's sides (a sampler in `D` dimensions checks
+    /// its own: src/neighbourhood/dims.rs).
+    pub(crate) fn check_settings(&self) -> Result<(), Error> {
         if !(self.radius >= MIN_RADIUS && self.radius <= MAX_RADIUS) {
             return Err(Error::Radius(self.radius));
         }
@@ -290,12 +301,8 @@ impl Options {
         if self.max_cells == 0 || self.max_cells > CELL_LIMIT {
             return Err(Error::MaxCells(self.max_cells));
         }
-        // Not `!(… >= …)`-style: width and height are already known finite and positive.
         if self.wrap && !cfg!(feature = "wrap") {
             return Err(Error::WrapNotBuilt);
-        }
-        if self.wrap && (self.width < 4.0 * self.radius || self.height < 4.0 * self.radius) {
-            return Err(Error::Wrap);
         }
         if self.maximal && !cfg!(feature = "maximal") {
             return Err(Error::Maximal);
@@ -303,6 +310,6 @@ impl Options {
         if !(self.dense_epsilon > 0.0 && self.dense_epsilon <= DENSE_EPSILON) {
             return Err(Error::DenseEpsilon(self.dense_epsilon));
         }
-        Grid::shape(self.width, self.height, self.radius, self.max_cells).map(|_| ())
+        Ok(())
     }
 }

@@ -3,6 +3,7 @@
 //! ```text
 //!   point i:  x = positions[2i], y = positions[2i + 1], parent = parents[i] (NO_PARENT for a
 //!             seed; always < i otherwise), group = groups[i]
+//!   in D dimensions (src/coords.rs): coordinate k at positions[D·i + k]
 //! ```
 //!
 //! Room for every point the domain can hold is taken when the sampler is built (Oler's bound,
@@ -10,8 +11,8 @@
 
 use alloc::vec::Vec;
 
+use crate::coords::Coords;
 use crate::memory::Reserved;
-use crate::step::Point;
 
 #[derive(Debug, Clone)]
 #[doc(hidden)]
@@ -24,33 +25,28 @@ pub struct Points {
 impl Points {
     /// The bytes a store for `most` points takes, one entry an array (what `memory::reserve`
     /// sums).
-    pub(crate) fn bytes_for(most: usize) -> [usize; 3] {
+    pub(crate) fn bytes_for(most: usize, dims: usize) -> [usize; 3] {
         let word = most.saturating_mul(size_of::<u32>());
-        [most.saturating_mul(2 * size_of::<f64>()), word, word]
+        [most.saturating_mul(dims * size_of::<f64>()), word, word]
     }
 
-    pub(crate) fn with_capacity(most: usize) -> Points {
+    /// Room for `most` points of `dims` coordinates.
+    pub(crate) fn with_capacity(most: usize, dims: usize) -> Points {
         Points {
-            positions: Reserved(Vec::with_capacity(2 * most)),
+            positions: Reserved(Vec::with_capacity(dims * most)),
             parents: Reserved(Vec::with_capacity(most)),
             groups: Reserved(Vec::with_capacity(most)),
         }
     }
 
-    /// Append a point; its index.
+    /// Append a point; the point as a step reports it.
     #[inline]
-    pub(crate) fn push(&mut self, x: f64, y: f64, parent: u32, group: u32) -> Point {
+    pub(crate) fn push<P: Coords>(&mut self, at: P, parent: u32, group: u32) -> P::Point {
         let index = self.parents.len() as u32;
-        self.positions.extend_from_slice(&[x, y]);
+        at.write(&mut self.positions);
         self.parents.push(parent);
         self.groups.push(group);
-        Point {
-            index,
-            x,
-            y,
-            parent,
-            group,
-        }
+        at.point(index, parent, group)
     }
 
     pub(crate) fn clear(&mut self) {
@@ -64,6 +60,12 @@ impl Points {
         self.parents.len()
     }
 
+    /// The position of point `i`, of `P`'s dimension.
+    #[inline(always)]
+    pub(crate) fn at<P: Coords>(&self, i: u32) -> P {
+        P::read(&self.positions, i as usize)
+    }
+
     #[inline]
     pub(crate) fn xy(&self, i: u32) -> (f64, f64) {
         (
@@ -73,15 +75,9 @@ impl Points {
     }
 
     /// Point `i`, or `None` past the end.
-    pub(crate) fn get(&self, i: usize) -> Option<Point> {
+    pub(crate) fn get<P: Coords>(&self, i: usize) -> Option<P::Point> {
         let parent = *self.parents.get(i)?;
-        Some(Point {
-            index: i as u32,
-            x: self.positions[2 * i],
-            y: self.positions[2 * i + 1],
-            parent,
-            group: self.groups[i],
-        })
+        Some(P::read(&self.positions, i).point(i as u32, parent, self.groups[i]))
     }
 
     /// Bytes held (the arrays' capacity, which never changes after the build).

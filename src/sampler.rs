@@ -7,10 +7,10 @@
 use core::fmt;
 
 use crate::candidates::Scheme;
-use crate::driver::Driver;
+use crate::driver::{Driver, Pt};
 use crate::error::SeedError;
-use crate::neighbourhood::{Fixed, Neighbourhood, RadiusField, Variable};
-use crate::step::{NO_PARENT, Point, Step, accept, iterate, next_point};
+use crate::neighbourhood::{Dims, Fixed, Neighbourhood, Plane, RadiusField, Variable};
+use crate::step::{NO_PARENT, Step, accept, iterate, next_point};
 use crate::trace::Tracer;
 
 #[cfg(doc)]
@@ -73,21 +73,8 @@ impl<N: Neighbourhood> Sampler<N> {
     /// assert!(s.is_done() && s.active().is_empty());
     /// ```
     #[inline]
-    pub fn step(&mut self) -> Step {
+    pub fn step(&mut self) -> Step<Pt<N>> {
         self.run.step()
-    }
-
-    /// [`step`](Sampler::step), reporting the active point and every candidate to `tracer`,
-    /// with the outcome of the exact test for each.
-    ///
-    /// ```
-    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
-    /// let mut t = poisson_tree::Trace::default();
-    /// s.step_traced(&mut t); // the automatic first seed
-    /// assert_eq!((t.active, t.tried.len()), (None, 1));
-    /// ```
-    pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
-        self.run.traced(tracer)
     }
 
     /// Step until `n` more points were accepted or the sampler is done; returns how many were.
@@ -126,50 +113,19 @@ impl<N: Neighbourhood> Sampler<N> {
         self.step_points(u32::MAX)
     }
 
-    /// Place a seed at `(x, y)` in `group`, unless it is out of bounds or too close to a point
-    /// (closer than `radius`; for a variable radius, by the pair rule). Works at any time:
-    /// before the first step, mid-run, or after saturation (the seed becomes active, so
-    /// stepping resumes). Returns the new point's index.
-    ///
-    /// ```
-    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
-    /// s.fill();
-    /// assert!(s.add_seed(50.0, 50.0, 7).is_err()); // saturated: every spot is within r of a point
-    /// ```
-    pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> Result<u32, SeedError> {
-        self.add_point(x, y, group, NO_PARENT)
-    }
-
-    /// [`add_seed`](Sampler::add_seed) with a parent: an earlier point, whose edge to the new
-    /// one the tree then has (or [`NO_PARENT`], a seed). The same checks (bounds, clear of
-    /// every point) and the point is active. How a set is carried to another sampler, a canvas
-    /// to its new size: add its points in order, each with its parent's new index. The edge
-    /// itself is the caller's: it is not held to `[r, 2r)` or the crossing rule, which a set
-    /// carried over already kept.
-    ///
-    /// ```
-    /// use poisson_tree::{NO_PARENT, Options, SeedError};
-    /// let mut s = Options::new(100.0, 100.0, 5.0).seed(1).build()?;
-    /// let a = s.add_point(50.0, 50.0, 2, NO_PARENT).unwrap();
-    /// let b = s.add_point(57.0, 50.0, 2, a).unwrap();
-    /// assert_eq!(s.parents(), &[NO_PARENT, a]);
-    /// assert_eq!(s.add_point(70.0, 50.0, 2, b + 1), Err(SeedError::NoSuchParent));
-    /// # Ok::<(), poisson_tree::Error>(())
-    /// ```
-    pub fn add_point(&mut self, x: f64, y: f64, group: u32, parent: u32) -> Result<u32, SeedError> {
+    /// A point at `at`: the checks of [`add_point`](Sampler::add_point), once for every
+    /// dimension.
+    pub(crate) fn add_at(&mut self, at: N::P, group: u32, parent: u32) -> Result<u32, SeedError> {
         if parent != NO_PARENT && parent as usize >= self.len() {
             return Err(SeedError::NoSuchParent);
         }
-        if !self.run.domain.in_bounds(x, y) {
+        if !self.run.nb.in_bounds(&self.run.domain, at) {
             return Err(SeedError::OutOfBounds);
         }
-        let r = self
-            .run
-            .nb
-            .admits(&self.run.points, &self.run.domain, x, y)?;
+        let r = self.run.nb.admits(&self.run.points, &self.run.domain, at)?;
         self.run.frontier.forget_pick();
-        let at = (x, y, r);
-        Ok(self.run.push(at, parent, group, (0.0, 0.0)).index)
+        self.run.push((at, r), parent, group, (0.0, 0.0));
+        Ok(self.len() as u32 - 1)
     }
 
     /// Forget every point and start over with the same options. The generator is not reseeded,
@@ -198,22 +154,6 @@ impl<N: Neighbourhood> Sampler<N> {
         &self.run.points.positions
     }
 
-    /// Positions as `[x, y]` pairs: the same memory as [`positions`](Sampler::positions).
-    ///
-    /// ```
-    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
-    /// s.add_seed(3.0, 4.0, 0).unwrap();
-    /// s.add_seed(30.0, 40.0, 0).unwrap();
-    /// assert_eq!(s.positions_xy(), &[[3.0, 4.0], [30.0, 40.0]]);
-    /// ```
-    #[must_use]
-    pub fn positions_xy(&self) -> &[[f64; 2]] {
-        let flat = &self.run.points.positions;
-        // SAFETY: `[f64; 2]` has `f64`'s alignment and twice its size, and `flat` holds two
-        // values a point, so its first `len / 2` pairs are exactly its elements.
-        unsafe { core::slice::from_raw_parts(flat.as_ptr().cast::<[f64; 2]>(), flat.len() / 2) }
-    }
-
     /// The points placed so far, in order, without stepping (the [`Iterator`] impl steps).
     ///
     /// ```
@@ -222,8 +162,8 @@ impl<N: Neighbourhood> Sampler<N> {
     /// assert_eq!(s.points().count(), s.len());
     /// assert!(s.points().all(|p| p.is_seed() || p.parent < p.index));
     /// ```
-    pub fn points(&self) -> impl ExactSizeIterator<Item = Point> + '_ {
-        (0..self.len()).map(|i| self.run.points.get(i).expect("i < len"))
+    pub fn points(&self) -> impl ExactSizeIterator<Item = Pt<N>> + '_ {
+        (0..self.len()).map(|i| self.run.points.get::<N::P>(i).expect("i < len"))
     }
 
     /// Parent index of each point; [`NO_PARENT`] for seeds. A parent's index is always
@@ -277,8 +217,8 @@ impl<N: Neighbourhood> Sampler<N> {
     /// assert!(s.point(1).is_none());
     /// ```
     #[must_use]
-    pub fn point(&self, i: usize) -> Option<Point> {
-        self.run.points.get(i)
+    pub fn point(&self, i: usize) -> Option<Pt<N>> {
+        self.run.points.get::<N::P>(i)
     }
 
     /// Number of points.
@@ -339,28 +279,6 @@ impl<N: Neighbourhood> Sampler<N> {
     #[must_use]
     pub fn iterations(&self) -> u64 {
         self.run.iterations
-    }
-
-    /// Domain width.
-    ///
-    /// ```
-    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
-    /// assert_eq!(s.width(), 100.0);
-    /// ```
-    #[must_use]
-    pub fn width(&self) -> f64 {
-        self.run.domain.width
-    }
-
-    /// Domain height.
-    ///
-    /// ```
-    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
-    /// assert_eq!(s.height(), 60.0);
-    /// ```
-    #[must_use]
-    pub fn height(&self) -> f64 {
-        self.run.domain.height
     }
 
     /// Minimum distance between points: the radius, or for a variable radius its smallest
@@ -444,6 +362,113 @@ impl<N: Neighbourhood> Sampler<N> {
         self.run.nb.cell_size()
     }
 
+    /// Bytes held by the grid, the point arrays and the frontier (their capacity), the memory
+    /// that scales with the canvas: all of it taken when the sampler is built, for the most
+    /// points the domain can hold, so it never changes (docs/performance.md, Memory, has the
+    /// bytes a cell and a point). Bounded by the grid cap: see [`MAX_CELLS`](crate::MAX_CELLS).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// let built = s.memory_bytes();
+    /// s.fill();
+    /// assert_eq!(s.memory_bytes(), built);
+    /// let (cols, rows) = s.grid_size();
+    /// assert!(built < 12 * (cols + 6) * (rows + 6) + 28 * cols * rows + 8192);
+    /// ```
+    #[must_use]
+    pub fn memory_bytes(&self) -> usize {
+        self.run.bytes()
+    }
+}
+
+/// The plane's methods: positions as `(x, y)`, the trace, the grid's columns and rows and the
+/// nearest point (a sampler in `D` dimensions has its own: src/neighbourhood/dims.rs).
+impl<N: Plane> Sampler<N> {
+    /// [`step`](Sampler::step), reporting the active point and every candidate to `tracer`,
+    /// with the outcome of the exact test for each.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// let mut t = poisson_tree::Trace::default();
+    /// s.step_traced(&mut t); // the automatic first seed
+    /// assert_eq!((t.active, t.tried.len()), (None, 1));
+    /// ```
+    pub fn step_traced<T: Tracer>(&mut self, tracer: &mut T) -> Step {
+        self.run.traced(tracer)
+    }
+
+    /// Place a seed at `(x, y)` in `group`, unless it is out of bounds or too close to a point
+    /// (closer than `radius`; for a variable radius, by the pair rule). Works at any time:
+    /// before the first step, mid-run, or after saturation (the seed becomes active, so
+    /// stepping resumes). Returns the new point's index.
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// s.fill();
+    /// assert!(s.add_seed(50.0, 50.0, 7).is_err()); // saturated: every spot is within r of a point
+    /// ```
+    pub fn add_seed(&mut self, x: f64, y: f64, group: u32) -> Result<u32, SeedError> {
+        self.add_point(x, y, group, NO_PARENT)
+    }
+
+    /// [`add_seed`](Sampler::add_seed) with a parent: an earlier point, whose edge to the new
+    /// one the tree then has (or [`NO_PARENT`], a seed). The same checks (bounds, clear of
+    /// every point) and the point is active. How a set is carried to another sampler, a canvas
+    /// to its new size: add its points in order, each with its parent's new index. The edge
+    /// itself is the caller's: it is not held to `[r, 2r)` or the crossing rule, which a set
+    /// carried over already kept.
+    ///
+    /// ```
+    /// use poisson_tree::{NO_PARENT, Options, SeedError};
+    /// let mut s = Options::new(100.0, 100.0, 5.0).seed(1).build()?;
+    /// let a = s.add_point(50.0, 50.0, 2, NO_PARENT).unwrap();
+    /// let b = s.add_point(57.0, 50.0, 2, a).unwrap();
+    /// assert_eq!(s.parents(), &[NO_PARENT, a]);
+    /// assert_eq!(s.add_point(70.0, 50.0, 2, b + 1), Err(SeedError::NoSuchParent));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn add_point(&mut self, x: f64, y: f64, group: u32, parent: u32) -> Result<u32, SeedError> {
+        self.add_at((x, y), group, parent)
+    }
+
+    /// Positions as `[x, y]` pairs: the same memory as [`positions`](Sampler::positions).
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
+    /// s.add_seed(3.0, 4.0, 0).unwrap();
+    /// s.add_seed(30.0, 40.0, 0).unwrap();
+    /// assert_eq!(s.positions_xy(), &[[3.0, 4.0], [30.0, 40.0]]);
+    /// ```
+    #[must_use]
+    pub fn positions_xy(&self) -> &[[f64; 2]] {
+        let flat = &self.run.points.positions;
+        // SAFETY: `[f64; 2]` has `f64`'s alignment and twice its size, and `flat` holds two
+        // values a point, so its first `len / 2` pairs are exactly its elements.
+        unsafe { core::slice::from_raw_parts(flat.as_ptr().cast::<[f64; 2]>(), flat.len() / 2) }
+    }
+
+    /// Domain width.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
+    /// assert_eq!(s.width(), 100.0);
+    /// ```
+    #[must_use]
+    pub fn width(&self) -> f64 {
+        self.run.domain.width
+    }
+
+    /// Domain height.
+    ///
+    /// ```
+    /// # let s = poisson_tree::Options::new(100.0, 60.0, 5.0).build().unwrap();
+    /// assert_eq!(s.height(), 60.0);
+    /// ```
+    #[must_use]
+    pub fn height(&self) -> f64 {
+        self.run.domain.height
+    }
+
     /// Grid columns and rows (without padding).
     #[must_use]
     pub fn grid_size(&self) -> (usize, usize) {
@@ -485,24 +510,6 @@ impl<N: Neighbourhood> Sampler<N> {
             .nb
             .nearest(&self.run.points, &self.run.domain, x, y)
     }
-
-    /// Bytes held by the grid, the point arrays and the frontier (their capacity), the memory
-    /// that scales with the canvas: all of it taken when the sampler is built, for the most
-    /// points the domain can hold, so it never changes (docs/performance.md, Memory, has the
-    /// bytes a cell and a point). Bounded by the grid cap: see [`MAX_CELLS`](crate::MAX_CELLS).
-    ///
-    /// ```
-    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 5.0).seed(1).build().unwrap();
-    /// let built = s.memory_bytes();
-    /// s.fill();
-    /// assert_eq!(s.memory_bytes(), built);
-    /// let (cols, rows) = s.grid_size();
-    /// assert!(built < 12 * (cols + 6) * (rows + 6) + 28 * cols * rows + 8192);
-    /// ```
-    #[must_use]
-    pub fn memory_bytes(&self) -> usize {
-        self.run.bytes()
-    }
 }
 
 impl<F: RadiusField> Sampler<Variable<F>> {
@@ -521,6 +528,58 @@ impl<F: RadiusField> Sampler<Variable<F>> {
     }
 }
 
+/// The methods of a sampler in `D` dimensions that take or give a position.
+impl<const D: usize> Sampler<Dims<D>> {
+    /// The box's sides.
+    #[must_use]
+    pub fn extent(&self) -> [f64; D] {
+        self.run.nb.extent
+    }
+
+    /// Positions as `[f64; D]` arrays: the same memory as [`positions`](Sampler::positions).
+    ///
+    /// ```
+    /// let mut s = poisson_tree::Options::new(10.0, 10.0, 2.0).seed(1).depth(10.0).build()?;
+    /// s.add_seed([1.0, 2.0, 3.0], 0).unwrap();
+    /// assert_eq!(s.positions_d(), &[[1.0, 2.0, 3.0]]);
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    #[must_use]
+    pub fn positions_d(&self) -> &[[f64; D]] {
+        let flat = &self.run.points.positions;
+        // SAFETY: `[f64; D]` has `f64`'s alignment and `D` times its size, and `flat` holds `D`
+        // values a point, so its first `len / D` arrays are exactly its elements.
+        unsafe { core::slice::from_raw_parts(flat.as_ptr().cast::<[f64; D]>(), flat.len() / D) }
+    }
+
+    /// [`Sampler::add_seed`] in `D` dimensions: a seed at `at` in `group`, unless out of bounds
+    /// or closer than `radius` to a point (on a torus, the shortest way round).
+    ///
+    /// ```
+    /// use poisson_tree::SeedError;
+    /// let mut s = poisson_tree::Options::new(10.0, 10.0, 2.0).depth(10.0).build()?;
+    /// assert_eq!(s.add_seed([5.0, 5.0, 5.0], 3), Ok(0));
+    /// assert_eq!(s.add_seed([5.0, 5.0, 6.0], 3), Err(SeedError::TooClose(0)));
+    /// assert_eq!(s.add_seed([5.0, 5.0, 10.0], 3), Err(SeedError::OutOfBounds));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn add_seed(&mut self, at: [f64; D], group: u32) -> Result<u32, SeedError> {
+        self.add_at(at, group, crate::NO_PARENT)
+    }
+
+    /// [`Sampler::add_point`] in `D` dimensions: [`add_seed`](Sampler::add_seed) with a
+    /// parent, an earlier point.
+    pub fn add_point(&mut self, at: [f64; D], group: u32, parent: u32) -> Result<u32, SeedError> {
+        self.add_at(at, group, parent)
+    }
+
+    /// Grid cells along each axis (without padding).
+    #[must_use]
+    pub fn grid_size(&self) -> [usize; D] {
+        self.run.nb.n
+    }
+}
+
 /// Yields each accepted point, stepping as needed; ends when the sampler is done.
 ///
 /// ```
@@ -531,9 +590,9 @@ impl<F: RadiusField> Sampler<Variable<F>> {
 /// assert!(points.iter().all(|p| p.index < 10));
 /// ```
 impl<N: Neighbourhood> Iterator for Sampler<N> {
-    type Item = Point;
+    type Item = Pt<N>;
 
-    fn next(&mut self) -> Option<Point> {
+    fn next(&mut self) -> Option<Pt<N>> {
         next_point(|| self.step())
     }
 }

@@ -57,7 +57,8 @@ impl From<Point> for (f64, f64) {
     }
 }
 
-/// What one call of [`Sampler::step`](crate::Sampler::step) did.
+/// What one call of [`Sampler::step`](crate::Sampler::step) did. `P` is the point it reports:
+/// [`Point`] in the plane, [`PointD`](crate::PointD) in `D` dimensions.
 ///
 /// ```
 /// use poisson_tree::{Options, Step};
@@ -75,9 +76,9 @@ impl From<Point> for (f64, f64) {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
-pub enum Step {
+pub enum Step<P = Point> {
     /// A point was placed: a candidate around an active point, or the automatic first seed.
-    Accepted(Point),
+    Accepted(P),
     /// The active point with this index failed `k` times and left the active list.
     Retired(u32),
     /// The active list is empty: nothing more fits (until a seed is added).
@@ -102,9 +103,9 @@ pub const NO_PARENT: u32 = u32::MAX;
 
 /// What a gap pass's step found ([`Neighbourhood::gap`](crate::Neighbourhood::gap)).
 #[doc(hidden)]
-pub enum Gap {
-    /// A seed at `(x, y)` with radius `r`; active or not, as the pass decides.
-    Seed((f64, f64, f64), bool),
+pub enum Gap<P = (f64, f64)> {
+    /// A seed at a position with radius `r`; active or not, as the pass decides.
+    Seed((P, f64), bool),
     /// Part of the set looked at, no gap found yet.
     Swept,
     /// The pass is over.
@@ -115,7 +116,7 @@ pub enum Gap {
 
 /// Step until `n` more points were accepted or it is done; how many were.
 #[inline(always)]
-pub(crate) fn accept(n: u32, mut step: impl FnMut() -> Step) -> u32 {
+pub(crate) fn accept<P>(n: u32, mut step: impl FnMut() -> Step<P>) -> u32 {
     let mut accepted = 0;
     while accepted < n {
         match step() {
@@ -129,7 +130,7 @@ pub(crate) fn accept(n: u32, mut step: impl FnMut() -> Step) -> u32 {
 
 /// Step up to `n` times, or until it is done; how many points were accepted.
 #[inline(always)]
-pub(crate) fn iterate(n: u32, mut step: impl FnMut() -> Step) -> u32 {
+pub(crate) fn iterate<P>(n: u32, mut step: impl FnMut() -> Step<P>) -> u32 {
     let mut accepted = 0;
     for _ in 0..n {
         match step() {
@@ -143,7 +144,7 @@ pub(crate) fn iterate(n: u32, mut step: impl FnMut() -> Step) -> u32 {
 
 /// Step until a point is accepted (`Some`) or it is done (`None`): the iterators' `next`.
 #[inline(always)]
-pub(crate) fn next_point(mut step: impl FnMut() -> Step) -> Option<Point> {
+pub(crate) fn next_point<P>(mut step: impl FnMut() -> Step<P>) -> Option<P> {
     loop {
         match step() {
             Step::Accepted(p) => return Some(p),

@@ -354,3 +354,23 @@ fn a_variable_radius_set_in_wasm_equals_the_native_one() {
     assert_eq!(unsafe { pt_check_raster(w, h, 30, 2, 1, bad, 2, 0) }, 9);
     unsafe { poisson_tree::wasm::pt_buffer_free(bad, 2) };
 }
+
+/// A box in 3-D, through the crate's Rust API compiled to wasm32: the same points as natively.
+#[wasm_bindgen_test]
+fn a_3d_set_in_wasm_equals_the_native_one() {
+    use poisson_tree::{DimsOptions, Scheme};
+    let (e, r, seed) = common::GOLDEN_3D;
+    let digest = |scheme| {
+        let mut s = DimsOptions::new(e, r)
+            .seed(seed)
+            .scheme(scheme)
+            .build()
+            .unwrap();
+        s.fill();
+        common::hash(s.positions(), s.parents(), s.groups())
+    };
+    assert_eq!(
+        digest(Scheme::Classic) ^ digest(Scheme::Dense).rotate_left(1),
+        common::GOLDEN_3D_HASH
+    );
+}

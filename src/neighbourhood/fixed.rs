@@ -4,7 +4,7 @@
 
 use alloc::boxed::Box;
 
-use super::{Neighbourhood, sealed};
+use super::{Neighbourhood, Plane, sealed};
 use crate::candidates::{DENSE_EPSILON, Gen, Scheme};
 use crate::domain::Domain;
 use crate::error::Error;
@@ -157,10 +157,11 @@ impl Fixed {
 }
 
 impl Neighbourhood for Fixed {
+    type P = (f64, f64);
     type Probe = Probe;
 
     #[inline(always)]
-    fn radius_at(&self, _x: f64, _y: f64) -> f64 {
+    fn radius_at(&self, _at: (f64, f64)) -> f64 {
         self.radius
     }
 
@@ -223,7 +224,7 @@ impl Neighbourhood for Fixed {
         domain: &Domain,
         (px, py): (f64, f64),
         (ox, oy): (f64, f64),
-    ) -> Option<(f64, f64, f64)> {
+    ) -> Option<((f64, f64), f64)> {
         let pos = &points.positions;
         let (x, y) = (px + ox, py + oy);
         if DENSE {
@@ -244,14 +245,14 @@ impl Neighbourhood for Fixed {
             if probe.own && probe.seam && self.own_blocks_round(domain, (x, y), (px, py)) {
                 return None;
             }
-            Some((x, y, self.radius))
+            Some(((x, y), self.radius))
         } else {
             let (x, y) = domain.wrapped(x, y, probe.seam);
             ((probe.interior || domain.in_bounds(x, y))
                 && !self.grid.blocked(x, y, pos)
                 && !(self.non_crossing && self.crossing(points, (px, py), (x, y)).is_some())
                 && !(probe.seam && self.seam_blocked(points, domain, x, y)))
-            .then_some((x, y, self.radius))
+            .then_some(((x, y), self.radius))
         }
     }
 
@@ -287,7 +288,7 @@ impl Neighbourhood for Fixed {
     }
 
     #[inline]
-    fn insert(&mut self, x: f64, y: f64, _r: f64, index: u32) {
+    fn insert(&mut self, (x, y): (f64, f64), _r: f64, index: u32) {
         self.grid.insert(x, y, index);
     }
 
@@ -323,7 +324,9 @@ impl Neighbourhood for Fixed {
     fn cell_size(&self) -> f64 {
         self.grid.cell_size()
     }
+}
 
+impl Plane for Fixed {
     fn grid_size(&self) -> (usize, usize) {
         (self.grid.cols(), self.grid.rows())
     }

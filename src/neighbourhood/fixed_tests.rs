@@ -60,7 +60,7 @@ fn the_crossing_search_reaches_every_edge_the_spacing_rules_allow() {
         }
         s.reset();
         for (at, parent) in [(a, NO_PARENT), (b, 0), (p, NO_PARENT)] {
-            s.run.push((at.0, at.1, r), parent, 0, (0.0, 0.0));
+            s.run.push((at, r), parent, 0, (0.0, 0.0));
         }
         assert_eq!(
             s.run.nb.crossing(&s.run.points, p, c),

@@ -58,7 +58,7 @@
 //! ```
 
 use super::rings::Rings;
-use super::{Neighbourhood, sealed};
+use super::{Neighbourhood, Plane, sealed};
 use crate::candidates::{Gen, Scheme};
 use crate::domain::{Domain, fold};
 use crate::error::Error;
@@ -706,10 +706,11 @@ impl<F: RadiusField> Variable<F> {
 }
 
 impl<F: RadiusField> Neighbourhood for Variable<F> {
+    type P = (f64, f64);
     type Probe = ();
 
     #[inline]
-    fn radius_at(&self, x: f64, y: f64) -> f64 {
+    fn radius_at(&self, (x, y): (f64, f64)) -> f64 {
         self.r_at(x, y)
     }
 
@@ -734,7 +735,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
         domain: &Domain,
         (px, py): (f64, f64),
         (dx, dy): (f64, f64),
-    ) -> Option<(f64, f64, f64)> {
+    ) -> Option<((f64, f64), f64)> {
         let (mut x, mut y) = (px + dx, py + dy);
         if domain.torus() {
             (x, y) = (fold(x, domain.width), fold(y, domain.height));
@@ -753,7 +754,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
         }
         match self.blocked(pos, domain, (x, y), r, u32::MAX) {
             Some(_) => None,
-            None => Some((x, y, r)),
+            None => Some(((x, y), r)),
         }
     }
 
@@ -832,7 +833,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
             }
             match self.blocked(pos, domain, (x, y), r, u32::MAX) {
                 Some(s) => self.last = s,
-                None => return Gap::Seed((x, y, r), true),
+                None => return Gap::Seed(((x, y), r), true),
             }
         }
         if self.sweep < self.cells.len() {
@@ -843,7 +844,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
     }
 
     #[inline(never)]
-    fn insert(&mut self, x: f64, y: f64, r: f64, index: u32) {
+    fn insert(&mut self, (x, y): (f64, f64), r: f64, index: u32) {
         let (cx, cy) = self.cell_of(x, y);
         self.cells[cy * self.cols + cx] = index;
         self.blocks[(cy / BLOCK) * self.bcols + cx / BLOCK] += 1;
@@ -894,7 +895,9 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
     fn cell_size(&self) -> f64 {
         self.cell
     }
+}
 
+impl<F: RadiusField> Plane for Variable<F> {
     fn grid_size(&self) -> (usize, usize) {
         (self.cols, self.rows)
     }

@@ -1,7 +1,8 @@
 //! Classic Bridson: up to `k` candidates uniform by area in the annulus `[r, 2r)` around the
-//! active point, each drawn afresh.
+//! active point (by volume in the shell, in `D` dimensions), each drawn afresh.
 
 use crate::candidates::{Compass, Gen};
+use crate::coords::Coords;
 
 /// The candidates of one classic step.
 pub(crate) struct Candidates {
@@ -14,18 +15,19 @@ impl Candidates {
         Candidates { left: tries }
     }
 
-    /// The next candidate's offset from the active point, or `None` after `k`.
+    /// The next candidate's offset from the active point, or `None` after `k`: uniform by
+    /// area in the plane, by volume in `D` dimensions (src/coords.rs).
     #[inline(always)]
-    pub(crate) fn next(
+    pub(crate) fn next<P: Coords>(
         &mut self,
         compass: &Compass,
         rng: &mut Gen,
         radius: f64,
-    ) -> Option<(f64, f64)> {
+    ) -> Option<P> {
         if self.left == 0 {
             return None;
         }
         self.left -= 1;
-        Some(compass.annulus(rng, radius))
+        Some(P::shell(compass, rng, radius))
     }
 }

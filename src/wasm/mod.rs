@@ -417,7 +417,7 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
 /// of range (JS takes it from the raster), and the dense ε out of range (poisson-tree/f2d's own
 /// ε is always in it).
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const NOT_FROM_CHECK: [u32; 3] = [8, 12, 22];
+const NOT_FROM_CHECK: [u32; 5] = [8, 12, 22, 23, 24];
 
 /// The codes only a shape or a count gives (js/shape.js, in `poisson-tree/variable`): their
 /// texts go to a table of their own (tools/messages-table.mjs), not into every entry.
@@ -464,6 +464,9 @@ fn code(e: Error) -> u32 {
         #[cfg(feature = "shape")]
         Error::MaskEmpty => 20,
         Error::ShapeUnsupported => 21,
+        // A box in D dimensions' (not in the wasm build yet).
+        Error::Extent(..) => 23,
+        Error::PlaneOnly => 24,
         #[cfg(not(feature = "shape"))]
         _ => 21,
     }

@@ -3,7 +3,9 @@
 //! check its own exact orientation predicate, not the crate's `segments_cross`.
 #![allow(dead_code)]
 
-use poisson_tree::{NO_PARENT, Options, RadiusField, Sampler, Scheme, VariableSampler};
+use poisson_tree::{
+    DENSE_EPSILON, Dims, NO_PARENT, Options, RadiusField, Sampler, Scheme, VariableSampler,
+};
 use std::collections::HashMap;
 
 /// `n` cases, times `POISSON_TREE_SOAK` (1 unless set; `make test-slow` sets 10), said on stderr
@@ -53,6 +55,95 @@ pub fn hash(positions: &[f64], parents: &[u32], groups: &[u32]) -> u64 {
     parents.iter().for_each(|&p| eat(u64::from(p)));
     groups.iter().for_each(|&g| eat(u64::from(g)));
     h
+}
+
+/// A box in 3-D, both schemes: the native test and the wasm test (in node) must produce
+/// `GOLDEN_3D_HASH` from it (classic's hash xor dense's turned left by one).
+pub const GOLDEN_3D: ([f64; 3], f64, u64) = ([60.0, 40.0, 30.0], 2.5, 20261224);
+pub const GOLDEN_3D_HASH: u64 = 0x6fa7_94f8_d009_d398;
+
+/// Every invariant of a sampler's state in `D` dimensions, written for any `D`: every point in
+/// the box, each parent earlier, its child in `[r, 2r)` of it (the shortest way round on a
+/// torus; the dense scheme's at `r(1 + ε)`), groups inherited, the active list, and no two points
+/// closer than `r` (by a hash grid of cell `r`, across the seams on a torus).
+pub fn validate_dims<const D: usize>(s: &Sampler<Dims<D>>) {
+    let (e, r, wrap) = (s.extent(), s.radius(), s.wrap());
+    let pos = s.positions_d();
+    let (parents, groups) = (s.parents(), s.groups());
+    let n = parents.len();
+    assert_eq!(pos.len(), n, "positions length");
+    assert_eq!(groups.len(), n, "groups length");
+    let delta = |a: &[f64; D], b: &[f64; D]| -> f64 {
+        (0..D)
+            .map(|k| {
+                let d = (a[k] - b[k]).abs();
+                let d = if wrap { d.min(e[k] - d) } else { d };
+                d * d
+            })
+            .sum::<f64>()
+            .sqrt()
+    };
+    for (i, p) in pos.iter().enumerate() {
+        assert!(
+            (0..D).all(|k| p[k] >= 0.0 && p[k] < e[k]),
+            "point {i} {p:?} outside the box {e:?}"
+        );
+        let q = parents[i];
+        if q != NO_PARENT {
+            let q = q as usize;
+            assert!(q < i, "point {i} has parent {q}, not an earlier point");
+            let d = delta(p, &pos[q]);
+            // The dense scheme's directions are of length 1 to about 1e-12 (a rotation of a
+            // lattice on the sphere: src/coords.rs).
+            let far = if s.scheme() == Scheme::Dense {
+                r * (1.0 + DENSE_EPSILON) * (1.0 + 1e-9)
+            } else {
+                2.0 * r
+            };
+            assert!(
+                d >= r && d < far,
+                "point {i} is {d} from its parent (r = {r})"
+            );
+            assert_eq!(groups[i], groups[q], "point {i} did not inherit its group");
+        }
+    }
+    let mut seen = vec![false; n];
+    for &a in s.active() {
+        let a = a as usize;
+        assert!(
+            a < n && !seen[a],
+            "active entry {a} is not a point, or twice"
+        );
+        seen[a] = true;
+    }
+    // Cells of side r: a pair closer than r is in one cell or adjacent ones (modulo the
+    // periods on a torus).
+    let cells: [i64; D] = std::array::from_fn(|k| (e[k] / r).floor().max(1.0) as i64);
+    let cell = |p: &[f64; D]| -> [i64; D] {
+        std::array::from_fn(|k| ((p[k] / r) as i64).min(cells[k] - 1))
+    };
+    let mut grid: HashMap<[i64; D], Vec<usize>> = HashMap::new();
+    for (i, p) in pos.iter().enumerate() {
+        grid.entry(cell(p)).or_default().push(i);
+    }
+    for (i, p) in pos.iter().enumerate() {
+        let c = cell(p);
+        for m in 0..3usize.pow(D as u32) {
+            let mut rest = m;
+            let q: [i64; D] = std::array::from_fn(|k| {
+                let d = (rest % 3) as i64 - 1;
+                rest /= 3;
+                let v = c[k] + d;
+                if wrap { v.rem_euclid(cells[k]) } else { v }
+            });
+            for &j in grid.get(&q).into_iter().flatten() {
+                if j > i {
+                    let d = delta(p, &pos[j]);
+                    assert!(d >= r, "points {i} and {j} are {d} apart, less than {r}");
+                }
+            }
+        }
+    }
 }
 
 /// Every invariant of a sampler's state. Panics with the first that fails.

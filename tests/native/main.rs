@@ -10,6 +10,7 @@ mod closeness;
 mod count;
 mod crossing_oracle;
 mod determinism;
+mod dims;
 mod errors;
 mod features;
 mod iterations;

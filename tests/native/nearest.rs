@@ -4,10 +4,10 @@
 //! three (the variable one clamped the probe to the domain and kept the first point its rings
 //! met; the fixed one ignored the torus, and sent NaN to cell 0).
 
-use poisson_tree::{Neighbourhood, Options, Sampler, Scheme};
+use poisson_tree::{Options, Plane, Sampler, Scheme};
 
 /// The distance from `(x, y)` to point `i` as `nearest` means it.
-fn distance<N: Neighbourhood>(s: &Sampler<N>, i: usize, x: f64, y: f64) -> f64 {
+fn distance<N: Plane>(s: &Sampler<N>, i: usize, x: f64, y: f64) -> f64 {
     let p = s.positions();
     let (mut dx, mut dy) = ((p[2 * i] - x).abs(), (p[2 * i + 1] - y).abs());
     if s.wrap() {
@@ -20,7 +20,7 @@ fn distance<N: Neighbourhood>(s: &Sampler<N>, i: usize, x: f64, y: f64) -> f64 {
 
 /// Every probe of a lattice over the domain and around it agrees with a brute force, ties
 /// included (the lowest index among the nearest).
-fn agrees_with_brute_force<N: Neighbourhood>(mut s: Sampler<N>, what: &str) {
+fn agrees_with_brute_force<N: Plane>(mut s: Sampler<N>, what: &str) {
     assert_eq!(s.nearest(1.0, 1.0), None, "{what}: empty");
     s.fill();
     assert!(s.len() > 100, "{what}");

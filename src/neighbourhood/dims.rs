@@ -1,0 +1,519 @@
+//! One radius in a box of `D` dimensions, `[0, e₀) × … × [0, e_{D−1})` (1 ≤ D ≤ 5), or the torus
+//! on it: the grid of `r/√D` cells, at most one point a cell, and its test.
+//!
+//! ```text
+//!   cell i of a position x:  i_k = ⌊x_k / c⌋, c = r/√D (less 1e-12, as the plane's grid)
+//!   the padded grid:         P = ⌊√D⌋ + 1 empty cells round each side, flat, axis 0 fastest:
+//!                            cell (i_0, …, i_{D−1}) at Σ (i_k + P) · stride_k
+//!   a point within r of x:   in a cell δ away with Σ max(|δ_k| − 1, 0)² · c² < r², |δ_k| ≤ P
+//!                            (3-D: all 125 cells of the 5 × 5 × 5 block), nearest first
+//! ```
+//!
+//! Each cell keeps its point's coordinates, and a bitmap which cells hold one: the test of a
+//! candidate reads the bitmap a row of near cells at a time (25 rows in 3-D) and measures only
+//! the points there (about one cell in nine holds one). On a torus, a point near a face is also
+//! written, shifted by the periods, into the padding beyond the opposite face (every image of it
+//! that the padding holds, up to `3^D − 1` in a corner): so a candidate's test is the same
+//! everywhere, and a plain distance there is the distance the shortest way round.
+//! The dense scheme's candidates are a sphere's, drawn afresh at each pick (src/coords.rs);
+//! `non_crossing`, `maximal` and shapes are the plane's ([`Error::PlaneOnly`]).
+
+use alloc::vec;
+use alloc::vec::Vec;
+
+use super::{Neighbourhood, sealed};
+use crate::candidates::{self, Gen, Scheme};
+use crate::domain::{Domain, below, fold, shortest};
+use crate::error::Error;
+use crate::math;
+use crate::memory::Plan;
+use crate::options::Options;
+use crate::points::Points;
+use crate::scheme::dense::Behind;
+use crate::step::Gap;
+use crate::trace::Outcome;
+
+#[cfg(doc)]
+use crate::{Sampler, SeedError};
+
+/// One radius in `D` dimensions: the neighbourhood of a [`Sampler`] built by
+/// [`Options::depth`] (3-D) or [`DimsOptions`] (any `D` from 1 to 5).
+#[derive(Debug, Clone)]
+pub struct Dims<const D: usize> {
+    pub(crate) extent: [f64; D],
+    wrap: bool,
+    radius: f64,
+    r2: f64,
+    cell: f64,
+    inv: f64,
+    /// Cells an axis (without padding).
+    pub(crate) n: [usize; D],
+    /// The padded grid's strides.
+    stride: [usize; D],
+    /// Each cell's point, NaN where empty.
+    at: Vec<[f64; D]>,
+    /// Each cell's point index, `EMPTY` where empty.
+    index: Vec<u32>,
+    /// One bit a cell: it holds a point (the fast test reads only those cells).
+    occupied: Vec<u64>,
+    /// The near cells (those that can hold a point within `r` of a point of the centre cell),
+    /// as rows along axis 0: the flat offset of a row's middle and its half-length `a` (cells
+    /// `−a..=a`), nearest rows first.
+    rows: Vec<(isize, u32)>,
+}
+
+const EMPTY: u32 = u32::MAX;
+
+/// How to build a [`Sampler`] in `D` dimensions: the box `[0, e₀) × … × [0, e_{D−1})`, the
+/// radius, and the settings that mean something there. Made by [`Options::depth`] (3-D, the
+/// plane's width and height and a depth) or [`DimsOptions::new`] (any `D` from 1 to 5).
+///
+/// ```
+/// use poisson_tree::{DimsOptions, Scheme};
+/// let mut s = DimsOptions::new([40.0, 30.0, 20.0, 10.0], 3.0).seed(2).scheme(Scheme::Dense).build()?;
+/// s.fill();
+/// let p = s.positions_d();
+/// for i in 0..p.len() {
+///     for j in 0..i {
+///         let d2: f64 = (0..4).map(|k| (p[i][k] - p[j][k]).powi(2)).sum();
+///         assert!(d2 >= 9.0);
+///     }
+/// }
+/// # Ok::<(), poisson_tree::Error>(())
+/// ```
+#[must_use]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DimsOptions<const D: usize> {
+    pub(crate) options: Options,
+    pub(crate) extent: [f64; D],
+}
+
+impl Options {
+    /// The same settings in three dimensions: the box `[0, width) × [0, height) × [0, depth)`,
+    /// points `[x, y, z]` ([`DimsOptions`]). `non_crossing` and `maximal` are the plane's.
+    ///
+    /// ```
+    /// let mut s = poisson_tree::Options::new(20.0, 20.0, 2.0).seed(1).depth(20.0).build()?;
+    /// s.fill();
+    /// let p = s.positions(); // x, y, z of point i at 3i, 3i + 1, 3i + 2
+    /// assert_eq!(p.len(), 3 * s.len());
+    /// assert!(s.len() > 300 && p.iter().all(|&c| (0.0..20.0).contains(&c)));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn depth(self, depth: f64) -> DimsOptions<3> {
+        DimsOptions {
+            options: self,
+            extent: [self.width, self.height, depth],
+        }
+    }
+}
+
+impl<const D: usize> DimsOptions<D> {
+    /// The box `[0, extent[0]) × … × [0, extent[D − 1])` and the minimum distance; the other
+    /// settings as [`Options::new`]'s.
+    pub fn new(extent: [f64; D], radius: f64) -> DimsOptions<D> {
+        let side = |k: usize| extent.get(k).copied().unwrap_or(1.0);
+        DimsOptions {
+            options: Options::new(side(0), side(1), radius),
+            extent,
+        }
+    }
+
+    /// As [`Options::tries`].
+    pub fn tries(mut self, tries: u32) -> Self {
+        self.options = self.options.tries(tries);
+        self
+    }
+
+    /// As [`Options::seed`].
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.options = self.options.seed(seed);
+        self
+    }
+
+    /// As [`Options::scheme`]: the dense scheme's candidates lie on the sphere of radius
+    /// `r(1 + ε)`, `k` of them covering it (3-D: a spherical Fibonacci lattice), turned at
+    /// random at each pick.
+    pub fn scheme(mut self, scheme: Scheme) -> Self {
+        self.options = self.options.scheme(scheme);
+        self
+    }
+
+    /// As [`Options::wrap`]: the torus in `D` dimensions (every side at least `4 × radius`).
+    pub fn wrap(mut self, on: bool) -> Self {
+        self.options = self.options.wrap(on);
+        self
+    }
+
+    /// As [`Options::max_cells`] (the cap counts the padded grid's cells).
+    pub fn max_cells(mut self, cells: u64) -> Self {
+        self.options = self.options.max_cells(cells);
+        self
+    }
+
+    /// As [`Options::dense_epsilon`].
+    pub fn dense_epsilon(mut self, epsilon: f64) -> Self {
+        self.options = self.options.dense_epsilon(epsilon);
+        self
+    }
+}
+
+/// `⌊√D⌋ + 1`: the most cells away, along one axis, that a point within `r` can lie.
+const fn reach(d: usize) -> usize {
+    let mut s = 0;
+    while (s + 1) * (s + 1) <= d {
+        s += 1;
+    }
+    s + 1
+}
+
+/// The volume of the unit ball in `d` dimensions.
+fn unit_ball(d: usize) -> f64 {
+    let (mut a, mut b) = (1.0, 2.0); // V₀, V₁
+    for k in 2..=d {
+        (a, b) = (b, a * core::f64::consts::TAU / k as f64);
+    }
+    if d == 0 { a } else { b }
+}
+
+impl<const D: usize> sealed::Sealed for Dims<D> {}
+
+impl<const D: usize> Dims<D> {
+    const PAD: usize = reach(D);
+
+    fn cell_for(radius: f64) -> f64 {
+        radius / math::sqrt(D as f64) * (1.0 - 1e-12)
+    }
+
+    /// Cells an axis, and the padded grid's cells (`TooManyCells` past the cap).
+    fn sides(o: &DimsOptions<D>) -> Result<([usize; D], usize), Error> {
+        let cell = Self::cell_for(o.options.radius);
+        let n: [f64; D] = core::array::from_fn(|k| math::ceil(o.extent[k] / cell).max(1.0));
+        let padded: f64 = n.iter().map(|&c| c + 2.0 * Self::PAD as f64).product();
+        if padded > o.options.max_cells as f64 || padded > (isize::MAX / 64) as f64 {
+            return Err(Error::TooManyCells(padded));
+        }
+        Ok((core::array::from_fn(|k| n[k] as usize), padded as usize))
+    }
+
+    /// What the grid will allocate, and the most points: one a cell, and no more than balls of
+    /// radius `r/2` (disjoint) fill of the box grown by `r/2` round.
+    pub(crate) fn plan(o: &DimsOptions<D>) -> Result<Plan, Error> {
+        let (n, padded) = Self::sides(o)?;
+        let r = o.options.radius;
+        let room: f64 = o.extent.iter().map(|&e| e + r).product();
+        let ball = unit_ball(D) * (0..D).map(|_| 0.5 * r).product::<f64>();
+        let packing = (room / ball * (1.0 + 1e-9)) as usize + 1;
+        let cells: usize = n.iter().product();
+        Ok(Plan {
+            most: packing.min(cells),
+            bytes: [
+                padded * size_of::<[f64; D]>(),
+                padded * size_of::<u32>(),
+                Self::rows(&n).len() * size_of::<(isize, u32)>(),
+                Self::words(padded) * size_of::<u64>(),
+                0,
+                0,
+            ],
+            look_ahead: false,
+        })
+    }
+
+    fn strides(n: &[usize; D]) -> [usize; D] {
+        let mut stride = [1; D];
+        for k in 1..D {
+            stride[k] = stride[k - 1] * (n[k - 1] + 2 * Self::PAD);
+        }
+        stride
+    }
+
+    /// Words of the bitmap of `padded` cells (one spare, which a row's read may touch).
+    fn words(padded: usize) -> usize {
+        padded / 64 + 2
+    }
+
+    /// The near cells as rows along axis 0, nearest rows first. A cell `δ` away is near when
+    /// `Σ max(|δ_k| − 1, 0)² · c² < r²`, with `c² = r²/D` less a hair: when that sum is at most
+    /// `D`. Along axis 0 that is `|δ_0| ≤ a` for the row's `a`.
+    fn rows(n: &[usize; D]) -> Vec<(isize, u32)> {
+        let stride = Self::strides(n);
+        let p = Self::PAD as isize;
+        let side = 2 * p + 1;
+        let gap = |d: isize| d.unsigned_abs().saturating_sub(1).pow(2);
+        let mut rows: Vec<(usize, isize, u32)> = Vec::new();
+        for c in 0..side.pow(D as u32 - 1) {
+            let (mut rest, mut sum, mut far, mut flat) = (c, 0usize, 0usize, 0isize);
+            for &s in &stride[1..] {
+                let d = rest % side - p;
+                rest /= side;
+                sum += gap(d);
+                far += d.unsigned_abs().pow(2);
+                flat += d * s as isize;
+            }
+            if sum <= D {
+                let a = (0..=p).rev().find(|&d| sum + gap(d) <= D).unwrap_or(0);
+                rows.push((far, flat, a as u32));
+            }
+        }
+        // Nearest rows first: a candidate's blocker is most often there.
+        rows.sort_by_key(|&(far, flat, _)| (far, flat));
+        rows.into_iter().map(|(_, flat, a)| (flat, a)).collect()
+    }
+
+    pub(crate) fn new(o: &DimsOptions<D>) -> Dims<D> {
+        let (n, padded) = Self::sides(o).expect("planned");
+        let cell = Self::cell_for(o.options.radius);
+        Dims {
+            extent: o.extent,
+            wrap: cfg!(feature = "wrap") && o.options.wrap,
+            radius: o.options.radius,
+            r2: o.options.radius * o.options.radius,
+            cell,
+            inv: 1.0 / cell,
+            n,
+            stride: Self::strides(&n),
+            at: vec![[0.0; D]; padded],
+            index: vec![EMPTY; padded],
+            occupied: vec![0; Self::words(padded)],
+            rows: Self::rows(&n),
+        }
+    }
+
+    /// Each axis's cell of an in-bounds position.
+    #[inline(always)]
+    fn cell(&self, at: &[f64; D]) -> [usize; D] {
+        core::array::from_fn(|k| ((at[k] * self.inv) as usize).min(self.n[k] - 1))
+    }
+
+    /// The padded grid's flat index of a cell.
+    #[inline(always)]
+    fn flat(&self, cell: &[usize; D]) -> usize {
+        (0..D).map(|k| (cell[k] + Self::PAD) * self.stride[k]).sum()
+    }
+
+    /// Squared distance, the shortest way round on a torus.
+    #[inline(always)]
+    fn d2(&self, a: &[f64; D], b: &[f64; D]) -> f64 {
+        (0..D)
+            .map(|k| {
+                let d = a[k] - b[k];
+                let d = if self.wrap {
+                    shortest(d, self.extent[k])
+                } else {
+                    d
+                };
+                d * d
+            })
+            .sum()
+    }
+
+    /// The fast test: a point of the near cells closer than `r` to `at`.
+    #[inline(always)]
+    fn blocked(&self, base: usize, at: &[f64; D]) -> bool {
+        self.rows.iter().any(|&(row, a)| {
+            let start = (base as isize + row) as usize - a as usize;
+            let (w, b) = (start / 64, start % 64);
+            let mut bits = self.occupied[w] >> b;
+            if b != 0 {
+                bits |= self.occupied[w + 1] << (64 - b);
+            }
+            bits &= (1u64 << (2 * a + 1)) - 1;
+            while bits != 0 {
+                let q = &self.at[start + bits.trailing_zeros() as usize];
+                let mut d2 = 0.0;
+                for k in 0..D {
+                    d2 += (q[k] - at[k]) * (q[k] - at[k]);
+                }
+                if d2 < self.r2 {
+                    return true;
+                }
+                bits &= bits - 1;
+            }
+            false
+        })
+    }
+
+    /// The exact test, for a seed and a trace: the lowest index below `end` of a point closer
+    /// than `r` to `at` (on a torus, the shortest way round).
+    #[inline(never)]
+    fn conflict(&self, points: &Points, at: &[f64; D], end: u32) -> Option<u32> {
+        let base = self.flat(&self.cell(at)) as isize;
+        let mut best: Option<u32> = None;
+        for &(row, a) in &self.rows {
+            for d in -(a as isize)..=a as isize {
+                let j = self.index[(base + row + d) as usize];
+                if j != EMPTY && j < end && best.is_none_or(|b| j < b) {
+                    let there: [f64; D] = points.at(j);
+                    if self.d2(&there, at) < self.r2 {
+                        best = Some(j);
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// Write the point `index` at `at` (a position or, on a torus, an image of one in the
+    /// padding) into cell `i`.
+    #[inline(always)]
+    fn put(&mut self, i: usize, at: [f64; D], index: u32) {
+        self.at[i] = at;
+        self.index[i] = index;
+        self.occupied[i / 64] |= 1 << (i % 64);
+    }
+
+    /// The torus's images of `at` that the padding holds, each in its cell.
+    #[inline(never)]
+    fn images(&mut self, at: [f64; D], index: u32) {
+        let pad = Self::PAD as f64 * self.cell;
+        for m in 0..3usize.pow(D as u32) {
+            let mut rest = m;
+            let mut image = at;
+            let (mut shifted, mut held) = (false, true);
+            for (k, v) in image.iter_mut().enumerate() {
+                let s = (rest % 3) as f64 - 1.0;
+                rest /= 3;
+                if s != 0.0 {
+                    shifted = true;
+                    *v += s * self.extent[k];
+                    let top = self.n[k] as f64 * self.cell + pad;
+                    held &= *v >= -pad && *v < top;
+                }
+            }
+            if shifted && held {
+                let i = (0..D)
+                    .map(|k| {
+                        let c = math::floor(image[k] * self.inv) as isize + Self::PAD as isize;
+                        let c = c.clamp(0, (self.n[k] + 2 * Self::PAD) as isize - 1);
+                        c as usize * self.stride[k]
+                    })
+                    .sum();
+                self.put(i, image, index);
+            }
+        }
+    }
+}
+
+impl<const D: usize> Neighbourhood for Dims<D> {
+    type P = [f64; D];
+    type Probe = ();
+    const WALKS: bool = false;
+
+    #[inline(always)]
+    fn radius_at(&self, _at: [f64; D]) -> f64 {
+        self.radius
+    }
+
+    #[inline(always)]
+    fn radius_of(&self, _i: u32) -> f64 {
+        self.radius
+    }
+
+    #[inline(always)]
+    fn probe(&mut self, _: &Points, _: &Domain, _: [f64; D], _: Option<(u32, Behind)>) {}
+
+    #[inline(always)]
+    fn fits<const DENSE: bool>(
+        &self,
+        _: &(),
+        _: &Points,
+        _: &Domain,
+        p: [f64; D],
+        o: [f64; D],
+    ) -> Option<([f64; D], f64)> {
+        let mut c: [f64; D] = core::array::from_fn(|k| p[k] + o[k]);
+        if self.wrap {
+            for (v, &e) in c.iter_mut().zip(&self.extent) {
+                *v = fold(*v, e);
+            }
+        }
+        if !(0..D).all(|k| c[k] >= 0.0 && c[k] < self.extent[k]) {
+            return None;
+        }
+        (!self.blocked(self.flat(&self.cell(&c)), &c)).then_some((c, self.radius))
+    }
+
+    fn exact(
+        &self,
+        points: &Points,
+        _: &Domain,
+        at: [f64; D],
+        end: u32,
+        _parent: Option<[f64; D]>,
+    ) -> Outcome {
+        self.conflict(points, &at, end)
+            .map_or(Outcome::Accepted, Outcome::TooClose)
+    }
+
+    #[inline(always)]
+    fn gap_pass(&self) -> bool {
+        false
+    }
+
+    fn gap(&mut self, _: &Points, _: &Domain, _: &mut Gen) -> Gap<[f64; D]> {
+        Gap::Done
+    }
+
+    #[inline]
+    fn insert(&mut self, at: [f64; D], _r: f64, index: u32) {
+        let i = self.flat(&self.cell(&at));
+        self.put(i, at, index);
+        if self.wrap {
+            self.images(at, index);
+        }
+    }
+
+    fn clear(&mut self) {
+        self.index.fill(EMPTY);
+        self.occupied.fill(0);
+    }
+
+    fn bytes(&self) -> usize {
+        self.at.capacity() * size_of::<[f64; D]>()
+            + self.index.capacity() * size_of::<u32>()
+            + self.occupied.capacity() * size_of::<u64>()
+            + self.rows.capacity() * size_of::<(isize, u32)>()
+    }
+
+    fn gaps_over(&self, _points: usize) -> bool {
+        true
+    }
+
+    fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    fn max_radius(&self) -> f64 {
+        self.radius
+    }
+
+    fn non_crossing(&self) -> bool {
+        false
+    }
+
+    fn maximal(&self) -> bool {
+        false
+    }
+
+    fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
+    #[inline(always)]
+    fn in_bounds(&self, _: &Domain, at: [f64; D]) -> bool {
+        // Written so that NaN fails every comparison and lands out of bounds.
+        (0..D).all(|k| at[k] >= 0.0 && at[k] < self.extent[k])
+    }
+
+    #[inline(always)]
+    fn inside(&self, domain: &Domain, at: [f64; D]) -> bool {
+        self.in_bounds(domain, at)
+    }
+
+    fn uniform(&self, _: &Domain, rng: &mut Gen) -> [f64; D] {
+        core::array::from_fn(|k| {
+            let e = self.extent[k];
+            below(candidates::unit(rng) * e, e)
+        })
+    }
+}

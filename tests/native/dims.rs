@@ -1,0 +1,289 @@
+//! Sampling in `D` dimensions (src/neighbourhood/dims.rs): the invariants in 1 to 5 dimensions,
+//! both schemes, on the torus too; the density against fast_poisson's; seeds; the errors; the
+//! golden hash the wasm build must reproduce (tests/web.rs).
+use crate::common::{self, GOLDEN_3D, GOLDEN_3D_HASH, hash, validate_dims};
+use poisson_tree::{
+    Dims, DimsOptions, Error, NO_PARENT, Options, Sampler, Scheme, SeedError, Step,
+};
+use proptest::prelude::*;
+
+fn filled<const D: usize>(o: DimsOptions<D>) -> Sampler<Dims<D>> {
+    let mut s = o.build().unwrap();
+    s.fill();
+    assert!(s.is_done());
+    validate_dims(&s);
+    s
+}
+
+#[test]
+fn every_dimension_keeps_every_invariant_in_both_schemes_and_on_the_torus() {
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        for wrap in [false, true] {
+            let s1 = filled(
+                DimsOptions::new([300.0], 1.5)
+                    .seed(1)
+                    .scheme(scheme)
+                    .wrap(wrap),
+            );
+            let s2 = filled(
+                DimsOptions::new([60.0, 40.0], 2.0)
+                    .seed(2)
+                    .scheme(scheme)
+                    .wrap(wrap),
+            );
+            let s3 = filled(
+                DimsOptions::new([30.0, 25.0, 20.0], 2.0)
+                    .seed(3)
+                    .scheme(scheme)
+                    .wrap(wrap),
+            );
+            let s4 = filled(
+                DimsOptions::new([12.0, 10.0, 9.0, 8.0], 2.0)
+                    .seed(4)
+                    .scheme(scheme)
+                    .wrap(wrap),
+            );
+            let s5 = filled(
+                DimsOptions::new([8.0; 5], 2.0)
+                    .seed(5)
+                    .scheme(scheme)
+                    .wrap(wrap),
+            );
+            for (d, n) in [
+                (1, s1.len()),
+                (2, s2.len()),
+                (3, s3.len()),
+                (4, s4.len()),
+                (5, s5.len()),
+            ] {
+                assert!(n > 30, "{d}-D, {scheme:?}, wrap {wrap}: only {n} points");
+            }
+        }
+    }
+}
+
+/// About as many points as fast_poisson's `Poisson3D` gives in the same box (both classic
+/// Bridson, k = 30, uniform by volume in the shell), and no region left empty: a probe anywhere
+/// is within 2r of a point (each point retired after 30 misses round it).
+#[test]
+fn a_3d_fill_is_as_dense_as_the_peers_and_leaves_no_hole() {
+    let (e, r) = ([40.0, 40.0, 40.0], 2.0);
+    let ours: Vec<usize> = (0..3)
+        .map(|seed| filled(DimsOptions::new(e, r).seed(seed)).len())
+        .collect();
+    let peer: Vec<usize> = (0..3)
+        .map(|seed| {
+            fast_poisson::Poisson3D::new()
+                .with_dimensions(e, r)
+                .with_seed(seed)
+                .iter()
+                .count()
+        })
+        .collect();
+    let (a, b) = (
+        ours.iter().sum::<usize>() as f64,
+        peer.iter().sum::<usize>() as f64,
+    );
+    assert!(
+        (a / b - 1.0).abs() < 0.05,
+        "ours {ours:?}, fast_poisson {peer:?}"
+    );
+    let s = filled(DimsOptions::new(e, r).seed(9));
+    let mut rng = common::TestRng(5);
+    for _ in 0..2000 {
+        let q = [rng.unit() * e[0], rng.unit() * e[1], rng.unit() * e[2]];
+        let near = s
+            .positions_d()
+            .iter()
+            .any(|p| (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>() < 4.0 * r * r);
+        assert!(near, "{q:?} is 2r from every point");
+    }
+}
+
+/// The dense scheme packs denser than classic in 3-D too (its candidates hug the sphere).
+#[test]
+fn the_dense_scheme_packs_denser_in_3d() {
+    let o = DimsOptions::new([40.0, 40.0, 40.0], 2.0).seed(6);
+    let classic = filled(o).len();
+    let dense = filled(o.scheme(Scheme::Dense)).len();
+    assert!(
+        dense as f64 > 1.15 * classic as f64,
+        "dense {dense}, classic {classic}"
+    );
+}
+
+#[test]
+fn seeds_parents_and_groups_in_3d() {
+    let mut s = Options::new(30.0, 30.0, 2.0)
+        .seed(1)
+        .depth(30.0)
+        .build()
+        .unwrap();
+    assert_eq!(s.extent(), [30.0, 30.0, 30.0]);
+    assert_eq!(s.add_seed([15.0, 15.0, 15.0], 7), Ok(0));
+    assert_eq!(
+        s.add_seed([15.0, 15.0, 16.0], 7),
+        Err(SeedError::TooClose(0))
+    );
+    assert_eq!(
+        s.add_seed([15.0, 30.0, 1.0], 7),
+        Err(SeedError::OutOfBounds)
+    );
+    assert_eq!(
+        s.add_seed([f64::NAN, 1.0, 1.0], 7),
+        Err(SeedError::OutOfBounds)
+    );
+    assert_eq!(
+        s.add_point([2.0, 2.0, 2.0], 3, 5),
+        Err(SeedError::NoSuchParent)
+    );
+    assert_eq!(s.add_point([2.0, 2.0, 2.0], 3, NO_PARENT), Ok(1));
+    s.fill();
+    validate_dims(&s);
+    let groups = s.groups();
+    assert!(groups.iter().filter(|&&g| g == 7).count() > 10);
+    assert!(groups.iter().filter(|&&g| g == 3).count() > 10);
+    assert!(groups.iter().all(|&g| g == 7 || g == 3));
+    // Saturated: no seed fits anywhere a point is within r.
+    assert!(matches!(
+        s.add_seed(s.positions_d()[5], 1),
+        Err(SeedError::TooClose(5))
+    ));
+    s.reset();
+    assert!(s.is_empty() && s.iterations() == 0);
+    assert!(matches!(s.step(), Step::Accepted(p) if p.is_seed() && p.index == 0));
+}
+
+/// A seed near a face of the torus is tested across it, the shortest way round.
+#[test]
+fn seeds_on_the_torus_see_across_the_faces() {
+    let mut s = DimsOptions::new([20.0, 20.0, 20.0], 2.0)
+        .wrap(true)
+        .build()
+        .unwrap();
+    assert_eq!(s.add_seed([0.5, 10.0, 19.8], 0), Ok(0));
+    assert_eq!(
+        s.add_seed([19.5, 10.0, 0.2], 0),
+        Err(SeedError::TooClose(0))
+    );
+    assert_eq!(s.add_seed([17.0, 10.0, 19.8], 0), Ok(1));
+}
+
+#[test]
+fn same_seed_same_points_and_stepping_equals_filling() {
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        let o = DimsOptions::new([30.0, 20.0, 10.0], 1.5)
+            .seed(11)
+            .scheme(scheme);
+        let (a, b) = (filled(o), filled(o));
+        assert_eq!(a.positions(), b.positions());
+        assert_ne!(a.positions(), filled(o.seed(12)).positions());
+        let mut c = o.build().unwrap();
+        while c.step_points(17) > 0 {}
+        assert_eq!(a.positions(), c.positions());
+        let points: Vec<_> = o.build().unwrap().collect();
+        assert_eq!(points.len(), a.len());
+        assert!(
+            points
+                .iter()
+                .enumerate()
+                .all(|(i, p)| Some(*p) == a.point(i))
+        );
+        // The first seed, then each point accepted once and retired once.
+        assert_eq!(a.iterations(), 2 * a.len() as u64);
+    }
+}
+
+/// The memory a sampler takes is taken at the build and never changes (the grid, the store
+/// for the most points the box can hold).
+#[test]
+fn memory_is_taken_once() {
+    let mut s = DimsOptions::new([50.0, 50.0, 50.0], 2.0)
+        .seed(1)
+        .build()
+        .unwrap();
+    let built = s.memory_bytes();
+    s.fill();
+    assert_eq!(s.memory_bytes(), built);
+    let cells: usize = s.grid_size().iter().map(|n| n + 4).product();
+    assert!(
+        built < cells * 40 + s.len() * 200,
+        "{built} bytes for {cells} cells"
+    );
+}
+
+#[test]
+fn golden_hash_in_3d_matches_the_wasm_build() {
+    let (e, r, seed) = GOLDEN_3D;
+    let digest = |scheme| {
+        let s = filled(DimsOptions::new(e, r).seed(seed).scheme(scheme));
+        hash(s.positions(), s.parents(), s.groups())
+    };
+    assert_eq!(
+        digest(Scheme::Classic) ^ digest(Scheme::Dense).rotate_left(1),
+        GOLDEN_3D_HASH
+    );
+}
+
+#[test]
+fn bad_settings_in_d_dimensions_are_errors_that_name_them() {
+    let e = |o: DimsOptions<3>| o.build().err().unwrap();
+    assert_eq!(e(DimsOptions::new([0.0, 1.0, 1.0], 0.1)), Error::Width(0.0));
+    assert!(
+        matches!(e(DimsOptions::new([1.0, f64::NAN, 1.0], 0.1)), Error::Height(v) if v.is_nan())
+    );
+    assert_eq!(
+        e(DimsOptions::new([1.0, 1.0, f64::INFINITY], 0.1)),
+        Error::Extent(2, f64::INFINITY)
+    );
+    assert_eq!(e(DimsOptions::new([1.0; 3], -1.0)), Error::Radius(-1.0));
+    assert_eq!(e(DimsOptions::new([1.0; 3], 0.1).tries(0)), Error::Tries(0));
+    assert_eq!(
+        e(DimsOptions::new([10.0, 10.0, 3.0], 1.0).wrap(true)),
+        Error::Wrap
+    );
+    assert!(matches!(e(DimsOptions::new([1e4; 3], 1.0)), Error::TooManyCells(c) if c > 1e9));
+    assert_eq!(
+        e(Options::new(9.0, 9.0, 1.0).non_crossing(true).depth(9.0)),
+        Error::PlaneOnly
+    );
+    let text = Error::Extent(2, -3.0).to_string();
+    assert!(text.contains("side 2 is -3"), "{text}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: common::cases("dims::invariants_hold", 32), failure_persistence: None, ..ProptestConfig::default() })]
+    #[test]
+    fn invariants_hold_in_3d(
+        e in proptest::array::uniform3(1.0f64..30.0),
+        r in 1.2f64..12.0,
+        k in 1u32..40,
+        seed in any::<u64>(),
+        dense in any::<bool>(),
+        wrap in any::<bool>(),
+        seeds in proptest::collection::vec((0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0, 0u32..4), 0..5),
+    ) {
+        let wrap = wrap && e.iter().all(|&s| s >= 4.0 * r);
+        let scheme = if dense { Scheme::Dense } else { Scheme::Classic };
+        let mut s = DimsOptions::new(e, r).tries(k).seed(seed).scheme(scheme).wrap(wrap).build().unwrap();
+        for (x, y, z, g) in seeds {
+            let _ = s.add_seed([x * e[0], y * e[1], z * e[2]], g);
+        }
+        s.fill();
+        validate_dims(&s);
+        prop_assert!(s.is_done());
+    }
+
+    #[test]
+    fn invariants_hold_in_1_2_and_4_dimensions(
+        r in 1.5f64..6.0,
+        seed in any::<u64>(),
+        dense in any::<bool>(),
+        wrap in any::<bool>(),
+    ) {
+        let scheme = if dense { Scheme::Dense } else { Scheme::Classic };
+        filled(DimsOptions::new([50.0], r).seed(seed).scheme(scheme).wrap(wrap));
+        filled(DimsOptions::new([40.0, 30.0], r).seed(seed).scheme(scheme).wrap(wrap));
+        filled(DimsOptions::new([8.0, 16.0, 6.0, 12.0], r).seed(seed).scheme(scheme).wrap(wrap && r <= 1.5));
+    }
+}
