@@ -49,7 +49,7 @@ lint: setup
 	cargo fmt --check
 	node tools/cycles.mjs
 	cargo clippy --all-targets -- -D warnings
-	cargo clippy --target wasm32-unknown-unknown --lib --test web --no-default-features --features std,small-alloc,wrap,variable,maximal,shape -- -D warnings
+	cargo clippy --target wasm32-unknown-unknown --lib --test web --no-default-features --features std,small-alloc,wrap,variable,maximal,shape,dims -- -D warnings
 
 test-native: setup
 	cargo test --profile test-native --features serde
@@ -57,7 +57,7 @@ test-native: setup
 # Without `bands`: the plain grid in wasm (as poisson-tree/slim ships it); tests/node checks the
 # banded wasm of poisson-tree against the large grid's golden hash.
 test-wasm: setup
-	cargo test --target wasm32-unknown-unknown --test web --no-default-features --features std,small-alloc,wrap,variable,maximal,shape
+	cargo test --target wasm32-unknown-unknown --test web --no-default-features --features std,small-alloc,wrap,variable,maximal,shape,dims
 
 test-node: pkg
 	node --test tests/node/

@@ -37,7 +37,7 @@ const seed = (v) => {
   return fail('seed', SEED_RULE, v);
 };
 
-const OPTIONS = ['width', 'height', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap', 'maximal', 'polygon', 'mask', 'count'];
+const OPTIONS = ['width', 'height', 'depth', 'radius', 'radii', 'tries', 'seed', 'scheme', 'nonCrossing', 'wrap', 'maximal', 'polygon', 'mask', 'count'];
 /** Where a newcomer from the peers reads the mapping: a section of both READMEs. */
 const PEERS_DOC = 'coming from poisson-disk-sampling? see "Coming from poisson-disk-sampling" in the README';
 /** poisson-disk-sampling's option names (fast-2d-poisson-disk-sampling's `shape` too), and what they are here. */
@@ -100,7 +100,7 @@ export const one = (name, args) => {
 };
 
 /**
- * `new Sampler(options)`'s options, checked, defaults filled: `{ width, height, radius, radii,
+ * `new Sampler(options)`'s options, checked, defaults filled: `{ width, height, depth, radius, radii,
  * tries, seed, dense, nonCrossing, wrap, maximal, polygon, mask, count }` (the last three as
  * given, for js/shape.js; `radius` 0 with a count and no radius) (`radii` undefined with one radius, `radius`
  * 0 with `radii`; `seed` a BigInt or undefined). Ranges are the core's to check.
@@ -111,6 +111,7 @@ export function options(options) {
   for (const k of ['width', 'height']) if (o[k] === undefined) fail(k, 'is missing: give { width, height, radius }');
   const width = number(o.width, 'width');
   const height = number(o.height, 'height');
+  const depth = o.depth === undefined ? undefined : number(o.depth, 'depth');
   const variable = o.radii !== undefined;
   if (variable && o.radius !== undefined) fail('options', 'take radius or radii, not both: radii sets the radius everywhere');
   if (!variable && o.radius === undefined && o.count === undefined) fail('radius', 'is missing: give the smallest distance between points, { width, height, radius: 10 } (or count: 500 for exactly that many)');
@@ -126,5 +127,5 @@ export function options(options) {
   nonCrossing = nonCrossing === undefined ? false : bool(nonCrossing, 'nonCrossing');
   const wrap = o.wrap === undefined ? false : bool(o.wrap, 'wrap');
   const maximal = o.maximal === undefined ? false : bool(o.maximal, 'maximal');
-  return { width, height, radius, radii: o.radii, tries, seed: s, dense: scheme === 'dense', nonCrossing, wrap, maximal, polygon: o.polygon, mask: o.mask, count: o.count };
+  return { width, height, depth, radius, radii: o.radii, tries, seed: s, dense: scheme === 'dense', nonCrossing, wrap, maximal, polygon: o.polygon, mask: o.mask, count: o.count };
 }

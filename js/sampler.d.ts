@@ -57,12 +57,31 @@ interface OneRadius {
   radii?: undefined;
   /** Reject classic candidates whose edge to the parent would cross an existing edge. */
   nonCrossing?: boolean;
+  depth?: undefined;
 }
 /** A radius that varies over the domain, instead of `radius`: either scheme (dense packs more points), no nonCrossing. */
 interface VaryingRadius {
   radii: Radii;
   radius?: undefined;
   nonCrossing?: false;
+  depth?: undefined;
+}
+/**
+ * "poisson-tree/variable" only: a box in 3-D, `[0, width) × [0, height) × [0, depth)`. Positions
+ * are `[x, y, z]` (point i at `3i, 3i + 1, 3i + 2`), `addSeed(x, y, z, group, parent)`, and
+ * `radius`, `tries`, `seed`, `scheme` and `wrap` (the torus in all three axes, every side at
+ * least 4 × radius) mean what they mean in the plane. The plane's `nonCrossing`, `maximal`,
+ * `radii`, `polygon`, `mask`, `count`, `nearest`, `nearestMap` and tracing are refused.
+ */
+interface InDepth {
+  depth: number;
+  radius: number;
+  radii?: undefined;
+  nonCrossing?: false;
+  maximal?: false;
+  polygon?: undefined;
+  mask?: undefined;
+  count?: undefined;
 }
 /**
  * `new Sampler(options)` of "poisson-tree" (and "poisson-tree/variable", the same): `radius`,
@@ -80,8 +99,9 @@ interface ExactCount {
   radius?: number;
   radii?: undefined;
   nonCrossing?: false;
+  depth?: undefined;
 }
-export type SamplerOptions = CommonOptions & (OneRadius | VaryingRadius | ExactCount) & {
+export type SamplerOptions = CommonOptions & (OneRadius | VaryingRadius | ExactCount | InDepth) & {
   /**
    * Make the domain a torus: distances wrap across the edges, so the set tiles seamlessly when
    * repeated every width and height. Width and height must each be at least 4 × radius (with
@@ -130,7 +150,8 @@ export interface SlimOptions extends CommonOptions {
 
 /**
  * The whole set in one call: `poissonDisc({ width, height, radius, seed })` fills a sampler
- * and returns its positions `[x0, y0, x1, y1, …]` as a fresh array the caller owns (no `free`).
+ * and returns its positions `[x0, y0, x1, y1, …]` (with `depth`, `[x0, y0, z0, …]`) as a fresh
+ * array the caller owns (no `free`).
  */
 export function poissonDisc(options: SamplerOptions): Float64Array;
 
@@ -187,6 +208,8 @@ export declare abstract class SamplerBase {
    * another sampler with its tree.
    */
   addSeed(x: number, y: number, group?: number, parent?: number): SeedResult;
+  /** In 3-D (`depth`): a seed at `(x, y, z)`, the same way. */
+  addSeed(x: number, y: number, z: number, group?: number, parent?: number): SeedResult;
   /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
   nearest(x: number, y: number): number;
   /**
@@ -203,7 +226,7 @@ export declare abstract class SamplerBase {
    * (one that allocates may move them), and read-only by contract (a write corrupts the sampler).
    */
   views(): { positions: Float64Array; parents: Int32Array; groups: Uint32Array; active: Uint32Array; radii: Float64Array | null };
-  /** Positions `[x0, y0, x1, y1, …]`: a copy. */
+  /** Positions `[x0, y0, x1, y1, …]` (in 3-D `[x0, y0, z0, x1, …]`): a copy. */
   readonly positions: Float64Array;
   /** Parent of each point, -1 for seeds: a copy. */
   readonly parents: Int32Array;
@@ -229,6 +252,8 @@ export declare abstract class SamplerBase {
   readonly width: number;
   /** Domain height. */
   readonly height: number;
+  /** The box's depth in 3-D (`depth`); 0 in the plane. */
+  readonly depth: number;
   /** Minimum distance (with `radii`, the smallest radius). */
   readonly radius: number;
   /** The largest radius (`radius`, or the raster's largest with `radii`). */

@@ -57,12 +57,14 @@ export class Sampler {
   #ptr = 0;
   /** Why the sampler cannot be used: freed, or trapped. */
   #dead = 'was freed (free() was called): make a new Sampler';
+  /** In 3-D (`depth`): positions are `[x, y, z]`, and the plane's methods throw. */
+  #three;
 
   constructor(o, ...more) {
     one('Sampler', [o, ...more]);
     ready();
     const checked = options(o);
-    const { width, height, radii, tries, seed, dense, nonCrossing, wrap, maximal, polygon, mask, count } = checked;
+    const { width, height, depth, radii, tries, seed, dense, nonCrossing, wrap, maximal, polygon, mask, count } = checked;
     let { radius } = checked;
     const variable = radii !== undefined;
     // A shape or a count (js/shape.js, "poisson-tree/variable"): read before anything is made.
@@ -77,7 +79,9 @@ export class Sampler {
     const here = source.radii && typeof wasm.pt_buffer === 'function';
     if (!here && (variable || maximal)) fail(variable ? 'radii' : 'maximal', ELSEWHERE);
     const s0 = seed ?? entropy();
-    if (variable) {
+    // A box in 3-D (js/dims.js, "poisson-tree/variable").
+    if ((this.#three = depth !== undefined)) this.#ptr = (source.dims ?? fail('depth', ELSEWHERE))(wasm, checked, s0);
+    else if (variable) {
       if (nonCrossing) throw new Error(MESSAGES[UNSUPPORTED - 1]);
       if (maximal) throw new Error(MESSAGES[MAXIMAL - 1]);
       this.#ptr = source.radii(wasm, radii, width, height, tries, s0, wrap, dense ? 1 : 0);
@@ -118,17 +122,20 @@ export class Sampler {
    * `parent` (an earlier point's index), the point is that one's child: how a set is carried to
    * another sampler (a canvas to its new size) with its tree.
    */
-  addSeed(x, y, g, parent) {
+  addSeed(x, y, ...rest) {
+    // In 3-D: addSeed(x, y, z, group, parent).
+    const z = this.#three ? number(rest.shift(), 'z') : 0;
+    const [g, parent] = rest;
     const p = parent === undefined ? U32_MAX : Number.isInteger(parent) && parent >= 0 && parent < this.length ? parent : fail('parent', `must be the index of an earlier point (there are ${this.length})`, parent);
-    const code = this.#call('add_seed', number(x, 'x'), number(y, 'y'), group(g), p);
+    const code = this.#call('add_seed', number(x, 'x'), number(y, 'y'), z, group(g), p);
     if (code >= 0) return { placed: true, index: code };
     // -1: out of the domain, or in it but outside its shape (`polygon`, `mask`).
-    if (code === -1) return { placed: false, reason: x >= 0 && x < this.width && y >= 0 && y < this.height ? 'outsideShape' : 'outOfBounds' };
+    if (code === -1) return { placed: false, reason: !this.#three && x >= 0 && x < this.width && y >= 0 && y < this.height ? 'outsideShape' : 'outOfBounds' };
     return { placed: false, reason: 'tooClose', conflict: -2 - code };
   }
 
   /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
-  nearest(x, y) { return this.#call('nearest', number(x, 'x'), number(y, 'y')); }
+  nearest(x, y) { this.#plane('nearest'); return this.#call('nearest', number(x, 'x'), number(y, 'y')); }
 
   /**
    * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the
@@ -136,6 +143,7 @@ export class Sampler {
    * `cols * rows`); 0xFFFFFFFF where there are no points.
    */
   nearestMap(cols, rows, out) {
+    this.#plane('nearestMap');
     const c = count(cols, 'cols'), r = count(rows, 'rows');
     if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', `must be a Uint32Array of cols * rows = ${c * r} (cols, rows >= 1)`, out?.length ?? out);
     // Bounded work (about a second at the cap), and a buffer of the caller's: one in wasm memory
@@ -152,7 +160,10 @@ export class Sampler {
   }
 
   /** Turn the trace of `step()` on or off. */
-  setTracing(on) { this.#call('set_tracing', bool(on, 'on')) || oom('setTracing()'); }
+  setTracing(on) { this.#plane('setTracing'); this.#call('set_tracing', bool(on, 'on')) || oom('setTracing()'); }
+
+  /** A method of the plane's, refused in 3-D. */
+  #plane(name) { if (this.#three) fail(name, 'is not for a sampler with depth: it is the plane\'s'); }
 
   /**
    * Zero-copy: `{ positions, parents, groups, active }` as views over wasm memory, for a frame
@@ -162,7 +173,7 @@ export class Sampler {
   views() {
     const s = this.#state();
     return {
-      positions: view(Float64Array, s[S.positionsAt], 2 * s[S.length]),
+      positions: view(Float64Array, s[S.positionsAt], (s[S.depth] ? 3 : 2) * s[S.length]),
       // -1 (NO_PARENT, 0xFFFFFFFF) for seeds, through an Int32Array.
       parents: view(Int32Array, s[S.parentsAt], s[S.length]),
       groups: view(Uint32Array, s[S.groupsAt], s[S.length]),
@@ -188,6 +199,8 @@ export class Sampler {
   get memoryBytes() { return this.#state()[S.memoryBytes]; }
   get width() { return this.#state()[S.width]; }
   get height() { return this.#state()[S.height]; }
+  /** The box's depth (the `depth` option); 0 in the plane. */
+  get depth() { return this.#state()[S.depth]; }
   get radius() { return this.#state()[S.radius]; }
   get tries() { return this.#state()[S.tries]; }
   get scheme() { return this.#state()[S.dense] === 1 ? 'dense' : 'classic'; }

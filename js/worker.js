@@ -78,7 +78,10 @@ function spawn() {
 export function fillInWorker(options, fill) {
   const wrong = misplaced(options);
   if (wrong) fail('options', `has no option ${show(wrong)}: it goes in the second argument, fillInWorker(options, { ${wrong} })`);
-  const { width, height, radius, radii, tries, seed, dense, nonCrossing, wrap, maximal } = checked(options);
+  const o = checked(options);
+  // The worker runs "poisson-tree", which has none of these: refused here, not dropped.
+  for (const k of ['polygon', 'mask', 'count', 'depth']) if (o[k] !== undefined) fail(k, `is not in fillInWorker, whose worker runs "poisson-tree": fill a Sampler of "poisson-tree/variable" instead`);
+  const { width, height, radius, radii, tries, seed, dense, nonCrossing, wrap, maximal } = o;
   const { onProgress, stepPoints, parents, groups, signal } = job(fill);
   // What the worker's `new Sampler` is given: the values read here, once (a getter ran once).
   const sent = { width, height, ...(radii === undefined ? { radius } : { radii }), tries, seed, scheme: dense ? 'dense' : 'classic', nonCrossing, wrap, maximal };

@@ -216,10 +216,15 @@ impl<const D: usize> DimsOptions<D> {
         self.build_seeded(seed)
     }
 
-    /// [`build`](DimsOptions::build) with the generator's seed given.
-    pub fn build_seeded(self, seed: u64) -> Result<Sampler<Dims<D>>, Error> {
+    /// The checks of [`build`](DimsOptions::build), without building.
+    ///
+    /// ```
+    /// use poisson_tree::{DimsOptions, Error};
+    /// assert_eq!(DimsOptions::new([4.0, 4.0, 4.0], 2.0).wrap(true).check(), Err(Error::Wrap));
+    /// ```
+    pub fn check(&self) -> Result<(), Error> {
         const { assert!(D >= 1 && D <= 5, "DimsOptions: D from 1 to 5") };
-        let o = self.options;
+        let o = &self.options;
         for (k, &e) in self.extent.iter().enumerate() {
             if !(e.is_finite() && e > 0.0) {
                 return Err(match k {
@@ -236,6 +241,13 @@ impl<const D: usize> DimsOptions<D> {
         if o.wrap && self.extent.iter().any(|&e| e < 4.0 * o.radius) {
             return Err(Error::Wrap);
         }
+        Dims::<D>::plan(self).map(|_| ())
+    }
+
+    /// [`build`](DimsOptions::build) with the generator's seed given.
+    pub fn build_seeded(self, seed: u64) -> Result<Sampler<Dims<D>>, Error> {
+        self.check()?;
+        let o = self.options;
         let plan = Dims::<D>::plan(&self)?;
         assemble(
             &o,

@@ -189,7 +189,7 @@ impl<const D: usize> Coords for [f64; D] {
             }
             3 => {
                 let u = direction3(compass, rng);
-                let d = r * libm::cbrt(1.0 + 7.0 * unit(rng));
+                let d = r * cbrt_1_8(1.0 + 7.0 * unit(rng));
                 core::array::from_fn(|k| u[k] * d)
             }
             _ => in_shell(rng, r),
@@ -221,6 +221,22 @@ impl<const D: usize> Coords for [f64; D] {
     fn on_sphere(s: &mut Sphere<D>, compass: &Compass, rng: &mut Gen) -> Option<Self> {
         s.next(compass, rng)
     }
+}
+
+/// The cube root of `x` in `[1, 8)`, in `[1, 2)`: a cubic's start (Chebyshev-interpolated, within
+/// 1.4 %) and two Halley steps (cubic convergence: to the last place). Plain arithmetic, so the
+/// same natively and in wasm, and none of libm's `cbrt` (whose software `fma` was 1.3 KB of
+/// `.wasm`).
+#[inline]
+fn cbrt_1_8(x: f64) -> f64 {
+    let mut y = 0.716_734_641_860_441
+        + x * (0.328_836_454_463_148_4
+            + x * (-0.034_026_053_652_905_08 + x * 0.001_627_495_338_033_107));
+    for _ in 0..2 {
+        let y3 = y * y * y;
+        y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
+    }
+    y.clamp(1.0, f64::from_bits(2f64.to_bits() - 1))
 }
 
 /// A uniform direction in 3-D: `z` uniform in `[−1, 1)` and the angle round it (one draw).
@@ -395,6 +411,18 @@ mod tests {
         }
         check::<3>();
         check::<4>();
+    }
+
+    #[test]
+    fn the_cube_root_is_exact_to_the_last_places_over_its_range() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=70_000 {
+            let x = 1.0 + 7.0 * f64::from(i) / 70_001.0;
+            let y = cbrt_1_8(x);
+            assert!((1.0..2.0).contains(&y), "{x}: {y}");
+            worst = worst.max((y - x.cbrt()).abs() / x.cbrt());
+        }
+        assert!(worst < 1e-15, "worst relative error {worst}");
     }
 
     /// The dense scheme's 3-D directions: `k` of them, each at `r(1 + ε)`, spread over the

@@ -31,23 +31,24 @@ use crate::trace::{Outcome, Tracer};
 /// generator, and the neighbourhood (one struct, so that the step reaches all of it from one
 /// pointer: split in two, the step spilled more registers, and cost 6 % more instructions).
 #[derive(Clone)]
+#[repr(C)]
 pub(crate) struct Driver<N> {
-    pub(crate) domain: Domain,
-    pub(crate) tries: u32,
-    pub(crate) scheme: Scheme,
-    /// The dense scheme's turn from one candidate to the next.
-    pub(crate) rotation: Rotation,
-    /// The dense scheme's ε: candidates sit `r(1 + ε)` out (`Options::dense_epsilon`).
-    pub(crate) epsilon: f64,
+    pub(crate) rng: Gen,
     /// Direction table for candidates (4 KiB).
     pub(crate) compass: Compass,
     pub(crate) points: Points,
     /// The active list and the dense headings (frontier.rs).
     pub(crate) frontier: Frontier,
     pub(crate) iterations: u64,
-    pub(crate) rng: Gen,
+    pub(crate) tries: u32,
+    pub(crate) scheme: Scheme,
+    /// The dense scheme's ε: candidates sit `r(1 + ε)` out (`Options::dense_epsilon`).
+    pub(crate) epsilon: f64,
+    /// The dense scheme's turn from one candidate to the next.
+    pub(crate) rotation: Rotation,
     /// The grid and what else the neighbourhood keeps (src/neighbourhood/).
     pub(crate) nb: N,
+    pub(crate) domain: Domain,
     /// Which pieces of the shape have points (src/shape.rs), when the domain has one.
     #[cfg(feature = "shape")]
     pub(crate) pieces: Pieces,
@@ -98,6 +99,10 @@ struct Start {
 }
 
 impl<N: Neighbourhood> Driver<N> {
+    /// Whether a shape can be laid over the domain: in the plane (`shapes`). Known at compile
+    /// time, so a driver in other dimensions carries none of the shapes' seeding.
+    const SHAPED: bool = N::P::D == 2;
+
     /// The state for checked options `o`, with room for `most` points.
     #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn new(o: &Options, most: usize, look_ahead: bool, rng: Gen, nb: N) -> Self {
@@ -135,10 +140,14 @@ impl<N: Neighbourhood> Driver<N> {
         Ok(())
     }
 
-    /// Whether this sampler takes a shape (a closure's, `is_fn`): not on a torus, nor a
-    /// closure's with the gap pass.
+    /// Whether this sampler takes a shape (a closure's, `is_fn`): in the plane, not on a torus,
+    /// nor a closure's with the gap pass.
     fn shapes(&self, is_fn: bool) -> Result<(), crate::error::Error> {
-        if !cfg!(feature = "shape") || self.domain.torus() || (is_fn && self.nb.maximal()) {
+        if !cfg!(feature = "shape")
+            || !Self::SHAPED
+            || self.domain.torus()
+            || (is_fn && self.nb.maximal())
+        {
             return Err(crate::error::Error::ShapeUnsupported);
         }
         Ok(())
@@ -264,7 +273,7 @@ impl<N: Neighbourhood> Driver<N> {
         // every letter of a word grows at once (seeded as each growth stopped, they filled one
         // after another).
         #[cfg(feature = "shape")]
-        if self.pieces.auto && self.pieces.next < self.pieces.reached.len() {
+        if Self::SHAPED && self.pieces.auto && self.pieces.next < self.pieces.reached.len() {
             if let Some(step) = self.seed_piece(false) {
                 return step;
             }
@@ -387,7 +396,7 @@ impl<N: Neighbourhood> Driver<N> {
     /// seed in its first piece, the others' to come as the growth stops (`seed_piece`).
     fn first_seed(&mut self) -> Step<Pt<N>> {
         #[cfg(feature = "shape")]
-        if self.domain.shape().is_some() {
+        if Self::SHAPED && self.domain.shape().is_some() {
             self.pieces.auto = true;
             // No spot of the pieces took a seed: the gap pass's, if any (maximal finds one).
             return match self.seed_piece(false) {
@@ -466,7 +475,7 @@ impl<N: Neighbourhood> Driver<N> {
     /// polygon of it with room left, else the neighbourhood's gap pass, if it has one.
     fn gap(&mut self) -> Step<Pt<N>> {
         #[cfg(feature = "shape")]
-        if self.pieces.auto {
+        if Self::SHAPED && self.pieces.auto {
             if let Some(step) = self.seed_piece(true) {
                 return step;
             }

@@ -104,18 +104,21 @@ fn arrays_hold_a_valid_forest() {
 #[wasm_bindgen_test]
 fn seeds_and_groups() {
     let mut s = raw(200.0, 150.0, 5.0, 1, CLASSIC);
-    assert_eq!(s.add_seed(50.0, 50.0, 3, poisson_tree::NO_PARENT), 0.0);
+    assert_eq!(s.add_seed(50.0, 50.0, 0.0, 3, poisson_tree::NO_PARENT), 0.0);
     assert_eq!(
-        s.add_seed(51.0, 50.0, 3, poisson_tree::NO_PARENT),
+        s.add_seed(51.0, 50.0, 0.0, 3, poisson_tree::NO_PARENT),
         -2.0,
         "too close to point 0"
     );
     assert_eq!(
-        s.add_seed(f64::NAN, 5.0, 0, poisson_tree::NO_PARENT),
+        s.add_seed(f64::NAN, 5.0, 0.0, 0, poisson_tree::NO_PARENT),
         -1.0,
         "out of bounds"
     );
-    assert_eq!(s.add_seed(150.0, 100.0, 7, poisson_tree::NO_PARENT), 1.0);
+    assert_eq!(
+        s.add_seed(150.0, 100.0, 0.0, 7, poisson_tree::NO_PARENT),
+        1.0
+    );
     s.fill();
     let (_, _, groups) = snapshot(&mut s);
     assert!(groups.iter().all(|&g| g == 3 || g == 7));
@@ -125,7 +128,7 @@ fn seeds_and_groups() {
 #[wasm_bindgen_test]
 fn trace_reports_candidates() {
     let mut s = raw(200.0, 150.0, 5.0, 1, CLASSIC);
-    s.add_seed(100.0, 75.0, 0, poisson_tree::NO_PARENT);
+    s.add_seed(100.0, 75.0, 0.0, 0, poisson_tree::NO_PARENT);
     s.set_tracing(true);
     assert_eq!(s.step(), 1);
     let st = state(&mut s);
@@ -218,7 +221,7 @@ fn determinism_hash_of_dense_with_few_tries_equals_the_native_one() {
 fn determinism_hash_equals_the_native_one() {
     let (w, h, r, seed) = common::GOLDEN;
     let mut s = raw(w, h, r, seed, CLASSIC);
-    assert!(s.add_seed(w / 2.0, h / 2.0, 4, poisson_tree::NO_PARENT) >= 0.0);
+    assert!(s.add_seed(w / 2.0, h / 2.0, 0.0, 4, poisson_tree::NO_PARENT) >= 0.0);
     s.fill();
     let mut d = raw(w, h, r, seed, DENSE);
     d.fill();
@@ -247,7 +250,7 @@ fn determinism_hash_of_the_non_crossing_path_equals_the_native_one() {
     assert_eq!(Raw::check(w, h, r, 30, false, false), 0);
     let mut s = made(w, h, r, seed, CLASSIC, 1);
     for (x, y, g) in common::GOLDEN_NON_CROSSING_SEEDS {
-        assert!(s.add_seed(x, y, g, poisson_tree::NO_PARENT) >= 0.0);
+        assert!(s.add_seed(x, y, 0.0, g, poisson_tree::NO_PARENT) >= 0.0);
     }
     s.fill();
     let (p, q, g) = snapshot(&mut s);

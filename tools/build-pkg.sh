@@ -10,7 +10,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Three builds of the same crate: with `wrap` (tileable sets) for the inlined `poisson-tree` entry;
-# with `wrap`, `variable` (the variable radius), `maximal` and `shape` (polygons, masks) for
+# with `wrap`, `variable` (the variable radius), `maximal`, `shape` (polygons, masks) and `dims`
+# (the 3-D box, `depth`) for
 # `poisson-tree/variable`; with none of them for
 # `poisson-tree/slim`, whose .wasm has a 12 KB budget (tools/size.mjs).
 #   build FEATURES OUT: the optimised .wasm for those features at OUT.
@@ -39,7 +40,7 @@ rm -rf pkg
 mkdir pkg
 build std,small-alloc,wrap,bands target/pkg-wrap.wasm
 node tools/inline-wasm.mjs target/pkg-wrap.wasm pkg/poisson_tree_bytes.js
-build std,small-alloc,wrap,variable,maximal,bands,shape target/pkg-variable.wasm
+build std,small-alloc,wrap,variable,maximal,bands,shape,dims target/pkg-variable.wasm
 node tools/inline-wasm.mjs target/pkg-variable.wasm pkg/poisson_tree_variable_bytes.js
 build std,small-alloc pkg/poisson_tree_bg.wasm
 node tools/state-table.mjs

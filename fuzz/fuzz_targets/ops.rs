@@ -2,13 +2,14 @@
 //! sane ranges so most runs get past validation), add seeds anywhere (NaN and infinities too),
 //! step by arbitrary counts, fill, reset. After every operation the shared `validate()` holds;
 //! construction either succeeds or returns an error. With `radii`, the same on a variable-radius
-//! sampler (a 3 × 2 raster of radii from r to 4r; `validate_variable`, the pair rule). A crash
+//! sampler (a 3 × 2 raster of radii from r to 4r; `validate_variable`, the pair rule). With
+//! `depth`, the same in a 3-D box (`validate_dims`: the same invariants in any dimension). A crash
 //! becomes a named regression test in tests/native/regressions.rs.
 #![no_main]
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use poisson_tree::{Options, Raster, Scheme};
+use poisson_tree::{DimsOptions, Options, Raster, Scheme};
 
 #[path = "../../tests/common/mod.rs"]
 mod common;
@@ -44,6 +45,9 @@ struct Input {
     /// A variable radius: six radii from r to 4r (of the other settings, `wrap` and `dense`
     /// apply).
     radii: Option<[u8; 6]>,
+    /// A box in 3-D of this depth (of the other settings, `wrap` and `dense` apply): raw
+    /// floats, or `1 + depth % 60` with the sane sizes.
+    depth: Option<f64>,
     ops: Vec<Op>,
 }
 
@@ -122,6 +126,51 @@ fuzz_target!(|input: Input| {
         return;
     }
     let scheme = if input.dense { Scheme::Dense } else { Scheme::Classic };
+    if let Some(d) = input.depth {
+        let d = match input.dims {
+            Dims::Raw { .. } => d,
+            Dims::Sane { .. } => 1.0 + d.abs() % 60.0,
+        };
+        // As in the plane: no allocation of millions of cells for one input.
+        let cell = r / 3f64.sqrt();
+        if (w / cell).ceil() * (h / cell).ceil() * (d / cell).ceil() > 2e5 {
+            return;
+        }
+        let built = DimsOptions::new([w, h, d], r).tries(tries).seed(input.seed).scheme(scheme).wrap(input.wrap).build();
+        let Ok(mut s) = built else { return };
+        for op in input.ops.into_iter().take(64) {
+            match op {
+                Op::Seed { x, y, group } => {
+                    let before = s.len();
+                    if s.add_seed([x, y, x - y], group).is_err() {
+                        assert_eq!(s.len(), before, "a refused seed changed the set");
+                    }
+                }
+                Op::SeedInside { fx, fy, group } => {
+                    let f = |v: u16, side: f64| f64::from(v) / 65536.0 * side;
+                    let _ = s.add_seed([f(fx, w), f(fy, h), f(fx ^ fy, d)], u32::from(group));
+                }
+                Op::Step(n) => {
+                    for _ in 0..n {
+                        s.step();
+                    }
+                }
+                Op::StepPoints(n) | Op::StepIterations(n) => {
+                    s.step_points(u32::from(n));
+                }
+                Op::Fill => {
+                    s.fill();
+                    assert!(s.is_done());
+                }
+                Op::Reset => {
+                    s.reset();
+                    assert!(s.is_empty());
+                }
+            }
+            common::validate_dims(&s);
+        }
+        return;
+    }
     if let Some(radii) = input.radii {
         let data = radii.iter().map(|&v| (r * (1.0 + 3.0 * f64::from(v) / 255.0)) as f32).collect();
         let Ok(raster) = Raster::new(w, h, 3, 2, data) else { return };

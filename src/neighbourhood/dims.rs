@@ -9,9 +9,11 @@
 //!                            (3-D: all 125 cells of the 5 × 5 × 5 block), nearest first
 //! ```
 //!
-//! Each cell keeps its point's coordinates, and a bitmap which cells hold one: the test of a
-//! candidate reads the bitmap a row of near cells at a time (25 rows in 3-D) and measures only
-//! the points there (about one cell in nine holds one). On a torus, a point near a face is also
+//! Each cell keeps its point's offset from the cell's corner in `f32` and its index, and a
+//! bitmap says which cells hold one: the test of a candidate reads the bitmap a row of near cells
+//! at a time (25 rows in 3-D) and measures only the points there (about one cell in nine holds
+//! one), in `f32` with a margin, and in `f64` from the point store within it. Memory: `4D + 4`
+//! bytes and a bit a padded cell (16 in 3-D), all taken at the build. On a torus, a point near a face is also
 //! written, shifted by the periods, into the padding beyond the opposite face (every image of it
 //! that the padding holds, up to `3^D − 1` in a corner): so a candidate's test is the same
 //! everywhere, and a plain distance there is the distance the shortest way round.
@@ -50,17 +52,31 @@ pub struct Dims<const D: usize> {
     pub(crate) n: [usize; D],
     /// The padded grid's strides.
     stride: [usize; D],
-    /// Each cell's point, NaN where empty.
-    at: Vec<[f64; D]>,
+    /// Each cell's point, as its offset from the cell's corner in `f32` (what the fast test
+    /// reads: half the bytes of `f64`, and the test has its margin); stale where empty.
+    at: Vec<[f32; D]>,
     /// Each cell's point index, `EMPTY` where empty.
     index: Vec<u32>,
     /// One bit a cell: it holds a point (the fast test reads only those cells).
     occupied: Vec<u64>,
     /// The near cells (those that can hold a point within `r` of a point of the centre cell),
-    /// as rows along axis 0: the flat offset of a row's middle and its half-length `a` (cells
-    /// `−a..=a`), nearest rows first.
-    rows: Vec<(isize, u32)>,
+    /// as rows along axis 0, nearest rows first.
+    rows: Vec<Row<D>>,
 }
+
+/// A row of near cells along axis 0: the flat offset of its first cell, its length, and its
+/// first cell's corner from the centre cell's, in `f32`.
+#[derive(Debug, Clone, Copy)]
+struct Row<const D: usize> {
+    start: isize,
+    len: u32,
+    corner: [f32; D],
+}
+
+/// The fast test's margin on `d²`, relative to `r²`: it decides where `d²` in `f32` is more than
+/// this off `r²`, and the exact test in `f64` decides the rest. The `f32` error on `d²` is under
+/// 3e-6 of `r²` (offsets within a cell, corners within 3 cells, 24-bit mantissas).
+const MARGIN: f32 = 1e-5;
 
 const EMPTY: u32 = u32::MAX;
 
@@ -198,6 +214,8 @@ impl<const D: usize> Dims<D> {
 
     /// What the grid will allocate, and the most points: one a cell, and no more than balls of
     /// radius `r/2` (disjoint) fill of the box grown by `r/2` round.
+    #[inline(never)]
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn plan(o: &DimsOptions<D>) -> Result<Plan, Error> {
         let (n, padded) = Self::sides(o)?;
         let r = o.options.radius;
@@ -208,9 +226,9 @@ impl<const D: usize> Dims<D> {
         Ok(Plan {
             most: packing.min(cells),
             bytes: [
-                padded * size_of::<[f64; D]>(),
+                padded * size_of::<[f32; D]>(),
                 padded * size_of::<u32>(),
-                Self::rows(&n).len() * size_of::<(isize, u32)>(),
+                Self::rows(&n, Self::cell_for(r)).len() * size_of::<Row<D>>(),
                 Self::words(padded) * size_of::<u64>(),
                 0,
                 0,
@@ -235,31 +253,56 @@ impl<const D: usize> Dims<D> {
     /// The near cells as rows along axis 0, nearest rows first. A cell `δ` away is near when
     /// `Σ max(|δ_k| − 1, 0)² · c² < r²`, with `c² = r²/D` less a hair: when that sum is at most
     /// `D`. Along axis 0 that is `|δ_0| ≤ a` for the row's `a`.
-    fn rows(n: &[usize; D]) -> Vec<(isize, u32)> {
+    #[cfg_attr(pt_size, optimize(size))]
+    fn rows(n: &[usize; D], cell: f64) -> Vec<Row<D>> {
         let stride = Self::strides(n);
         let p = Self::PAD as isize;
         let side = 2 * p + 1;
         let gap = |d: isize| d.unsigned_abs().saturating_sub(1).pow(2);
-        let mut rows: Vec<(usize, isize, u32)> = Vec::new();
+        let mut rows: Vec<(usize, isize, u32, [isize; D])> = Vec::new();
         for c in 0..side.pow(D as u32 - 1) {
             let (mut rest, mut sum, mut far, mut flat) = (c, 0usize, 0usize, 0isize);
-            for &s in &stride[1..] {
+            let mut deltas = [0isize; D];
+            for (k, &s) in stride.iter().enumerate().skip(1) {
                 let d = rest % side - p;
                 rest /= side;
                 sum += gap(d);
                 far += d.unsigned_abs().pow(2);
                 flat += d * s as isize;
+                deltas[k] = d;
             }
             if sum <= D {
                 let a = (0..=p).rev().find(|&d| sum + gap(d) <= D).unwrap_or(0);
-                rows.push((far, flat, a as u32));
+                rows.push((far, flat, a as u32, deltas));
             }
         }
-        // Nearest rows first: a candidate's blocker is most often there.
-        rows.sort_by_key(|&(far, flat, _)| (far, flat));
-        rows.into_iter().map(|(_, flat, a)| (flat, a)).collect()
+        // Nearest rows first: a candidate's blocker is most often there. An insertion sort, once a
+        // build: the slice sorts are kilobytes of `.wasm`.
+        for i in 1..rows.len() {
+            let mut j = i;
+            while j > 0 && (rows[j].0, rows[j].1) < (rows[j - 1].0, rows[j - 1].1) {
+                rows.swap(j, j - 1);
+                j -= 1;
+            }
+        }
+        rows.into_iter()
+            .map(|(_, flat, a, deltas)| Row {
+                start: flat - a as isize,
+                len: 2 * a + 1,
+                corner: core::array::from_fn(|k| {
+                    let d = if k == 0 {
+                        -(a as f64)
+                    } else {
+                        deltas[k] as f64
+                    };
+                    (d * cell) as f32
+                }),
+            })
+            .collect()
     }
 
+    #[inline(never)]
+    #[cfg_attr(pt_size, optimize(size))]
     pub(crate) fn new(o: &DimsOptions<D>) -> Dims<D> {
         let (n, padded) = Self::sides(o).expect("planned");
         let cell = Self::cell_for(o.options.radius);
@@ -275,7 +318,7 @@ impl<const D: usize> Dims<D> {
             at: vec![[0.0; D]; padded],
             index: vec![EMPTY; padded],
             occupied: vec![0; Self::words(padded)],
-            rows: Self::rows(&n),
+            rows: Self::rows(&n, cell),
         }
     }
 
@@ -307,24 +350,37 @@ impl<const D: usize> Dims<D> {
             .sum()
     }
 
-    /// The fast test: a point of the near cells closer than `r` to `at`.
-    #[inline(always)]
-    fn blocked(&self, base: usize, at: &[f64; D]) -> bool {
-        self.rows.iter().any(|&(row, a)| {
-            let start = (base as isize + row) as usize - a as usize;
+    /// The fast test: a point of the near cells closer than `r` to `at` (in cell `cell`), in
+    /// `f32` from the offsets, and where that is too close to call, in `f64` from the points.
+    /// Out of line: the classic and the dense loop share one copy (the `.wasm`'s size).
+    #[inline(never)]
+    fn blocked(&self, points: &Points, cell: &[usize; D], at: &[f64; D]) -> bool {
+        let base = self.flat(cell) as isize;
+        let x: [f32; D] = core::array::from_fn(|k| (at[k] - cell[k] as f64 * self.cell) as f32);
+        let (c, r2) = (self.cell as f32, self.r2 as f32);
+        let (sure, unsure) = (r2 * (1.0 - MARGIN), r2 * (1.0 + MARGIN));
+        self.rows.iter().any(|row| {
+            let start = (base + row.start) as usize;
             let (w, b) = (start / 64, start % 64);
             let mut bits = self.occupied[w] >> b;
             if b != 0 {
                 bits |= self.occupied[w + 1] << (64 - b);
             }
-            bits &= (1u64 << (2 * a + 1)) - 1;
+            bits &= (1u64 << row.len) - 1;
             while bits != 0 {
-                let q = &self.at[start + bits.trailing_zeros() as usize];
+                let t = bits.trailing_zeros();
+                let q = &self.at[start + t as usize];
                 let mut d2 = 0.0;
                 for k in 0..D {
-                    d2 += (q[k] - at[k]) * (q[k] - at[k]);
+                    let corner = if k == 0 {
+                        row.corner[0] + t as f32 * c
+                    } else {
+                        row.corner[k]
+                    };
+                    let d = q[k] + corner - x[k];
+                    d2 += d * d;
                 }
-                if d2 < self.r2 {
+                if d2 < sure || (d2 < unsure && self.exactly(points, start + t as usize, at)) {
                     return true;
                 }
                 bits &= bits - 1;
@@ -333,15 +389,24 @@ impl<const D: usize> Dims<D> {
         })
     }
 
+    /// The exact test of one cell's point against `at`, in `f64` (the shortest way round).
+    #[cold]
+    #[inline(never)]
+    fn exactly(&self, points: &Points, i: usize, at: &[f64; D]) -> bool {
+        let there: [f64; D] = points.at(self.index[i]);
+        self.d2(&there, at) < self.r2
+    }
+
     /// The exact test, for a seed and a trace: the lowest index below `end` of a point closer
     /// than `r` to `at` (on a torus, the shortest way round).
     #[inline(never)]
+    #[cfg_attr(pt_size, optimize(size))]
     fn conflict(&self, points: &Points, at: &[f64; D], end: u32) -> Option<u32> {
         let base = self.flat(&self.cell(at)) as isize;
         let mut best: Option<u32> = None;
-        for &(row, a) in &self.rows {
-            for d in -(a as isize)..=a as isize {
-                let j = self.index[(base + row + d) as usize];
+        for row in &self.rows {
+            for d in 0..row.len as isize {
+                let j = self.index[(base + row.start + d) as usize];
                 if j != EMPTY && j < end && best.is_none_or(|b| j < b) {
                     let there: [f64; D] = points.at(j);
                     if self.d2(&there, at) < self.r2 {
@@ -356,14 +421,15 @@ impl<const D: usize> Dims<D> {
     /// Write the point `index` at `at` (a position or, on a torus, an image of one in the
     /// padding) into cell `i`.
     #[inline(always)]
-    fn put(&mut self, i: usize, at: [f64; D], index: u32) {
-        self.at[i] = at;
+    fn put(&mut self, i: usize, corner: [f64; D], at: [f64; D], index: u32) {
+        self.at[i] = core::array::from_fn(|k| (at[k] - corner[k]) as f32);
         self.index[i] = index;
         self.occupied[i / 64] |= 1 << (i % 64);
     }
 
     /// The torus's images of `at` that the padding holds, each in its cell.
     #[inline(never)]
+    #[cfg_attr(pt_size, optimize(size))]
     fn images(&mut self, at: [f64; D], index: u32) {
         let pad = Self::PAD as f64 * self.cell;
         for m in 0..3usize.pow(D as u32) {
@@ -381,14 +447,14 @@ impl<const D: usize> Dims<D> {
                 }
             }
             if shifted && held {
-                let i = (0..D)
-                    .map(|k| {
-                        let c = math::floor(image[k] * self.inv) as isize + Self::PAD as isize;
-                        let c = c.clamp(0, (self.n[k] + 2 * Self::PAD) as isize - 1);
-                        c as usize * self.stride[k]
-                    })
-                    .sum();
-                self.put(i, image, index);
+                let cell: [isize; D] = core::array::from_fn(|k| {
+                    let c = math::floor(image[k] * self.inv) as isize + Self::PAD as isize;
+                    c.clamp(0, (self.n[k] + 2 * Self::PAD) as isize - 1)
+                });
+                let i = (0..D).map(|k| cell[k] as usize * self.stride[k]).sum();
+                let corner =
+                    core::array::from_fn(|k| (cell[k] - Self::PAD as isize) as f64 * self.cell);
+                self.put(i, corner, image, index);
             }
         }
     }
@@ -416,7 +482,7 @@ impl<const D: usize> Neighbourhood for Dims<D> {
     fn fits<const DENSE: bool>(
         &self,
         _: &(),
-        _: &Points,
+        points: &Points,
         _: &Domain,
         p: [f64; D],
         o: [f64; D],
@@ -430,7 +496,7 @@ impl<const D: usize> Neighbourhood for Dims<D> {
         if !(0..D).all(|k| c[k] >= 0.0 && c[k] < self.extent[k]) {
             return None;
         }
-        (!self.blocked(self.flat(&self.cell(&c)), &c)).then_some((c, self.radius))
+        (!self.blocked(points, &self.cell(&c), &c)).then_some((c, self.radius))
     }
 
     fn exact(
@@ -456,8 +522,9 @@ impl<const D: usize> Neighbourhood for Dims<D> {
 
     #[inline]
     fn insert(&mut self, at: [f64; D], _r: f64, index: u32) {
-        let i = self.flat(&self.cell(&at));
-        self.put(i, at, index);
+        let cell = self.cell(&at);
+        let corner = core::array::from_fn(|k| cell[k] as f64 * self.cell);
+        self.put(self.flat(&cell), corner, at, index);
         if self.wrap {
             self.images(at, index);
         }
@@ -469,10 +536,10 @@ impl<const D: usize> Neighbourhood for Dims<D> {
     }
 
     fn bytes(&self) -> usize {
-        self.at.capacity() * size_of::<[f64; D]>()
+        self.at.capacity() * size_of::<[f32; D]>()
             + self.index.capacity() * size_of::<u32>()
             + self.occupied.capacity() * size_of::<u64>()
-            + self.rows.capacity() * size_of::<(isize, u32)>()
+            + self.rows.capacity() * size_of::<Row<D>>()
     }
 
     fn gaps_over(&self, _points: usize) -> bool {

@@ -33,26 +33,58 @@ pub mod state;
 use crate::{Error, NO_PARENT, Options, Outcome, Scheme, SeedError, Step, Trace, Tracer};
 use state::{State, at, flag};
 
-/// The core sampler behind a `JsSampler`: one radius, or a radius raster (`radii` in JS).
+/// The core sampler behind a `JsSampler`: one radius, or a radius raster (`radii` in JS), in
+/// the plane; or one radius in a 3-D box (`depth` in JS).
 enum Inner {
     Fixed(crate::Sampler),
     #[cfg(feature = "variable")]
     Variable(crate::VariableSampler<crate::Raster>),
+    #[cfg(feature = "dims")]
+    Cube(crate::Sampler<crate::Dims<3>>),
 }
 
-/// `$e` with `$s` bound to whichever sampler `$inner` holds: the two have the same methods.
+/// `$e` with `$s` bound to whichever sampler `$inner` holds: every sampler has the method.
 macro_rules! each {
     ($inner:expr, $s:ident => $e:expr) => {
         match $inner {
             Inner::Fixed($s) => $e,
             #[cfg(feature = "variable")]
             Inner::Variable($s) => $e,
+            #[cfg(feature = "dims")]
+            Inner::Cube($s) => $e,
         }
     };
 }
 
+/// `$e` with `$s` bound to a sampler of the plane (the method is the plane's: a position as
+/// `(x, y)`, the trace, the nearest point), `$other` for one in 3-D (JS refuses the call first).
+macro_rules! plane {
+    ($inner:expr, $s:ident => $e:expr, $other:expr) => {
+        match $inner {
+            Inner::Fixed($s) => $e,
+            #[cfg(feature = "variable")]
+            Inner::Variable($s) => $e,
+            #[cfg(feature = "dims")]
+            Inner::Cube(_) => $other,
+        }
+    };
+}
+
+/// What `step` reports for a step: its kind's code and the point it is about.
+fn outcome<P>(step: Step<P>, index: fn(&P) -> u32) -> (u32, i32) {
+    match step {
+        Step::Accepted(p) => (1, index(&p) as i32),
+        Step::Retired(i) => (2, i as i32),
+        Step::Done => (0, -1),
+        Step::Swept => (3, -1),
+    }
+}
+
 /// The sampler as the JS wrapper drives it. Counts arrive as `u32` (the wrapper maps
-/// `Infinity` to `u32::MAX`, "no limit").
+/// `Infinity` to `u32::MAX`, "no limit"). `repr(C)`, the sampler first: at offset 0 of its
+/// address, each of the sampler's fields is reached with the shortest offset in the code (with
+/// the state block first, the `.wasm` was 60 bytes larger).
+#[repr(C)]
 pub struct JsSampler {
     inner: Inner,
     last: i32,
@@ -154,19 +186,21 @@ impl JsSampler {
     /// found no gap yet); `lastIndex` says which point. Never
     /// allocates (the arrays were sized for every possible point by `create`).
     pub fn step(&mut self) -> u32 {
+        // (In 3-D: the step, its index the same way; never traced.)
+        #[cfg(feature = "dims")]
+        if let Inner::Cube(s) = &mut self.inner {
+            let (kind, last) = outcome(s.step(), |p| p.index);
+            self.last = last;
+            return kind;
+        }
         let step = match self.trace.as_mut() {
-            Some(t) => each!(&mut self.inner, s => s.step_traced(t)),
-            None => each!(&mut self.inner, s => s.step()),
+            Some(t) => plane!(&mut self.inner, s => s.step_traced(t), unreachable!()),
+            None => plane!(&mut self.inner, s => s.step(), unreachable!()),
         };
         if let Some(t) = &self.trace {
             flatten(t, &mut self.trace_flat);
         }
-        let (kind, last) = match step {
-            Step::Accepted(p) => (1, p.index as i32),
-            Step::Retired(i) => (2, i as i32),
-            Step::Done => (0, -1),
-            Step::Swept => (3, -1),
-        };
+        let (kind, last) = outcome(step, |p| p.index);
         self.last = last;
         kind
     }
@@ -188,8 +222,15 @@ impl JsSampler {
 
     /// The new point's index; -1 out of bounds (NaN included) or no such parent (the wrapper
     /// checks that first); `-2 - j` too close to point `j`. `parent`: `NO_PARENT` for a seed.
-    pub fn add_seed(&mut self, x: f64, y: f64, group: u32, parent: u32) -> f64 {
-        match each!(&mut self.inner, s => s.add_point(x, y, group, parent)) {
+    /// `z`: the third coordinate in 3-D, unread in the plane.
+    pub fn add_seed(&mut self, x: f64, y: f64, z: f64, group: u32, parent: u32) -> f64 {
+        let _ = z;
+        let placed = match &mut self.inner {
+            #[cfg(feature = "dims")]
+            Inner::Cube(s) => s.add_point([x, y, z], group, parent),
+            s => plane!(s, s => s.add_point(x, y, group, parent), unreachable!()),
+        };
+        match placed {
             Ok(i) => f64::from(i),
             Err(SeedError::TooClose(j)) => -2.0 - f64::from(j),
             Err(_) => -1.0,
@@ -208,14 +249,14 @@ impl JsSampler {
 
     /// Index of the point nearest to `(x, y)`, or -1 when there are none.
     pub fn nearest(&self, x: f64, y: f64) -> i32 {
-        each!(&self.inner, s => s.nearest(x, y)).map_or(-1, |i| i as i32)
+        plane!(&self.inner, s => s.nearest(x, y), None).map_or(-1, |i| i as i32)
     }
 
     /// Pixels `i0 .. i0 + n` (`n` at most [`SPAN`]) of row `j` of a `cols × rows`
     /// nearest-point raster (pixel centres); returns the address of the `n` indices
     /// (`0xFFFFFFFF`: no points), valid until the next call.
     pub fn nearest_span(&mut self, j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize {
-        let (w, h) = each!(&self.inner, s => (s.width(), s.height()));
+        let (w, h) = plane!(&self.inner, s => (s.width(), s.height()), (1.0, 1.0));
         let (sx, sy) = (w / f64::from(cols), h / f64::from(rows));
         let y = (f64::from(j) + 0.5) * sy;
         self.row.clear();
@@ -225,7 +266,7 @@ impl JsSampler {
         }
         for i in i0..i0.saturating_add(n.min(SPAN)) {
             let x = (f64::from(i) + 0.5) * sx;
-            let near = each!(&self.inner, s => s.nearest(x, y));
+            let near = plane!(&self.inner, s => s.nearest(x, y), None);
             self.row.push(near.unwrap_or(NO_PARENT));
         }
         self.row.as_ptr() as usize
@@ -240,13 +281,21 @@ impl JsSampler {
             Inner::Fixed(s) => (0.0, s.radius()),
             #[cfg(feature = "variable")]
             Inner::Variable(s) => (at(s.radii().as_ptr()), s.radius_range().1),
+            #[cfg(feature = "dims")]
+            Inner::Cube(s) => (0.0, s.radius()),
+        };
+        // The sides and the grid: the plane's, or the box's (and its depth).
+        let (sides, grid) = match &self.inner {
+            #[cfg(feature = "dims")]
+            Inner::Cube(s) => (s.extent(), (s.grid_size()[0], s.grid_size()[1])),
+            s => plane!(s, s => ([s.width(), s.height(), 0.0], s.grid_size()), unreachable!()),
         };
         let last = f64::from(self.last);
         let (trace_at, trace_length) = (at(self.trace_flat.as_ptr()), self.trace_flat.len() as f64);
         let trace_active = t.and_then(|t| t.active).map_or(-1.0, f64::from);
         let tracing = flag(t.is_some());
         self.state = each!(&self.inner, s => {
-            let (cols, rows) = s.grid_size();
+            let (cols, rows) = grid;
             State {
                 length: s.len() as f64,
                 last_index: last,
@@ -262,8 +311,9 @@ impl JsSampler {
                 trace_active,
                 tracing,
                 memory_bytes: s.memory_bytes() as f64,
-                width: s.width(),
-                height: s.height(),
+                width: sides[0],
+                height: sides[1],
+                depth: sides[2],
                 radius: s.radius(),
                 tries: f64::from(s.tries()),
                 dense: flag(s.scheme() == Scheme::Dense),
@@ -297,7 +347,9 @@ impl JsSampler {
     ) -> u32 {
         let laid = if kind == 0 {
             match polygons(buf) {
-                Some(p) => each!(&mut self.inner, s => s.run.shape(&crate::Shape::polygons(p))),
+                Some(p) => {
+                    plane!(&mut self.inner, s => s.run.shape(&crate::Shape::polygons(p)), Err(Error::PlaneOnly))
+                }
                 None => return code(Error::PolygonRing(0)),
             }
         } else {
@@ -306,7 +358,7 @@ impl JsSampler {
                 unsafe { core::slice::from_raw_parts(buf.as_ptr().cast::<u8>(), n as usize) };
             // Laid out where they are (`Driver::mask`), not copied into a `Shape::mask`.
             let dims = (cols as usize, rows as usize);
-            each!(&mut self.inner, s => s.run.mask(dims, bytes, threshold.min(255) as u8))
+            plane!(&mut self.inner, s => s.run.mask(dims, bytes, threshold.min(255) as u8), Err(Error::PlaneOnly))
         };
         match laid {
             Ok(()) => 0,
@@ -352,7 +404,8 @@ impl JsSampler {
     pub fn set_tracing(&mut self, on: bool) -> bool {
         self.trace = None;
         self.trace_flat.clear();
-        if !on {
+        // (In 3-D JS refuses tracing first: the trace is the plane's.)
+        if !on || plane!(&self.inner, _s => false, true) {
             return true;
         }
         let k = each!(&self.inner, s => s.tries()) as usize + 1;
@@ -417,7 +470,7 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
 /// of range (JS takes it from the raster), and the dense ε out of range (poisson-tree/f2d's own
 /// ε is always in it).
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const NOT_FROM_CHECK: [u32; 5] = [8, 12, 22, 23, 24];
+const NOT_FROM_CHECK: [u32; 3] = [8, 12, 22];
 
 /// The codes only a shape or a count gives (js/shape.js, in `poisson-tree/variable`): their
 /// texts go to a table of their own (tools/messages-table.mjs), not into every entry.
@@ -464,7 +517,7 @@ fn code(e: Error) -> u32 {
         #[cfg(feature = "shape")]
         Error::MaskEmpty => 20,
         Error::ShapeUnsupported => 21,
-        // A box in D dimensions' (not in the wasm build yet).
+        // A box in 3-D's (`pt_check3`: its depth; the plane's options JS refuses itself).
         Error::Extent(..) => 23,
         Error::PlaneOnly => 24,
         #[cfg(not(feature = "shape"))]
@@ -500,11 +553,55 @@ exports! {
     pt_step_points => step_points(n: u32) -> u32;
     pt_step_iterations => step_iterations(n: u32) -> u32;
     pt_fill => fill() -> u32;
-    pt_add_seed => add_seed(x: f64, y: f64, group: u32, parent: u32) -> f64;
+    pt_add_seed => add_seed(x: f64, y: f64, z: f64, group: u32, parent: u32) -> f64;
     pt_reset => reset();
     pt_nearest => nearest(x: f64, y: f64) -> i32;
     pt_nearest_span => nearest_span(j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize;
     pt_state => state() -> usize;
+}
+
+/// `pt_check` for a 3-D box `width × height × depth` (the code of `DimsOptions::check`).
+#[cfg(feature = "dims")]
+#[unsafe(no_mangle)]
+#[cfg_attr(pt_size, optimize(size))]
+pub extern "C" fn pt_check3(
+    width: f64,
+    height: f64,
+    depth: f64,
+    radius: f64,
+    tries: u32,
+    wrap: u32,
+) -> u32 {
+    match crate::DimsOptions::new([width, height, depth], radius)
+        .tries(tries)
+        .wrap(wrap != 0)
+        .check()
+    {
+        Ok(()) => 0,
+        Err(e) => code(e),
+    }
+}
+
+/// `pt_create` for a 3-D box that passed `pt_check3`: the same order, `depth` after `height`.
+#[allow(clippy::too_many_arguments)]
+#[cfg(feature = "dims")]
+#[unsafe(no_mangle)]
+#[cfg_attr(pt_size, optimize(size))]
+pub extern "C" fn pt_create3(
+    width: f64,
+    height: f64,
+    depth: f64,
+    tries: u32,
+    seed: u64,
+    scheme_code: u32,
+    wrap: u32,
+    radius: f64,
+) -> *mut JsSampler {
+    let o = crate::DimsOptions::new([width, height, depth], radius)
+        .tries(tries)
+        .scheme(scheme(scheme_code))
+        .wrap(wrap != 0);
+    boxed(|| o.build_seeded(seed).map(Inner::Cube))
 }
 
 /// `JsSampler::check`.

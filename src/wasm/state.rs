@@ -39,6 +39,8 @@ pub struct State {
     pub radii_at: f64,
     pub max_radius: f64,
     pub maximal: f64,
+    /// 0 in the plane.
+    pub depth: f64,
 }
 
 /// `b` as a state flag.

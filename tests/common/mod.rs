@@ -60,7 +60,7 @@ pub fn hash(positions: &[f64], parents: &[u32], groups: &[u32]) -> u64 {
 /// A box in 3-D, both schemes: the native test and the wasm test (in node) must produce
 /// `GOLDEN_3D_HASH` from it (classic's hash xor dense's turned left by one).
 pub const GOLDEN_3D: ([f64; 3], f64, u64) = ([60.0, 40.0, 30.0], 2.5, 20261224);
-pub const GOLDEN_3D_HASH: u64 = 0x6fa7_94f8_d009_d398;
+pub const GOLDEN_3D_HASH: u64 = 0x2083_dab3_4078_9bee;
 
 /// Every invariant of a sampler's state in `D` dimensions, written for any `D`: every point in
 /// the box, each parent earlier, its child in `[r, 2r)` of it (the shortest way round on a

@@ -194,21 +194,25 @@ fn same_seed_same_points_and_stepping_equals_filling() {
     }
 }
 
-/// The memory a sampler takes is taken at the build and never changes (the grid, the store
-/// for the most points the box can hold).
+/// The memory a sampler takes is taken at the build and never changes, and is what
+/// docs/performance.md (Memory) says: 16 bytes and a bit a padded cell in 3-D, 36 a point, for
+/// no more points than balls of radius r/2 fill the box grown by r/2 (was: the grid's `f32`
+/// offsets counted as `f64`, 8 bytes a cell more than it took).
 #[test]
-fn memory_is_taken_once() {
-    let mut s = DimsOptions::new([50.0, 50.0, 50.0], 2.0)
-        .seed(1)
-        .build()
-        .unwrap();
+fn memory_is_taken_once_and_is_what_the_docs_say() {
+    let (e, r) = ([50.0, 40.0, 30.0], 2.0);
+    let mut s = DimsOptions::new(e, r).seed(1).build().unwrap();
     let built = s.memory_bytes();
     s.fill();
     assert_eq!(s.memory_bytes(), built);
-    let cells: usize = s.grid_size().iter().map(|n| n + 4).product();
+    let padded: usize = s.grid_size().iter().map(|n| n + 4).product();
+    let packing = e.iter().map(|s| s + r).product::<f64>() / (4.0 / 3.0 * std::f64::consts::PI);
+    let grid = padded * 16 + padded / 8;
+    let most = 36 * (packing as usize + 1);
+    assert!(built >= grid + 36 * s.len(), "{built} bytes");
     assert!(
-        built < cells * 40 + s.len() * 200,
-        "{built} bytes for {cells} cells"
+        built <= grid + most + 4096 + 65_536,
+        "{built} bytes for {padded} cells and {packing} points"
     );
 }
 

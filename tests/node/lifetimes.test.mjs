@@ -59,7 +59,7 @@ const wasm = initSync({ module: bytes });
 
 test('a misspelt option throws and names it (was: silently ignored)', () => {
   for (const bad of ['radious', 'mode', 'nonCrosing', 'Width', 'k']) {
-    assert.throws(() => new Sampler({ ...ok, [bad]: 1 }), { name: 'Error', message: new RegExp(`has no option "${bad}"[:;] .*the options are width, height, radius, radii, tries, seed, scheme, nonCrossing, wrap`, 'i') });
+    assert.throws(() => new Sampler({ ...ok, [bad]: 1 }), { name: 'Error', message: new RegExp(`has no option "${bad}"[:;] .*the options are width, height, depth, radius, radii, tries, seed, scheme, nonCrossing, wrap`, 'i') });
   }
   // Every known option together is fine.
   new Sampler({ ...ok, tries: 5, scheme: 'dense', nonCrossing: false }).free();

@@ -63,12 +63,12 @@ test('a missing width, height or radius says "is missing" and what to give', () 
 test('a misspelt option: "did you mean" the nearest by edit distance (a slip, a swap, a letter missing, the case), and none for a name far from every option', () => {
   for (const [bad, want] of [['radus', 'radius'], ['raduis', 'radius'], ['radious', 'radius'], ['Width', 'width'], ['hieght', 'height'],
     ['nonCrosing', 'nonCrossing'], ['noncrossing', 'nonCrossing'], ['seeds', 'seed'], ['trys', 'tries'], ['shceme', 'scheme'], ['maxmal', 'maximal']]) {
-    assert.match(message(() => new Sampler({ ...ok, [bad]: 1 })), new RegExp(`^options has no option "${bad}": did you mean "${want}"\\? The options are width, height, radius,`), bad);
+    assert.match(message(() => new Sampler({ ...ok, [bad]: 1 })), new RegExp(`^options has no option "${bad}": did you mean "${want}"\\? The options are width, height, depth, radius,`), bad);
   }
   for (const bad of ['k', 'mode', 'density', 'x'.repeat(10000)]) {
     const m = message(() => new Sampler({ ...ok, [bad]: 1 }));
     assert.doesNotMatch(m, /did you mean/, bad);
-    assert.match(m, /; the options are width, height, radius, radii, tries, seed, scheme, nonCrossing, wrap, maximal, polygon, mask, count$/);
+    assert.match(m, /; the options are width, height, depth, radius, radii, tries, seed, scheme, nonCrossing, wrap, maximal, polygon, mask, count$/);
     assert.ok(m.length < 200, 'a long name is cut');
   }
   assert.equal(nearestName('radiu', ['radius', 'radii']), 'radius');

@@ -1,33 +1,41 @@
 // The invariants every JS test checks on a sampler, the same as tests/common/mod.rs's
-// `validate()` (written from the arrays, independently of the crate): bounds, parents before
-// children, edges in [r, 2r), groups inherited, and no two points closer than r. On a torus
-// (`wrap`), distances are measured the short way round: the set tiled 3×3 keeps r everywhere.
+// `validate()` (written from the arrays, independently of the crate), in the plane or a 3-D box:
+// bounds, parents before children, edges in [r, 2r), groups inherited, and no two points closer
+// than r. On a torus (`wrap`), distances are measured the short way round: the set tiled keeps r
+// everywhere.
 // With a variable radius (`radii`), the pair rule: every two points at least max(r(p), r(q))
 // apart, each edge in [r(parent), 2r(parent)), each radius in [radius, maxRadius].
 import assert from 'node:assert/strict';
 
-/** The same invariants as tests/common/mod.rs, from the typed arrays. */
+/** The same invariants as tests/common/mod.rs, from the typed arrays; in 3-D (`depth`) too. */
 export function validate(s) {
-  const P = s.positions, par = s.parents, g = s.groups, n = s.length, w = s.width, h = s.height;
+  const P = s.positions, par = s.parents, g = s.groups, n = s.length;
+  const sides = s.depth ? [s.width, s.height, s.depth] : [s.width, s.height], d = sides.length;
   const radii = s.radii, r = radii ? (i) => radii[i] : () => s.radius;
   if (radii) {
     assert.equal(radii.length, n);
     for (let i = 0; i < n; i++) assert.ok(radii[i] >= s.radius && radii[i] <= s.maxRadius, `radius ${radii[i]} of point ${i}`);
   }
-  // The distance between two points: straight, or on a torus the least over the 3×3 tiling.
+  // The distance between two points: straight, or on a torus the least over the tiling.
   const apart = (i, j) => {
-    let dx = Math.abs(P[2 * i] - P[2 * j]), dy = Math.abs(P[2 * i + 1] - P[2 * j + 1]);
-    if (s.wrap) { dx = Math.min(dx, w - dx); dy = Math.min(dy, h - dy); }
-    return Math.hypot(dx, dy);
+    let sum = 0;
+    for (let a = 0; a < d; a++) {
+      let e = Math.abs(P[d * i + a] - P[d * j + a]);
+      if (s.wrap) e = Math.min(e, sides[a] - e);
+      sum += e * e;
+    }
+    return Math.sqrt(sum);
   };
-  assert.equal(P.length, 2 * n);
+  // The dense scheme's 3-D candidates lie r(1 + 1e-5) out, to about 1e-12 (src/coords.rs).
+  const far = (p) => (d === 3 && s.scheme === 'dense' ? r(p) * (1 + 1e-5) * (1 + 1e-9) : 2 * r(p));
+  assert.equal(P.length, d * n);
   for (let i = 0; i < n; i++) {
-    assert.ok(P[2 * i] >= 0 && P[2 * i] < w && P[2 * i + 1] >= 0 && P[2 * i + 1] < h);
+    for (let a = 0; a < d; a++) assert.ok(P[d * i + a] >= 0 && P[d * i + a] < sides[a], `point ${i} outside the domain`);
     const p = par[i];
     if (p >= 0) {
       assert.ok(p < i);
-      const d = apart(i, p);
-      assert.ok(d >= r(p) && d < 2 * r(p), `edge ${p}->${i} is ${d}, r(parent) ${r(p)}`);
+      const e = apart(i, p);
+      assert.ok(e >= r(p) && e < far(p), `edge ${p}->${i} is ${e}, r(parent) ${r(p)}`);
       assert.equal(g[i], g[p]);
     }
     for (let j = i + 1; j < n; j++) if (apart(i, j) < Math.max(r(i), r(j))) assert.fail(`points ${i} and ${j} closer than r (the larger of their radii)`);

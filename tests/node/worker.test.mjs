@@ -42,6 +42,14 @@ test('a bad option throws at the call, before any worker starts, with new Sample
   assert.equal(started.length, 0, 'a worker was started for options that throw');
 });
 
+test('polygon, mask, count and depth are refused at the call, not dropped (was: the worker filled the whole rectangle, in 2-D)', () => {
+  for (const o of [{ polygon: [[[1, 1], [9, 1], [9, 9]]] }, { mask: { data: [1], cols: 1, rows: 1 } }, { count: 5 }, { depth: 5 }]) {
+    const [k] = Object.keys(o);
+    assert.equal(thrown(() => fillInWorker({ ...ok, ...o })), `${k} is not in fillInWorker, whose worker runs "poisson-tree": fill a Sampler of "poisson-tree/variable" instead`);
+  }
+  assert.equal(started.length, 0, 'a worker was started for options that throw');
+});
+
 test('what only the core checks (ranges, the grid cap, a mode not built) rejects the job with new Sampler\'s message, and leaves no worker', async () => {
   const cases = [{ radius: -1 }, { width: 0 }, { width: 1e300 }, { wrap: true, width: 10 }, { maximal: true }, { radius: undefined, radii: { data: [1, 2], cols: 2, rows: 1 } }];
   for (const o of cases) {

@@ -14,7 +14,15 @@ export function stippled(): number {
   const maximal: boolean = full.maximal;
   const st = document.createElement('pt-stipple') as Stipple;
   st.image = scene(20, 10);
-  return v.fill() + (r?.length ?? 0) + most + (st.art?.expected ?? 0) + (maximal ? full.fill() : 0);
+  // A box in 3-D: positions with stride 3, a seed at (x, y, z).
+  const box = new VariableSampler({ width: 20, height: 20, depth: 10, radius: 2, seed: 3, wrap: true });
+  const placed = box.addSeed(10, 10, 5, 1);
+  const depth: number = box.depth;
+  // @ts-expect-error: a box in 3-D has one radius
+  new VariableSampler({ width: 20, height: 20, depth: 10, radii });
+  // @ts-expect-error: maximal is the plane's
+  new VariableSampler({ width: 20, height: 20, depth: 10, radius: 2, maximal: true });
+  return v.fill() + (r?.length ?? 0) + most + (st.art?.expected ?? 0) + (maximal ? full.fill() : 0) + box.fill() + depth + (placed.placed ? 1 : 0);
 }
 
 const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
