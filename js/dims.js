@@ -15,7 +15,7 @@ export function create(wasm, o, seed) {
   const code = wasm.pt_check3(width, height, depth, radius, tries, wrap);
   const box = `${width} x ${height} x ${depth}, radius ${radius}`;
   if (code === Extent) fail('depth', 'must be a finite number > 0', depth);
-  if (code === TooManyCells) fail('radius', `too small for this box: its grid of cells of radius/sqrt(3) would exceed the cap of 8388608 cells; use a larger radius or a smaller box (got ${box})`);
+  if (code === TooManyCells) fail('radius', `too small for this box: its grid of cells of radius/sqrt(3), two more round each side, would exceed the cap of 8388608 cells; use a larger radius or a smaller box (got ${box})`);
   if (code === Wrap) fail('wrap', `needs width, height and depth of at least 4 x radius (got ${box})`);
   if (code) throw new Error(said(code, width, height, radius));
   return wasm.pt_create3(width, height, depth, tries, seed, dense ? 1 : 0, wrap, radius) || oom('a sampler of this width, height, depth and radius');

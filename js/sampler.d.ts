@@ -70,8 +70,9 @@ interface VaryingRadius {
  * "poisson-tree/variable" only: a box in 3-D, `[0, width) × [0, height) × [0, depth)`. Positions
  * are `[x, y, z]` (point i at `3i, 3i + 1, 3i + 2`), `addSeed(x, y, z, group, parent)`, and
  * `radius`, `tries`, `seed`, `scheme` and `wrap` (the torus in all three axes, every side at
- * least 4 × radius) mean what they mean in the plane. The plane's `nonCrossing`, `maximal`,
- * `radii`, `polygon`, `mask`, `count`, `nearest`, `nearestMap` and tracing are refused.
+ * least 4 × radius) mean what they mean in the plane, and `nearest(x, y, z)` finds the nearest
+ * point. The plane's `nonCrossing`, `maximal`, `radii`, `polygon`, `mask`, `count`,
+ * `nearestMap` and tracing are refused.
  */
 interface InDepth {
   depth: number;
@@ -212,6 +213,8 @@ export declare abstract class SamplerBase {
   addSeed(x: number, y: number, z: number, group?: number, parent?: number): SeedResult;
   /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
   nearest(x: number, y: number): number;
+  /** In 3-D (`depth`): the point nearest to `(x, y, z)`. */
+  nearest(x: number, y: number, z: number): number;
   /**
    * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the
    * nearest point, row by row, into `out` (`cols * rows` long); `0xFFFFFFFF` where there are

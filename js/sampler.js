@@ -134,8 +134,8 @@ export class Sampler {
     return { placed: false, reason: 'tooClose', conflict: -2 - code };
   }
 
-  /** Index of the point nearest to `(x, y)`, or -1 when there are none. */
-  nearest(x, y) { this.#plane('nearest'); return this.#call('nearest', number(x, 'x'), number(y, 'y')); }
+  /** Index of the point nearest to `(x, y)` (in 3-D `(x, y, z)`), or -1 when there are none. */
+  nearest(x, y, z) { return this.#call('nearest', number(x, 'x'), number(y, 'y'), this.#three ? number(z, 'z') : 0); }
 
   /**
    * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the

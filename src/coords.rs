@@ -225,8 +225,8 @@ impl<const D: usize> Coords for [f64; D] {
 
 /// The cube root of `x` in `[1, 8)`, in `[1, 2)`: a cubic's start (Chebyshev-interpolated, within
 /// 1.4 %) and two Halley steps (cubic convergence: to the last place). Plain arithmetic, so the
-/// same natively and in wasm, and none of libm's `cbrt` (whose software `fma` was 1.3 KB of
-/// `.wasm`).
+/// same natively and in wasm, and none of libm's `cbrt` (which brings a software `fma` into the
+/// `.wasm`: docs/performance.md, Size).
 #[inline]
 fn cbrt_1_8(x: f64) -> f64 {
     let mut y = 0.716_734_641_860_441

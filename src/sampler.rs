@@ -573,6 +573,24 @@ impl<const D: usize> Sampler<Dims<D>> {
         self.add_at(at, group, parent)
     }
 
+    /// [`Sampler::nearest`] in `D` dimensions: the point nearest to `at` (any finite position:
+    /// off the box by plain distance; on a torus, modulo the periods and the shortest way
+    /// round), ties to the lower index; `None` with no points or a coordinate not finite.
+    ///
+    /// ```
+    /// let mut s = poisson_tree::Options::new(10.0, 10.0, 2.0).depth(10.0).build()?;
+    /// s.add_seed([1.0, 1.0, 1.0], 0).unwrap();
+    /// s.add_seed([8.0, 8.0, 8.0], 0).unwrap();
+    /// assert_eq!(s.nearest([2.0, 3.0, 1.0]), Some(0));
+    /// assert_eq!(s.nearest([1e9, 1e9, 1e9]), Some(1));
+    /// assert_eq!(s.nearest([f64::NAN, 0.0, 0.0]), None);
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    #[must_use]
+    pub fn nearest(&self, at: [f64; D]) -> Option<u32> {
+        self.run.nb.nearest(&self.run.points, at)
+    }
+
     /// Grid cells along each axis (without padding).
     #[must_use]
     pub fn grid_size(&self) -> [usize; D] {

@@ -38,14 +38,14 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // variable 47 -> 47.5 KB: a red-team's finds in the polygons' second chance (is_done said true
 // while it was still to come, one step tried 32 spots in every one of 10,000 polygons, each box
 // was measured a try); +348 B, 98 B past its budget.
-// variable 47.5 -> 54 KB, stipple 53 -> 60 KB: `depth`, a box in 3-D (issue 30 item 2): the 3-D
-// driver and grid in poisson-tree/variable's wasm (+5.6 KB gzipped; docs/performance.md, Size)
-// and js/dims.js; element 24 -> 24.5 KB, explain 32.5 -> 33 KB, worker 19 -> 19.5 KB, pds
+// variable 47.5 -> 54.5 KB, stipple 53 -> 60.5 KB: `depth`, a box in 3-D (issue 30 item 2): the
+// 3-D driver, grid and nearest point in poisson-tree/variable's wasm (+6.8 KB gzipped;
+// docs/performance.md, Size) and js/dims.js; element 24 -> 24.5 KB, explain 32.5 -> 33 KB, worker 19 -> 19.5 KB, pds
 // 21 -> 21.5 KB: the Sampler's own part of it in every entry with ./index.js (the branch to
 // js/dims.js, addSeed's z, the plane's methods refused in 3-D, the depth getter: +229 B, of
 // which the wasm's JsSampler made repr(C) took back 23), and fillInWorker's refusal of the
 // options its worker lacks (a polygon, mask, count or depth was dropped in silence).
-const BUDGET = { index: 16384, slim: 14336, variable: 55296, element: 25088, explain: 33792, stipple: 61440, worker: 19968, pds: 22016, f2d: 20992 };
+const BUDGET = { index: 16384, slim: 14336, variable: 55808, element: 25088, explain: 33792, stipple: 61952, worker: 19968, pds: 22016, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in

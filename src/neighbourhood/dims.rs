@@ -11,8 +11,7 @@
 //!
 //! Each cell keeps its point's offset from the cell's corner in `f32` and its index, and a
 //! bitmap says which cells hold one: the test of a candidate reads the bitmap a row of near cells
-//! at a time (25 rows in 3-D) and measures only the points there (about one cell in nine holds
-//! one), in `f32` with a margin, and in `f64` from the point store within it. Memory: `4D + 4`
+//! at a time (25 rows in 3-D) and measures only the points there, in `f32` with a margin, and in `f64` from the point store within it. Memory: `4D + 4`
 //! bytes and a bit a padded cell (16 in 3-D), all taken at the build. On a torus, a point near a face is also
 //! written, shifted by the periods, into the padding beyond the opposite face (every image of it
 //! that the padding holds, up to `3^D − 1` in a corner): so a candidate's test is the same
@@ -48,12 +47,16 @@ pub struct Dims<const D: usize> {
     r2: f64,
     cell: f64,
     inv: f64,
+    /// `r²` in cells: `D` over the cell's shrink, squared (the fast test's units).
+    r2_cells: f32,
     /// Cells an axis (without padding).
     pub(crate) n: [usize; D],
     /// The padded grid's strides.
     stride: [usize; D],
-    /// Each cell's point, as its offset from the cell's corner in `f32` (what the fast test
-    /// reads: half the bytes of `f64`, and the test has its margin); stale where empty.
+    /// Each cell's point, as its offset from the cell's corner in `f32`, in cells (what the
+    /// fast test reads: half the bytes of `f64`, and the test has its margin; in cells, so that
+    /// any radius from `MIN_RADIUS` to `MAX_RADIUS` keeps `f32` in its normal range); stale
+    /// where empty.
     at: Vec<[f32; D]>,
     /// Each cell's point index, `EMPTY` where empty.
     index: Vec<u32>,
@@ -65,7 +68,7 @@ pub struct Dims<const D: usize> {
 }
 
 /// A row of near cells along axis 0: the flat offset of its first cell, its length, and its
-/// first cell's corner from the centre cell's, in `f32`.
+/// first cell's corner from the centre cell's, in cells.
 #[derive(Debug, Clone, Copy)]
 struct Row<const D: usize> {
     start: isize,
@@ -74,11 +77,16 @@ struct Row<const D: usize> {
 }
 
 /// The fast test's margin on `d²`, relative to `r²`: it decides where `d²` in `f32` is more than
-/// this off `r²`, and the exact test in `f64` decides the rest. The `f32` error on `d²` is under
-/// 3e-6 of `r²` (offsets within a cell, corners within 3 cells, 24-bit mantissas).
+/// this off `r²`, and the exact test in `f64` decides the rest. In cells, `r²` is about `D` and
+/// the `f32` error on `d²` under 3e-6 of it (offsets within a cell, corners within 3 cells,
+/// 24-bit mantissas), whatever the radius: in lengths, an `r²` under 1e-38 or over 3e38 would
+/// leave `f32`'s normal range.
 const MARGIN: f32 = 1e-5;
 
 const EMPTY: u32 = u32::MAX;
+
+/// How many cells away, along each axis, `nearest` reads before it falls back to every point.
+const NEAREST_SHELLS: usize = 3;
 
 /// How to build a [`Sampler`] in `D` dimensions: the box `[0, e₀) × … × [0, e_{D−1})`, the
 /// radius, and the settings that mean something there. Made by [`Options::depth`] (3-D, the
@@ -221,14 +229,21 @@ impl<const D: usize> Dims<D> {
         let r = o.options.radius;
         let room: f64 = o.extent.iter().map(|&e| e + r).product();
         let ball = unit_ball(D) * (0..D).map(|_| 0.5 * r).product::<f64>();
-        let packing = (room / ball * (1.0 + 1e-9)) as usize + 1;
+        // Past what a usize holds (or 0/0 and ∞/∞ at the radius range's ends), the cells bound.
+        let packing = room / ball * (1.0 + 1e-9);
+        let packing = if packing.is_finite() {
+            packing as usize
+        } else {
+            usize::MAX
+        };
+        let packing = packing.saturating_add(1);
         let cells: usize = n.iter().product();
         Ok(Plan {
             most: packing.min(cells),
             bytes: [
                 padded * size_of::<[f32; D]>(),
                 padded * size_of::<u32>(),
-                Self::rows(&n, Self::cell_for(r)).len() * size_of::<Row<D>>(),
+                Self::rows(&n).len() * size_of::<Row<D>>(),
                 Self::words(padded) * size_of::<u64>(),
                 0,
                 0,
@@ -254,7 +269,7 @@ impl<const D: usize> Dims<D> {
     /// `Σ max(|δ_k| − 1, 0)² · c² < r²`, with `c² = r²/D` less a hair: when that sum is at most
     /// `D`. Along axis 0 that is `|δ_0| ≤ a` for the row's `a`.
     #[cfg_attr(pt_size, optimize(size))]
-    fn rows(n: &[usize; D], cell: f64) -> Vec<Row<D>> {
+    fn rows(n: &[usize; D]) -> Vec<Row<D>> {
         let stride = Self::strides(n);
         let p = Self::PAD as isize;
         let side = 2 * p + 1;
@@ -290,12 +305,11 @@ impl<const D: usize> Dims<D> {
                 start: flat - a as isize,
                 len: 2 * a + 1,
                 corner: core::array::from_fn(|k| {
-                    let d = if k == 0 {
-                        -(a as f64)
+                    if k == 0 {
+                        -(a as f32)
                     } else {
-                        deltas[k] as f64
-                    };
-                    (d * cell) as f32
+                        deltas[k] as f32
+                    }
                 }),
             })
             .collect()
@@ -313,12 +327,13 @@ impl<const D: usize> Dims<D> {
             r2: o.options.radius * o.options.radius,
             cell,
             inv: 1.0 / cell,
+            r2_cells: ((o.options.radius / cell) * (o.options.radius / cell)) as f32,
             n,
             stride: Self::strides(&n),
             at: vec![[0.0; D]; padded],
             index: vec![EMPTY; padded],
             occupied: vec![0; Self::words(padded)],
-            rows: Self::rows(&n, cell),
+            rows: Self::rows(&n),
         }
     }
 
@@ -356,8 +371,8 @@ impl<const D: usize> Dims<D> {
     #[inline(never)]
     fn blocked(&self, points: &Points, cell: &[usize; D], at: &[f64; D]) -> bool {
         let base = self.flat(cell) as isize;
-        let x: [f32; D] = core::array::from_fn(|k| (at[k] - cell[k] as f64 * self.cell) as f32);
-        let (c, r2) = (self.cell as f32, self.r2 as f32);
+        let x: [f32; D] = core::array::from_fn(|k| (at[k] * self.inv - cell[k] as f64) as f32);
+        let r2 = self.r2_cells;
         let (sure, unsure) = (r2 * (1.0 - MARGIN), r2 * (1.0 + MARGIN));
         self.rows.iter().any(|row| {
             let start = (base + row.start) as usize;
@@ -373,7 +388,7 @@ impl<const D: usize> Dims<D> {
                 let mut d2 = 0.0;
                 for k in 0..D {
                     let corner = if k == 0 {
-                        row.corner[0] + t as f32 * c
+                        row.corner[0] + t as f32
                     } else {
                         row.corner[k]
                     };
@@ -418,11 +433,71 @@ impl<const D: usize> Dims<D> {
         best
     }
 
+    /// The point nearest to `at` (any finite position: off the box by plain distance; on a
+    /// torus, modulo the periods and the shortest way round), ties to the lower index: the
+    /// cells up to `NEAREST_SHELLS` away first (343 in 3-D), then, if nothing lies nearer than
+    /// they reach, every point (a query far off the points; one pass over them).
+    #[inline(never)]
+    #[cfg_attr(pt_size, optimize(size))]
+    pub(crate) fn nearest(&self, points: &Points, at: [f64; D]) -> Option<u32> {
+        if points.len() == 0 || !at.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let q: [f64; D] = if self.wrap {
+            core::array::from_fn(|k| {
+                let e = self.extent[k];
+                below(at[k] - math::floor(at[k] / e) * e, e)
+            })
+        } else {
+            at
+        };
+        let centre: [isize; D] = core::array::from_fn(|k| {
+            ((q[k] * self.inv).max(0.0) as isize).min(self.n[k] as isize - 1)
+        });
+        let mut best: Option<(f64, u32)> = None;
+        let consider = |j: u32, best: &mut Option<(f64, u32)>| {
+            let d2 = self.d2(&points.at(j), &q);
+            if best.is_none_or(|(b, i)| d2 < b || (d2 == b && j < i)) {
+                *best = Some((d2, j));
+            }
+        };
+        let (s, side) = (NEAREST_SHELLS as isize, 2 * NEAREST_SHELLS as isize + 1);
+        'cells: for c in 0..side.pow(D as u32) {
+            let mut rest = c;
+            let mut cell = [0usize; D];
+            for k in 0..D {
+                let n = self.n[k] as isize;
+                let i = centre[k] + rest % side - s;
+                rest /= side;
+                cell[k] = if self.wrap {
+                    i.rem_euclid(n) as usize
+                } else if (0..n).contains(&i) {
+                    i as usize
+                } else {
+                    continue 'cells;
+                };
+            }
+            let j = self.index[self.flat(&cell)];
+            if j != EMPTY {
+                consider(j, &mut best);
+            }
+        }
+        // A point beyond the shells is `NEAREST_SHELLS` cells away or more (one less on a torus,
+        // whose last cell of an axis may be short): nearer than that, the best is the nearest.
+        let reach = (NEAREST_SHELLS - usize::from(self.wrap)) as f64 * self.cell;
+        if best.is_none_or(|(d2, _)| d2 >= reach * reach) {
+            for j in 0..points.len() as u32 {
+                consider(j, &mut best);
+            }
+        }
+        best.map(|(_, j)| j)
+    }
+
     /// Write the point `index` at `at` (a position or, on a torus, an image of one in the
     /// padding) into cell `i`.
     #[inline(always)]
     fn put(&mut self, i: usize, corner: [f64; D], at: [f64; D], index: u32) {
-        self.at[i] = core::array::from_fn(|k| (at[k] - corner[k]) as f32);
+        self.at[i] = core::array::from_fn(|k| ((at[k] - corner[k]) * self.inv) as f32);
         self.index[i] = index;
         self.occupied[i / 64] |= 1 << (i % 64);
     }

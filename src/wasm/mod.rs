@@ -82,8 +82,8 @@ fn outcome<P>(step: Step<P>, index: fn(&P) -> u32) -> (u32, i32) {
 
 /// The sampler as the JS wrapper drives it. Counts arrive as `u32` (the wrapper maps
 /// `Infinity` to `u32::MAX`, "no limit"). `repr(C)`, the sampler first: at offset 0 of its
-/// address, each of the sampler's fields is reached with the shortest offset in the code (with
-/// the state block first, the `.wasm` was 60 bytes larger).
+/// address, each of the sampler's fields is reached with the shortest offset in the code (a
+/// smaller `.wasm`: docs/performance.md, Size).
 #[repr(C)]
 pub struct JsSampler {
     inner: Inner,
@@ -247,9 +247,16 @@ impl JsSampler {
         }
     }
 
-    /// Index of the point nearest to `(x, y)`, or -1 when there are none.
-    pub fn nearest(&self, x: f64, y: f64) -> i32 {
-        plane!(&self.inner, s => s.nearest(x, y), None).map_or(-1, |i| i as i32)
+    /// Index of the point nearest to `(x, y)` (in 3-D `(x, y, z)`; `z` unread in the plane),
+    /// or -1 when there are none.
+    pub fn nearest(&self, x: f64, y: f64, z: f64) -> i32 {
+        let _ = z;
+        let near = match &self.inner {
+            #[cfg(feature = "dims")]
+            Inner::Cube(s) => s.nearest([x, y, z]),
+            s => plane!(s, s => s.nearest(x, y), unreachable!()),
+        };
+        near.map_or(-1, |i| i as i32)
     }
 
     /// Pixels `i0 .. i0 + n` (`n` at most [`SPAN`]) of row `j` of a `cols × rows`
@@ -555,7 +562,7 @@ exports! {
     pt_fill => fill() -> u32;
     pt_add_seed => add_seed(x: f64, y: f64, z: f64, group: u32, parent: u32) -> f64;
     pt_reset => reset();
-    pt_nearest => nearest(x: f64, y: f64) -> i32;
+    pt_nearest => nearest(x: f64, y: f64, z: f64) -> i32;
     pt_nearest_span => nearest_span(j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize;
     pt_state => state() -> usize;
 }

@@ -291,3 +291,99 @@ proptest! {
         filled(DimsOptions::new([8.0, 16.0, 6.0, 12.0], r).seed(seed).scheme(scheme).wrap(wrap && r <= 1.5));
     }
 }
+
+/// `nearest` in 3-D against brute force: queries in the box, off it, on the torus (modulo the
+/// periods, the shortest way round), in a full set and a sparse one (where the shells find
+/// nothing and every point is read), ties to the lower index.
+#[test]
+fn nearest_in_3d_agrees_with_brute_force() {
+    let mut rng = common::TestRng(21);
+    for (wrap, full) in [(false, true), (true, true), (false, false), (true, false)] {
+        let mut s = DimsOptions::new([30.0, 20.0, 16.0], 2.0)
+            .seed(3)
+            .wrap(wrap)
+            .build()
+            .unwrap();
+        if full {
+            s.fill();
+        } else {
+            for _ in 0..5 {
+                let _ = s.add_seed([rng.unit() * 30.0, rng.unit() * 20.0, rng.unit() * 16.0], 0);
+            }
+        }
+        let e = s.extent();
+        let pos = s.positions_d().to_vec();
+        for _ in 0..400 {
+            let q: [f64; 3] = std::array::from_fn(|k| (rng.unit() * 1.6 - 0.3) * e[k]);
+            let d2 = |p: &[f64; 3]| -> f64 {
+                (0..3)
+                    .map(|k| {
+                        let d = (p[k] - q[k]).abs();
+                        let d = if wrap {
+                            (d % e[k]).min(e[k] - d % e[k])
+                        } else {
+                            d
+                        };
+                        d * d
+                    })
+                    .sum()
+            };
+            let want =
+                (0..pos.len()).min_by(|&a, &b| d2(&pos[a]).total_cmp(&d2(&pos[b])).then(a.cmp(&b)));
+            let got = s.nearest(q).map(|i| i as usize);
+            let (w, g) = (want.unwrap(), got.unwrap());
+            assert!(
+                g == w || (d2(&pos[g]) - d2(&pos[w])).abs() < 1e-9,
+                "{q:?}: {got:?}, brute force {want:?} (wrap {wrap}, full {full})"
+            );
+        }
+        assert_eq!(s.nearest([f64::INFINITY, 1.0, 1.0]), None);
+    }
+    let empty = DimsOptions::new([5.0; 3], 1.0).build().unwrap();
+    assert_eq!(empty.nearest([1.0; 3]), None);
+}
+
+/// Every radius the checks accept, from `MIN_RADIUS` to `MAX_RADIUS`: no pair closer than `r`,
+/// and the fill ends, within the memory taken at the build (was: the fast test in `f32`
+/// lengths, whose `r²` left `f32`'s range under 1e-19 and past 1.8e19; a fill of 1e-30 never
+/// ended, holding millions of points a box of 1,700 could hold, and 1e-22 left 230 pairs
+/// closer than `r`). And a box past what a `usize` counts is a clean answer, not an overflow.
+#[test]
+fn every_radius_in_range_keeps_the_distance_and_ends_from_min_to_max_radius() {
+    for r in [
+        poisson_tree::MIN_RADIUS,
+        1e-30,
+        1e-22,
+        1e-19,
+        2e19,
+        1e20,
+        poisson_tree::MAX_RADIUS,
+    ] {
+        for d in [1usize, 3] {
+            if d == 1 {
+                let mut s = DimsOptions::new([10.0 * r], r).seed(1).build().unwrap();
+                let built = s.memory_bytes();
+                assert!(
+                    s.step_points(1000) < 1000,
+                    "1-D, r = {r}: not done after 1000 points"
+                );
+                assert!(s.is_done() && s.memory_bytes() == built, "1-D, r = {r}");
+                validate_dims(&s);
+            } else {
+                let mut s = DimsOptions::new([10.0 * r; 3], r).seed(1).build().unwrap();
+                let built = s.memory_bytes();
+                assert!(
+                    s.step_points(5000) < 5000,
+                    "3-D, r = {r}: not done after 5000 points"
+                );
+                assert!(s.is_done() && s.memory_bytes() == built, "3-D, r = {r}");
+                assert!(s.len() > 400, "3-D, r = {r}: {} points", s.len());
+                validate_dims(&s);
+            }
+        }
+    }
+    // 1.8e9 cells of 29 bytes' worth: refused as out of memory, not an overflow (a debug
+    // build, `make test-native`'s, panicked at the count of points).
+    let huge = DimsOptions::new([7e102; 3], 1e100).max_cells(poisson_tree::CELL_LIMIT);
+    assert!(matches!(huge.build(), Err(Error::OutOfMemory(_))));
+}

@@ -4,7 +4,7 @@
 // one loaded (js/sampler.js is one module a process).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { initSync, poissonDisc, Sampler } from '../../js/variable.js';
+import { forEachEdge, initSync, poissonDisc, Sampler } from '../../js/variable.js';
 import { validate } from './validate.mjs';
 
 initSync();
@@ -60,7 +60,7 @@ test('bad 3-D options and the plane\'s own are Errors that name them', () => {
     [{ depth: NaN }, /depth must be a finite number > 0 \(got NaN\)$/],
     [{ depth: '3' }, /depth must be a number \(got "3"\)$/],
     [{ width: 0 }, /width must be a finite number > 0 \(got 0\)$/],
-    [{ radius: 1e-3, depth: 1e9 }, /radius too small for this box: .*\(got 20 x 20 x 1000000000, radius 0.001\)$/],
+    [{ radius: 1e-3, depth: 1e9 }, /radius too small for this box: its grid of cells of radius\/sqrt\(3\), two more round each side, .*\(got 20 x 20 x 1000000000, radius 0.001\)$/],
     [{ wrap: true, depth: 5 }, /wrap needs width, height and depth of at least 4 x radius \(got 20 x 20 x 5, radius 2\)$/],
     [{ maximal: true }, /maximal is the plane's/],
     [{ nonCrossing: true }, /nonCrossing is the plane's/],
@@ -70,7 +70,7 @@ test('bad 3-D options and the plane\'s own are Errors that name them', () => {
   ];
   for (const [o, message] of cases) assert.throws(() => new Sampler({ ...box, ...o }), message, JSON.stringify(o));
   const s = new Sampler({ ...box, seed: 2 });
-  for (const f of [() => s.nearest(1, 2), () => s.nearestMap(2, 2, new Uint32Array(4)), () => s.setTracing(true)]) {
+  for (const f of [() => s.nearestMap(2, 2, new Uint32Array(4)), () => s.setTracing(true)]) {
     assert.throws(f, /is not for a sampler with depth: it is the plane's/);
   }
   // Nothing was lost: the sampler still fills.
@@ -90,3 +90,44 @@ test('a freed 3-D sampler\'s memory is reused: making and freeing many keeps mem
   for (let i = 0; i < 20; i++) make();
   assert.equal(memory.buffer.byteLength, before);
 });
+
+test('nearest(x, y, z) in 3-D agrees with brute force, on the torus too, and needs its z', () => {
+  for (const wrap of [false, true]) {
+    const s = new Sampler({ width: 24, height: 20, depth: 16, radius: 2, wrap, seed: 4 });
+    s.fill();
+    const P = s.positions, n = s.length, sides = [24, 20, 16];
+    for (let t = 0; t < 300; t++) {
+      const q = sides.map((e) => (Math.random() * 1.6 - 0.3) * e);
+      let best = -1, bd = Infinity;
+      for (let i = 0; i < n; i++) {
+        let d = 0;
+        for (let a = 0; a < 3; a++) {
+          let e = Math.abs(P[3 * i + a] - q[a]);
+          if (wrap) e = Math.min(e % sides[a], sides[a] - (e % sides[a]));
+          d += e * e;
+        }
+        if (d < bd) [best, bd] = [i, d];
+      }
+      assert.equal(s.nearest(...q), best, JSON.stringify(q));
+    }
+    assert.throws(() => s.nearest(1, 2), /z must be a number \(got undefined\)/);
+    assert.equal(s.nearest(NaN, 1, 1), -1);
+    s.free();
+  }
+});
+
+test('forEachEdge in 3-D gives each edge\'s x and y, read with stride 3 (was: stride 2, other points\' coordinates)', () => {
+  const s = new Sampler({ width: 10, height: 10, depth: 10, radius: 2, seed: 1 });
+  s.fill();
+  const P = s.positions, par = s.parents;
+  let edges = 0;
+  forEachEdge(s, (x0, y0, x1, y1, group, child) => {
+    const p = par[child];
+    assert.deepEqual([x0, y0, x1, y1], [P[3 * p], P[3 * p + 1], P[3 * child], P[3 * child + 1]]);
+    edges++;
+  });
+  assert.equal(edges, [...par].filter((p) => p >= 0).length);
+  assert.ok(edges > 20);
+  s.free();
+});
+
