@@ -1,6 +1,6 @@
 // 3-D from JavaScript against poisson-disk-sampling 2.3.1 in 3-D, in one node process: the
 // wasm core's box (`new Sampler({ width, height, depth, radius })` of poisson-tree/variable, its
-// flat positions) and poisson-tree/pds (its JS engine in 3-D, arrays of arrays) against the peer's
+// flat positions) and poisson-tree/pds (the same core, arrays of arrays) against the peer's
 // `new PoissonDiskSampling({ shape, minDistance, tries }).fill()`; r = 2, k = 30, medians of
 // interleaved runs. `node bench/dims.mjs` (RUNS=5 by default); docs/performance.md, "In three
 // dimensions", has the table.
@@ -35,7 +35,7 @@ for (const shape of [[100, 100, 100], [200, 100, 50]]) {
     });
   }
   const ms = t.map(median), rate = (j) => n[j] / ms[j];
-  ['poisson-tree/variable, depth (wasm)', 'poisson-tree/pds (JS)', 'poisson-disk-sampling 2.3.1'].forEach((name, j) => {
+  ['poisson-tree/variable, depth (wasm)', 'poisson-tree/pds (wasm, arrays of arrays)', 'poisson-disk-sampling 2.3.1'].forEach((name, j) => {
     console.log(`| ${shape.join(' × ')} | ${name} | ${n[j]} | ${ms[j].toFixed(0)} | ${(rate(j) / rate(2)).toFixed(2)}× |`);
   });
 }

@@ -1,8 +1,8 @@
 // The drop-ins against the peers they replace, in one node process: poisson-tree/pds against
 // poisson-disk-sampling 2.3.1 and poisson-tree/f2d against fast-2d-poisson-disk-sampling 1.0.3,
 // the same calls (`new X(options).fill()`, arrays of arrays included), r = 2, k = 30, medians of
-// interleaved runs. pds in 2-D with the default shell runs on the wasm core; with another shell
-// (maxDistance 3r here), a distanceFunction and in 3-D on the JS engine; f2d on the wasm core's
+// interleaved runs. pds in 2-D and 3-D with the default shell runs on the wasm core; with another
+// shell (maxDistance 3r here) and a distanceFunction on the JS engine; f2d on the wasm core's
 // dense scheme at the peer's tiny ε; its JS engine (pds/fast.js, which takes a run over when
 // addPoint places a point closer than r) driven directly, for comparison. Last, what the
 // arrays of arrays cost: the wasm path against the native Sampler's fill() and flat positions.
@@ -59,8 +59,10 @@ const CASES = [
   ['pds', 'wasm', { shape: [1920, 1080], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
   ['pds', 'wasm, next() until null', { shape: [1000, 1000], minDistance: r, tries: k }, PoissonDiskSampling, Peer, stepwise],
   ['pds', 'JS (maxDistance 3r)', { shape: [1000, 1000], minDistance: r, maxDistance: 3 * r, tries: k }, PoissonDiskSampling, Peer],
-  ['pds', 'JS (3-D)', { shape: [100, 100, 100], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
-  ['pds', 'JS (3-D)', { shape: [200, 100, 50], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
+  ['pds', 'wasm (3-D)', { shape: [100, 100, 100], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
+  ['pds', 'wasm (3-D)', { shape: [200, 100, 50], minDistance: r, tries: k }, PoissonDiskSampling, Peer],
+  ['pds', 'wasm (3-D), next() until null', { shape: [100, 100, 100], minDistance: r, tries: k }, PoissonDiskSampling, Peer, stepwise],
+  ['pds', 'JS (3-D, maxDistance 3r)', { shape: [100, 100, 100], minDistance: r, maxDistance: 3 * r, tries: k }, PoissonDiskSampling, Peer],
   ['pds', 'JS (distanceFunction)', { shape: [1000, 1000], minDistance: r, maxDistance: 4 * r, tries: k, distanceFunction: (p) => p[0] / 1000 }, PoissonDiskSampling, Peer],
   ['f2d', 'wasm', { shape: [1000, 1000], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],
   ['f2d', 'wasm', { shape: [1920, 1080], radius: r, tries: k }, FastPoissonDiskSampling, PeerF2d],

@@ -10,6 +10,7 @@
 import { epsilon, f2dOptions, generator, given, inside } from './pds/check.js';
 import { Fast } from './pds/fast.js';
 import { EPSILON, Run } from './pds/wasm.js';
+import { Sampler } from './index.js';
 
 export default class FastPoissonDiskSampling {
   #o;
@@ -24,7 +25,7 @@ export default class FastPoissonDiskSampling {
     const [width, height] = o.shape, radius = o.radius;
     // ε relative to r, as the core takes it: the same r + ε as the JS engine's.
     const core = { width, height, radius, tries: o.tries, scheme: 'dense', [EPSILON]: epsilon(o.shape, radius) / radius };
-    this.#run = new Run(core, () => new Fast(o, this.#draw), this.#draw);
+    this.#run = new Run((seed) => new Sampler({ ...core, seed }), () => new Fast(o, this.#draw), this.#draw);
   }
 
   /** The extents, a copy. */

@@ -19,10 +19,12 @@ export let source = null;
 
 /** Called once by the entry module (js/index.js, js/slim.js): where the wasm comes from. */
 export function provide(s) {
-  // Where two entries share this file (the source tree: an explainer page with a figure from
-  // each), the one with `radii` wins until the wasm is loaded: its .wasm does everything the
-  // other's does. (The package's entries are separate bundles, each with its own copy.)
-  if (!source || (s.radii && !source.radii && !wasm)) source = s;
+  // Where entries share this file (the source tree: an explainer page with a figure from each),
+  // the one that does most wins until the wasm is loaded: poisson-tree/variable's .wasm does
+  // everything pds's does (the 3-D box), which does everything poisson-tree's does. (The
+  // package's entries are separate bundles, each with its own copy.)
+  const rank = (e) => (e.radii ? 2 : 0) + (e.dims ? 1 : 0);
+  if (!source || (rank(s) > rank(source) && !wasm)) source = s;
 }
 
 /**

@@ -1,14 +1,15 @@
 // poisson-tree/pds: poisson-disk-sampling 2.3.1's API and meaning, so switching is one import
 // (`require('poisson-tree/pds')` or `import PoissonDiskSampling from 'poisson-tree/pds'`).
-// Two engines behind one class: 2-D fixed density with the default shell (maxDistance =
-// 2 × minDistance) runs on the wasm core (pds/wasm.js); any other dimension, shell or a
-// distanceFunction runs on the JS engine (pds/engine.js), and so does a wasm run from the
+// Two engines behind one class: fixed density in 2-D and 3-D with the default shell
+// (maxDistance = 2 × minDistance) runs on the wasm core (pds/wasm.js, its sampler pds/core.js);
+// any other dimension, shell or a distanceFunction runs on the JS engine (pds/engine.js), and so does a wasm run from the
 // moment addPoint or addRandomPoint places a point closer than minDistance, which the core
 // refuses (the run is handed over with its points: pds/wasm.js `Run`). `getAllPoints()` is the
 // one array of plain `[x, y, …]` arrays, in the order the points came; each engine keeps its own copy.
 import { given, generator, inside, pdsOptions } from './pds/check.js';
 import { Engine } from './pds/engine.js';
 import { Run } from './pds/wasm.js';
+import { Sampler } from './pds/core.js';
 
 const NO_DISTANCES = 'PoissonDiskSampling: getAllPointsWithDistance() is not available in fixed-density implementation: give a distanceFunction for a distance that varies';
 
@@ -26,9 +27,11 @@ export default class PoissonDiskSampling {
     this.#o = pdsOptions(options);
     this.#draw = generator(this.#o.who, rng);
     const o = this.#o;
-    // The core's options: 2-D, fixed density, the shell [min, 2 min); else the JS engine throughout.
-    const wasm = o.d === 2 && o.distanceFunction === null && o.maxDistance === 2 * o.minDistance;
-    this.#run = new Run(wasm ? { width: o.shape[0], height: o.shape[1], radius: o.minDistance, tries: o.tries } : null, () => new Engine(o, this.#draw), this.#draw);
+    // The core: 2-D or 3-D, fixed density, the shell [min, 2 min); else the JS engine throughout.
+    const wasm = (o.d === 2 || o.d === 3) && o.distanceFunction === null && o.maxDistance === 2 * o.minDistance;
+    const [width, height, depth] = o.shape, core = { width, height, radius: o.minDistance, tries: o.tries };
+    if (o.d === 3) core.depth = depth;
+    this.#run = new Run(wasm ? (seed) => new Sampler({ ...core, seed }) : null, () => new Engine(o, this.#draw), this.#draw);
   }
 
   /** The extents, a copy. */

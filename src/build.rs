@@ -241,7 +241,7 @@ impl<const D: usize> DimsOptions<D> {
         if o.wrap && self.extent.iter().any(|&e| e < 4.0 * o.radius) {
             return Err(Error::Wrap);
         }
-        Dims::<D>::plan(self).map(|_| ())
+        Dims::<D>::sides(self).map(|_| ())
     }
 
     /// [`build`](DimsOptions::build) with the generator's seed given.

@@ -133,6 +133,8 @@ impl Coords for (f64, f64) {
         self
     }
 
+    // The plane's neighbourhoods walk (`WALKS`), so the driver never asks them for a sphere;
+    // these are the 2-D box's, for the one driver's code to hold for every position type.
     type Sphere = Sphere<2>;
 
     fn sphere(compass: &Compass, rng: &mut Gen, tries: u32, d: f64) -> Sphere<2> {

@@ -39,14 +39,12 @@ impl Points {
         }
     }
 
-    /// Append a point; the point as a step reports it.
+    /// Append a point.
     #[inline]
-    pub(crate) fn push<P: Coords>(&mut self, at: P, parent: u32, group: u32) -> P::Point {
-        let index = self.parents.len() as u32;
+    pub(crate) fn push<P: Coords>(&mut self, at: P, parent: u32, group: u32) {
         at.write(&mut self.positions);
         self.parents.push(parent);
         self.groups.push(group);
-        at.point(index, parent, group)
     }
 
     pub(crate) fn clear(&mut self) {

@@ -116,7 +116,8 @@ impl Shape {
 }
 
 /// A cell of the table: outside, inside, on the outline with its centre inside or outside, or
-/// on the outline with an edge through its centre (the row's rule decides there).
+/// on the outline with an edge through its centre and through each of [`SPOTS`] (the row's
+/// rule decides there).
 const OUT: u8 = 0;
 const IN: u8 = 1;
 const EDGE_IN: u8 = 2;
@@ -125,6 +126,13 @@ const EDGE: u8 = 4;
 /// Inside, and so is every cell within the reach of a candidate of a point here
 /// (`Region::deep`): the step tests none of such a point's candidates.
 const DEEP: u8 = 5;
+/// On the outline, an edge through its centre: `ALT + 2k + inside` for the first of [`SPOTS`]
+/// clear of the edges, `k`, and its side, which a candidate starts from as from a centre.
+const ALT: u8 = 6;
+/// Where in an outline cell (fractions of its sides) to start when an edge passes through its
+/// centre. The row's rule reads every edge of the row: a comb's row has two a tooth, and a
+/// grid whose centres fall on the teeth's edges sent many candidates there.
+const SPOTS: [(f64, f64); 4] = [(0.25, 0.25), (0.75, 0.75), (0.25, 0.75), (0.75, 0.25)];
 
 /// The most cells a polygon's table has (13 bytes each: its state, its edges' start, its piece).
 const MOST_CELLS: usize = 1 << 18;
@@ -368,22 +376,47 @@ impl Region {
         if state == EDGE {
             return self.crossings(j, x, y, |_| true);
         }
-        let c = ((i as f64 + 0.5) / self.sx, (j as f64 + 0.5) / self.sy);
-        let mut inside = state == EDGE_IN;
+        let (c, side) = match state.checked_sub(ALT) {
+            Some(s) => (self.at(i, j, SPOTS[usize::from(s / 2)]), s % 2 == 1),
+            None => (self.at(i, j, (0.5, 0.5)), state == EDGE_IN),
+        };
+        let mut inside = side;
         let (a, b) = (self.cell_start[k] as usize, self.cell_start[k + 1] as usize);
         for &e in &self.cell_edges[a..b] {
             let [ax, ay, bx, by] = self.edges[e as usize];
             let op = orient((ax, ay), (bx, by), (x, y));
             if op == 0.0 && x >= ax.min(bx) && x <= ax.max(bx) && y >= ay.min(by) && y <= ay.max(by)
             {
-                // On the edge: the half-open rule decides.
-                return self.crossings(j, x, y, |_| true);
+                // On the edge: the half-open rule decides, as for the point just off it.
+                return self.on_edge(k, c, side, (x, y));
             }
             // The ends on either side of the centre's line to p (an end on it counts as on the
             // negative side, for both its edges: a vertex on the line is crossed once or not),
             // and the centre and p on either side of the edge.
             if (orient(c, (x, y), (ax, ay)) > 0.0) != (orient(c, (x, y), (bx, by)) > 0.0)
                 && (orient((ax, ay), (bx, by), c) > 0.0) != (op > 0.0)
+            {
+                inside = !inside;
+            }
+        }
+        inside
+    }
+
+    /// The side of `p`, on an edge of outline cell `k`, by the half-open rule: that of
+    /// `p* = p + (δ, η)`, `0 < η ≪ δ` infinitesimal (a ray from `p*` to +x meets the edges the
+    /// rule counts for `p`: module docs), from the side of `c` (the cell's centre or spot) and
+    /// the cell's edges the segment from `c` to `p*` crosses. The cell's edges only, where
+    /// the row's rule read every edge of the row (a comb's row has two a tooth, and the maximal
+    /// pass tries spots along the outline's edges).
+    #[cfg_attr(pt_size, optimize(size))]
+    fn on_edge(&self, k: usize, c: (f64, f64), mut inside: bool, p: (f64, f64)) -> bool {
+        let (a, b) = (self.cell_start[k] as usize, self.cell_start[k + 1] as usize);
+        for &e in &self.cell_edges[a..b] {
+            let [ax, ay, bx, by] = self.edges[e as usize];
+            let (u, v) = ((ax, ay), (bx, by));
+            // orient(c, p*, u) is orient(u, c, p*).
+            if (orient_star(u, c, p) > 0.0) != (orient_star(v, c, p) > 0.0)
+                && (orient(u, v, c) > 0.0) != (orient_star(u, v, p) > 0.0)
             {
                 inside = !inside;
             }
@@ -400,6 +433,8 @@ impl Region {
     /// The even-odd rule at `(x, y)` over row `j`'s edges (module docs), those `keep` names.
     fn crossings(&self, j: usize, x: f64, y: f64, keep: impl Fn(usize) -> bool) -> bool {
         let mut inside = false;
+        #[cfg(test)]
+        tests::ROW_READS.with(|n| n.set(n.get() + 1));
         for e in self.row(j).filter(|&e| keep(e)) {
             let [ax, ay, bx, by] = self.edges[e];
             if (ay > y) != (by > y) && x < ax + (bx - ax) * (y - ay) / (by - ay) {
@@ -764,7 +799,7 @@ impl Region {
                 self.state[cell] = if self.state[cell] != EDGE {
                     if odd { IN } else { OUT }
                 } else if self.near_centre(cell, (x, y)) {
-                    EDGE
+                    self.alternate(i, j)
                 } else if odd {
                     EDGE_IN
                 } else {
@@ -774,8 +809,26 @@ impl Region {
         }
     }
 
-    /// Whether one of the cell's edges passes within rounding of its centre `c` (where the
-    /// centre's side is not to be trusted).
+    /// The point `(u, v)` of cell `(i, j)`, in fractions of its sides.
+    fn at(&self, i: usize, j: usize, (u, v): (f64, f64)) -> (f64, f64) {
+        ((i as f64 + u) / self.sx, (j as f64 + v) / self.sy)
+    }
+
+    /// An outline cell's state when an edge passes through its centre: the first of [`SPOTS`]
+    /// clear of its edges and that spot's side by the row's rule, or `EDGE` if none is.
+    #[cfg_attr(pt_size, optimize(size))]
+    fn alternate(&self, i: usize, j: usize) -> u8 {
+        for (k, &uv) in SPOTS.iter().enumerate() {
+            let c = self.at(i, j, uv);
+            if !self.near_centre(j * self.cols + i, c) {
+                return ALT + 2 * k as u8 + u8::from(self.crossings(j, c.0, c.1, |_| true));
+            }
+        }
+        EDGE
+    }
+
+    /// Whether one of the cell's edges passes within rounding of `c` (its centre, or a spot
+    /// in it; where the side of `c` is not to be trusted).
     #[cfg_attr(pt_size, optimize(size))]
     fn near_centre(&self, cell: usize, c: (f64, f64)) -> bool {
         let (a, b) = (
@@ -886,10 +939,14 @@ impl Region {
         }
         let (i, j) = self.cell(x, y);
         let (a, b) = (self.run_start[j] as usize, self.run_start[j + 1] as usize);
-        self.runs[a..b]
-            .iter()
-            .find(|r| (r[0] as usize) <= i && i < r[1] as usize)
-            .map_or(u32::MAX, |r| r[2])
+        // A row's runs are in column order and apart: the last to start at or before `i`, by
+        // bisection (a comb's row has a run a tooth, and every point asks).
+        let row = &self.runs[a..b];
+        let k = row.partition_point(|r| r[0] as usize <= i);
+        match k.checked_sub(1).map(|k| row[k]) {
+            Some(r) if i < r[1] as usize => r[2],
+            _ => u32::MAX,
+        }
     }
 
     /// A spot of piece `p`: a run of it chosen by `t` ∈ [0, 1), a height in the run's row by `v`;
@@ -1075,6 +1132,19 @@ fn orient((ax, ay): (f64, f64), (bx, by): (f64, f64), (cx, cy): (f64, f64)) -> f
     (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
 }
 
+/// `orient(a, b, p*)`'s sign for `p* = p + (δ, η)`, `0 < η ≪ δ` infinitesimal: `orient(a, b, p)`
+/// where it is not 0, else its derivative along x, else along y (0 only where `a = b`).
+fn orient_star(a: (f64, f64), b: (f64, f64), p: (f64, f64)) -> f64 {
+    let o = orient(a, b, p);
+    if o != 0.0 {
+        o
+    } else if a.1 != b.1 {
+        a.1 - b.1
+    } else {
+        b.0 - a.0
+    }
+}
+
 /// Whether every vertex lies on one line (the ring encloses no area, whatever its winding).
 fn collinear(ring: &[[f64; 2]]) -> bool {
     let a = (ring[0][0], ring[0][1]);
@@ -1146,6 +1216,103 @@ mod tests {
                         "case {case}: {cols} x {rows}, m {m}, cell ({i}, {j})"
                     );
                 }
+            }
+        }
+    }
+
+    std::thread_local! {
+        /// How many times this thread's tables read a whole row of edges (`crossings`).
+        pub(super) static ROW_READS: core::cell::Cell<usize> = const { core::cell::Cell::new(0) };
+    }
+
+    /// A comb of `teeth` teeth, `[x0 + 2t, x0 + 2t + 1] × [5, 25]` on a spine `[0, w) × [0, 5]`.
+    fn comb(teeth: usize, x0: f64) -> Vec<Vec<[f64; 2]>> {
+        let w = 2.0 * teeth as f64 + 2.0 * x0;
+        let mut ring = vec![[0.0, 0.0], [w, 0.0], [w, 5.0]];
+        for t in (0..teeth).rev() {
+            let x = x0 + 2.0 * t as f64;
+            ring.extend([[x + 1.0, 5.0], [x + 1.0, 25.0], [x, 25.0], [x, 5.0]]);
+        }
+        ring.push([0.0, 5.0]);
+        vec![ring]
+    }
+
+    /// A point exactly on an edge, or at a vertex, is decided in its cell as the row's rule
+    /// decides it (the half-open rule: the point just right of it, and just above that), on
+    /// axis-aligned and slanted edges, in cells whose centre an edge passes through and in
+    /// others. (Was: the row's rule itself, every edge of the row, for each such point.)
+    #[test]
+    fn a_point_on_an_edge_is_decided_in_its_cell_as_the_rows_rule_decides() {
+        let slanted = vec![
+            vec![[1.0, 1.0], [9.0, 3.0], [5.0, 9.0], [3.0, 5.0]],
+            vec![[4.0, 4.0], [6.0, 4.0], [5.0, 6.0]],
+        ];
+        let shapes = [(comb(40, 0.5), 81.0, 26.0, 1.0), (slanted, 10.0, 10.0, 0.5)];
+        for (rings, w, h, r) in shapes {
+            let g = Region::polygons(core::slice::from_ref(&rings), w, h, r).unwrap();
+            let mut tried = 0;
+            for ring in &rings {
+                for v in 0..ring.len() {
+                    let (a, b) = (ring[v], ring[(v + 1) % ring.len()]);
+                    // Dyadic steps along the edge: exactly on it wherever they are representable.
+                    for t in 0..=16 {
+                        let f = f64::from(t) / 16.0;
+                        let p = (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]));
+                        if !(p.0 >= 0.0 && p.0 < w && p.1 >= 0.0 && p.1 < h) {
+                            continue;
+                        }
+                        let (_, j) = g.cell(p.0, p.1);
+                        let want = g.crossings(j, p.0, p.1, |_| true);
+                        assert_eq!(g.contains(p.0, p.1), want, "{p:?} on ({a:?}, {b:?})");
+                        tried += 1;
+                    }
+                }
+            }
+            assert!(tried > 100, "{tried} points on the edges");
+        }
+    }
+
+    /// A comb whose cells' centres lie on its teeth's edges: no candidate reads the row's
+    /// edges, on an edge or off it (was: such cells, and every point on an edge, read the
+    /// whole row, two edges a tooth: a comb of 10,000 teeth filled in 54 s, its maximal set
+    /// in 125 s). And a point's piece is the one a scan of the row's runs finds (bisected now).
+    #[test]
+    fn a_comb_is_decided_cell_by_cell_and_its_pieces_by_bisection() {
+        let teeth = 400;
+        let g = Region::polygons(&[comb(teeth, 0.5)], 2.0 * teeth as f64 + 1.0, 26.0, 1.0).unwrap();
+        // Cells of 1 × 1: the teeth's edges at x + 0.5 pass through the centres.
+        assert_eq!((g.sx, g.sy), (1.0, 1.0));
+        assert!(
+            g.state.iter().any(|&c| c >= ALT),
+            "no cell with an edge through its centre"
+        );
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut unit = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let before = ROW_READS.with(|n| n.get());
+        let (w, h) = (g.w, g.h);
+        for _ in 0..20_000 {
+            g.contains(unit() * w, unit() * h);
+            // On a tooth's side, and on a cell's centre line through it.
+            let t = (unit() * teeth as f64) as usize;
+            let x = 0.5 + 2.0 * t as f64 + if unit() < 0.5 { 0.0 } else { 1.0 };
+            g.contains(x, 5.0 + unit() * 20.0);
+            g.contains(x, (5.0 + (unit() * 20.0) as usize as f64) + 0.5);
+        }
+        assert_eq!(ROW_READS.with(|n| n.get()) - before, 0, "row reads");
+        for j in 0..g.rows {
+            let row = &g.runs[g.run_start[j] as usize..g.run_start[j + 1] as usize];
+            for i in 0..g.cols {
+                let (x, y) = g.at(i, j, (0.5, 0.5));
+                let scan = row
+                    .iter()
+                    .find(|r| (r[0] as usize) <= i && i < r[1] as usize)
+                    .map_or(u32::MAX, |r| r[2]);
+                assert_eq!(g.piece_of(x, y), scan, "cell ({i}, {j})");
             }
         }
     }

@@ -9,10 +9,11 @@
 # The crate stays a plain rlib for its dependents; the cdylib is asked for here, on the command line.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Three builds of the same crate: with `wrap` (tileable sets) for the inlined `poisson-tree` entry;
+# Four builds of the same crate: with `wrap` (tileable sets) for the inlined `poisson-tree` entry;
 # with `wrap`, `variable` (the variable radius), `maximal`, `shape` (polygons, masks) and `dims`
 # (the 3-D box, `depth`) for
-# `poisson-tree/variable`; with none of them for
+# `poisson-tree/variable`; with `wrap` and `dims` for `poisson-tree/pds` (poisson-disk-sampling
+# in 2-D and 3-D); with none of them for
 # `poisson-tree/slim`, whose .wasm has a 12 KB budget (tools/size.mjs).
 #   build FEATURES OUT: the optimised .wasm for those features at OUT.
 build() {
@@ -42,6 +43,8 @@ build std,small-alloc,wrap,bands target/pkg-wrap.wasm
 node tools/inline-wasm.mjs target/pkg-wrap.wasm pkg/poisson_tree_bytes.js
 build std,small-alloc,wrap,variable,maximal,bands,shape,dims target/pkg-variable.wasm
 node tools/inline-wasm.mjs target/pkg-variable.wasm pkg/poisson_tree_variable_bytes.js
+build std,small-alloc,wrap,bands,dims target/pkg-pds.wasm
+node tools/inline-wasm.mjs target/pkg-pds.wasm pkg/poisson_tree_pds_bytes.js
 build std,small-alloc pkg/poisson_tree_bg.wasm
 node tools/state-table.mjs
 node tools/messages-table.mjs

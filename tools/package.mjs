@@ -11,7 +11,7 @@
 //   stipple.js  js/stipple.js: <pt-stipple>, importing ./variable.js
 //   worker.js   js/worker.js: fillInWorker(), which starts fill-worker.js (js/fill-worker.js,
 //               importing ./index.js) by the URL beside it
-//   pds.js      js/pds.js: the poisson-disk-sampling drop-in, importing ./index.js (its wasm path)
+//   pds.js      js/pds.js: the poisson-disk-sampling drop-in, its own wasm (with the 3-D box) inlined
 //   f2d.js      js/f2d.js: the fast-2d-poisson-disk-sampling drop-in, importing ./index.js (its wasm path)
 // One file gzips smaller than its modules apart and costs one request. Each has its source map
 // beside it (entry.js.map, the sources inside, the inlined wasm's text left out).
@@ -45,7 +45,7 @@ const VARIABLE = resolve('js/variable.js');
 // pt-stipple (radii) ./variable.js. (The figures' default loader imports ./index.js dynamically;
 // in stipple's bundle that import names ./variable.js, a superset, so the entry names one file.
 // pt-stipple loads ./variable.js itself and never calls the default.)
-const SHARED = { element: [INDEX, VARIABLE], explain: [INDEX, VARIABLE], stipple: [VARIABLE, INDEX], 'fill-worker': [INDEX], pds: [INDEX], f2d: [INDEX] };
+const SHARED = { element: [INDEX, VARIABLE], explain: [INDEX, VARIABLE], stipple: [VARIABLE, INDEX], 'fill-worker': [INDEX], f2d: [INDEX] };
 const PATHS = { stipple: { [INDEX]: './variable.js', [VARIABLE]: './variable.js' } };
 const ENTRIES = ['index', 'slim', 'variable', 'element', 'explain', 'stipple', 'worker', 'fill-worker', 'pds', 'f2d'];
 for (const entry of ENTRIES) {

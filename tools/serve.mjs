@@ -57,8 +57,28 @@ async function pageBundles() {
   ]);
   const files = new Map(outs.flatMap((o) => o.outputFiles).map((f) => [f.path.slice(join(root, 'pages').length + 1), Buffer.from(f.contents)]));
   const inputs = [...new Set(outs.flatMap((o) => Object.keys(o.metafile.inputs)))].map((f) => [resolve(root, f), statSync(resolve(root, f)).mtimeMs]);
-  bundles = { files, inputs };
+  bundles = { files, inputs, preload: firstFigure(outs[1].metafile) };
   return bundles;
+}
+
+/**
+ * The explainer's chunks its first figure needs (the figures' base, the figure's own, the
+ * sampler and their imports): preloaded from the page's head, so a slow network fetches them
+ * at once rather than one level of imports a round trip (four levels, about 0.6 s each on Fast
+ * 3G). Names as pages/ serves them.
+ */
+function firstFigure(meta, figure = 'js/explain/random-vs-poisson.js') {
+  const at = (entry) => Object.keys(meta.outputs).find((path) => meta.outputs[path].entryPoint === entry);
+  // The page's script: its static imports (its dynamic ones are every figure). The figure: its
+  // imports of both kinds (the dynamic one is the sampler, which its first frame waits for).
+  const seen = new Set(), todo = [[at('www/figures.js'), false], [at(figure), true]];
+  while (todo.length) {
+    const [path, dynamic] = todo.pop();
+    if (seen.has(path) || !meta.outputs[path]) continue;
+    seen.add(path);
+    for (const i of meta.outputs[path].imports) if (!i.external && (dynamic || i.kind === 'import-statement')) todo.push([i.path, dynamic]);
+  }
+  return [...seen].map((path) => path.split('/').pop()).filter((f) => f !== 'explain.js');
 }
 
 /** Map a URL path to a file: /pkg/* from pkg/, /js/* from js/, anything else from www/ (or `dirs` given). */
@@ -92,6 +112,10 @@ export function serve({ port = 8080, dirs, csp = CSP } = {}) {
       } else {
         if (file && (await stat(file)).isDirectory()) file = join(file, 'index.html');
         body = await readFile(file);
+        if (!dirs && file === join(root, 'www/explain.html')) {
+          const links = (await pageBundles()).preload.map((f) => `<link rel="modulepreload" href="pages/${f}">`).join('\n  ');
+          body = Buffer.from(body.toString().replace('<script type="module" src="pages/explain.js">', `${links}\n  $&`));
+        }
       }
       const type = TYPES[extname(file)] ?? 'application/octet-stream';
       // Scripts and wasm (what the pages' weight is), not the HTML a test may rewrite in flight.

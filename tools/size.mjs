@@ -45,7 +45,13 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // js/dims.js, addSeed's z, the plane's methods refused in 3-D, the depth getter: +229 B, of
 // which the wasm's JsSampler made repr(C) took back 23), and fillInWorker's refusal of the
 // options its worker lacks (a polygon, mask, count or depth was dropped in silence).
-const BUDGET = { index: 16384, slim: 14336, variable: 55808, element: 25088, explain: 33792, stipple: 61952, worker: 19968, pds: 22016, f2d: 20992 };
+// pds 21.5 -> 28.5 KB: its own wasm with the 3-D box, so that poisson-disk-sampling's 3-D runs
+// on the wasm core (issue 30 item 3) rather than the JS engine; f2d keeps ./index.js's.
+// variable 54.5 -> 55.5 KB, stipple 60.5 -> 61 KB: a polygon's outline cells decided in the cell
+// (a spot clear of the edges where one passes through the centre; a point on an edge by the
+// half-open rule there) and a point's piece by bisection, where each read a whole row: a comb of
+// 10,000 teeth filled in 54 s and its maximal set in 125 s, now 3.4 s and 6.2 s (+633 B).
+const BUDGET = { index: 16384, slim: 14336, variable: 56832, element: 25088, explain: 33792, stipple: 62464, worker: 19968, pds: 29184, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in
@@ -58,7 +64,7 @@ const rows = [
   ['poisson-tree/explain', ['explain.js', 'index.js'], BUDGET.explain, 'the nine figures, with the sampler'],
   ['poisson-tree/stipple', ['stipple.js', 'variable.js'], BUDGET.stipple, '<pt-stipple>, with the variable sampler'],
   ['poisson-tree/worker', ['worker.js', 'fill-worker.js', 'index.js'], BUDGET.worker, 'fillInWorker() on the main thread; in the worker, its script and the sampler'],
-  ['poisson-tree/pds', ['pds.js', 'index.js'], BUDGET.pds, "poisson-disk-sampling's class, with the sampler it runs on"],
+  ['poisson-tree/pds', ['pds.js'], BUDGET.pds, "poisson-disk-sampling's class, with its sampler (2-D and 3-D), its own wasm inlined"],
   ['poisson-tree/f2d', ['f2d.js', 'index.js'], BUDGET.f2d, "fast-2d-poisson-disk-sampling's class, with the sampler it runs on"],
 ];
 /** Each entry of the package in `dir`: `{ name, files, bytes, budget, what }`, bytes gzipped. */

@@ -1,5 +1,5 @@
 import { CanvasElement } from '../core/canvas-element.js';
-import { axes, drawPoints, label, legend, ticks } from '../core/draw.js';
+import { axes, drawPoints, label, legend, legendLayout, ticks } from '../core/draw.js';
 import { BAD, DIM, INK, OK } from '../core/theme.js';
 import { mulberry32 } from './maths.js';
 
@@ -13,8 +13,11 @@ const WINDOW = 100;
 /** The status: the darts so far (thrown, kept, % of the last WINDOW missed, tests), and Bridson's run. */
 const said = (darts, kept, missed, tests, points, candidates) => `${darts} darts, ${kept} kept, ${missed.toFixed(0)}% of the last ${WINDOW} missed; ${tests} distance tests. ` +
   `Bridson fills this square with ${points} points after ${candidates} candidates, each tested against the points of at most 16 cells.`;
-/** Said after the status under reduced motion, where Play has nothing to show. */
-const STILL = ' Motion is reduced, so it is shown finished; Restart throws another set.';
+/** The chart's legend, above it: inside, the lines near 100 % ran under it. */
+const LEGEND = [[BAD, `rejected (last ${WINDOW})`, 'line'], [OK, "points kept ÷ Bridson's", 'line']];
+
+/** Said after the status under reduced motion, until Play asks for the motion. */
+const STILL = ' Motion is reduced, so it is shown finished; Play throws it dart by dart, Restart throws another set.';
 
 /**
  * 2. Dart throwing, live: a random dart, tested against every point so far, kept if it is at
@@ -39,6 +42,8 @@ export class DartThrowing extends CanvasElement {
   #box = null;
   /** Which set of darts: Restart throws another. */
   #round = 0;
+  /** Play was pressed under reduced motion: the reader asked to watch, so the sets play. */
+  #watch = false;
   #play;
   constructor() {
     super();
@@ -51,7 +56,10 @@ export class DartThrowing extends CanvasElement {
     // The square on the left (or the top, on a tall figure), the chart in the rest.
     const wide = w >= h * 1.3, side = Math.floor(wide ? Math.min(h, w * 0.5) : Math.min(w, h * 0.5));
     // On a tall figure the square is centred above the chart (flush left it left half the width empty).
-    this.#box = wide ? { side, sx: 0, cx: side + 58, cy: 12, cw: w - side - 70, ch: h - 52 } : { side, sx: Math.floor((w - side) / 2), cx: 58, cy: side + 14, cw: w - 70, ch: h - side - 58 };
+    const box = wide ? { side, sx: 0, cx: side + 70, cy: 12, cw: w - side - 82, ch: h - 52 } : { side, sx: Math.floor((w - side) / 2), cx: 58, cy: side + 14, cw: w - 70, ch: h - side - 58 };
+    // The legend takes the chart's top rows: the chart starts below it.
+    const top = legendLayout(this.ctx, LEGEND, box.cw).h + 6;
+    this.#box = { ...box, ly: box.cy, cy: box.cy + top, ch: box.ch - top };
     this.#r = Math.max(5, side / 24);
     this.#pts = [];
     this.#misses = [];
@@ -75,14 +83,14 @@ export class DartThrowing extends CanvasElement {
     }
     // Reduced motion: the end state at once, the still picture that teaches (the square as full
     // as darts get it, the last misses, the whole curve), rather than an empty square.
-    if (this.reduced) {
+    if (this.reduced && !this.#watch) {
       for (let n = 1; !this.spent; n++) {
         this.throw();
         if (n % 500 === 0) yield;
       }
       this.#misses = this.#misses.slice(-60);
     }
-    this.animating = !this.reduced;
+    this.animating = !this.reduced || this.#watch;
     this.#report();
   }
   /** Throw one dart; true if kept. */
@@ -102,6 +110,12 @@ export class DartThrowing extends CanvasElement {
     return ok;
   }
   frame(dt) {
+    // Play on the finished square of reduced motion: the reader asked for the motion; a new set
+    // thrown dart by dart.
+    if (this.reduced && !this.#watch) {
+      this.#watch = true;
+      return this.restart();
+    }
     this.#carry += (DARTS_PER_S * dt) / 1000;
     while (this.#carry >= 1) { this.#carry--; this.throw(); }
     const now = performance.now();
@@ -120,7 +134,7 @@ export class DartThrowing extends CanvasElement {
     return this.#recent.length ? this.#recent.filter((ok) => !ok).length / this.#recent.length : 0;
   }
   draw() {
-    const ctx = this.ctx, { side, sx, cx, cy, cw, ch } = this.#box, now = performance.now();
+    const ctx = this.ctx, { side, sx, cx, cy, cw, ch, ly } = this.#box, now = performance.now();
     this.clear();
     ctx.save();
     ctx.translate(sx, 0);
@@ -148,12 +162,14 @@ export class DartThrowing extends CanvasElement {
       ctx.stroke();
     }
     ctx.lineWidth = 1;
-    legend(ctx, [[BAD, `rejected (last ${WINDOW})`, 'line'], [OK, "points kept ÷ Bridson's", 'line']], cx + 6, cy + 2, cw - 8);
+    legend(ctx, LEGEND, cx, ly, cw);
   }
   #report() {
     const b = this.bridson, st = this.stats;
-    // Once nearly every dart misses there is nothing left to play: Restart throws a new set.
-    this.#play.disabled = this.spent;
-    this.say(said(st.attempts, st.accepted, 100 * this.rejectionRate, st.checks, b.points, b.candidates) + (this.reduced ? STILL : ''));
+    // Once nearly every dart misses there is nothing left to play: Restart throws a new set
+    // (under reduced motion, until Play is pressed, Play throws one to watch).
+    const still = this.reduced && !this.#watch;
+    this.#play.disabled = this.spent && !still;
+    this.say(said(st.attempts, st.accepted, 100 * this.rejectionRate, st.checks, b.points, b.candidates) + (still ? STILL : ''));
   }
 }

@@ -5,7 +5,7 @@ import { onTap } from '../core/tap.js';
 
 const DISC = '#48dbfb';
 /** The hint under the legend: for a mouse or pen, and for a finger (pointer: coarse). */
-const HINT = ['tap the cell, or move the pointer over it', 'tap the cell to place the point'];
+const HINT = ['click the cell, or move the pointer over it', 'tap the cell to place the point'];
 
 /** The status: how far the cell's farthest spot is, in units of r. */
 const said = (far) => `The farthest spot of the cell is ${far.toFixed(2)} r from the point: never more than r, so no second point can share the cell.`;

@@ -33,8 +33,8 @@ export function scene(width, height) {
   return { data, width, height };
 }
 
-/** What Play says under reduced motion, where the stipple is drawn finished at once. */
-const STILL = ' Motion is reduced, so it is shown finished; Restart draws another set.';
+/** Said under reduced motion, where the stipple is drawn finished at once, until Play asks for the motion. */
+const STILL = ' Motion is reduced, so it is shown finished; Play grows it dot by dot, Restart draws another set.';
 /** The status while it grows and once full: `n` dots, radii `min` to `max` px; `still`: STILL. */
 const said = (n, done, min, max, still) => `${n} dots${done ? '' : ' so far'}; the radius runs from ${min.toFixed(1)} px where the picture is darkest to ${max.toFixed(1)} px where it is lightest.${still ? STILL : ''}`;
 
@@ -169,17 +169,17 @@ export class Stipple extends CanvasElement {
     this.drawn = 0;
     this.#finished = false;
     // Reduced motion: the end state, filled a slice at a time (a Restart fills it at once).
-    if (this.reduced) while (!s.isDone) { s.stepPoints(1000); yield; }
-    this.animating = !this.reduced;
+    if (this.reduced && !this.#watch) while (!s.isDone) { s.stepPoints(1000); yield; }
+    this.animating = !this.reduced || this.#watch;
   }
   frame(dt) {
     const s = this.#sampler;
     if (!s) return;
-    // Play under reduced motion: no growth, but the status says why the picture is the end state.
-    if (this.reduced) {
-      this.#still = true;
-      this.animating = false;
-      return this.#report();
+    // Play on the finished stipple of reduced motion: the reader asked for the motion; a new
+    // set grown dot by dot.
+    if (this.reduced && !this.#watch) {
+      this.#watch = true;
+      return this.restart();
     }
     // Play on a stipple that finished plays it again.
     if (this.#finished) {
@@ -221,10 +221,10 @@ export class Stipple extends CanvasElement {
   }
   #report() {
     const s = this.#sampler, { min, max } = this.art ?? {};
-    this.say(this.#trouble ?? (s ? said(s.length, s.isDone, min, max, this.#still && this.reduced) : ''));
+    this.say(this.#trouble ?? (s ? said(s.length, s.isDone, min, max, this.reduced && !this.#watch) : ''));
   }
-  /** Play was pressed under reduced motion: the status says the picture is shown finished. */
-  #still = false;
+  /** Play was pressed under reduced motion: the reader asked to watch, so the stipples grow. */
+  #watch = false;
   dispose() {
     this.#sampler?.free();
     this.#sampler = null;

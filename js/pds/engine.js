@@ -73,14 +73,14 @@ export class Engine {
   }
 
   /**
-   * Take over a run of the wasm core: its points (`xy`, 2-D, in order) and the indices of those
-   * still active, which are queued, in the core's order.
+   * Take over a run of the wasm core: its points (`flat`, d numbers a point, in order) and the
+   * indices of those still active, which are queued, in the core's order.
    */
-  restore(xy, active) {
-    for (let i = 0; i < xy.length; i += 2) {
+  restore(flat, active) {
+    const d = this.#d;
+    for (let i = 0; i < flat.length; i += d) {
       this.#room();
-      this.#xs[2 * this.#n] = xy[i];
-      this.#xs[2 * this.#n + 1] = xy[i + 1];
+      this.#xs.set(flat.subarray(i, i + d), this.#n * d);
       this.#keep(0, false);
     }
     for (const i of active) this.#enqueue(i);

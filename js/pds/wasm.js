@@ -1,11 +1,11 @@
-// The wasm path of the drop-ins. poisson-tree/pds: poisson-disk-sampling's 2-D fixed density
-// with the default shell [minDistance, 2 × minDistance) is the core's classic Bridson.
-// poisson-tree/f2d: fast-2d-poisson-disk-sampling is the core's dense scheme, its candidates at
-// r + ε with the peer's tiny ε (the core's `dense_epsilon`, EPSILON below). Either way the same
-// module and memory as `poisson-tree`, its generator seeded from the caller's rng. The core
-// refuses a point closer than the distance, so a run hands over to the entry's JS engine when
-// addPoint or addRandomPoint asks for one: every point, and those still active (`Run`).
-import { Sampler } from '../index.js';
+// The wasm path of the drop-ins. poisson-tree/pds: poisson-disk-sampling's fixed density in 2-D
+// and 3-D with the default shell [minDistance, 2 × minDistance) is the core's classic Bridson
+// (in 3-D its box, `depth`). poisson-tree/f2d: fast-2d-poisson-disk-sampling is the core's dense
+// scheme, its candidates at r + ε with the peer's tiny ε (the core's `dense_epsilon`, EPSILON
+// below). Either way a `Sampler` of the entry's own (each drop-in hands `Run` a maker of them),
+// its generator seeded from the caller's rng. The core refuses a point closer than the distance,
+// so a run hands over to the entry's JS engine when addPoint or addRandomPoint asks for one:
+// every point, and those still active (`Run`).
 
 /** The key of the core's dense ε among a `Sampler`'s options (js/sampler.js, from the symbol registry). */
 export const EPSILON = Symbol.for('poisson-tree dense epsilon');
@@ -15,33 +15,38 @@ export const seedFrom = (draw) => (BigInt(Math.floor(draw() * 2 ** 32)) << 32n) 
 
 export class Core {
   #s;
+  /** 2, or 3 for a sampler with depth: the numbers a point. */
+  #d;
 
-  /** For a `Sampler`'s options (2-D, checked by the entry); throws where the core refuses them. */
-  constructor(options) {
-    this.#s = new Sampler(options);
+  /** Over `sampler`, a new `Sampler` (2-D or 3-D) that nothing else holds. */
+  constructor(sampler) {
+    this.#s = sampler;
+    this.#d = sampler.depth ? 3 : 2;
   }
 
-  /** Place `[x, y]` (in the shape): true, or false when it is too close to a point. */
+  /** Place `[x, y]` or `[x, y, z]` (in the shape): true, or false when it is too close to a point. */
   add(p) {
-    return this.#s.addSeed(p[0], p[1]).placed;
-  }
-
-  /** One more point, `[x, y]`, or null once nothing can grow. */
-  next() {
     const s = this.#s;
-    if (s.length === 0 || s.stepPoints(1) === 0) return null;
-    const P = s.views().positions, i = P.length - 2;
-    return [P[i], P[i + 1]];
+    return (this.#d === 3 ? s.addSeed(p[0], p[1], p[2]) : s.addSeed(p[0], p[1])).placed;
   }
 
-  /** Grow until done, appending each new point to `points` as `[x, y]`, in order. */
+  /** One more point, `[x, y, …]`, or null once nothing can grow. */
+  next() {
+    const s = this.#s, d = this.#d;
+    if (s.length === 0 || s.stepPoints(1) === 0) return null;
+    const P = s.views().positions, i = P.length - d;
+    return d === 3 ? [P[i], P[i + 1], P[i + 2]] : [P[i], P[i + 1]];
+  }
+
+  /** Grow until done, appending each new point to `points` as `[x, y, …]`, in order. */
   fill(points) {
     const s = this.#s;
     if (s.length === 0) return;
     const from = s.length;
     s.fill();
     const P = s.views().positions;
-    for (let i = 2 * from; i < P.length; i += 2) points.push([P[i], P[i + 1]]);
+    if (this.#d === 3) for (let i = 3 * from; i < P.length; i += 3) points.push([P[i], P[i + 1], P[i + 2]]);
+    else for (let i = 2 * from; i < P.length; i += 2) points.push([P[i], P[i + 1]]);
   }
 
   /** Forget every point; the generator goes on (as the rng does in the peer). */
@@ -86,8 +91,8 @@ const live = new Map();
  * cores are live at once, over all runs.
  */
 export class Run {
-  /** The core `Sampler`'s options without the seed, or null for the JS engine throughout. */
-  #options;
+  /** `(seed) => new Sampler(…)`, the core's maker, or null for the JS engine throughout. */
+  #sampler;
   #engine = null;
   #core = null;
   /** A finished run whose core was given back: `[positions, active, parents]`, or null. */
@@ -98,9 +103,9 @@ export class Run {
   #key = {};
   #ref = new WeakRef(this);
 
-  /** `options` as above; `make()` the JS engine; `draw` the caller's checked generator. */
-  constructor(options, make, draw) {
-    this.#options = options;
+  /** `sampler` as above; `make()` the JS engine; `draw` the caller's checked generator. */
+  constructor(sampler, make, draw) {
+    this.#sampler = sampler;
     this.#make = make;
     this.#draw = draw;
   }
@@ -146,7 +151,7 @@ export class Run {
   }
 
   #run() {
-    if (!this.#options || this.#engine || this.#settled) return null;
+    if (!this.#sampler || this.#engine || this.#settled) return null;
     if (this.#core) {
       // Most recently used: to the end of the order.
       live.delete(this.#key);
@@ -155,10 +160,10 @@ export class Run {
     }
     const seed = seedFrom(this.#draw); // (an rng that misbehaves throws here, as anywhere)
     try {
-      this.#core = new Core({ ...this.#options, seed });
+      this.#core = new Core(this.#sampler(seed));
     } catch {
       // The core refuses the shape (its cell cap, or memory): the JS engine, with its own caps.
-      this.#options = null;
+      this.#sampler = null;
       return null;
     }
     live.set(this.#key, [this.#core, this.#ref]);

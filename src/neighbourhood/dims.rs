@@ -210,7 +210,7 @@ impl<const D: usize> Dims<D> {
     }
 
     /// Cells an axis, and the padded grid's cells (`TooManyCells` past the cap).
-    fn sides(o: &DimsOptions<D>) -> Result<([usize; D], usize), Error> {
+    pub(crate) fn sides(o: &DimsOptions<D>) -> Result<([usize; D], usize), Error> {
         let cell = Self::cell_for(o.options.radius);
         let n: [f64; D] = core::array::from_fn(|k| math::ceil(o.extent[k] / cell).max(1.0));
         let padded: f64 = n.iter().map(|&c| c + 2.0 * Self::PAD as f64).product();

@@ -262,6 +262,8 @@ impl JsSampler {
     /// Pixels `i0 .. i0 + n` (`n` at most [`SPAN`]) of row `j` of a `cols × rows`
     /// nearest-point raster (pixel centres); returns the address of the `n` indices
     /// (`0xFFFFFFFF`: no points), valid until the next call.
+    /// A box has no raster: the wrapper refuses `nearestMap` in 3-D, and here one would read as
+    /// no points, not a trap.
     pub fn nearest_span(&mut self, j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize {
         let (w, h) = plane!(&self.inner, s => (s.width(), s.height()), (1.0, 1.0));
         let (sx, sy) = (w / f64::from(cols), h / f64::from(rows));

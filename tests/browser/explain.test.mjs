@@ -983,7 +983,7 @@ test('on a phone the panel titles of random vs Poisson and Voronoi sit in a band
   await context.close();
 });
 
-test('stipple under reduced motion: Restart draws another set, Play says the picture is shown finished (was: both redrew the same dots, and said nothing)', async () => {
+test('stipple under reduced motion: shown finished, Restart draws another set, Play grows a set dot by dot (was: Restart redrew the same dots, and Play only said the picture was finished, where other figures played)', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { reducedMotion: 'reduce' });
   const name = 'pt-stipple';
   await page.locator(name).scrollIntoViewIfNeeded();
@@ -994,29 +994,39 @@ test('stipple under reduced motion: Restart draws another set, Play says the pic
   const two = await on(page, name, set);
   assert.ok(one.done && two.done && !two.playing, JSON.stringify([one.n, two.n]));
   assert.notEqual(two.xy, one.xy, 'Restart drew the same dots');
+  assert.match(two.text, /shown finished; Play grows it dot by dot/);
   await page.locator(`${name} button`, { hasText: 'Play' }).click();
-  await page.waitForFunction((n) => !document.querySelector(n).animating, name);
+  // A new set, growing: part-way, its status saying so and no longer that it is still.
+  await page.waitForFunction((n) => { const el = document.querySelector(n); return el.animating && el.sampler.length > 0 && !el.sampler.isDone; }, name);
+  await page.locator(`${name} button`, { hasText: 'Pause' }).click();
   const three = await on(page, name, set);
-  assert.equal(three.xy, two.xy);
-  assert.match(three.text, /shown finished/);
-  assert.equal(await page.locator(`${name} button`, { hasText: /^(Play|Pause)$/ }).textContent(), 'Play');
+  assert.ok(!three.done && three.n < two.n, JSON.stringify([three.n, two.n]));
+  assert.match(three.text, /dots so far/);
+  assert.doesNotMatch(three.text, /shown finished/);
   assert.deepEqual(problems, []);
   await context.close();
 });
 
-test('dart throwing under reduced motion: Restart throws another set, the status says why nothing plays, and Play is off once the square is spent (was: Play and Restart did nothing visible)', async () => {
+test('dart throwing under reduced motion: shown finished, Restart throws another set, Play throws one dart by dart (was: Play and Restart did nothing visible, then Play was off on the finished square)', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { reducedMotion: 'reduce' });
   const name = 'pt-dart-throwing';
   await page.locator(name).scrollIntoViewIfNeeded();
   await ready(page, name);
   const look = `const b = [...el.shadowRoot.querySelectorAll('button')].find((x) => /^(Play|Pause)$/.test(x.textContent)); return { kept: el.stats.accepted, attempts: el.stats.attempts, text: el.status.textContent, play: b.disabled }`;
   const one = await on(page, name, look);
-  assert.ok(one.attempts > 0 && one.play, JSON.stringify(one));
-  assert.match(one.text, /Motion is reduced, so it is shown finished; Restart throws another set/);
+  assert.ok(one.attempts > 0 && !one.play, JSON.stringify(one));
+  assert.match(one.text, /Motion is reduced, so it is shown finished; Play throws it dart by dart, Restart throws another set/);
   await page.locator(`${name} button`, { hasText: 'Restart' }).click();
   const two = await on(page, name, look);
-  assert.ok(two.attempts > 0 && two.play, JSON.stringify(two));
+  assert.ok(two.attempts > 0 && !two.play, JSON.stringify(two));
   assert.notDeepEqual([two.kept, two.attempts], [one.kept, one.attempts], 'Restart threw the same darts');
+  // Play: a new square, thrown while the reader watches (fewer darts than the finished one).
+  await page.locator(`${name} button`, { hasText: 'Play' }).click();
+  await page.waitForFunction((n) => { const el = document.querySelector(n); return el.animating && el.stats.attempts > 0; }, name);
+  await page.locator(`${name} button`, { hasText: 'Pause' }).click();
+  const three = await on(page, name, look);
+  assert.ok(three.attempts < two.attempts / 4, JSON.stringify([three, two]));
+  assert.doesNotMatch(three.text, /shown finished/);
   assert.deepEqual(problems, []);
   await context.close();
 });

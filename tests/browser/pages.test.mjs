@@ -295,6 +295,29 @@ test('the explainer on a phone: the first figure within the first screen and a h
   await context.close();
 });
 
+test('the explainer\'s first figure loads in one round of requests: each module it waits for is preloaded from the page\'s head (was: four levels of imports one after another, its first frame at 3.3 s on Fast 3G and a 4x slower CPU, now 2.1 s)', async () => {
+  const { page, problems, context } = await open(env, 'explain.html', { phone: true });
+  // The order of events, not their times: each preload is asked for before the page's script
+  // has even arrived, where an import is asked for only once the module importing it ran.
+  const events = [];
+  page.on('request', (r) => events.push(['asked', new URL(r.url()).pathname]));
+  page.on('requestfinished', (r) => events.push(['got', new URL(r.url()).pathname]));
+  await page.reload();
+  await page.waitForFunction(() => customElements.get('pt-random-vs-poisson') && document.querySelector('pt-random-vs-poisson').status?.textContent);
+  const preloaded = await page.evaluate(() => [...document.querySelectorAll('link[rel=modulepreload]')].map((l) => new URL(l.href).pathname));
+  assert.ok(preloaded.length >= 3, JSON.stringify(preloaded));
+  const arrived = events.findIndex(([e, f]) => e === 'got' && f === '/pages/explain.js');
+  for (const f of preloaded) {
+    const asked = events.findIndex(([e, g]) => e === 'asked' && g === f);
+    assert.ok(asked >= 0 && asked < arrived, `${f}: asked at event ${asked}, the page's script arrived at ${arrived}`);
+  }
+  // Each is what the figure runs: the sampler's chunk (its wasm) among them.
+  const used = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
+  assert.ok(preloaded.every((f) => used.includes(f)), JSON.stringify({ preloaded, used }));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('the hero on a phone: three colours from the first frame, a hint that a tap plants until one does, a panel over at most 19 % of the screen upright and turned (was: one colour alone for 5 s, no hint, 22 % and 34 %)', async () => {
   const { page, problems, context } = await open(env, 'index.html', { phone: true });
   await page.waitForFunction(() => document.querySelector('poisson-tree')?.sampler?.length > 0);

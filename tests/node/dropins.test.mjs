@@ -10,6 +10,9 @@ import FastPoissonDiskSampling from '../../js/f2d.js';
 import Peer from 'poisson-disk-sampling';
 import { validatePoints } from './validate.mjs';
 import { memory } from '../../js/load.js';
+import { Sampler } from '../../js/pds/core.js';
+import { seedFrom } from '../../js/pds/wasm.js';
+import { inside } from '../../js/pds/check.js';
 
 /** A seeded generator in [0, 1) (mulberry32), for repeatable sets. */
 const seeded = (seed) => () => {
@@ -56,18 +59,19 @@ test('the rng makes every draw of addRandomPoint: coordinates are its draws time
   assert.deepEqual(wasm.addRandomPoint(), [5, 10]);
 });
 
-test('a point placed closer than minDistance moves the run to the JS engine: every point kept, the later ones keep the distance from all (was: the core refuses it)', () => {
-  const o = { shape: [200, 200], minDistance: 8 };
-  const pds = new PoissonDiskSampling(o, seeded(2));
-  pds.addPoint([100, 100]);
-  for (let i = 0; i < 40; i++) pds.next();
-  const before = pds.getAllPoints().map((p) => p.slice());
-  const close = pds.addPoint([before[5][0] + 1, before[5][1]]);
-  assert.deepEqual(close, [before[5][0] + 1, before[5][1]]);
-  const all = pds.fill();
-  assert.ok(same(all.slice(0, 41), before), 'the points before stay, in order');
-  assert.ok(all.length > 300, `${all.length} points`);
-  validatePoints(all, { ...o, forced: new Set([41]) });
+test('a point placed closer than minDistance moves the run to the JS engine, in 2-D and 3-D: every point kept, the later ones keep the distance from all (was: the core refuses it)', () => {
+  for (const [o, least] of [[{ shape: [200, 200], minDistance: 8 }, 300], [{ shape: [60, 60, 60], minDistance: 8 }, 250]]) {
+    const pds = new PoissonDiskSampling(o, seeded(2));
+    pds.addPoint(o.shape.map((s) => s / 2));
+    for (let i = 0; i < 40; i++) pds.next();
+    const before = pds.getAllPoints().map((p) => p.slice());
+    const near = [before[5][0] + 1, ...before[5].slice(1)];
+    assert.deepEqual(pds.addPoint(near), near);
+    const all = pds.fill();
+    assert.ok(same(all.slice(0, 41), before), 'the points before stay, in order');
+    assert.ok(all.length > least, `${o.shape.length}-D: ${all.length} points`);
+    validatePoints(all, { ...o, forced: new Set([41]) });
+  }
   // addRandomPoint ignores the distance too, on either engine.
   const tiny = new PoissonDiskSampling({ shape: [3, 3], minDistance: 8 }, seeded(4));
   tiny.addRandomPoint();
@@ -91,8 +95,23 @@ test('reset() gives a new array (the one read before keeps its points) and a new
   }
 });
 
-test('1 to 5 dimensions on the JS engine: the distance kept, inside the shape, about as many points as the peer (in 5-D the peer, with a ±2 cell neighbourhood, places pairs too close)', () => {
-  const cases = [[[400], 3], [[60, 40], 3, 5], [[24, 24, 24], 3], [[12, 12, 12, 12], 3], [[10, 10, 10, 10, 10], 2.5]];
+test('3-D with the default shell runs on the wasm core: the set is a Sampler\'s with depth, seeded as the drop-in seeds it; the distance kept, inside the shape, about as many points as the peer (was: the JS engine)', () => {
+  const o = { shape: [40, 30, 20], minDistance: 3 };
+  const points = new PoissonDiskSampling(o, seeded(4)).fill();
+  // fill(): addRandomPoint's three draws, then the core's seed from two more (pds/wasm.js).
+  const draw = seeded(4), first = o.shape.map((s) => inside(draw(), s));
+  const core = new Sampler({ width: 40, height: 30, depth: 20, radius: 3, tries: 30, seed: seedFrom(draw) });
+  core.addSeed(...first);
+  core.fill();
+  assert.deepEqual(points.flat(), [...core.positions], 'the drop-in\'s 3-D set is the core\'s');
+  core.free();
+  validatePoints(points, { ...o, maxDistance: 6 });
+  const theirs = new Peer(o, seeded(4)).fill().length;
+  assert.ok(points.length > 0.9 * theirs && points.length < 1.15 * theirs, `${points.length} points, the peer ${theirs}`);
+});
+
+test('1 to 5 dimensions (2-D and 3-D here with another shell, so on the JS engine): the distance kept, inside the shape, about as many points as the peer (in 5-D the peer, with a ±2 cell neighbourhood, places pairs too close)', () => {
+  const cases = [[[400], 3], [[60, 40], 3, 5], [[24, 24, 24], 3, 5], [[12, 12, 12, 12], 3], [[10, 10, 10, 10, 10], 2.5]];
   for (const [shape, minDistance, maxDistance] of cases) {
     const o = { shape, minDistance, maxDistance, tries: 30 };
     const ours = new PoissonDiskSampling(o, seeded(9)).fill();
