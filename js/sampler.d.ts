@@ -93,7 +93,7 @@ interface InDepth {
  * density (a dense, maximal fill thinned to the count), in the domain or its `polygon`/`mask`.
  * Without `radius` the radius is picked from the count and the area (`radius` reads it after);
  * with one, the points are at least that far apart, or an Error says the count does not fit.
- * Every point is active: stepping further adds points past the count.
+ * The sampler is done: `fill()` and the steps add no point past the count.
  */
 interface ExactCount {
   count: number;
@@ -147,6 +147,21 @@ export interface SlimOptions extends CommonOptions {
   radius: number;
   /** Reject classic candidates whose edge to the parent would cross an existing edge. */
   nonCrossing?: boolean;
+}
+/**
+ * `new Sampler(options)` of "poisson-tree": slim's and `wrap`. The modes beyond them (`radii`,
+ * `maximal`, `polygon`, `mask`, `count`, `depth`) are "poisson-tree/variable"'s
+ * ({@link SamplerOptions}): this entry throws an Error naming that entry for each.
+ */
+export interface MainOptions extends SlimOptions {
+  /** As {@link SamplerOptions}'s `wrap`: the domain a torus, the set tiling. */
+  wrap?: boolean;
+  radii?: undefined;
+  maximal?: false;
+  polygon?: undefined;
+  mask?: undefined;
+  count?: undefined;
+  depth?: undefined;
 }
 
 /**

@@ -17,6 +17,8 @@ function polygons(v) {
     if (g?.type === 'MultiPolygon') return g.coordinates;
   }
   if (!Array.isArray(v)) fail('polygon', 'must be rings [[[x, y], ...], ...] (a GeoJSON Polygon), a list of such polygons (a MultiPolygon), or a GeoJSON geometry', v);
+  // One ring given alone, [[x, y], ...]: a level of brackets short (GeoJSON's rings nest in a list).
+  if (typeof v[0]?.[0] === 'number') fail('polygon', `is one ring [[x, y], ...] (its first element [${v[0].slice(0, 2).map(show).join(', ')}]) where rings are asked for: put it in a list, [[[x, y], ...]] (the outer ring, then any holes)`);
   // A Polygon's first ring's first vertex is [x, y]; a MultiPolygon's is one more level down.
   return Array.isArray(v[0]?.[0]?.[0]) ? v : [v];
 }

@@ -1,3 +1,5 @@
-// "poisson-tree/variable": "poisson-tree" with its own inlined .wasm, the one with `radii` and
-// `maximal` today; the same types (soon an alias of it).
-export * from './index.js';
+// "poisson-tree/variable": "poisson-tree" with its own inlined .wasm, and every mode:
+// `radii`, `maximal`, `polygon`, `mask`, `count` and `depth` (SamplerOptions).
+export { default as init, initSync, poissonDisc, Sampler, StepKind } from './sampler.js';
+export type { InitInput, InitOutput, SyncInitInput, SamplerOptions, SeedResult, Radii, Shape, Mask } from './sampler.js';
+export { forEachEdge } from './arrays.js';

@@ -43,8 +43,9 @@ impl Options {
     /// from `n` and the area (a dense, maximal fill thinned to `n`, src/count.rs; the options'
     /// own `radius`, `scheme` and `maximal` are not used), each point with its parent, or a
     /// root of its group where the parent was taken out. Needs the `maximal` feature (default). Seeded as
-    /// [`build`](Options::build) is: the same seed, the same points. Every point is active, so
-    /// stepping the sampler further adds points past `n`.
+    /// [`build`](Options::build) is: the same seed, the same points. The sampler is done: none
+    /// of its points is active, so stepping or [`fill`](Sampler::fill) adds none past `n`
+    /// ([`reset`](Sampler::reset) starts an ordinary fill at its radius).
     ///
     /// [`Error::Count`] when `n` is 0 or needs a grid past the cell cap.
     ///
@@ -155,7 +156,8 @@ impl Options {
     }
 
     /// `n` of the points of `full` (a fill at radius `r`), a uniform random subset, in a new
-    /// sampler.
+    /// sampler that is done: its points placed, none active, no gap pass (what a caller asked
+    /// for is the count; a `fill()` after it added points past it).
     #[cfg_attr(pt_size, optimize(size))]
     fn thinned(
         self,
@@ -181,11 +183,15 @@ impl Options {
             s.run.push(p, parent, groups[old], (0.0, 0.0));
             at[old] = new as u32;
         }
+        // Done: none active, and no gap pass to add past the count.
+        s.run.frontier.clear();
+        s.run.nb.maximal = false;
         Ok(s)
     }
 
-    /// An empty dense sampler of radius `r` for the count `n`: a radius too small for the grid
-    /// (or the range) is a count too large for it. Out of line: the fills and the copy share it.
+    /// An empty dense, maximal sampler of radius `r` for the count `n`: a radius too small for
+    /// the grid (or the range) is a count too large for it. Out of line: the fills and the copy
+    /// share it.
     #[inline(never)]
     #[cfg_attr(pt_size, optimize(size))]
     fn spaced(self, r: f64, n: u32, seed: u64, region: Option<&Region>) -> Result<Sampler, Error> {

@@ -210,3 +210,28 @@ fn a_count_at_a_given_radius_is_exact_or_an_error_that_it_does_not_fit() {
         Error::Count(2000)
     );
 }
+
+/// A count is what the caller asked for: the sampler is done, and stepping or `fill()` adds no
+/// point past it, in a rectangle, a polygon and at a given radius (was: every point active, so
+/// a `fill()` after `count: 50` added 13, and after `radius: 5, count: 50` added 5,261).
+#[test]
+fn a_count_sampler_is_done_and_a_fill_adds_nothing() {
+    let o = || Options::new(500.0, 300.0, 1.0).seed(1);
+    let samplers = [
+        o().build_exactly(50).unwrap(),
+        o().build_exactly_within(80, &c_shape()).unwrap(),
+        Options::new(500.0, 300.0, 5.0)
+            .seed(1)
+            .build_exactly_spaced(50)
+            .unwrap(),
+    ];
+    for mut s in samplers {
+        let n = s.len();
+        assert!(s.is_done(), "{n} points, not done");
+        assert_eq!(s.fill(), 0);
+        assert_eq!(s.len(), n);
+        // reset() starts an ordinary fill at the count's radius.
+        s.reset();
+        assert!(s.fill() > 0);
+    }
+}

@@ -125,11 +125,15 @@ test('count: exactly that many points, in the domain or a shape, every two at le
         const P = s.positions;
         for (let i = 0; i < P.length; i += 2) assert.ok(inside([P[i], P[i + 1]]));
       }
+      // Done at the count: a fill() after it adds nothing (was: 13 more after count 50).
+      assert.ok(s.isDone && s.fill() === 0 && s.length === count, JSON.stringify(extra).slice(0, 30));
       s.free();
     }
   }
   assert.throws(() => new Sampler({ width: 300, height: 200, radius: 4, count: 5000 }), /count must be a whole number from 1 to what fits: with a radius, what a dense, maximal fill at it holds.*\(got 5000\)/);
   assert.throws(() => new Sampler({ width: 300, height: 200, count: 2.5 }), /count must be a whole number from 1/);
+  // One ring alone, a level of brackets short (was: "every vertex must be a finite [x, y] ... (ring 0, vertex 0)").
+  assert.throws(() => new Sampler({ width: 300, height: 200, radius: 4, polygon: [[0, 0], [100, 0], [100, 100]] }), /polygon is one ring \[\[x, y\], \.\.\.\] \(its first element \[0, 0\]\) where rings are asked for: put it in a list/);
   assert.throws(() => new Sampler({ width: 300, height: 200, count: 5, maximal: true }), /count takes neither maximal nor nonCrossing/);
   assert.throws(() => new Sampler({ width: 300, height: 200, count: 5, radii: { data: [1], cols: 1, rows: 1 } }), /take count or radii, not both/);
   assert.throws(() => new Sampler({ width: 1e6, height: 1e6, count: 4e9 }), /count must be a whole number from 1 to what fits.*\(got 4000000000\)/);

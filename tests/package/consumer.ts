@@ -26,6 +26,17 @@ export function stippled(): number {
 }
 
 const options: SamplerOptions = { width: 100, height: 80, radius: 4, seed: 7n, scheme: 'dense' };
+const tiled = new Sampler({ width: 100, height: 80, radius: 4, wrap: true, nonCrossing: true });
+// What "poisson-tree" throws for at run time, its types refuse (was: accepted, as variable's).
+// @ts-expect-error: radii is poisson-tree/variable's
+new Sampler({ width: 100, height: 80, radii });
+// @ts-expect-error: depth is poisson-tree/variable's
+new Sampler({ width: 100, height: 80, depth: 10, radius: 2 });
+// @ts-expect-error: maximal is poisson-tree/variable's
+poissonDisc({ width: 100, height: 80, radius: 2, maximal: true });
+// @ts-expect-error: polygon is poisson-tree/variable's
+new Sampler({ width: 100, height: 80, radius: 2, polygon: [[[1, 1], [9, 1], [9, 9]]] });
+export const tiles: boolean = tiled.wrap;
 export async function run(): Promise<number> {
   await init();
   const s = new Sampler(options);
