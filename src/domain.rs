@@ -22,6 +22,19 @@ pub struct Domain {
 
 pub(crate) use crate::math::below;
 
+/// `v` modulo `side`, in `[0, side)`, from any finite `v` (a query far off a torus): by `floor`
+/// (one wasm instruction) rather than `rem_euclid`, whose `fmod` links over 2 KB into the
+/// `.wasm`. Far from the domain the product rounds, and the result is brought back into
+/// `[0, side)`.
+pub(crate) fn modulo(v: f64, side: f64) -> f64 {
+    let m = v - math::floor(v / side) * side;
+    if m < 0.0 {
+        below(m + side, side)
+    } else {
+        below(m, side)
+    }
+}
+
 /// `v`, from at most one period outside `[0, side)`, brought into it (a torus's coordinate).
 #[inline]
 pub(crate) fn fold(v: f64, side: f64) -> f64 {

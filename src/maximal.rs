@@ -181,9 +181,9 @@ impl Pass<'_> {
         let pos = &self.points.positions;
         NUDGES.iter().find_map(|&e| {
             // A nudge within a few units in the last place of the coordinates (far from the
-            // origin) moves the spot no farther than the vertex's own rounding, and often onto
-            // the edge, where the outline's test reads the whole row: the larger nudges were
-            // tried, and a gap thinner than that is within rounding.
+            // origin) moves the spot no farther than the vertex's own rounding: it would test
+            // the vertex again, often exactly on an edge. The larger nudges were tried, and a
+            // gap thinner than that is within rounding.
             if e * r < 8.0 * f64::EPSILON * vx.abs().max(vy.abs()) {
                 return None;
             }

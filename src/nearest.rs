@@ -2,8 +2,7 @@
 //! the query's cell, one tie rule (the lower index), one torus meaning (the shortest way
 //! round, the query taken modulo the periods), and a non-finite query has no nearest point.
 
-use crate::domain::Domain;
-use crate::math;
+use crate::domain::{Domain, modulo};
 use crate::points::Points;
 
 /// A grid as the search reads it: its shape, and the point a cell holds.
@@ -46,18 +45,6 @@ pub(crate) fn nearest(
         }
     }
     best.map(|(_, i)| i)
-}
-
-/// `v` modulo `side`, in `[0, side)`: by `floor` (one wasm instruction) rather than `rem_euclid`,
-/// whose `fmod` links over 2 KB into the `.wasm`. Far from the domain the product rounds, and the
-/// result is brought back into `[0, side)`.
-fn modulo(v: f64, side: f64) -> f64 {
-    let m = v - math::floor(v / side) * side;
-    if m < 0.0 {
-        crate::domain::below(m + side, side)
-    } else {
-        crate::domain::below(m, side)
-    }
 }
 
 /// The ring search from `(x, y)` (finite; in the domain or outside it), improving on `best`

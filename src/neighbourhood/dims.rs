@@ -24,7 +24,7 @@ use alloc::vec::Vec;
 
 use super::{Neighbourhood, sealed};
 use crate::candidates::{self, Gen, Scheme};
-use crate::domain::{Domain, below, fold, shortest};
+use crate::domain::{Domain, below, fold, modulo, shortest};
 use crate::error::Error;
 use crate::math;
 use crate::memory::Plan;
@@ -444,10 +444,7 @@ impl<const D: usize> Dims<D> {
             return None;
         }
         let q: [f64; D] = if self.wrap {
-            core::array::from_fn(|k| {
-                let e = self.extent[k];
-                below(at[k] - math::floor(at[k] / e) * e, e)
-            })
+            core::array::from_fn(|k| modulo(at[k], self.extent[k]))
         } else {
             at
         };
