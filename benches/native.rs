@@ -96,8 +96,8 @@ fn three(runs: usize) {
     for (extent, r) in [([100.0, 100.0, 100.0], 2.0), ([400.0, 400.0, 25.0], 2.0)] {
         let k = 30;
         println!("3-D, {extent:?}, r = {r}, k = {k}, medians of {runs} interleaved runs");
-        let mut times = [Vec::new(), Vec::new(), Vec::new()];
-        let mut counts = [0; 3];
+        let mut times = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
+        let mut counts = [0; 4];
         for run in 0..runs {
             for (i, t) in times.iter_mut().enumerate() {
                 let start = Instant::now();
@@ -115,12 +115,20 @@ fn three(runs: usize) {
                         .build()
                         .unwrap()
                         .fill() as usize,
-                    _ => fast_poisson::Poisson3D::new()
+                    2 => fast_poisson::Poisson3D::new()
                         .with_dimensions(extent, r)
                         .with_samples(k)
                         .with_seed(run as u64)
                         .iter()
                         .count(),
+                    // A field from r to 2r along the last axis (DimsOptions::variable).
+                    _ => DimsOptions::new(extent, r)
+                        .tries(k)
+                        .seed(run as u64)
+                        .variable(2.0 * r, |p: [f64; 3]| r * (1.0 + p[2] / extent[2]))
+                        .build()
+                        .unwrap()
+                        .fill() as usize,
                 });
                 t.push(start.elapsed().as_secs_f64() * 1e3);
             }
@@ -130,6 +138,7 @@ fn three(runs: usize) {
             "poisson-tree classic",
             "poisson-tree dense",
             "fast_poisson 1.0",
+            "poisson-tree field r..2r",
         ]
         .iter()
         .enumerate()
@@ -142,8 +151,12 @@ fn three(runs: usize) {
             );
         }
         println!(
-            "ratio of points a second, classic / fast_poisson: {:.2}x (target 10x)\n",
+            "ratio of points a second, classic / fast_poisson: {:.2}x (target 10x)",
             (counts[0] as f64 / ms[0]) / (counts[2] as f64 / ms[2])
+        );
+        println!(
+            "a field's time a point against one radius's (classic): {:.2}x\n",
+            (ms[3] / counts[3] as f64) / (ms[0] / counts[0] as f64)
         );
     }
 }

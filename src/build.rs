@@ -9,7 +9,8 @@ use crate::driver::Driver;
 use crate::error::Error;
 use crate::memory::{self, Plan};
 use crate::neighbourhood::{
-    Dims, DimsOptions, Fixed, Neighbourhood, RadiusField, Variable, VariableOptions,
+    Dims, DimsOptions, DimsVariableOptions, Field, Fixed, Neighbourhood, RadiusField, Variable,
+    VariableOptions,
 };
 use crate::options::{FIXED_SEED, Options};
 use crate::sampler::Sampler;
@@ -223,6 +224,13 @@ impl<const D: usize> DimsOptions<D> {
     /// assert_eq!(DimsOptions::new([4.0, 4.0, 4.0], 2.0).wrap(true).check(), Err(Error::Wrap));
     /// ```
     pub fn check(&self) -> Result<(), Error> {
+        self.check_box(self.options.radius)?;
+        Dims::<D>::sides(self).map(|_| ())
+    }
+
+    /// The checks every box shares, `wrap` against the largest radius `r_max`: all of
+    /// [`check`](DimsOptions::check) but the grid's size.
+    fn check_box(&self, r_max: f64) -> Result<(), Error> {
         const { assert!(D >= 1 && D <= 5, "DimsOptions: D from 1 to 5") };
         let o = &self.options;
         for (k, &e) in self.extent.iter().enumerate() {
@@ -238,10 +246,10 @@ impl<const D: usize> DimsOptions<D> {
         if o.non_crossing || o.maximal {
             return Err(Error::PlaneOnly);
         }
-        if o.wrap && self.extent.iter().any(|&e| e < 4.0 * o.radius) {
+        if o.wrap && self.extent.iter().any(|&e| e < 4.0 * r_max) {
             return Err(Error::Wrap);
         }
-        Dims::<D>::sides(self).map(|_| ())
+        Ok(())
     }
 
     /// [`build`](DimsOptions::build) with the generator's seed given.
@@ -253,6 +261,67 @@ impl<const D: usize> DimsOptions<D> {
             &o,
             plan,
             |_| Ok(Dims::new(&self)),
+            rand::SeedableRng::seed_from_u64(seed),
+        )
+    }
+}
+
+impl<const D: usize, F: Fn([f64; D]) -> f64> DimsVariableOptions<D, F> {
+    /// The whole set in one call, as `[f64; D]` arrays.
+    pub fn points(self) -> Result<Vec<[f64; D]>, Error> {
+        let mut s = self.build()?;
+        s.fill();
+        Ok(s.positions_d().to_vec())
+    }
+
+    /// The checks of [`build`](DimsVariableOptions::build), without building: those of
+    /// [`DimsOptions::check`] with `radius = r_min`, then [`Error::RadiusRange`] unless
+    /// `r_min ≤ r_max ≤ MAX_RADIUS`, [`Error::Wrap`] with `wrap` on a side under `4 × r_max`,
+    /// and [`Error::TooManyCells`] for the grid padded as far as `r_max` reaches.
+    ///
+    /// ```
+    /// use poisson_tree::{DimsOptions, Error};
+    /// let o = DimsOptions::new([10.0, 10.0, 10.0], 2.0);
+    /// assert_eq!(o.variable(1.0, |_: [f64; 3]| 1.0).check(), Err(Error::RadiusRange(1.0)));
+    /// assert_eq!(o.wrap(true).variable(3.0, |_: [f64; 3]| 3.0).check(), Err(Error::Wrap));
+    /// ```
+    pub fn check(&self) -> Result<(), Error> {
+        self.pad().map(|_| ())
+    }
+
+    /// The padding of the checked options.
+    fn pad(&self) -> Result<usize, Error> {
+        let r_min = self.dims.options.radius;
+        if !(self.r_max >= r_min && self.r_max <= crate::options::MAX_RADIUS) {
+            self.dims.check_box(r_min)?;
+            return Err(Error::RadiusRange(self.r_max));
+        }
+        self.dims.check_box(self.r_max)?;
+        let pad = Field::<F>::pad(self.r_max, Dims::<D>::cell_for(r_min), Dims::<D>::PAD);
+        Dims::<D>::padded(&self.dims, pad).map(|_| pad)
+    }
+
+    /// Check and build, seeded as [`DimsOptions::build`] is.
+    pub fn build(self) -> Result<Sampler<Dims<D, Field<F>>>, Error> {
+        let seed = self.dims.options.seed.unwrap_or_else(entropy);
+        self.build_seeded(seed)
+    }
+
+    /// [`build`](DimsVariableOptions::build) with the generator's seed given.
+    #[cfg_attr(pt_size, optimize(size))]
+    pub fn build_seeded(self, seed: u64) -> Result<Sampler<Dims<D, Field<F>>>, Error> {
+        let pad = self.pad()?;
+        let mut plan = Dims::<D>::plan_padded(&self.dims, pad)?;
+        let (_, padded) = Dims::<D>::padded(&self.dims, pad)?;
+        [plan.bytes[4], plan.bytes[5]] = Field::<F>::bytes_for(padded, plan.most);
+        let (dims, r_max, field) = (self.dims, self.r_max, self.field);
+        assemble(
+            &dims.options,
+            plan,
+            |most| {
+                let var = Field::new(field, r_max, padded, most);
+                Ok(Dims::with(&dims, pad, var))
+            },
             rand::SeedableRng::seed_from_u64(seed),
         )
     }

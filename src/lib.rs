@@ -52,7 +52,9 @@
 //!
 //! **Any dimension.** [`Options::depth`] (3-D) and [`DimsOptions`] (1 to 5 dimensions) give a
 //! `Sampler<Dims<D>>`: the same one step, through the same driver, with positions `D` to a
-//! point and [`PointD`] steps; seeds, groups, the tree, both schemes and `wrap`.
+//! point and [`PointD`] steps; seeds, groups, the tree, both schemes and `wrap`. A radius that
+//! varies there is [`DimsOptions::variable`] (any `Fn([f64; D]) -> f64`, the plane's pair
+//! rule): a `Sampler<Dims<D, Field<F>>>`, the same sampler with [`Sampler::radii`].
 //!
 //! ```
 //! let mut s = poisson_tree::DimsOptions::new([30.0, 20.0, 10.0], 2.0).seed(4).build()?;
@@ -79,7 +81,8 @@ extern crate alloc;
 // folding, Oler's bound; its shape), shape (domains of any shape: the cell table, pieces, the
 // outline's test), memory (the one up-front reservation), nearest (the one nearest-point
 // search), neighbourhood/ (the driver's questions; fixed.rs: one radius; variable.rs: a radius
-// field; rings.rs: its search order; dims.rs: one radius in a box of D dimensions), maximal (the fixed radius's gap pass: a function of the
+// field; rings.rs: its search order; dims.rs: a box of D dimensions; dims/field.rs: a radius
+// field there), maximal (the fixed radius's gap pass: a function of the
 // grid, the points and the domain), grid/ (the r/√2 grid, its lanes, bands and exactness),
 // frontier (the active list and dense headings), candidates + scheme/ (classic annulus and dense
 // Roberts candidates, the random numbers), coords (a position in the plane or in D dimensions:
@@ -121,8 +124,8 @@ pub use error::{Error, SeedError};
 pub use geometry::segments_cross;
 pub use grid::{CELL_LIMIT, MAX_CELLS};
 pub use neighbourhood::{
-    Dims, DimsOptions, Fixed, Neighbourhood, Plane, RadiusField, Raster, Variable, VariableOptions,
-    variable,
+    BoxRadius, Dims, DimsOptions, DimsVariableOptions, Field, Fixed, Neighbourhood, Plane,
+    RadiusField, Raster, Uniform, Variable, VariableOptions, variable,
 };
 pub use options::{FIXED_SEED, MAX_RADIUS, MAX_TRIES, MIN_RADIUS, Options};
 /// The `rand` this crate uses: its `Rng` trait is what [`Options::build_from_rng`] takes.

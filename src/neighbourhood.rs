@@ -10,7 +10,7 @@ mod fixed;
 mod rings;
 pub mod variable;
 
-pub use dims::{Dims, DimsOptions};
+pub use dims::{BoxRadius, Dims, DimsOptions, DimsVariableOptions, Field, Uniform};
 pub use fixed::Fixed;
 pub use variable::{RadiusField, Raster, Variable, VariableOptions};
 

@@ -9,7 +9,9 @@ use core::fmt;
 use crate::candidates::Scheme;
 use crate::driver::{Driver, Pt};
 use crate::error::SeedError;
-use crate::neighbourhood::{Dims, Fixed, Neighbourhood, Plane, RadiusField, Variable};
+use crate::neighbourhood::{
+    BoxRadius, Dims, Field, Fixed, Neighbourhood, Plane, RadiusField, Variable,
+};
 use crate::step::{NO_PARENT, Step, accept, iterate, next_point};
 use crate::trace::Tracer;
 
@@ -528,8 +530,25 @@ impl<F: RadiusField> Sampler<Variable<F>> {
     }
 }
 
+impl<const D: usize, F: Fn([f64; D]) -> f64> Sampler<Dims<D, Field<F>>> {
+    /// Each point's radius `r(p)`, the one the pair rule uses (as the plane's field's).
+    ///
+    /// ```
+    /// let o = poisson_tree::DimsOptions::new([20.0, 20.0], 1.0).seed(2);
+    /// let mut s = o.variable(2.0, |p: [f64; 2]| 1.0 + p[0] / 20.0).build()?;
+    /// s.fill();
+    /// assert_eq!(s.radii().len(), s.len());
+    /// assert!(s.radii().iter().all(|&r| (1.0..=2.0).contains(&r)));
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    #[must_use]
+    pub fn radii(&self) -> &[f64] {
+        &self.run.nb.var.varies().expect("a field").radii
+    }
+}
+
 /// The methods of a sampler in `D` dimensions that take or give a position.
-impl<const D: usize> Sampler<Dims<D>> {
+impl<const D: usize, R: BoxRadius<D>> Sampler<Dims<D, R>> {
     /// The box's sides.
     #[must_use]
     pub fn extent(&self) -> [f64; D] {

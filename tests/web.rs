@@ -377,3 +377,11 @@ fn a_3d_set_in_wasm_equals_the_native_one() {
         common::GOLDEN_3D_HASH
     );
 }
+
+#[wasm_bindgen_test]
+fn a_3d_field_in_wasm_equals_the_native_one() {
+    assert_eq!(
+        common::golden_3d_field_digest(),
+        common::GOLDEN_3D_FIELD_HASH
+    );
+}

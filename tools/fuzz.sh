@@ -13,7 +13,8 @@ mkdir -p fuzz/corpus/ops
 log="target/fuzz-${seconds}s-$$.log"
 mkdir -p target
 cargo +nightly fuzz run ops fuzz/corpus/ops -- -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=4096 >"$log" 2>&1 || true
-grep -aE "^#[0-9]+.*(DONE|pulse)|Done [0-9]+ runs|ERROR|panicked|Slowest unit" "$log" | tail -n 5
+# A target that does not build prints nothing the grep below knows: show the log's end instead.
+grep -aE "^#[0-9]+.*(DONE|pulse)|Done [0-9]+ runs|ERROR|panicked|Slowest unit" "$log" | tail -n 5 || tail -n 30 "$log"
 echo "fuzz: full log in $log"
 # A crash (panic, sanitizer report) fails the run; so does a run that never finished.
 ! grep -aqE "panicked|ERROR: (libFuzzer|AddressSanitizer)" "$log" && grep -aq "Done [0-9]* runs" "$log"

@@ -3,7 +3,8 @@
 //! step by arbitrary counts, fill, reset. After every operation the shared `validate()` holds;
 //! construction either succeeds or returns an error. With `radii`, the same on a variable-radius
 //! sampler (a 3 × 2 raster of radii from r to 4r; `validate_variable`, the pair rule). With
-//! `depth`, the same in a 3-D box (`validate_dims`: the same invariants in any dimension). A crash
+//! `depth`, the same in a 3-D box (`validate_dims`: the same invariants in any dimension), and with
+//! both, a radius field in the box (`validate_dims_variable`). A crash
 //! becomes a named regression test in tests/native/regressions.rs.
 #![no_main]
 
@@ -49,6 +50,45 @@ struct Input {
     /// floats, or `1 + depth % 60` with the sane sizes.
     depth: Option<f64>,
     ops: Vec<Op>,
+}
+
+/// The operations on a built sampler `$s` in a 3-D box `$w × $h × $d` (one radius or a field:
+/// the same methods), with `$validate` after each.
+macro_rules! run_box {
+    ($s:ident, $ops:expr, $w:expr, $h:expr, $d:expr, $validate:path) => {{
+        let (w, h, d) = ($w, $h, $d);
+        for op in $ops.into_iter().take(64) {
+            match op {
+                Op::Seed { x, y, group } => {
+                    let before = $s.len();
+                    if $s.add_seed([x, y, x - y], group).is_err() {
+                        assert_eq!($s.len(), before, "a refused seed changed the set");
+                    }
+                }
+                Op::SeedInside { fx, fy, group } => {
+                    let f = |v: u16, side: f64| f64::from(v) / 65536.0 * side;
+                    let _ = $s.add_seed([f(fx, w), f(fy, h), f(fx ^ fy, d)], u32::from(group));
+                }
+                Op::Step(n) => {
+                    for _ in 0..n {
+                        $s.step();
+                    }
+                }
+                Op::StepPoints(n) | Op::StepIterations(n) => {
+                    $s.step_points(u32::from(n));
+                }
+                Op::Fill => {
+                    $s.fill();
+                    assert!($s.is_done());
+                }
+                Op::Reset => {
+                    $s.reset();
+                    assert!($s.is_empty());
+                }
+            }
+            $validate(&$s);
+        }
+    }};
 }
 
 /// The operations on a built sampler `$s` (fixed or variable radius: the same methods), with
@@ -136,38 +176,19 @@ fuzz_target!(|input: Input| {
         if (w / cell).ceil() * (h / cell).ceil() * (d / cell).ceil() > 2e5 {
             return;
         }
-        let built = DimsOptions::new([w, h, d], r).tries(tries).seed(input.seed).scheme(scheme).wrap(input.wrap).build();
-        let Ok(mut s) = built else { return };
-        for op in input.ops.into_iter().take(64) {
-            match op {
-                Op::Seed { x, y, group } => {
-                    let before = s.len();
-                    if s.add_seed([x, y, x - y], group).is_err() {
-                        assert_eq!(s.len(), before, "a refused seed changed the set");
-                    }
-                }
-                Op::SeedInside { fx, fy, group } => {
-                    let f = |v: u16, side: f64| f64::from(v) / 65536.0 * side;
-                    let _ = s.add_seed([f(fx, w), f(fy, h), f(fx ^ fy, d)], u32::from(group));
-                }
-                Op::Step(n) => {
-                    for _ in 0..n {
-                        s.step();
-                    }
-                }
-                Op::StepPoints(n) | Op::StepIterations(n) => {
-                    s.step_points(u32::from(n));
-                }
-                Op::Fill => {
-                    s.fill();
-                    assert!(s.is_done());
-                }
-                Op::Reset => {
-                    s.reset();
-                    assert!(s.is_empty());
-                }
-            }
-            common::validate_dims(&s);
+        let o = DimsOptions::new([w, h, d], r).tries(tries).seed(input.seed).scheme(scheme).wrap(input.wrap);
+        if let Some(radii) = input.radii {
+            // A field of six radii from r to 4r, by the sixth of the box (x in thirds, z in halves).
+            let radii = radii.map(|v| r * (1.0 + 3.0 * f64::from(v) / 255.0));
+            let field = move |p: [f64; 3]| {
+                let i = ((p[0] / w * 3.0) as usize).min(2) + 3 * ((p[2] / d * 2.0) as usize).min(1);
+                radii[i]
+            };
+            let Ok(mut s) = o.variable(4.0 * r, field).build() else { return };
+            run_box!(s, input.ops, w, h, d, common::validate_dims_variable);
+        } else {
+            let Ok(mut s) = o.build() else { return };
+            run_box!(s, input.ops, w, h, d, common::validate_dims);
         }
         return;
     }

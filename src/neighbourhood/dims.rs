@@ -17,10 +17,17 @@
 //! that the padding holds, up to `3^D − 1` in a corner): so a candidate's test is the same
 //! everywhere, and a plain distance there is the distance the shortest way round.
 //! The dense scheme's candidates are a sphere's, drawn afresh at each pick (src/coords.rs);
-//! `non_crossing`, `maximal` and shapes are the plane's ([`Error::PlaneOnly`]).
+//! `non_crossing`, `maximal` and shapes are the plane's ([`Error::PlaneOnly`]). A radius field
+//! ([`Field`], src/neighbourhood/dims/field.rs) keeps this grid, for its smallest radius, and
+//! pads it as far as its largest reaches.
 
 use alloc::vec;
 use alloc::vec::Vec;
+
+mod field;
+
+use field::Varies;
+pub use field::{BoxRadius, DimsVariableOptions, Field, Uniform};
 
 use super::{Neighbourhood, sealed};
 use crate::candidates::{self, Gen, Scheme};
@@ -37,10 +44,11 @@ use crate::trace::Outcome;
 #[cfg(doc)]
 use crate::{Sampler, SeedError};
 
-/// One radius in `D` dimensions: the neighbourhood of a [`Sampler`] built by
-/// [`Options::depth`] (3-D) or [`DimsOptions`] (any `D` from 1 to 5).
+/// A box of `D` dimensions: the neighbourhood of a [`Sampler`] built by [`Options::depth`]
+/// (3-D) or [`DimsOptions`] (any `D` from 1 to 5), with one radius ([`Uniform`], the default)
+/// or a field's ([`Field`], from [`DimsOptions::variable`]).
 #[derive(Debug, Clone)]
-pub struct Dims<const D: usize> {
+pub struct Dims<const D: usize, R = Uniform> {
     pub(crate) extent: [f64; D],
     wrap: bool,
     radius: f64,
@@ -65,6 +73,11 @@ pub struct Dims<const D: usize> {
     /// The near cells (those that can hold a point within `r` of a point of the centre cell),
     /// as rows along axis 0, nearest rows first.
     rows: Vec<Row<D>>,
+    /// Empty cells round each side: `⌊√D⌋ + 1` for one radius, as far as the largest radius
+    /// reaches for a field (src/neighbourhood/dims/field.rs).
+    pad: usize,
+    /// The radius: one ([`Uniform`]) or a field's ([`Field`]).
+    pub(crate) var: R,
 }
 
 /// A row of near cells along axis 0: the flat offset of its first cell, its length, and its
@@ -200,20 +213,38 @@ fn unit_ball(d: usize) -> f64 {
     if d == 0 { a } else { b }
 }
 
-impl<const D: usize> sealed::Sealed for Dims<D> {}
+impl<const D: usize, R> sealed::Sealed for Dims<D, R> {}
 
 impl<const D: usize> Dims<D> {
-    const PAD: usize = reach(D);
-
-    fn cell_for(radius: f64) -> f64 {
-        radius / math::sqrt(D as f64) * (1.0 - 1e-12)
-    }
+    /// The padding of one radius: the near cells' reach.
+    pub(crate) const PAD: usize = reach(D);
 
     /// Cells an axis, and the padded grid's cells (`TooManyCells` past the cap).
     pub(crate) fn sides(o: &DimsOptions<D>) -> Result<([usize; D], usize), Error> {
+        Self::padded(o, Self::PAD)
+    }
+
+    /// What the grid will allocate, and the most points (see [`Dims::plan_padded`]).
+    pub(crate) fn plan(o: &DimsOptions<D>) -> Result<Plan, Error> {
+        Self::plan_padded(o, Self::PAD)
+    }
+
+    pub(crate) fn new(o: &DimsOptions<D>) -> Dims<D> {
+        Dims::with(o, Self::PAD, Uniform)
+    }
+}
+
+impl<const D: usize, R> Dims<D, R> {
+    pub(crate) fn cell_for(radius: f64) -> f64 {
+        radius / math::sqrt(D as f64) * (1.0 - 1e-12)
+    }
+
+    /// Cells an axis, and the cells of the grid padded by `pad` round each side
+    /// (`TooManyCells` past the cap).
+    pub(crate) fn padded(o: &DimsOptions<D>, pad: usize) -> Result<([usize; D], usize), Error> {
         let cell = Self::cell_for(o.options.radius);
         let n: [f64; D] = core::array::from_fn(|k| math::ceil(o.extent[k] / cell).max(1.0));
-        let padded: f64 = n.iter().map(|&c| c + 2.0 * Self::PAD as f64).product();
+        let padded: f64 = n.iter().map(|&c| c + 2.0 * pad as f64).product();
         if padded > o.options.max_cells as f64 || padded > (isize::MAX / 64) as f64 {
             return Err(Error::TooManyCells(padded));
         }
@@ -224,8 +255,8 @@ impl<const D: usize> Dims<D> {
     /// radius `r/2` (disjoint) fill of the box grown by `r/2` round.
     #[inline(never)]
     #[cfg_attr(pt_size, optimize(size))]
-    pub(crate) fn plan(o: &DimsOptions<D>) -> Result<Plan, Error> {
-        let (n, padded) = Self::sides(o)?;
+    pub(crate) fn plan_padded(o: &DimsOptions<D>, pad: usize) -> Result<Plan, Error> {
+        let (n, padded) = Self::padded(o, pad)?;
         let r = o.options.radius;
         let room: f64 = o.extent.iter().map(|&e| e + r).product();
         let ball = unit_ball(D) * (0..D).map(|_| 0.5 * r).product::<f64>();
@@ -243,7 +274,7 @@ impl<const D: usize> Dims<D> {
             bytes: [
                 padded * size_of::<[f32; D]>(),
                 padded * size_of::<u32>(),
-                Self::rows(&n).len() * size_of::<Row<D>>(),
+                Self::rows(&n, pad).len() * size_of::<Row<D>>(),
                 Self::words(padded) * size_of::<u64>(),
                 0,
                 0,
@@ -252,10 +283,10 @@ impl<const D: usize> Dims<D> {
         })
     }
 
-    fn strides(n: &[usize; D]) -> [usize; D] {
+    fn strides(n: &[usize; D], pad: usize) -> [usize; D] {
         let mut stride = [1; D];
         for k in 1..D {
-            stride[k] = stride[k - 1] * (n[k - 1] + 2 * Self::PAD);
+            stride[k] = stride[k - 1] * (n[k - 1] + 2 * pad);
         }
         stride
     }
@@ -269,9 +300,9 @@ impl<const D: usize> Dims<D> {
     /// `Σ max(|δ_k| − 1, 0)² · c² < r²`, with `c² = r²/D` less a hair: when that sum is at most
     /// `D`. Along axis 0 that is `|δ_0| ≤ a` for the row's `a`.
     #[cfg_attr(pt_size, optimize(size))]
-    fn rows(n: &[usize; D]) -> Vec<Row<D>> {
-        let stride = Self::strides(n);
-        let p = Self::PAD as isize;
+    fn rows(n: &[usize; D], pad: usize) -> Vec<Row<D>> {
+        let stride = Self::strides(n, pad);
+        let p = reach(D) as isize;
         let side = 2 * p + 1;
         let gap = |d: isize| d.unsigned_abs().saturating_sub(1).pow(2);
         let mut rows: Vec<(usize, isize, u32, [isize; D])> = Vec::new();
@@ -315,10 +346,11 @@ impl<const D: usize> Dims<D> {
             .collect()
     }
 
+    /// The grid of planned options `o`, padded by `pad`, with the radius `var`.
     #[inline(never)]
     #[cfg_attr(pt_size, optimize(size))]
-    pub(crate) fn new(o: &DimsOptions<D>) -> Dims<D> {
-        let (n, padded) = Self::sides(o).expect("planned");
+    pub(crate) fn with(o: &DimsOptions<D>, pad: usize, var: R) -> Dims<D, R> {
+        let (n, padded) = Self::padded(o, pad).expect("planned");
         let cell = Self::cell_for(o.options.radius);
         Dims {
             extent: o.extent,
@@ -329,11 +361,13 @@ impl<const D: usize> Dims<D> {
             inv: 1.0 / cell,
             r2_cells: ((o.options.radius / cell) * (o.options.radius / cell)) as f32,
             n,
-            stride: Self::strides(&n),
+            stride: Self::strides(&n, pad),
             at: vec![[0.0; D]; padded],
             index: vec![EMPTY; padded],
             occupied: vec![0; Self::words(padded)],
-            rows: Self::rows(&n),
+            rows: Self::rows(&n, pad),
+            pad,
+            var,
         }
     }
 
@@ -346,7 +380,7 @@ impl<const D: usize> Dims<D> {
     /// The padded grid's flat index of a cell.
     #[inline(always)]
     fn flat(&self, cell: &[usize; D]) -> usize {
-        (0..D).map(|k| (cell[k] + Self::PAD) * self.stride[k]).sum()
+        (0..D).map(|k| (cell[k] + self.pad) * self.stride[k]).sum()
     }
 
     /// Squared distance, the shortest way round on a torus.
@@ -369,7 +403,7 @@ impl<const D: usize> Dims<D> {
     /// `f32` from the offsets, and where that is too close to call, in `f64` from the points.
     /// Out of line: the classic and the dense loop share one copy (the `.wasm`'s size).
     #[inline(never)]
-    fn blocked(&self, points: &Points, cell: &[usize; D], at: &[f64; D]) -> bool {
+    pub(super) fn blocked(&self, points: &Points, cell: &[usize; D], at: &[f64; D]) -> bool {
         let base = self.flat(cell) as isize;
         let x: [f32; D] = core::array::from_fn(|k| (at[k] * self.inv - cell[k] as f64) as f32);
         let r2 = self.r2_cells;
@@ -499,11 +533,12 @@ impl<const D: usize> Dims<D> {
         self.occupied[i / 64] |= 1 << (i % 64);
     }
 
-    /// The torus's images of `at` that the padding holds, each in its cell.
+    /// The torus's images of `at` that the padding holds: `f(self, flat cell, the cell's
+    /// corner, the image)` for each (up to `3^D − 1`).
     #[inline(never)]
     #[cfg_attr(pt_size, optimize(size))]
-    fn images(&mut self, at: [f64; D], index: u32) {
-        let pad = Self::PAD as f64 * self.cell;
+    fn images(&mut self, at: [f64; D], mut f: impl FnMut(&mut Self, usize, [f64; D], [f64; D])) {
+        let pad = self.pad as f64 * self.cell;
         for m in 0..3usize.pow(D as u32) {
             let mut rest = m;
             let mut image = at;
@@ -520,31 +555,33 @@ impl<const D: usize> Dims<D> {
             }
             if shifted && held {
                 let cell: [isize; D] = core::array::from_fn(|k| {
-                    let c = math::floor(image[k] * self.inv) as isize + Self::PAD as isize;
-                    c.clamp(0, (self.n[k] + 2 * Self::PAD) as isize - 1)
+                    let c = math::floor(image[k] * self.inv) as isize + self.pad as isize;
+                    c.clamp(0, (self.n[k] + 2 * self.pad) as isize - 1)
                 });
                 let i = (0..D).map(|k| cell[k] as usize * self.stride[k]).sum();
                 let corner =
-                    core::array::from_fn(|k| (cell[k] - Self::PAD as isize) as f64 * self.cell);
-                self.put(i, corner, image, index);
+                    core::array::from_fn(|k| (cell[k] - self.pad as isize) as f64 * self.cell);
+                f(self, i, corner, image);
             }
         }
     }
 }
 
-impl<const D: usize> Neighbourhood for Dims<D> {
+impl<const D: usize, R: BoxRadius<D>> Neighbourhood for Dims<D, R> {
     type P = [f64; D];
     type Probe = ();
     const WALKS: bool = false;
 
     #[inline(always)]
-    fn radius_at(&self, _at: [f64; D]) -> f64 {
-        self.radius
+    fn radius_at(&self, at: [f64; D]) -> f64 {
+        self.r_at(&at)
     }
 
     #[inline(always)]
-    fn radius_of(&self, _i: u32) -> f64 {
-        self.radius
+    fn radius_of(&self, i: u32) -> f64 {
+        self.var
+            .varies()
+            .map_or(self.radius, |v| v.radii[i as usize])
     }
 
     #[inline(always)]
@@ -568,7 +605,28 @@ impl<const D: usize> Neighbourhood for Dims<D> {
         if !(0..D).all(|k| c[k] >= 0.0 && c[k] < self.extent[k]) {
             return None;
         }
-        (!self.blocked(points, &self.cell(&c), &c)).then_some((c, self.radius))
+        let cell = self.cell(&c);
+        // A field's cell held whole by one ball takes no point: rejected at a glance.
+        if self
+            .var
+            .varies()
+            .is_some_and(|v| v.covered(self.flat(&cell)))
+        {
+            return None;
+        }
+        // Closer than the smallest radius is too close for any: the fast test first.
+        if self.blocked(points, &cell, &c) {
+            return None;
+        }
+        match self.var.varies() {
+            None => Some((c, self.radius)),
+            Some(v) => {
+                let r = self.r_at(&c);
+                self.wide(points, v, &c, r, u32::MAX, true)
+                    .is_none()
+                    .then_some((c, r))
+            }
+        }
     }
 
     fn exact(
@@ -579,32 +637,50 @@ impl<const D: usize> Neighbourhood for Dims<D> {
         end: u32,
         _parent: Option<[f64; D]>,
     ) -> Outcome {
-        self.conflict(points, &at, end)
-            .map_or(Outcome::Accepted, Outcome::TooClose)
+        match self.var.varies() {
+            None => self.conflict(points, &at, end),
+            Some(v) => self.wide(points, v, &at, self.r_at(&at), end, false),
+        }
+        .map_or(Outcome::Accepted, Outcome::TooClose)
     }
 
     #[inline(always)]
     fn gap_pass(&self) -> bool {
-        false
+        self.var.varies().is_some()
     }
 
-    fn gap(&mut self, _: &Points, _: &Domain, _: &mut Gen) -> Gap<[f64; D]> {
-        Gap::Done
+    fn gap(&mut self, points: &Points, _: &Domain, rng: &mut Gen) -> Gap<[f64; D]> {
+        if self.var.varies().is_none() {
+            return Gap::Done;
+        }
+        self.sweep(points, rng)
     }
 
     #[inline]
-    fn insert(&mut self, at: [f64; D], _r: f64, index: u32) {
+    fn insert(&mut self, at: [f64; D], r: f64, index: u32) {
         let cell = self.cell(&at);
         let corner = core::array::from_fn(|k| cell[k] as f64 * self.cell);
         self.put(self.flat(&cell), corner, at, index);
+        if let Some(v) = self.var.varies_mut() {
+            v.radii.push(r);
+            self.cover(at, r);
+        }
         if self.wrap {
-            self.images(at, index);
+            self.images(at, |grid, i, corner, image| {
+                grid.put(i, corner, image, index);
+                if R::VARIES {
+                    grid.cover(image, r);
+                }
+            });
         }
     }
 
     fn clear(&mut self) {
         self.index.fill(EMPTY);
         self.occupied.fill(0);
+        if let Some(v) = self.var.varies_mut() {
+            v.clear();
+        }
     }
 
     fn bytes(&self) -> usize {
@@ -612,10 +688,13 @@ impl<const D: usize> Neighbourhood for Dims<D> {
             + self.index.capacity() * size_of::<u32>()
             + self.occupied.capacity() * size_of::<u64>()
             + self.rows.capacity() * size_of::<Row<D>>()
+            + self.var.varies().map_or(0, Varies::bytes)
     }
 
     fn gaps_over(&self, _points: usize) -> bool {
-        true
+        self.var
+            .varies()
+            .is_none_or(|v| v.sweep >= self.n.iter().product())
     }
 
     fn radius(&self) -> f64 {
@@ -623,7 +702,7 @@ impl<const D: usize> Neighbourhood for Dims<D> {
     }
 
     fn max_radius(&self) -> f64 {
-        self.radius
+        self.var.varies().map_or(self.radius, |v| v.r_max)
     }
 
     fn non_crossing(&self) -> bool {

@@ -4,7 +4,8 @@
 #![allow(dead_code)]
 
 use poisson_tree::{
-    DENSE_EPSILON, Dims, NO_PARENT, Options, RadiusField, Sampler, Scheme, VariableSampler,
+    BoxRadius, DENSE_EPSILON, Dims, Field, NO_PARENT, Options, RadiusField, Sampler, Scheme,
+    VariableSampler,
 };
 use std::collections::HashMap;
 
@@ -61,13 +62,49 @@ pub fn hash(positions: &[f64], parents: &[u32], groups: &[u32]) -> u64 {
 /// `GOLDEN_3D_HASH` from it (classic's hash xor dense's turned left by one).
 pub const GOLDEN_3D: ([f64; 3], f64, u64) = ([60.0, 40.0, 30.0], 2.5, 20261224);
 pub const GOLDEN_3D_HASH: u64 = 0x2083_dab3_4078_9bee;
+/// The same box with a radius field from 2.5 to 5 along x (no transcendental function, so the
+/// field is the same in wasm): the hash of classic's fill xor dense's turned left by one.
+pub const GOLDEN_3D_FIELD_HASH: u64 = 0x88a5_f585_c83d_4ff1;
+pub fn golden_3d_field(p: [f64; 3]) -> f64 {
+    2.5 + 2.5 * p[0] / 60.0
+}
+/// [`GOLDEN_3D_FIELD_HASH`] as computed by this build.
+pub fn golden_3d_field_digest() -> u64 {
+    let (e, r, seed) = GOLDEN_3D;
+    let digest = |scheme| {
+        let o = poisson_tree::DimsOptions::new(e, r)
+            .seed(seed)
+            .scheme(scheme);
+        let mut s = o.variable(2.0 * r, golden_3d_field).build().unwrap();
+        s.fill();
+        hash(s.positions(), s.parents(), s.groups()) ^ hash(s.radii(), &[], &[])
+    };
+    digest(Scheme::Classic) ^ digest(Scheme::Dense).rotate_left(1)
+}
 
 /// Every invariant of a sampler's state in `D` dimensions, written for any `D`: every point in
 /// the box, each parent earlier, its child in `[r, 2r)` of it (the shortest way round on a
 /// torus; the dense scheme's at `r(1 + ε)`), groups inherited, the active list, and no two points
 /// closer than `r` (by a hash grid of cell `r`, across the seams on a torus).
 pub fn validate_dims<const D: usize>(s: &Sampler<Dims<D>>) {
-    let (e, r, wrap) = (s.extent(), s.radius(), s.wrap());
+    validate_box(s, None);
+}
+
+/// [`validate_dims`] for a radius field, with the pair rule: every two points at least
+/// `max(r(p), r(q))` apart, each child in `[r(parent), 2r(parent))` of its parent, and each
+/// point's radius in `[r_min, r_max]`.
+pub fn validate_dims_variable<const D: usize, F: Fn([f64; D]) -> f64>(
+    s: &Sampler<Dims<D, Field<F>>>,
+) {
+    radii_in_range(s.radii(), s.radius_range(), s.len());
+    validate_box(s, Some(s.radii()));
+}
+
+/// The invariants of a box's set; `radii`: each point's, for a field (else the one radius).
+fn validate_box<const D: usize, R: BoxRadius<D>>(s: &Sampler<Dims<D, R>>, radii: Option<&[f64]>) {
+    let (e, wrap) = (s.extent(), s.wrap());
+    let (r_min, r_max) = s.radius_range();
+    let r_of = |i: usize| radii.map_or(r_min, |r| r[i]);
     let pos = s.positions_d();
     let (parents, groups) = (s.parents(), s.groups());
     let n = parents.len();
@@ -93,6 +130,7 @@ pub fn validate_dims<const D: usize>(s: &Sampler<Dims<D>>) {
             let q = q as usize;
             assert!(q < i, "point {i} has parent {q}, not an earlier point");
             let d = delta(p, &pos[q]);
+            let r = r_of(q);
             // The dense scheme's directions are of length 1 to about 1e-12 (a rotation of a
             // lattice on the sphere: src/coords.rs).
             let far = if s.scheme() == Scheme::Dense {
@@ -116,8 +154,9 @@ pub fn validate_dims<const D: usize>(s: &Sampler<Dims<D>>) {
         );
         seen[a] = true;
     }
-    // Cells of side r: a pair closer than r is in one cell or adjacent ones (modulo the
-    // periods on a torus).
+    // Cells of side r_max: a pair closer than r_max is in one cell or adjacent ones (modulo
+    // the periods on a torus).
+    let r = r_max;
     let cells: [i64; D] = std::array::from_fn(|k| (e[k] / r).floor().max(1.0) as i64);
     let cell = |p: &[f64; D]| -> [i64; D] {
         std::array::from_fn(|k| ((p[k] / r) as i64).min(cells[k] - 1))
@@ -139,7 +178,11 @@ pub fn validate_dims<const D: usize>(s: &Sampler<Dims<D>>) {
             for &j in grid.get(&q).into_iter().flatten() {
                 if j > i {
                     let d = delta(p, &pos[j]);
-                    assert!(d >= r, "points {i} and {j} are {d} apart, less than {r}");
+                    let least = r_of(i).max(r_of(j));
+                    assert!(
+                        d >= least,
+                        "points {i} and {j} are {d} apart, less than {least}"
+                    );
                 }
             }
         }
@@ -161,19 +204,23 @@ pub fn validate(s: &Sampler) {
     });
 }
 
-/// Every invariant of a variable-radius sampler's state, with the pair rule: every two points
-/// at least `max(r(p), r(q))` apart, each child in `[r(parent), 2r(parent))` of its parent, and
-/// each point's radius in `[r_min, r_max]`.
-pub fn validate_variable<F: RadiusField>(s: &VariableSampler<F>) {
-    let (w, h) = (s.width(), s.height());
-    let (lo, hi) = s.radius_range();
-    assert_eq!(s.radii().len(), s.len(), "radii length");
-    for (i, &r) in s.radii().iter().enumerate() {
+/// One radius a point, each in `[lo, hi]`.
+fn radii_in_range(radii: &[f64], (lo, hi): (f64, f64), n: usize) {
+    assert_eq!(radii.len(), n, "radii length");
+    for (i, &r) in radii.iter().enumerate() {
         assert!(
             r >= lo && r <= hi,
             "point {i} has radius {r}, outside [{lo}, {hi}]"
         );
     }
+}
+
+/// Every invariant of a variable-radius sampler's state, with the pair rule: every two points
+/// at least `max(r(p), r(q))` apart, each child in `[r(parent), 2r(parent))` of its parent, and
+/// each point's radius in `[r_min, r_max]`.
+pub fn validate_variable<F: RadiusField>(s: &VariableSampler<F>) {
+    let (w, h) = (s.width(), s.height());
+    radii_in_range(s.radii(), s.radius_range(), s.len());
     validate_set(&Set {
         w,
         h,
@@ -181,7 +228,7 @@ pub fn validate_variable<F: RadiusField>(s: &VariableSampler<F>) {
         parents: s.parents(),
         groups: s.groups(),
         active: s.active(),
-        radius: Radius::Each(s.radii(), hi),
+        radius: Radius::Each(s.radii(), s.radius_range().1),
         wrap: s.wrap(),
         planar: false,
     });

@@ -11,6 +11,7 @@ mod count;
 mod crossing_oracle;
 mod determinism;
 mod dims;
+mod dims_variable;
 mod errors;
 mod features;
 mod iterations;
