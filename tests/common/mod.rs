@@ -64,7 +64,7 @@ pub const GOLDEN_3D: ([f64; 3], f64, u64) = ([60.0, 40.0, 30.0], 2.5, 20261224);
 pub const GOLDEN_3D_HASH: u64 = 0x2083_dab3_4078_9bee;
 /// The same box with a radius field from 2.5 to 5 along x (no transcendental function, so the
 /// field is the same in wasm): the hash of classic's fill xor dense's turned left by one.
-pub const GOLDEN_3D_FIELD_HASH: u64 = 0x88a5_f585_c83d_4ff1;
+pub const GOLDEN_3D_FIELD_HASH: u64 = 0x6f09_a6d7_c67d_a76a;
 pub fn golden_3d_field(p: [f64; 3]) -> f64 {
     2.5 + 2.5 * p[0] / 60.0
 }

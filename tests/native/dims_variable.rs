@@ -290,3 +290,62 @@ fn golden_hash_of_a_3d_field_matches_the_wasm_build() {
         common::golden_3d_field_digest()
     );
 }
+
+/// At every scale from `MIN_RADIUS` up, a field keeps the pair rule and a fill ends (was: the
+/// reach kept in lengths as `f32`, so under about 1e-45 it was 0 and a seed or candidate inside
+/// a larger ball was admitted, and over about 3e38 it was infinite and the search read past the
+/// grid, a panic).
+#[test]
+fn a_field_keeps_the_pair_rule_at_every_scale_from_min_to_max_radius() {
+    for sc in [1e-99, 1e-50, 1e-46, 1e-20, 1.0, 1e20, 3.5e38, 1e39, 1e90] {
+        for wrap in [false, true] {
+            // A checkerboard of sc and 4 sc over 40 x 40 sc.
+            let field = move |p: [f64; 2]| {
+                let (i, j) = ((p[0] / (5.0 * sc)) as i64, (p[1] / (5.0 * sc)) as i64);
+                if (i + j) % 2 == 0 { 4.0 * sc } else { sc }
+            };
+            let o = DimsOptions::new([40.0 * sc, 40.0 * sc], sc)
+                .seed(3)
+                .wrap(wrap);
+            let mut s = o.variable(4.0 * sc, field).build().unwrap();
+            s.fill();
+            validate_dims_variable(&s);
+            assert!(s.len() > 40, "scale {sc}: {} points", s.len());
+        }
+        let o = DimsOptions::new([10.0 * sc, 10.0 * sc], sc);
+        let half = move |p: [f64; 2]| if p[0] < 5.0 * sc { 4.0 * sc } else { sc };
+        let mut s = o.variable(4.0 * sc, half).build().unwrap();
+        s.add_seed([3.0 * sc, 5.0 * sc], 0).unwrap();
+        assert_eq!(
+            s.add_seed([6.0 * sc, 5.0 * sc], 0),
+            Err(SeedError::TooClose(0)),
+            "scale {sc}"
+        );
+    }
+}
+
+/// A box thinner than a cell is swept inside it: the gap sweep's spot lies in the box's part of
+/// the cell (was: drawn over the whole cell and dropped outside, so behind a jump in the radius
+/// 88 % of the box could still take a point).
+#[test]
+fn a_box_thinner_than_a_cell_is_swept_inside_it() {
+    let field = |p: [f64; 3]| if p[2] < 30.0 { 1.0 } else { 3.0 };
+    let o = DimsOptions::new([0.05, 0.05, 100.0], 1.0).seed(4);
+    let mut s = o.variable(3.0, field).build().unwrap();
+    s.add_seed([0.02, 0.02, 1.0], 0).unwrap();
+    s.fill();
+    validate_dims_variable(&s);
+    let (p, r) = (s.positions_d(), s.radii());
+    let mut rng = common::TestRng(5);
+    let free = (0..2000)
+        .filter(|_| {
+            let q = [0.05 * rng.unit(), 0.05 * rng.unit(), 100.0 * rng.unit()];
+            let rq = field(q);
+            p.iter().zip(r).all(|(a, &ra)| {
+                let d2: f64 = (0..3).map(|k| (a[k] - q[k]).powi(2)).sum();
+                d2 >= rq.max(ra).powi(2)
+            })
+        })
+        .count();
+    assert!(free < 60, "{free} of 2000 probes could still take a point");
+}

@@ -27,7 +27,7 @@ test('every option\'s error carries the value received (was: "radius must be a n
     [{ radius: NaN }, 'radius must be a finite number from 1e-100 to 1e100 (got NaN)'],
     [{ width: 0 }, 'width must be a finite number > 0 (got 0)'],
     [{ height: -Infinity }, 'height must be a finite number > 0 (got -Infinity)'],
-    [{ width: 1e300 }, /^radius too small for this width and height: .* \(got 1e\+300 x 80, radius 5\)$/],
+    [{ width: 1e300 }, /^radius too small for this width and height \(.*8388608.*\); use a larger radius or a smaller size \(got 1e\+300 x 80, radius 5\)$/],
     [{ tries: 0 }, 'tries must be an integer from 1 to 10000 (got 0)'],
     [{ tries: '30' }, 'tries must be an integer from 1 to 10000 (got "30")'],
     [{ seed: -1 }, /^seed must be .* \(got -1\)$/],

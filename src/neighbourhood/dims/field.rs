@@ -4,10 +4,10 @@
 //! points `p`, `q` at least `max(r(p), r(q))` apart.
 //!
 //! ```text
-//!   reach[c]   the largest radius of any point whose ball meets cell c (negative where one
-//!              ball holds all of c: nothing can go there), kept as points are placed
+//!   reach[c]   the largest radius of any point whose ball meets cell c, in cells (negative
+//!              where one ball holds all of c: nothing can go there), kept as points are placed
 //!   a candidate x of radius r(x) in cell c is free when no point q with
-//!              |xq| < max(r(x), r(q)) lies within s = max(r(x), |reach[c]|) of it:
+//!              |xq| < max(r(x), r(q)) lies within s = max(r(x), |reach[c]| c) of it:
 //!              a q with r(q) > r(x) that is too close has x in its ball, so its ball meets c
 //!   the search reads the cells that can hold a point within s, a row along axis 0 at a
 //!              time through the occupancy bitmap; the grid is padded as far as r_max reaches
@@ -123,8 +123,10 @@ impl<const D: usize, F: Fn([f64; D]) -> f64> BoxRadius<D> for Field<F> {
 #[derive(Debug, Clone)]
 pub struct Varies {
     pub(crate) r_max: f64,
-    /// Per padded cell: the largest radius of a ball that meets it (see the module docs), a hair
-    /// over; negative where one ball holds the whole cell.
+    /// Per padded cell: the largest radius of a ball that meets it (see the module docs), in
+    /// cells and a hair over; negative where one ball holds the whole cell. In cells, so that
+    /// `f32` holds it for every radius from `MIN_RADIUS` to `MAX_RADIUS` (in lengths, a radius
+    /// under 1e-45 was 0 and one over 3e38 infinite).
     reach: Vec<f32>,
     /// Each point's radius, by point.
     pub(crate) radii: Reserved<f64>,
@@ -273,7 +275,7 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
     ) -> Option<u32> {
         let cell = self.cell(at);
         let base = self.flat(&cell);
-        let s = r.max(f64::from(v.reach[base].abs()));
+        let s = r.max(f64::from(v.reach[base].abs()) * self.cell);
         let s2 = s * self.inv * (s * self.inv);
         let pad = self.pad as isize;
         // A point in a cell `δ` away along an axis is at least `max(|δ| − 1, 0)` cells away on
@@ -365,7 +367,7 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
         if (0..D).any(|k| lo[k] > hi[k]) {
             return;
         }
-        let (r2, mark) = (r * r, (r * OVER) as f32);
+        let (r2, mark) = (r * r, (r * inv * OVER) as f32);
         let mut c = lo;
         loop {
             let (mut near, mut far) = (0.0, 0.0);
@@ -422,8 +424,12 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
             if self.index[i] != EMPTY || v.covered(i) {
                 continue;
             }
-            let spot: [f64; D] =
-                core::array::from_fn(|a| (cell[a] as f64 + candidates::unit(rng)) * self.cell);
+            // Within the box's part of the cell: the last cell of an axis may be short.
+            let spot: [f64; D] = core::array::from_fn(|a| {
+                let corner = cell[a] as f64 * self.cell;
+                let side = (self.extent[a] - corner).min(self.cell);
+                corner + candidates::unit(rng) * side
+            });
             if !(0..D).all(|a| spot[a] < self.extent[a]) {
                 continue;
             }
