@@ -167,19 +167,28 @@ test('every element renders or degrades quietly at any size, past the canvas lim
   const sizes = [[0, 0], [1, 1], [8, 400], [400, 60], [4000, 3000], [70000, 50]];
   const seen = await page.evaluate(async ({ tags, sizes }) => {
     const out = [];
+    // A tag's six sizes side by side (each element is on its own), given two frames and a
+    // quarter of a second to size and draw.
     for (const tag of tags) {
-      for (const [w, h] of sizes) {
+      const els = sizes.map(([w, h]) => {
         const el = document.createElement(tag);
         Object.assign(el.style, { width: `${w}px`, height: `${h}px` });
         document.body.append(el);
-        await new Promise((r) => setTimeout(r, 250));
+        return el;
+      });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      await new Promise((r) => setTimeout(r, 250));
+      els.forEach((el, i) => {
         const c = el.shadowRoot.querySelector('canvas');
-        out.push({ tag, w, h, cw: c.width, ch: c.height });
+        out.push({ tag, w: sizes[i][0], h: sizes[i][1], cw: c.width, ch: c.height });
         el.remove();
-      }
+      });
     }
     return out;
   }, { tags, sizes });
+  // Each drew at a size it can hold within that time (so the limits below are not read off
+  // canvases never sized).
+  for (const s of seen.filter((s) => s.w === 4000)) assert.equal(s.cw, 4000, `${s.tag} at 4000x3000: a ${s.cw}x${s.ch} canvas`);
   for (const s of seen) {
     assert.ok(s.cw <= 16384 && s.ch <= 16384 && s.cw * s.ch <= 2 ** 25, `${s.tag} at ${s.w}x${s.h}: a ${s.cw}x${s.ch} canvas`);
   }

@@ -13,8 +13,9 @@
 //!              time through the occupancy bitmap; the grid is padded as far as r_max reaches
 //! ```
 //!
-//! The smallest radius's fast test (`Dims::blocked`) comes first: closer than `r_min` is too
-//! close for every pair. Growth cannot cross into a region where the radius is `2r(p)` or more
+//! A candidate in a cell that one ball holds whole is rejected at a glance; then the smallest
+//! radius's fast test (`Dims::blocked`): closer than `r_min` is too close for every pair; then
+//! the search. Growth cannot cross into a region where the radius is `2r(p)` or more
 //! (a candidate lies under `2r(p)` from its parent), so once nothing is active a sweep goes over
 //! the cells, as in the plane, and tries one random spot in each empty cell that no ball holds;
 //! a spot that keeps the pair rule becomes a seed (group 0, no parent). A step sweeps at most
