@@ -572,7 +572,8 @@ impl<const D: usize, R: BoxRadius<D>> Sampler<Dims<D, R>> {
     }
 
     /// [`Sampler::add_seed`] in `D` dimensions: a seed at `at` in `group`, unless out of bounds
-    /// or closer than `radius` to a point (on a torus, the shortest way round).
+    /// or closer than `radius` to a point (with a radius field, by the pair rule; on a torus,
+    /// the shortest way round).
     ///
     /// ```
     /// use poisson_tree::SeedError;

@@ -181,7 +181,11 @@ impl<const D: usize> DimsOptions<D> {
     /// A radius that varies over the box: `field` at a point, clamped to
     /// `[radius, r_max]` (this options' radius is `r_min`), under the plane's pair rule (every
     /// two points at least `max(r(p), r(q))` apart; [`Sampler::radii`](crate::Sampler::radii)
-    /// gives each point's).
+    /// gives each point's, [`Sampler::radius_range`](crate::Sampler::radius_range) the pair
+    /// `(r_min, r_max)`). Call it last: the box's other settings (`seed`, `wrap`, `scheme`, …)
+    /// come before, as what it returns takes only `build`, `check` and `points`. On a torus
+    /// give a field that is periodic too, or the density jumps at the seams (the rule holds
+    /// either way).
     ///
     /// ```
     /// // Radius 1 at the bottom of the box, 3 at the top.
