@@ -289,8 +289,8 @@ impl<const D: usize, F: Fn([f64; D]) -> f64> DimsVariableOptions<D, F> {
         self.pad().map(|_| ())
     }
 
-    /// The padding of the checked options.
-    fn pad(&self) -> Result<usize, Error> {
+    /// The padding of the checked options, and the padded grid's cells.
+    fn pad(&self) -> Result<(usize, usize), Error> {
         let r_min = self.dims.options.radius;
         if !(self.r_max >= r_min && self.r_max <= crate::options::MAX_RADIUS) {
             self.dims.check_box(r_min)?;
@@ -298,7 +298,7 @@ impl<const D: usize, F: Fn([f64; D]) -> f64> DimsVariableOptions<D, F> {
         }
         self.dims.check_box(self.r_max)?;
         let pad = Field::<F>::pad(self.r_max, Dims::<D>::cell_for(r_min), Dims::<D>::PAD);
-        Dims::<D>::padded(&self.dims, pad).map(|_| pad)
+        Dims::<D>::padded(&self.dims, pad).map(|(_, padded)| (pad, padded))
     }
 
     /// Check and build, seeded as [`DimsOptions::build`] is.
@@ -310,9 +310,8 @@ impl<const D: usize, F: Fn([f64; D]) -> f64> DimsVariableOptions<D, F> {
     /// [`build`](DimsVariableOptions::build) with the generator's seed given.
     #[cfg_attr(pt_size, optimize(size))]
     pub fn build_seeded(self, seed: u64) -> Result<Sampler<Dims<D, Field<F>>>, Error> {
-        let pad = self.pad()?;
+        let (pad, padded) = self.pad()?;
         let mut plan = Dims::<D>::plan_padded(&self.dims, pad)?;
-        let (_, padded) = Dims::<D>::padded(&self.dims, pad)?;
         [plan.bytes[4], plan.bytes[5]] = Field::<F>::bytes_for(padded, plan.most);
         let (dims, r_max, field) = (self.dims, self.r_max, self.field);
         assemble(

@@ -410,6 +410,8 @@ impl<const D: usize, R> Dims<D, R> {
         let (sure, unsure) = (r2 * (1.0 - MARGIN), r2 * (1.0 + MARGIN));
         self.rows.iter().any(|row| {
             let start = (base + row.start) as usize;
+            // `occupancy`'s read, written out here: the one radius's step measured slower
+            // through the helper (an A/B against the commit before, in one process).
             let (w, b) = (start / 64, start % 64);
             let mut bits = self.occupied[w] >> b;
             if b != 0 {
@@ -436,6 +438,17 @@ impl<const D: usize, R> Dims<D, R> {
             }
             false
         })
+    }
+
+    /// The occupancy bits of the `len` cells (1 to 64) from flat cell `start`, the first lowest.
+    #[inline(always)]
+    pub(super) fn occupancy(&self, start: usize, len: usize) -> u64 {
+        let (w, b) = (start / 64, start % 64);
+        let mut bits = self.occupied[w] >> b;
+        if b != 0 {
+            bits |= self.occupied[w + 1] << (64 - b);
+        }
+        bits & (u64::MAX >> (64 - len))
     }
 
     /// The exact test of one cell's point against `at`, in `f64` (the shortest way round).
@@ -622,7 +635,7 @@ impl<const D: usize, R: BoxRadius<D>> Neighbourhood for Dims<D, R> {
             None => Some((c, self.radius)),
             Some(v) => {
                 let r = self.r_at(&c);
-                self.wide(points, v, &c, r, u32::MAX, true)
+                self.wide(points, v, &cell, &c, r, u32::MAX, true)
                     .is_none()
                     .then_some((c, r))
             }
@@ -639,7 +652,7 @@ impl<const D: usize, R: BoxRadius<D>> Neighbourhood for Dims<D, R> {
     ) -> Outcome {
         match self.var.varies() {
             None => self.conflict(points, &at, end),
-            Some(v) => self.wide(points, v, &at, self.r_at(&at), end, false),
+            Some(v) => self.wide(points, v, &self.cell(&at), &at, self.r_at(&at), end, false),
         }
         .map_or(Outcome::Accepted, Outcome::TooClose)
     }

@@ -266,20 +266,28 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
         }
     }
 
-    /// The point below `end` that `at` with radius `r` is too close to by the pair rule: the
-    /// first found when `any`, else the lowest index.
+    /// Whether point `j` and `at` with radius `r` break the pair rule.
+    #[inline(always)]
+    fn breaks(&self, points: &Points, v: &Varies, j: u32, at: &[f64; D], r: f64) -> bool {
+        let rr = r.max(v.radii[j as usize]);
+        self.d2(&points.at(j), at) < rr * rr
+    }
+
+    /// The point below `end` that `at` (in `cell`) with radius `r` is too close to by the pair
+    /// rule: the first found when `any`, else the lowest index.
     #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn wide(
         &self,
         points: &Points,
         v: &Varies,
+        cell: &[usize; D],
         at: &[f64; D],
         r: f64,
         end: u32,
         any: bool,
     ) -> Option<u32> {
-        let cell = self.cell(at);
-        let base = self.flat(&cell);
+        let base = self.flat(cell);
         let s = r.max(f64::from(v.reach[base].abs()) * self.cell);
         let s2 = s * self.inv * (s * self.inv);
         let pad = self.pad as isize;
@@ -292,9 +300,9 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
         let reach =
             |g: f64| (math::floor(math::sqrt((s2 - g).max(0.0)) + 1e-9) as isize + 1).min(pad);
         // The rows along axis 0, over axes 1 to D − 1 as an odometer, each axis as far as the
-        // axes above it leave (`sum[k]`: the gaps of axes k and up).
-        // Each axis from its centre out (0, −1, 1, −2, 2, …: `u` counts, `zig` maps), so the
-        // nearest rows, where a blocker most often is, come first.
+        // axes above it leave (`sum[k]`: the gaps of axes k and up), and from its centre out
+        // (0, −1, 1, −2, 2, …: `u` counts, `zig` maps), so that the nearest rows, where a
+        // blocker most often is, come first.
         let zig = |u: isize| if u % 2 == 1 { -(u + 1) / 2 } else { u / 2 };
         let mut u = [0isize; D];
         let mut lim = [0isize; D];
@@ -312,15 +320,7 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
             let mut t0 = 0;
             while t0 < len {
                 let at0 = start + t0;
-                let (w, b) = (at0 / 64, at0 % 64);
-                let mut bits = self.occupied[w] >> b;
-                if b != 0 {
-                    bits |= self.occupied[w + 1] << (64 - b);
-                }
-                let n = (len - t0).min(64);
-                if n < 64 {
-                    bits &= (1u64 << n) - 1;
-                }
+                let mut bits = self.occupancy(at0, (len - t0).min(64));
                 while bits != 0 {
                     let i = at0 + bits.trailing_zeros() as usize;
                     bits &= bits - 1;
@@ -328,8 +328,7 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
                     if j >= end || best.is_some_and(|b| j >= b) {
                         continue;
                     }
-                    let rr = r.max(v.radii[j as usize]);
-                    if self.d2(&points.at(j), at) < rr * rr {
+                    if self.breaks(points, v, j, at, r) {
                         if any {
                             return Some(j);
                         }
@@ -439,16 +438,13 @@ impl<const D: usize, R: BoxRadius<D>> Dims<D, R> {
                 continue;
             }
             let r = self.r_at(&spot);
-            if last != EMPTY {
-                let rr = r.max(v.radii[last as usize]);
-                if self.d2(&points.at(last), &spot) < rr * rr {
-                    continue;
-                }
+            if last != EMPTY && self.breaks(points, v, last, &spot, r) {
+                continue;
             }
             if self.blocked(points, &cell, &spot) {
                 continue;
             }
-            match self.wide(points, v, &spot, r, u32::MAX, true) {
+            match self.wide(points, v, &cell, &spot, r, u32::MAX, true) {
                 Some(j) => last = j,
                 None => {
                     found = Some((spot, r));
