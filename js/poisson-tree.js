@@ -450,7 +450,8 @@ export class PoissonTreeElement extends Base {
     this.#at = null;
     // A resize keeps the tree (a change of radius, tries, seed or scheme forces a new one): the
     // old arrays are copied, the old sampler freed first (two alive at once would raise wasm
-    // memory's high-water mark), and the points that fit carried to the new one.
+    // memory's high-water mark), and the tree carried to the new one (carry.js: the points a
+    // window of the old shows, or on a turned canvas a tree grown anew in their place).
     const s = this.#sampler;
     const old = !force && s?.length ? { positions: s.positions, parents: s.parents, groups: s.groups, width: s.width, height: s.height } : null;
     this.#sampler?.free();
@@ -476,11 +477,11 @@ export class PoissonTreeElement extends Base {
       this.dispatchEvent(new ErrorEvent('error', { error: e, message: e.message }));
       return;
     }
-    if (old && carry(old, this.#sampler)) {
+    // Under reduced motion no frame grows the new area: the tree grows at once to the old share.
+    if (old && carry(old, this.#sampler, this.#reduced())) {
       this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0); // sizing the canvas reset it
       this.#setState('growing');
       this.#redraw();
-      if (this.#reduced()) this.#growNow();
       return;
     }
     this.#group = 0;

@@ -43,6 +43,8 @@ const ELSEWHERE = "is in poisson-tree/variable, not this entry: import { Sampler
 const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
 export { MESSAGES };
 /** A code's message with the values it is about: `width must be a finite number > 0 (got -1)`. */
+/** A 3-D sampler's z, which a call written for the plane leaves out: the message shows the call. */
+const third = (z, call) => (typeof z === 'number' ? z : fail('z', `must be a number: a sampler with depth takes ${call}`, z));
 export const said = (code, width, height, radius) => MESSAGES[code - 1] + (code < 4 ? ` (got ${show([width, height, radius][code - 1])})` : code === 5 || code === 6 ? ` (got ${width} x ${height}, radius ${radius})` : '');
 /** `pt_check` codes the wrapper throws itself or words for a raster (js/radii.js). */
 export const UNSUPPORTED = VariableUnsupported, NOT_BUILT = VariableNotBuilt, MAXIMAL = Maximal, TOO_MANY_CELLS = TooManyCells;
@@ -124,7 +126,7 @@ export class Sampler {
    */
   addSeed(x, y, ...rest) {
     // In 3-D: addSeed(x, y, z, group, parent).
-    const z = this.#three ? number(rest.shift(), 'z') : 0;
+    const z = this.#three ? third(rest.shift(), 'addSeed(x, y, z, group, parent)') : 0;
     const [g, parent] = rest;
     const p = parent === undefined ? U32_MAX : Number.isInteger(parent) && parent >= 0 && parent < this.length ? parent : fail('parent', `must be the index of an earlier point (there are ${this.length})`, parent);
     const code = this.#call('add_seed', number(x, 'x'), number(y, 'y'), z, group(g), p);
@@ -135,7 +137,7 @@ export class Sampler {
   }
 
   /** Index of the point nearest to `(x, y)` (in 3-D `(x, y, z)`), or -1 when there are none. */
-  nearest(x, y, z) { return this.#call('nearest', number(x, 'x'), number(y, 'y'), this.#three ? number(z, 'z') : 0); }
+  nearest(x, y, z) { return this.#call('nearest', number(x, 'x'), number(y, 'y'), this.#three ? third(z, 'nearest(x, y, z)') : 0); }
 
   /**
    * For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of the

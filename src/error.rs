@@ -101,7 +101,7 @@ impl Error {
             Error::Radius(_) => "radius must be a finite number from 1e-100 to 1e100",
             Error::Tries(_) => "tries must be an integer from 1 to 10000",
             Error::TooManyCells(_) => {
-                "radius too small for this width and height (its grid of radius/sqrt(2) cells passes the cap, 8388608 by default); use a larger radius or a smaller size"
+                "radius too small for this width and height (its grid of radius/sqrt(2) cells passes the cap of 8388608 cells; in Rust, max_cells); use a larger radius or a smaller size"
             }
             Error::MaxCells(_) => "max_cells must be an integer from 1 to 4294967294",
             Error::Wrap => {

@@ -51,7 +51,12 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // (a spot clear of the edges where one passes through the centre; a point on an edge by the
 // half-open rule there) and a point's piece by bisection, where each read a whole row: a comb of
 // 10,000 teeth filled in 54 s and its maximal set in 125 s, now 3.4 s and 6.2 s (+633 B).
-const BUDGET = { index: 16384, slim: 14336, variable: 56832, element: 25088, explain: 33792, stipple: 62464, worker: 19968, pds: 29184, f2d: 20992 };
+// explain 33 -> 33.5 KB: a phone turned keeps the figures' stage (the darts and the stipple
+// thrown on at once to where they were, five seeds full stays full, a paused figure paused) and
+// carry.js's sliding window and regrowth (a turned tree was scaled to dots without edges):
+// +309 B, though index.js in it is 79 B smaller (the messages only shapes or depth give moved
+// out of its table, -128 B; a 3-D addSeed or nearest without z shows the call).
+const BUDGET = { index: 16384, slim: 14336, variable: 56832, element: 25088, explain: 34304, stipple: 62464, worker: 19968, pds: 29184, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Sizes) and the current table in

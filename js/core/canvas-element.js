@@ -23,11 +23,10 @@ import { Surface } from './surface.js';
 import { BG } from './theme.js';
 import { load, loadFor } from './load.js';
 import { statusHeight } from './status-height.js';
+import { turned } from './turned.js';
 
 /** The least time between two writes of an animating figure's status (`say`), in ms. */
 const SAY_MS = 500;
-/** The least share of the canvas's width and height a figure's model fills before it is laid out anew. */
-const FILL = 2 / 3;
 /** What the base itself may say: a failed load, a size it cannot draw at (`#guard`). */
 const UNLOADED = 'The sampler could not be loaded.';
 /** The status until the sampler arrives (on a slow network the figure stood blank under its buttons). */
@@ -190,11 +189,14 @@ export class CanvasElement extends Base {
   #resized() {
     if (!this.Sampler || this.#reserve()) return;
     if (!this.size.w) return this.#setUp();
-    // Turned (a phone to landscape, a window made much narrower): the model, scaled to fit,
-    // would leave over a third of the canvas bare beside it (a phone's portrait model filled 44 %
-    // of a landscape canvas's width), so the figure lays out anew for the new shape.
-    const { w, h } = this.surface, s = Math.min(w / this.size.w, h / this.size.h);
-    if (this.#shown && !this.#broken && (s * this.size.w < FILL * w || s * this.size.h < FILL * h)) return this.reshape();
+    // Turned (turned.js): the figure lays out anew for the new shape. Paused, it stays paused
+    // (a new layout starts playing).
+    if (this.#shown && !this.#broken && turned(this.size.w, this.size.h, this.surface.w, this.surface.h)) {
+      const playing = this.#animating;
+      this.reshape();
+      if (!playing) this.animating = false;
+      return;
+    }
     this.#fitTo();
     // Before the first draw a resize only refits: the draw to come uses the new fit.
     if (!this.#broken && this.#shown) this.#guard(() => this.draw());

@@ -1,31 +1,69 @@
 // A set carried from one sampler to another of a different size: how a canvas keeps its tree
 // when it is resized. The tree stays centred: the old domain's centre goes to the new one's.
-// Where that would crop a whole colour away (a region planted near an edge of a canvas that
-// shrank), the tree is scaled down to fit instead, so every colour stays. The points that land
-// inside go over in order, each with its parent where the parent went too (otherwise it starts
-// a tree of its own), and each is active in the new sampler, so a larger canvas grows on from
-// the old border. The edges are a subset of the old, moved (and scaled) as one, so they still
-// never cross, and the new ones are checked against them. Scaling brings some points closer
-// than r: those are left out, and the gaps they leave grow back.
+// Where that would crop a colour away (a region planted near an edge of a canvas that shrank),
+// the window slides to where every colour keeps a few points, the nearest such place to the
+// centre. The points that land inside go over in order, each with its parent where the parent
+// went too (otherwise it starts a tree of its own), and each is active in the new sampler, so a
+// larger canvas grows on from the old border. The edges are a subset of the old, moved as one,
+// so they still never cross, and the new ones are checked against them.
+//
+// A canvas that changed shape (turned.js: a phone turned), or one where no window keeps every
+// colour, grows its tree anew instead: each colour's first seed goes to the same place relative
+// to the canvas, and the new tree grows at once to the old one's share of the canvas. A window
+// of the new shape would show a band of the old picture, cut edges as seeds along its sides,
+// and a paused or still (reduced motion) picture would keep the band. (Scaling the old points
+// down, as this once did, brought most of them closer than r: the few left over were seeds
+// without edges, a lattice of dots where the tree had been.)
+import { turned } from './turned.js';
+
+/** A colour survives a window where this many of its points (or all it has, if fewer) land inside. */
+const KEPT = 5;
+/** The window positions tried along each axis that shrank (evenly from one end to the other). */
+const TRIED = 17;
 
 /**
  * Add the points of `from` ({ positions, parents, groups, width, height }) to `to` (an empty
- * sampler), centred, or scaled to fit where centring would lose a group. Returns how many went.
+ * sampler), in the window that keeps every colour, or grown anew. `grow`: a window's tree grows
+ * at once to the old share of the canvas too (a still picture: nothing else will grow it).
+ * Returns how many points `to` holds.
  */
-export function carry(from, to) {
-  const groups = new Set(from.groups), n = place(from, to, 1);
-  if (groups.size === new Set(to.groups).size) return n;
-  to.reset();
-  return place(from, to, Math.min(1, to.width / from.width, to.height / from.height));
+export function carry(from, to, grow = false) {
+  const at = !turned(from.width, from.height, to.width, to.height) && slide(from, to);
+  if (at) place(from, to, at[0], at[1]);
+  else seed(from, to);
+  if (grow || !at) share(from, to);
+  return to.length;
 }
 
-function place(from, to, s) {
+/** The offset (old to new) of the window nearest the centre that keeps every colour, or null. */
+function slide(from, to) {
+  const P = from.positions, g = from.groups, size = count(g, () => true);
+  // Along each axis that shrank, TRIED places from one end to the other (the middle one centred);
+  // along one that grew, centred. Tried nearest the centre first.
+  const along = (a, b) => (b >= a ? [(b - a) / 2] : Array.from({ length: TRIED }, (_, k) => (k / (TRIED - 1)) * (b - a)));
+  const xs = along(from.width, to.width), ys = along(from.height, to.height), mx = (to.width - from.width) / 2, my = (to.height - from.height) / 2;
+  const tries = xs.flatMap((ox) => ys.map((oy) => [ox, oy])).sort((u, v) => Math.hypot(u[0] - mx, u[1] - my) - Math.hypot(v[0] - mx, v[1] - my));
+  for (const [ox, oy] of tries) {
+    const inside = count(g, (i) => { const x = ox + P[2 * i], y = oy + P[2 * i + 1]; return x >= 0 && y >= 0 && x < to.width && y < to.height; });
+    if ([...size].every(([k, m]) => (inside.get(k) ?? 0) >= Math.min(KEPT, m))) return [ox, oy];
+  }
+  return null;
+}
+
+/** How many points of each colour pass `keep(i)`. */
+function count(groups, keep) {
+  const m = new Map();
+  groups.forEach((k, i) => keep(i) && m.set(k, (m.get(k) ?? 0) + 1));
+  return m;
+}
+
+/** The points of `from` moved by (ox, oy) that land inside `to`, in order, with the edges whose two ends do. */
+function place(from, to, ox, oy) {
   const P = from.positions, parents = from.parents, groups = from.groups;
-  const ox = (to.width - s * from.width) / 2, oy = (to.height - s * from.height) / 2;
   const moved = new Int32Array(parents.length).fill(-1);
   let n = 0;
   for (let i = 0; i < parents.length; i++) {
-    const x = ox + s * P[2 * i], y = oy + s * P[2 * i + 1], p = parents[i];
+    const x = ox + P[2 * i], y = oy + P[2 * i + 1], p = parents[i];
     if (!(x >= 0 && y >= 0 && x < to.width && y < to.height)) continue;
     const res = to.addSeed(x, y, groups[i], p >= 0 && moved[p] >= 0 ? moved[p] : undefined);
     if (res.placed) {
@@ -34,4 +72,20 @@ function place(from, to, s) {
     }
   }
   return n;
+}
+
+/**
+ * Seeds of a new tree in `to`: each colour's first point, at the same place relative to the
+ * canvas (the next of its points where that spot is taken).
+ */
+function seed(from, to) {
+  const P = from.positions, g = from.groups, sx = to.width / from.width, sy = to.height / from.height;
+  const done = new Set();
+  for (let i = 0; i < g.length; i++) if (!done.has(g[i]) && to.addSeed(sx * P[2 * i], sy * P[2 * i + 1], g[i]).placed) done.add(g[i]);
+}
+
+/** Grow `to` to the share of its canvas that `from` covered of its own. */
+function share(from, to) {
+  const want = Math.round((from.groups.length * to.width * to.height) / (from.width * from.height));
+  if (to.length < want) to.stepPoints(want - to.length);
 }

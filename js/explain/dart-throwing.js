@@ -93,6 +93,21 @@ export class DartThrowing extends CanvasElement {
     this.animating = !this.reduced || this.#watch;
     this.#report();
   }
+  /**
+   * A new shape (a phone turned): a new square, thrown at once to as many darts a Bridson point
+   * as the old had, so the reader sees the same stage of the run (was: it started over).
+   */
+  reshape() {
+    const share = this.bridson ? this.stats.attempts / this.bridson.points : 0, playing = this.animating;
+    super.reshape();
+    if (!this.bridson || !share) return;
+    for (const n = Math.round(share * this.bridson.points); this.stats.attempts < n && !this.spent; ) this.throw();
+    // The misses of the last moment only: the rest would all flash at once.
+    this.#misses = this.#misses.slice(-Math.round(DARTS_PER_S * MISS_MS / 1000));
+    this.animating = playing && !this.spent;
+    this.draw();
+    this.#report();
+  }
   /** Throw one dart; true if kept. */
   throw() {
     const side = this.#box.side, r2 = this.#r * this.#r, x = this.#rnd() * side, y = this.#rnd() * side;

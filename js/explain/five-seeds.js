@@ -68,10 +68,12 @@ export class FiveSeeds extends CanvasElement {
   /** A new shape (a phone turned): the colours planted so far go over, centred or scaled (carry.js), and grow on. */
   reshape() {
     const s = this.sampler, old = { positions: s.positions, parents: s.parents, groups: s.groups, width: s.width, height: s.height };
-    const kept = [this.#group, this.colours, this.animating];
+    const kept = [this.#group, this.colours, this.animating], full = s.isDone;
     super.reshape();
     if (!old.parents.length) return;
     carry(old, this.sampler);
+    // A full canvas stays full (its carried points are all active again: they would say so).
+    if (full) this.sampler.fill();
     [this.#group, this.colours] = kept;
     this.draw();
     this.#report();

@@ -172,6 +172,21 @@ export class Stipple extends CanvasElement {
     if (this.reduced && !this.#watch) while (!s.isDone) { s.stepPoints(1000); yield; }
     this.animating = !this.reduced || this.#watch;
   }
+  /**
+   * A new shape (a phone turned): a new stipple for the new panel, grown at once to the share
+   * of its dots the old one had, so it goes on from where it was (was: it started over).
+   */
+  reshape() {
+    const old = this.#sampler, done = old?.isDone, share = old && this.art ? old.length / this.art.expected : 0, playing = this.animating;
+    super.reshape();
+    const s = this.#sampler;
+    if (!s || !this.art || !share) return;
+    if (done) s.fill();
+    else s.stepPoints(Math.max(0, Math.ceil(share * this.art.expected) - s.length));
+    this.#finished = s.isDone;
+    this.animating = playing && !s.isDone;
+    this.draw();
+  }
   frame(dt) {
     const s = this.#sampler;
     if (!s) return;

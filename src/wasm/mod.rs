@@ -476,15 +476,17 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
 
 /// The codes whose texts JS leaves out of its table (tools/messages-table.mjs): out of memory
 /// (`check` allocates nothing; JS words the real failure where it happens) and `maxRadius` out
-/// of range (JS takes it from the raster), and the dense ε out of range (poisson-tree/f2d's own
-/// ε is always in it).
+/// of range (JS takes it from the raster), the dense ε out of range (poisson-tree/f2d's own
+/// ε is always in it), and a box's extent out of range (`pt_check3`'s: js/dims.js words it,
+/// naming `depth`).
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const NOT_FROM_CHECK: [u32; 3] = [8, 12, 22];
+const NOT_FROM_CHECK: [u32; 4] = [8, 12, 22, 23];
 
-/// The codes only a shape or a count gives (js/shape.js, in `poisson-tree/variable`): their
-/// texts go to a table of their own (tools/messages-table.mjs), not into every entry.
+/// The codes only a shape or a count gives (js/shape.js, in `poisson-tree/variable`; a shape
+/// with wrap, and a shape on a box in 3-D, among them): their texts go to a table of their own
+/// (tools/messages-table.mjs), not into every entry.
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const SHAPE_ONLY: [u32; 7] = [14, 15, 16, 17, 18, 19, 20];
+const SHAPE_ONLY: [u32; 9] = [14, 15, 16, 17, 18, 19, 20, 21, 24];
 
 /// The `pt_check` code of an error (see [`JsSampler::check`]); `make pkg` turns these and
 /// `Error::message()` into JS's table of texts by code (tools/messages-table.mjs).

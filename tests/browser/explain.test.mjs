@@ -430,11 +430,12 @@ test('every figure keeps its state through a resize that keeps its shape, and dr
   await context.close();
 });
 
-test('a phone turned to landscape: the figures use the canvas\'s width, and keep what the reader did: five seeds its colours, Bridson its share of the run (was: the portrait layout letterboxed into 38-56 % of the width)', async () => {
+test('a phone turned to landscape: the figures use the canvas\'s width, and keep what the reader did: five seeds its colours (full, still full), Bridson its share of the run, the darts and the stipple their stage, a paused figure its pause (was: the portrait layout letterboxed into 38-56 % of the width; the darts and the stipple started over, a full five seeds counted every point active again, the grid cell and the Voronoi played again)', async () => {
   const { page, problems, context } = await open(env, 'explain.html', { phone: true });
-  const names = ['pt-random-vs-poisson', 'pt-bridson-steps', 'pt-five-seeds'];
+  const names = ['pt-random-vs-poisson', 'pt-bridson-steps', 'pt-five-seeds', 'pt-dart-throwing', 'pt-stipple', 'pt-grid-cell', 'pt-voronoi'];
   for (const n of names) { await page.locator(n).scrollIntoViewIfNeeded(); await ready(page, n); }
   await on(page, 'pt-bridson-steps', 'el.seek(Math.round(0.4 * el.total))');
+  await on(page, 'pt-five-seeds', 'el.scrollIntoView({ block: "center" })');
   const b = await page.locator('pt-five-seeds').boundingBox();
   await page.touchscreen.tap(b.x + 0.3 * b.width, b.y + 100);
   await page.touchscreen.tap(b.x + 0.7 * b.width, b.y + 220);
@@ -442,6 +443,14 @@ test('a phone turned to landscape: the figures use the canvas\'s width, and keep
   const kept = { five: 'el.animating = false; return { colours: el.colours, groups: [...new Set(el.sampler.groups)].sort().join() }', steps: 'return Math.round(100 * el.sampler.iterations / el.total)' };
   const five = await on(page, 'pt-five-seeds', kept.five), steps = await on(page, 'pt-bridson-steps', kept.steps);
   assert.equal(five.colours, 2);
+  await on(page, 'pt-five-seeds', 'el.sampler.fill(); el.draw()');
+  // The darts and the stipple part-way, stopped there: a share of Bridson's points in darts, of the expected dots.
+  const stage = { darts: 'return el.stats.attempts / el.bridson.points', stipple: 'return el.sampler.length / el.art.expected' };
+  const darts = await on(page, 'pt-dart-throwing', `el.animating = false; for (let i = 0; i < 80; i++) el.throw(); ${stage.darts}`);
+  const stipple = await on(page, 'pt-stipple', `el.animating = false; el.sampler.stepPoints(300); el.draw(); ${stage.stipple}`);
+  assert.ok(stipple < 0.9, `the stipple ${stipple} done`);
+  const paused = ['pt-dart-throwing', 'pt-stipple', 'pt-grid-cell', 'pt-voronoi'];
+  for (const n of paused.slice(2)) assert.equal(await on(page, n, 'const was = el.animating; el.animating = false; return was'), true, `${n} played`);
   // The share of the canvas's width and height the figure's model fills, scaled to fit.
   const fill = 'const { w, h } = el.surface, s = Math.min(w / el.size.w, h / el.size.h); return [s * el.size.w / w, s * el.size.h / h].map((f) => Math.round(100 * f))';
   await page.setViewportSize({ width: 844, height: 390 });
@@ -454,6 +463,12 @@ test('a phone turned to landscape: the figures use the canvas\'s width, and keep
   }
   const after = await on(page, 'pt-five-seeds', 'return { colours: el.colours, groups: [...new Set(el.sampler.groups)].sort().join() }');
   assert.deepEqual(after, { colours: 2, groups: five.groups }, 'five seeds kept its colours');
+  assert.match(await on(page, 'pt-five-seeds', 'return el.sampler.isDone && el.status.textContent'), /^Full: /);
+  const darts2 = await on(page, 'pt-dart-throwing', stage.darts), stipple2 = await on(page, 'pt-stipple', stage.stipple);
+  assert.ok(Math.abs(darts2 - darts) < 0.01, `darts a Bridson point: ${darts} upright, ${darts2} turned`);
+  assert.ok(stipple2 >= stipple && stipple2 < stipple + 0.05, `the stipple's share of its dots: ${stipple} upright, ${stipple2} turned`);
+  // Paused, they stay paused (was: the grid cell and the Voronoi played again).
+  assert.deepEqual(await Promise.all(paused.map((n) => on(page, n, 'return el.animating'))), paused.map(() => false));
   assert.equal(await on(page, 'pt-bridson-steps', kept.steps), steps, 'Bridson kept its share of the run');
   assert.deepEqual(problems, []);
   await context.close();

@@ -142,6 +142,15 @@ test('reduced motion draws a still picture at once: a fifth of the canvas grown,
   assert.ok(drawn > 20000, `${drawn} pixels drawn`);
   await page.waitForTimeout(300);
   assert.equal(await hero(page, 'return el.sampler.length'), s.n, 'no growth over frames');
+  // Resized larger, and turned: still the same share of the canvas grown, at once (was: the
+  // new area, or a turned canvas's bands, empty for good).
+  const density = 'const s = el.sampler; return s.length / (s.width * s.height)', before = await hero(page, density);
+  for (const [width, height] of [[1200, 700], [500, 900]]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForFunction((w) => document.querySelector('poisson-tree').sampler?.width === w, width);
+    const now = await hero(page, density);
+    assert.ok(Math.abs(now / before - 1) < 0.02, `at ${width}×${height}: ${now} points a px², ${before} before`);
+  }
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -206,6 +215,30 @@ test('a resize keeps the tree: the points inside stay, in order, with their edge
   const { found, edges } = await crossings(page);
   assert.equal(found, 0, `${found} crossing pairs among ${edges} edges`);
   assert.ok((await drawnPixels(page)) > 50000);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a phone turned and turned back, paused: every colour stays, drawn as a tree of as many points (each but the two seeds with its edge), the edges never cross, and it grows on when played (was: the tree scaled down to its few points farther than r apart, dots without edges; a small paused tree kept only the band a window showed)', async () => {
+  const { page, problems, context } = await open(env, 'index.html', { phone: true });
+  await ready(page);
+  // Paused, with a colour planted near the top and one near the bottom, grown a little: a turn
+  // grows the tree anew from them, as many points as before (the same area), and nothing more.
+  const planted = await hero(page, `el.setAttribute('seed', '4'); el.pause(); el.sampler.reset(); el.addSeeds(195, 60); el.addSeeds(195, 780); el.sampler.stepPoints(800); return [...new Set(el.sampler.groups)].sort().join()`);
+  assert.equal(planted.split(',').length, 2);
+  const tree = `const s = el.sampler; let edges = 0; for (const p of s.parents) edges += p >= 0; return { w: s.width, n: s.length, edges, colours: [...new Set(s.groups)].sort().join() }`;
+  const upright = await hero(page, tree);
+  for (const [width, height] of [[844, 390], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForFunction((w) => document.querySelector('poisson-tree').sampler?.width === w, width);
+    const got = await hero(page, tree);
+    assert.equal(got.colours, planted, `at ${width}×${height}: the colours`);
+    assert.ok(got.n === upright.n && got.edges === got.n - 2, `at ${width}×${height}: ${got.edges} edges for ${got.n} points (${upright.n} before)`);
+    const { found } = await crossings(page);
+    assert.equal(found, 0, `at ${width}×${height}: crossing edges`);
+  }
+  const n = await hero(page, 'el.play(); return el.sampler.length');
+  await page.waitForFunction((n) => document.querySelector('poisson-tree').sampler.length > n + 100, n);
   assert.deepEqual(problems, []);
   await context.close();
 });

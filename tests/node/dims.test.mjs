@@ -46,7 +46,9 @@ test('seeds in 3-D: at (x, y, z) in a group, refused too close or out of the box
   assert.deepEqual(s.addSeed(10, 10, 13, 4, 0), { placed: true, index: 1 });
   assert.deepEqual(s.addSeed(2, 2, 2, 6), { placed: true, index: 2 });
   assert.deepEqual([...s.parents], [-1, 0, -1]);
-  assert.throws(() => s.addSeed(1, 1), /z must be a number \(got undefined\)/);
+  // A call written for the plane: the message shows the call in 3-D (was: only "z must be a number").
+  assert.throws(() => s.addSeed(1, 1), { message: 'z must be a number: a sampler with depth takes addSeed(x, y, z, group, parent) (got undefined)' });
+  assert.throws(() => s.addSeed(1, 1, 'a'), /takes addSeed\(x, y, z, group, parent\) \(got "a"\)/);
   s.fill();
   validate(s);
   assert.ok([...s.groups].every((g) => g === 4 || g === 6));
@@ -110,7 +112,7 @@ test('nearest(x, y, z) in 3-D agrees with brute force, on the torus too, and nee
       }
       assert.equal(s.nearest(...q), best, JSON.stringify(q));
     }
-    assert.throws(() => s.nearest(1, 2), /z must be a number \(got undefined\)/);
+    assert.throws(() => s.nearest(1, 2), { message: 'z must be a number: a sampler with depth takes nearest(x, y, z) (got undefined)' });
     assert.equal(s.nearest(NaN, 1, 1), -1);
     s.free();
   }

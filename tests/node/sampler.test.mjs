@@ -289,6 +289,80 @@ test('carry() after a shrinking resize: the points inside the centred window go 
   from.free(); to.free();
 });
 
+/** How many points of each colour `s` holds, by colour. */
+const colours = (s) => { const m = new Map(); for (const g of s.groups) m.set(g, (m.get(g) ?? 0) + 1); return Object.fromEntries([...m].sort()); };
+
+test('carry() where the centred window crops a colour away: the window slides to keep every colour, the points inside going over with every edge whose ends both fit; with `grow`, the tree then grows to the old share of the canvas (was: the tree scaled down and thinned, its kept points seeds without edges)', async () => {
+  const { carry } = await import('../../js/core/carry.js');
+  // Colour 1 near the left edge, colour 2 in the middle; 600 × 400 to 420 × 300 (about the same
+  // shape): the window centred on the old (x 90 to 510) misses colour 1, the one at the left
+  // (x 0 to 420) keeps both.
+  const grown = (seed) => {
+    const s = new Sampler({ width: 600, height: 400, radius: 8, seed, nonCrossing: true });
+    s.addSeed(40, 200, 1);
+    s.addSeed(330, 200, 2);
+    s.stepPoints(100);
+    return s;
+  };
+  const from = grown(6), to = new Sampler({ width: 420, height: 300, radius: 8, seed: 7, nonCrossing: true });
+  const n = carry(from, to);
+  assert.deepEqual(Object.keys(colours(to)), ['1', '2'], 'both colours kept');
+  // A slide, not a regrowth: every point carried is an old one moved by one offset, and every
+  // edge is an old edge.
+  const P = from.positions, Q = to.positions;
+  const key = (x, y) => `${x},${y}`, where = new Map([...Array(from.length).keys()].map((i) => [key(P[2 * i], P[2 * i + 1]), i]));
+  // The one offset that takes the first carried point back to an old one and every other with it.
+  const [dx, dy] = [...Array(from.length).keys()].map((i) => [Q[0] - P[2 * i], Q[1] - P[2 * i + 1]])
+    .find(([dx, dy]) => [...Array(n).keys()].every((j) => where.has(key(Q[2 * j] - dx, Q[2 * j + 1] - dy)))) ?? assert.fail('no one offset moves the old points to the new');
+  const index = [...Array(n).keys()].map((j) => where.get(key(Q[2 * j] - dx, Q[2 * j + 1] - dy)));
+  assert.deepEqual(index, [...index].sort((a, b) => a - b), 'in their old order');
+  assert.notEqual(dx, (420 - 600) / 2, 'the window slid off the centre');
+  // Each edge is the old one; a point without one had none, or its parent was left outside.
+  const carried = new Set(index);
+  for (let j = 0; j < n; j++) {
+    const old = from.parents[index[j]];
+    if (to.parents[j] >= 0) assert.equal(old, index[to.parents[j]], `point ${j}'s edge is its old edge`);
+    else assert.ok(old < 0 || !carried.has(old), `point ${j} lost the edge to its parent ${old}, which went over`);
+  }
+  validate(to);
+  // `grow` (a still picture) on a larger canvas: every old point, centred, then grown to the old
+  // share of the canvas.
+  const again = grown(6), still = new Sampler({ width: 700, height: 460, radius: 8, seed: 7, nonCrossing: true });
+  assert.equal(carry(again, still, true), Math.round((102 * 700 * 460) / (600 * 400)));
+  assert.deepEqual([...still.positions.slice(0, 2 * 102)], [...again.positions].map((v, i) => v + (i % 2 ? 30 : 50)), 'the old points first, centred');
+  validate(still);
+  for (const s of [from, to, again, still]) s.free();
+});
+
+test('carry() to a canvas of another shape (a phone turned), or where no window keeps every colour: the tree grows anew from each colour\'s first seed, in the same place relative to the canvas, to the old share of the canvas, every point but the seeds with its edge (was: scaled down to 5 % of its points, most of them dots without edges; a small tree kept only the band a window showed)', async () => {
+  const { carry } = await import('../../js/core/carry.js');
+  // A phone upright (390 × 844): a colour near the top and one near the bottom (no band 390 px
+  // high holds five points of each), or both in the middle (a band holds them all).
+  for (const [y1, y2] of [[60, 780], [380, 470]]) {
+    const from = new Sampler({ width: 390, height: 844, radius: 8, seed: 6, nonCrossing: true });
+    from.addSeed(195, y1, 1);
+    from.addSeed(195, y2, 2);
+    from.stepPoints(600);
+    const to = new Sampler({ width: 844, height: 390, radius: 8, seed: 7, nonCrossing: true });
+    const n = carry(from, to);
+    assert.equal(n, to.length);
+    assert.equal(n, from.length, 'as many points as before (the same area)');
+    assert.deepEqual(Object.keys(colours(to)), ['1', '2']);
+    // Each colour's seed: its old place, relative (x by 844 / 390, y by 390 / 844).
+    const seeds = [...to.parents.keys()].filter((j) => to.parents[j] < 0);
+    assert.deepEqual(seeds.map((j) => [to.positions[2 * j], to.positions[2 * j + 1], to.groups[j]]), [[195 * 844 / 390, y1 * 390 / 844, 1], [195 * 844 / 390, y2 * 390 / 844, 2]]);
+    validate(to);
+    // The colours stay apart: every edge joins two points of one colour.
+    for (let j = 0; j < n; j++) if (to.parents[j] >= 0) assert.equal(to.groups[to.parents[j]], to.groups[j]);
+    // Turned back: the same again.
+    const back = new Sampler({ width: 390, height: 844, radius: 8, seed: 8, nonCrossing: true });
+    assert.equal(carry(to, back), n);
+    assert.deepEqual(Object.keys(colours(back)), ['1', '2']);
+    validate(back);
+    from.free(); to.free(); back.free();
+  }
+});
+
 test('polygon, mask and count in an entry without them name the option and the entry that has them (was: a message about wrap, which the caller had not set)', () => {
   for (const [extra, name] of [[{ polygon: [[[1, 1], [50, 1], [50, 50]]] }, 'polygon'], [{ mask: { data: [1], cols: 1, rows: 1 } }, 'mask'], [{ count: 10 }, 'count']]) {
     assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, ...extra }), { message: `${name} is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'` });
