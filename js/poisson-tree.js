@@ -73,6 +73,10 @@ export class PoissonTreeElement extends Base {
   #shape = null;
   /** The share of the canvas the shape covers (1 without one). */
   #share = 1;
+  /** The canvas size the tree was last grown anew for (carry.js `laid`). */
+  #laid = null;
+  /** The points a resize cut from their parents (carry.js `cut`): drawn without a seed's dot. */
+  #cut = new Set();
 
   /** Set to an array to collect { sample, draw, points } (ms) per growing frame; for benches. */
   frameStats = null;
@@ -453,7 +457,7 @@ export class PoissonTreeElement extends Base {
     // memory's high-water mark), and the tree carried to the new one (carry.js: the points a
     // window of the old shows, or on a turned canvas a tree grown anew in their place).
     const s = this.#sampler;
-    const old = !force && s?.length ? { positions: s.positions, parents: s.parents, groups: s.groups, width: s.width, height: s.height } : null;
+    const old = !force && s?.length ? { positions: s.positions, parents: s.parents, groups: s.groups, width: s.width, height: s.height, cut: this.#cut } : null;
     this.#sampler?.free();
     this.#sampler = null;
     try {
@@ -478,7 +482,10 @@ export class PoissonTreeElement extends Base {
       return;
     }
     // Under reduced motion no frame grows the new area: the tree grows at once to the old share.
-    if (old && carry(old, this.#sampler, this.#reduced())) {
+    const kept = old && carry(old, this.#sampler, { laid: this.#laid, grow: this.#reduced() });
+    if (kept?.n) {
+      if (kept.anew) this.#laid = [w, h];
+      this.#cut = new Set(kept.cut);
       this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0); // sizing the canvas reset it
       this.#setState('growing');
       this.#redraw();
@@ -496,6 +503,8 @@ export class PoissonTreeElement extends Base {
    */
   #begin(seed = true) {
     const { w, h, dpr } = this.#surface;
+    this.#laid = [w, h];
+    this.#cut = new Set();
     this.#ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     paint(this.#ctx, w, h, this.#config.background);
     this.#drawn = 0;
@@ -536,7 +545,7 @@ export class PoissonTreeElement extends Base {
     if (n > this.#drawn) {
       // Views are rebuilt on every read: a step may have grown wasm memory.
       const v = s.views(); // zero-copy: read now, before any other call on a sampler
-      drawEdges(this.#ctx, v.positions, v.parents, v.groups, this.#drawn, n, this.#config.palette, this.#config.lineWidth);
+      drawEdges(this.#ctx, v.positions, v.parents, v.groups, this.#drawn, n, this.#config.palette, this.#config.lineWidth, this.#cut);
       this.#drawn = n;
     }
   }

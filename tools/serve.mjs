@@ -57,8 +57,21 @@ async function pageBundles() {
   ]);
   const files = new Map(outs.flatMap((o) => o.outputFiles).map((f) => [f.path.slice(join(root, 'pages').length + 1), Buffer.from(f.contents)]));
   const inputs = [...new Set(outs.flatMap((o) => Object.keys(o.metafile.inputs)))].map((f) => [resolve(root, f), statSync(resolve(root, f)).mtimeMs]);
-  bundles = { files, inputs, preload: firstFigure(outs[1].metafile) };
+  // A page open before a source changed still asks for its own build's chunks (named by their
+  // hashes) as its figures near the viewport: the last few builds' chunks stay served (was: 404).
+  const chunks = new Map([...files].filter(([name]) => name.startsWith('chunk-')));
+  const old = bundles ? [bundles.chunks, ...bundles.old].slice(0, KEPT_BUILDS) : [];
+  bundles = { files, chunks, old, inputs, preload: firstFigure(outs[1].metafile) };
   return bundles;
+}
+
+/** How many builds before the last keep their chunks served. */
+const KEPT_BUILDS = 4;
+
+/** A bundle of pages/ by name: the last build's, or an earlier build's chunk. */
+async function pageFile(name) {
+  const b = await pageBundles();
+  return b.files.get(name) ?? b.old.find((m) => m.has(name))?.get(name);
 }
 
 /**
@@ -106,7 +119,7 @@ export function serve({ port = 8080, dirs, csp = CSP } = {}) {
       let body;
       const page = !dirs && normalize(req.url.split('?')[0]).match(/^\/pages\/([\w-]+\.js)$/);
       if (page) {
-        body = (await pageBundles()).files.get(page[1]);
+        body = await pageFile(page[1]);
         if (!body) throw new Error('no such bundle');
         file = page[1];
       } else {

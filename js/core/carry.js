@@ -22,17 +22,22 @@ const KEPT = 5;
 const TRIED = 17;
 
 /**
- * Add the points of `from` ({ positions, parents, groups, width, height }) to `to` (an empty
- * sampler), in the window that keeps every colour, or grown anew. `grow`: a window's tree grows
- * at once to the old share of the canvas too (a still picture: nothing else will grow it).
- * Returns how many points `to` holds.
+ * Add the points of `from` ({ positions, parents, groups, width, height, and `cut`: a Set of
+ * the points an earlier carry cut from their parents, or none }) to `to` (an empty sampler), in
+ * the window that keeps every colour, or grown anew. `laid`: the `[width, height]`
+ * the tree was last grown anew for (a window's tree keeps that shape: a window made narrower in
+ * small steps, each too small to count as a turn, turns it all the same once they add up);
+ * `grow`: a window's tree grows at once to the old share of the canvas too (a still picture:
+ * nothing else will grow it); `anew`: grow it anew (by default, when turned from `laid`).
+ * Returns `{ n, anew, cut }`: the points `to` holds, whether the tree was grown anew (the next
+ * `laid` is then `to`'s size), and the points the window cut from their parents: no seeds,
+ * though they have no edge (drawn without a seed's dot: the branch leaves the picture there).
  */
-export function carry(from, to, grow = false) {
-  const at = !turned(from.width, from.height, to.width, to.height) && slide(from, to);
-  if (at) place(from, to, at[0], at[1]);
-  else seed(from, to);
+export function carry(from, to, { laid = [from.width, from.height], grow = false, anew = turned(laid[0], laid[1], to.width, to.height) } = {}) {
+  const at = !anew && slide(from, to), cut = at ? place(from, to, at[0], at[1]) : [];
+  if (!at) seed(from, to);
   if (grow || !at) share(from, to);
-  return to.length;
+  return { n: to.length, anew: !at, cut };
 }
 
 /** The offset (old to new) of the window nearest the centre that keeps every colour, or null. */
@@ -57,21 +62,24 @@ function count(groups, keep) {
   return m;
 }
 
-/** The points of `from` moved by (ox, oy) that land inside `to`, in order, with the edges whose two ends do. */
+/**
+ * The points of `from` moved by (ox, oy) that land inside `to`, in order, with the edges whose
+ * two ends do. Returns the new indices of the points cut from their parents (and of those
+ * `from.cut` names: cut before), which have no edge now but are no seeds.
+ */
 function place(from, to, ox, oy) {
-  const P = from.positions, parents = from.parents, groups = from.groups;
-  const moved = new Int32Array(parents.length).fill(-1);
-  let n = 0;
+  const P = from.positions, parents = from.parents, groups = from.groups, before = from.cut;
+  const moved = new Int32Array(parents.length).fill(-1), cut = [];
   for (let i = 0; i < parents.length; i++) {
     const x = ox + P[2 * i], y = oy + P[2 * i + 1], p = parents[i];
     if (!(x >= 0 && y >= 0 && x < to.width && y < to.height)) continue;
     const res = to.addSeed(x, y, groups[i], p >= 0 && moved[p] >= 0 ? moved[p] : undefined);
     if (res.placed) {
       moved[i] = res.index;
-      n++;
+      if ((p >= 0 && moved[p] < 0) || before?.has(i)) cut.push(res.index);
     }
   }
-  return n;
+  return cut;
 }
 
 /**

@@ -15,11 +15,12 @@ export function colourOf(palette, group) {
 
 /**
  * Draw the parent -> child edges of points [from, to), one path per colour (in palette order),
- * and a dot for each seed. Cost is proportional to the new points only, whatever the palette's
+ * and a dot for each seed (not for a point in `cut`, a Set: one a resize cut from its parent,
+ * js/core/carry.js). Cost is proportional to the new points only, whatever the palette's
  * length: the edges are bucketed by colour in one pass, and only colours in use are stroked.
  * The canvas keeps what was drawn before.
  */
-export function drawEdges(ctx, positions, parents, groups, from, to, palette, lineWidth) {
+export function drawEdges(ctx, positions, parents, groups, from, to, palette, lineWidth, cut) {
   if (to <= from) return;
   ctx.lineWidth = lineWidth;
   ctx.lineCap = 'round';
@@ -42,7 +43,7 @@ export function drawEdges(ctx, positions, parents, groups, from, to, palette, li
     ctx.stroke();
   }
   for (let i = from; i < to; i++) {
-    if (parents[i] >= 0) continue;
+    if (parents[i] >= 0 || cut?.has(i)) continue;
     ctx.fillStyle = colourOf(palette, groups[i]);
     ctx.beginPath();
     ctx.arc(positions[2 * i], positions[2 * i + 1], lineWidth * 1.5, 0, Math.PI * 2);

@@ -71,7 +71,7 @@ export class FiveSeeds extends CanvasElement {
     const kept = [this.#group, this.colours, this.animating], full = s.isDone;
     super.reshape();
     if (!old.parents.length) return;
-    carry(old, this.sampler);
+    carry(old, this.sampler, { anew: true });
     // A full canvas stays full (its carried points are all active again: they would say so).
     if (full) this.sampler.fill();
     [this.#group, this.colours] = kept;

@@ -177,7 +177,7 @@ test('resizing re-lays the canvas to the new size, sharp at devicePixelRatio', a
   await hi.close();
 });
 
-test('a resize keeps the tree: the points inside stay, in order, with their edges, and the new area grows on (was: thrown away)', async () => {
+test('a resize keeps the tree: the points inside stay, in order, with their edges, those cut from their parents drawn without a seed\'s dot, and the new area grows on (was: thrown away; a row of dots along the cut)', async () => {
   const { page, problems, context } = await open(env, 'index.html', { viewport: { width: 900, height: 600 } });
   await ready(page);
   // A fixed seed, and most of the canvas grown: without a seed the first point lands anywhere,
@@ -185,7 +185,8 @@ test('a resize keeps the tree: the points inside stay, in order, with their edge
   await hero(page, `el.setAttribute('seed', '3'); el.setAttribute('speed', '20000')`);
   await page.waitForFunction(() => { const el = document.querySelector('poisson-tree'); return el.sampler.length > 4000 && (el.pause(), true); });
   const before = await hero(page, `const s = el.sampler; return { P: [...s.positions], parents: [...s.parents], n: s.length }`);
-  await hero(page, 'el.play()');
+  // The dots drawn: one a seed (was: one for each point the resize cut from its parent too).
+  await hero(page, `const c = el.shadowRoot.querySelector('canvas').getContext('2d'), arc = c.arc; window.__dots = []; c.arc = function (x, y, ...a) { window.__dots.push([x, y]); return arc.call(this, x, y, ...a); }; el.play()`);
   // Narrower and shorter: the points inside 600 × 400 must all be there, first and in order.
   await page.setViewportSize({ width: 600, height: 400 });
   // Both sides: a resize can reach the element as two layouts, the width first.
@@ -205,6 +206,11 @@ test('a resize keeps the tree: the points inside stay, in order, with their edge
     const p = before.parents[i], at = inside.indexOf(p);
     assert.equal(after.parents[j], p >= 0 && at >= 0 ? at : -1, `the edge of point ${i}`);
   });
+  const dots = await page.evaluate(() => window.__dots.map(([x, y]) => `${x},${y}`));
+  const seeds = inside.filter((i) => before.parents[i] < 0).map((i) => `${before.P[2 * i] + dx},${before.P[2 * i + 1] + dy}`);
+  const cut = inside.filter((i) => before.parents[i] >= 0 && !inside.includes(before.parents[i]));
+  assert.ok(cut.length > 0, 'some points cut from their parents');
+  assert.deepEqual([...new Set(dots)].filter((d) => !seeds.includes(d)).filter((d) => { const [x, y] = d.split(',').map(Number); return inside.some((i) => before.P[2 * i] + dx === x && before.P[2 * i + 1] + dy === y); }), [], 'a dot on a carried point that is no seed');
   // Larger again: the new area fills from the kept tree, and no edges cross.
   await hero(page, `el.play(); el.setAttribute('speed', '100000')`);
   await page.setViewportSize({ width: 1000, height: 650 });

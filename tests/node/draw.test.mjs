@@ -30,6 +30,13 @@ test('draws one segment per new non-seed point, one stroke per colour, a dot per
   assert.equal(ctx.calls.filter(([k]) => k === 'arc').length, 2);
 });
 
+test('a point a resize cut from its parent (`cut`) has no edge and no seed\'s dot; the seeds keep theirs (was: a row of dots along the window\'s side)', () => {
+  const ctx = fakeContext();
+  drawEdges(ctx, positions, parents, groups, 0, 5, palette, 2, new Set([3]));
+  assert.deepEqual(ctx.calls.filter(([k]) => k === 'arc').map((c) => c.slice(1, 3)), [[0, 0]]);
+  assert.equal(ctx.calls.filter(([k]) => k === 'lineTo').length, 3, 'the edges all drawn');
+});
+
 test('draws only the new slice, and nothing for an empty one', () => {
   const ctx = fakeContext();
   drawEdges(ctx, positions, parents, groups, 4, 5, palette, 1);

@@ -264,7 +264,20 @@ test('reset() then fill() makes a set within 3 % of the first fill\'s size, on t
   small.free();
 });
 
-test('carry() after a shrinking resize: the points inside the centred window go over in order, each edge whose ends both fit goes with them, and the smaller set grows on under the rules (was: only one browser test)', async () => {
+/** Pairs of edges of `s` that properly cross (brute force, exact enough for the tests' sets). */
+function crossings(s) {
+  const P = s.positions, par = s.parents, e = [...par.keys()].filter((i) => par[i] >= 0);
+  const o = (a, b, c) => Math.sign((P[2 * b] - P[2 * a]) * (P[2 * c + 1] - P[2 * a + 1]) - (P[2 * b + 1] - P[2 * a + 1]) * (P[2 * c] - P[2 * a]));
+  let found = 0;
+  for (const [u, i] of e.entries()) for (const j of e.slice(u + 1)) {
+    const [a, b, c, d] = [par[i], i, par[j], j];
+    if (a === c || a === d || b === c) continue;
+    if (o(a, b, c) * o(a, b, d) < 0 && o(c, d, a) * o(c, d, b) < 0) found++;
+  }
+  return found;
+}
+
+test('carry() after a shrinking resize: the points inside the centred window go over in order, each edge whose ends both fit goes with them, the points cut from their parents named as such (no seeds: drawn without a dot), and the smaller set grows on under the rules (was: only one browser test; each cut edge drawn as a seed, a row of dots along the window\'s side)', async () => {
   const { carry } = await import('../../js/core/carry.js');
   const from = new Sampler({ width: 300, height: 200, radius: 6, seed: 4, nonCrossing: true });
   from.fill();
@@ -275,7 +288,8 @@ test('carry() after a shrinking resize: the points inside the centred window go 
   const inside = (i) => { const x = P[2 * i] + ox, y = P[2 * i + 1] + oy; return x >= 0 && y >= 0 && x < 170 && y < 110; };
   const kept = [...par.keys()].filter(inside);
   assert.ok(kept.length > 50 && kept.length < from.length / 2, `${kept.length} of ${from.length} inside`);
-  assert.equal(carry(from, to), kept.length);
+  const got = carry(from, to);
+  assert.deepEqual([got.n, got.anew], [kept.length, false]);
   const Q = to.positions, qpar = to.parents, qg = to.groups, at = new Map(kept.map((i, j) => [i, j]));
   kept.forEach((i, j) => {
     assert.deepEqual([Q[2 * j], Q[2 * j + 1], qg[j]], [P[2 * i] + ox, P[2 * i + 1] + oy, from.groups[i]], `point ${i} carried as ${j}`);
@@ -283,9 +297,18 @@ test('carry() after a shrinking resize: the points inside the centred window go 
     assert.equal(qpar[j], p >= 0 && at.has(p) ? at.get(p) : -1, `point ${i}'s edge`);
   });
   assert.ok(kept.some((i) => par[i] >= 0 && at.has(par[i]) && at.get(par[i]) !== par[i]), 'some parent index moved (the case a stale index gets wrong)');
+  // The points cut from their parents, named (drawn without a seed's dot); and carried again, still named.
+  const cut = kept.filter((i) => par[i] >= 0 && !at.has(par[i])).map((i) => at.get(i));
+  assert.ok(cut.length > 3, `${cut.length} cut`);
+  assert.deepEqual(got.cut, cut);
+  const again = new Sampler({ width: 170, height: 110, radius: 6, seed: 5, nonCrossing: true });
+  assert.deepEqual(carry({ positions: Q, parents: qpar, groups: qg, width: 170, height: 110, cut: new Set(cut) }, again).cut, cut, 'cut before, still cut');
+  again.free();
   validate(to);
+  assert.equal(crossings(to), 0, 'crossing edges');
   to.fill();
   validate(to);
+  assert.equal(crossings(to), 0, 'crossing edges after the fill');
   from.free(); to.free();
 });
 
@@ -305,7 +328,8 @@ test('carry() where the centred window crops a colour away: the window slides to
     return s;
   };
   const from = grown(6), to = new Sampler({ width: 420, height: 300, radius: 8, seed: 7, nonCrossing: true });
-  const n = carry(from, to);
+  const { n, anew } = carry(from, to);
+  assert.equal(anew, false);
   assert.deepEqual(Object.keys(colours(to)), ['1', '2'], 'both colours kept');
   // A slide, not a regrowth: every point carried is an old one moved by one offset, and every
   // edge is an old edge.
@@ -328,7 +352,7 @@ test('carry() where the centred window crops a colour away: the window slides to
   // `grow` (a still picture) on a larger canvas: every old point, centred, then grown to the old
   // share of the canvas.
   const again = grown(6), still = new Sampler({ width: 700, height: 460, radius: 8, seed: 7, nonCrossing: true });
-  assert.equal(carry(again, still, true), Math.round((102 * 700 * 460) / (600 * 400)));
+  assert.equal(carry(again, still, { grow: true }).n, Math.round((102 * 700 * 460) / (600 * 400)));
   assert.deepEqual([...still.positions.slice(0, 2 * 102)], [...again.positions].map((v, i) => v + (i % 2 ? 30 : 50)), 'the old points first, centred');
   validate(still);
   for (const s of [from, to, again, still]) s.free();
@@ -344,8 +368,8 @@ test('carry() to a canvas of another shape (a phone turned), or where no window 
     from.addSeed(195, y2, 2);
     from.stepPoints(600);
     const to = new Sampler({ width: 844, height: 390, radius: 8, seed: 7, nonCrossing: true });
-    const n = carry(from, to);
-    assert.equal(n, to.length);
+    const { n, anew } = carry(from, to);
+    assert.ok(anew && n === to.length);
     assert.equal(n, from.length, 'as many points as before (the same area)');
     assert.deepEqual(Object.keys(colours(to)), ['1', '2']);
     // Each colour's seed: its old place, relative (x by 844 / 390, y by 390 / 844).
@@ -356,11 +380,35 @@ test('carry() to a canvas of another shape (a phone turned), or where no window 
     for (let j = 0; j < n; j++) if (to.parents[j] >= 0) assert.equal(to.groups[to.parents[j]], to.groups[j]);
     // Turned back: the same again.
     const back = new Sampler({ width: 390, height: 844, radius: 8, seed: 8, nonCrossing: true });
-    assert.equal(carry(to, back), n);
+    assert.deepEqual(carry(to, back), { n, anew: true, cut: [] });
     assert.deepEqual(Object.keys(colours(back)), ['1', '2']);
     validate(back);
     from.free(); to.free(); back.free();
   }
+});
+
+test('carry() through a window made narrower in small steps, each too small to count as a turn: once they add up to one from the shape the tree was laid out for (`laid`), it grows anew, every colour a fair share (was: each step cropped, one colour down to 8 points of 1,190)', async () => {
+  const { carry } = await import('../../js/core/carry.js');
+  // Three colours spread as the hero spreads them (R2 steps from the first), grown a while.
+  let s = new Sampler({ width: 1440, height: 900, radius: 8, seed: 3, nonCrossing: true });
+  for (let k = 0; k < 3; k++) s.addSeed((200 + k * 0.7549 * 1440) % 1440, (450 + k * 0.5698 * 900) % 900, k);
+  s.stepPoints(1800);
+  let laid = [1440, 900], grown = 0;
+  for (let w = 1420; w >= 400; w -= 20) {
+    const to = new Sampler({ width: w, height: 760, radius: 8, seed: w, nonCrossing: true });
+    const got = carry(s, to, { laid });
+    if (got.anew) { laid = [w, 760]; grown++; }
+    s.free();
+    s = to;
+    validate(s);
+    // The frames between two steps of the drag grow it on.
+    s.stepPoints(40);
+  }
+  assert.ok(grown >= 1, 'grown anew at least once');
+  const share = Object.values(colours(s)).map((m) => m / s.length);
+  assert.equal(share.length, 3, 'every colour');
+  assert.ok(share.every((f) => f >= 0.1), `the colours' shares: ${share.map((f) => f.toFixed(3))}`);
+  s.free();
 });
 
 test('polygon, mask and count in an entry without them name the option and the entry that has them (was: a message about wrap, which the caller had not set)', () => {
