@@ -16,8 +16,10 @@
 // without edges, a lattice of dots where the tree had been.)
 import { turned } from './turned.js';
 
-/** A colour survives a window where this many of its points (or all it has, if fewer) land inside. */
+/** A colour survives a window where this many of its sampled points (or all it has, if fewer) land inside. */
 const KEPT = 5;
+/** At most this many points of a colour are sampled for the window's test (`slide`). */
+const SAMPLE = 64;
 /** The window positions tried along each axis that shrank (evenly from one end to the other). */
 const TRIED = 17;
 
@@ -40,26 +42,31 @@ export function carry(from, to, { laid = [from.width, from.height], grow = false
   return { n: to.length, anew: !at, cut };
 }
 
-/** The offset (old to new) of the window nearest the centre that keeps every colour, or null. */
+/**
+ * The offset (old to new) of the window nearest the centre that keeps every colour, or null. A
+ * colour is kept where KEPT of its points land inside (all it has, if fewer), of up to SAMPLE of
+ * them spread over it in order: so a large colour keeps a fair share, not just a few points, and
+ * the work is bounded however many points there are (every point, each window: 38 s for a 4K
+ * canvas's 1.3 million, a colour in a corner).
+ */
 function slide(from, to) {
-  const P = from.positions, g = from.groups, size = count(g, () => true);
+  const P = from.positions, g = from.groups, of = new Map();
+  for (let i = 0; i < g.length; i++) (of.get(g[i]) ?? of.set(g[i], []).get(g[i])).push(i);
+  const picks = [...of.values()].map((ids) => ids.filter((_, j) => j % Math.ceil(ids.length / SAMPLE) === 0));
   // Along each axis that shrank, TRIED places from one end to the other (the middle one centred);
   // along one that grew, centred. Tried nearest the centre first.
   const along = (a, b) => (b >= a ? [(b - a) / 2] : Array.from({ length: TRIED }, (_, k) => (k / (TRIED - 1)) * (b - a)));
   const xs = along(from.width, to.width), ys = along(from.height, to.height), mx = (to.width - from.width) / 2, my = (to.height - from.height) / 2;
   const tries = xs.flatMap((ox) => ys.map((oy) => [ox, oy])).sort((u, v) => Math.hypot(u[0] - mx, u[1] - my) - Math.hypot(v[0] - mx, v[1] - my));
-  for (const [ox, oy] of tries) {
-    const inside = count(g, (i) => { const x = ox + P[2 * i], y = oy + P[2 * i + 1]; return x >= 0 && y >= 0 && x < to.width && y < to.height; });
-    if ([...size].every(([k, m]) => (inside.get(k) ?? 0) >= Math.min(KEPT, m))) return [ox, oy];
-  }
-  return null;
-}
-
-/** How many points of each colour pass `keep(i)`. */
-function count(groups, keep) {
-  const m = new Map();
-  groups.forEach((k, i) => keep(i) && m.set(k, (m.get(k) ?? 0) + 1));
-  return m;
+  const keeps = (ox, oy, ids) => {
+    let inside = 0;
+    for (const i of ids) {
+      const x = ox + P[2 * i], y = oy + P[2 * i + 1];
+      if (x >= 0 && y >= 0 && x < to.width && y < to.height && ++inside >= KEPT) return true;
+    }
+    return inside === ids.length;
+  };
+  return tries.find(([ox, oy]) => picks.every((ids) => keeps(ox, oy, ids))) ?? null;
 }
 
 /**

@@ -411,6 +411,24 @@ test('carry() through a window made narrower in small steps, each too small to c
   s.free();
 });
 
+test('carry() reads each point a bounded number of times whatever window it settles on: a colour in a corner of a large set (was: every point for each of up to 289 windows, 38 s for a 4K canvas at r = 2)', async () => {
+  const { carry } = await import('../../js/core/carry.js');
+  const s = new Sampler({ width: 1200, height: 800, radius: 3, seed: 2, nonCrossing: true });
+  s.addSeed(600, 400, 1);
+  s.fill();
+  // A colour of the points within 30 px of the top left corner: only the window at that corner keeps it.
+  const P = s.positions, groups = new Uint32Array(s.groups);
+  for (let i = 0; i < groups.length; i++) if (P[2 * i] < 30 && P[2 * i + 1] < 30) groups[i] = 2;
+  let reads = 0;
+  const positions = new Proxy(P, { get: (t, k) => { if (typeof k === 'string' && /^\d/.test(k)) reads++; const v = Reflect.get(t, k); return typeof v === 'function' ? v.bind(t) : v; } });
+  const to = new Sampler({ width: 1000, height: 700, radius: 3, seed: 3, nonCrossing: true });
+  const got = carry({ positions, parents: s.parents, groups, width: 1200, height: 800 }, to);
+  assert.equal(got.anew, false);
+  assert.ok(to.groups.includes(2), 'the corner\'s colour kept');
+  assert.ok(reads <= 6 * s.length, `${reads} reads of ${s.length} points' coordinates`);
+  s.free(); to.free();
+});
+
 test('polygon, mask and count in an entry without them name the option and the entry that has them (was: a message about wrap, which the caller had not set)', () => {
   for (const [extra, name] of [[{ polygon: [[[1, 1], [50, 1], [50, 50]]] }, 'polygon'], [{ mask: { data: [1], cols: 1, rows: 1 } }, 'mask'], [{ count: 10 }, 'count']]) {
     assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, ...extra }), { message: `${name} is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'` });
