@@ -42,9 +42,9 @@ const ELSEWHERE = "is in poisson-tree/variable, not this entry: import { Sampler
 /** No seed: 64 bits from the platform's CSPRNG (what getrandom reads in browsers and node). */
 const entropy = () => crypto.getRandomValues(new BigUint64Array(1))[0];
 export { MESSAGES };
-/** A code's message with the values it is about: `width must be a finite number > 0 (got -1)`. */
 /** A 3-D sampler's z, which a call written for the plane leaves out: the message shows the call. */
 const third = (z, call) => (typeof z === 'number' ? z : fail('z', `must be a number: a sampler with depth takes ${call}`, z));
+/** A code's message with the values it is about: `width must be a finite number > 0 (got -1)`. */
 export const said = (code, width, height, radius) => MESSAGES[code - 1] + (code < 4 ? ` (got ${show([width, height, radius][code - 1])})` : code === 5 || code === 6 ? ` (got ${width} x ${height}, radius ${radius})` : '');
 /** `pt_check` codes the wrapper throws itself or words for a raster (js/radii.js). */
 export const UNSUPPORTED = VariableUnsupported, NOT_BUILT = VariableNotBuilt, MAXIMAL = Maximal, TOO_MANY_CELLS = TooManyCells;

@@ -1,8 +1,8 @@
 // A set carried from one sampler to another of a different size: how a canvas keeps its tree
 // when it is resized. The tree stays centred: the old domain's centre goes to the new one's.
 // Where that would crop a colour away (a region planted near an edge of a canvas that shrank),
-// the window slides to where every colour keeps a few points, the nearest such place to the
-// centre. The points that land inside go over in order, each with its parent where the parent
+// the window slides to the nearest place to the centre where every colour keeps a share
+// (`slide`). The points that land inside go over in order, each with its parent where the parent
 // went too (otherwise it starts a tree of its own), and each is active in the new sampler, so a
 // larger canvas grows on from the old border. The edges are a subset of the old, moved as one,
 // so they still never cross, and the new ones are checked against them.

@@ -65,7 +65,7 @@ export class FiveSeeds extends CanvasElement {
     this.animating = false;
     this.say(START);
   }
-  /** A new shape (a phone turned): the colours planted so far go over, centred or scaled (carry.js), and grow on. */
+  /** A new shape (a phone turned): the colours planted so far grow anew, each from its first seed in its place (carry.js), and grow on. */
   reshape() {
     const s = this.sampler, old = { positions: s.positions, parents: s.parents, groups: s.groups, width: s.width, height: s.height };
     const kept = [this.#group, this.colours, this.animating], full = s.isDone;

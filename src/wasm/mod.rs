@@ -475,7 +475,7 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
 }
 
 /// The codes whose texts JS leaves out of its table (tools/messages-table.mjs): out of memory
-/// (`check` allocates nothing; JS words the real failure where it happens) and `maxRadius` out
+/// (`check` allocates nothing; JS words the real failure where it happens), `maxRadius` out
 /// of range (JS takes it from the raster), the dense ε out of range (poisson-tree/f2d's own
 /// ε is always in it), and a box's extent out of range (`pt_check3`'s: js/dims.js words it,
 /// naming `depth`).

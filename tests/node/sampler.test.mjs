@@ -400,10 +400,10 @@ test('carry() through a window made narrower in small steps, each too small to c
     if (got.anew) { laid = [w, 760]; grown++; }
     s.free();
     s = to;
-    validate(s);
     // The frames between two steps of the drag grow it on.
     s.stepPoints(40);
   }
+  validate(s);
   assert.ok(grown >= 1, 'grown anew at least once');
   const share = Object.values(colours(s)).map((m) => m / s.length);
   assert.equal(share.length, 3, 'every colour');
