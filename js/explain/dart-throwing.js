@@ -98,13 +98,14 @@ export class DartThrowing extends CanvasElement {
    * as the old had, so the reader sees the same stage of the run (was: it started over).
    */
   reshape() {
-    const share = this.bridson ? this.stats.attempts / this.bridson.points : 0, playing = this.animating;
+    const share = this.bridson ? this.stats.attempts / this.bridson.points : 0;
     super.reshape();
     if (!this.bridson || !share) return;
     for (const n = Math.round(share * this.bridson.points); this.stats.attempts < n && !this.spent; ) this.throw();
     // The misses of the last moment only: the rest would all flash at once.
     this.#misses = this.#misses.slice(-Math.round(DARTS_PER_S * MISS_MS / 1000));
-    this.animating = playing && !this.spent;
+    // (Paused, it stays paused: the base sees to that.)
+    if (this.spent) this.animating = false;
     this.draw();
     this.#report();
   }

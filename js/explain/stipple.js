@@ -177,14 +177,15 @@ export class Stipple extends CanvasElement {
    * of its dots the old one had, so it goes on from where it was (was: it started over).
    */
   reshape() {
-    const old = this.#sampler, done = old?.isDone, share = old && this.art ? old.length / this.art.expected : 0, playing = this.animating;
+    const old = this.#sampler, done = old?.isDone, share = old && this.art ? old.length / this.art.expected : 0;
     super.reshape();
     const s = this.#sampler;
     if (!s || !this.art || !share) return;
     if (done) s.fill();
     else s.stepPoints(Math.max(0, Math.ceil(share * this.art.expected) - s.length));
     this.#finished = s.isDone;
-    this.animating = playing && !s.isDone;
+    // (Paused, it stays paused: the base sees to that.)
+    if (s.isDone) this.animating = false;
     this.draw();
   }
   frame(dt) {
