@@ -101,7 +101,8 @@ export class DartThrowing extends CanvasElement {
     const share = this.bridson ? this.stats.attempts / this.bridson.points : 0;
     super.reshape();
     if (!this.bridson || !share) return;
-    for (const n = Math.round(share * this.bridson.points); this.stats.attempts < n && !this.spent; ) this.throw();
+    const darts = Math.round(share * this.bridson.points);
+    while (this.stats.attempts < darts && !this.spent) this.throw();
     // The misses of the last moment only: the rest would all flash at once.
     this.#misses = this.#misses.slice(-Math.round(DARTS_PER_S * MISS_MS / 1000));
     // (Paused, it stays paused: the base sees to that.)
