@@ -54,7 +54,7 @@ const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 // explain 33 -> 33.5 KB: a phone turned keeps the figures' stage (the darts and the stipple
 // thrown on at once to where they were, five seeds full stays full, a paused figure paused) and
 // carry.js's sliding window and regrowth (a turned tree was scaled to dots without edges):
-// +417 B, though index.js in it is 79 B smaller (the messages only shapes or depth give moved
+// +419 B, though index.js in it is 79 B smaller (the messages only shapes or depth give moved
 // out of its table, -128 B; a 3-D addSeed or nearest without z shows the call).
 const BUDGET = { index: 16384, slim: 14336, variable: 56832, element: 25088, explain: 34304, stipple: 62464, worker: 19968, pds: 29184, f2d: 20992 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
