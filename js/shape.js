@@ -56,7 +56,7 @@ function raster(v) {
     const cols = count(o.cols, 'mask.cols'), rows = count(o.rows, 'mask.rows'), d = o.data;
     if (!(ArrayBuffer.isView(d) || Array.isArray(d))) fail('mask.data', 'must be an array (or Uint8Array) of cols * rows values from 0 to 255', d);
     // Bytes as they are; anything else clamped to 0..255 (a loop: `Uint8Array.from` with a map
-    // function took 170 ms for a 1040 × 640 mask).
+    // function calls it per byte; docs/performance.md, Shapes).
     if (d instanceof Uint8Array || d instanceof Uint8ClampedArray) return [cols, rows, threshold, new Uint8Array(d)];
     const bytes = new Uint8Array(d.length);
     for (let i = 0; i < d.length; i++) bytes[i] = d[i] > 0 ? Math.min(255, d[i]) : 0;

@@ -29,7 +29,8 @@ use crate::trace::{Outcome, Tracer};
 
 /// What a sampler holds: the domain, the settings, the point store, the frontier, the
 /// generator, and the neighbourhood (one struct, so that the step reaches all of it from one
-/// pointer: split in two, the step spilled more registers, and cost 6 % more instructions).
+/// pointer: split in two, the step held two base pointers and spilled registers; docs/
+/// performance.md, Speed of the shared core).
 /// `repr(C)`, in this order: what the step reads most comes first, at the shortest offsets in
 /// the `.wasm`'s loads (a smaller `.wasm`, the same speed: docs/performance.md, Size).
 #[derive(Clone)]

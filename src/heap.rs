@@ -432,7 +432,8 @@ mod tests {
 
     /// The pattern that fragmented lol_alloc (the module docs): large blocks of varying size
     /// made and freed one after another, a small one made in between each time and kept. Memory
-    /// must stay within 1.25× of the most that was live at once (it was 5.2× with lol_alloc).
+    /// must stay within 1.25× of the most that was live at once (lol_alloc's held several
+    /// times that: docs/performance.md, Fragmentation and the allocator).
     #[test]
     fn large_blocks_coming_and_going_between_kept_small_ones_do_not_fragment() {
         let arena = Arena::new(8192);

@@ -347,9 +347,9 @@ impl Region {
     }
 
     /// Whether `(x, y)` is in the domain and inside the shape (module docs). Out of line: the
-    /// step's loops share one copy; inlined there, the hot loops of samplers with no shape took
-    /// 2.4 % more instructions (callgrind), and a DEEP cell's point calls it for none of its
-    /// candidates anyway.
+    /// step's loops share one copy; inlined there, it took registers from the hot loops of
+    /// samplers with no shape (docs/performance.md, Shapes), and a DEEP cell's point calls it
+    /// for none of its candidates anyway.
     #[inline(never)]
     pub(crate) fn contains(&self, x: f64, y: f64) -> bool {
         if !(x >= 0.0 && x < self.w && y >= 0.0 && y < self.h) {
@@ -1089,8 +1089,8 @@ fn near_row(cells: &[u8], m: usize, row: &mut [bool], near: &mut [u32], by: u32)
     }
 }
 
-/// Sort in place, in O(n log n) whatever the order (an insertion sort took 5.8 s to lay out a
-/// comb of 1,000 teeth wound right to left; the library's sort is kilobytes of `.wasm`).
+/// Sort in place, in O(n log n) whatever the order (an insertion sort is quadratic on a comb
+/// wound right to left: docs/history.md; the library's sort is kilobytes of `.wasm`).
 fn heapsort(v: &mut [f64]) {
     fn sift(v: &mut [f64], mut root: usize, end: usize) {
         loop {
@@ -1274,8 +1274,8 @@ mod tests {
 
     /// A comb whose cells' centres lie on its teeth's edges: no candidate reads the row's
     /// edges, on an edge or off it (was: such cells, and every point on an edge, read the
-    /// whole row, two edges a tooth: a comb of 10,000 teeth filled in 54 s, its maximal set
-    /// in 125 s). And a point's piece is the one a scan of the row's runs finds (bisected now).
+    /// whole row, two edges a tooth, so a comb's fill was quadratic in its teeth: docs/
+    /// history.md). And a point's piece is the one a scan of the row's runs finds (bisected now).
     #[test]
     fn a_comb_is_decided_cell_by_cell_and_its_pieces_by_bisection() {
         let teeth = 400;

@@ -11,10 +11,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # Four builds of the same crate: with `wrap` (tileable sets) for the inlined `poisson-tree` entry;
 # with `wrap`, `variable` (the variable radius), `maximal`, `shape` (polygons, masks) and `dims`
-# (the 3-D box, `depth`) for
-# `poisson-tree/variable`; with `wrap` and `dims` for `poisson-tree/pds` (poisson-disk-sampling
-# in 2-D and 3-D); with none of them for
-# `poisson-tree/slim`, whose .wasm has a 12 KB budget (tools/size.mjs).
+# (the 3-D box, `depth`) for `poisson-tree/variable`; with `wrap` and `dims` for
+# `poisson-tree/pds` (poisson-disk-sampling in 2-D and 3-D); with none of them for
+# `poisson-tree/slim`, whose .wasm is most of its budget (tools/size.mjs).
 #   build FEATURES OUT: the optimised .wasm for those features at OUT.
 build() {
   if rustup +nightly component list --installed 2>/dev/null | grep -q '^rust-src'; then

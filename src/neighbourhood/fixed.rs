@@ -121,8 +121,8 @@ impl Fixed {
 
     /// Whether the candidate at `c` is closer than `r` to its own point `p`: the exact test, as
     /// [`exact`](Neighbourhood::exact) makes it, for an unsettled ε (`own_exactly`). Out of line:
-    /// inlined, it kept `p` and `r²` in registers through the whole candidate loop (2 % more
-    /// instructions in every dense fill, the default ε's too).
+    /// inlined, it kept `p` and `r²` in registers through the whole candidate loop, which cost
+    /// every dense fill, the default ε's too (docs/performance.md, Drop-ins: the tiny ε).
     #[inline(never)]
     fn own_blocks(&self, (x, y): (f64, f64), (px, py): (f64, f64)) -> bool {
         (x - px) * (x - px) + (y - py) * (y - py) < self.r2

@@ -109,8 +109,8 @@ const REACH_CODES: usize = 256;
 const BLOCK: usize = 16;
 /// A search reaching farther than this many cells goes block by block: where the radius is
 /// large and the points are far apart, a cell-by-cell search read thousands of empty cells
-/// before its first point (a 2000² fill at a ratio of 1000 spent 15 s in one
-/// `stepIterations(2000)`).
+/// before its first point, so one `stepIterations(2000)` could run for seconds (docs/
+/// performance.md, Radius ratio).
 const WIDE: f64 = 24.0;
 /// The most cells one step's gap sweep looks at.
 const SWEEP: usize = 4096;

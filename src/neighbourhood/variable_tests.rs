@@ -188,8 +188,8 @@ fn the_work_an_iteration_does_not_grow_with_the_radius_ratio() {
 /// No one call does much more work than at ratio 1 (issue 34, F1): the most cells one
 /// `step_iterations(2000)` reads over a whole fill, at ratios 200 to 10⁶, against ratio 1. Where
 /// the radius is large and the points far apart, the gap sweep's spots searched hundreds of
-/// thousands of empty cells each before the search went block by block (`WIDE`): a 2000² fill in
-/// wasm spent 15 s in one such call.
+/// thousands of empty cells each before the search went block by block (`WIDE`), so one call
+/// ran for seconds (docs/performance.md, Radius ratio).
 #[test]
 fn no_call_reads_many_more_cells_than_at_ratio_1() {
     let most = |ratio: f32| {
@@ -211,8 +211,7 @@ fn no_call_reads_many_more_cells_than_at_ratio_1() {
     for ratio in [200.0, 400.0, 1e3, 1e6] {
         let m = most(ratio);
         eprintln!("ratio {ratio}: at most {m} cells a call (ratio 1: {base})");
-        // Measured: 1.1×, 4.3×, 1.0× and 1.0× ratio 1's; without the block search 7.5× and 441×
-        // at 200 and 400.
+        // Without the block search this fails at 400 (the ratios are printed above).
         assert!(
             m <= 6 * base,
             "ratio {ratio}: {m} cells in one call against {base}"
