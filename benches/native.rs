@@ -1,6 +1,6 @@
 //! Native benchmark: our sampler against the `fast_poisson` crate, same size, r and k.
 //! `cargo bench --bench native` (plain harness: median of several runs, no criterion).
-use poisson_tree::{DimsOptions, Options, Scheme};
+use poisson_tree::{DimsOptions, Options, Raster, Scheme};
 use std::time::Instant;
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -161,41 +161,85 @@ fn three(runs: usize) {
     }
 }
 
+/// The four sets a maximal table compares: classic and dense, each without and with the pass.
+const MAXIMAL_KINDS: [(&str, Scheme, bool); 4] = [
+    ("classic", Scheme::Classic, false),
+    ("classic, maximal", Scheme::Classic, true),
+    ("dense", Scheme::Dense, false),
+    ("dense, maximal", Scheme::Dense, true),
+];
+
+/// `runs` interleaved runs of `fill(scheme, maximal)` (which returns the points it placed) for
+/// each of [`MAXIMAL_KINDS`]: each kind's points and median milliseconds.
+fn interleaved(runs: usize, mut fill: impl FnMut(Scheme, bool) -> u32) -> Vec<(usize, f64)> {
+    let mut times = vec![Vec::new(); MAXIMAL_KINDS.len()];
+    let mut counts = vec![0; MAXIMAL_KINDS.len()];
+    for _ in 0..runs {
+        for (i, &(_, scheme, on)) in MAXIMAL_KINDS.iter().enumerate() {
+            let t = Instant::now();
+            counts[i] = std::hint::black_box(fill(scheme, on)) as usize;
+            times[i].push(t.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    counts
+        .into_iter()
+        .zip(times.into_iter().map(median))
+        .collect()
+}
+
 /// Maximal sets (`Options::maximal`): time and ρ against plain classic and dense on the same
-/// canvas, runs interleaved; the target is at most 1.5× classic's time.
+/// canvas, runs interleaved; the target is at most 1.5× classic's time. Then with a radius
+/// raster (`Options::raster`): the pair rule's pass after the gap sweep, on a coarse raster
+/// (pixels of many cells) and on one of a pixel a unit, radii 2 to 8.
 fn maximal(r: f64, runs: usize) {
     let (w, h) = (1000.0, 1000.0);
     for k in [30, 10] {
         println!("maximal sets, {w}x{h}, r = {r}, k = {k}, medians of {runs} interleaved runs");
-        let kinds: [(&str, Scheme, bool); 4] = [
-            ("classic", Scheme::Classic, false),
-            ("classic, maximal", Scheme::Classic, true),
-            ("dense", Scheme::Dense, false),
-            ("dense, maximal", Scheme::Dense, true),
-        ];
-        let mut times = vec![Vec::new(); kinds.len()];
-        let mut counts = vec![0; kinds.len()];
-        for _ in 0..runs {
-            for (i, &(_, scheme, on)) in kinds.iter().enumerate() {
-                let t = Instant::now();
-                let mut s = Options::new(w, h, r)
-                    .tries(k)
-                    .scheme(scheme)
-                    .maximal(on)
-                    .build()
-                    .unwrap();
-                counts[i] = std::hint::black_box(s.fill()) as usize;
-                times[i].push(t.elapsed().as_secs_f64() * 1e3);
-            }
-        }
-        let base = median(times[0].clone());
-        for (i, (name, _, _)) in kinds.iter().enumerate() {
-            let ms = median(times[i].clone());
+        let rows = interleaved(runs, |scheme, on| {
+            let mut s = Options::new(w, h, r)
+                .tries(k)
+                .scheme(scheme)
+                .maximal(on)
+                .build()
+                .unwrap();
+            s.fill()
+        });
+        for (&(name, _, _), &(n, ms)) in MAXIMAL_KINDS.iter().zip(&rows) {
             println!(
-                "{name:<28} {:>9} pts {ms:>9.1} ms  rho {:.4}  {:.2}x classic's time",
-                counts[i],
-                rho(counts[i], w, h, r),
-                ms / base
+                "{name:<28} {n:>9} pts {ms:>9.1} ms  rho {:.4}  {:.2}x classic's time",
+                rho(n, w, h, r),
+                ms / rows[0].1
+            );
+        }
+        println!();
+    }
+    for (cols, rows) in [(64, 64), (1000, 1000)] {
+        let data: Vec<f32> = (0..cols * rows)
+            .map(|k| {
+                let (i, j) = ((k % cols) as f32, (k / cols) as f32);
+                let t = ((i * 64.0 / cols as f32 * 0.8).sin()
+                    * (j * 64.0 / rows as f32 * 0.7).cos())
+                .abs();
+                2.0 + 6.0 * t
+            })
+            .collect();
+        println!(
+            "maximal sets with radii, {w}x{h}, a {cols}x{rows} raster of radii 2 to 8, k = 30, medians of {runs} interleaved runs"
+        );
+        let table = interleaved(runs, |scheme, on| {
+            let raster = Raster::new(w, h, cols, rows, data.clone()).unwrap();
+            let mut s = Options::new(w, h, 2.0)
+                .scheme(scheme)
+                .maximal(on)
+                .raster(raster)
+                .build()
+                .unwrap();
+            s.fill()
+        });
+        for (i, (&(name, _, _), &(n, ms))) in MAXIMAL_KINDS.iter().zip(&table).enumerate() {
+            println!(
+                "{name:<28} {n:>9} pts {ms:>9.1} ms  {:.2}x its scheme's time without",
+                ms / table[i & !1].1
             );
         }
         println!();

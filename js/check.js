@@ -5,10 +5,14 @@
 
 export const U32_MAX = 4294967295;
 
-/** A value as a message shows it: `"5"` (cut at 40 characters), `5n`, `NaN`, `[object Float64Array]`, `a function`. */
-export const show = (v) => {
+/**
+ * A value as a message shows it: `"5"` (cut at 40 characters), `5n`, `NaN`, `[5, 5]` (an array's
+ * first four items, one level deep), `[object Float64Array]`, `a function`.
+ */
+export const show = (v, deep) => {
   try {
     return typeof v === 'string' ? JSON.stringify(v.slice(0, 40)) : typeof v === 'bigint' ? `${v}n` : typeof v === 'function' ? 'a function'
+      : Array.isArray(v) ? `[${deep ? '...' : v.slice(0, 4).map((e) => show(e, 1)).join(', ') + (v.length > 4 ? ', ...' : '')}]`
       : typeof v === 'object' && v ? Object.prototype.toString.call(v) : String(v);
   } catch {
     return 'an object'; // a Proxy whose trap threw

@@ -8,6 +8,8 @@
 // on; on any error before that, it is given back (`pt_buffer_free`).
 import { count, fail, number, show } from './check.js';
 import { oom, said, TOO_MANY_CELLS, view } from './sampler.js';
+import { VariableUnsupported } from '../pkg/messages.js';
+import { VARIABLE_MESSAGES } from '../pkg/variable-messages.js';
 
 /**
  * The `radii` option as f32 radii: `{ data, cols, rows }`, radii row-major, or
@@ -25,14 +27,17 @@ function raster(v) {
   if (v === null || typeof v !== 'object' || ArrayBuffer.isView(v)) fail('radii', 'must be { data, cols, rows } (radii) or { image, min, max, gamma } (an ImageData)', v);
   const o = Object.create(null);
   for (const k of Object.keys(v)) o[k] = v[k];
+  if ('image' in o && 'data' in o) fail('radii', `takes { ${RADII_KEYS[0].join(', ')} } or { ${RADII_KEYS[1].join(', ')} }, not both`);
   const keys = 'image' in o ? RADII_KEYS[1] : RADII_KEYS[0];
   for (const k in o) if (!keys.includes(k)) fail('radii', `has no option "${k}"; give { ${RADII_KEYS[0].join(', ')} } or { ${RADII_KEYS[1].join(', ')} }`);
   if (!('image' in o)) {
     const cols = count(o.cols, 'radii.cols'), rows = count(o.rows, 'radii.rows'), d = o.data;
-    if (!(d instanceof Float32Array || d instanceof Float64Array || Array.isArray(d)) || d.length !== cols * rows || !cols) fail('radii.data', `must be a Float32Array (or Float64Array, or array) of cols * rows radii, cols and rows >= 1 (here ${cols} x ${rows})`, d);
+    if (!(d instanceof Float32Array || d instanceof Float64Array || Array.isArray(d))) fail('radii.data', 'must be a Float32Array (or Float64Array, or array) of cols * rows radii', d);
+    if (d.length !== cols * rows || !cols) fail('radii.data', `must hold cols * rows radii, cols and rows >= 1 (got ${d.length} values for ${cols} x ${rows})`);
     const buf = new Float32Array(d.length);
     for (let i = 0; i < d.length; i++) {
-      const x = typeof d[i] === 'number' ? d[i] : NaN;
+      const x = d[i];
+      if (!(typeof x === 'number' && x > 0 && x < Infinity)) fail(`radii.data[${i}]`, 'must be a finite number > 0 (a radius)', x);
       buf[i] = x;
       if (lost(x, buf[i])) outside(`radii.data[${i}]`, x);
     }
@@ -77,7 +82,8 @@ function gammaCurve(gamma) {
 }
 
 /** The sampler's address for `radii` (src/wasm/mod.rs `pt_create_raster`; `scheme` 0 classic, 1 dense), or an Error. */
-export function create(wasm, radii, width, height, tries, seed, wrap, scheme) {
+export function create(wasm, radii, width, height, tries, seed, wrap, scheme, maximal, nonCrossing) {
+  if (nonCrossing) throw new Error(VARIABLE_MESSAGES[VariableUnsupported]);
   // All user code (getters on `radii`, its data, its image) runs in `raster`, before wasm
   // memory is touched.
   const [cols, rows, radiiF32] = raster(radii);
@@ -87,11 +93,11 @@ export function create(wasm, radii, width, height, tries, seed, wrap, scheme) {
     view(Float32Array, at, n).set(radiiF32);
     const code = wasm.pt_check_raster(width, height, tries, cols, rows, at, n, wrap);
     // The grid's cell is the smallest radius's: say which radius, and what to raise.
-    if (code === TOO_MANY_CELLS) fail('radii', 'has a smallest radius too small for this width and height: the grid of cells of smallest radius/sqrt(2) would exceed its cap (8388608 cells); raise the smallest radius (radii.min) or use a smaller width and height');
-    if (code) throw new Error(said(code, width, height));
+    if (code === TOO_MANY_CELLS) fail('radii', 'has a smallest radius too small for this width and height: the grid of cells of smallest radius/sqrt(2) would exceed its cap (8388608 cells); raise the smallest radius (the least of radii.data, or radii.min) or use a smaller width and height');
+    if (code) throw new Error(VARIABLE_MESSAGES[code] ?? said(code, width, height));
     const buf = at;
     at = 0; // taken, whatever comes of it
-    return wasm.pt_create_raster(width, height, tries, seed, scheme, 0, wrap, 0, cols, rows, buf, n) || oom('a sampler of this width, height and smallest radius');
+    return wasm.pt_create_raster(width, height, tries, seed, scheme, 0, wrap, maximal, cols, rows, buf, n) || oom('a sampler of this width, height and smallest radius');
   } finally {
     if (at) wasm.pt_buffer_free(at, n);
   }

@@ -113,6 +113,8 @@ export type SamplerOptions = CommonOptions & (OneRadius | VaryingRadius | ExactC
   /**
    * Make the set maximal: once Bridson is done, a gap-filling pass plants a seed (group 0) wherever
    * another point would still fit, so every spot of the domain ends within `radius` of a sample.
+   * With `radii`, under the pair rule: no spot `x` is left with `|x − q| ≥ max(r(x), r(q))` for
+   * every point `q`. With `wrap`, on the torus; with a shape, inside it.
    */
   maximal?: boolean;
   /**

@@ -6,7 +6,7 @@
 // copied into a buffer in wasm memory (`pt_words`) once no user code can run any more, laid over
 // the new sampler (`pt_shape`, the core's checks and codes) and given back.
 import { count, fail, number, show } from './check.js';
-import { SHAPE_MESSAGES } from '../pkg/shape-messages.js';
+import { VARIABLE_MESSAGES } from '../pkg/variable-messages.js';
 import { Count, Mask, MESSAGES, OutOfMemory, PolygonArea, PolygonHole, PolygonRing, PolygonVertex, Radius, TooManyCells } from '../pkg/messages.js';
 
 /** GeoJSON's Polygon (rings), MultiPolygon (polygons), their geometry objects, or a Feature. */
@@ -23,9 +23,12 @@ function polygons(v) {
   return Array.isArray(v[0]?.[0]?.[0]) ? v : [v];
 }
 
-/** `polygon` as the core reads it: `[polygons, then each's rings, then each ring's n and x, y pairs]`. */
+/**
+ * `polygon` as the core reads it, `[polygons, then each's rings, then each ring's n and x, y
+ * pairs]`, and the rings in the core's order (for a bad vertex's message).
+ */
 function encode(v) {
-  const out = [];
+  const out = [], all = [];
   const list = (a, name) => (Array.isArray(a) ? a : fail(name, 'must be an array', a));
   const ps = list(polygons(v), 'polygon');
   out.push(ps.length);
@@ -34,13 +37,14 @@ function encode(v) {
     out.push(rings.length);
     rings.forEach((ring, r) => {
       list(ring, `polygon[${p}][${r}]`);
+      all.push(ring);
       out.push(ring.length);
       // Not a number: NaN, which the core refuses naming the ring and vertex.
       // By index, to the length written above (an iterator of its own could yield another count).
       for (let v = 0; v < ring.length; v++) for (const k of [0, 1]) out.push(typeof ring[v]?.[k] === 'number' ? ring[v][k] : NaN);
     });
   });
-  return Float64Array.from(out);
+  return [0, 0, 0, Float64Array.from(out), all];
 }
 
 /** `mask` as bytes: `{ data, cols, rows, threshold = 1 }` or `{ image, threshold = 128 }`. */
@@ -88,7 +92,7 @@ function raster(v) {
 export function read(o, variable) {
   const { polygon, mask, count: n } = o;
   if (polygon !== undefined && mask !== undefined) fail('options', 'take polygon or mask, not both');
-  const shape = polygon !== undefined ? [0, 0, 0, encode(polygon)] : mask !== undefined ? raster(mask) : null;
+  const shape = polygon !== undefined ? encode(polygon) : mask !== undefined ? raster(mask) : null;
   let radius;
   if (n !== undefined) {
     if (!(Number.isInteger(n) && n >= 1 && n <= 4294967295)) fail('count', 'must be a whole number from 1 to 4294967295', n);
@@ -103,7 +107,7 @@ export function read(o, variable) {
   return {
     radius,
     // The start too small for the grid: the count does not fit.
-    refused: (code) => (n !== undefined && !spaced && (code === Radius || code === TooManyCells) ? new Error(`${SHAPE_MESSAGES[Count]} (got ${n})`) : null),
+    refused: (code) => (n !== undefined && !spaced && (code === Radius || code === TooManyCells) ? new Error(`${VARIABLE_MESSAGES[Count]} (got ${n})`) : null),
     lay(wasm, ptr, seed, oom) {
       if (shape) lay(wasm, ptr, shape, oom);
       if (n !== undefined) exactly(wasm, ptr, n, seed, spaced, oom);
@@ -111,7 +115,7 @@ export function read(o, variable) {
   };
 }
 /** Lay the shape `read` gave over the sampler at `ptr`, or throw why not (the sampler is then the caller's to free). */
-function lay(wasm, ptr, [cols, rows, threshold, data], oom) {
+function lay(wasm, ptr, [cols, rows, threshold, data, rings], oom) {
   const words = Math.ceil(data.byteLength / 8);
   const buf = wasm.pt_words(words) || oom('the shape');
   try {
@@ -121,8 +125,8 @@ function lay(wasm, ptr, [cols, rows, threshold, data], oom) {
     if (!code) return;
     if (code === OutOfMemory) oom('the shape');
     const ring = wasm.pt_last_detail(0), vertex = wasm.pt_last_detail(1);
-    const where = code === PolygonVertex ? ` (ring ${ring}, vertex ${vertex})` : [PolygonRing, PolygonArea, PolygonHole].includes(code) ? ` (ring ${ring})` : code === Mask ? ` (got ${data.length} values for ${show(cols)} x ${show(rows)})` : '';
-    throw new Error((SHAPE_MESSAGES[code] ?? MESSAGES[code - 1]) + where);
+    const where = code === PolygonVertex ? ` (ring ${ring}, vertex ${vertex}: ${show(rings[ring][vertex])})` : [PolygonRing, PolygonArea, PolygonHole].includes(code) ? ` (ring ${ring})` : code === Mask ? ` (got ${data.length} values for ${show(cols)} x ${show(rows)})` : '';
+    throw new Error((VARIABLE_MESSAGES[code] ?? MESSAGES[code - 1]) + where);
   } finally {
     wasm.pt_words_free(buf, words);
   }
@@ -132,5 +136,5 @@ function lay(wasm, ptr, [cols, rows, threshold, data], oom) {
 function exactly(wasm, ptr, n, seed, spaced, oom) {
   const code = wasm.pt_exactly(ptr, n, seed, spaced ? 1 : 0);
   if (code === OutOfMemory) oom(`a count of ${n}`);
-  if (code) throw new Error(`${SHAPE_MESSAGES[code]} (got ${n})`);
+  if (code) throw new Error(`${VARIABLE_MESSAGES[code]} (got ${n})`);
 }

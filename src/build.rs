@@ -174,8 +174,8 @@ impl<F: RadiusField> VariableOptions<F> {
         if o.non_crossing {
             return Err(Error::VariableUnsupported);
         }
-        if o.maximal {
-            return Err(Error::Maximal);
+        if o.maximal && self.field.raster().is_none() {
+            return Err(Error::MaximalField);
         }
         let plan = Variable::<F>::plan(&o)?;
         let (r_max, field) = (self.r_max, self.field);

@@ -48,9 +48,12 @@ pub enum Error {
     /// A variable radius (`radii`) asked of a `.wasm` built without the `variable` feature
     /// (the npm package's `poisson-tree` and `poisson-tree/slim`: it is in `poisson-tree/variable`).
     VariableNotBuilt,
-    /// [`Options::maximal`](crate::Options::maximal) with a variable radius, or in a build
-    /// without the `maximal` feature.
+    /// [`Options::maximal`](crate::Options::maximal) in a build without the `maximal` feature.
     Maximal,
+    /// [`Options::maximal`](crate::Options::maximal) with a variable radius given as a closure
+    /// ([`Options::variable`](crate::Options::variable)): the pass proves each gap closed pixel
+    /// by pixel, so it takes a [`Raster`](crate::Raster) ([`Options::raster`](crate::Options::raster)).
+    MaximalField,
     /// [`Options::build_exactly`](crate::Options::build_exactly) with a count of 0, or one that
     /// needs a radius past the grid's cap of cells. Holds the count.
     Count(u32),
@@ -123,7 +126,10 @@ impl Error {
                 "radii is not in this build (Cargo feature `variable`): import \"poisson-tree/variable\" for it"
             }
             Error::Maximal => {
-                "maximal works with one radius, in a build with it (Cargo feature `maximal`; in JS: poisson-tree/variable)"
+                "maximal is not in this build (Cargo feature `maximal`): import \"poisson-tree/variable\" for it"
+            }
+            Error::MaximalField => {
+                "maximal with a variable radius takes a raster (Options::raster): a closure's radius is known only where it is asked, so no pass can show every gap closed"
             }
             Error::Count(_) => {
                 "count must be a whole number from 1 to what fits: with a radius, what a dense, maximal fill at it holds (lower count or radius); without one, what the grid's cap of cells holds at the spacing the count needs"
@@ -146,7 +152,7 @@ impl Error {
                 "mask: no value reaches the threshold, so there is nothing to fill; lower threshold or check the data"
             }
             Error::ShapeUnsupported => {
-                "a shape (polygon or mask) does not combine with wrap (a torus has no outline); in JS it is in poisson-tree/variable: import it from there"
+                "a shape (polygon or mask) does not combine with wrap: a torus has no outline, so leave one of them out (in Rust, maximal takes a polygon or a mask, not a closure's shape, and shapes need the `shape` feature)"
             }
             Error::Extent(..) => "every side of the box must be a finite number > 0",
             Error::PlaneOnly => {
@@ -186,6 +192,7 @@ impl fmt::Display for Error {
             | Error::VariableUnsupported
             | Error::VariableNotBuilt
             | Error::Maximal
+            | Error::MaximalField
             | Error::MaskEmpty
             | Error::ShapeUnsupported => f.write_str(self.message()),
             Error::OutOfMemory(bytes) => write!(f, "{} ({bytes} bytes asked for)", self.message()),

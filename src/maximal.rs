@@ -48,6 +48,10 @@ use crate::step::Gap;
 
 /// The most points one step's pass visits.
 const POINTS_A_STEP: usize = 1024;
+/// The most spots one step's pass tries by the exact test, give or take one point's: where a
+/// shape's outline is dense (a ring of thousands of long, crossing edges), one point's circle
+/// crosses hundreds of edges, and 1024 points' crossings took a step hundreds of milliseconds.
+const SPOTS_A_STEP: usize = 1 << 14;
 /// How far (× r) a vertex is moved into the free side to be tried: the first distance whose spot
 /// is free wins, so a gap far thinner than the largest is found.
 const NUDGES: [f64; 3] = [1e-5, 1e-8, 1e-11];
@@ -90,18 +94,40 @@ impl Gaps {
     }
 }
 
+/// The ways off an outline vertex `a` (of the edge `a → b`) a seed is tried: along the edge
+/// turned a hair either way (into a sharp corner's inside), then the eight directions.
+pub(crate) fn corner_ways((ax, ay): (f64, f64), (bx, by): (f64, f64)) -> [(f64, f64); 10] {
+    let (dx, dy) = unit(bx - ax, by - ay);
+    let (c, s) = (0.999_95, 0.01);
+    let h = core::f64::consts::FRAC_1_SQRT_2;
+    [
+        (dx * c - dy * s, dy * c + dx * s),
+        (dx * c + dy * s, dy * c - dx * s),
+        (1.0, 0.0),
+        (-1.0, 0.0),
+        (0.0, 1.0),
+        (0.0, -1.0),
+        (h, h),
+        (-h, h),
+        (h, -h),
+        (-h, -h),
+    ]
+}
+
 /// `(x, y)` scaled to length 1 (or zero).
-fn unit(x: f64, y: f64) -> (f64, f64) {
+pub(crate) fn unit(x: f64, y: f64) -> (f64, f64) {
     let n = math::sqrt(x * x + y * y);
     if n > 0.0 { (x / n, y / n) } else { (0.0, 0.0) }
 }
 
-/// What the pass reads: the grid, the points and the domain, and the radius.
+/// What the pass reads: the grid, the points and the domain, and the radius; and the spots it
+/// has tried this step.
 struct Pass<'a> {
     grid: &'a Grid,
     points: &'a Points,
     domain: &'a Domain,
     r: f64,
+    spots: core::cell::Cell<usize>,
 }
 
 /// One step of the pass (module docs): a seed in the first gap found among the next
@@ -115,10 +141,11 @@ pub(crate) fn step(grid: &Grid, points: &Points, domain: &Domain, r: f64, gaps: 
         points,
         domain,
         r,
+        spots: core::cell::Cell::new(0),
     };
     let seed = |(x, y)| Gap::Seed(((x, y), r), false);
     let end = gaps.next + POINTS_A_STEP;
-    while gaps.next < points.len() && gaps.next < end {
+    while gaps.next < points.len() && gaps.next < end && pass.spots.get() < SPOTS_A_STEP {
         let i = gaps.next;
         gaps.next += 1;
         if let Some(at) = pass.vertex_gap(i) {
@@ -150,7 +177,7 @@ pub(crate) fn step(grid: &Grid, points: &Points, domain: &Domain, r: f64, gaps: 
     // A shape's outline vertices, the next POINTS_A_STEP edges' ends a step.
     if let Some(g) = domain.shape() {
         let end = (gaps.vertex + POINTS_A_STEP).min(g.edges.len());
-        while gaps.vertex < end {
+        while gaps.vertex < end && pass.spots.get() < SPOTS_A_STEP {
             let [ax, ay, bx, by] = g.edges[gaps.vertex];
             if let Some(at) = pass
                 .corner((ax, ay), (bx, by))
@@ -179,6 +206,9 @@ impl Pass<'_> {
         let (r, domain) = (self.r, self.domain);
         let torus = domain.torus();
         let pos = &self.points.positions;
+        self.spots.set(self.spots.get() + 1);
+        #[cfg(all(test, feature = "std"))]
+        tests::TRIED.with(|t| t.set(t.get() + 1));
         NUDGES.iter().find_map(|&e| {
             // A nudge within a few units in the last place of the coordinates (far from the
             // origin) moves the spot no farther than the vertex's own rounding: it would test
@@ -189,11 +219,13 @@ impl Pass<'_> {
             }
             let (x, y) = (vx + e * r * ux, vy + e * r * uy);
             let (x, y) = domain.wrapped(x, y, torus);
-            (domain.inside(x, y)
-                && self
-                    .grid
-                    .conflict_in(domain, x, y, r * r, pos, u32::MAX)
-                    .is_none())
+            // The grid's test first: it refuses nearly every spot, and costs less than a
+            // shape's outline test (which reads the outline cell's edges).
+            (self
+                .grid
+                .conflict_in(domain, x, y, r * r, pos, u32::MAX)
+                .is_none()
+                && domain.inside(x, y))
             .then_some((x, y))
         })
     }
@@ -201,24 +233,10 @@ impl Pass<'_> {
     /// A seed just off the outline vertex `a` (of the edge `a → b`): in eight directions, and
     /// along the edge turned a hair either way (module docs).
     #[cfg_attr(pt_size, optimize(size))]
-    fn corner(&self, (ax, ay): (f64, f64), (bx, by): (f64, f64)) -> Option<(f64, f64)> {
-        let (dx, dy) = unit(bx - ax, by - ay);
-        let (c, s) = (0.999_95, 0.01);
-        let h = core::f64::consts::FRAC_1_SQRT_2;
-        [
-            (dx * c - dy * s, dy * c + dx * s),
-            (dx * c + dy * s, dy * c - dx * s),
-            (1.0, 0.0),
-            (-1.0, 0.0),
-            (0.0, 1.0),
-            (0.0, -1.0),
-            (h, h),
-            (-h, h),
-            (h, -h),
-            (-h, -h),
-        ]
-        .into_iter()
-        .find_map(|u| self.seed_off((ax, ay), u))
+    fn corner(&self, a: (f64, f64), b: (f64, f64)) -> Option<(f64, f64)> {
+        corner_ways(a, b)
+            .into_iter()
+            .find_map(|u| self.seed_off(a, u))
     }
 
     /// Where p's circle crosses the outline's edges near it, each crossing tried off it on both
@@ -395,5 +413,53 @@ impl Pass<'_> {
             .iter()
             .find_map(|&((vx, vy), u)| self.seed_off((px + vx, py + vy), u))
             .or_else(|| self.outline_gap((px, py)))
+    }
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use crate::{Options, Shape, Step};
+
+    std::thread_local! {
+        /// The spots `seed_off` tried on this thread (each test runs on its own).
+        pub(super) static TRIED: core::cell::Cell<usize> = const { core::cell::Cell::new(0) };
+    }
+
+    /// A self-crossing ring of long random edges: one point's circle crosses hundreds of them.
+    /// Each step of the pass tries at most `SPOTS_A_STEP` spots and one point's more (was: a
+    /// step of 1024 points tried all their crossings, and took hundreds of milliseconds).
+    #[test]
+    fn a_step_of_the_pass_tries_a_bounded_number_of_spots_on_a_dense_outline() {
+        let mut x = 1u64;
+        let mut rnd = || {
+            x = (x * 16807) % 2_147_483_647;
+            x as f64 / 2_147_483_647.0
+        };
+        let ring: Vec<[f64; 2]> = (0..900).map(|_| [rnd() * 200.0, rnd() * 200.0]).collect();
+        let mut s = Options::new(200.0, 200.0, 4.0)
+            .seed(1)
+            .maximal(true)
+            .build_within(&Shape::polygon(vec![ring]))
+            .unwrap();
+        let (mut most, mut total) = (0, 0);
+        loop {
+            let before = TRIED.with(core::cell::Cell::get);
+            let step = s.step();
+            let spots = TRIED.with(core::cell::Cell::get) - before;
+            (most, total) = (most.max(spots), total + spots);
+            if matches!(step, Step::Done) {
+                break;
+            }
+        }
+        assert!(
+            total > 65_536,
+            "the pass tried only {total} spots: no test of the bound"
+        );
+        // One point's circle crosses a few hundred edges here; without the bound a step tried
+        // all of its 1024 points' crossings, past this.
+        assert!(
+            most <= super::SPOTS_A_STEP + 2048,
+            "one step tried {most} spots"
+        );
     }
 }

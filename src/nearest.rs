@@ -62,19 +62,26 @@ fn from(
     let (cols, rows, cell) = (grid.cols(), grid.rows(), grid.cell_size());
     let clamp = |v: f64, n: usize| ((v / cell).max(0.0) as usize).min(n - 1) as isize;
     let (ci, cj) = (clamp(x, cols), clamp(y, rows));
-    let consider = |i: isize, j: isize, best: &mut Option<(f64, u32)>| {
-        if i < 0 || j < 0 || i >= cols as isize || j >= rows as isize {
-            return;
-        }
-        let Some(p) = grid.point_in(i as usize, j as usize) else {
-            return;
-        };
+    let offer = |p: u32, best: &mut Option<(f64, u32)>| {
         let (px, py) = points.xy(p);
         let d2 = (px - x) * (px - x) + (py - y) * (py - y);
         if best.is_none_or(|(b, bi)| d2 < b || (d2 == b && p < bi)) {
             *best = Some((d2, p));
         }
     };
+    let consider = |i: isize, j: isize, best: &mut Option<(f64, u32)>| {
+        if i < 0 || j < 0 || i >= cols as isize || j >= rows as isize {
+            return;
+        }
+        if let Some(p) = grid.point_in(i as usize, j as usize) {
+            offer(p, best);
+        }
+    };
+    // The rings read at most this many cells: past it, every point is read instead, so a query
+    // costs O(min(cells to the nearest, points)): a sparse set on a large grid (or a query far
+    // off it) no longer reads the whole grid.
+    let budget = 4 * points.len() + 64;
+    let mut read = 0;
     for d in 0..=cols.max(rows) as isize {
         // Walk ring d clockwise from its top-left corner, turning every 2d cells: one call
         // site, so the check is compiled once.
@@ -96,6 +103,71 @@ fn from(
                 break;
             }
         }
+        read += (8 * d).max(1) as usize;
+        if read > budget {
+            for p in 0..points.len() as u32 {
+                offer(p, &mut best);
+            }
+            break;
+        }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use core::cell::Cell;
+
+    /// A grid of `n × n` cells that counts the cells the search reads.
+    struct Counted {
+        n: usize,
+        points: alloc::vec::Vec<(usize, usize, u32)>,
+        read: Cell<usize>,
+    }
+
+    impl Cells for Counted {
+        fn cols(&self) -> usize {
+            self.n
+        }
+        fn rows(&self) -> usize {
+            self.n
+        }
+        fn cell_size(&self) -> f64 {
+            1.0
+        }
+        fn point_in(&self, i: usize, j: usize) -> Option<u32> {
+            self.read.set(self.read.get() + 1);
+            self.points
+                .iter()
+                .find(|p| (p.0, p.1) == (i, j))
+                .map(|p| p.2)
+        }
+    }
+
+    /// A sparse set on a large grid (or a query far off it): the search reads at most about
+    /// 4 cells a point before it reads the points (was: the whole grid, 8 M cells a query).
+    #[test]
+    fn a_sparse_grid_is_searched_in_work_bounded_by_its_points() {
+        let mut points = Points::with_capacity(4, 2);
+        let grid = Counted {
+            n: 2900,
+            points: alloc::vec![(1, 1, 0)],
+            read: Cell::new(0),
+        };
+        points.push((1.5, 1.5), u32::MAX, 0);
+        for (x, y) in [(2899.0, 2899.0), (1e9, -1e9), (1500.0, 3.0)] {
+            grid.read.set(0);
+            assert_eq!(from(&grid, &points, x, y, None).map(|b| b.1), Some(0));
+            assert!(
+                grid.read.get() <= 4 + 64 + 8 * 10,
+                "{} cells read for one point",
+                grid.read.get()
+            );
+        }
+        // A near query still stops at its ring, as before.
+        grid.read.set(0);
+        assert_eq!(from(&grid, &points, 3.0, 2.0, None).map(|b| b.1), Some(0));
+        assert!(grid.read.get() <= 25);
+    }
 }

@@ -451,6 +451,8 @@ impl Region {
         let mut count = 0usize;
         let mut ring_no = 0u32;
         let mut perimeter = 0.0;
+        // The rings' bounding box.
+        let mut bounds = [f64::INFINITY, f64::INFINITY, 0.0f64, 0.0f64];
         for rings in polygons {
             for ring in rings {
                 let ring = trimmed(ring);
@@ -462,6 +464,12 @@ impl Region {
                     {
                         return Err(Error::PolygonVertex(ring_no, v as u32));
                     }
+                    bounds = [
+                        bounds[0].min(x),
+                        bounds[1].min(y),
+                        bounds[2].max(x),
+                        bounds[3].max(y),
+                    ];
                 }
                 let distinct = ring
                     .iter()
@@ -486,10 +494,15 @@ impl Region {
             return Err(Error::PolygonRing(0));
         }
         // Cells of about r (the sampler's own scale), finer where edges are short (few edges a
-        // row), and at most MOST_CELLS.
+        // row), and at most MOST_CELLS; and an eighth of the shape or finer, however large r
+        // (a count lays its shape out at the domain's spacing: a triangle of side 1 in 200²
+        // was one cell of 86, where no piece was found, and a count of 1 did not fit).
         let mean_edge = perimeter / count as f64;
         let floor = crate::math::sqrt(w * h / MOST_CELLS as f64);
-        let side = (2.0 * mean_edge).clamp(0.5 * r, r).max(floor);
+        let extent = (bounds[2] - bounds[0]).max(bounds[3] - bounds[1]);
+        let side = (2.0 * mean_edge)
+            .clamp((0.5 * r).min(0.125 * extent), r)
+            .max(floor);
         let cols = ((w / side) as usize).clamp(1, MOST_CELLS);
         let rows = ((h / side) as usize).clamp(1, MOST_CELLS / cols);
         let mut g = Region::empty(w, h, cols, rows)?;

@@ -282,18 +282,24 @@ fn a_wrapped_set_in_wasm_equals_the_native_one_and_tiles() {
 }
 
 /// A variable radius in wasm (a raster written into `pt_buffer`, taken by `pt_create_raster`)
-/// gives the native set, radii included, on the box and on the torus, in both schemes.
+/// gives the native set, radii included, on the box and on the torus, in both schemes, and
+/// made maximal.
 #[wasm_bindgen_test]
 fn a_variable_radius_set_in_wasm_equals_the_native_one() {
     use poisson_tree::wasm::{pt_buffer, pt_check_raster, pt_create_raster};
     let (w, h, seed) = common::GOLDEN_VARIABLE;
     let (cols, rows, data) = common::golden_raster();
     let n = data.len() as u32;
-    for (scheme, wrap, want) in [
-        (0, 0, common::GOLDEN_VARIABLE_HASH),
-        (0, 1, common::GOLDEN_VARIABLE_WRAP_HASH),
-        (1, 0, common::GOLDEN_VARIABLE_DENSE_HASH[0]),
-        (1, 1, common::GOLDEN_VARIABLE_DENSE_HASH[1]),
+    let m = common::GOLDEN_VARIABLE_MAXIMAL_HASH;
+    for (scheme, wrap, maximal, want) in [
+        (0, 0, 0, common::GOLDEN_VARIABLE_HASH),
+        (0, 1, 0, common::GOLDEN_VARIABLE_WRAP_HASH),
+        (1, 0, 0, common::GOLDEN_VARIABLE_DENSE_HASH[0]),
+        (1, 1, 0, common::GOLDEN_VARIABLE_DENSE_HASH[1]),
+        (0, 0, 1, m[0]),
+        (0, 1, 1, m[1]),
+        (1, 0, 1, m[2]),
+        (1, 1, 1, m[3]),
     ] {
         let buf = pt_buffer(n);
         assert!(!buf.is_null());
@@ -314,7 +320,7 @@ fn a_variable_radius_set_in_wasm_equals_the_native_one() {
                 scheme,
                 0,
                 wrap,
-                0,
+                maximal,
                 cols as u32,
                 rows as u32,
                 buf,
@@ -330,6 +336,7 @@ fn a_variable_radius_set_in_wasm_equals_the_native_one() {
         let radii: Vec<f64> = read(st.radii_at, st.length);
         assert_eq!(st.wrap, f64::from(wrap));
         assert_eq!(st.dense, f64::from(scheme));
+        assert_eq!(st.maximal, f64::from(maximal));
         assert_eq!(
             common::hash(&p, &q, &g) ^ common::hash(&radii, &[], &[]).rotate_left(7),
             want

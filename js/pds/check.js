@@ -76,7 +76,7 @@ export function generator(who, rng) {
   if (typeof rng !== 'function') fail(`${who}: rng, the second argument,`, 'must be a function returning numbers from 0 to 1 (1 excluded), as Math.random does; for a repeatable set pass a seeded generator', rng);
   return () => {
     const u = rng();
-    return u >= 0 && u < 1 ? u : fail(`${who}: rng`, 'must return numbers from 0 to 1 (1 excluded), as Math.random does', u);
+    return typeof u === 'number' && u >= 0 && u < 1 ? u : fail(`${who}: rng`, 'must return numbers from 0 to 1 (1 excluded), as Math.random does', u);
   };
 }
 

@@ -58,6 +58,8 @@
 //! ```
 
 use super::rings::Rings;
+#[cfg(feature = "maximal")]
+mod maximal;
 use super::{Neighbourhood, Plane, sealed};
 use crate::candidates::{Gen, Scheme};
 use crate::domain::{Domain, fold};
@@ -126,6 +128,13 @@ pub trait RadiusField {
     fn bytes(&self) -> usize {
         0
     }
+
+    /// The field as a raster, if it is one: constant over each pixel, which is what lets the
+    /// maximal pass prove a gap closed (a closure's radius is known only where it is asked).
+    #[doc(hidden)]
+    fn raster(&self) -> Option<&Raster> {
+        None
+    }
 }
 
 impl<F: Fn(f64, f64) -> f64> RadiusField for F {
@@ -159,6 +168,19 @@ pub struct Raster {
 }
 
 impl Raster {
+    /// Its columns and rows, and pixels a unit of the domain along each axis: pixel `(i, j)`
+    /// spans `[i / sx, (i + 1) / sx) × [j / sy, (j + 1) / sy)`.
+    #[cfg_attr(not(feature = "maximal"), allow(dead_code))]
+    pub(crate) fn pixels(&self) -> (usize, usize, f64, f64) {
+        (self.cols, self.rows, self.sx, self.sy)
+    }
+
+    /// The radius of pixel `(i, j)`.
+    #[cfg_attr(not(feature = "maximal"), allow(dead_code))]
+    pub(crate) fn at(&self, i: usize, j: usize) -> f64 {
+        f64::from(self.data[j * self.cols + i])
+    }
+
     /// The raster, or [`Error::Raster`] when `data` is not `cols × rows` long (both ≥ 1) or a
     /// value is not a finite number > 0, and [`Error::Width`] / [`Error::Height`] for the domain.
     pub fn new(
@@ -221,6 +243,10 @@ impl Raster {
 impl RadiusField for Raster {
     fn bytes(&self) -> usize {
         self.data.capacity() * size_of::<f32>()
+    }
+
+    fn raster(&self) -> Option<&Raster> {
+        Some(self)
     }
 
     #[inline]
@@ -295,6 +321,13 @@ pub struct Variable<F> {
     sweep: usize,
     /// The point that blocked the sweep's last blocked spot (`EMPTY`: none yet).
     last: u32,
+    /// Whether the maximal pass runs after the sweep (`variable/maximal.rs`; a raster only).
+    maximal: bool,
+    /// The maximal pass's next cell; `cells.len()` when it is over.
+    pass: usize,
+    /// The spots the maximal pass tried by the exact test this step (its bound on a step).
+    #[cfg_attr(not(feature = "maximal"), allow(dead_code))]
+    spots: core::cell::Cell<usize>,
     /// Per cell, a bound on the largest radius of any point whose disc reaches into it, as a
     /// code into `reach_of` (0: none), rounded up: a candidate there is within that point's
     /// radius of it, so the candidate need look only that far, not `r_max` (one byte a cell).
@@ -473,6 +506,9 @@ impl<F: RadiusField> Variable<F> {
             bcols: cols.div_ceil(BLOCK),
             sweep: 0,
             last: EMPTY,
+            maximal: o.maximal,
+            pass: 0,
+            spots: core::cell::Cell::new(0),
             reach: vec![0; cells],
             // As far as a reach of r_max needs (see `blocker`), and a cell more.
             rings: Rings::new(cols, (r_max / cell) as usize + 2),
@@ -801,9 +837,22 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
 
     /// The gap sweep (module docs): up to [`SWEEP`] cells from where it stopped; a seed
     /// (active) in the first gap found, `Swept` when none was, `Done` once the grid is swept.
+    /// Then, with `maximal`, the pass of `variable/maximal.rs`: a seed (not active) in each gap
+    /// left.
     #[inline(never)]
     fn gap(&mut self, points: &Points, domain: &Domain, rng: &mut Gen) -> Gap {
         let pos = &points.positions;
+        #[cfg(feature = "maximal")]
+        if self.maximal && self.sweep >= self.cells.len() {
+            return match self.pair_gap(pos, domain) {
+                Some(Some(at)) => {
+                    let r = self.r_at(at.0, at.1);
+                    Gap::Seed((at, r), false)
+                }
+                Some(None) => Gap::Swept,
+                None => Gap::Done,
+            };
+        }
         let end = (self.sweep + SWEEP).min(self.cells.len());
         while self.sweep < end {
             let k = self.sweep;
@@ -836,7 +885,8 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
                 None => return Gap::Seed(((x, y), r), true),
             }
         }
-        if self.sweep < self.cells.len() {
+        // With `maximal`, the pass comes next.
+        if self.sweep < self.cells.len() || self.maximal {
             Gap::Swept
         } else {
             Gap::Done
@@ -859,6 +909,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
         self.reach.fill(0);
         self.sweep = 0;
         self.last = EMPTY;
+        self.pass = 0;
         self.radii.clear();
         self.r_seen = self.r_min;
     }
@@ -873,7 +924,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
     }
 
     fn gaps_over(&self, _points: usize) -> bool {
-        self.sweep >= self.cells.len()
+        self.sweep >= self.cells.len() && (!self.maximal || self.pass >= self.cells.len())
     }
 
     fn radius(&self) -> f64 {
@@ -889,7 +940,7 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
     }
 
     fn maximal(&self) -> bool {
-        false
+        self.maximal
     }
 
     fn cell_size(&self) -> f64 {

@@ -478,15 +478,16 @@ fn flatten(t: &Trace, out: &mut Vec<f64>) {
 /// (`check` allocates nothing; JS words the real failure where it happens), `maxRadius` out
 /// of range (JS takes it from the raster), the dense ε out of range (poisson-tree/f2d's own
 /// ε is always in it), and a box's extent out of range (`pt_check3`'s: js/dims.js words it,
-/// naming `depth`).
+/// naming `depth`), and `maximal` with a closure field (JS's radii are a raster).
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const NOT_FROM_CHECK: [u32; 4] = [8, 12, 22, 23];
+const NOT_FROM_CHECK: [u32; 5] = [8, 12, 22, 23, 25];
 
-/// The codes only a shape or a count gives (js/shape.js, in `poisson-tree/variable`; a shape
-/// with wrap, and a shape on a box in 3-D, among them): their texts go to a table of their own
-/// (tools/messages-table.mjs), not into every entry.
+/// The codes only `poisson-tree/variable` gives: a radius raster's (js/radii.js: a bad raster,
+/// `radii` not built, with `nonCrossing`, `maximal` not built), a shape's or a count's
+/// (js/shape.js; a shape with wrap, and a shape on a box in 3-D, among them). Their texts go to
+/// a table of their own (tools/messages-table.mjs), not into every entry.
 #[allow(dead_code, reason = "read by tools/messages-table.mjs, not by Rust")]
-const SHAPE_ONLY: [u32; 9] = [14, 15, 16, 17, 18, 19, 20, 21, 24];
+const VARIABLE_ONLY: [u32; 13] = [9, 10, 11, 13, 14, 15, 16, 17, 18, 19, 20, 21, 24];
 
 /// The `pt_check` code of an error (see [`JsSampler::check`]); `make pkg` turns these and
 /// `Error::message()` into JS's table of texts by code (tools/messages-table.mjs).
@@ -508,8 +509,10 @@ fn code(e: Error) -> u32 {
         Error::VariableUnsupported => 11,
         // JS takes r_max from the raster: this cannot come.
         Error::RadiusRange(_) => 12,
-        // maximal with wrap, or in a build without the feature (all but poisson-tree/variable).
+        // maximal in a build without the feature (all but poisson-tree/variable).
         Error::Maximal => 13,
+        // JS's radii are a raster: this cannot come.
+        Error::MaximalField => 25,
         // The exact count's (`pt_exactly`).
         Error::Count(_) => 14,
         // `pt_create`'s ε (poisson-tree/f2d's, always in range): not `pt_check`'s.

@@ -513,6 +513,14 @@ pub const GOLDEN_VARIABLE_HASH: u64 = 0x3f9e_de75_d2d6_b0d3;
 pub const GOLDEN_VARIABLE_WRAP_HASH: u64 = 0x1c5c_af57_b4ec_a006;
 /// The same fixture with the dense scheme, on the box and on the torus.
 pub const GOLDEN_VARIABLE_DENSE_HASH: [u64; 2] = [0x4a83_ba1e_faca_4428, 0x7700_f1b3_29de_89d0];
+/// The same fixture with `maximal` (the pair rule's pass after the sweep): classic on the box
+/// and on the torus, then dense on each.
+pub const GOLDEN_VARIABLE_MAXIMAL_HASH: [u64; 4] = [
+    0xd6d8_0dec_8e90_4a75,
+    0x13e3_0758_8b69_253c,
+    0xee7e_ef9b_b1f0_b459,
+    0xecbc_965d_22cd_fb35,
+];
 
 /// The maximal-set fixture: `(w, h, r, seed)`, filled with `maximal(true)`, k = 30; the hash of
 /// the classic set, then the dense one. Native and wasm must both give them.
@@ -544,4 +552,73 @@ pub fn c_shape() -> Vec<Vec<[f64; 2]>> {
     // The holes wound the other way round, as GeoJSON asks (either works).
     let hole = |x: f64, y: f64| vec![[x, y], [x, y + 30.0], [x + 40.0, y + 30.0], [x + 40.0, y]];
     vec![outer, hole(40.0, 40.0), hole(40.0, 120.0)]
+}
+
+/// Spots where a point could still be added under the pair rule, `|x − q| ≥ max(r(x), r(q))`
+/// for every point `q` (the shortest way round on a torus), among a lattice of spacing
+/// `step` (each spot jittered within its lattice cell) over `w × h`: the independent probe of a
+/// variable-radius maximal set. Bucketed by `r_max`, so each spot reads its 3 × 3 buckets.
+pub fn pair_rule_gaps(
+    positions: &[f64],
+    radii: &[f64],
+    r: impl Fn(f64, f64) -> f64,
+    (w, h, r_max): (f64, f64, f64),
+    wrap: bool,
+    step: f64,
+    seed: u64,
+) -> Vec<(f64, f64)> {
+    let (bc, br) = (((w / r_max) as usize).max(1), ((h / r_max) as usize).max(1));
+    let (bw, bh) = (w / bc as f64, h / br as f64);
+    let mut buckets = vec![Vec::new(); bc * br];
+    for (i, p) in positions.chunks_exact(2).enumerate() {
+        let (a, b) = (
+            ((p[0] / bw) as usize).min(bc - 1),
+            ((p[1] / bh) as usize).min(br - 1),
+        );
+        buckets[b * bc + a].push(i);
+    }
+    let d = |a: f64, side: f64| {
+        let a = a.abs();
+        if wrap { a.min(side - a) } else { a }
+    };
+    let mut rng = TestRng(seed);
+    let mut gaps = Vec::new();
+    let (nx, ny) = ((w / step) as usize, (h / step) as usize);
+    for j in 0..ny {
+        for i in 0..nx {
+            let (x, y) = (
+                (i as f64 + rng.unit()) * step,
+                (j as f64 + rng.unit()) * step,
+            );
+            let rx = r(x, y);
+            let (a, b) = (
+                ((x / bw) as usize).min(bc - 1),
+                ((y / bh) as usize).min(br - 1),
+            );
+            let mut held = false;
+            'look: for db in [-1i64, 0, 1] {
+                for da in [-1i64, 0, 1] {
+                    let (aa, bb) = (a as i64 + da, b as i64 + db);
+                    let (aa, bb) = if wrap {
+                        (aa.rem_euclid(bc as i64), bb.rem_euclid(br as i64))
+                    } else if aa < 0 || bb < 0 || aa >= bc as i64 || bb >= br as i64 {
+                        continue;
+                    } else {
+                        (aa, bb)
+                    };
+                    for &q in &buckets[bb as usize * bc + aa as usize] {
+                        let (dx, dy) = (d(positions[2 * q] - x, w), d(positions[2 * q + 1] - y, h));
+                        if dx * dx + dy * dy < rx.max(radii[q]).powi(2) {
+                            held = true;
+                            break 'look;
+                        }
+                    }
+                }
+            }
+            if !held {
+                gaps.push((x, y));
+            }
+        }
+    }
+    gaps
 }

@@ -159,6 +159,39 @@ fn golden_hash_of_a_variable_radius_set() {
     }
 }
 
+/// The same fixture made maximal under the pair rule, each with its own hash, which wasm must
+/// give too.
+#[test]
+fn golden_hash_of_a_maximal_variable_radius_set() {
+    let (w, h, seed) = common::GOLDEN_VARIABLE;
+    for (k, (scheme, wrap)) in [
+        (Scheme::Classic, false),
+        (Scheme::Classic, true),
+        (Scheme::Dense, false),
+        (Scheme::Dense, true),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let (cols, rows, data) = common::golden_raster();
+        let raster = poisson_tree::Raster::new(w, h, cols, rows, data).unwrap();
+        let mut s = Options::new(w, h, raster.min())
+            .seed(seed)
+            .wrap(wrap)
+            .scheme(scheme)
+            .maximal(true)
+            .raster(raster)
+            .build()
+            .unwrap();
+        s.fill();
+        common::validate_variable(&s);
+        let got =
+            hash(s.positions(), s.parents(), s.groups()) ^ hash(s.radii(), &[], &[]).rotate_left(7);
+        let want = common::GOLDEN_VARIABLE_MAXIMAL_HASH[k];
+        assert_eq!(got, want, "{scheme:?}, wrap {wrap}: got {got:#x}");
+    }
+}
+
 /// Maximal sets (the gap-filling pass in the step), both schemes; wasm must give them too.
 #[test]
 fn golden_hash_of_maximal_sets() {

@@ -16,6 +16,7 @@ mod errors;
 mod features;
 mod iterations;
 mod maximal;
+mod maximal_variable;
 mod nearest;
 mod non_crossing;
 mod props;

@@ -715,3 +715,123 @@ fn a_shape_of_many_pieces_seeds_them_a_bounded_number_a_step() {
     // Each island's second chance misses (it has its point): 10,000 polygons, at most 64 a step.
     assert!(swept >= 10_000 / 64, "{swept} steps swept");
 }
+
+/// No spot inside (by `inside`) of a filled, maximal sampler with `raster`'s radii where a point
+/// could still be added under the pair rule (tests/common `pair_rule_gaps`, a lattice of `step`).
+fn assert_no_pair_gap_inside(
+    s: &poisson_tree::VariableSampler<poisson_tree::Raster>,
+    raster: &poisson_tree::Raster,
+    step: f64,
+    inside: impl Fn(f64, f64) -> bool,
+    what: &str,
+) {
+    use poisson_tree::RadiusField;
+    assert!(s.is_done());
+    common::validate_variable(s);
+    let r = |x: f64, y: f64| raster.radius(x, y);
+    let (w, h, r_max) = (s.width(), s.height(), s.radius_range().1);
+    let gaps = common::pair_rule_gaps(s.positions(), s.radii(), r, (w, h, r_max), false, step, 9);
+    let free: Vec<_> = gaps.into_iter().filter(|&(x, y)| inside(x, y)).collect();
+    assert!(
+        free.is_empty(),
+        "{what}: {} spots free inside, e.g. {:?}",
+        free.len(),
+        &free[..free.len().min(4)]
+    );
+}
+
+/// With `radii` too (a raster), maximal inside the shape under the pair rule: no probe inside
+/// (by this file's test, off the outline) where a point could be added, for a polygon and for a
+/// mask with a one-pixel neck, in both schemes.
+#[test]
+fn maximal_with_a_raster_in_a_shape_leaves_no_spot_inside_a_point_could_take() {
+    use poisson_tree::Raster;
+    let rings = c_shape();
+    let (w, h) = (300.0, 200.0);
+    let data: Vec<f32> = (0..6 * 4)
+        .map(|k| {
+            if k % 3 == 0 {
+                7.0
+            } else {
+                2.5 + (k % 4) as f32
+            }
+        })
+        .collect();
+    let raster = Raster::new(w, h, 6, 4, data).unwrap();
+    for scheme in [Scheme::Classic, Scheme::Dense] {
+        let mut s = Options::new(w, h, 2.5)
+            .seed(3)
+            .scheme(scheme)
+            .maximal(true)
+            .raster(raster.clone())
+            .build_within(&Shape::polygon(rings.clone()))
+            .unwrap();
+        s.fill();
+        assert!(s.positions_xy().iter().all(|&p| inside(&rings, p)));
+        let off_outline = |x, y| inside(&rings, [x, y]) && to_outline(&rings, [x, y]) > 1e-6;
+        assert_no_pair_gap_inside(&s, &raster, 0.4, off_outline, &format!("{scheme:?}"));
+    }
+    // A mask: two blobs joined by a corridor one pixel (3 units) wide.
+    let (cols, rows) = (100, 60);
+    let on = |i: usize, j: usize| (!(35..65).contains(&i) || j == 29) && (5..55).contains(&j);
+    let mask: Vec<u8> = (0..cols * rows)
+        .map(|k| u8::from(on(k % cols, k / cols)))
+        .collect();
+    let (w, h) = (300.0, 180.0);
+    let raster = Raster::new(w, h, 3, 1, vec![2.0, 2.6, 4.0]).unwrap();
+    let mut s = Options::new(w, h, 2.0)
+        .seed(6)
+        .maximal(true)
+        .raster(raster.clone())
+        .build_within(&Shape::mask(cols, rows, mask, 1))
+        .unwrap();
+    s.fill();
+    // Off the pixels' edges by a hair: the mask's outline is its pixels' sides.
+    let on_pixel = |x: f64, y: f64| {
+        let (fx, fy) = (x / 3.0, y / 3.0);
+        on(fx as usize, fy as usize)
+            && (fx - fx.round()).abs() > 1e-6
+            && (fy - fy.round()).abs() > 1e-6
+    };
+    assert_no_pair_gap_inside(&s, &raster, 0.3, on_pixel, "mask");
+}
+
+/// The outline's own vertices and crossings (`variable/maximal.rs` `outline_gap`): a star of
+/// thin spikes, whose tips are free slivers bounded by two edges and an arc, which no region
+/// corner or circle crossing reaches. A fine probe near the tips finds none left.
+#[test]
+fn maximal_with_a_raster_reaches_into_the_tips_of_thin_spikes() {
+    use poisson_tree::Raster;
+    let (w, h) = (200.0, 200.0);
+    let star: Ring = (0..24)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::PI / 12.0;
+            let r = if k % 2 == 0 { 95.0 } else { 30.0 };
+            [100.0 + r * a.cos(), 100.0 + r * a.sin()]
+        })
+        .collect();
+    let rings = vec![star];
+    let raster = Raster::new(w, h, 2, 2, vec![3.0, 5.0, 4.0, 3.5]).unwrap();
+    for (scheme, seed) in [
+        (Scheme::Classic, 1),
+        (Scheme::Dense, 2),
+        (Scheme::Classic, 3),
+    ] {
+        let mut s = Options::new(w, h, 3.0)
+            .seed(seed)
+            .scheme(scheme)
+            .maximal(true)
+            .raster(raster.clone())
+            .build_within(&Shape::polygon(rings.clone()))
+            .unwrap();
+        s.fill();
+        let off_outline = |x, y| inside(&rings, [x, y]) && to_outline(&rings, [x, y]) > 1e-6;
+        assert_no_pair_gap_inside(
+            &s,
+            &raster,
+            0.1,
+            off_outline,
+            &format!("{scheme:?}, seed {seed}"),
+        );
+    }
+}

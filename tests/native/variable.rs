@@ -278,13 +278,14 @@ fn bad_options_are_errors() {
             .build()
             .is_ok()
     );
+    // maximal takes a raster (tests/native/maximal_variable.rs), not a closure.
     assert_eq!(
         Options::new(10.0, 10.0, 2.0)
             .maximal(true)
             .variable(3.0, f)
             .build()
             .unwrap_err(),
-        Error::Maximal
+        Error::MaximalField
     );
     assert_eq!(
         Options::new(10.0, 10.0, 2.0)

@@ -168,6 +168,8 @@ test('bad input the peer silently mishandles throws an Error naming the option a
   const rigged = new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 }, () => 1);
   assert.throws(() => rigged.fill(), /rng must return numbers from 0 to 1 \(1 excluded\).*\(got 1\)/);
   assert.equal(rigged.getAllPoints().length, 0, 'nothing was added');
+  // A string is not a number, though it compares as one (was: '0.5' taken as 0.5).
+  assert.throws(() => new PoissonDiskSampling({ shape: [100, 100], minDistance: 5 }, () => '0.5').fill(), /rng must return numbers from 0 to 1 \(1 excluded\).*\(got "0.5"\)/);
   assert.throws(() => new PoissonDiskSampling({ shape: [10, 10], minDistance: 2 }).addPoint('1,2'), /addPoint takes a point/);
   // What the peer accepts with a meaning, these accept with it.
   assert.equal(new PoissonDiskSampling({ shape: [10, 10], radius: 2, tries: 0, maxDistance: 0, bias: 7 }).fill().length > 3, true);

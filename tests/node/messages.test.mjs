@@ -21,7 +21,9 @@ test('every option\'s error carries the value received (was: "radius must be a n
     [{ radius: '5' }, 'radius must be a number (got "5")'],
     [{ radius: 5n }, 'radius must be a number (got 5n)'],
     [{ radius: null }, 'radius must be a number (got null)'],
-    [{ radius: [5] }, 'radius must be a number (got [object Array])'],
+    // An array shows its items (was: "[object Array]"), nested ones one level deep.
+    [{ radius: [5] }, 'radius must be a number (got [5])'],
+    [{ radius: [[1, 2], 3, 4, 5, 6] }, 'radius must be a number (got [[...], 3, 4, 5, ...])'],
     [{ radius: new Float64Array(2) }, 'radius must be a number (got [object Float64Array])'],
     [{ radius: -1 }, 'radius must be a finite number from 1e-100 to 1e100 (got -1)'],
     [{ radius: NaN }, 'radius must be a finite number from 1e-100 to 1e100 (got NaN)'],
@@ -43,6 +45,10 @@ test('every option\'s error carries the value received (was: "radius must be a n
     else assert.match(got, want);
   }
   assert.equal(message(() => new Sampler(5)), 'options must be an object like { width, height, radius } (got 5)');
+  // A point passed as poisson-disk-sampling's addPoint takes it shows the array it was.
+  const t = new Sampler(ok);
+  assert.equal(message(() => t.addSeed([5, 5])), 'x must be a number (got [5, 5])');
+  t.free();
   const s = new Sampler(ok);
   assert.equal(message(() => s.stepPoints(-1)), 'n must be a whole number >= 0 (or Infinity) (got -1)');
   assert.equal(message(() => s.addSeed('1', 2)), 'x must be a number (got "1")');

@@ -2,9 +2,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { initSync, Sampler, StepKind } from '../../js/index.js';
+import { forEachEdge, initSync, Sampler, StepKind } from '../../js/index.js';
 import { validate } from './validate.mjs';
-import { MAXIMAL, MESSAGES, NOT_BUILT, TOO_MANY_CELLS, UNSUPPORTED } from '../../js/sampler.js';
+import { MESSAGES, TOO_MANY_CELLS } from '../../js/sampler.js';
+import { VariableNotBuilt, VariableUnsupported } from '../../pkg/messages.js';
+import { VARIABLE_MESSAGES } from '../../pkg/variable-messages.js';
 
 const wasm = initSync();
 const ok = { width: 300, height: 200, radius: 6, seed: 1 };
@@ -82,8 +84,13 @@ function throwsNaming(f, name) {
 }
 
 test('the codes js/ names itself index the messages they mean (MESSAGES follows the core\'s code order: tests/native/errors.rs)', () => {
-  const named = { [TOO_MANY_CELLS]: /^radius too small/, [NOT_BUILT]: /^radii is not in this build/, [UNSUPPORTED]: /without nonCrossing/, [MAXIMAL]: /^maximal works/ };
-  for (const [code, text] of Object.entries(named)) assert.match(MESSAGES[code - 1], text, `code ${code}`);
+  assert.match(MESSAGES[TOO_MANY_CELLS - 1], /^radius too small/);
+  // The codes only poisson-tree/variable gives are in its own table, not in every entry's.
+  const variable = { [VariableNotBuilt]: /^radii is not in this build/, [VariableUnsupported]: /without nonCrossing/ };
+  for (const [code, text] of Object.entries(variable)) {
+    assert.match(VARIABLE_MESSAGES[code], text, `code ${code}`);
+    assert.equal(MESSAGES[code - 1], null, `code ${code} is not in every entry's table`);
+  }
 });
 
 /** tests/common/mod.rs `hash`: FNV-1a 64 over each value as 8 little-endian bytes (positions as f64 bits, parents and groups as u64). */
@@ -433,4 +440,29 @@ test('polygon, mask and count in an entry without them name the option and the e
   for (const [extra, name] of [[{ polygon: [[[1, 1], [50, 1], [50, 50]]] }, 'polygon'], [{ mask: { data: [1], cols: 1, rows: 1 } }, 'mask'], [{ count: 10 }, 'count']]) {
     assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, ...extra }), { message: `${name} is in poisson-tree/variable, not this entry: import { Sampler } from 'poisson-tree/variable'` });
   }
+});
+
+test('forEachEdge walks copies: a callback that frees the sampler and makes another is given the same edges (was: the freed memory, reused, read as the new sampler\'s); bad arguments are Errors', () => {
+  const edges = (s, free) => {
+    const out = [];
+    forEachEdge(s, (...e) => {
+      out.push(e.join());
+      if (free && out.length === 3) {
+        s.free();
+        const other = new Sampler({ width: 100, height: 100, radius: 5, seed: 77 });
+        other.fill();
+      }
+    });
+    return out;
+  };
+  const a = new Sampler({ width: 100, height: 100, radius: 5, seed: 1 }), b = new Sampler({ width: 100, height: 100, radius: 5, seed: 1 });
+  a.fill(); b.fill();
+  const want = edges(a), got = edges(b, true);
+  assert.ok(want.length > 100);
+  assert.deepEqual(got, want);
+  assert.throws(() => forEachEdge(b, () => {}), /Sampler was freed/);
+  assert.throws(() => forEachEdge(a), /forEachEdge takes \(sampler, fn\(x0, y0, x1, y1, group, child\), from = 0\) \(got undefined\)/);
+  assert.throws(() => forEachEdge({}, () => {}), /forEachEdge takes .* \(got \[object Object\]\)/);
+  assert.throws(() => forEachEdge(a, () => {}, -1), /from must be a whole number/);
+  a.free();
 });

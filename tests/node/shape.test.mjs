@@ -83,11 +83,12 @@ test('bad shapes are Errors that name the polygon or mask and what was wrong, an
   const o = { width: 100, height: 100, radius: 2 };
   const bad = [
     [{ polygon: [[[1, 1], [2, 2], [1, 1]]] }, /polygon: every ring needs at least 3 distinct vertices.*\(ring 0\)/],
-    [{ polygon: [[[1, 1], [NaN, 2], [3, 1]]] }, /polygon: every vertex must be a finite \[x, y\].*\(ring 0, vertex 1\)/],
-    [{ polygon: [[[1, 1], ['2', 2], [3, 1]]] }, /\(ring 0, vertex 1\)/],
+    // The vertex's value shown (was: only where it was).
+    [{ polygon: [[[1, 1], [NaN, 2], [3, 1]]] }, /polygon: every vertex must be a finite \[x, y\].*\(ring 0, vertex 1: \[NaN, 2\]\)/],
+    [{ polygon: [[[1, 1], ['2', 2], [3, 1]]] }, /\(ring 0, vertex 1: \["2", 2\]\)/],
     [{ polygon: [[[1, 1], [2, 2], [3, 3]]] }, /polygon: a ring encloses no area.*\(ring 0\)/],
     [{ polygon: [[[10, 10], [20, 10], [20, 20]], [[50, 50], [60, 50], [60, 60]]] }, /polygon: a hole .* must lie inside .*\(ring 1\)/],
-    [{ polygon: [[[-5, 1], [20, 10], [20, 20]]] }, /move the shape into the domain.*\(ring 0, vertex 0\)/],
+    [{ polygon: [[[-5, 1], [20, 10], [20, 20]]] }, /move the shape into the domain.*\(ring 0, vertex 0: \[-5, 1\]\)/],
     [{ polygon: 'C' }, /polygon must be rings/],
     [{ mask: { data: [1, 0, 1], cols: 2, rows: 2 } }, /mask: data must hold cols x rows values.*\(got 3 values for 2 x 2\)/],
     [{ mask: { data: [0, 0, 0, 0], cols: 2, rows: 2 } }, /mask: no value reaches the threshold/],
@@ -132,6 +133,8 @@ test('count: exactly that many points, in the domain or a shape, every two at le
   }
   assert.throws(() => new Sampler({ width: 300, height: 200, radius: 4, count: 5000 }), /count must be a whole number from 1 to what fits: with a radius, what a dense, maximal fill at it holds.*\(got 5000\)/);
   assert.throws(() => new Sampler({ width: 300, height: 200, count: 2.5 }), /count must be a whole number from 1/);
+  // A point of the raster form and the image form at once.
+  assert.throws(() => new Sampler({ width: 100, height: 100, radii: { data: [2], cols: 1, rows: 1, image: {} } }), /radii takes \{ data, cols, rows \} or \{ image, min, max, gamma \}, not both/);
   // One ring alone, a level of brackets short (was: "every vertex must be a finite [x, y] ... (ring 0, vertex 0)").
   assert.throws(() => new Sampler({ width: 300, height: 200, radius: 4, polygon: [[0, 0], [100, 0], [100, 100]] }), /polygon is one ring \[\[x, y\], \.\.\.\] \(its first element \[0, 0\]\) where rings are asked for: put it in a list/);
   assert.throws(() => new Sampler({ width: 300, height: 200, count: 5, maximal: true }), /count takes neither maximal nor nonCrossing/);

@@ -147,9 +147,11 @@ test('radii: bad input throws an Error that says what to give, and the sampler i
   const cases = [
     [{ radius: 1, radii: { data, cols: 2, rows: 1 } }, /radius or radii, not both/],
     [{ radii: data }, /must be \{ data, cols, rows \}/],
-    [{ radii: { data, cols: 3, rows: 1 } }, /cols \* rows radii/],
-    [{ radii: { data: [1, 'x'], cols: 2, rows: 1 } }, /finite numbers > 0/],
-    [{ radii: { data: [1, -1], cols: 2, rows: 1 } }, /finite numbers > 0/],
+    // The length and the bad value shown (was: "(got [object Float32Array])", and no value).
+    [{ radii: { data, cols: 3, rows: 1 } }, /radii.data must hold cols \* rows radii, cols and rows >= 1 \(got 2 values for 3 x 1\)$/],
+    [{ radii: { data: [1, 'x'], cols: 2, rows: 1 } }, /radii.data\[1\] must be a finite number > 0 \(a radius\) \(got "x"\)$/],
+    [{ radii: { data: [1, 2, -1, 4], cols: 2, rows: 2 } }, /radii.data\[2\] must be a finite number > 0 \(a radius\) \(got -1\)$/],
+    [{ radii: { data: new Float64Array([1, NaN]), cols: 2, rows: 1 } }, /radii.data\[1\] .*\(got NaN\)$/],
     [{ radii: { data, cols: 2, rows: 1, gamma: 2 } }, /has no option "gamma"/],
     [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 3, max: 1 } }, /0 < min <= max/],
     [{ radii: { image: { width: 2, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2 } }, /4 \* width \* height/],
@@ -159,7 +161,7 @@ test('radii: bad input throws an Error that says what to give, and the sampler i
     [{ radii: { data, cols: 2, rows: 1 }, scheme: 'dense', nonCrossing: true }, /without nonCrossing/],
     [{ radii: { data, cols: 2, rows: 1 }, scheme: 'round' }, /must be "classic" or "dense"/],
     // The cap's message names the smallest radius and what to raise (was: the fixed radius's words).
-    [{ radii: { data: [1e-3], cols: 1, rows: 1 } }, /radii has a smallest radius too small .* raise the smallest radius \(radii.min\)/],
+    [{ radii: { data: [1e-3], cols: 1, rows: 1 } }, /radii has a smallest radius too small .* raise the smallest radius \(the least of radii.data, or radii.min\)/],
   ];
   for (const [o, message] of cases) assert.throws(() => new Sampler({ width: 100, height: 100, seed: 1, ...o }), message, JSON.stringify(o));
 });
@@ -184,11 +186,11 @@ test('radii with wrap: the set tiles (validate checks it tiled 3×3 across the s
 test('radii: a refused raster gives its wasm buffer back (100 refusals of a 1 MB raster leave memory as it was)', async () => {
   const { memory } = wasm;
   const bad = { data: new Float32Array(250000).fill(2), cols: 500, rows: 500 };
-  bad.data[7] = NaN; // found in wasm (pt_check_raster), after the buffer was taken
+  bad.data[7] = 400; // too large for a torus of 1000: found in wasm (pt_check_raster), after the buffer was taken
   const tooSmall = { data: new Float32Array(250000).fill(1e-3), cols: 500, rows: 500 }; // the cell cap
-  for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }), /radius raster|radius too small/);
+  for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, wrap: true, seed: 1 }), /4 x the largest radius|radius too small/);
   const before = memory.buffer.byteLength;
-  for (let i = 0; i < 100; i++) for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, seed: 1 }));
+  for (let i = 0; i < 100; i++) for (const radii of [bad, tooSmall]) assert.throws(() => new Sampler({ width: 1000, height: 1000, radii, wrap: true, seed: 1 }));
   assert.equal(memory.buffer.byteLength, before);
 });
 
@@ -270,8 +272,47 @@ test('maximal with wrap: no gap on the torus, across the seams too (was: refused
   }
 });
 
-test('maximal: refused with radii, and when not a boolean, each with an Error saying so', () => {
-  assert.throws(() => new Sampler({ width: 100, height: 100, radii: { data: [2, 3], cols: 2, rows: 1 }, maximal: true }), /maximal works with one radius/);
+// Probes where a point could still go under the pair rule, |x - q| >= max(r(x), r(q)) for every
+// point q (the shortest way round on a torus): the independent check of maximal with radii.
+const pairGaps = (s, radiusAt, step) => {
+  const P = s.positions, R = s.radii, n = s.length, w = s.width, h = s.height;
+  const cell = s.maxRadius, cols = Math.max(1, Math.floor(w / cell)), rows = Math.max(1, Math.floor(h / cell));
+  const buckets = Array.from({ length: cols * rows }, () => []);
+  const at = (x, y) => [Math.min(cols - 1, Math.floor((x / w) * cols)), Math.min(rows - 1, Math.floor((y / h) * rows))];
+  for (let i = 0; i < n; i++) { const [a, b] = at(P[2 * i], P[2 * i + 1]); buckets[b * cols + a].push(i); }
+  const d = (v, side) => (s.wrap ? Math.min(Math.abs(v), side - Math.abs(v)) : Math.abs(v));
+  let free = 0;
+  for (let y = step / 2; y < h; y += step) for (let x = step / 2; x < w; x += step) {
+    const r = radiusAt(x, y), [a, b] = at(x, y);
+    let held = false;
+    for (let db = -1; db <= 1 && !held; db++) for (let da = -1; da <= 1 && !held; da++) {
+      let aa = a + da, bb = b + db;
+      if (s.wrap) { aa = (aa + cols) % cols; bb = (bb + rows) % rows; } else if (aa < 0 || bb < 0 || aa >= cols || bb >= rows) continue;
+      for (const q of buckets[bb * cols + aa]) if (Math.hypot(d(P[2 * q] - x, w), d(P[2 * q + 1] - y, h)) < Math.max(r, R[q])) { held = true; break; }
+    }
+    if (!held) free++;
+  }
+  return free;
+};
+
+test('maximal with radii (was: refused): no spot where a point could go under the pair rule, both schemes, on a torus too; the sweep alone leaves some', () => {
+  const [cols, rows, w, h] = [6, 4, 180, 120];
+  const data = Float32Array.from({ length: cols * rows }, (_, k) => (k % 3 === 0 ? 8 : 2 + (k % 4) * 0.6));
+  const radiusAt = (x, y) => data[Math.min(rows - 1, Math.floor((y * rows) / h)) * cols + Math.min(cols - 1, Math.floor((x * cols) / w))];
+  for (const scheme of ['classic', 'dense']) for (const wrap of [false, true]) {
+    const o = { width: w, height: h, radii: { data, cols, rows }, scheme, wrap, seed: 3 };
+    const s = new Sampler({ ...o, maximal: true }), plain = new Sampler(o);
+    s.fill(); plain.fill();
+    assert.ok(s.maximal && s.isDone && !plain.maximal, `${scheme}, wrap ${wrap}`);
+    validate(s);
+    assert.equal(pairGaps(s, radiusAt, 0.5), 0, `${scheme}, wrap ${wrap}`);
+    if (!wrap && scheme === 'classic') assert.ok(pairGaps(plain, radiusAt, 0.5) > 0, 'the probe finds the sweep\'s gaps');
+    assert.ok(s.length >= plain.length);
+    s.free(); plain.free();
+  }
+});
+
+test('maximal: refused when not a boolean, with an Error saying so', () => {
   assert.throws(() => new Sampler({ width: 100, height: 100, radius: 2, maximal: 1 }), /maximal must be/);
 });
 
