@@ -132,15 +132,36 @@ fn reset_starts_over_with_fresh_randomness_and_no_growth() {
     );
 }
 
-/// On the box and on the torus (`wrap`), each with its own hash, which wasm must give too.
+/// On the box and on the torus (`wrap`), each with its own hash, which wasm must give too; and
+/// made maximal under the pair rule.
 #[test]
 fn golden_hash_of_a_variable_radius_set() {
     let (w, h, seed) = common::GOLDEN_VARIABLE;
-    for (scheme, wrap, want) in [
-        (Scheme::Classic, false, common::GOLDEN_VARIABLE_HASH),
-        (Scheme::Classic, true, common::GOLDEN_VARIABLE_WRAP_HASH),
-        (Scheme::Dense, false, common::GOLDEN_VARIABLE_DENSE_HASH[0]),
-        (Scheme::Dense, true, common::GOLDEN_VARIABLE_DENSE_HASH[1]),
+    let m = common::GOLDEN_VARIABLE_MAXIMAL_HASH;
+    for (scheme, wrap, maximal, want) in [
+        (Scheme::Classic, false, false, common::GOLDEN_VARIABLE_HASH),
+        (
+            Scheme::Classic,
+            true,
+            false,
+            common::GOLDEN_VARIABLE_WRAP_HASH,
+        ),
+        (
+            Scheme::Dense,
+            false,
+            false,
+            common::GOLDEN_VARIABLE_DENSE_HASH[0],
+        ),
+        (
+            Scheme::Dense,
+            true,
+            false,
+            common::GOLDEN_VARIABLE_DENSE_HASH[1],
+        ),
+        (Scheme::Classic, false, true, m[0]),
+        (Scheme::Classic, true, true, m[1]),
+        (Scheme::Dense, false, true, m[2]),
+        (Scheme::Dense, true, true, m[3]),
     ] {
         let (cols, rows, data) = common::golden_raster();
         let raster = poisson_tree::Raster::new(w, h, cols, rows, data).unwrap();
@@ -148,6 +169,7 @@ fn golden_hash_of_a_variable_radius_set() {
             .seed(seed)
             .wrap(wrap)
             .scheme(scheme)
+            .maximal(maximal)
             .raster(raster)
             .build()
             .unwrap();
@@ -155,40 +177,10 @@ fn golden_hash_of_a_variable_radius_set() {
         common::validate_variable(&s);
         let got =
             hash(s.positions(), s.parents(), s.groups()) ^ hash(s.radii(), &[], &[]).rotate_left(7);
-        assert_eq!(got, want, "{scheme:?}, wrap {wrap}: got {got:#x}");
-    }
-}
-
-/// The same fixture made maximal under the pair rule, each with its own hash, which wasm must
-/// give too.
-#[test]
-fn golden_hash_of_a_maximal_variable_radius_set() {
-    let (w, h, seed) = common::GOLDEN_VARIABLE;
-    for (k, (scheme, wrap)) in [
-        (Scheme::Classic, false),
-        (Scheme::Classic, true),
-        (Scheme::Dense, false),
-        (Scheme::Dense, true),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let (cols, rows, data) = common::golden_raster();
-        let raster = poisson_tree::Raster::new(w, h, cols, rows, data).unwrap();
-        let mut s = Options::new(w, h, raster.min())
-            .seed(seed)
-            .wrap(wrap)
-            .scheme(scheme)
-            .maximal(true)
-            .raster(raster)
-            .build()
-            .unwrap();
-        s.fill();
-        common::validate_variable(&s);
-        let got =
-            hash(s.positions(), s.parents(), s.groups()) ^ hash(s.radii(), &[], &[]).rotate_left(7);
-        let want = common::GOLDEN_VARIABLE_MAXIMAL_HASH[k];
-        assert_eq!(got, want, "{scheme:?}, wrap {wrap}: got {got:#x}");
+        assert_eq!(
+            got, want,
+            "{scheme:?}, wrap {wrap}, maximal {maximal}: got {got:#x}"
+        );
     }
 }
 
