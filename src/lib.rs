@@ -81,9 +81,9 @@ extern crate alloc;
 // folding, Oler's bound; its shape), shape (domains of any shape: the cell table, pieces, the
 // outline's test), memory (the one up-front reservation), nearest (the one nearest-point
 // search), neighbourhood/ (the driver's questions; fixed.rs: one radius; variable.rs: a radius
-// field; rings.rs: its search order; dims.rs: a box of D dimensions; dims/field.rs: a radius
-// field there), maximal (the fixed radius's gap pass: a function of the
-// grid, the points and the domain), grid/ (the r/√2 grid, its lanes, bands and exactness),
+// field; variable/maximal.rs: its maximal pass under the pair rule; rings.rs: its search order;
+// dims.rs: a box of D dimensions; dims/field.rs: a radius field there), maximal (the fixed
+// radius's gap pass: a function of the grid, the points and the domain), grid/ (the r/√2 grid, its lanes, bands and exactness),
 // frontier (the active list and dense headings), candidates + scheme/ (classic annulus and dense
 // Roberts candidates, the random numbers), coords (a position in the plane or in D dimensions:
 // what the driver does with one, the shell and the sphere's candidates), trace (what a step

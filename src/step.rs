@@ -83,12 +83,13 @@ pub enum Step<P = Point> {
     Retired(u32),
     /// The active list is empty: nothing more fits (until a seed is added).
     Done,
-    /// A gap pass looked at part of the set and found no gap yet; keep stepping. Three passes
+    /// A gap pass looked at part of the set and found no gap yet; keep stepping. Four passes
     /// report it: the fixed radius's [`Options::maximal`](crate::Options::maximal) pass
     /// (src/maximal.rs: the vertices of the points' circles, then the corners), the variable
     /// radius's sweep (src/neighbourhood/variable.rs: one spot in every open cell, which seeds
-    /// regions the growth could not cross into), and a shape's seeds (src/driver.rs: its pieces
-    /// and polygons that no growth reached).
+    /// regions the growth could not cross into), its `maximal` pass after the sweep
+    /// (src/neighbourhood/variable/maximal.rs: the pair rule's gaps, pixel by pixel), and a
+    /// shape's seeds (src/driver.rs: its pieces and polygons that no growth reached).
     Swept,
 }
 
