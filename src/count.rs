@@ -145,6 +145,15 @@ impl Options {
             // A torus needs sides of 4 r: a few points on one are spaced by its sides.
             r = r.min(0.25 * self.width.min(self.height));
         }
+        // No finer than the grid's cap of cells allows over the domain: a shape far smaller than
+        // the domain spaced by its own area needed more cells than that, and a count of 1 in a
+        // triangle of side 1e-3 was refused. At this radius the fill holds the count or, past
+        // it, the count does not fit.
+        r = r.max(1.05 * crate::math::sqrt(2.0 * self.width * self.height / self.max_cells as f64));
+        // More than any set that far apart holds (Oler's bound on the domain): no fill at all.
+        if r.is_finite() && n as usize > self.domain().max_points(r, usize::MAX) {
+            return Err(Error::Count(n));
+        }
         let full = loop {
             let mut s = self.spaced(r, n, seed, region)?;
             if s.fill() >= n {

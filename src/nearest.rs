@@ -5,6 +5,9 @@
 use crate::domain::{Domain, modulo};
 use crate::points::Points;
 
+/// The sides of no torus: the plane's distances.
+const PLANE: (f64, f64) = (f64::INFINITY, f64::INFINITY);
+
 /// A grid as the search reads it: its shape, and the point a cell holds.
 pub(crate) trait Cells {
     fn cols(&self) -> usize;
@@ -28,11 +31,15 @@ pub(crate) fn nearest(
         return None;
     }
     if !domain.torus() {
-        return from(grid, points, x, y, None).map(|(_, i)| i);
+        return from(grid, points, x, y, None, PLANE).0.map(|(_, i)| i);
     }
     let (w, h) = (domain.width, domain.height);
     let (x, y) = (modulo(x, w), modulo(y, h));
-    let mut best = from(grid, points, x, y, None);
+    let (mut best, every) = from(grid, points, x, y, None, (w, h));
+    if every {
+        // Every point was read, the shortest way round: no image can be nearer.
+        return best.map(|(_, i)| i);
+    }
     // The 8 images one period away, nearer the domain than the best found (a loop, not a list:
     // the `.wasm` size).
     for k in 0..9 {
@@ -41,7 +48,7 @@ pub(crate) fn nearest(
         let gx = (-ix).max(ix - w).max(0.0);
         let gy = (-iy).max(iy - h).max(0.0);
         if k != 4 && best.is_none_or(|(b, _)| gx * gx + gy * gy <= b) {
-            best = from(grid, points, ix, iy, best);
+            best = from(grid, points, ix, iy, best, PLANE).0;
         }
     }
     best.map(|(_, i)| i)
@@ -49,8 +56,9 @@ pub(crate) fn nearest(
 
 /// The ring search from `(x, y)` (finite; in the domain or outside it), improving on `best`
 /// (a squared distance and an index). A point in ring `d` is at least `(d - 1)·cell` away, so
-/// the search stops once the best distance is within `d·cell`. Out of line: one copy for the
-/// point and its images.
+/// the search stops once the best distance is within `d·cell`; and whether it read every point
+/// instead (the shortest way round the torus of sides `torus`; `PLANE`'s are infinite). Out of line: one copy
+/// for the point and its images.
 #[inline(never)]
 fn from(
     grid: &impl Cells,
@@ -58,13 +66,18 @@ fn from(
     x: f64,
     y: f64,
     mut best: Option<(f64, u32)>,
-) -> Option<(f64, u32)> {
+    torus: (f64, f64),
+) -> (Option<(f64, u32)>, bool) {
     let (cols, rows, cell) = (grid.cols(), grid.rows(), grid.cell_size());
     let clamp = |v: f64, n: usize| ((v / cell).max(0.0) as usize).min(n - 1) as isize;
     let (ci, cj) = (clamp(x, cols), clamp(y, rows));
-    let offer = |p: u32, best: &mut Option<(f64, u32)>| {
+    let offer = |p: u32, best: &mut Option<(f64, u32)>, round: (f64, f64)| {
         let (px, py) = points.xy(p);
-        let d2 = (px - x) * (px - x) + (py - y) * (py - y);
+        // The shortest way round a torus of sides `round` (both in [0, side): the nearer of
+        // the two ways); infinite sides are the plane.
+        let (dx, dy) = ((px - x).abs(), (py - y).abs());
+        let (dx, dy) = (dx.min(round.0 - dx), dy.min(round.1 - dy));
+        let d2 = dx * dx + dy * dy;
         if best.is_none_or(|(b, bi)| d2 < b || (d2 == b && p < bi)) {
             *best = Some((d2, p));
         }
@@ -74,13 +87,13 @@ fn from(
             return;
         }
         if let Some(p) = grid.point_in(i as usize, j as usize) {
-            offer(p, best);
+            offer(p, best, PLANE);
         }
     };
-    // The rings read at most this many cells: past it, every point is read instead, so a query
-    // costs O(min(cells to the nearest, points)): a sparse set on a large grid (or a query far
-    // off it) no longer reads the whole grid.
-    let budget = 4 * points.len() + 64;
+    // The rings read about as many cells as there are points at most: past that, every point is
+    // read instead (as cheap a read as a cell's), so a query costs O(min(cells to the nearest,
+    // points)): a sparse set on a large grid (or a query far off it) no longer reads the grid.
+    let budget = points.len() + 8;
     let mut read = 0;
     for d in 0..=cols.max(rows) as isize {
         // Walk ring d clockwise from its top-left corner, turning every 2d cells: one call
@@ -106,12 +119,12 @@ fn from(
         read += (8 * d).max(1) as usize;
         if read > budget {
             for p in 0..points.len() as u32 {
-                offer(p, &mut best);
+                offer(p, &mut best, torus);
             }
-            break;
+            return (best, true);
         }
     }
-    best
+    (best, false)
 }
 
 #[cfg(test)]
@@ -145,8 +158,8 @@ mod tests {
         }
     }
 
-    /// A sparse set on a large grid (or a query far off it): the search reads at most about
-    /// 4 cells a point before it reads the points (was: the whole grid, 8 M cells a query).
+    /// A sparse set on a large grid (or a query far off it): the search reads at most about a
+    /// cell a point before it reads the points (was: the whole grid, 8 M cells a query).
     #[test]
     fn a_sparse_grid_is_searched_in_work_bounded_by_its_points() {
         let mut points = Points::with_capacity(4, 2);
@@ -158,16 +171,22 @@ mod tests {
         points.push((1.5, 1.5), u32::MAX, 0);
         for (x, y) in [(2899.0, 2899.0), (1e9, -1e9), (1500.0, 3.0)] {
             grid.read.set(0);
-            assert_eq!(from(&grid, &points, x, y, None).map(|b| b.1), Some(0));
+            assert_eq!(
+                from(&grid, &points, x, y, None, PLANE).0.map(|b| b.1),
+                Some(0)
+            );
             assert!(
-                grid.read.get() <= 4 + 64 + 8 * 10,
+                grid.read.get() <= 1 + 8 + 8 * 3,
                 "{} cells read for one point",
                 grid.read.get()
             );
         }
         // A near query still stops at its ring, as before.
         grid.read.set(0);
-        assert_eq!(from(&grid, &points, 3.0, 2.0, None).map(|b| b.1), Some(0));
+        assert_eq!(
+            from(&grid, &points, 3.0, 2.0, None, PLANE).0.map(|b| b.1),
+            Some(0)
+        );
         assert!(grid.read.get() <= 25);
     }
 }

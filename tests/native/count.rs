@@ -235,3 +235,33 @@ fn a_count_sampler_is_done_and_a_fill_adds_nothing() {
         assert!(s.fill() > 0);
     }
 }
+
+/// A shape far smaller than its domain: its own area's spacing needs more cells than the cap,
+/// so the count is spaced at the finest the grid allows (was: `count: 1` in a triangle of side
+/// 1 or 1e-3 refused as not fitting), exact and inside; a count past what fits there is still
+/// an error.
+#[test]
+fn a_count_in_a_tiny_shape_is_exact_or_an_error_that_it_does_not_fit() {
+    for (side, n) in [(1.0, 1), (3.0, 5), (1e-3, 1), (1e-6, 1)] {
+        let ring = vec![[10.0, 10.0], [10.0 + side, 10.0], [10.0, 10.0 + side]];
+        let shape = poisson_tree::Shape::polygon(vec![ring]);
+        let s = Options::new(200.0, 200.0, 1.0)
+            .seed(2)
+            .build_exactly_within(n, &shape)
+            .unwrap_or_else(|e| panic!("side {side}, count {n}: {e}"));
+        assert_eq!(s.len(), n as usize);
+        validate(&s);
+        for p in s.positions_xy() {
+            let (x, y) = (p[0] - 10.0, p[1] - 10.0);
+            assert!(
+                x >= 0.0 && y >= 0.0 && x + y <= side * (1.0 + 1e-9),
+                "side {side}: {p:?} outside"
+            );
+        }
+    }
+    let ring = vec![[10.0, 10.0], [10.001, 10.0], [10.0, 10.001]];
+    let e = Options::new(200.0, 200.0, 1.0)
+        .build_exactly_within(50, &poisson_tree::Shape::polygon(vec![ring]))
+        .unwrap_err();
+    assert_eq!(e, Error::Count(50));
+}

@@ -157,7 +157,8 @@ test('radii: bad input throws an Error that says what to give, and the sampler i
     [{ radii: { image: { width: 2, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2 } }, /4 \* width \* height/],
     [{ radii: { image: { width: 1, height: 1, data: new Uint8ClampedArray(4) }, min: 1, max: 2, gamma: 0 } }, /gamma must be/],
     [{ radii: { data, cols: 2, rows: 1 }, nonCrossing: true }, /without nonCrossing/],
-    [{ radii: { data: [2, 30], cols: 2, rows: 1 }, wrap: true }, /4 x the largest radius/],
+    // The largest radius shown (was: "radius undefined").
+    [{ radii: { data: [2, 30], cols: 2, rows: 1 }, wrap: true }, /4 x the largest radius\) \(got 100 x 100, radius 30\)/],
     [{ radii: { data, cols: 2, rows: 1 }, scheme: 'dense', nonCrossing: true }, /without nonCrossing/],
     [{ radii: { data, cols: 2, rows: 1 }, scheme: 'round' }, /must be "classic" or "dense"/],
     // The cap's message names the smallest radius and what to raise (was: the fixed radius's words).
