@@ -321,13 +321,6 @@ pub struct Variable<F> {
     sweep: usize,
     /// The point that blocked the sweep's last blocked spot (`EMPTY`: none yet).
     last: u32,
-    /// Whether the maximal pass runs after the sweep (`variable/maximal.rs`; a raster only).
-    maximal: bool,
-    /// The maximal pass's next cell; `cells.len()` when it is over.
-    pass: usize,
-    /// The spots the maximal pass tried by the exact test this step (its bound on a step).
-    #[cfg_attr(not(feature = "maximal"), allow(dead_code))]
-    spots: core::cell::Cell<usize>,
     /// Per cell, a bound on the largest radius of any point whose disc reaches into it, as a
     /// code into `reach_of` (0: none), rounded up: a candidate there is within that point's
     /// radius of it, so the candidate need look only that far, not `r_max` (one byte a cell).
@@ -344,6 +337,14 @@ pub struct Variable<F> {
     radii: Reserved<f64>,
     /// Where the look-ahead's reads go (see `touch`).
     sink: u32,
+    /// Whether the maximal pass runs after the sweep (`variable/maximal.rs`; a raster only).
+    /// Last, with the pass's state: the step reads none of it.
+    maximal: bool,
+    /// The maximal pass's next cell; `cells.len()` when it is over.
+    pass: usize,
+    /// The spots the maximal pass tried by the exact test this step (its bound on a step).
+    #[cfg_attr(not(feature = "maximal"), allow(dead_code))]
+    spots: core::cell::Cell<usize>,
     /// The cells `blocker` read (the white-box tests bound the work with it).
     #[cfg(test)]
     pub(crate) visited: core::cell::Cell<u64>,
