@@ -94,10 +94,12 @@ export function create(wasm, radii, width, height, tries, seed, wrap, scheme, ma
     const code = wasm.pt_check_raster(width, height, tries, cols, rows, at, n, wrap);
     // The grid's cell is the smallest radius's: say which radius, and what to raise.
     if (code === TOO_MANY_CELLS) fail('radii', 'has a smallest radius too small for this width and height: the grid of cells of smallest radius/sqrt(2) would exceed its cap (8388608 cells); raise the smallest radius (the least of radii.data, or radii.min) or use a smaller width and height');
-    // The largest radius is the one a torus's sides are measured by.
-    let largest = 0;
-    for (const r of radiiF32) largest = r > largest ? r : largest;
-    if (code) throw new Error(VARIABLE_MESSAGES[code] ?? said(code, width, height, largest));
+    if (code) {
+      // The largest radius is the one a torus's sides are measured by (read only for the message).
+      let largest = 0;
+      for (const r of radiiF32) largest = r > largest ? r : largest;
+      throw new Error(VARIABLE_MESSAGES[code] ?? said(code, width, height, largest));
+    }
     const buf = at;
     at = 0; // taken, whatever comes of it
     return wasm.pt_create_raster(width, height, tries, seed, scheme, 0, wrap, maximal, cols, rows, buf, n) || oom('a sampler of this width, height and smallest radius');
