@@ -5,6 +5,16 @@
 use crate::domain::{Domain, modulo};
 use crate::points::Points;
 
+mod map;
+pub use map::Tile;
+pub(crate) use map::tile;
+
+#[cfg(test)]
+std::thread_local! {
+    /// Cells and points the searches read on this thread: the work tests' count.
+    static READS: core::cell::Cell<u64> = const { core::cell::Cell::new(0) };
+}
+
 /// The sides of no torus: the plane's distances.
 const PLANE: (f64, f64) = (f64::INFINITY, f64::INFINITY);
 
@@ -27,15 +37,32 @@ pub(crate) fn nearest(
     x: f64,
     y: f64,
 ) -> Option<u32> {
+    nearest_within(grid, points, domain, x, y, &mut { usize::MAX })
+}
+
+/// [`nearest`], reading at most about `limit` cells, less those it reads: once past it, the
+/// search stops and leaves `limit` at 0 (what it returns then means nothing). Out of line: one
+/// copy for the query and the map.
+#[inline(never)]
+pub(crate) fn nearest_within(
+    grid: &impl Cells,
+    points: &Points,
+    domain: &Domain,
+    x: f64,
+    y: f64,
+    limit: &mut usize,
+) -> Option<u32> {
     if points.len() == 0 || !(x.is_finite() && y.is_finite()) {
         return None;
     }
     if !domain.torus() {
-        return from(grid, points, x, y, None, PLANE).0.map(|(_, i)| i);
+        return from(grid, points, x, y, None, PLANE, limit)
+            .0
+            .map(|(_, i)| i);
     }
     let (w, h) = (domain.width, domain.height);
     let (x, y) = (modulo(x, w), modulo(y, h));
-    let (mut best, every) = from(grid, points, x, y, None, (w, h));
+    let (mut best, every) = from(grid, points, x, y, None, (w, h), limit);
     if every {
         // Every point was read, the shortest way round: no image can be nearer.
         return best.map(|(_, i)| i);
@@ -48,7 +75,7 @@ pub(crate) fn nearest(
         let gx = (-ix).max(ix - w).max(0.0);
         let gy = (-iy).max(iy - h).max(0.0);
         if k != 4 && best.is_none_or(|(b, _)| gx * gx + gy * gy <= b) {
-            best = from(grid, points, ix, iy, best, PLANE).0;
+            best = from(grid, points, ix, iy, best, PLANE, limit).0;
         }
     }
     best.map(|(_, i)| i)
@@ -67,11 +94,14 @@ fn from(
     y: f64,
     mut best: Option<(f64, u32)>,
     torus: (f64, f64),
+    limit: &mut usize,
 ) -> (Option<(f64, u32)>, bool) {
     let (cols, rows, cell) = (grid.cols(), grid.rows(), grid.cell_size());
     let clamp = |v: f64, n: usize| ((v / cell).max(0.0) as usize).min(n - 1) as isize;
     let (ci, cj) = (clamp(x, cols), clamp(y, rows));
     let offer = |p: u32, best: &mut Option<(f64, u32)>, round: (f64, f64)| {
+        #[cfg(test)]
+        READS.with(|t| t.set(t.get() + 1));
         let (px, py) = points.xy(p);
         // The shortest way round a torus of sides `round` (both in [0, side): the nearer of
         // the two ways); infinite sides are the plane.
@@ -83,6 +113,8 @@ fn from(
         }
     };
     let consider = |i: isize, j: isize, best: &mut Option<(f64, u32)>| {
+        #[cfg(test)]
+        READS.with(|t| t.set(t.get() + 1));
         if i < 0 || j < 0 || i >= cols as isize || j >= rows as isize {
             return;
         }
@@ -117,13 +149,19 @@ fn from(
             }
         }
         read += (8 * d).max(1) as usize;
+        if read > *limit {
+            *limit = 0;
+            return (best, false);
+        }
         if read > budget {
             for p in 0..points.len() as u32 {
                 offer(p, &mut best, torus);
             }
+            *limit = limit.saturating_sub(read + points.len());
             return (best, true);
         }
     }
+    *limit = limit.saturating_sub(read);
     (best, false)
 }
 
@@ -172,7 +210,9 @@ mod tests {
         for (x, y) in [(2899.0, 2899.0), (1e9, -1e9), (1500.0, 3.0)] {
             grid.read.set(0);
             assert_eq!(
-                from(&grid, &points, x, y, None, PLANE).0.map(|b| b.1),
+                from(&grid, &points, x, y, None, PLANE, &mut { usize::MAX })
+                    .0
+                    .map(|b| b.1),
                 Some(0)
             );
             assert!(
@@ -184,7 +224,9 @@ mod tests {
         // A near query still stops at its ring, as before.
         grid.read.set(0);
         assert_eq!(
-            from(&grid, &points, 3.0, 2.0, None, PLANE).0.map(|b| b.1),
+            from(&grid, &points, 3.0, 2.0, None, PLANE, &mut { usize::MAX })
+                .0
+                .map(|b| b.1),
             Some(0)
         );
         assert!(grid.read.get() <= 25);

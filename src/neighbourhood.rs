@@ -165,4 +165,14 @@ pub trait Plane: Neighbourhood<P = (f64, f64)> {
     fn cell_of(&self, x: f64, y: f64) -> (usize, usize);
     #[doc(hidden)]
     fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32>;
+    /// A tile of the nearest-point map into `out`, rows `stride` apart (src/nearest/map.rs).
+    #[doc(hidden)]
+    fn nearest_tile(
+        &self,
+        points: &Points,
+        domain: &Domain,
+        tile: crate::nearest::Tile,
+        out: &mut [u32],
+        stride: usize,
+    ) -> Result<(), crate::Error>;
 }

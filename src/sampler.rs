@@ -4,11 +4,12 @@
 //! of two parts: the driver (src/driver.rs: the state every sampler shares and the one step)
 //! and the neighbourhood (src/neighbourhood/). Every method is written here once.
 
+use alloc::vec::Vec;
 use core::fmt;
 
 use crate::candidates::Scheme;
 use crate::driver::{Driver, Pt};
-use crate::error::SeedError;
+use crate::error::{Error, SeedError};
 use crate::neighbourhood::{
     BoxRadius, Dims, Field, Fixed, Neighbourhood, Plane, RadiusField, Variable,
 };
@@ -511,6 +512,65 @@ impl<N: Plane> Sampler<N> {
         self.run
             .nb
             .nearest(&self.run.points, &self.run.domain, x, y)
+    }
+
+    /// For each pixel of a `cols × rows` raster over the domain (pixel centres), the index of
+    /// the nearest point, row by row: a Voronoi map, each pixel what [`nearest`] gives at its
+    /// centre; [`NO_PARENT`] everywhere when there are no points. The work grows with the
+    /// pixels and the points near the cells' edges, not with the empty space between points
+    /// (src/nearest/map.rs). [`Error::OutOfMemory`] when the map or its working list cannot be
+    /// allocated.
+    ///
+    /// [`nearest`]: Sampler::nearest
+    ///
+    /// ```
+    /// # let mut s = poisson_tree::Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    /// s.add_seed(10.0, 10.0, 0).unwrap();
+    /// s.add_seed(90.0, 90.0, 0).unwrap();
+    /// let map = s.nearest_map(4, 4)?;
+    /// assert_eq!(map[0], 0); // the pixel centred at (12.5, 12.5)
+    /// assert_eq!(map[15], 1); // (87.5, 87.5)
+    /// assert_eq!(map[3], s.nearest(87.5, 12.5).unwrap());
+    /// # Ok::<(), poisson_tree::Error>(())
+    /// ```
+    pub fn nearest_map(&self, cols: u32, rows: u32) -> Result<Vec<u32>, Error> {
+        let n = (cols as usize)
+            .checked_mul(rows as usize)
+            .ok_or(Error::OutOfMemory(usize::MAX))?;
+        let mut map = Vec::new();
+        map.try_reserve_exact(n)
+            .map_err(|_| Error::OutOfMemory(4 * n))?;
+        map.resize(n, NO_PARENT);
+        // Tiles of at most 256 × 256 (the wasm binding's size): each one's candidates start from
+        // its own square of cells.
+        for j0 in (0..rows).step_by(256) {
+            for i0 in (0..cols).step_by(256) {
+                let tile = crate::nearest::Tile {
+                    cols,
+                    rows,
+                    i0,
+                    j0,
+                    w: (cols - i0).min(256),
+                    h: (rows - j0).min(256),
+                };
+                let at = j0 as usize * cols as usize + i0 as usize;
+                self.nearest_tile(tile, &mut map[at..], cols as usize)?;
+            }
+        }
+        Ok(map)
+    }
+
+    /// One tile of [`nearest_map`](Sampler::nearest_map) into `out`, rows `stride` apart.
+    #[doc(hidden)]
+    pub fn nearest_tile(
+        &self,
+        tile: crate::nearest::Tile,
+        out: &mut [u32],
+        stride: usize,
+    ) -> Result<(), Error> {
+        self.run
+            .nb
+            .nearest_tile(&self.run.points, &self.run.domain, tile, out, stride)
     }
 }
 

@@ -181,31 +181,36 @@ fn a_maximal_set_in_wasm_equals_the_native_one() {
 }
 
 #[wasm_bindgen_test]
-fn nearest_spans_form_the_voronoi_map() {
+fn nearest_tiles_form_the_voronoi_map() {
     let mut s = raw(90.0, 60.0, 10.0, 3, CLASSIC);
     s.fill();
     let (pos, _, _) = snapshot(&mut s);
-    for j in 0..6 {
-        // Each row in two spans, 4 and 5 pixels.
-        let mut row: Vec<u32> = read(s.nearest_span(j, 0, 4, 9, 6) as f64, 4.0);
-        row.extend(read::<u32>(s.nearest_span(j, 4, 5, 9, 6) as f64, 5.0));
-        for (i, &k) in row.iter().enumerate() {
-            let (x, y) = (i as f64 * 10.0 + 5.0, f64::from(j) * 10.0 + 5.0);
-            let d2 = |p: usize| (pos[2 * p] - x).powi(2) + (pos[2 * p + 1] - y).powi(2);
-            let best = (0..pos.len() / 2).map(d2).fold(f64::INFINITY, f64::min);
-            assert_eq!(d2(k as usize), best);
+    // The 9 x 6 map in four tiles: 4 and 5 pixels wide, 2 and 4 rows.
+    let mut map = [u32::MAX; 54];
+    for (i0, w) in [(0, 4), (4, 5)] {
+        for (j0, h) in [(0, 2), (2, 4)] {
+            let tile: Vec<u32> = read(s.nearest_tile(i0, j0, w, h, 9, 6) as f64, f64::from(w * h));
+            for (k, &q) in tile.iter().enumerate() {
+                let (i, j) = (i0 + k as u32 % w, j0 + k as u32 / w);
+                map[(9 * j + i) as usize] = q;
+            }
         }
     }
-    // A span never computes more than SPAN pixels, whatever it is asked; the JS wrapper copies
-    // 4096 a call.
-    assert_eq!(
-        poisson_tree::wasm::SPAN,
-        4096,
-        "js/sampler.js reads 4096 pixels a span"
-    );
-    let wide = poisson_tree::wasm::SPAN + 100;
-    let _ = s.nearest_span(0, 0, wide, wide, 1);
-    assert!(s.row_capacity() <= poisson_tree::wasm::SPAN as usize);
+    for (k, &q) in map.iter().enumerate() {
+        let (x, y) = ((k % 9) as f64 * 10.0 + 5.0, (k / 9) as f64 * 10.0 + 5.0);
+        let d2 = |p: usize| (pos[2 * p] - x).powi(2) + (pos[2 * p + 1] - y).powi(2);
+        let best = (0..pos.len() / 2).map(d2).fold(f64::INFINITY, f64::min);
+        assert_eq!(d2(q as usize), best, "pixel {k}");
+    }
+    // A tile never computes more than TILE pixels, or past the raster, whatever it is asked.
+    let tile = poisson_tree::wasm::state::TILE;
+    let _ = s.nearest_tile(0, 0, tile + 100, 3, tile + 100, 3);
+    assert!(s.row_capacity() <= tile as usize);
+    let _ = s.nearest_tile(5, 5, 10, 10, 6, 6);
+    assert!(s.row_capacity() <= tile as usize);
+    // A tile of no pixels, the wrapper's last call of a map, frees the buffer.
+    assert_ne!(s.nearest_tile(0, 0, 0, 0, 9, 6), 0);
+    assert_eq!(s.row_capacity(), 0);
 }
 
 #[wasm_bindgen_test]

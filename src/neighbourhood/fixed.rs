@@ -338,4 +338,15 @@ impl Plane for Fixed {
     fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32> {
         crate::nearest::nearest(&self.grid, points, domain, x, y)
     }
+
+    fn nearest_tile(
+        &self,
+        points: &Points,
+        domain: &Domain,
+        tile: crate::nearest::Tile,
+        out: &mut [u32],
+        stride: usize,
+    ) -> Result<(), crate::Error> {
+        crate::nearest::tile(&self.grid, points, domain, tile, out, stride)
+    }
 }

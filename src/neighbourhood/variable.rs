@@ -961,4 +961,15 @@ impl<F: RadiusField> Plane for Variable<F> {
     fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32> {
         crate::nearest::nearest(self, points, domain, x, y)
     }
+
+    fn nearest_tile(
+        &self,
+        points: &Points,
+        domain: &Domain,
+        tile: crate::nearest::Tile,
+        out: &mut [u32],
+        stride: usize,
+    ) -> Result<(), crate::Error> {
+        crate::nearest::tile(self, points, domain, tile, out, stride)
+    }
 }

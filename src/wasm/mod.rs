@@ -16,7 +16,7 @@
 //!
 //! Nothing that passed the checks can trap. A sampler takes the room for every point it can hold
 //! when it is created (Oler's bound, `Sampler::new`), so no step, seed or fill allocates; what
-//! does allocate is fallible: `create` (null), `setTracing` (`false`), `nearestSpan` (0). Then
+//! does allocate is fallible: `create` (null), `setTracing` (`false`), `nearestTile` (0). Then
 //! `pt_last_asked()` says how many bytes were wanted and the wrapper throws an `Error` saying
 //! memory ran out; the call changed nothing, and the sampler and the module stay usable.
 
@@ -31,7 +31,7 @@ static ALLOCATOR: crate::heap::FreeList<crate::heap::Wasm> =
 pub mod state;
 
 use crate::{Error, NO_PARENT, Options, Outcome, Scheme, SeedError, Step, Trace, Tracer};
-use state::{State, at, flag};
+use state::{State, TILE, at, flag};
 
 /// The core sampler behind a `JsSampler`: one radius, or a radius raster (`radii` in JS), in
 /// the plane; or one radius in a 3-D box (`depth` in JS).
@@ -91,15 +91,12 @@ pub struct JsSampler {
     trace: Option<Trace>,
     /// The last trace as `[x, y, outcome, other]` per candidate, for `traceCandidates`.
     trace_flat: Vec<f64>,
-    /// One span of `nearestMap` (at most [`SPAN`] pixels), which the wrapper copies out span by
-    /// span: so the buffer stays at 16 KB whatever the raster, and is never held large.
+    /// One tile of `nearestMap` (at most [`TILE`] pixels), which the wrapper copies out tile by
+    /// tile: so the buffer stays at 256 KB whatever the raster, and is freed after the map.
     row: Vec<u32>,
     /// What `state()` fills (src/wasm/state.rs).
     state: State,
 }
-
-/// The most pixels one `nearestSpan` call computes.
-pub const SPAN: u32 = 4096;
 
 /// The bytes the last failed allocation asked for (one thread: a plain cell would do, but a
 /// `static` must be `Sync`).
@@ -259,26 +256,52 @@ impl JsSampler {
         near.map_or(-1, |i| i as i32)
     }
 
-    /// Pixels `i0 .. i0 + n` (`n` at most [`SPAN`]) of row `j` of a `cols × rows`
-    /// nearest-point raster (pixel centres); returns the address of the `n` indices
-    /// (`0xFFFFFFFF`: no points), valid until the next call.
-    /// A box has no raster: the wrapper refuses `nearestMap` in 3-D, and here one would read as
-    /// no points, not a trap.
-    pub fn nearest_span(&mut self, j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize {
-        let (w, h) = plane!(&self.inner, s => (s.width(), s.height()), (1.0, 1.0));
-        let (sx, sy) = (w / f64::from(cols), h / f64::from(rows));
-        let y = (f64::from(j) + 0.5) * sy;
+    /// The `w × h` pixels from `(i0, j0)` of a `cols × rows` nearest-point raster (pixel
+    /// centres), row by row (`w · h` at most [`TILE`]; src/nearest/map.rs); returns the address
+    /// of the indices (`0xFFFFFFFF`: no points), valid until the next call, or 0 when memory
+    /// ran out. A tile of no pixels frees the buffer (the wrapper asks for one after a map). A box has no raster: the wrapper refuses `nearestMap` in 3-D, and here one
+    /// would read as no points, not a trap.
+    pub fn nearest_tile(
+        &mut self,
+        i0: u32,
+        j0: u32,
+        w: u32,
+        h: u32,
+        cols: u32,
+        rows: u32,
+    ) -> usize {
+        // Within the raster and the buffer, whatever is asked.
+        let w = w.min(cols.saturating_sub(i0)).min(TILE);
+        let h = h.min(rows.saturating_sub(j0)).min(TILE / w.max(1));
+        let n = (w * h) as usize;
         self.row.clear();
-        if self.row.try_reserve_exact(SPAN as usize).is_err() {
-            asked(Error::OutOfMemory(4 * SPAN as usize));
+        if self.row.try_reserve_exact(n).is_err() {
+            asked(Error::OutOfMemory(4 * n));
             return 0;
         }
-        for i in i0..i0.saturating_add(n.min(SPAN)) {
-            let x = (f64::from(i) + 0.5) * sx;
-            let near = plane!(&self.inner, s => s.nearest(x, y), None);
-            self.row.push(near.unwrap_or(NO_PARENT));
+        if n == 0 {
+            // The wrapper's last call of a map: the buffer goes.
+            self.row = Vec::new();
+            return self.row.as_ptr() as usize;
         }
-        self.row.as_ptr() as usize
+        self.row.resize(n, NO_PARENT);
+        let tile = crate::nearest::Tile {
+            cols,
+            rows,
+            i0,
+            j0,
+            w,
+            h,
+        };
+        let done =
+            plane!(&self.inner, s => s.nearest_tile(tile, &mut self.row, w as usize), Ok(()));
+        match done {
+            Ok(()) => self.row.as_ptr() as usize,
+            Err(e) => {
+                asked(e);
+                0
+            }
+        }
     }
 
     /// Refresh and return the address of the state block ([`State`]). One export instead of
@@ -541,7 +564,7 @@ fn code(e: Error) -> u32 {
 
 /// Not exported: for the wasm tests.
 impl JsSampler {
-    /// Capacity of the `nearestSpan` buffer, in pixels.
+    /// Capacity of the `nearestTile` buffer, in pixels.
     pub fn row_capacity(&self) -> usize {
         self.row.capacity()
     }
@@ -570,7 +593,7 @@ exports! {
     pt_add_seed => add_seed(x: f64, y: f64, z: f64, group: u32, parent: u32) -> f64;
     pt_reset => reset();
     pt_nearest => nearest(x: f64, y: f64, z: f64) -> i32;
-    pt_nearest_span => nearest_span(j: u32, i0: u32, n: u32, cols: u32, rows: u32) -> usize;
+    pt_nearest_tile => nearest_tile(i0: u32, j0: u32, w: u32, h: u32, cols: u32, rows: u32) -> usize;
     pt_state => state() -> usize;
 }
 

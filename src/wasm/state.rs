@@ -3,7 +3,12 @@
 //! This struct is the one list of its fields. `make pkg` turns it into `pkg/state.js`
 //! (tools/state-table.mjs: each `pub` field, snake_case to camelCase, its slot), which
 //! js/sampler.js reads the block by: `s[S.width]`, never a bare index. `…_at` fields are
-//! addresses in wasm memory; flags are 0 or 1.
+//! addresses in wasm memory; flags are 0 or 1. The constants JS must agree on are here too, and
+//! go to `pkg/state.js` the same way.
+
+/// The most pixels one `pt_nearest_tile` call computes (so its buffer stays at 256 KB whatever
+/// the raster, and is freed after the map); js/sampler.js cuts a map into tiles of this many.
+pub const TILE: u32 = 65536;
 
 /// One `f64` a field, `#[repr(C)]`: field `i` is at byte `8 i` of the block. Each field is
 /// the JS `Sampler` getter of its name in camelCase (docs/api.md), which is its documentation.

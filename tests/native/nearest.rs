@@ -106,3 +106,59 @@ fn a_tie_goes_to_the_lower_index_in_every_sampler() {
         "a probe a period away is the same probe"
     );
 }
+
+/// The map, pixel by pixel, is the one query at each pixel centre: a dense set and a sparse
+/// one, a cluster in a corner (the map's far parts see near ties), an empty sampler, on the
+/// plane and the torus, for both radii, rasters finer and coarser than the spacing and across
+/// the 256-pixel tiles. (The map cuts tiles by which point can be nearest; the query searches
+/// rings of cells: two methods, one answer.)
+#[test]
+fn the_nearest_map_is_the_nearest_point_at_every_pixel_centre() {
+    fn check<N: Plane>(s: &Sampler<N>, what: &str) {
+        for (cols, rows) in [(1, 1), (7, 5), (60, 40), (131, 257), (300, 3), (270, 9)] {
+            let map = s.nearest_map(cols, rows).unwrap();
+            assert_eq!(map.len(), (cols * rows) as usize);
+            let (sx, sy) = (s.width() / f64::from(cols), s.height() / f64::from(rows));
+            for j in 0..rows {
+                for i in 0..cols {
+                    let (x, y) = ((f64::from(i) + 0.5) * sx, (f64::from(j) + 0.5) * sy);
+                    let got = map[(j * cols + i) as usize];
+                    let want = s.nearest(x, y).unwrap_or(poisson_tree::NO_PARENT);
+                    assert!(
+                        got == want
+                            || distance(s, got as usize, x, y) == distance(s, want as usize, x, y),
+                        "{what}, {cols} x {rows}: pixel ({i}, {j}) is {got}, the nearest is {want}"
+                    );
+                }
+            }
+        }
+    }
+    let field = |x: f64, _: f64| 2.0 + x / 60.0;
+    for wrap in [false, true] {
+        let o = Options::new(120.0, 80.0, 2.0).seed(5).wrap(wrap);
+        let mut sparse = o.build().unwrap();
+        check(&sparse, "empty");
+        for k in 0..9 {
+            sparse
+                .add_seed(7.0 + 13.0 * k as f64, 3.0 + 9.0 * k as f64, 0)
+                .unwrap();
+        }
+        check(&sparse, &format!("nine seeds, wrap {wrap}"));
+        let mut cluster = o.build().unwrap();
+        cluster.add_seed(2.0, 2.0, 0).unwrap();
+        cluster.step_points(60);
+        check(&cluster, &format!("a cluster, wrap {wrap}"));
+        let mut full = o.build().unwrap();
+        full.fill();
+        check(&full, &format!("full, wrap {wrap}"));
+        let mut variable = o.variable(4.0, field).build().unwrap();
+        variable.fill();
+        check(&variable, &format!("variable, wrap {wrap}"));
+    }
+    // A tie: two points 20 from the centre of a 1 × 1 map go to the lower index.
+    let mut tie = Options::new(100.0, 100.0, 2.0).seed(1).build().unwrap();
+    tie.add_seed(50.0, 70.0, 0).unwrap();
+    tie.add_seed(50.0, 30.0, 0).unwrap();
+    assert_eq!(tie.nearest_map(1, 1).unwrap(), [0]);
+    assert!(tie.nearest_map(0, 4).unwrap().is_empty());
+}

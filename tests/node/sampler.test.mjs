@@ -171,6 +171,31 @@ test('the cell cap gives the documented error, and a smaller request still works
   s.free();
 });
 
+test('nearestMap of a sparse set over a large grid is the brute-force nearest, tile by tile (was: 16 s for a 1024^2 map of 3,000 points, the rings reading the empty grid a pixel)', () => {
+  for (const wrap of [false, true]) {
+    const s = new Sampler({ width: 2000, height: 1500, radius: 1, seed: 3, wrap });
+    s.addSeed(5, 5);
+    s.stepPoints(2000);
+    for (let k = 0; k < 40; k++) s.addSeed((k * 733) % 2000, (k * 379) % 1500);
+    const cols = 300, rows = 260, out = new Uint32Array(cols * rows);
+    s.nearestMap(cols, rows, out);
+    const P = s.positions;
+    for (let k = 0; k < out.length; k += 97) {
+      const x = ((k % cols) + 0.5) * (2000 / cols), y = (Math.floor(k / cols) + 0.5) * (1500 / rows);
+      let bd = Infinity;
+      for (let i = 0; i < s.length; i++) {
+        let dx = Math.abs(P[2 * i] - x), dy = Math.abs(P[2 * i + 1] - y);
+        if (wrap) { dx = Math.min(dx, 2000 - dx); dy = Math.min(dy, 1500 - dy); }
+        bd = Math.min(bd, dx * dx + dy * dy);
+      }
+      let dx = Math.abs(P[2 * out[k]] - x), dy = Math.abs(P[2 * out[k] + 1] - y);
+      if (wrap) { dx = Math.min(dx, 2000 - dx); dy = Math.min(dy, 1500 - dy); }
+      assert.ok(Math.abs(dx * dx + dy * dy - bd) <= 1e-9 * bd, `wrap ${wrap}, pixel ${k}: ${dx * dx + dy * dy} against ${bd}`);
+    }
+    s.free();
+  }
+});
+
 test('nearestMap matches a brute-force nearest point on sampled pixels', () => {
   const s = new Sampler({ ...ok, radius: 15 });
   s.fill();
