@@ -150,8 +150,9 @@ export class Sampler {
     // may be the sampler's own array, which the map would overwrite.
     if (c * r > 16777216) fail('nearestMap', `maps at most 4096 x 4096 pixels a call: map tiles (got ${c} x ${r})`);
     if (out.buffer === memory.buffer) fail('out', 'must not be a view of wasm memory: pass a new Uint32Array');
-    // Tiles of at most TILE pixels a call: the wasm side never holds more, and frees it after.
-    const h = Math.min(r, 256), w = Math.min(c, TILE / h | 0);
+    // Tiles of at most TILE pixels a call (the wasm side never holds more, and frees it after),
+    // about square in the domain (src/nearest/map.rs tile_shape).
+    const h = Math.max(1, Math.min(r, Math.floor(Math.sqrt(TILE * this.width * r / (this.height * c))))), w = Math.min(c, TILE / h | 0);
     for (let j = 0; j < r; j += h) {
       for (let i = 0; i < c; i += w) {
         const tw = Math.min(w, c - i), th = Math.min(h, r - j);

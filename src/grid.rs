@@ -206,7 +206,8 @@ impl Near {
 const FAR: f32 = f32::from_bits(0x7f7f_7f7f);
 
 #[derive(Debug, Clone)]
-pub(crate) struct Grid {
+#[doc(hidden)]
+pub struct Grid {
     /// Point index per cell, `EMPTY` if none.
     cells: Vec<u32>,
     /// Each point's offset inside its cell, in cell units (`[0, 1]`), `FAR` if none: what the
@@ -694,14 +695,6 @@ impl Grid {
 
     pub(crate) fn cell_size(&self) -> f64 {
         self.cell
-    }
-
-    pub(crate) fn cols(&self) -> usize {
-        self.cols
-    }
-
-    pub(crate) fn rows(&self) -> usize {
-        self.rows
     }
 
     /// Bytes held by the grid: 12 per cell (index and two `f32` offsets), padding and a banded

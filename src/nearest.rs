@@ -7,7 +7,7 @@ use crate::points::Points;
 
 mod map;
 pub use map::Tile;
-pub(crate) use map::tile;
+pub(crate) use map::{tile, tile_shape};
 
 #[cfg(test)]
 std::thread_local! {
@@ -18,8 +18,10 @@ std::thread_local! {
 /// The sides of no torus: the plane's distances.
 const PLANE: (f64, f64) = (f64::INFINITY, f64::INFINITY);
 
-/// A grid as the search reads it: its shape, and the point a cell holds.
-pub(crate) trait Cells {
+/// A grid as the search reads it: its shape, and the point a cell holds. (Public in a private
+/// module: [`crate::Plane`] names it.)
+#[doc(hidden)]
+pub trait Cells {
     fn cols(&self) -> usize;
     fn rows(&self) -> usize;
     fn cell_size(&self) -> f64;

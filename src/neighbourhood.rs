@@ -155,16 +155,26 @@ pub trait Neighbourhood: sealed::Sealed + Sized {
     }
 }
 
-/// A neighbourhood of the plane ([`Fixed`], [`Variable`]): its grid's columns and rows, and the
-/// nearest-point search (src/nearest.rs), which are the plane's.
+/// A neighbourhood of the plane ([`Fixed`], [`Variable`]): its grid (its columns and rows, and
+/// the cells the nearest-point search reads: src/nearest.rs), which is the plane's.
 pub trait Plane: Neighbourhood<P = (f64, f64)> {
+    /// The grid as the nearest-point search reads it.
     #[doc(hidden)]
-    fn grid_size(&self) -> (usize, usize);
+    type Cells: crate::nearest::Cells;
+    #[doc(hidden)]
+    fn cells(&self) -> &Self::Cells;
     /// Column and row of an in-bounds position.
     #[doc(hidden)]
     fn cell_of(&self, x: f64, y: f64) -> (usize, usize);
     #[doc(hidden)]
-    fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32>;
+    fn grid_size(&self) -> (usize, usize) {
+        use crate::nearest::Cells;
+        (self.cells().cols(), self.cells().rows())
+    }
+    #[doc(hidden)]
+    fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32> {
+        crate::nearest::nearest(self.cells(), points, domain, x, y)
+    }
     /// A tile of the nearest-point map into `out`, rows `stride` apart (src/nearest/map.rs).
     #[doc(hidden)]
     fn nearest_tile(
@@ -174,5 +184,7 @@ pub trait Plane: Neighbourhood<P = (f64, f64)> {
         tile: crate::nearest::Tile,
         out: &mut [u32],
         stride: usize,
-    ) -> Result<(), crate::Error>;
+    ) -> Result<(), crate::Error> {
+        crate::nearest::tile(self.cells(), points, domain, tile, out, stride)
+    }
 }

@@ -541,17 +541,18 @@ impl<N: Plane> Sampler<N> {
         map.try_reserve_exact(n)
             .map_err(|_| Error::OutOfMemory(4 * n))?;
         map.resize(n, NO_PARENT);
-        // Tiles of at most 256 × 256 (the wasm binding's size): each one's candidates start from
-        // its own square of cells.
-        for j0 in (0..rows).step_by(256) {
-            for i0 in (0..cols).step_by(256) {
+        // Tiles of at most 2^16 pixels (the wasm binding's size), about square in the domain
+        // (a cut's first sites are those within its diagonal): each starts from its own sites.
+        let (tw, th) = crate::nearest::tile_shape(cols, rows, self.width(), self.height(), 1 << 16);
+        for j0 in (0..rows).step_by(th as usize) {
+            for i0 in (0..cols).step_by(tw as usize) {
                 let tile = crate::nearest::Tile {
                     cols,
                     rows,
                     i0,
                     j0,
-                    w: (cols - i0).min(256),
-                    h: (rows - j0).min(256),
+                    w: (cols - i0).min(tw),
+                    h: (rows - j0).min(th),
                 };
                 let at = j0 as usize * cols as usize + i0 as usize;
                 self.nearest_tile(tile, &mut map[at..], cols as usize)?;

@@ -27,7 +27,7 @@
 
 use alloc::vec::Vec;
 
-use super::{Cells, nearest_within};
+use super::{Cells, nearest, nearest_within};
 use crate::domain::Domain;
 use crate::error::Error;
 use crate::points::Points;
@@ -53,6 +53,15 @@ pub struct Tile {
 /// The cells a tile's queries may read, a pixel, before it is cut instead: a query in a
 /// saturated set reads about 15 cells and points (the work test below).
 const QUERY_CELLS: usize = 32;
+
+/// A tile of at most `most` pixels of a `cols × rows` raster over `width × height`, about
+/// square in the domain (its sites are those within its diagonal, so a thin tile holds many).
+pub(crate) fn tile_shape(cols: u32, rows: u32, width: f64, height: f64, most: u32) -> (u32, u32) {
+    // Pixel height over width; the tile's rows are the square root of `most` over it.
+    let aspect = (height / f64::from(rows)) / (width / f64::from(cols));
+    let th = (crate::math::sqrt(f64::from(most) / aspect) as u32).clamp(1, rows.max(1));
+    (cols.clamp(1, (most / th).max(1)), th)
+}
 
 /// A point, or an image of it on a torus: where, and which point.
 #[derive(Clone, Copy)]
@@ -120,18 +129,20 @@ impl<G: Cells> Map<'_, G> {
         }
     }
 
-    /// Each pixel of the part by the one query, while the queries read at most
-    /// [`QUERY_CELLS`] cells a pixel on the whole (and a start): whether they finished.
+    /// Each pixel of the part by the one query, while the queries read on the whole at most
+    /// [`QUERY_CELLS`] cells a pixel, or as many as cutting would measure (`cut`, its two
+    /// passes over the sites), and a start: whether they finished.
     #[cfg_attr(pt_size, optimize(size))]
-    fn pixels(&mut self, (i0, j0, w, h): (u32, u32, u32, u32)) -> bool {
-        let mut limit = 8 * QUERY_CELLS;
+    fn pixels(&mut self, (i0, j0, w, h): (u32, u32, u32, u32), cut: usize) -> bool {
+        let a_pixel = QUERY_CELLS.max(cut / (w * h) as usize);
+        let mut limit = 8 * a_pixel;
         for j in j0..j0 + h {
             for i in i0..i0 + w {
                 let (x, y) = (
                     (f64::from(i) + 0.5) * self.sx,
                     (f64::from(j) + 0.5) * self.sy,
                 );
-                limit = limit.saturating_add(QUERY_CELLS);
+                limit = limit.saturating_add(a_pixel);
                 let q = nearest_within(self.grid, self.points, self.domain, x, y, &mut limit);
                 if limit == 0 {
                     return false;
@@ -167,9 +178,23 @@ impl<G: Cells> Map<'_, G> {
             }
         }
         let (_, _, w, h) = part;
-        if w == 1 && h == 1 || end - start == 1 {
-            // A pixel (whose centre is the box's), or one site left.
+        if end - start == 1 {
             self.fill(part, best.1);
+            return Ok(());
+        }
+        if w == 1 && h == 1 {
+            // A pixel (whose centre is the box's): its nearest site, unless another is as near
+            // within rounding; then the one query's answer, whose arithmetic (the shortest way
+            // round, not a shifted image) decides a tie on a torus.
+            let tie = list[start..end]
+                .iter()
+                .any(|q| q.index != best.1 && q.d2(cx, cy) <= best.0 * (1.0 + 1e-9));
+            let q = if tie {
+                nearest(self.grid, self.points, self.domain, cx, cy).unwrap_or(best.1)
+            } else {
+                best.1
+            };
+            self.fill(part, q);
             return Ok(());
         }
         list.try_reserve(end - start)
@@ -189,7 +214,7 @@ impl<G: Cells> Map<'_, G> {
         }
         if one {
             self.fill(part, near.index);
-        } else if w >= h {
+        } else if f64::from(w) * self.sx >= f64::from(h) * self.sy && w > 1 || h == 1 {
             self.part(list, end, (part.0, part.1, w / 2, h))?;
             self.part(list, end, (part.0 + w / 2, part.1, w - w / 2, h))?;
         } else {
@@ -226,9 +251,10 @@ pub(crate) fn tile(
     };
     let part = (tile.i0, tile.j0, tile.w, tile.h);
     // First a query a pixel, as long as they read a few cells a pixel (a set dense round the
-    // tile, the usual map): cheaper than any cut. Past that, the tile is sparse somewhere and
-    // its queries would read the empty space: cut it instead.
-    if map.pixels(part) {
+    // tile, the usual map), or no more than cutting would: cheaper than any cut. Past that, the
+    // tile is sparse somewhere and its queries would read the empty space: cut it instead.
+    let images = if domain.torus() { 9 } else { 1 };
+    if map.pixels(part, 2 * images * points.len()) {
         return Ok(());
     }
     if points.len() == 0 {
@@ -312,8 +338,27 @@ mod tests {
         cluster.step_points(2999);
         let mut full = Options::new(300.0, 200.0, 2.0).seed(1).build().unwrap();
         full.fill();
+        let mut many = o.build().unwrap();
+        while many.len() < 30_000 {
+            let _ = many.add_seed(next(), next(), 0);
+        }
+        // A lattice 4 apart at r = 1 (a query reads a few dozen cells) on a torus (9 images).
+        let mut lattice = Options::new(500.0, 500.0, 1.0).wrap(true).build().unwrap();
+        for k in 0..125 * 125 {
+            lattice
+                .add_seed(
+                    f64::from(k % 125) * 4.0 + 1.0,
+                    f64::from(k / 125) * 4.0 + 1.0,
+                    0,
+                )
+                .unwrap();
+        }
         for (what, s, cols, rows) in [
             ("scattered", &spread, 1024, 1024),
+            // Pixels 128 times as tall as wide: tiles square in pixels were thin in the domain,
+            // and each held most of the points (7.7 s for 65536 × 256 in wasm).
+            ("30,000 scattered, thin pixels", &many, 16384, 64),
+            ("a lattice on a torus", &lattice, 1024, 1024),
             ("clustered", &cluster, 1024, 1024),
             (
                 "saturated, pixels smaller than the spacing",
@@ -325,7 +370,7 @@ mod tests {
         ] {
             let work = per_pixel(s, cols, rows);
             std::eprintln!("{what}: {work}");
-            assert!(work < 30.0, "{what}: {work} distances a pixel");
+            assert!(work < 50.0, "{what}: {work} distances a pixel");
         }
     }
 }

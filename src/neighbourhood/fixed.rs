@@ -327,26 +327,13 @@ impl Neighbourhood for Fixed {
 }
 
 impl Plane for Fixed {
-    fn grid_size(&self) -> (usize, usize) {
-        (self.grid.cols(), self.grid.rows())
+    type Cells = crate::grid::Grid;
+
+    fn cells(&self) -> &crate::grid::Grid {
+        &self.grid
     }
 
     fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
         self.grid.cell_of(x, y)
-    }
-
-    fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32> {
-        crate::nearest::nearest(&self.grid, points, domain, x, y)
-    }
-
-    fn nearest_tile(
-        &self,
-        points: &Points,
-        domain: &Domain,
-        tile: crate::nearest::Tile,
-        out: &mut [u32],
-        stride: usize,
-    ) -> Result<(), crate::Error> {
-        crate::nearest::tile(&self.grid, points, domain, tile, out, stride)
     }
 }

@@ -950,26 +950,13 @@ impl<F: RadiusField> Neighbourhood for Variable<F> {
 }
 
 impl<F: RadiusField> Plane for Variable<F> {
-    fn grid_size(&self) -> (usize, usize) {
-        (self.cols, self.rows)
+    type Cells = Self;
+
+    fn cells(&self) -> &Self {
+        self
     }
 
     fn cell_of(&self, x: f64, y: f64) -> (usize, usize) {
         Variable::cell_of(self, x, y)
-    }
-
-    fn nearest(&self, points: &Points, domain: &Domain, x: f64, y: f64) -> Option<u32> {
-        crate::nearest::nearest(self, points, domain, x, y)
-    }
-
-    fn nearest_tile(
-        &self,
-        points: &Points,
-        domain: &Domain,
-        tile: crate::nearest::Tile,
-        out: &mut [u32],
-        stride: usize,
-    ) -> Result<(), crate::Error> {
-        crate::nearest::tile(self, points, domain, tile, out, stride)
     }
 }

@@ -124,9 +124,8 @@ fn the_nearest_map_is_the_nearest_point_at_every_pixel_centre() {
                     let (x, y) = ((f64::from(i) + 0.5) * sx, (f64::from(j) + 0.5) * sy);
                     let got = map[(j * cols + i) as usize];
                     let want = s.nearest(x, y).unwrap_or(poisson_tree::NO_PARENT);
-                    assert!(
-                        got == want
-                            || distance(s, got as usize, x, y) == distance(s, want as usize, x, y),
+                    assert_eq!(
+                        got, want,
                         "{what}, {cols} x {rows}: pixel ({i}, {j}) is {got}, the nearest is {want}"
                     );
                 }
@@ -161,4 +160,32 @@ fn the_nearest_map_is_the_nearest_point_at_every_pixel_centre() {
     tie.add_seed(50.0, 30.0, 0).unwrap();
     assert_eq!(tie.nearest_map(1, 1).unwrap(), [0]);
     assert!(tie.nearest_map(0, 4).unwrap().is_empty());
+}
+
+/// Points on both sides of a torus's seam, as many ties across it as pixels near it: the map
+/// gives each pixel what `nearest` gives. (It measured a tie to a shifted image, `y - h`, where
+/// `nearest` measures `min(d, h - d)`: 100 of a million pixels went to the other point.)
+#[test]
+fn a_tie_across_the_torus_seam_falls_as_nearest_has_it() {
+    let mut s = Options::new(100.0, 100.0, 0.5)
+        .seed(3)
+        .wrap(true)
+        .build()
+        .unwrap();
+    for k in 0..30 {
+        s.add_seed(f64::from(k) * 3.0 + 0.25, 0.25, 0).unwrap();
+    }
+    for k in 0..30 {
+        s.add_seed(f64::from(k) * 3.0 + 1.75, 99.75, 0).unwrap();
+    }
+    let (cols, rows) = (1000, 1000);
+    let map = s.nearest_map(cols, rows).unwrap();
+    let mut differ = 0;
+    for j in 0..rows {
+        for i in 0..cols {
+            let (x, y) = ((f64::from(i) + 0.5) * 0.1, (f64::from(j) + 0.5) * 0.1);
+            differ += usize::from(Some(map[(j * cols + i) as usize]) != s.nearest(x, y));
+        }
+    }
+    assert_eq!(differ, 0, "pixels whose point is not nearest's");
 }
