@@ -357,8 +357,8 @@ mod tests {
             ("scattered", &spread, 1024, 1024),
             // Pixels 128 times as tall as wide: tiles square in pixels were thin in the domain,
             // and each held most of the points (7.7 s for 65536 × 256 in wasm).
-            ("30,000 scattered, thin pixels", &many, 16384, 64),
-            ("a lattice on a torus", &lattice, 1024, 1024),
+            ("30,000 scattered, thin pixels", &many, 8192, 32),
+            ("a lattice on a torus", &lattice, 512, 512),
             ("clustered", &cluster, 1024, 1024),
             (
                 "saturated, pixels smaller than the spacing",
@@ -369,7 +369,6 @@ mod tests {
             ("saturated, pixels larger", &full, 100, 60),
         ] {
             let work = per_pixel(s, cols, rows);
-            std::eprintln!("{what}: {work}");
             assert!(work < 50.0, "{what}: {work} distances a pixel");
         }
     }

@@ -181,7 +181,8 @@ fn a_tie_across_the_torus_seam_falls_as_nearest_has_it() {
     let (cols, rows) = (1000, 1000);
     let map = s.nearest_map(cols, rows).unwrap();
     let mut differ = 0;
-    for j in 0..rows {
+    // The rows by the seam, where the ties are (the map is checked everywhere above).
+    for j in (0..8).chain(rows - 8..rows) {
         for i in 0..cols {
             let (x, y) = ((f64::from(i) + 0.5) * 0.1, (f64::from(j) + 0.5) * 0.1);
             differ += usize::from(Some(map[(j * cols + i) as usize]) != s.nearest(x, y));
