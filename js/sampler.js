@@ -146,13 +146,14 @@ export class Sampler {
     this.#plane('nearestMap');
     const c = count(cols, 'cols'), r = count(rows, 'rows');
     if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', `must be a Uint32Array of cols * rows = ${c * r} (cols, rows >= 1)`, out?.length ?? out);
-    // Bounded work (about a second at the cap), and a buffer of the caller's: one in wasm memory
+    // Bounded work (docs/performance.md, Nearest map), and a buffer of the caller's: one in wasm memory
     // may be the sampler's own array, which the map would overwrite.
     if (c * r > 16777216) fail('nearestMap', `maps at most 4096 x 4096 pixels a call: map tiles (got ${c} x ${r})`);
     if (out.buffer === memory.buffer) fail('out', 'must not be a view of wasm memory: pass a new Uint32Array');
     // Tiles of at most TILE pixels a call (the wasm side never holds more, and frees it after),
     // about square in the domain (src/nearest/map.rs tile_shape).
-    const h = Math.max(1, Math.min(r, Math.floor(Math.sqrt(TILE * this.width * r / (this.height * c))))), w = Math.min(c, TILE / h | 0);
+    const s = this.#state();
+    const h = Math.max(1, Math.min(r, Math.floor(Math.sqrt(TILE * s[S.width] * r / (s[S.height] * c))))), w = Math.min(c, TILE / h | 0);
     for (let j = 0; j < r; j += h) {
       for (let i = 0; i < c; i += w) {
         const tw = Math.min(w, c - i), th = Math.min(h, r - j);

@@ -89,7 +89,7 @@ impl Site {
 
 /// A box of pixel centres: its corners, in the domain's units.
 #[derive(Clone, Copy)]
-struct Box {
+struct Bounds {
     x0: f64,
     y0: f64,
     x1: f64,
@@ -111,9 +111,9 @@ struct Map<'a, G> {
 
 impl<G: Cells> Map<'_, G> {
     /// The box of the pixel centres of `[i0, i0 + w) × [j0, j0 + h)`.
-    fn bounds(&self, (i0, j0, w, h): (u32, u32, u32, u32)) -> Box {
+    fn bounds(&self, (i0, j0, w, h): (u32, u32, u32, u32)) -> Bounds {
         let at = |i: u32, s: f64| (f64::from(i) + 0.5) * s;
-        Box {
+        Bounds {
             x0: at(i0, self.sx),
             y0: at(j0, self.sy),
             x1: at(i0 + w - 1, self.sx),
@@ -250,28 +250,28 @@ pub(crate) fn tile(
         origin: (tile.i0, tile.j0),
     };
     let part = (tile.i0, tile.j0, tile.w, tile.h);
+    // Each point, and on a torus its images a period away (the shortest way round from a pixel
+    // is to one of them): the sites a cut reads.
     // First a query a pixel, as long as they read a few cells a pixel (a set dense round the
     // tile, the usual map), or no more than cutting would: cheaper than any cut. Past that, the
     // tile is sparse somewhere and its queries would read the empty space: cut it instead.
-    let images = if domain.torus() { 9 } else { 1 };
-    if map.pixels(part, 2 * images * points.len()) {
+    let images: &[f64] = if domain.torus() {
+        &[0.0, -1.0, 1.0]
+    } else {
+        &[0.0]
+    };
+    if map.pixels(part, 2 * images.len() * images.len() * points.len()) {
         return Ok(());
     }
     if points.len() == 0 {
         map.fill(part, crate::NO_PARENT);
         return Ok(());
     }
-    // Every site: each point, and on a torus its images a period away (the shortest way round
-    // from a pixel is to one of them). Two passes: the nearest to the centre, then those
-    // within the bound it gives, so the list holds no site that cannot be nearest.
+    // Every site, in two passes: the nearest to the centre, then those within the bound it
+    // gives, so the list holds no site that cannot be nearest.
     let b = map.bounds(part);
     let (cx, cy) = ((b.x0 + b.x1) / 2.0, (b.y0 + b.y1) / 2.0);
     let half = crate::math::sqrt((b.x1 - cx) * (b.x1 - cx) + (b.y1 - cy) * (b.y1 - cy));
-    let images: &[f64] = if domain.torus() {
-        &[0.0, -1.0, 1.0]
-    } else {
-        &[0.0]
-    };
     let mut list: Vec<Site> = Vec::new();
     let mut bound = f64::INFINITY;
     for pass in 0..2 {
