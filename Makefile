@@ -63,8 +63,10 @@ test-node: pkg
 	node --test tests/node/
 
 # One Chromium and one server for each suite (tests/browser/run.mjs), every file connected to it.
+# The browser suite's files run two at a time: they wait on frames and timers more than they
+# compute (about half a core each), so two share the two cores without racing.
 test-browser: pkg setup-browser
-	node tests/browser/run.mjs --test-concurrency=1 tests/browser/
+	node tests/browser/run.mjs --test-concurrency=2 tests/browser/
 
 test-package: package setup-browser
 	node tests/browser/run.mjs --test-concurrency=1 tests/package/
@@ -76,12 +78,13 @@ test-crate: setup
 	cargo publish --dry-run --allow-dirty
 	@tools/no-std.sh
 
-# Every test, in timed phases (tools/phases.sh): the set-up's three parts side by side, then the
-# builds, then the suites, a cargo one beside a node one where the two cores allow, and the two
-# short cargo ones together at the end. The browser suite runs alone: beside the native tests'
-# compile, its frame-timed tests raced (three different ones failed in three runs).
+# Every test, in timed phases (tools/phases.sh): the set-up's three parts side by side; the
+# wasm builds beside the lint (each about 1.3 cores alone); the suites that compute (cargo's,
+# node's and the tarball's) together; the browser suite alone, since beside the native tests'
+# compile its frame-timed tests raced (three different ones failed in three runs); and the two
+# short cargo ones together at the end.
 test:
-	@tools/phases.sh "setup-rust setup-node setup-browser" "package" "lint test-node" "test-native test-package" "test-browser" "test-wasm test-crate"
+	@tools/phases.sh "setup-rust setup-node setup-browser" "package lint" "test-node test-native test-package" "test-browser" "test-wasm test-crate"
 
 # The long runs, which CI also runs (after make test): the fuzz smoke, the declared MSRV and the
 # soak at 10x the counts.

@@ -1,4 +1,5 @@
 /// <reference path="./frameworks.d.ts" />
+/// <reference lib="dom" />
 import type { Sampler } from './index.js';
 
 /**

@@ -1,4 +1,5 @@
 // Types of poisson-tree/explain: the explainer's figures.
+/// <reference lib="dom" />
 import type { Sampler } from './index.js';
 
 /** Base of the explainer elements: a canvas sized by CSS, controls, a status line. */

@@ -9,6 +9,8 @@ declare namespace FastPoissonDiskSampling {
     shape: [number, number] | number[];
     /** Candidates per point before it is done, 3 to 10000 (fewer is 3, more is 10000). Default 30 (also for 0 or NaN). */
     tries?: number | undefined;
+    /** poisson-disk-sampling's, for options shared with it: taken (at least the radius) and changes nothing. */
+    maxDistance?: number | null | undefined;
   } & ({ radius: number; minDistance?: number | undefined } | { minDistance: number; radius?: number | undefined });
 }
 

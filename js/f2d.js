@@ -25,7 +25,7 @@ export default class FastPoissonDiskSampling {
     const [width, height] = o.shape, radius = o.radius;
     // ε relative to r, as the core takes it: the same r + ε as the JS engine's.
     const core = { width, height, radius, tries: o.tries, scheme: 'dense', [EPSILON]: epsilon(o.shape, radius) / radius };
-    this.#run = new Run((seed) => new Sampler({ ...core, seed }), () => new Fast(o, this.#draw), this.#draw);
+    this.#run = new Run((seed) => new Sampler({ ...core, seed }), () => new Fast(o, this.#draw), this.#draw, o.who);
   }
 
   /** The extents, a copy. */
@@ -34,7 +34,7 @@ export default class FastPoissonDiskSampling {
   /** A point uniform in the shape, with no distance check. */
   addRandomPoint() {
     const [w, h] = this.#o.shape;
-    return this.#place([inside(this.#draw(), w), inside(this.#draw(), h)]);
+    return this.#place(this.#run.alone('addRandomPoint', () => [inside(this.#draw(), w), inside(this.#draw(), h)]));
   }
 
   /** Add `point` (a copy), with no distance check; null for a wrong dimension or outside [0, shape). */

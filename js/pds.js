@@ -31,7 +31,7 @@ export default class PoissonDiskSampling {
     const wasm = (o.d === 2 || o.d === 3) && o.distanceFunction === null && o.maxDistance === 2 * o.minDistance;
     const [width, height, depth] = o.shape, core = { width, height, radius: o.minDistance, tries: o.tries };
     if (o.d === 3) core.depth = depth;
-    this.#run = new Run(wasm ? (seed) => new Sampler({ ...core, seed }) : null, () => new Engine(o, this.#draw), this.#draw);
+    this.#run = new Run(wasm ? (seed) => new Sampler({ ...core, seed }) : null, () => new Engine(o, this.#draw), this.#draw, o.who);
   }
 
   /** The extents, a copy. */
@@ -39,7 +39,7 @@ export default class PoissonDiskSampling {
 
   /** A point uniform in the shape, with no distance check (rng is called once a coordinate). */
   addRandomPoint() {
-    return this.#place(this.#o.shape.map((s) => inside(this.#draw(), s)));
+    return this.#place(this.#run.alone('addRandomPoint', () => this.#o.shape.map((s) => inside(this.#draw(), s))));
   }
 
   /** Add `point` (a copy), with no distance check; null for a wrong dimension or outside [0, shape). */

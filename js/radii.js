@@ -6,7 +6,7 @@
 // otherwise detach the view being written (issue 34, F10). The buffer is checked there
 // (`pt_check_raster`, the core's codes) and taken by `pt_create_raster`, which owns it from then
 // on; on any error before that, it is given back (`pt_buffer_free`).
-import { count, fail, number, show } from './check.js';
+import { fail, number, show, size } from './check.js';
 import { oom, said, TOO_MANY_CELLS, view } from './sampler.js';
 import { VariableUnsupported } from '../pkg/messages.js';
 import { VARIABLE_MESSAGES } from '../pkg/variable-messages.js';
@@ -31,7 +31,7 @@ function raster(v) {
   const keys = 'image' in o ? RADII_KEYS[1] : RADII_KEYS[0];
   for (const k in o) if (!keys.includes(k)) fail('radii', `has no option "${k}"; give { ${RADII_KEYS[0].join(', ')} } or { ${RADII_KEYS[1].join(', ')} }`);
   if (!('image' in o)) {
-    const cols = count(o.cols, 'radii.cols'), rows = count(o.rows, 'radii.rows'), d = o.data;
+    const cols = size(o.cols, 'radii.cols'), rows = size(o.rows, 'radii.rows'), d = o.data;
     if (!(d instanceof Float32Array || d instanceof Float64Array || Array.isArray(d))) fail('radii.data', 'must be a Float32Array (or Float64Array, or array) of cols * rows radii', d);
     if (d.length !== cols * rows || !cols) fail('radii.data', `must hold cols * rows radii, cols and rows >= 1 (got ${d.length} values for ${cols} x ${rows})`);
     const buf = new Float32Array(d.length);
@@ -45,7 +45,7 @@ function raster(v) {
   }
   const img = o.image;
   if (img === null || typeof img !== 'object' || !(img.data instanceof Uint8ClampedArray || img.data instanceof Uint8Array)) fail('radii.image', 'must be an ImageData (or { data: Uint8ClampedArray of RGBA, width, height })', img);
-  const cols = count(img.width, 'radii.image.width'), rows = count(img.height, 'radii.image.height');
+  const cols = size(img.width, 'radii.image.width'), rows = size(img.height, 'radii.image.height');
   if (!cols || !rows || img.data.length !== 4 * cols * rows) fail('radii.image', `must hold 4 * width * height RGBA bytes, width and height >= 1 (got ${img.data.length} bytes for ${cols} x ${rows})`);
   const min = number(o.min, 'radii.min'), max = number(o.max, 'radii.max');
   for (const [name, v] of [['radii.min', min], ['radii.max', max]]) if (lost(v, Math.fround(v))) outside(name, v);

@@ -5,7 +5,7 @@
 // .wasm. The caller's data is read into a JS array first (its getters may run any code), then
 // copied into a buffer in wasm memory (`pt_words`) once no user code can run any more, laid over
 // the new sampler (`pt_shape`, the core's checks and codes) and given back.
-import { count, fail, number, show } from './check.js';
+import { fail, number, show, size } from './check.js';
 import { VARIABLE_MESSAGES } from '../pkg/variable-messages.js';
 import { Count, Mask, MESSAGES, OutOfMemory, PolygonArea, PolygonHole, PolygonRing, PolygonVertex, Radius, TooManyCells } from '../pkg/messages.js';
 
@@ -57,7 +57,7 @@ function raster(v) {
   const threshold = o.threshold === undefined ? ('image' in o ? 128 : 1) : number(o.threshold, 'mask.threshold');
   if (!(Number.isInteger(threshold) && threshold >= 1 && threshold <= 255)) fail('mask.threshold', 'must be a whole number from 1 to 255 (inside where a value reaches it)', threshold);
   if (!('image' in o)) {
-    const cols = count(o.cols, 'mask.cols'), rows = count(o.rows, 'mask.rows'), d = o.data;
+    const cols = size(o.cols, 'mask.cols'), rows = size(o.rows, 'mask.rows'), d = o.data;
     if (!(ArrayBuffer.isView(d) || Array.isArray(d))) fail('mask.data', 'must be an array (or Uint8Array) of cols * rows values from 0 to 255', d);
     // Bytes as they are; anything else clamped to 0..255 (a loop: `Uint8Array.from` with a map
     // function calls it per byte; docs/performance.md, Shapes).
@@ -74,7 +74,7 @@ function raster(v) {
     img = c.getImageData(0, 0, img.width, img.height);
   }
   if (!(img?.data instanceof Uint8ClampedArray || img?.data instanceof Uint8Array)) fail('mask.image', 'must be an ImageData (or { data: RGBA bytes, width, height }, or an image element)', img);
-  const cols = count(img.width, 'mask.image.width'), rows = count(img.height, 'mask.image.height');
+  const cols = size(img.width, 'mask.image.width'), rows = size(img.height, 'mask.image.height');
   if (img.data.length !== 4 * cols * rows) fail('mask.image', `must hold 4 * width * height RGBA bytes (got ${img.data.length} bytes for ${cols} x ${rows})`);
   // Inside where the pixel is opaque and dark: alpha x darkness (text drawn on a transparent
   // canvas, a black logo on white, a coloured one on transparent).

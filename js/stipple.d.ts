@@ -1,4 +1,5 @@
 // Types of poisson-tree/stipple: <pt-stipple>, a picture stippled by a variable-radius set.
+/// <reference lib="dom" />
 import type { Sampler } from './variable.js';
 import type { ExplainerElement } from './explain.js';
 

@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 const gzipped = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
 /** Gzipped bytes an entry may take (make test fails past them). */
-const BUDGET = { index: 18432, slim: 15872, variable: 63488, element: 27136, explain: 36352, stipple: 69120, worker: 22016, pds: 30720, f2d: 23040 };
+const BUDGET = { index: 18432, slim: 15872, variable: 63488, element: 27136, explain: 36352, stipple: 69120, worker: 22016, pds: 31232, f2d: 23552 };
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`.padStart(8);
 // Each budget is what the entry measured when it was last raised, with a little room; why each
 // moved, and by how much, is in docs/history.md (Budgets, and each session's Sizes since) and

@@ -6,7 +6,7 @@
 // silently mishandle throws an Error naming the option, with the value: NaN or a negative in a
 // shape, a distance that is not a number > 0, maxDistance below minDistance, an option name
 // neither peer has (with "did you mean"), an rng that is not a function or returns numbers
-// outside [0, 1), a distanceFunction that returns NaN, a value outside [0, 1] or throws.
+// outside [0, 1), a distanceFunction that returns NaN, an infinity or no number, or throws.
 import { fail, nearestName, show } from '../check.js';
 
 /** The most dimensions a shape may have: the neighbourhood of a cell grows as 7^d past five. */
@@ -104,9 +104,10 @@ export function pdsOptions(options) {
   return { who, shape: s, d: s.length, minDistance, maxDistance, tries: tries(who, o.tries, 1), distanceFunction: f, bias };
 }
 
-const F2D_OPTIONS = ['shape', 'radius', 'minDistance', 'tries'];
+// maxDistance is taken and has no effect, as the peer takes it: its README offers minDistance
+// for options shared with poisson-disk-sampling, whose maxDistance they hold too.
+const F2D_OPTIONS = ['shape', 'radius', 'minDistance', 'maxDistance', 'tries'];
 const F2D_ELSEWHERE = {
-  maxDistance: 'fast-2d-poisson-disk-sampling places candidates at the radius; for a shell use poisson-tree/pds',
   distanceFunction: 'fast-2d-poisson-disk-sampling has one radius; for a distance that varies use poisson-tree/pds',
   bias: 'fast-2d-poisson-disk-sampling has one radius; for a distance that varies use poisson-tree/pds',
   ...PDS_ELSEWHERE,
@@ -117,7 +118,9 @@ export function f2dOptions(options) {
   const who = 'FastPoissonDiskSampling';
   const o = read(who, options, F2D_OPTIONS, F2D_ELSEWHERE);
   if (o.shape === undefined) fail(`${who}: shape`, 'is missing: give { shape: [width, height], radius: 4 }');
-  return { who, shape: shape(who, o.shape, [2, 2]), radius: distance(who, o), tries: tries(who, o.tries, 3) };
+  const s = shape(who, o.shape, [2, 2]), radius = distance(who, o), m = o.maxDistance;
+  if (!(m === undefined || m === null || m === 0) && positive(who, 'maxDistance', m) < radius) fail(`${who}: maxDistance`, `must be at least the radius (${radius}), or left out: it has no effect here, candidates are at the radius`, m);
+  return { who, shape: s, radius, tries: tries(who, o.tries, 3) };
 }
 
 /** A point given to addPoint: its coordinates, or null (wrong dimension, outside [0, shape)). */

@@ -4,6 +4,8 @@
 // draws) scaled to length 1, which is uniform on the sphere since the normal distribution in d
 // dimensions is round.
 const TAU = 2 * Math.PI;
+/** Rejected rounds of draws before a direction is taken as fixed (uniform draws need about 1.3). */
+const TRIES = 64;
 
 export function direction(d, draw, out) {
   if (d === 1) {
@@ -17,8 +19,15 @@ export function direction(d, draw, out) {
     return;
   }
   if (d === 3) return sphere(draw, out, 0);
+  // A generator whose draws keep failing (a constant one, as a mocked Math.random returning 0)
+  // gets the first axis after TRIES rounds, where the loops ran for ever (here and in `sphere`).
   let norm = 0;
-  while (norm === 0) {
+  for (let t = 0; norm === 0; t++) {
+    if (t === TRIES) {
+      out.fill(0, 0, d);
+      out[0] = norm = 1;
+      break;
+    }
     for (let i = 0; i < d; i += 2) {
       // 1 − u is in (0, 1], so the logarithm is finite.
       const m = Math.sqrt(-2 * Math.log(1 - draw())), a = TAU * draw();
@@ -39,11 +48,13 @@ export function direction(d, draw, out) {
  */
 export function sphere(draw, out, at) {
   let u, v, q;
+  let t = 0;
   do {
     u = 2 * draw() - 1;
     v = 2 * draw() - 1;
     q = u * u + v * v;
-  } while (q >= 1 || q === 0);
+  } while ((q >= 1 || q === 0) && ++t < TRIES);
+  if (t === TRIES) u = v = q = 0; // the pole (0, 0, 1)
   const s = 2 * Math.sqrt(1 - q);
   out[at] = s * u;
   out[at + 1] = s * v;

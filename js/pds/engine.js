@@ -142,7 +142,12 @@ export class Engine {
     return false;
   }
 
-  /** distanceFunction at `p` (a fresh array), checked: a number in [0, 1], or an Error naming it. */
+  /**
+   * distanceFunction at `p` (a fresh array), checked: a finite number (or a numeric string, as
+   * the peer's arithmetic takes one) clamped to [0, 1], or an Error naming it. Clamped, as a
+   * density that overshoots a little (a distance from a corner, 1.41 at the far one) ran on the
+   * peer and threw here: past 1 the peer's pairs are farther than its grid looks.
+   */
   #ask(p) {
     const who = this.#o.who;
     let v;
@@ -151,8 +156,9 @@ export class Engine {
     } catch (e) {
       throw new Error(`${who}: distanceFunction threw for the point [${p.join(', ')}] (${e?.message ?? show(e)}); nothing was added`, { cause: e });
     }
-    return typeof v === 'number' && v >= 0 && v <= 1 ? v
-      : fail(`${who}: distanceFunction`, `must return a number from 0 to 1 (got ${show(v)} for the point [${p.join(', ')}]); clamp what it returns. Nothing was added`);
+    const u = typeof v === 'string' && v.trim() !== '' ? Number(v) : v;
+    return typeof u === 'number' && Number.isFinite(u) ? Math.min(1, Math.max(0, u))
+      : fail(`${who}: distanceFunction`, `must return a number from 0 to 1 (got ${show(v)} for the point [${p.join(', ')}]). Nothing was added`);
   }
 
   /** Room for one more point and the candidate slot after it. */

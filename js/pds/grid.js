@@ -53,14 +53,18 @@ export class Grid {
     const d = shape.length;
     this.d = d;
     this.cell = cell;
-    this.dims = Int32Array.from(shape, (s) => Math.max(1, Math.ceil(s / cell)));
+    // Counted in doubles before any Int32Array holds them: an axis of 2^31 cells or more
+    // wrapped there, and a wrapped count passed the cap (a RangeError, or a grid of the wrong
+    // size that sampled a sliver of the shape).
+    const dims = Array.from(shape, (s) => Math.max(1, Math.ceil(s / cell)));
+    const cells = dims.reduce((n, c) => n * c, 1);
+    if (!(cells <= MOST_CELLS)) fail(`${who}:`, `the shape and distance need ${cells} grid cells, more than ${MOST_CELLS}: use a larger distance or a smaller shape (got shape [${shape.join(', ')}], cells ${cell} across)`);
+    this.dims = Int32Array.from(dims);
     this.strides = new Int32Array(d);
-    let cells = 1;
-    for (let a = d - 1; a >= 0; a--) {
-      this.strides[a] = cells;
-      cells *= this.dims[a];
+    for (let a = d - 1, n = 1; a >= 0; a--) {
+      this.strides[a] = n;
+      n *= dims[a];
     }
-    if (cells > MOST_CELLS) fail(`${who}:`, `the shape and distance need ${cells} grid cells, more than ${MOST_CELLS}: use a larger distance or a smaller shape (got shape [${shape.join(', ')}], cells ${cell} across)`);
     this.head = new Int32Array(cells).fill(-1);
     this.link = new Int32Array(64);
     // Cells of the distance itself (`wide`, in space): 27 neighbours, not 117 of the peers' size,

@@ -102,12 +102,31 @@ export class Run {
   /** This run in `live`: its key, and a weak reference to it (a dropped run is not kept). */
   #key = {};
   #ref = new WeakRef(this);
+  /** The class's name, for the messages; whether a call of the run's is under way. */
+  #who;
+  #busy = false;
 
   /** `sampler` as above; `make()` the JS engine; `draw` the caller's checked generator. */
-  constructor(sampler, make, draw) {
+  constructor(sampler, make, draw, who) {
     this.#sampler = sampler;
     this.#make = make;
     this.#draw = draw;
+    this.#who = who;
+  }
+
+  /**
+   * `f()`, the run's one call at a time (the class's addRandomPoint draws under it too): the
+   * caller's rng and distanceFunction run inside its calls, and a call back into the run from
+   * one of them (a `next()` in the rng) left sets with pairs too close, or none.
+   */
+  alone(what, f) {
+    if (this.#busy) throw new Error(`${this.#who}: ${what}() was called from inside its own rng or distanceFunction, while another of its calls runs: call it after that call returns`);
+    this.#busy = true;
+    try {
+      return f();
+    } finally {
+      this.#busy = false;
+    }
   }
 
   /** The JS engine, once the run is on it; null before. */
@@ -117,37 +136,45 @@ export class Run {
 
   /** Add a checked point `p`: to the core, or (too close for it, settled, or no core) the JS engine. */
   add(p) {
-    const core = this.#run();
-    if (core?.add(p)) return;
-    if (core) this.#leave();
-    this.#js().add(p);
+    this.alone('addPoint', () => {
+      const core = this.#run();
+      if (core?.add(p)) return;
+      if (core) this.#leave();
+      this.#js().add(p);
+    });
   }
 
   /** One more point, `[x, y, …]`, or null once nothing can grow. */
   next() {
-    if (this.#settled) return null;
-    const core = this.#run();
-    if (!core) return this.#js().next();
-    const p = core.next();
-    if (core.done) this.#settle();
-    return p;
+    return this.alone('next', () => {
+      if (this.#settled) return null;
+      const core = this.#run();
+      if (!core) return this.#js().next();
+      const p = core.next();
+      if (core.done) this.#settle();
+      return p;
+    });
   }
 
   /** Grow until done, appending each new point to `points`. */
   fill(points) {
-    if (this.#settled) return;
-    const core = this.#run();
-    if (core) {
-      core.fill(points);
-      this.#settle();
-    } else for (let e = this.#js(), p; (p = e.next()) !== null;) points.push(p);
+    this.alone('fill', () => {
+      if (this.#settled) return;
+      const core = this.#run();
+      if (core) {
+        core.fill(points);
+        this.#settle();
+      } else for (let e = this.#js(), p; (p = e.next()) !== null;) points.push(p);
+    });
   }
 
   /** Forget every point: a new run on a new core (its seed drawn from the caller's rng), or the JS engine's dropped. */
   reset() {
-    this.#drop();
-    this.#settled = null;
-    this.#engine = null;
+    this.alone('reset', () => {
+      this.#drop();
+      this.#settled = null;
+      this.#engine = null;
+    });
   }
 
   #run() {

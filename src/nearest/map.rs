@@ -59,7 +59,9 @@ const QUERY_CELLS: usize = 32;
 pub(crate) fn tile_shape(cols: u32, rows: u32, width: f64, height: f64, most: u32) -> (u32, u32) {
     // Pixel height over width; the tile's rows are the square root of `most` over it.
     let aspect = (height / f64::from(rows)) / (width / f64::from(cols));
-    let th = (crate::math::sqrt(f64::from(most) / aspect) as u32).clamp(1, rows.max(1));
+    // At most `most` rows, so that a raster one pixel wide still has tiles of at most `most`
+    // pixels (it had one of `rows`, and JS a width of 0 and a loop without end).
+    let th = (crate::math::sqrt(f64::from(most) / aspect) as u32).clamp(1, rows.min(most).max(1));
     (cols.clamp(1, (most / th).max(1)), th)
 }
 
@@ -313,6 +315,32 @@ mod tests {
         assert!(map.iter().all(|&k| (k as usize) < s.len()));
         let work = TESTS.with(|t| t.get()) + super::super::READS.with(|t| t.get());
         work as f64 / f64::from(cols * rows)
+    }
+
+    /// A tile holds at least one pixel and at most `most`, however thin the raster or its
+    /// pixels (1 × 65,539 had a tile of 65,537 pixels, and JS's formula one 0 pixels wide).
+    #[test]
+    fn a_tile_is_one_pixel_to_most_whatever_the_raster() {
+        for (cols, rows) in [
+            (1, 65_539),
+            (65_539, 1),
+            (2, 131_073),
+            (3, 70_000),
+            (1, 1),
+            (4096, 4096),
+        ] {
+            for (w, h) in [(100.0, 100.0), (1e-3, 1e3), (1e3, 1e-3)] {
+                let (tw, th) = super::tile_shape(cols, rows, w, h, 1 << 16);
+                assert!(
+                    tw >= 1 && th >= 1 && tw <= cols && th <= rows,
+                    "{cols} x {rows}: {tw} x {th}"
+                );
+                assert!(
+                    u64::from(tw) * u64::from(th) <= 1 << 16,
+                    "{cols} x {rows} over {w} x {h}: {tw} x {th}"
+                );
+            }
+        }
     }
 
     /// Scattered points over a large grid, a cluster in a corner of one, and a saturated set:

@@ -25,6 +25,15 @@ export async function defineAll(page) {
   }
 }
 
+/** The explainer's figures (poisson-tree/explain's elements, and pt-stipple). */
+export const FIGURES = ['pt-random-vs-poisson', 'pt-dart-throwing', 'pt-grid-cell', 'pt-bridson-steps', 'pt-five-seeds', 'pt-voronoi', 'pt-spectrum', 'pt-stipple', 'pt-shape-fill', 'pt-tiling'];
+
+/** Page-side source: whether a status line `s` hides any of its text (either axis). */
+export const CUT = '(s) => s.scrollHeight > s.clientHeight + 1 || s.scrollWidth > s.clientWidth + 1';
+
+/** Run `src`, a function body of `el` (the page's first `name` element) and `a`, in the page. */
+export const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
+
 /**
  * An explainer figure laid out, drawn (its first layout and draw come in tasks after it
  * connects: `shown`), and rendered: a figure far off screen is skipped (content-visibility:

@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { start, open, ready } from './helpers.mjs';
+import { start, open, ready, on } from './helpers.mjs';
 import { CSP } from '../../tools/serve.mjs';
 
 let env;
@@ -14,7 +14,6 @@ before(async () => { env = await start(); });
 after(async () => { await env?.close(); });
 
 const BODY = `<!doctype html><meta charset="utf-8"><body><script type="module" src="/js/poisson-tree.js"></script>`;
-const on = (page, name, src, arg) => page.evaluate(([n, s, a]) => new Function('el', 'a', s)(document.querySelector(n), a), [name, src, arg]);
 
 /** A hero alone in a page, `attrs` its attributes, `css` set on it through the CSSOM. */
 async function hero(name, attrs = {}, options = {}, css = {}) {

@@ -187,8 +187,8 @@ test('bad input the peer silently mishandles throws an Error naming the option a
   assert.deepEqual([pds.addPoint([1]), pds.addPoint([1, 2, 3]), pds.addPoint([NaN, 1]), pds.addPoint([10, 1]), pds.addPoint([1, -0.1])], [null, null, null, null, null]);
 });
 
-test('a distanceFunction that returns NaN, a value past [0, 1] or throws: an Error naming it and the value; nothing is added and the sampler goes on', () => {
-  for (const [wrong, message] of [[NaN, /distanceFunction must return a number from 0 to 1 \(got NaN for the point \[/], [1.5, /\(got 1\.5 for the point/], ['0.5', /\(got "0\.5" for/], ['throw', /distanceFunction threw for the point \[[\d., ]+\] \(no value here\); nothing was added/]]) {
+test('a distanceFunction that returns NaN, an infinity, no number or throws: an Error naming it and the value; nothing is added and the sampler goes on', () => {
+  for (const [wrong, message] of [[NaN, /distanceFunction must return a number from 0 to 1 \(got NaN for the point \[/], [Infinity, /\(got Infinity for the point/], [undefined, /\(got undefined for the point/], ['half', /\(got "half" for/], ['throw', /distanceFunction threw for the point \[[\d., ]+\] \(no value here\); nothing was added/]]) {
     let fail = 0;
     const f = (p) => {
       if (p[0] > 30 && fail++ < 1) {
@@ -214,7 +214,27 @@ test('a distanceFunction that returns NaN, a value past [0, 1] or throws: an Err
     assert.ok(all.length > n + 50, 'it goes on');
     validatePoints(all, { shape: o.shape, minDistance: 2 + 2 * 0.5 - 1e-12 });
   }
-  assert.throws(() => new PoissonDiskSampling({ shape: [9, 9], minDistance: 1, distanceFunction: () => -1 }).addPoint([1, 1]), /got -1 for the point \[1, 1\]/);
+});
+
+test('a distanceFunction past [0, 1] is clamped to it, and a numeric string is its number, as the peer runs them (was: an Error at the first value over 1, a radial density\'s corner)', () => {
+  // The distance from the centre over 250: 1.41 in the corners; the peer fills it.
+  const o = { shape: [500, 500], minDistance: 2, maxDistance: 8, distanceFunction: (p) => Math.hypot(p[0] - 250, p[1] - 250) / 250 };
+  const ours = new PoissonDiskSampling(o, seeded(3)), all = ours.fill(), peer = new Peer(o, seeded(3)).fill().length;
+  assert.ok(Math.abs(all.length - peer) < 0.1 * peer, `${all.length} points against the peer's ${peer}`);
+  const v = ours.getAllPointsWithDistance().map((p) => p[2]);
+  assert.ok(v.every((x) => x >= 0 && x <= 1) && v.some((x) => x === 1), 'the values as kept: clamped, some at 1');
+  for (let i = 0; i < all.length; i += 7) {
+    for (let j = 0; j < all.length; j++) {
+      if (i === j) continue;
+      const need = 2 + 6 * Math.min(v[i], v[j]) - 1e-9;
+      assert.ok(Math.hypot(all[i][0] - all[j][0], all[i][1] - all[j][1]) >= need, `points ${i} and ${j}`);
+    }
+  }
+  for (const value of [-1, 1.5, '0.5', ' 1 ']) {
+    const p = new PoissonDiskSampling({ shape: [9, 9], minDistance: 1, distanceFunction: () => value });
+    assert.deepEqual(p.addPoint([1, 1]), [1, 1]);
+    assert.equal(p.getAllPointsWithDistance()[0][2], Math.min(1, Math.max(0, Number(value))));
+  }
 });
 
 test('a shape past the core\'s cell cap runs on the JS engine; past the JS engine\'s an Error says so; an rng that misbehaves at the core\'s seeding throws and adds nothing', () => {
@@ -233,6 +253,49 @@ test('a shape past the core\'s cell cap runs on the JS engine; past the JS engin
   assert.ok(late.fill().length > 50, 'and it goes on');
 });
 
+test('a grid of 2^31 cells or more on an axis is refused by its count, not wrapped (was: a RangeError for minDistance 1e-10, and a shape 9.1e9 long gave 75 points over a sliver of it)', () => {
+  const cap = /the shape and distance need (?:[\d.e+]+|Infinity) grid cells, more than 33554432: use a larger distance or a smaller shape/;
+  for (const [shape, minDistance] of [[[100, 60], 1e-10], [[100, 60], 1e-300], [[1e12], 1], [[4294967296 * Math.SQRT1_2 * 3, 1], 1], [[100, 60, 10], 1e-100]]) {
+    assert.throws(() => new PoissonDiskSampling({ shape, minDistance }).fill(), cap, `shape [${shape}], minDistance ${minDistance}`);
+  }
+  assert.throws(() => new FastPoissonDiskSampling({ shape: [100, 60], radius: 1e-10 }).fill(), cap);
+  assert.ok(new PoissonDiskSampling({ shape: [100, 60], minDistance: 2 }).fill().length > 500, 'and a shape that fits still fills');
+});
+
+test('a constant rng (a mocked Math.random) ends in every dimension on the JS engine (was: fill() never returned: the direction\'s rejection loops drew for ever)', () => {
+  for (const [o, v] of [[{ shape: [10, 10, 10, 10], minDistance: 3 }, 0], [{ shape: [30, 30, 30], minDistance: 3, maxDistance: 9 }, 0.5], [{ shape: [30, 30, 30], minDistance: 3, maxDistance: 6, distanceFunction: () => 0.5 }, 0.5], [{ shape: [30, 30], minDistance: 3, maxDistance: 9 }, 0], [{ shape: [6, 6, 6, 6, 6], minDistance: 3 }, 0.999]]) {
+    const points = new PoissonDiskSampling(o, () => v).fill();
+    assert.ok(points.length >= 1, `shape [${o.shape}], rng () => ${v}`);
+    validatePoints(points, { shape: o.shape, minDistance: o.minDistance });
+  }
+});
+
+test('a call into the sampler from inside its own rng or distanceFunction is an Error, and the sampler goes on (was: a next() in the rng left pairs closer than minDistance; a reset() there, an empty fill)', () => {
+  const again = /was called from inside its own rng or distanceFunction, while another of its calls runs: call it after that call returns/;
+  // The core draws from the rng only for its seed (the third draw, after the first point's two).
+  for (const [what, o, at] of [['the JS engine', { shape: [50, 50], minDistance: 4, maxDistance: 9 }, 7], ['the core', { shape: [50, 50], minDistance: 4 }, 2]]) {
+    for (const call of ['next', 'reset', 'fill', 'addRandomPoint']) {
+      const rng = seeded(5);
+      let p, calls = 0, armed = true;
+      p = new PoissonDiskSampling(o, () => {
+        if (armed && calls++ === at) p[call]();
+        return rng();
+      });
+      // A next() before the first point is placed returns null and touches nothing.
+      if (what === 'the core' && call === 'next') validatePoints(p.fill(), { shape: o.shape, minDistance: 4 });
+      else assert.throws(() => p.fill(), again, `${what}: ${call}() in the rng`);
+      armed = false;
+      validatePoints(p.fill(), { shape: o.shape, minDistance: 4 });
+    }
+  }
+  let f, n = 0;
+  f = new FastPoissonDiskSampling({ shape: [40, 40], radius: 3 }, () => (n++ === 0 ? f.fill() : 0.5));
+  assert.throws(() => f.fill(), again);
+  let d, m = 0;
+  d = new PoissonDiskSampling({ shape: [50, 50], minDistance: 4, maxDistance: 6, distanceFunction: () => (m++ === 3 ? d.next() : 0) }, seeded(2));
+  assert.throws(() => d.fill(), again);
+});
+
 test('poisson-tree/f2d: every nearest neighbour at the radius, within 5e-14 on the suite\'s scale (a few units in the last place of the extent on larger ones); tries under 3 are 3; 2-D only, its options only', () => {
   for (const [shape, radius, within] of [[[60, 40], 2, 5e-14], [[300, 300], 7, 300 * 2 ** -48]]) {
     const f = new FastPoissonDiskSampling({ shape, radius, tries: 10 }, seeded(17));
@@ -243,7 +306,11 @@ test('poisson-tree/f2d: every nearest neighbour at the radius, within 5e-14 on t
   }
   assert.ok(same(new FastPoissonDiskSampling({ shape: [50, 50], radius: 3, tries: 1 }, seeded(1)).fill(), new FastPoissonDiskSampling({ shape: [50, 50], minDistance: 3, tries: 3 }, seeded(1)).fill()));
   assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10, 10], radius: 1 }), /shape must have 2 extents, \[width, height\] \(got 3\)/);
-  assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10], radius: 1, maxDistance: 2 }), /has no option "maxDistance": .*use poisson-tree\/pds/);
+  // poisson-disk-sampling's options as they are, maxDistance and all: taken, as the peer takes them (was: "has no option").
+  const shared = { shape: [50, 50], minDistance: 3, maxDistance: 6, tries: 10 };
+  assert.ok(same(new FastPoissonDiskSampling(shared, seeded(4)).fill(), new FastPoissonDiskSampling({ ...shared, maxDistance: undefined }, seeded(4)).fill()), 'maxDistance changes nothing');
+  assert.throws(() => new FastPoissonDiskSampling({ ...shared, maxDistance: 2 }), /maxDistance must be at least the radius \(3\), or left out: it has no effect here.*\(got 2\)/);
+  assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10], radius: 1, bias: 1 }), /has no option "bias": .*use poisson-tree\/pds/);
   assert.throws(() => new FastPoissonDiskSampling({ shape: [10, 10], radius: 0 }), /radius must be a finite number > 0 \(got 0\)/);
 });
 

@@ -148,7 +148,8 @@ test('bad method arguments throw, change nothing, and the sampler keeps working'
     throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'cols');
     throwsNaming(() => s.nearestMap(4, v, new Uint32Array(16)), 'rows');
   }
-  for (const v of [0, 1e300, Infinity]) throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'out');
+  for (const v of [0, 1e300]) throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'out');
+  throwsNaming(() => s.nearestMap(Infinity, 4, new Uint32Array(16)), 'cols');
   for (const out of [undefined, null, [], new Float64Array(16), {}]) assert.throws(() => s.nearestMap(4, 4, out), Error);
   assert.equal(s.length, 0);
   // Documented as accepted: NaN/Infinity/huge positions are "out of bounds"; Infinity/1e300 counts mean "no limit".
@@ -194,6 +195,24 @@ test('nearestMap of a sparse set over a large grid is the brute-force nearest, t
     }
     s.free();
   }
+});
+
+test('nearestMap of a raster one pixel wide or one tall, past a tile of pixels, returns and is the nearest point (was: 1 x 65539 never returned, a tile 0 pixels wide)', () => {
+  const s = new Sampler({ width: 100, height: 100, radius: 5, seed: 1 });
+  s.fill();
+  const P = s.positions;
+  for (const [cols, rows] of [[1, 65539], [65539, 1], [2, 131073], [3, 70000]]) {
+    const out = new Uint32Array(cols * rows);
+    s.nearestMap(cols, rows, out);
+    for (let k = 0; k < out.length; k += 1009) {
+      const x = ((k % cols) + 0.5) * (100 / cols), y = (Math.floor(k / cols) + 0.5) * (100 / rows);
+      const d2 = (i) => (P[2 * i] - x) ** 2 + (P[2 * i + 1] - y) ** 2;
+      let bd = Infinity;
+      for (let i = 0; i < s.length; i++) bd = Math.min(bd, d2(i));
+      assert.equal(d2(out[k]), bd, `${cols} x ${rows}, pixel ${k}`);
+    }
+  }
+  s.free();
 });
 
 test('nearestMap matches a brute-force nearest point on sampled pixels', () => {

@@ -385,8 +385,9 @@ test('tsc --noEmit accepts a typed consumer, on an older lib too, and a node pro
   // With each entry's options (tests/package/frameworks/options.ts: what each refuses) in the first.
   cpSync(join(repo, 'tests/package/frameworks/options.ts'), join(dir, 'options.ts'));
   // And a node project's: no DOM lib, skipLibCheck off (was: ten errors in sampler.d.ts, from
-  // RequestInfo, BufferSource, WebAssembly, ImageData and CanvasImageSource).
-  writeFileSync(join(dir, 'server.ts'), `import { Sampler, poissonDisc, init } from 'poisson-tree';\nimport { Sampler as Slim } from 'poisson-tree/slim';\nimport { Sampler as Variable } from 'poisson-tree/variable';\nexport const ready = init();\nexport const n: number = new Sampler({ width: 9, height: 9, radius: 1 }).fill() + poissonDisc({ width: 9, height: 9, radius: 1 }).length + new Slim({ width: 9, height: 9, radius: 1 }).fill() + new Variable({ width: 9, height: 9, radius: 1, mask: { data: [1], cols: 1, rows: 1 } }).fill();\n`);
+  // RequestInfo, BufferSource, WebAssembly, ImageData and CanvasImageSource), the elements'
+  // types too, which bring the DOM lib (was: nine errors, HTMLElement not found).
+  writeFileSync(join(dir, 'server.ts'), `import { Sampler, poissonDisc, init } from 'poisson-tree';\nimport { Sampler as Slim } from 'poisson-tree/slim';\nimport { Sampler as Variable } from 'poisson-tree/variable';\nimport type { PoissonTreeElement } from 'poisson-tree/element';\nimport type { ExplainerElement } from 'poisson-tree/explain';\nimport 'poisson-tree/stipple';\nexport type Elements = [PoissonTreeElement, ExplainerElement];\nexport const ready = init();\nexport const n: number = new Sampler({ width: 9, height: 9, radius: 1 }).fill() + poissonDisc({ width: 9, height: 9, radius: 1 }).length + new Slim({ width: 9, height: 9, radius: 1 }).fill() + new Variable({ width: 9, height: 9, radius: 1, mask: { data: [1], cols: 1, rows: 1 } }).fill();\n`);
   for (const [lib, files] of [['es2022,dom', ['older.ts', 'options.ts']], ['es2020,dom', ['older.ts']], ['es2022', ['server.ts']]]) {
     execFileSync(process.execPath, [tool('typescript/bin/tsc'), '--noEmit', '--strict', '--moduleResolution', 'bundler', '--module', 'es2022', '--target', 'es2022', '--lib', lib, ...files], { cwd: dir, stdio: 'pipe' });
   }
