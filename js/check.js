@@ -27,10 +27,10 @@ export const count = (v, name) => {
   if (!(n >= 0) || (Number.isFinite(n) && !Number.isInteger(n))) fail(name, 'must be a whole number >= 0 (or Infinity)', n);
   return n > U32_MAX ? U32_MAX : n;
 };
-/** A size (a raster's columns or rows): a whole number >= 0, not a count's Infinity. */
+/** A size (a raster's columns or rows): a whole number >= 1, not a count's Infinity. */
 export const size = (v, name) => {
   const n = number(v, name);
-  return Number.isInteger(n) && n >= 0 ? n : fail(name, 'must be a whole number >= 0', n);
+  return Number.isInteger(n) && n >= 1 ? n : fail(name, 'must be a whole number >= 1', n);
 };
 export const group = (v) => {
   if (v === undefined) return 0;

@@ -17,8 +17,17 @@ export interface FillOptions {
   parents?: boolean;
   /** Also hand back the groups (`Uint32Array`). Default false. */
   groups?: boolean;
-  /** Aborting it terminates the worker and rejects the job with `signal.reason`. */
-  signal?: AbortSignal;
+  /**
+   * Aborting it terminates the worker and rejects the job with `signal.reason`: an `AbortSignal`,
+   * typed by what the job reads of it, so a project with neither the DOM lib nor node's types
+   * compiles too.
+   */
+  signal?: {
+    readonly aborted: boolean;
+    readonly reason?: unknown;
+    addEventListener(type: 'abort', listener: () => void, options?: { once?: boolean }): void;
+    removeEventListener(type: 'abort', listener: () => void): void;
+  };
 }
 
 /** The set: arrays transferred from the worker, yours to keep (`positions[2i], positions[2i+1]` is point i). */

@@ -148,8 +148,8 @@ test('bad method arguments throw, change nothing, and the sampler keeps working'
     throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'cols');
     throwsNaming(() => s.nearestMap(4, v, new Uint32Array(16)), 'rows');
   }
-  for (const v of [0, 1e300]) throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'out');
-  throwsNaming(() => s.nearestMap(Infinity, 4, new Uint32Array(16)), 'cols');
+  throwsNaming(() => s.nearestMap(1e300, 4, new Uint32Array(16)), 'out');
+  for (const v of [0, Infinity]) throwsNaming(() => s.nearestMap(v, 4, new Uint32Array(16)), 'cols');
   for (const out of [undefined, null, [], new Float64Array(16), {}]) assert.throws(() => s.nearestMap(4, 4, out), Error);
   assert.equal(s.length, 0);
   // Documented as accepted: NaN/Infinity/huge positions are "out of bounds"; Infinity/1e300 counts mean "no limit".
