@@ -33,7 +33,7 @@ function raster(v) {
   if (!('image' in o)) {
     const cols = size(o.cols, 'radii.cols'), rows = size(o.rows, 'radii.rows'), d = o.data;
     if (!(d instanceof Float32Array || d instanceof Float64Array || Array.isArray(d))) fail('radii.data', 'must be a Float32Array (or Float64Array, or array) of cols * rows radii', d);
-    if (d.length !== cols * rows || !cols) fail('radii.data', `must hold cols * rows radii, cols and rows >= 1 (got ${d.length} values for ${cols} x ${rows})`);
+    if (d.length !== cols * rows) fail('radii.data', `must hold cols * rows radii, cols and rows >= 1 (got ${d.length} values for ${cols} x ${rows})`);
     const buf = new Float32Array(d.length);
     for (let i = 0; i < d.length; i++) {
       const x = d[i];

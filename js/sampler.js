@@ -145,7 +145,7 @@ export class Sampler {
   nearestMap(cols, rows, out) {
     this.#plane('nearestMap');
     const c = size(cols, 'cols'), r = size(rows, 'rows');
-    if (!(out instanceof Uint32Array) || c === 0 || r === 0 || c * r !== out.length) fail('out', `must be a Uint32Array of cols * rows = ${c * r} (cols, rows >= 1)`, out?.length ?? out);
+    if (!(out instanceof Uint32Array) || c * r !== out.length) fail('out', `must be a Uint32Array of cols * rows = ${c * r}`, out?.length ?? out);
     // Bounded work (docs/performance.md, Nearest map), and a buffer of the caller's: one in wasm memory
     // may be the sampler's own array, which the map would overwrite.
     if (c * r > 16777216) fail('nearestMap', `maps at most 4096 x 4096 pixels a call: map tiles (got ${c} x ${r})`);

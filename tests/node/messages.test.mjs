@@ -55,7 +55,7 @@ test('every option\'s error carries the value received (was: "radius must be a n
   assert.equal(message(() => s.addSeed(1, 2, 1.5)), 'group must be a whole number from 0 to 4294967295 (got 1.5)');
   assert.equal(message(() => s.addSeed(1, 2, 0, 7)), 'parent must be the index of an earlier point (there are 0) (got 7)');
   assert.equal(message(() => s.setTracing(1)), 'on must be true or false (got 1)');
-  assert.equal(message(() => s.nearestMap(4, 4, new Uint32Array(3))), 'out must be a Uint32Array of cols * rows = 16 (cols, rows >= 1) (got 3)');
+  assert.equal(message(() => s.nearestMap(4, 4, new Uint32Array(3))), 'out must be a Uint32Array of cols * rows = 16 (got 3)');
   s.free();
 });
 
